@@ -115,12 +115,20 @@ inline void eval_colours(const ColourPlanes& p, const double* __restrict l1, con
 inline void eval_st(const StPlanes& p, double iq, const double* __restrict l1, const double* __restrict l2, int n, float* __restrict s,
                     float* __restrict t) {
   constexpr double kLimit = 16777216.0;  // 2^24, interpolate.h kTexCoordLimit
+  // Plane terms in locals: read through `p` inside the loop they could alias the outputs.
+  const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
   for (int i = 0; i < n; ++i) {
-    const double S = ((p.a0[0] + l1[i] * p.d1[0]) + l2[i] * p.d2[0]) * iq;
-    const double T = ((p.a0[1] + l1[i] * p.d1[1]) + l2[i] * p.d2[1]) * iq;
-    const double cs = S < -kLimit ? -kLimit : (S > kLimit ? kLimit : S), ct = T < -kLimit ? -kLimit : (T > kLimit ? kLimit : T);
-    s[i] = static_cast<float>(S == S ? cs : 0.0);
-    t[i] = static_cast<float>(T == T ? ct : 0.0);
+    double S = ((sa + l1[i] * s1) + l2[i] * s2) * iq;
+    double T = ((ta + l1[i] * t1) + l2[i] * t2) * iq;
+    // Selects, not branches (with -fno-trapping-math, raster/CMakeLists.txt, they vectorise).
+    S = S == S ? S : 0.0;
+    T = T == T ? T : 0.0;
+    S = S < -kLimit ? -kLimit : S;
+    S = S > kLimit ? kLimit : S;
+    T = T < -kLimit ? -kLimit : T;
+    T = T > kLimit ? kLimit : T;
+    s[i] = static_cast<float>(S);
+    t[i] = static_cast<float>(T);
   }
 }
 
