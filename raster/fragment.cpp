@@ -111,6 +111,13 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
   }
 
   FragmentSpan span;
+  // The planes whose s/q, t/q m.s and m.t hold: units fed the same coordinates (a normal map
+  // and a base texture on one set of UVs, as in DOT3 bump mapping) evaluate them once. Planes
+  // are compared bit for bit, so the reused values are the ones eval_st() would write.
+  const Plane* st_of = nullptr;
+  auto same_st = [](const Plane* a, const Plane* b) {
+    return a && std::memcmp(a, b, sizeof(Plane) * 2) == 0 && std::memcmp(a + 3, b + 3, sizeof(Plane)) == 0;
+  };
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     if (L.texcoord[u] < 0) continue;
     const Plane* p = planes + L.texcoord[u];
@@ -119,7 +126,9 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     if (s.tex_kernel[u] != ShadeState::TexKernel::General) {
       // s/q and t/q exactly as project_texcoord() computes them; a 2D lookup without λ reads
       // neither r nor the derivatives.
-      if (p[3].constant()) {
+      if (same_st(st_of, p)) {
+        // m.s, m.t already hold this unit's coordinates.
+      } else if (p[3].constant()) {
         const StPlanes st{{p[0].a0, p[1].a0}, {p[0].d1, p[1].d1}, {p[0].d2, p[1].d2}};
         s.kernels->eval_st(st, 1.0 / p[3].a0, m.l1, m.l2, n, m.s, m.t);
       } else {
@@ -129,6 +138,7 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
           m.t[i] = tex_value(eval_at(p[1], i) * iq);
         }
       }
+      st_of = p;
       const bool linear = s.tex_kernel[u] == ShadeState::TexKernel::LinearRepeatPot;
       const bool done = linear ? s.kernels->sample_linear_repeat_pot(s.tex_level[u], m.s, m.t, n, m.texel[u])
                                : s.kernels->sample_nearest_repeat_pot(s.tex_level[u], m.s, m.t, n, m.texel[u]);
