@@ -34,7 +34,11 @@ struct Reader {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace ffr;
   Reader in{data, size};
-  const int w = 1 + in.byte() % 48, h = 1 + in.byte() % 48;
+  // 1..24 columns (one AVX-512 vector of 16 pixels and a tail; a span never reaches
+  // kSpanChunk = 64 either way) and 1..40 rows (three bands of kBandRows = 16). Each draw costs
+  // its bounding boxes' area twice (draw_reference tests every pixel of a box), so 48 x 48 ran
+  // at 2400 exec/s and this at 4500 (20 s runs under ASan + UBSan from the same corpus).
+  const int w = 1 + in.byte() % 24, h = 1 + in.byte() % 40;
   const std::uint8_t flags = in.byte();
   DrawState s;
   s.shade_model = (flags & 1) ? ShadeModel::Flat : ShadeModel::Smooth;
@@ -68,7 +72,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ref.clear_color({1, 2, 3, 4});
   fast.clear_depth(0.5);
   ref.clear_depth(0.5);
-  draw(fast, v, idx, s);
+  DrawOptions serial;
+  serial.threads = 1;  // no OpenMP team to start per execution; the bytes do not depend on it
+  draw(fast, v, idx, s, serial);
   draw_reference(ref, v, idx, s);
   if (std::memcmp(fast.color().data(), ref.color().data(), fast.color().size_bytes()) != 0 ||
       std::memcmp(fast.depth().data(), ref.depth().data(), fast.depth().size_bytes()) != 0)
