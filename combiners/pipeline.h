@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "combiners/isa.h"
 #include "combiners/state.h"
 #include "combiners/unorm8.h"
 
@@ -57,12 +58,21 @@ enum class BlendKernel : std::uint8_t {
 const char* name(PipelineKernel k);
 const char* name(BlendKernel k);
 
+// Fragments per chunk: small enough that all chunk buffers (about 30 of 256 bytes) stay in L1.
+inline constexpr std::size_t kPipelineChunk = 64;
+
 class FragmentPipeline {
  public:
   // Canonicalises the state (legacy modes become COMBINE states, disabled units are dropped,
   // crossbar reads of disabled units become zero) and picks the kernels. `state` must be valid
-  // (validate() returns ""); throws std::invalid_argument otherwise.
-  static FragmentPipeline compile(const FragmentState& state);
+  // (validate() returns ""); throws std::invalid_argument otherwise, or when this CPU cannot
+  // run `isa` (combiners/isa.h; every instruction set gives the same bytes).
+  static FragmentPipeline compile(const FragmentState& state, Isa isa = Isa::Auto);
+
+  // Switches to the kernels of another instruction set; false (nothing changed) when this CPU
+  // cannot run them.
+  bool select_isa(Isa isa);
+  Isa isa() const { return isa_; }
 
   // Runs the pipeline over the span. No allocation; no state decision inside the loop.
   void run(const FragmentSpan& span) const;
@@ -71,9 +81,9 @@ class FragmentPipeline {
   // tests to show the specialised kernels and the generic path produce the same bytes.
   void run_generic(const FragmentSpan& span) const;
 
-  PipelineKernel kernel() const { return kernel_; }
-  BlendKernel blend_kernel() const { return blend_kernel_; }
-  const FragmentState& state() const { return state_; }
+  PipelineKernel kernel() const { return prog_.kernel; }
+  BlendKernel blend_kernel() const { return prog_.blend_kernel; }
+  const FragmentState& state() const { return prog_.state; }
 
   // A unit after canonicalisation, as the generic kernels execute it.
   struct Stage {
@@ -86,15 +96,23 @@ class FragmentPipeline {
     std::array<bool, 3> zero_alpha{};
   };
 
- private:
-  FragmentState state_;
-  std::array<Stage, kMaxTextureUnits> stages_{};
-  int stage_count_ = 0;
-  PipelineKernel kernel_ = PipelineKernel::Generic;
-  BlendKernel blend_kernel_ = BlendKernel::Generic;
-  bool color_mask_all_ = true;
+  // Everything compile() decided, as the chunk kernels of every instruction set read it.
+  struct Program {
+    FragmentState state;
+    std::array<Stage, kMaxTextureUnits> stages{};
+    int stage_count = 0;
+    PipelineKernel kernel = PipelineKernel::Generic;
+    BlendKernel blend_kernel = BlendKernel::Generic;
+    bool color_mask_all = true;
+  };
+  // One chunk of at most kPipelineChunk fragments from `begin`; `generic` forces the generic
+  // kernels (run_generic()).
+  using ChunkFn = void (*)(const Program& prog, const FragmentSpan& span, std::size_t begin, std::size_t n, bool generic);
 
-  void run_chunk(const FragmentSpan& span, std::size_t begin, std::size_t n, bool generic) const;
+ private:
+  Program prog_;
+  Isa isa_ = Isa::Sse2;
+  ChunkFn run_chunk_ = nullptr;
 };
 
 }  // namespace ffr

@@ -35,7 +35,7 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
           const DrawOptions& options) {
   DrawPlan plan = prepare(fb, v, indices, state);
   plan.shade.kernels = span_kernels(options.isa);
-  if (!plan.shade.kernels) {
+  if (!plan.shade.kernels || !plan.shade.pipeline.select_isa(options.isa)) {
     std::string why = "draw: this CPU cannot run the span kernels for ";
     why += name(options.isa);
     throw std::invalid_argument(why);

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "combiners/isa.h"
 #include "combiners/unorm8.h"
 
 namespace ffr {
@@ -15,13 +16,6 @@ struct RepeatPotLevel {
   const Rgba8* texels = nullptr;
   int w_log2 = 0, h_log2 = 0;
 };
-
-// Instruction sets the kernels are compiled for (span_kernels_<isa>.cpp, per-file flags). Every
-// one produces the same bytes; Auto picks the best the CPU supports, or the one named by the
-// environment variable FFRASTER_ISA (sse2, avx2, avx512) when the CPU supports it.
-enum class Isa : std::uint8_t { Auto, Sse2, Avx2, Avx512 };
-inline constexpr Isa kIsas[] = {Isa::Sse2, Isa::Avx2, Isa::Avx512};
-const char* name(Isa isa);
 
 // Fast texel fetch for a level under REPEAT/REPEAT with MIN = MAG (no λ), as texture.cpp's
 // sample() computes it: LINEAR u_fx = round_even(256·N·s) mod 256·N, NEAREST ⌊N·s⌋ mod N.
@@ -45,9 +39,8 @@ struct SpanKernels {
   void (*eval_st)(const StPlanes& p, double iq, const double* l1, const double* l2, int n, float* s, float* t);
 };
 
-// The kernels for `isa`, or nullptr when this CPU cannot run them. Isa::Auto never fails.
+// The kernels for `isa` (combiners/isa.h), or nullptr when this CPU cannot run them. Isa::Auto
+// never fails.
 const SpanKernels* span_kernels(Isa isa);
-// What Isa::Auto resolves to on this machine.
-Isa auto_isa();
 
 }  // namespace ffr

@@ -91,22 +91,30 @@ struct Inputs {
   std::array<std::vector<Rgba8>, kMaxTextureUnits> texel;
 };
 
-// FragmentPipeline::run, run_generic and ref::run on the same span: every fragment's pixel and
-// passed flag must agree exactly. Returns the number of fragments checked.
+// ref::run, then FragmentPipeline::run and run_generic on the same span with the kernels of
+// every instruction set this CPU supports (combiners/isa.h): every fragment's pixel and passed
+// flag must agree exactly. Returns the number of fragments checked.
 inline long check_against_reference(const FragmentState& st, const Inputs& in, Mismatches& mm) {
-  const FragmentPipeline p = FragmentPipeline::compile(st);
+  FragmentPipeline p = FragmentPipeline::compile(st);
   const std::size_t n = in.size();
-  std::vector<Rgba8> fast = in.dst, generic = in.dst, ref = in.dst;
-  std::vector<std::uint8_t> fast_pass(n), generic_pass(n), ref_pass(n);
-  p.run(in.span(fast.data(), fast_pass.data()));
-  p.run_generic(in.span(generic.data(), generic_pass.data()));
+  std::vector<Rgba8> ref = in.dst;
+  std::vector<std::uint8_t> ref_pass(n);
   ref::run(st, in.span(ref.data(), ref_pass.data()));
-  for (std::size_t i = 0; i < n; ++i) {
-    if (fast[i] == ref[i] && generic[i] == ref[i] && fast_pass[i] == ref_pass[i] && generic_pass[i] == ref_pass[i]) continue;
-    mm.add(to_string(st) + "(kernel " + name(p.kernel()) + "/" + name(p.blend_kernel()) + ") " + in.describe(st, i) + ": reference " +
-           to_string(ref[i]) + " passed " + std::to_string(ref_pass[i]) + ", run " + to_string(fast[i]) + " passed " +
-           std::to_string(fast_pass[i]) + ", run_generic " + to_string(generic[i]) + " passed " + std::to_string(generic_pass[i]));
-    if (mm.full()) break;
+  thread_local std::vector<Rgba8> fast, generic;
+  thread_local std::vector<std::uint8_t> fast_pass, generic_pass;
+  for (Isa isa : kIsas) {
+    if (!p.select_isa(isa)) continue;
+    fast = in.dst, generic = in.dst;
+    fast_pass.assign(n, 0), generic_pass.assign(n, 0);
+    p.run(in.span(fast.data(), fast_pass.data()));
+    p.run_generic(in.span(generic.data(), generic_pass.data()));
+    for (std::size_t i = 0; i < n; ++i) {
+      if (fast[i] == ref[i] && generic[i] == ref[i] && fast_pass[i] == ref_pass[i] && generic_pass[i] == ref_pass[i]) continue;
+      mm.add(to_string(st) + "(kernel " + name(p.kernel()) + "/" + name(p.blend_kernel()) + ", " + name(isa) + ") " + in.describe(st, i) +
+             ": reference " + to_string(ref[i]) + " passed " + std::to_string(ref_pass[i]) + ", run " + to_string(fast[i]) + " passed " +
+             std::to_string(fast_pass[i]) + ", run_generic " + to_string(generic[i]) + " passed " + std::to_string(generic_pass[i]));
+      if (mm.full()) return static_cast<long>(n);
+    }
   }
   return static_cast<long>(n);
 }
