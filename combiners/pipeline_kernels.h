@@ -280,12 +280,17 @@ void run_chunk(const FragmentPipeline::Program& prog, const FragmentSpan& span, 
       Rgba8* f = factor.data();
       // dot3(n, p, 1) = div255_round_sat(S): S clamped to [0, 255²] first (S <= 0 gives 0,
       // S >= 255² gives 255), then the exact multiply-shift; no branch, so the loop vectorises.
+      // Pixels as 32-bit words with the channels taken out by shifts: 32-bit lanes throughout,
+      // which every target vectorises (per-member Rgba8 access made GCC interleave bytes).
       for (std::size_t i = 0; i < n; ++i) {
-        const Rgba8 nv = normal[i], pv = primary[i];
-        const std::int32_t sum = dot3_term(nv.r, pv.r) + dot3_term(nv.g, pv.g) + dot3_term(nv.b, pv.b);
-        const Byte d = div255_u16(static_cast<std::uint16_t>(std::clamp(sum, 0, 255 * 255)));
-        const Byte a = div255_u16(static_cast<std::uint16_t>(nv.a * pv.a));
-        f[i] = {d, d, d, a};
+        const std::uint32_t nw = load32(&normal[i]), pw = load32(&primary[i]);
+        const auto term = [](std::uint32_t a, std::uint32_t b, int shift) {
+          return (2 * static_cast<std::int32_t>((a >> shift) & 255u) - 255) * (2 * static_cast<std::int32_t>((b >> shift) & 255u) - 255);
+        };
+        const std::int32_t sum = term(nw, pw, 0) + term(nw, pw, 8) + term(nw, pw, 16);  // Σ dot3_term
+        const std::uint32_t d = div255_u16(static_cast<std::uint16_t>(std::clamp(sum, 0, 255 * 255)));
+        const std::uint32_t a = div255_u16(static_cast<std::uint16_t>((nw >> 24) * (pw >> 24)));
+        store32(&f[i], d * 0x00010101u | a << 24);
       }
       mul8_bytes(bytes(base), bytes(f), bytes(frag.data()), 4 * n);
       break;
@@ -397,7 +402,10 @@ void run_chunk(const FragmentPipeline::Program& prog, const FragmentSpan& span, 
     case BlendKernel::Generic: blend_generic(state_.blend, fr, dst, blended.data(), n); break;
   }
 
-  if (color_mask_all_) {
+  if (color_mask_all_ && !span.live && !state_.alpha_test.enabled) {
+    // Every fragment passes: a copy.
+    if (out != dst) std::memcpy(static_cast<void*>(dst), out, n * sizeof(Rgba8));
+  } else if (color_mask_all_) {
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t m = 0u - pass[i];  // pass is 0 or 1
       store32(&dst[i], (load32(&out[i]) & m) | (load32(&dst[i]) & ~m));
