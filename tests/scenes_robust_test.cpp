@@ -540,6 +540,8 @@ TEST_F(Robust, ObjFilesMissingTruncatedCorrupt) {
   bad_obj("v 0 0 0\nv 1 0", "m.obj", "line 2", {"'v' needs 3 to 7 numbers, got 2"});          // cut inside a vertex
   bad_obj("v 0 0 0\nv 1 x 0\nv 0 1 0\nf 1 2 3\n", "m.obj", "line 2", {"'x' is not a finite number"});
   bad_obj("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", "m.obj", "line 2", {"'nan' is not a finite number"});
+  bad_obj("v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n", "m.obj", "line 3", {"'inf' is not a finite number"});
+  bad_obj(tri + "vn 0 0 -infinity\nf 1//1 2//1 3//1\n", "m.obj", "line 4", {"'-infinity' is not a finite number"});
   bad_obj("v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n", "m.obj", "line 2", {"does not fit a float"});
   bad_obj(tri + "f 1/1 2 3\n", "m.obj", "line 4", {"out of range"});
   bad_obj(tri + "vt 0 0\nf 1/1 2 3\n", "m.obj", "line 5", {"mix forms"});
