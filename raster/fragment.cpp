@@ -69,37 +69,24 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
 
   // Edge values: exact integers below 2^51 at every covered pixel, so E(x) + i·a is exact in
   // double as well and needs no integer-to-double conversion per pixel.
-  {
-    const double E0 = static_cast<double>(t.edge[0].at(x, y)), E1 = static_cast<double>(t.edge[1].at(x, y)),
-                 E2 = static_cast<double>(t.edge[2].at(x, y));
-    const double a0 = static_cast<double>(t.edge[0].a), a1 = static_cast<double>(t.edge[1].a), a2 = static_cast<double>(t.edge[2].a);
-    for (int i = 0; i < n; ++i) {
-      const double k = i;
-      m.e0[i] = E0 + k * a0;
-      m.e1[i] = E1 + k * a1;
-      m.e2[i] = E2 + k * a2;
-    }
-  }
+  const double E[3] = {static_cast<double>(t.edge[0].at(x, y)), static_cast<double>(t.edge[1].at(x, y)),
+                       static_cast<double>(t.edge[2].at(x, y))};
+  const double a[3] = {static_cast<double>(t.edge[0].a), static_cast<double>(t.edge[1].a), static_cast<double>(t.edge[2].a)};
 
   if (s.depth_test) {
-    for (int i = 0; i < n; ++i) m.z[i] = eval_depth(t.depth, m.e1[i], m.e2[i]);
+    for (int i = 0; i < n; ++i) {
+      const double k = i;
+      m.z[i] = eval_depth(t.depth, E[1] + k * a[1], E[2] + k * a[2]);
+    }
     if (!depth_test(s.depth_func, m.z, drow, m.live, n)) return;
   }
 
   // Weights, structure of arrays so the attribute loops below vectorise.
   if (t.affine) {
-    for (int i = 0; i < n; ++i) {
-      m.l1[i] = m.e1[i] * t.inv_area2;
-      m.l2[i] = m.e2[i] * t.inv_area2;
-      m.ip[i] = t.inv_area2;
-    }
+    s.kernels->affine_weights(E, a, t.inv_area2, n, m.l1, m.l2);
+    if (s.needs_inv_p) std::fill_n(m.ip, n, t.inv_area2);
   } else {
-    for (int i = 0; i < n; ++i) {
-      const Weights w = perspective_weights(m.e0[i], m.e1[i], m.e2[i], t.inv_w);
-      m.l1[i] = w.l1;
-      m.l2[i] = w.l2;
-      m.ip[i] = w.inv_p;
-    }
+    s.kernels->perspective_weights(E, a, t.inv_w.data(), n, m.l1, m.l2, m.ip);
   }
   auto eval_at = [&](const Plane& p, int i) { return eval(p, Weights{m.l1[i], m.l2[i], m.ip[i]}); };
 

@@ -38,6 +38,7 @@ struct ShadeState {
   std::array<TexKernel, kMaxTextureUnits> tex_kernel{};
   std::array<RepeatPotLevel, kMaxTextureUnits> tex_level{};
   const SpanKernels* kernels = nullptr;  // the instruction set's kernels (DrawOptions::isa)
+  bool needs_inv_p = false;  // some unit takes derivatives (TexKernel::General reads 1/P)
   FogParams fog{};
   bool depth_test = false;
   CompareFunc depth_func = CompareFunc::Less;
@@ -51,7 +52,6 @@ inline constexpr int kSpanChunk = 64;
 // Per-chunk working storage, owned by the caller (one per band) so that nothing is allocated or
 // zeroed per span. Every array is written before it is read.
 struct SpanScratch {
-  double e0[kSpanChunk], e1[kSpanChunk], e2[kSpanChunk];
   double l1[kSpanChunk], l2[kSpanChunk], ip[kSpanChunk];
   std::uint32_t z[kSpanChunk];
   std::uint8_t live[kSpanChunk], passed[kSpanChunk], fog[kSpanChunk];

@@ -71,6 +71,8 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
     L.count += 4;
     L.gradient[u] = L.textured++;
   }
+  for (int u = 0; u < kMaxTextureUnits; ++u)
+    if (L.texcoord[u] >= 0 && sh.tex_kernel[u] == ShadeState::TexKernel::General) sh.needs_inv_p = true;
   sh.pipeline = FragmentPipeline::compile(sh.fragment);
   sh.kernels = span_kernels(Isa::Auto);
   sh.fog = {static_cast<int>(state.fog.mode), state.fog.density, state.fog.start, state.fog.end};

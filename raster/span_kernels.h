@@ -33,6 +33,11 @@ struct StPlanes {
 struct SpanKernels {
   bool (*sample_linear_repeat_pot)(const RepeatPotLevel& lvl, const float* s, const float* t, int n, Rgba8* out);
   bool (*sample_nearest_repeat_pot)(const RepeatPotLevel& lvl, const float* s, const float* t, int n, Rgba8* out);
+  // Barycentric weights of n fragments from x: edge values e_i = E[i] + k·a[i] at fragment k
+  // (exact: integers below 2^51), then interpolate.h's formulas. Affine triangles: l_j = e_j ·
+  // inv_area2 (no inv_p, which only derivatives read); otherwise perspective_weights() with iw.
+  void (*affine_weights)(const double* E, const double* a, double inv_area2, int n, double* l1, double* l2);
+  void (*perspective_weights)(const double* E, const double* a, const double* iw, int n, double* l1, double* l2, double* inv_p);
   // interpolate.h's eval() + to_unorm8_interpolated() for the four colour channels.
   void (*eval_colours)(const ColourPlanes& p, const double* l1, const double* l2, int n, Rgba8* out);
   // interpolate.h's eval() + project_texcoord()'s s/q, t/q for a constant q = 1/iq.

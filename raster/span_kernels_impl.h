@@ -93,6 +93,29 @@ inline bool sample_nearest_repeat_pot(const RepeatPotLevel& lvl, const float* __
   return true;
 }
 
+// Edge values by k·a (exact, see span_kernels.h), then the weights exactly as interpolate.h.
+inline void affine_weights(const double* E, const double* a, double inv_area2, int n, double* __restrict l1, double* __restrict l2) {
+  const double E1 = E[1], E2 = E[2], a1 = a[1], a2 = a[2];
+  for (int i = 0; i < n; ++i) {
+    const double k = i;
+    l1[i] = (E1 + k * a1) * inv_area2;
+    l2[i] = (E2 + k * a2) * inv_area2;
+  }
+}
+
+inline void perspective_weights(const double* E, const double* a, const double* iw, int n, double* __restrict l1, double* __restrict l2,
+                                double* __restrict inv_p) {
+  const double E0 = E[0], E1 = E[1], E2 = E[2], a0 = a[0], a1 = a[1], a2 = a[2], w0 = iw[0], w1 = iw[1], w2 = iw[2];
+  for (int i = 0; i < n; ++i) {
+    const double k = i;
+    const double p0 = (E0 + k * a0) * w0, p1 = (E1 + k * a1) * w1, p2 = (E2 + k * a2) * w2;
+    const double ip = 1.0 / ((p0 + p1) + p2);
+    l1[i] = p1 * ip;
+    l2[i] = p2 * ip;
+    inv_p[i] = ip;
+  }
+}
+
 // Colour planes to 8 bits (interpolate.h eval() then fixed.h to_unorm8_interpolated()):
 // v = (a0 + l1·d1) + l2·d2, k = round_even(255·v) clamped to [0, 255]. The rounding is the
 // add-and-subtract of 1.5·2^52 (|255·v| < 2^51 for the convex combinations it is given).
@@ -133,6 +156,6 @@ inline void eval_st(const StPlanes& p, double iq, const double* __restrict l1, c
 }
 
 extern const SpanKernels kKernels;
-const SpanKernels kKernels{sample_linear_repeat_pot, sample_nearest_repeat_pot, eval_colours, eval_st};
+const SpanKernels kKernels{sample_linear_repeat_pot, sample_nearest_repeat_pot, affine_weights, perspective_weights, eval_colours, eval_st};
 
 }  // namespace ffr::FFR_ISA_NS
