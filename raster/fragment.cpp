@@ -110,7 +110,19 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     const Plane* p = planes + L.texcoord[u];
     const TexGradient& g = chunk.gradients[t.gradients + L.gradient[u]];
     const bool d = s.derivatives[u];
-    if (s.tex_kernel[u] != ShadeState::TexKernel::General) {
+    if (s.tex_kernel[u] == ShadeState::TexKernel::TrilinearRepeatPot) {
+      TexPlanes tp;
+      for (int k = 0; k < 3; ++k) {
+        const Plane& q = p[k == 2 ? 3 : k];  // s, t, q
+        tp.a0[k] = q.a0, tp.d1[k] = q.d1, tp.d2[k] = q.d2;
+        tp.gx[k] = g.gx[k == 2 ? 3 : k], tp.gy[k] = g.gy[k == 2 ? 3 : k];
+      }
+      tp.q_constant = p[3].constant();
+      if (!s.kernels->sample_trilinear_repeat_pot(s.tex_chain[u], tp, m.l1, m.l2, m.ip, n, m.texel[u])) {
+        project_chunk(p, g, d, m, n);
+        sample_span(*s.textures[u], s.samplers[u], m.tc, static_cast<std::size_t>(n), m.texel[u]);
+      }
+    } else if (s.tex_kernel[u] != ShadeState::TexKernel::General) {
       // s/q and t/q exactly as project_texcoord() computes them; a 2D lookup without λ reads
       // neither r nor the derivatives.
       if (same_st(st_of, p)) {

@@ -34,9 +34,11 @@ struct ShadeState {
   // The texel-fetch kernel per unit, decided once per draw (raster/span_kernels.h): General
   // calls sample_span(); the others need no λ, a 2D texture, REPEAT on s and t and a base level
   // with power-of-two sides (tex_level).
-  enum class TexKernel : std::uint8_t { General, LinearRepeatPot, NearestRepeatPot };
+  // TrilinearRepeatPot: LINEAR_MIPMAP_LINEAR / LINEAR on a packed POT chain (tex_chain).
+  enum class TexKernel : std::uint8_t { General, LinearRepeatPot, NearestRepeatPot, TrilinearRepeatPot };
   std::array<TexKernel, kMaxTextureUnits> tex_kernel{};
   std::array<RepeatPotLevel, kMaxTextureUnits> tex_level{};
+  std::array<RepeatPotChain, kMaxTextureUnits> tex_chain{};
   const SpanKernels* kernels = nullptr;  // the instruction set's kernels (DrawOptions::isa)
   bool needs_inv_p = false;  // some unit takes derivatives (TexKernel::General reads 1/P)
   FogParams fog{};

@@ -66,13 +66,16 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
     if (!sh.derivatives[u] && tex->target() == TextureTarget::Texture2D && smp.wrap_s == Wrap::Repeat && smp.wrap_t == Wrap::Repeat && pot) {
       sh.tex_kernel[u] = smp.min_filter == Filter::Linear ? ShadeState::TexKernel::LinearRepeatPot : ShadeState::TexKernel::NearestRepeatPot;
       sh.tex_level[u] = {base.texels.data(), std::countr_zero(static_cast<unsigned>(base.width)), std::countr_zero(static_cast<unsigned>(base.height))};
+    } else if (repeat_pot_chain(*tex, smp, sh.tex_chain[u])) {
+      sh.tex_kernel[u] = ShadeState::TexKernel::TrilinearRepeatPot;
     }
     L.texcoord[u] = L.count;
     L.count += 4;
     L.gradient[u] = L.textured++;
   }
   for (int u = 0; u < kMaxTextureUnits; ++u)
-    if (L.texcoord[u] >= 0 && sh.tex_kernel[u] == ShadeState::TexKernel::General) sh.needs_inv_p = true;
+    if (L.texcoord[u] >= 0 && (sh.tex_kernel[u] == ShadeState::TexKernel::General || sh.tex_kernel[u] == ShadeState::TexKernel::TrilinearRepeatPot))
+      sh.needs_inv_p = true;
   sh.pipeline = FragmentPipeline::compile(sh.fragment);
   sh.kernels = span_kernels(Isa::Auto);
   sh.fog = {static_cast<int>(state.fog.mode), state.fog.density, state.fog.start, state.fog.end};

@@ -8,6 +8,7 @@
 
 #include "combiners/isa.h"
 #include "combiners/unorm8.h"
+#include "raster/texture.h"
 
 namespace ffr {
 
@@ -30,6 +31,14 @@ struct StPlanes {
   double a0[2], d1[2], d2[2];
 };
 
+// The planes of s, t and q (interpolate.h Plane {a0, d1, d2}) and the gradient terms of s, t
+// and q (interpolate.h TexGradient gx, gy) of one unit, for the trilinear kernel.
+struct TexPlanes {
+  double a0[3], d1[3], d2[3];
+  double gx[3], gy[3];
+  bool q_constant = false;  // then 1/q is 1/a0[2] for every fragment, as in fragment.cpp
+};
+
 struct SpanKernels {
   bool (*sample_linear_repeat_pot)(const RepeatPotLevel& lvl, const float* s, const float* t, int n, Rgba8* out);
   bool (*sample_nearest_repeat_pot)(const RepeatPotLevel& lvl, const float* s, const float* t, int n, Rgba8* out);
@@ -38,6 +47,13 @@ struct SpanKernels {
   // inv_area2 (no inv_p, which only derivatives read); otherwise perspective_weights() with iw.
   void (*affine_weights)(const double* E, const double* a, double inv_area2, int n, double* l1, double* l2);
   void (*perspective_weights)(const double* E, const double* a, const double* iw, int n, double* l1, double* l2, double* inv_p);
+  // LINEAR_MIPMAP_LINEAR / LINEAR under REPEAT/REPEAT on a packed POT chain: interpolate.h's
+  // project_texcoord() with derivatives, then texture.cpp's sample() (λ from ρ², bias and
+  // clamps, level selection, two bilinear levels and one rounding). False, writing nothing,
+  // when some coordinate is outside the exact range (|256·W_base·s| or |256·H_base·t| >= 2^22);
+  // the caller then uses the general path for the chunk.
+  bool (*sample_trilinear_repeat_pot)(const RepeatPotChain& c, const TexPlanes& p, const double* l1, const double* l2, const double* inv_p,
+                                      int n, Rgba8* out);
   // interpolate.h's eval() + to_unorm8_interpolated() for the four colour channels.
   void (*eval_colours)(const ColourPlanes& p, const double* l1, const double* l2, int n, Rgba8* out);
   // interpolate.h's eval() + project_texcoord()'s s/q, t/q for a constant q = 1/iq.

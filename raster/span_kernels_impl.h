@@ -14,10 +14,13 @@
 // 2^22 (N <= 16384), so those bits masked by 256·N - 1 are round(x) mod 256·N — texture.cpp's
 // round_even(s·p) & (p - 1) for REPEAT. For NEAREST, ⌊x⌋ is the truncation minus one where it
 // rounded up (exact: |x| < 2^22 converts to and from int32 exactly).
+#include <array>
 #include <bit>
 #include <cstdint>
+#include <cstring>
 
 #include "raster/span_kernels.h"
+#include "raster/texture_fixed.h"
 
 #ifndef FFR_ISA_NS
 #error "span_kernels_impl.h is included by span_kernels_<isa>.cpp, which define FFR_ISA_NS"
@@ -155,7 +158,191 @@ inline void eval_st(const StPlanes& p, double iq, const double* __restrict l1, c
   }
 }
 
+namespace {
+
+// tex::kLog2Thresholds with +inf appended, so that a bucket's count can be advanced by
+// comparisons without a bound check (m >= +inf is false).
+constexpr std::array<double, 129> make_padded_thresholds() {
+  std::array<double, 129> t{};
+  for (std::size_t i = 0; i < 128; ++i) t[i] = tex::kLog2Thresholds[i];
+  t[128] = __builtin_inf();
+  return t;
+}
+constexpr std::array<double, 129> kThresholds = make_padded_thresholds();
+// tex::kLog2Buckets widened to 64 bits: vector gathers read 32- and 64-bit elements only.
+constexpr std::array<std::int64_t, 128> make_buckets() {
+  std::array<std::int64_t, 128> b{};
+  for (std::size_t i = 0; i < 128; ++i) b[i] = tex::kLog2Buckets[i];
+  return b;
+}
+constexpr std::array<std::int64_t, 128> kBuckets = make_buckets();
+
+// The level tables of a chain, copied into the kernel's frame: read through the caller's
+// reference they might alias the output, which keeps the loop scalar.
+struct ChainTables {
+  std::uint32_t offset[Texture::kMaxPackedLevels];
+  std::uint32_t w_log2[Texture::kMaxPackedLevels], h_log2[Texture::kMaxPackedLevels];
+};
+
+// Per-chunk scratch of the trilinear kernel.
+struct TrilinearScratch {
+  float s[64], t[64], dsdx[64], dtdx[64], dsdy[64], dtdy[64];
+  double rho2[64];
+  std::int64_t lambda64[64];
+  std::int32_t lambda[64];
+  std::uint32_t out[64];
+};
+
+inline float clamp_tex(double v) {
+  constexpr double kLimit = 16777216.0;  // interpolate.h tex_value()
+  v = v == v ? v : 0.0;
+  v = v < -kLimit ? -kLimit : v;
+  v = v > kLimit ? kLimit : v;
+  return static_cast<float>(v);
+}
+
+// Σ w·τ per channel of one bilinear footprint at level d (texture.cpp linear_sum(): weights in
+// 1/65536, each sum < 2^24), for REPEAT on a POT level.
+struct Sums {
+  std::uint32_t r, g, b, a;
+};
+
+inline Sums level_sums(const ChainTables& c, const std::uint32_t* __restrict tex, std::int32_t d, float s, float t) {
+  const std::uint32_t wl = c.w_log2[d], hl = c.h_log2[d], off = c.offset[d];
+  // 256·N as a float from its exponent: exact.
+  const float ps = std::bit_cast<float>((127u + 8u + wl) << 23), pt = std::bit_cast<float>((127u + 8u + hl) << 23);
+  const std::uint32_t mask_s = (256u << wl) - 1, mask_t = (256u << hl) - 1;
+  const std::uint32_t wm = (1u << wl) - 1, hm = (1u << hl) - 1;
+  const std::uint32_t us = (float_bits(s * ps + kRoundMagic) & mask_s) - 128u;
+  const std::uint32_t ut = (float_bits(t * pt + kRoundMagic) & mask_t) - 128u;
+  const std::uint32_t i0 = (us >> 8) & wm, i1 = (i0 + 1) & wm, j0 = (ut >> 8) & hm, j1 = (j0 + 1) & hm;
+  const std::uint32_t a1 = us & 255u, a0 = 256u - a1, b1 = ut & 255u, b0 = 256u - b1;
+  const std::uint32_t t00 = tex[off + ((j0 << wl) | i0)], t10 = tex[off + ((j0 << wl) | i1)];
+  const std::uint32_t t01 = tex[off + ((j1 << wl) | i0)], t11 = tex[off + ((j1 << wl) | i1)];
+  constexpr std::uint32_t M = 0x00FF00FFu;
+  const std::uint32_t h0rb = (t00 & M) * a0 + (t10 & M) * a1, h1rb = (t01 & M) * a0 + (t11 & M) * a1;
+  const std::uint32_t h0ga = ((t00 >> 8) & M) * a0 + ((t10 >> 8) & M) * a1, h1ga = ((t01 >> 8) & M) * a0 + ((t11 >> 8) & M) * a1;
+  return {b0 * (h0rb & 0xFFFFu) + b1 * (h1rb & 0xFFFFu), b0 * (h0ga & 0xFFFFu) + b1 * (h1ga & 0xFFFFu), b0 * (h0rb >> 16) + b1 * (h1rb >> 16),
+          b0 * (h0ga >> 16) + b1 * (h1ga >> 16)};
+}
+
+// rne(n / 2^24) for n < 2^32 - 2^23 (texture_fixed.h rne_shift with k = 24).
+inline std::uint32_t rne24(std::uint32_t n) { return (n + 8388607u + ((n >> 24) & 1u)) >> 24; }
+
+}  // namespace
+
+inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes& p, const double* __restrict l1, const double* __restrict l2,
+                                        const double* __restrict inv_p, int n, Rgba8* __restrict out) {
+  TrilinearScratch m;
+  // (1) project_texcoord() with derivatives: s/q, t/q and d(s/q)/dx ... in double, to float.
+  {
+    const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
+    const double qa = p.a0[2], q1 = p.d1[2], q2 = p.d2[2];
+    const double gxs = p.gx[0], gxt = p.gx[1], gxq = p.gx[2], gys = p.gy[0], gyt = p.gy[1], gyq = p.gy[2];
+    if (p.q_constant) {
+      const double iq = 1.0 / qa;
+      for (int i = 0; i < n; ++i) {
+        const double S = ((sa + l1[i] * s1) + l2[i] * s2) * iq, T = ((ta + l1[i] * t1) + l2[i] * t2) * iq;
+        const double k = inv_p[i] * iq;
+        m.s[i] = clamp_tex(S);
+        m.t[i] = clamp_tex(T);
+        m.dsdx[i] = clamp_tex((gxs - S * gxq) * k);
+        m.dtdx[i] = clamp_tex((gxt - T * gxq) * k);
+        m.dsdy[i] = clamp_tex((gys - S * gyq) * k);
+        m.dtdy[i] = clamp_tex((gyt - T * gyq) * k);
+      }
+    } else {
+      for (int i = 0; i < n; ++i) {
+        const double iq = 1.0 / ((qa + l1[i] * q1) + l2[i] * q2);
+        const double S = ((sa + l1[i] * s1) + l2[i] * s2) * iq, T = ((ta + l1[i] * t1) + l2[i] * t2) * iq;
+        const double k = inv_p[i] * iq;
+        m.s[i] = clamp_tex(S);
+        m.t[i] = clamp_tex(T);
+        m.dsdx[i] = clamp_tex((gxs - S * gxq) * k);
+        m.dtdx[i] = clamp_tex((gxt - T * gxq) * k);
+        m.dsdy[i] = clamp_tex((gys - S * gyq) * k);
+        m.dtdy[i] = clamp_tex((gyt - T * gyq) * k);
+      }
+    }
+  }
+  // The exact range of the fixed-point texel coordinates, at the base level (the largest).
+  {
+    const float ps = static_cast<float>(256 * c.base_w), pt = static_cast<float>(256 * c.base_h);
+    int ok = 1;
+    for (int i = 0; i < n; ++i) ok &= in_range(m.s[i] * ps) & in_range(m.t[i] * pt);
+    if (!ok) return false;
+  }
+  // (2) λ_fx = round(128·log2 ρ²) + bias, clamped (texture.cpp rho2(), texture_fixed.h
+  // lambda_fx_from_rho2()). ρ² of float derivatives times sizes >= 1 is 0 or a normal double
+  // below 2^78, never subnormal or infinite, so the exponent and mantissa come straight from
+  // the bits, and the bucket count advances at most twice (texture_fixed.h).
+  {
+    const double w = c.base_w, h = c.base_h;
+    for (int i = 0; i < n; ++i) {
+      const double ux = static_cast<double>(m.dsdx[i]) * w, vx = static_cast<double>(m.dtdx[i]) * h;
+      const double uy = static_cast<double>(m.dsdy[i]) * w, vy = static_cast<double>(m.dtdy[i]) * h;
+      const double rx = ux * ux + vx * vx, ry = uy * uy + vy * vy;
+      m.rho2[i] = rx < ry ? ry : rx;
+    }
+    // 64-bit lanes only (the tables are gathered with 64-bit indices).
+    const std::int64_t bias = c.bias_fx, lo = c.min_fx, hi = c.max_fx;
+    for (int i = 0; i < n; ++i) {
+      const double r = m.rho2[i];
+      const std::uint64_t bits = std::bit_cast<std::uint64_t>(r);
+      const std::uint64_t mbits = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1023} << 52);
+      const double mant = std::bit_cast<double>(mbits);
+      std::int64_t k = kBuckets[(mbits >> 45) & 127];
+      k += mant >= kThresholds[static_cast<std::uint64_t>(k)] ? 1 : 0;
+      k += mant >= kThresholds[static_cast<std::uint64_t>(k)] ? 1 : 0;
+      const std::int64_t e = static_cast<std::int64_t>(bits >> 52) - 1023;
+      std::int64_t lambda = (r > 0.0 ? 128 * e + k : -std::int64_t{tex::kLambdaInf}) + bias;
+      lambda = lambda < lo ? lo : lambda;
+      lambda = lambda > hi ? hi : lambda;
+      m.lambda64[i] = lambda;
+    }
+    for (int i = 0; i < n; ++i) m.lambda[i] = static_cast<std::int32_t>(m.lambda64[i]);
+  }
+  // (3) Levels and the fraction (texture.cpp sample_one(), c = 0): magnification reads the
+  // base level; base + ⌊λ⌋ >= q reads q; otherwise levels d1 = base + ⌊λ⌋ and d1 + 1 mixed by
+  // f = frac(λ) in 1/256 — f = 0 reads d1 twice, which rounds as one level does (256·A / 2^24
+  // = A / 2^16). One rounding of (256 - f)·A + f·B, each sum < 2^24.
+  {
+    const std::uint32_t* __restrict tex = reinterpret_cast<const std::uint32_t*>(c.texels);
+    std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
+    const std::int32_t base = c.base, q = c.q, span = c.q - c.base;
+    ChainTables ct;
+    for (int d = 0; d < Texture::kMaxPackedLevels; ++d) {
+      ct.offset[d] = c.offset[static_cast<std::size_t>(d)];
+      ct.w_log2[d] = static_cast<std::uint32_t>(c.w_log2[static_cast<std::size_t>(d)]);
+      ct.h_log2[d] = static_cast<std::uint32_t>(c.h_log2[static_cast<std::size_t>(d)]);
+    }
+    for (int i = 0; i < n; ++i) {
+      const std::int32_t lambda = m.lambda[i];
+      const std::int32_t whole = lambda >> 8;
+      const bool minify = lambda > 0;
+      const bool top = whole >= span;
+      const std::int32_t d1 = !minify ? base : (top ? q : base + whole);
+      const std::uint32_t f = (minify && !top) ? static_cast<std::uint32_t>(lambda & 255) : 0u;
+      const std::int32_t d2 = f != 0 ? d1 + 1 : d1;
+      const Sums A = level_sums(ct, tex, d1, m.s[i], m.t[i]);
+      const Sums B = level_sums(ct, tex, d2, m.s[i], m.t[i]);
+      const std::uint32_t f1 = 256u - f;
+      m.out[i] = rne24(f1 * A.r + f * B.r) | rne24(f1 * A.g + f * B.g) << 8 | rne24(f1 * A.b + f * B.b) << 16 | rne24(f1 * A.a + f * B.a) << 24;
+    }
+    // Results through the frame-local buffer: stored straight to `out` the compiler could not
+    // rule out that they feed later texel loads.
+    std::memcpy(dst, m.out, static_cast<std::size_t>(n) * 4);
+  }
+  return true;
+}
+
 extern const SpanKernels kKernels;
-const SpanKernels kKernels{sample_linear_repeat_pot, sample_nearest_repeat_pot, affine_weights, perspective_weights, eval_colours, eval_st};
+const SpanKernels kKernels{.sample_linear_repeat_pot = sample_linear_repeat_pot,
+                           .sample_nearest_repeat_pot = sample_nearest_repeat_pot,
+                           .affine_weights = affine_weights,
+                           .perspective_weights = perspective_weights,
+                           .sample_trilinear_repeat_pot = sample_trilinear_repeat_pot,
+                           .eval_colours = eval_colours,
+                           .eval_st = eval_st};
 
 }  // namespace ffr::FFR_ISA_NS

@@ -6,6 +6,7 @@
 #include "raster/texture.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 
@@ -64,7 +65,27 @@ Texture Texture::make_2d(BaseFormat format, std::vector<TexImage> levels) {
   t.target_ = TextureTarget::Texture2D;
   t.format_ = format;
   t.faces_[0] = std::move(levels);
+  t.pack();
   return t;
+}
+
+void Texture::pack() {
+  packed_.clear();
+  const auto& levels = faces_[0];
+  if (target_ != TextureTarget::Texture2D || levels.size() > static_cast<std::size_t>(kMaxPackedLevels)) return;
+  std::size_t total = 0;
+  for (const TexImage& img : levels) {
+    if (!std::has_single_bit(static_cast<unsigned>(img.width)) || !std::has_single_bit(static_cast<unsigned>(img.height))) return;
+    total += img.texels.size();
+  }
+  // Levels are at most 16384² and a POT chain sums to < 4/3 of level 0: far below 2^32 texels
+  // for any texture a 64-bit address space holds, but check rather than assume.
+  if (total > std::uint32_t{0xFFFFFFFF}) return;
+  packed_.reserve(total);
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    packed_offset_[i] = static_cast<std::uint32_t>(packed_.size());
+    packed_.insert(packed_.end(), levels[i].texels.begin(), levels[i].texels.end());
+  }
 }
 
 Texture Texture::make_cube(BaseFormat format, std::array<std::vector<TexImage>, 6> faces) {
@@ -85,6 +106,7 @@ void Texture::generate_mipmaps() {
     levels.resize(1);
     while (levels.back().width > 1 || levels.back().height > 1) levels.push_back(halve(levels.back()));
   }
+  pack();
 }
 
 bool Texture::complete(const SamplerState& s) const {
@@ -448,6 +470,30 @@ Rgba8 sample_one(const Setup& st, const TexCoord& tc) {
 }  // namespace
 
 Rgba8 sample(const Texture& tex, const SamplerState& s, const TexCoord& tc) { return sample_one(prepare(tex, s), tc); }
+
+bool repeat_pot_chain(const Texture& tex, const SamplerState& s, RepeatPotChain& out) {
+  if (tex.target() != TextureTarget::Texture2D || !tex.packed() || s.wrap_s != Wrap::Repeat || s.wrap_t != Wrap::Repeat ||
+      s.min_filter != Filter::LinearMipmapLinear || s.mag_filter != Filter::Linear)
+    return false;
+  const Setup st = prepare(tex, s);
+  if (!st.usable || st.c_fx != 0 || st.q >= tex.level_count()) return false;
+  RepeatPotChain c;
+  c.texels = tex.packed();
+  for (int i = 0; i < tex.level_count(); ++i) {
+    c.offset[static_cast<std::size_t>(i)] = tex.packed_offset(i);
+    c.w_log2[static_cast<std::size_t>(i)] = std::countr_zero(static_cast<unsigned>(tex.level(i).width));
+    c.h_log2[static_cast<std::size_t>(i)] = std::countr_zero(static_cast<unsigned>(tex.level(i).height));
+  }
+  c.base = st.base;
+  c.q = st.q;
+  c.base_w = tex.level(st.base).width;
+  c.base_h = tex.level(st.base).height;
+  c.bias_fx = st.bias_fx;
+  c.min_fx = st.min_fx;
+  c.max_fx = st.max_fx;
+  out = c;
+  return true;
+}
 
 void sample_span(const Texture& tex, const SamplerState& s, const TexCoord* tc, std::size_t n, Rgba8* out) {
   const Setup st = prepare(tex, s);

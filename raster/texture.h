@@ -92,11 +92,35 @@ class Texture {
   // faces of equal size (cube complete), and per face the same for mipmapping filters.
   bool complete(const SamplerState& s) const;
 
+  // A 2D texture whose levels all have power-of-two sides (at most kMaxPackedLevels of them)
+  // also keeps a copy of every level in one buffer, level i from packed_offset(i): the span
+  // kernels address any level of the chain with 32-bit indices (raster/span_kernels.h).
+  static constexpr int kMaxPackedLevels = 16;
+  const Rgba8* packed() const { return packed_.empty() ? nullptr : packed_.data(); }
+  std::uint32_t packed_offset(int lvl) const { return packed_offset_[static_cast<std::size_t>(lvl)]; }
+
  private:
   TextureTarget target_ = TextureTarget::Texture2D;
   BaseFormat format_ = BaseFormat::Rgba;
   std::array<std::vector<TexImage>, 6> faces_{};
+  std::vector<Rgba8> packed_;
+  std::array<std::uint32_t, kMaxPackedLevels> packed_offset_{};
+  void pack();
 };
+
+// What the trilinear span kernel needs to know of a (texture, sampler) pair it can take: a 2D
+// texture with packed levels, REPEAT on s and t, MIN = LINEAR_MIPMAP_LINEAR, MAG = LINEAR,
+// levels base..q present. The λ parameters are quantised as sample() quantises them.
+struct RepeatPotChain {
+  const Rgba8* texels = nullptr;  // Texture::packed()
+  std::array<std::uint32_t, Texture::kMaxPackedLevels> offset{};
+  std::array<std::int32_t, Texture::kMaxPackedLevels> w_log2{}, h_log2{};
+  int base = 0, q = 0;
+  int base_w = 0, base_h = 0;
+  std::int32_t bias_fx = 0, min_fx = 0, max_fx = 0;
+};
+// Whether `tex` with `s` is such a pair; fills `out` when it is. `tex` must be complete for `s`.
+bool repeat_pot_chain(const Texture& tex, const SamplerState& s, RepeatPotChain& out);
 
 // Per fragment texture coordinate input: (s, t, r) already divided by q; for a cube map the
 // direction (s, t, r) = (rx, ry, rz). Derivatives are with respect to window x and y, used for λ

@@ -14,6 +14,7 @@
 
 #include "bench/canonical.h"
 #include "raster/random_case.h"
+#include "raster/interpolate.h"
 #include "raster/span_kernels.h"
 
 namespace {
@@ -99,6 +100,93 @@ TEST(RasterIsa, TexelFetchKernelsEqualSample) {
   }
   std::printf("%zu kernel samples equal sample(), %zu chunks out of the kernels' range\n", samples, fallbacks);
   EXPECT_GT(samples, 200000u);
+}
+
+// The trilinear kernel (LINEAR_MIPMAP_LINEAR / LINEAR, REPEAT, packed POT chain) against
+// interpolate.h's project_texcoord() + sample() — what the general path computes — on random
+// chains (generated or supplied levels), LOD parameters, s/t/q planes, gradients spanning
+// magnification to strong minification, and weights.
+TEST(RasterIsa, TrilinearKernelEqualsSample) {
+  std::mt19937_64 rng(20261213);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto ru = [&](double lo, double hi) { return lo + (hi - lo) * u01(rng); };
+  std::size_t samples = 0, fallbacks = 0, two_level = 0;
+  for (int k = 0; k < 150; ++k) {
+    const int wl = std::uniform_int_distribution<int>(0, 8)(rng), hl = std::uniform_int_distribution<int>(0, 8)(rng);
+    std::vector<TexImage> levels;
+    const bool generate = k % 3 != 0;
+    for (int d = 0; d <= std::max(wl, hl); ++d) {
+      TexImage img;
+      img.width = 1 << std::max(0, wl - d);
+      img.height = 1 << std::max(0, hl - d);
+      img.texels.resize(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
+      for (auto& t : img.texels) {
+        const std::uint64_t v = rng();
+        t = {static_cast<std::uint8_t>(v), static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 24)};
+      }
+      levels.push_back(std::move(img));
+      if (generate) break;
+    }
+    Texture tex = Texture::make_2d(BaseFormat::Rgba, levels);
+    if (generate) tex.generate_mipmaps();
+    SamplerState smp;
+    smp.min_filter = Filter::LinearMipmapLinear;
+    smp.mag_filter = Filter::Linear;
+    if (k % 2) {
+      smp.lod_bias = static_cast<float>(ru(-3, 3));
+      smp.min_lod = static_cast<float>(ru(-2, 3));
+      smp.max_lod = static_cast<float>(ru(smp.min_lod, 9));
+      smp.base_level = std::uniform_int_distribution<int>(0, std::max(wl, hl))(rng);
+      smp.max_level = std::uniform_int_distribution<int>(smp.base_level, 12)(rng);
+    }
+    if (!tex.complete(smp)) continue;
+    RepeatPotChain chain;
+    ASSERT_TRUE(repeat_pot_chain(tex, smp, chain)) << "chain " << (1 << wl) << "x" << (1 << hl);
+    for (int chunk = 0; chunk < 30; ++chunk) {
+      const int n = std::uniform_int_distribution<int>(1, 64)(rng);
+      const double scale = std::ldexp(1.0, std::uniform_int_distribution<int>(-14, 4)(rng));
+      TexPlanes tp;
+      for (int c = 0; c < 2; ++c) {
+        tp.a0[c] = ru(-6, 6), tp.d1[c] = ru(-3, 3), tp.d2[c] = ru(-3, 3);
+        tp.gx[c] = ru(-1, 1) * scale, tp.gy[c] = ru(-1, 1) * scale;
+      }
+      tp.q_constant = chunk % 2 == 0;
+      tp.a0[2] = ru(0.25, 4);
+      tp.d1[2] = tp.q_constant ? 0.0 : ru(-0.2, 2);
+      tp.d2[2] = tp.q_constant ? 0.0 : ru(-0.2, 2);
+      tp.gx[2] = ru(-1, 1) * scale * 0.1, tp.gy[2] = ru(-1, 1) * scale * 0.1;
+      double l1[64], l2[64], ip[64];
+      for (int i = 0; i < n; ++i) {
+        l1[i] = u01(rng);
+        l2[i] = (1.0 - l1[i]) * u01(rng);
+        ip[i] = ru(0.5, 2.0);
+      }
+      Plane planes[4] = {{tp.a0[0], tp.d1[0], tp.d2[0]}, {tp.a0[1], tp.d1[1], tp.d2[1]}, {}, {tp.a0[2], tp.d1[2], tp.d2[2]}};
+      TexGradient g;
+      g.gx = {tp.gx[0], tp.gx[1], 0.0, tp.gx[2]};
+      g.gy = {tp.gy[0], tp.gy[1], 0.0, tp.gy[2]};
+      Rgba8 expect[64];
+      for (int i = 0; i < n; ++i) {
+        const Weights w{l1[i], l2[i], ip[i]};
+        const double iq = tp.q_constant ? 1.0 / planes[3].a0 : 1.0 / eval(planes[3], w);
+        expect[i] = sample(tex, smp, project_texcoord(eval(planes[0], w), eval(planes[1], w), eval(planes[2], w), iq, ip[i], g, true));
+      }
+      for (Isa isa : supported_isas()) {
+        Rgba8 got[64];
+        if (!span_kernels(isa)->sample_trilinear_repeat_pot(chain, tp, l1, l2, ip, n, got)) {
+          ++fallbacks;
+          continue;
+        }
+        samples += static_cast<std::size_t>(n);
+        for (int i = 0; i < n; ++i)
+          ASSERT_EQ(got[i], expect[i]) << name(isa) << " " << (1 << wl) << "x" << (1 << hl) << " fragment " << i << " of chunk " << chunk;
+      }
+      if (std::abs(tp.gx[0]) * (1 << wl) > 1.5) ++two_level;
+    }
+  }
+  std::printf("%zu trilinear kernel samples equal sample(), %zu chunks out of range, %zu minified chunks\n", samples, fallbacks, two_level);
+  EXPECT_GT(samples, 100000u);
+  EXPECT_GT(two_level, 100u);
 }
 
 bool same(const Framebuffer& a, const Framebuffer& b) {
