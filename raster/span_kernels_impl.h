@@ -189,8 +189,8 @@ struct TrilinearScratch {
   float s[64], t[64], dsdx[64], dtdx[64], dsdy[64], dtdy[64];
   double rho2[64];
   std::int64_t lambda64[64];
-  std::int32_t lambda[64];
-  std::uint32_t out[64];
+  std::int32_t lambda[64], d1[64], d2[64];
+  std::uint32_t f[64], out[64];
 };
 
 inline float clamp_tex(double v) {
@@ -310,24 +310,49 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
     const std::uint32_t* __restrict tex = reinterpret_cast<const std::uint32_t*>(c.texels);
     std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
     const std::int32_t base = c.base, q = c.q, span = c.q - c.base;
+    // Chunks that magnify throughout read the base level only: the single-level kernel.
+    {
+      std::int32_t max_lambda = m.lambda[0];
+      for (int i = 1; i < n; ++i) max_lambda = m.lambda[i] > max_lambda ? m.lambda[i] : max_lambda;
+      if (max_lambda <= 0) {
+        const RepeatPotLevel lvl{c.texels + c.offset[static_cast<std::size_t>(base)], c.w_log2[static_cast<std::size_t>(base)],
+                                 c.h_log2[static_cast<std::size_t>(base)]};
+        return sample_linear_repeat_pot(lvl, m.s, m.t, n, out);  // in range: checked at the base level above
+      }
+    }
     ChainTables ct;
     for (int d = 0; d < Texture::kMaxPackedLevels; ++d) {
       ct.offset[d] = c.offset[static_cast<std::size_t>(d)];
       ct.w_log2[d] = static_cast<std::uint32_t>(c.w_log2[static_cast<std::size_t>(d)]);
       ct.h_log2[d] = static_cast<std::uint32_t>(c.h_log2[static_cast<std::size_t>(d)]);
     }
+    std::uint32_t any_f = 0;
     for (int i = 0; i < n; ++i) {
       const std::int32_t lambda = m.lambda[i];
       const std::int32_t whole = lambda >> 8;
       const bool minify = lambda > 0;
       const bool top = whole >= span;
-      const std::int32_t d1 = !minify ? base : (top ? q : base + whole);
-      const std::uint32_t f = (minify && !top) ? static_cast<std::uint32_t>(lambda & 255) : 0u;
-      const std::int32_t d2 = f != 0 ? d1 + 1 : d1;
-      const Sums A = level_sums(ct, tex, d1, m.s[i], m.t[i]);
-      const Sums B = level_sums(ct, tex, d2, m.s[i], m.t[i]);
-      const std::uint32_t f1 = 256u - f;
-      m.out[i] = rne24(f1 * A.r + f * B.r) | rne24(f1 * A.g + f * B.g) << 8 | rne24(f1 * A.b + f * B.b) << 16 | rne24(f1 * A.a + f * B.a) << 24;
+      m.d1[i] = !minify ? base : (top ? q : base + whole);
+      m.f[i] = (minify && !top) ? static_cast<std::uint32_t>(lambda & 255) : 0u;
+      m.d2[i] = m.d1[i] + (m.f[i] != 0 ? 1 : 0);
+      any_f |= m.f[i];
+    }
+    if (any_f == 0) {
+      // One level per fragment: rne(A / 2^16), as texture.cpp single_level().
+      for (int i = 0; i < n; ++i) {
+        const Sums A = level_sums(ct, tex, m.d1[i], m.s[i], m.t[i]);
+        m.out[i] = rne16(A.r) | rne16(A.g) << 8 | rne16(A.b) << 16 | rne16(A.a) << 24;
+      }
+    } else {
+      // The texels are read-only and never the scratch this loop writes; GCC cannot prove it
+      // for the second gather and would keep the loop scalar.
+#pragma GCC ivdep
+      for (int i = 0; i < n; ++i) {
+        const std::uint32_t f = m.f[i], f1 = 256u - f;
+        const Sums A = level_sums(ct, tex, m.d1[i], m.s[i], m.t[i]);
+        const Sums B = level_sums(ct, tex, m.d2[i], m.s[i], m.t[i]);
+        m.out[i] = rne24(f1 * A.r + f * B.r) | rne24(f1 * A.g + f * B.g) << 8 | rne24(f1 * A.b + f * B.b) << 16 | rne24(f1 * A.a + f * B.a) << 24;
+      }
     }
     // Results through the frame-local buffer: stored straight to `out` the compiler could not
     // rule out that they feed later texel loads.
