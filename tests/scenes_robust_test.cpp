@@ -786,15 +786,18 @@ TEST_F(RobustLimits, TheLimitsAreDocumentedAndCanBeRaised) {
 // only when complete.
 
 TEST_F(Robust, AWriteCutOffByTheKernelLeavesTheOldOutput) {
-  write("scene.json", pass_scene(""));
+  write("scene.json", pass_scene(R"("units": [{"texture": "t0"}])"));
   write("old.png", "the previous output");
   ChildOptions o;
-  o.file_size_limit = 100;  // bytes: the PNG of an 8x8 RGBA image is larger
-  const Child c = run_child(dir_, {"render", "scene.json", "-o", "old.png", "--size", "64x64"}, o);
+  // Bytes: the 128x128 PNG of the magnified texture is larger (8 KB). Not less than 1 KiB: LLVM's
+  // OpenMP runtime (clang builds, .ci/sanitize) sizes a registration file in /dev/shm at its
+  // start-up and aborts the process when that write fails ("OMP: Error #179").
+  o.file_size_limit = 4096;
+  const Child c = run_child(dir_, {"render", "scene.json", "-o", "old.png", "--size", "128x128"}, o);
   EXPECT_EQ(c.exit_status, 2) << c.err;
   EXPECT_EQ(c.err.rfind("ffraster: old.png: cannot write the temporary file: File too large", 0), 0u) << c.err;
   EXPECT_EQ(read("old.png"), "the previous output");
-  const Child d = run_child(dir_, {"render", "scene.json", "-o", "new.png", "--size", "64x64"}, o);
+  const Child d = run_child(dir_, {"render", "scene.json", "-o", "new.png", "--size", "128x128"}, o);
   EXPECT_EQ(d.exit_status, 2) << d.err;
   EXPECT_TRUE(new_files({"scene.json", "old.png"}).empty());
 }
