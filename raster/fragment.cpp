@@ -105,8 +105,13 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
   auto same_st = [](const Plane* a, const Plane* b) {
     return a && std::memcmp(a, b, sizeof(Plane) * 2) == 0 && std::memcmp(a + 3, b + 3, sizeof(Plane)) == 0;
   };
+  int paired = -1;  // a unit whose texels a pair kernel has already written
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     if (L.texcoord[u] < 0) continue;
+    if (u == paired) {
+      span.texel[u] = m.texel[u];
+      continue;
+    }
     const Plane* p = planes + L.texcoord[u];
     const TexGradient& g = chunk.gradients[t.gradients + L.gradient[u]];
     const bool d = s.derivatives[u];
@@ -139,6 +144,16 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
       }
       st_of = p;
       const bool linear = s.tex_kernel[u] == ShadeState::TexKernel::LinearRepeatPot;
+      const int v = s.tex_pair[u];
+      if (v >= 0 && same_st(p, planes + L.texcoord[v])) {
+        const bool both = linear ? s.kernels->sample_linear_repeat_pot2(s.tex_level[u], s.tex_level[v], m.s, m.t, n, m.texel[u], m.texel[v])
+                                 : s.kernels->sample_nearest_repeat_pot2(s.tex_level[u], s.tex_level[v], m.s, m.t, n, m.texel[u], m.texel[v]);
+        if (both) {
+          paired = v;
+          span.texel[u] = m.texel[u];
+          continue;
+        }
+      }
       const bool done = linear ? s.kernels->sample_linear_repeat_pot(s.tex_level[u], m.s, m.t, n, m.texel[u])
                                : s.kernels->sample_nearest_repeat_pot(s.tex_level[u], m.s, m.t, n, m.texel[u]);
       if (!done) {

@@ -39,6 +39,10 @@ struct ShadeState {
   std::array<TexKernel, kMaxTextureUnits> tex_kernel{};
   std::array<RepeatPotLevel, kMaxTextureUnits> tex_level{};
   std::array<RepeatPotChain, kMaxTextureUnits> tex_chain{};
+  // For a LinearRepeatPot or NearestRepeatPot unit: the next textured unit with the same kernel
+  // and level size, or -1. Where the two read the same coordinates (compared per chunk) both
+  // are sampled by one pair kernel.
+  std::array<std::int8_t, kMaxTextureUnits> tex_pair{-1, -1, -1, -1, -1, -1, -1, -1};
   const SpanKernels* kernels = nullptr;  // the instruction set's kernels (DrawOptions::isa)
   bool needs_inv_p = false;  // some unit takes derivatives (TexKernel::General reads 1/P)
   FogParams fog{};

@@ -73,6 +73,16 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
     L.count += 4;
     L.gradient[u] = L.textured++;
   }
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    const auto k = sh.tex_kernel[u];
+    if (L.texcoord[u] < 0 || (k != ShadeState::TexKernel::LinearRepeatPot && k != ShadeState::TexKernel::NearestRepeatPot)) continue;
+    for (int v = u + 1; v < kMaxTextureUnits; ++v) {
+      if (L.texcoord[v] < 0) continue;
+      if (sh.tex_kernel[v] == k && sh.tex_level[v].w_log2 == sh.tex_level[u].w_log2 && sh.tex_level[v].h_log2 == sh.tex_level[u].h_log2)
+        sh.tex_pair[u] = static_cast<std::int8_t>(v);
+      break;  // only the next textured unit: its coordinates are then still in the scratch
+    }
+  }
   for (int u = 0; u < kMaxTextureUnits; ++u)
     if (L.texcoord[u] >= 0 && (sh.tex_kernel[u] == ShadeState::TexKernel::General || sh.tex_kernel[u] == ShadeState::TexKernel::TrilinearRepeatPot))
       sh.needs_inv_p = true;

@@ -42,6 +42,12 @@ struct TexPlanes {
 struct SpanKernels {
   bool (*sample_linear_repeat_pot)(const RepeatPotLevel& lvl, const float* s, const float* t, int n, Rgba8* out);
   bool (*sample_nearest_repeat_pot)(const RepeatPotLevel& lvl, const float* s, const float* t, int n, Rgba8* out);
+  // The same for two levels of equal size read at the same coordinates (two units on one set of
+  // texture coordinates): texel addresses and weights computed once; the same bytes as two calls.
+  bool (*sample_linear_repeat_pot2)(const RepeatPotLevel& a, const RepeatPotLevel& b, const float* s, const float* t, int n, Rgba8* out_a,
+                                    Rgba8* out_b);
+  bool (*sample_nearest_repeat_pot2)(const RepeatPotLevel& a, const RepeatPotLevel& b, const float* s, const float* t, int n, Rgba8* out_a,
+                                     Rgba8* out_b);
   // Barycentric weights of n fragments from x: edge values e_i = E[i] + k·a[i] at fragment k
   // (exact: integers below 2^51), then interpolate.h's formulas. Affine triangles: l_j = e_j ·
   // inv_area2 (no inv_p, which only derivatives read); otherwise perspective_weights() with iw.

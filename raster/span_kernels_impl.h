@@ -46,54 +46,102 @@ inline std::uint32_t rne16(std::uint32_t n) { return (n + 32767u + ((n >> 16) & 
 
 }  // namespace
 
-inline bool sample_linear_repeat_pot(const RepeatPotLevel& lvl, const float* __restrict s, const float* __restrict t, int n, Rgba8* __restrict out) {
-  const float ps = static_cast<float>(256 << lvl.w_log2), pt = static_cast<float>(256 << lvl.h_log2);
+namespace {
+
+constexpr std::uint32_t kRbMask = 0x00FF00FFu;
+
+// The bilinear filter of one footprint (weights a0 + a1 = 256, b0 + b1 = 256): Σ w·τ =
+// b0·(a0·τ00 + a1·τ10) + b1·(a0·τ01 + a1·τ11), rounded once. The inner sums are at most
+// 256·255 < 2^16, so two channels share a 32-bit lane (r|b and g|a) without carries.
+inline std::uint32_t bilinear(std::uint32_t t00, std::uint32_t t10, std::uint32_t t01, std::uint32_t t11, std::uint32_t a0, std::uint32_t a1,
+                              std::uint32_t b0, std::uint32_t b1) {
+  constexpr std::uint32_t M = kRbMask;
+  const std::uint32_t h0rb = (t00 & M) * a0 + (t10 & M) * a1, h1rb = (t01 & M) * a0 + (t11 & M) * a1;
+  const std::uint32_t h0ga = ((t00 >> 8) & M) * a0 + ((t10 >> 8) & M) * a1, h1ga = ((t01 >> 8) & M) * a0 + ((t11 >> 8) & M) * a1;
+  const std::uint32_t r = rne16(b0 * (h0rb & 0xFFFFu) + b1 * (h1rb & 0xFFFFu));
+  const std::uint32_t b = rne16(b0 * (h0rb >> 16) + b1 * (h1rb >> 16));
+  const std::uint32_t g = rne16(b0 * (h0ga & 0xFFFFu) + b1 * (h1ga & 0xFFFFu));
+  const std::uint32_t a = rne16(b0 * (h0ga >> 16) + b1 * (h1ga >> 16));
+  return r | (g << 8) | (b << 16) | (a << 24);
+}
+
+// LINEAR on K levels of equal size read at the same coordinates (K = 2: a normal map and a base
+// texture on one set of UVs): the texel addresses and weights are computed once.
+// Not inlined: GCC honours __restrict on parameters, and the loop vectorises only when it knows
+// that the texels, the coordinates and the outputs do not overlap.
+template <int K>
+[[gnu::noinline]] bool linear_repeat_pot(const RepeatPotLevel& lvl0, const Rgba8* __restrict texels0, const Rgba8* __restrict texels1,
+                                         const float* __restrict s, const float* __restrict t, int n, Rgba8* __restrict out0,
+                                         Rgba8* __restrict out1) {
+  const RepeatPotLevel* lvl = &lvl0;
+  const float ps = static_cast<float>(256 << lvl[0].w_log2), pt = static_cast<float>(256 << lvl[0].h_log2);
   int ok = 1;
   for (int i = 0; i < n; ++i) ok &= in_range(s[i] * ps) & in_range(t[i] * pt);
   if (!ok) return false;
-  const std::uint32_t mask_s = (256u << lvl.w_log2) - 1, mask_t = (256u << lvl.h_log2) - 1;
-  const std::uint32_t wm = (1u << lvl.w_log2) - 1, hm = (1u << lvl.h_log2) - 1;
-  const int wl = lvl.w_log2;
-  const u32_alias* __restrict tex = reinterpret_cast<const u32_alias*>(lvl.texels);
-  u32_alias* __restrict dst = reinterpret_cast<u32_alias*>(out);
-  constexpr std::uint32_t M = 0x00FF00FFu;
+  const std::uint32_t mask_s = (256u << lvl[0].w_log2) - 1, mask_t = (256u << lvl[0].h_log2) - 1;
+  const std::uint32_t wm = (1u << lvl[0].w_log2) - 1, hm = (1u << lvl[0].h_log2) - 1;
+  const int wl = lvl[0].w_log2;
+  const u32_alias* tex0 = reinterpret_cast<const u32_alias*>(texels0);
+  const u32_alias* tex1 = reinterpret_cast<const u32_alias*>(texels1);
+  u32_alias* dst0 = reinterpret_cast<u32_alias*>(out0);
+  u32_alias* dst1 = reinterpret_cast<u32_alias*>(out1);
   for (int i = 0; i < n; ++i) {
     // u_fx mod 256·N, then x = u_fx - 128: i0 = ⌊x/256⌋ mod N, i1 = i0 + 1 mod N, α = x mod 256.
     const std::uint32_t us = ((float_bits(s[i] * ps + kRoundMagic) & mask_s) - 128u);
     const std::uint32_t ut = ((float_bits(t[i] * pt + kRoundMagic) & mask_t) - 128u);
     const std::uint32_t i0 = (us >> 8) & wm, i1 = (i0 + 1) & wm, j0 = (ut >> 8) & hm, j1 = (j0 + 1) & hm;
     const std::uint32_t a1 = us & 255u, a0 = 256u - a1, b1 = ut & 255u, b0 = 256u - b1;
-    const std::uint32_t t00 = tex[(j0 << wl) | i0], t10 = tex[(j0 << wl) | i1];
-    const std::uint32_t t01 = tex[(j1 << wl) | i0], t11 = tex[(j1 << wl) | i1];
-    // Σ w·τ = b0·(a0·τ00 + a1·τ10) + b1·(a0·τ01 + a1·τ11). The inner sums are at most
-    // 256·255 < 2^16, so two channels share a 32-bit lane (r|b and g|a) without carries.
-    const std::uint32_t h0rb = (t00 & M) * a0 + (t10 & M) * a1, h1rb = (t01 & M) * a0 + (t11 & M) * a1;
-    const std::uint32_t h0ga = ((t00 >> 8) & M) * a0 + ((t10 >> 8) & M) * a1, h1ga = ((t01 >> 8) & M) * a0 + ((t11 >> 8) & M) * a1;
-    const std::uint32_t r = rne16(b0 * (h0rb & 0xFFFFu) + b1 * (h1rb & 0xFFFFu));
-    const std::uint32_t b = rne16(b0 * (h0rb >> 16) + b1 * (h1rb >> 16));
-    const std::uint32_t g = rne16(b0 * (h0ga & 0xFFFFu) + b1 * (h1ga & 0xFFFFu));
-    const std::uint32_t a = rne16(b0 * (h0ga >> 16) + b1 * (h1ga >> 16));
-    dst[i] = r | (g << 8) | (b << 16) | (a << 24);
+    const std::uint32_t k00 = (j0 << wl) | i0, k10 = (j0 << wl) | i1, k01 = (j1 << wl) | i0, k11 = (j1 << wl) | i1;
+    dst0[i] = bilinear(tex0[k00], tex0[k10], tex0[k01], tex0[k11], a0, a1, b0, b1);
+    if constexpr (K == 2) dst1[i] = bilinear(tex1[k00], tex1[k10], tex1[k01], tex1[k11], a0, a1, b0, b1);
   }
   return true;
 }
 
-inline bool sample_nearest_repeat_pot(const RepeatPotLevel& lvl, const float* __restrict s, const float* __restrict t, int n, Rgba8* __restrict out) {
-  const float ws = static_cast<float>(1 << lvl.w_log2), ht = static_cast<float>(1 << lvl.h_log2);
+template <int K>
+[[gnu::noinline]] bool nearest_repeat_pot(const RepeatPotLevel& lvl0, const Rgba8* __restrict texels0, const Rgba8* __restrict texels1,
+                                          const float* __restrict s, const float* __restrict t, int n, Rgba8* __restrict out0,
+                                          Rgba8* __restrict out1) {
+  const RepeatPotLevel* lvl = &lvl0;
+  const float ws = static_cast<float>(1 << lvl[0].w_log2), ht = static_cast<float>(1 << lvl[0].h_log2);
   int ok = 1;
   for (int i = 0; i < n; ++i) ok &= in_range(s[i] * ws) & in_range(t[i] * ht);
   if (!ok) return false;
-  const std::uint32_t wm = (1u << lvl.w_log2) - 1, hm = (1u << lvl.h_log2) - 1;
-  const int wl = lvl.w_log2;
-  const u32_alias* __restrict tex = reinterpret_cast<const u32_alias*>(lvl.texels);
-  u32_alias* __restrict dst = reinterpret_cast<u32_alias*>(out);
+  const std::uint32_t wm = (1u << lvl[0].w_log2) - 1, hm = (1u << lvl[0].h_log2) - 1;
+  const int wl = lvl[0].w_log2;
+  const u32_alias* tex0 = reinterpret_cast<const u32_alias*>(texels0);
+  const u32_alias* tex1 = reinterpret_cast<const u32_alias*>(texels1);
+  u32_alias* dst0 = reinterpret_cast<u32_alias*>(out0);
+  u32_alias* dst1 = reinterpret_cast<u32_alias*>(out1);
   for (int i = 0; i < n; ++i) {
     const float xs = s[i] * ws, xt = t[i] * ht;
     const std::int32_t fs = static_cast<std::int32_t>(xs), ft = static_cast<std::int32_t>(xt);
     const std::int32_t is = fs - (static_cast<float>(fs) > xs ? 1 : 0), it = ft - (static_cast<float>(ft) > xt ? 1 : 0);
-    dst[i] = tex[((static_cast<std::uint32_t>(it) & hm) << wl) | (static_cast<std::uint32_t>(is) & wm)];
+    const std::uint32_t k = ((static_cast<std::uint32_t>(it) & hm) << wl) | (static_cast<std::uint32_t>(is) & wm);
+    dst0[i] = tex0[k];
+    if constexpr (K == 2) dst1[i] = tex1[k];
   }
   return true;
+}
+
+}  // namespace
+
+inline bool sample_linear_repeat_pot(const RepeatPotLevel& lvl, const float* s, const float* t, int n, Rgba8* out) {
+  return linear_repeat_pot<1>(lvl, lvl.texels, nullptr, s, t, n, out, nullptr);
+}
+
+inline bool sample_nearest_repeat_pot(const RepeatPotLevel& lvl, const float* s, const float* t, int n, Rgba8* out) {
+  return nearest_repeat_pot<1>(lvl, lvl.texels, nullptr, s, t, n, out, nullptr);
+}
+
+inline bool sample_linear_repeat_pot2(const RepeatPotLevel& a, const RepeatPotLevel& b, const float* s, const float* t, int n, Rgba8* out_a,
+                                      Rgba8* out_b) {
+  return linear_repeat_pot<2>(a, a.texels, b.texels, s, t, n, out_a, out_b);
+}
+
+inline bool sample_nearest_repeat_pot2(const RepeatPotLevel& a, const RepeatPotLevel& b, const float* s, const float* t, int n, Rgba8* out_a,
+                                       Rgba8* out_b) {
+  return nearest_repeat_pot<2>(a, a.texels, b.texels, s, t, n, out_a, out_b);
 }
 
 // Edge values by k·a (exact, see span_kernels.h), then the weights exactly as interpolate.h.
@@ -364,6 +412,8 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
 extern const SpanKernels kKernels;
 const SpanKernels kKernels{.sample_linear_repeat_pot = sample_linear_repeat_pot,
                            .sample_nearest_repeat_pot = sample_nearest_repeat_pot,
+                           .sample_linear_repeat_pot2 = sample_linear_repeat_pot2,
+                           .sample_nearest_repeat_pot2 = sample_nearest_repeat_pot2,
                            .affine_weights = affine_weights,
                            .perspective_weights = perspective_weights,
                            .sample_trilinear_repeat_pot = sample_trilinear_repeat_pot,

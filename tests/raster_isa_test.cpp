@@ -1,8 +1,9 @@
 // tests/raster_isa_test.cpp — every compiled instruction-set path of the span kernels
 // (raster/span_kernels.h: SSE2, AVX2, AVX-512, each the CPU supports) against the general code
 // and the reference path. Requirement: identical bytes, no tolerance.
-//   1. The texel-fetch kernels against sample() on seeded random power-of-two levels and
-//      coordinates (texel centres and edges, negative, large, near the kernels' range limit).
+//   1. The texel-fetch kernels (single and pair) against sample() on seeded random power-of-two
+//      levels and coordinates (texel centres and edges, negative, large, near the kernels' range
+//      limit); the trilinear kernel against project_texcoord() + sample().
 //   2. draw() with DrawOptions::isa forced against draw_reference() on seeded random corpora
 //      (raster/random_case.h) whose samplers are turned into the kernels' cases (REPEAT,
 //      MIN = MAG), and on the canonical benchmark states (bench/canonical.h) at 240x135.
@@ -65,6 +66,11 @@ TEST(RasterIsa, TexelFetchKernelsEqualSample) {
     }
     const Texture tex = Texture::make_2d(BaseFormat::Rgba, {img});
     const RepeatPotLevel lvl{tex.level(0).texels.data(), wl, hl};
+    // A second texture of the same size for the pair kernels.
+    TexImage img2 = img;
+    for (auto& t : img2.texels) t = {static_cast<std::uint8_t>(t.g ^ 0x5a), static_cast<std::uint8_t>(rng()), t.r, static_cast<std::uint8_t>(t.a + 77)};
+    const Texture tex2 = Texture::make_2d(BaseFormat::Rgba, {img2});
+    const RepeatPotLevel lvl2{tex2.level(0).texels.data(), wl, hl};
     for (const bool linear : {true, false}) {
       SamplerState smp;
       smp.min_filter = smp.mag_filter = linear ? Filter::Linear : Filter::Nearest;
@@ -73,12 +79,13 @@ TEST(RasterIsa, TexelFetchKernelsEqualSample) {
         float s[64], t[64];
         for (int i = 0; i < n; ++i) s[i] = random_coord(rng, img.width), t[i] = random_coord(rng, img.height);
         if (chunk == 0) s[0] = std::ldexp(1.0f, 22 - wl - (linear ? 8 : 0)) * 0.999f;  // just inside the limit
-        Rgba8 expect[64];
+        Rgba8 expect[64], expect2[64];
         for (int i = 0; i < n; ++i) {
           TexCoord tc;
           tc.s = s[i];
           tc.t = t[i];
           expect[i] = sample(tex, smp, tc);
+          expect2[i] = sample(tex2, smp, tc);
         }
         for (Isa isa : supported_isas()) {
           const SpanKernels& kern = *span_kernels(isa);
@@ -87,6 +94,13 @@ TEST(RasterIsa, TexelFetchKernelsEqualSample) {
           if (!done) {
             ++fallbacks;
             continue;
+          }
+          Rgba8 pair_a[64], pair_b[64];
+          ASSERT_TRUE(linear ? kern.sample_linear_repeat_pot2(lvl, lvl2, s, t, n, pair_a, pair_b)
+                             : kern.sample_nearest_repeat_pot2(lvl, lvl2, s, t, n, pair_a, pair_b));
+          for (int i = 0; i < n; ++i) {
+            ASSERT_EQ(pair_a[i], expect[i]) << name(isa) << " pair kernel, first texture, fragment " << i;
+            ASSERT_EQ(pair_b[i], expect2[i]) << name(isa) << " pair kernel, second texture, fragment " << i;
           }
           samples += static_cast<std::size_t>(n);
           for (int i = 0; i < n; ++i)
