@@ -12,7 +12,7 @@ endif()
 # at run time. The kernels' float arithmetic must round as written: -ffp-contract=off (the whole
 # build) keeps the compiler from fusing multiplies and adds. AVX-512F implies FMA in clang and
 # every AVX-512 CPU has it, so that file does not say -mno-fma (clang would drop AVX-512 for it).
-set_source_files_properties(span_kernels_sse2.cpp PROPERTIES COMPILE_OPTIONS "-msse2;-fno-strict-aliasing;-fno-trapping-math")
-set_source_files_properties(span_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mbmi;-mbmi2;-mno-fma;-fno-strict-aliasing;-fno-trapping-math")
+set_source_files_properties(span_kernels_sse2.cpp PROPERTIES COMPILE_OPTIONS "-msse2;-fno-strict-aliasing;-fno-trapping-math;-fno-math-errno")
+set_source_files_properties(span_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mbmi;-mbmi2;-mno-fma;-fno-strict-aliasing;-fno-trapping-math;-fno-math-errno")
 set_source_files_properties(span_kernels_avx512.cpp PROPERTIES
-  COMPILE_OPTIONS "-mavx2;-mbmi;-mbmi2;-mavx512f;-mavx512bw;-mavx512vl;-mavx512dq;-mprefer-vector-width=512;-fno-strict-aliasing;-fno-trapping-math")
+  COMPILE_OPTIONS "-mavx2;-mbmi;-mbmi2;-mavx512f;-mavx512bw;-mavx512vl;-mavx512dq;-mprefer-vector-width=512;-fno-strict-aliasing;-fno-trapping-math;-fno-math-errno")

@@ -16,6 +16,7 @@
 // rounded up (exact: |x| < 2^22 converts to and from int32 exactly).
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -167,17 +168,28 @@ inline void perspective_weights(const double* E, const double* a, const double* 
   }
 }
 
+// The nearest int in the current rounding mode (cvtsd2si/cvtpd2dq): GCC vectorises its
+// __builtin_irint with -fno-math-errno; clang has no such builtin and gets lrint().
+inline int irint(double x) {
+#if defined(__clang__)
+  return static_cast<int>(std::lrint(x));
+#else
+  return __builtin_irint(x);
+#endif
+}
+
 // Colour planes to 8 bits (interpolate.h eval() then fixed.h to_unorm8_interpolated()):
-// v = (a0 + l1·d1) + l2·d2, k = round_even(255·v) clamped to [0, 255]. The rounding is the
-// add-and-subtract of 1.5·2^52 (|255·v| < 2^51 for the convex combinations it is given).
+// v = (a0 + l1·d1) + l2·d2, k = round_even(255·v) clamped to [0, 255]. The rounding is irint()
+// in the default rounding mode (nearest, ties to even; cvtpd2dq with -fno-math-errno), equal
+// to fixed.h's round_even() wherever |255·v| < 2^31: vertex colours are clamped to [0, 1] and
+// the weights of a covered pixel are convex, so v stays within rounding of [0, 1].
 inline void eval_colours(const ColourPlanes& p, const double* __restrict l1, const double* __restrict l2, int n, Rgba8* __restrict out) {
-  constexpr double kMagic = 6755399441055744.0;  // 1.5 · 2^52
   std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
   for (int i = 0; i < n; ++i) {
     std::uint32_t word = 0;
     for (int c = 0; c < 4; ++c) {
       const double v = (p.a0[c] + l1[i] * p.d1[c]) + l2[i] * p.d2[c];
-      const int k = static_cast<int>(((v * 255.0) + kMagic) - kMagic);
+      const int k = irint(v * 255.0);
       word |= static_cast<std::uint32_t>(k < 0 ? 0 : (k > 255 ? 255 : k)) << (8 * c);
     }
     dst[i] = word;
