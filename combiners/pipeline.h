@@ -58,8 +58,8 @@ enum class BlendKernel : std::uint8_t {
 const char* name(PipelineKernel k);
 const char* name(BlendKernel k);
 
-// Fragments per chunk: small enough that all chunk buffers (about 30 of 256 bytes) stay in L1.
-inline constexpr std::size_t kPipelineChunk = 64;
+// Fragments per chunk (raster's span chunk too): a chunk buffer is 1 KB, and a kernel uses a few.
+inline constexpr std::size_t kPipelineChunk = 256;
 
 class FragmentPipeline {
  public:

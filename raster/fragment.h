@@ -51,9 +51,12 @@ struct ShadeState {
   bool depth_write = false;   // test enabled and mask on
 };
 
-// Fragments per chunk: the combiners' chunk size, so one pipeline call is one of its chunks,
-// and the scratch below (about 11 KB with all eight units) stays in L1.
-inline constexpr int kSpanChunk = 64;
+// Fragments per chunk: the combiners' chunk size, so one pipeline call is one of its chunks.
+// Per-chunk overhead against cache footprint: 256 measured faster than 64 and 128 on the
+// canonical states (bench/README.md); a chunk touches only the scratch its state uses (DOT3:
+// about 13 KB of the arrays below).
+inline constexpr int kSpanChunk = 256;
+static_assert(kSpanChunk <= kMaxKernelSpan);
 
 // Per-chunk working storage, owned by the caller (one per band) so that nothing is allocated or
 // zeroed per span. Every array is written before it is read.

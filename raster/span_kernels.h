@@ -39,6 +39,9 @@ struct TexPlanes {
   bool q_constant = false;  // then 1/q is 1/a0[2] for every fragment, as in fragment.cpp
 };
 
+// The most fragments one kernel call takes (raster/fragment.h kSpanChunk is at most this).
+inline constexpr int kMaxKernelSpan = 256;
+
 struct SpanKernels {
   bool (*sample_linear_repeat_pot)(const RepeatPotLevel& lvl, const float* s, const float* t, int n, Rgba8* out);
   bool (*sample_nearest_repeat_pot)(const RepeatPotLevel& lvl, const float* s, const float* t, int n, Rgba8* out);

@@ -246,11 +246,12 @@ struct ChainTables {
 
 // Per-chunk scratch of the trilinear kernel.
 struct TrilinearScratch {
-  float s[64], t[64], dsdx[64], dtdx[64], dsdy[64], dtdy[64];
-  double rho2[64];
-  std::int64_t lambda64[64];
-  std::int32_t lambda[64], d1[64], d2[64];
-  std::uint32_t f[64], out[64];
+  static constexpr int N = kMaxKernelSpan;
+  float s[N], t[N], dsdx[N], dtdx[N], dsdy[N], dtdy[N];
+  double rho2[N];
+  std::int64_t lambda64[N];
+  std::int32_t lambda[N], d1[N], d2[N];
+  std::uint32_t f[N], out[N];
 };
 
 inline float clamp_tex(double v) {
