@@ -81,18 +81,36 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     if (!depth_test(s.depth_func, m.z, drow, m.live, n)) return;
   }
 
-  // Weights, structure of arrays so the attribute loops below vectorise.
-  if (t.affine) {
-    s.kernels->affine_weights(E, a, t.inv_area2, n, m.l1, m.l2);
-    if (s.needs_inv_p) std::fill_n(m.ip, n, t.inv_area2);
-  } else {
-    s.kernels->perspective_weights(E, a, t.inv_w.data(), n, m.l1, m.l2, m.ip);
-  }
+  // Weights, structure of arrays so the attribute loops below vectorise. Affine triangles form
+  // them inline in the colour and s/t kernels (the same bits); the arrays are filled only once
+  // something else needs them.
+  bool weights = false;
+  auto need_weights = [&] {
+    if (weights) return;
+    weights = true;
+    if (t.affine) {
+      s.kernels->affine_weights(E, a, t.inv_area2, n, m.l1, m.l2);
+      if (s.needs_inv_p) std::fill_n(m.ip, n, t.inv_area2);
+    } else {
+      s.kernels->perspective_weights(E, a, t.inv_w.data(), n, m.l1, m.l2, m.ip);
+    }
+  };
+  if (!t.affine) need_weights();
   auto eval_at = [&](const Plane& p, int i) { return eval(p, Weights{m.l1[i], m.l2[i], m.ip[i]}); };
+  auto colours = [&](const Plane* p, bool constant, Rgba8* out) {
+    if (constant || weights) {
+      eval_colours(*s.kernels, p, constant, m.l1, m.l2, n, out);
+    } else {
+      ColourPlanes cp;
+      for (int c = 0; c < 4; ++c) cp.a0[c] = p[c].a0, cp.d1[c] = p[c].d1, cp.d2[c] = p[c].d2;
+      s.kernels->eval_colours_affine(cp, E, a, t.inv_area2, n, out);
+    }
+  };
 
-  eval_colours(*s.kernels, planes + L.primary, t.primary_constant, m.l1, m.l2, n, m.primary);
-  if (L.secondary >= 0) eval_colours(*s.kernels, planes + L.secondary, t.secondary_constant, m.l1, m.l2, n, m.secondary);
+  colours(planes + L.primary, t.primary_constant, m.primary);
+  if (L.secondary >= 0) colours(planes + L.secondary, t.secondary_constant, m.secondary);
   if (L.fog >= 0) {
+    need_weights();
     const Plane& p = planes[L.fog];
     for (int i = 0; i < n; ++i) m.fog[i] = fog_factor(s.fog, eval_at(p, i));
   }
@@ -115,6 +133,7 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     const Plane* p = planes + L.texcoord[u];
     const TexGradient& g = chunk.gradients[t.gradients + L.gradient[u]];
     const bool d = s.derivatives[u];
+    if (s.tex_kernel[u] == ShadeState::TexKernel::TrilinearRepeatPot || s.tex_kernel[u] == ShadeState::TexKernel::General) need_weights();
     if (s.tex_kernel[u] == ShadeState::TexKernel::TrilinearRepeatPot) {
       TexPlanes tp;
       for (int k = 0; k < 3; ++k) {
@@ -134,8 +153,10 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
         // m.s, m.t already hold this unit's coordinates.
       } else if (p[3].constant()) {
         const StPlanes st{{p[0].a0, p[1].a0}, {p[0].d1, p[1].d1}, {p[0].d2, p[1].d2}};
-        s.kernels->eval_st(st, 1.0 / p[3].a0, m.l1, m.l2, n, m.s, m.t);
+        if (weights) s.kernels->eval_st(st, 1.0 / p[3].a0, m.l1, m.l2, n, m.s, m.t);
+        else s.kernels->eval_st_affine(st, 1.0 / p[3].a0, E, a, t.inv_area2, n, m.s, m.t);
       } else {
+        need_weights();
         for (int i = 0; i < n; ++i) {
           const double iq = 1.0 / eval_at(p[3], i);
           m.s[i] = tex_value(eval_at(p[0], i) * iq);

@@ -63,6 +63,11 @@ struct SpanKernels {
   // the caller then uses the general path for the chunk.
   bool (*sample_trilinear_repeat_pot)(const RepeatPotChain& c, const TexPlanes& p, const double* l1, const double* l2, const double* inv_p,
                                       int n, Rgba8* out);
+  // eval_colours() and eval_st() of an affine triangle with the weights formed inline,
+  // l_j = (E[j] + k·a[j])·inv_area2 as affine_weights() forms them: the same bits without
+  // storing and reloading the weight arrays.
+  void (*eval_colours_affine)(const ColourPlanes& p, const double* E, const double* a, double inv_area2, int n, Rgba8* out);
+  void (*eval_st_affine)(const StPlanes& p, double iq, const double* E, const double* a, double inv_area2, int n, float* s, float* t);
   // interpolate.h's eval() + to_unorm8_interpolated() for the four colour channels.
   void (*eval_colours)(const ColourPlanes& p, const double* l1, const double* l2, int n, Rgba8* out);
   // interpolate.h's eval() + project_texcoord()'s s/q, t/q for a constant q = 1/iq.

@@ -422,6 +422,43 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
   return true;
 }
 
+inline void eval_colours_affine(const ColourPlanes& p, const double* E, const double* a, double inv_area2, int n, Rgba8* __restrict out) {
+  const double E1 = E[1], E2 = E[2], a1 = a[1], a2 = a[2];
+  std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
+  for (int i = 0; i < n; ++i) {
+    const double k = i;
+    const double w1 = (E1 + k * a1) * inv_area2, w2 = (E2 + k * a2) * inv_area2;
+    std::uint32_t word = 0;
+    for (int c = 0; c < 4; ++c) {
+      const double v = (p.a0[c] + w1 * p.d1[c]) + w2 * p.d2[c];
+      const int q = irint(v * 255.0);
+      word |= static_cast<std::uint32_t>(q < 0 ? 0 : (q > 255 ? 255 : q)) << (8 * c);
+    }
+    dst[i] = word;
+  }
+}
+
+inline void eval_st_affine(const StPlanes& p, double iq, const double* E, const double* a, double inv_area2, int n, float* __restrict s,
+                           float* __restrict t) {
+  constexpr double kLimit = 16777216.0;  // 2^24, interpolate.h kTexCoordLimit
+  const double E1 = E[1], E2 = E[2], a1 = a[1], a2 = a[2];
+  const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
+  for (int i = 0; i < n; ++i) {
+    const double k = i;
+    const double w1 = (E1 + k * a1) * inv_area2, w2 = (E2 + k * a2) * inv_area2;
+    double S = ((sa + w1 * s1) + w2 * s2) * iq;
+    double T = ((ta + w1 * t1) + w2 * t2) * iq;
+    S = S == S ? S : 0.0;
+    T = T == T ? T : 0.0;
+    S = S < -kLimit ? -kLimit : S;
+    S = S > kLimit ? kLimit : S;
+    T = T < -kLimit ? -kLimit : T;
+    T = T > kLimit ? kLimit : T;
+    s[i] = static_cast<float>(S);
+    t[i] = static_cast<float>(T);
+  }
+}
+
 extern const SpanKernels kKernels;
 const SpanKernels kKernels{.sample_linear_repeat_pot = sample_linear_repeat_pot,
                            .sample_nearest_repeat_pot = sample_nearest_repeat_pot,
@@ -430,6 +467,8 @@ const SpanKernels kKernels{.sample_linear_repeat_pot = sample_linear_repeat_pot,
                            .affine_weights = affine_weights,
                            .perspective_weights = perspective_weights,
                            .sample_trilinear_repeat_pot = sample_trilinear_repeat_pot,
+                           .eval_colours_affine = eval_colours_affine,
+                           .eval_st_affine = eval_st_affine,
                            .eval_colours = eval_colours,
                            .eval_st = eval_st};
 
