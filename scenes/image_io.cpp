@@ -377,9 +377,12 @@ void check_png_structure(const ReadFn& read, const std::string& name, const Imag
 // BMP (BITMAPFILEHEADER, then BITMAPCOREHEADER or BITMAPINFOHEADER and its successors): OIIO's
 // reader decodes an RLE image inside open(), into a buffer sized from the header -- a header of
 // 134217732 x 4 made it clear 2 GiB before any size check could run (found by fuzz_texture). So
-// the size is checked here first. Anything else odd is left to the reader.
+// the size is checked here first. And OIIO 2.4 expands an RLE image through its colour table
+// without looking at the table's size: RLE with 16, 24 or 32 bits per pixel (no table) read
+// table[-1] of an empty vector, a SEGV (found by fuzz_texture), so RLE8 must have 8 bits per
+// pixel and RLE4 4, as the format says. Anything else odd is left to the reader.
 void check_bmp_header(const ReadFn& read, const std::string& name, const ImageLimits& limits) {
-  std::uint8_t h[26] = {};
+  std::uint8_t h[34] = {};
   const std::size_t got = read(h, sizeof h);
   if (got < 18 || h[0] != 'B' || h[1] != 'M') return;
   auto le16 = [&](int k) { return static_cast<std::int64_t>(h[k] | (h[k + 1] << 8)); };
@@ -400,6 +403,13 @@ void check_bmp_header(const ReadFn& read, const std::string& name, const ImageLi
     return;
   }
   check_image_size(w, h_px, limits, name);
+  if (header_size >= 40 && got >= 34) {
+    const std::int64_t bpp = le16(28);
+    const std::int32_t compression = le32(30);  // BI_RLE8 = 1, BI_RLE4 = 2
+    if ((compression == 1 && bpp != 8) || (compression == 2 && bpp != 4))
+      throw SceneError(name, "", "corrupt BMP: " + std::string(compression == 1 ? "RLE8" : "RLE4") + " compression needs " +
+                                     (compression == 1 ? "8" : "4") + " bits per pixel, the header says " + std::to_string(bpp));
+  }
 }
 
 // OpenEXR (openexr.com, "OpenEXR File Layout"): magic, version and flags, then one header (one

@@ -642,6 +642,15 @@ std::string png_header_claiming(std::uint32_t w, std::uint32_t h) {
          chunk("IDAT", std::string("\x78\x9c\x03\x00\x00\x00\x00\x01", 8)) + chunk("IEND", "");
 }
 
+// A corrupt BMP that crashed OIIO 2.4's reader (found by fuzz_texture): through the program, a
+// located error like any other corrupt image.
+TEST_F(Robust, BmpRleWithoutColourTableIsCorrupt) {
+  write("rle.bmp", read_regression("texture-bmp-rle4-32bpp-no-palette.bin").substr(1));
+  write("scene.json", texture_scene(R"({"file": "rle.bmp"})"));
+  expect_rejected("scene.json", "scene.json", "/textures/t/file",
+                  {"rle.bmp: corrupt BMP: RLE4 compression needs 4 bits per pixel, the header says 32"});
+}
+
 TEST_F(RobustLimits, AbsurdFramebuffersFailAtOnce) {
   expect_fast_refusal({"render", "-o", "x.png", "--size", "100000000x100000000"}, "--size 100000000x100000000: over the limits",
                       "--limit framebuffer_side=N");
