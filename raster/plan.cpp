@@ -63,9 +63,11 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
     sh.derivatives[u] = !(smp.min_filter == smp.mag_filter && (smp.min_filter == Filter::Nearest || smp.min_filter == Filter::Linear));
     const TexImage& base = tex->level(smp.base_level);
     const bool pot = std::has_single_bit(static_cast<unsigned>(base.width)) && std::has_single_bit(static_cast<unsigned>(base.height));
-    if (!sh.derivatives[u] && tex->target() == TextureTarget::Texture2D && smp.wrap_s == Wrap::Repeat && smp.wrap_t == Wrap::Repeat && pot) {
+    if (!sh.derivatives[u] && tex->target() == TextureTarget::Texture2D && smp.wrap_s == Wrap::Repeat && smp.wrap_t == Wrap::Repeat && pot &&
+        tex->packed()) {
       sh.tex_kernel[u] = smp.min_filter == Filter::Linear ? ShadeState::TexKernel::LinearRepeatPot : ShadeState::TexKernel::NearestRepeatPot;
-      sh.tex_level[u] = {base.texels.data(), std::countr_zero(static_cast<unsigned>(base.width)), std::countr_zero(static_cast<unsigned>(base.height))};
+      sh.tex_level[u] = {tex->packed() + tex->packed_offset(smp.base_level), std::countr_zero(static_cast<unsigned>(base.width)),
+                         std::countr_zero(static_cast<unsigned>(base.height))};
     } else if (repeat_pot_chain(*tex, smp, sh.tex_chain[u])) {
       sh.tex_kernel[u] = ShadeState::TexKernel::TrilinearRepeatPot;
     }

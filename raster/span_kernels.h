@@ -12,7 +12,8 @@
 
 namespace ffr {
 
-// A 2D level with power-of-two sides, read with REPEAT on s and t.
+// A 2D level with power-of-two sides W × H, read with REPEAT on s and t, in the layout of
+// Texture::packed(): rows of W + 1 texels, H + 1 rows, column W and row H repeating 0.
 struct RepeatPotLevel {
   const Rgba8* texels = nullptr;
   int w_log2 = 0, h_log2 = 0;

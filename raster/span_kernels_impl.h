@@ -51,6 +51,15 @@ namespace {
 
 constexpr std::uint32_t kRbMask = 0x00FF00FFu;
 
+// Two adjacent texels as one 8-byte load (the first in the low half: little-endian x86).
+inline std::uint64_t load64(const std::uint32_t* p) {
+  std::uint64_t v;
+  std::memcpy(&v, p, 8);
+  return v;
+}
+inline std::uint32_t lo32(std::uint64_t v) { return static_cast<std::uint32_t>(v); }
+inline std::uint32_t hi32(std::uint64_t v) { return static_cast<std::uint32_t>(v >> 32); }
+
 // The bilinear filter of one footprint (weights a0 + a1 = 256, b0 + b1 = 256): Σ w·τ =
 // b0·(a0·τ00 + a1·τ10) + b1·(a0·τ01 + a1·τ11), rounded once. The inner sums are at most
 // 256·255 < 2^16, so two channels share a 32-bit lane (r|b and g|a) without carries.
@@ -82,6 +91,7 @@ template <int K>
   const std::uint32_t mask_s = (256u << lvl[0].w_log2) - 1, mask_t = (256u << lvl[0].h_log2) - 1;
   const std::uint32_t wm = (1u << lvl[0].w_log2) - 1, hm = (1u << lvl[0].h_log2) - 1;
   const int wl = lvl[0].w_log2;
+  const std::uint32_t stride = (1u << wl) + 1;
   const u32_alias* tex0 = reinterpret_cast<const u32_alias*>(texels0);
   const u32_alias* tex1 = reinterpret_cast<const u32_alias*>(texels1);
   u32_alias* dst0 = reinterpret_cast<u32_alias*>(out0);
@@ -90,11 +100,18 @@ template <int K>
     // u_fx mod 256·N, then x = u_fx - 128: i0 = ⌊x/256⌋ mod N, i1 = i0 + 1 mod N, α = x mod 256.
     const std::uint32_t us = ((float_bits(s[i] * ps + kRoundMagic) & mask_s) - 128u);
     const std::uint32_t ut = ((float_bits(t[i] * pt + kRoundMagic) & mask_t) - 128u);
-    const std::uint32_t i0 = (us >> 8) & wm, i1 = (i0 + 1) & wm, j0 = (ut >> 8) & hm, j1 = (j0 + 1) & hm;
+    // i1 = i0 + 1 and j1 = j0 + 1 wrap to 0 through the repeated column and row.
+    const std::uint32_t i0 = (us >> 8) & wm, j0 = (ut >> 8) & hm;
     const std::uint32_t a1 = us & 255u, a0 = 256u - a1, b1 = ut & 255u, b0 = 256u - b1;
-    const std::uint32_t k00 = (j0 << wl) | i0, k10 = (j0 << wl) | i1, k01 = (j1 << wl) | i0, k11 = (j1 << wl) | i1;
-    dst0[i] = bilinear(tex0[k00], tex0[k10], tex0[k01], tex0[k11], a0, a1, b0, b1);
-    if constexpr (K == 2) dst1[i] = bilinear(tex1[k00], tex1[k10], tex1[k01], tex1[k11], a0, a1, b0, b1);
+    const std::uint32_t k0 = (j0 << wl) + j0 + i0, k1 = k0 + stride;  // rows of W + 1
+    {
+      const std::uint64_t r0 = load64(tex0 + k0), r1 = load64(tex0 + k1);
+      dst0[i] = bilinear(lo32(r0), hi32(r0), lo32(r1), hi32(r1), a0, a1, b0, b1);
+    }
+    if constexpr (K == 2) {
+      const std::uint64_t r0 = load64(tex1 + k0), r1 = load64(tex1 + k1);
+      dst1[i] = bilinear(lo32(r0), hi32(r0), lo32(r1), hi32(r1), a0, a1, b0, b1);
+    }
   }
   return true;
 }
@@ -118,7 +135,8 @@ template <int K>
     const float xs = s[i] * ws, xt = t[i] * ht;
     const std::int32_t fs = static_cast<std::int32_t>(xs), ft = static_cast<std::int32_t>(xt);
     const std::int32_t is = fs - (static_cast<float>(fs) > xs ? 1 : 0), it = ft - (static_cast<float>(ft) > xt ? 1 : 0);
-    const std::uint32_t k = ((static_cast<std::uint32_t>(it) & hm) << wl) | (static_cast<std::uint32_t>(is) & wm);
+    const std::uint32_t j = static_cast<std::uint32_t>(it) & hm;
+    const std::uint32_t k = (j << wl) + j + (static_cast<std::uint32_t>(is) & wm);  // rows of W + 1
     dst0[i] = tex0[k];
     if constexpr (K == 2) dst1[i] = tex1[k];
   }
@@ -276,10 +294,11 @@ inline Sums level_sums(const ChainTables& c, const std::uint32_t* __restrict tex
   const std::uint32_t wm = (1u << wl) - 1, hm = (1u << hl) - 1;
   const std::uint32_t us = (float_bits(s * ps + kRoundMagic) & mask_s) - 128u;
   const std::uint32_t ut = (float_bits(t * pt + kRoundMagic) & mask_t) - 128u;
-  const std::uint32_t i0 = (us >> 8) & wm, i1 = (i0 + 1) & wm, j0 = (ut >> 8) & hm, j1 = (j0 + 1) & hm;
+  const std::uint32_t i0 = (us >> 8) & wm, j0 = (ut >> 8) & hm;
   const std::uint32_t a1 = us & 255u, a0 = 256u - a1, b1 = ut & 255u, b0 = 256u - b1;
-  const std::uint32_t t00 = tex[off + ((j0 << wl) | i0)], t10 = tex[off + ((j0 << wl) | i1)];
-  const std::uint32_t t01 = tex[off + ((j1 << wl) | i0)], t11 = tex[off + ((j1 << wl) | i1)];
+  const std::uint32_t k0 = off + (j0 << wl) + j0 + i0, k1 = k0 + (1u << wl) + 1u;  // rows of W + 1
+  const std::uint64_t r0 = load64(tex + k0), r1 = load64(tex + k1);
+  const std::uint32_t t00 = lo32(r0), t10 = hi32(r0), t01 = lo32(r1), t11 = hi32(r1);
   constexpr std::uint32_t M = 0x00FF00FFu;
   const std::uint32_t h0rb = (t00 & M) * a0 + (t10 & M) * a1, h1rb = (t01 & M) * a0 + (t11 & M) * a1;
   const std::uint32_t h0ga = ((t00 >> 8) & M) * a0 + ((t10 >> 8) & M) * a1, h1ga = ((t01 >> 8) & M) * a0 + ((t11 >> 8) & M) * a1;

@@ -76,15 +76,17 @@ void Texture::pack() {
   std::size_t total = 0;
   for (const TexImage& img : levels) {
     if (!std::has_single_bit(static_cast<unsigned>(img.width)) || !std::has_single_bit(static_cast<unsigned>(img.height))) return;
-    total += img.texels.size();
+    total += static_cast<std::size_t>(img.width + 1) * static_cast<std::size_t>(img.height + 1);
   }
   // Levels are at most 16384² and a POT chain sums to < 4/3 of level 0: far below 2^32 texels
   // for any texture a 64-bit address space holds, but check rather than assume.
   if (total > std::uint32_t{0xFFFFFFFF}) return;
   packed_.reserve(total);
   for (std::size_t i = 0; i < levels.size(); ++i) {
+    const TexImage& img = levels[i];
     packed_offset_[i] = static_cast<std::uint32_t>(packed_.size());
-    packed_.insert(packed_.end(), levels[i].texels.begin(), levels[i].texels.end());
+    for (int y = 0; y <= img.height; ++y)
+      for (int x = 0; x <= img.width; ++x) packed_.push_back(img.at(x % img.width, y % img.height));
   }
 }
 

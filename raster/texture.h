@@ -94,7 +94,9 @@ class Texture {
 
   // A 2D texture whose levels all have power-of-two sides (at most kMaxPackedLevels of them)
   // also keeps a copy of every level in one buffer, level i from packed_offset(i): the span
-  // kernels address any level of the chain with 32-bit indices (raster/span_kernels.h).
+  // kernels address any level of the chain with 32-bit indices (raster/span_kernels.h). Each
+  // copy is (w + 1) × (h + 1) texels, rows of w + 1, the first column and row repeated after the
+  // last: REPEAT's wrap, so that a bilinear footprint is two 8-byte loads.
   static constexpr int kMaxPackedLevels = 16;
   const Rgba8* packed() const { return packed_.empty() ? nullptr : packed_.data(); }
   std::uint32_t packed_offset(int lvl) const { return packed_offset_[static_cast<std::size_t>(lvl)]; }

@@ -65,12 +65,12 @@ TEST(RasterIsa, TexelFetchKernelsEqualSample) {
       t = {static_cast<std::uint8_t>(v), static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 24)};
     }
     const Texture tex = Texture::make_2d(BaseFormat::Rgba, {img});
-    const RepeatPotLevel lvl{tex.level(0).texels.data(), wl, hl};
+    const RepeatPotLevel lvl{tex.packed(), wl, hl};
     // A second texture of the same size for the pair kernels.
     TexImage img2 = img;
     for (auto& t : img2.texels) t = {static_cast<std::uint8_t>(t.g ^ 0x5a), static_cast<std::uint8_t>(rng()), t.r, static_cast<std::uint8_t>(t.a + 77)};
     const Texture tex2 = Texture::make_2d(BaseFormat::Rgba, {img2});
-    const RepeatPotLevel lvl2{tex2.level(0).texels.data(), wl, hl};
+    const RepeatPotLevel lvl2{tex2.packed(), wl, hl};
     for (const bool linear : {true, false}) {
       SamplerState smp;
       smp.min_filter = smp.mag_filter = linear ? Filter::Linear : Filter::Nearest;
