@@ -93,9 +93,14 @@ FragmentPipeline FragmentPipeline::compile(const FragmentState& state, Isa isa) 
     const TexEnv& e = prog.stages[0].env;
     if (modulate_texture(e, Source::PrimaryColor))
       prog.kernel = PipelineKernel::Modulate;
-    else if (is_func(e, CombineFunc::Replace, CombineFunc::Replace) && e.source_rgb[0] == Source::Texture &&
-             e.source_alpha[0] == Source::Texture && e.operand_rgb[0] == Operand::SrcColor && e.operand_alpha[0] == Operand::SrcAlpha)
+    else if (is_func(e, CombineFunc::Replace, CombineFunc::Replace) && e.operand_rgb[0] == Operand::SrcColor &&
+             e.operand_alpha[0] == Operand::SrcAlpha && (e.source_rgb[0] == Source::Texture || e.source_rgb[0] == Source::PrimaryColor) &&
+             (e.source_alpha[0] == Source::Texture || e.source_alpha[0] == Source::PrimaryColor)) {
+      // REPLACE of each half from the texture or the primary colour (PREVIOUS at the first
+      // stage): legacy REPLACE on every format (LUMINANCE and RGB keep Af, ALPHA keeps Cf).
       prog.kernel = PipelineKernel::Replace;
+      prog.replace_texture_bits = (e.source_rgb[0] == Source::Texture ? 0x00FFFFFFu : 0u) | (e.source_alpha[0] == Source::Texture ? 0xFF000000u : 0u);
+    }
   } else if (prog.stage_count == 2 && no_zero(prog.stages[0]) && no_zero(prog.stages[1])) {
     const TexEnv& e0 = prog.stages[0].env;
     // The first stage's alpha is whatever COMBINE_ALPHA says; the kernel handles

@@ -41,7 +41,8 @@ enum class PipelineKernel : std::uint8_t {
   Passthrough,    // no texture unit: the primary colour
   Modulate,       // one unit: MODULATE(TEXTURE, PREVIOUS) on RGB and alpha, scale 1, either
                   // argument order (legacy MODULATE on LUMINANCE_ALPHA, INTENSITY, RGBA too)
-  Replace,        // one unit: REPLACE(TEXTURE) on RGB and alpha, scale 1
+  Replace,        // one unit: REPLACE on RGB and alpha, scale 1, each half from TEXTURE or the
+                  // primary colour (legacy REPLACE on every format)
   Dot3Modulate,   // two units: DOT3_RGB(TEXTURE, PRIMARY_COLOR) x1 with alpha MODULATE(TEXTURE,
                   // PRIMARY_COLOR) x1, then MODULATE(TEXTURE, PREVIOUS) as above
 };
@@ -104,6 +105,7 @@ class FragmentPipeline {
     PipelineKernel kernel = PipelineKernel::Generic;
     BlendKernel blend_kernel = BlendKernel::Generic;
     bool color_mask_all = true;
+    std::uint32_t replace_texture_bits = 0xFFFFFFFFu;  // Replace: the bits (r in the low byte) taken from the texel
   };
   // One chunk of at most kPipelineChunk fragments from `begin`; `generic` forces the generic
   // kernels (run_generic()).

@@ -261,9 +261,13 @@ void run_chunk(const FragmentPipeline::Program& prog, const FragmentSpan& span, 
       mul8_bytes(bytes(t), bytes(primary), bytes(frag.data()), 4 * n);
       break;
     }
-    case PipelineKernel::Replace:
+    case PipelineKernel::Replace: {
       expand_chunk(stages_[0].format, span.texel[stages_[0].unit] + begin, frag.data(), n);
+      const std::uint32_t m = prog.replace_texture_bits;
+      if (m != 0xFFFFFFFFu)
+        for (std::size_t i = 0; i < n; ++i) store32(&frag[i], (load32(&frag[i]) & m) | (load32(&primary[i]) & ~m));
       break;
+    }
     case PipelineKernel::Dot3Modulate: {
       Chunk normal_buf, base_buf, factor;
       const Rgba8* normal = span.texel[stages_[0].unit] + begin;

@@ -220,7 +220,8 @@ FragmentState untextured(Rng& rng) {
 
 // One enabled unit at a random index whose environment is MODULATE(TEXTURE, PREVIOUS) for RGB
 // and alpha at scale 1: legacy MODULATE on a format with colour and alpha, or COMBINE in any
-// format (the unused third arguments stay random).
+// format (the unused third arguments stay random). For REPLACE: legacy REPLACE on any format,
+// or COMBINE REPLACE with each half from TEXTURE, PREVIOUS or PRIMARY_COLOR.
 FragmentState single_unit(Rng& rng, CombineFunc func) {
   FragmentState st = untextured(rng);
   TextureUnit& u = st.units[rng() % kMaxTextureUnits];
@@ -231,13 +232,19 @@ FragmentState single_unit(Rng& rng, CombineFunc func) {
     // Formats with a colour; REPLACE on LUMINANCE and RGB keeps Af, so it is not REPLACE(TEXTURE).
     if (func == CombineFunc::Modulate)
       u.format = std::array{BaseFormat::Luminance, BaseFormat::LuminanceAlpha, BaseFormat::Intensity, BaseFormat::Rgb, BaseFormat::Rgba}[rng() % 5];
-    else
-      u.format = std::array{BaseFormat::LuminanceAlpha, BaseFormat::Intensity, BaseFormat::Rgba}[rng() % 3];
+    else  // REPLACE on every format: LUMINANCE and RGB keep Af, ALPHA keeps Cf
+      u.format = std::array{BaseFormat::Alpha,     BaseFormat::Luminance, BaseFormat::LuminanceAlpha,
+                            BaseFormat::Intensity, BaseFormat::Rgb,       BaseFormat::Rgba}[rng() % 6];
   } else {
     u.env.mode = TexEnvMode::Combine;
     u.env.combine_rgb = u.env.combine_alpha = func;
     u.env.rgb_scale = u.env.alpha_scale = 1;
     for (auto* src : {&u.env.source_rgb, &u.env.source_alpha}) (*src)[0] = Source::Texture, (*src)[1] = Source::Previous;
+    if (func == CombineFunc::Replace) {  // each half from the texture, PREVIOUS or PRIMARY_COLOR
+      constexpr Source kFrom[] = {Source::Texture, Source::Texture, Source::Previous, Source::PrimaryColor};
+      u.env.source_rgb[0] = kFrom[rng() % 4];
+      u.env.source_alpha[0] = kFrom[rng() % 4];
+    }
     if (chance(rng, 30)) u.env.source_rgb[0] = texture_unit_source(static_cast<int>(&u - st.units.data()));  // TEXTUREn naming itself
     u.env.operand_rgb[0] = u.env.operand_rgb[1] = Operand::SrcColor;
     u.env.operand_alpha[0] = u.env.operand_alpha[1] = Operand::SrcAlpha;
