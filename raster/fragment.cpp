@@ -24,30 +24,6 @@ void eval_colours(const SpanKernels& k, const Plane* p, bool constant, const dou
   k.eval_colours(cp, l1, l2, n, out);
 }
 
-template <CompareFunc F>
-bool depth_test_chunk(const std::uint32_t* z, const std::uint32_t* stored, std::uint8_t* live, int n) {
-  bool any = false;
-  for (int i = 0; i < n; ++i) {
-    live[i] = compare(F, z[i], stored[i]) ? 1 : 0;
-    any |= live[i] != 0;
-  }
-  return any;
-}
-
-bool depth_test(CompareFunc f, const std::uint32_t* z, const std::uint32_t* stored, std::uint8_t* live, int n) {
-  switch (f) {
-    case CompareFunc::Never: return depth_test_chunk<CompareFunc::Never>(z, stored, live, n);
-    case CompareFunc::Less: return depth_test_chunk<CompareFunc::Less>(z, stored, live, n);
-    case CompareFunc::Equal: return depth_test_chunk<CompareFunc::Equal>(z, stored, live, n);
-    case CompareFunc::Lequal: return depth_test_chunk<CompareFunc::Lequal>(z, stored, live, n);
-    case CompareFunc::Greater: return depth_test_chunk<CompareFunc::Greater>(z, stored, live, n);
-    case CompareFunc::Notequal: return depth_test_chunk<CompareFunc::Notequal>(z, stored, live, n);
-    case CompareFunc::Gequal: return depth_test_chunk<CompareFunc::Gequal>(z, stored, live, n);
-    case CompareFunc::Always: return depth_test_chunk<CompareFunc::Always>(z, stored, live, n);
-  }
-  return true;
-}
-
 // Texture coordinates with derivatives for sample_span() (the general texel fetch).
 void project_chunk(const Plane* p, const TexGradient& g, bool d, SpanScratch& m, int n) {
   auto eval_at = [&](const Plane& q, int i) { return eval(q, Weights{m.l1[i], m.l2[i], m.ip[i]}); };
@@ -74,11 +50,8 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
   const double a[3] = {static_cast<double>(t.edge[0].a), static_cast<double>(t.edge[1].a), static_cast<double>(t.edge[2].a)};
 
   if (s.depth_test) {
-    for (int i = 0; i < n; ++i) {
-      const double k = i;
-      m.z[i] = eval_depth(t.depth, E[1] + k * a[1], E[2] + k * a[2]);
-    }
-    if (!depth_test(s.depth_func, m.z, drow, m.live, n)) return;
+    const double dp[3] = {t.depth.z0, t.depth.g1, t.depth.g2};
+    if (!s.kernels->depth_test(dp, E, a, n, s.depth_func, drow, m.z, m.live)) return;
   }
 
   // Weights, structure of arrays so the attribute loops below vectorise. Affine triangles form

@@ -69,6 +69,11 @@ struct SpanKernels {
   // storing and reloading the weight arrays.
   void (*eval_colours_affine)(const ColourPlanes& p, const double* E, const double* a, double inv_area2, int n, Rgba8* out);
   void (*eval_st_affine)(const StPlanes& p, double iq, const double* E, const double* a, double inv_area2, int n, float* s, float* t);
+  // interpolate.h's eval_depth() with edge values E[j] + k·a[j] (j = 1, 2) and the depth test
+  // against `stored` (combiners/state.h compare()): z and live (0/1) per fragment; returns
+  // whether any fragment passed. dp = {z0, g1, g2} of interpolate.h's DepthPlane.
+  bool (*depth_test)(const double* dp, const double* E, const double* a, int n, CompareFunc f, const std::uint32_t* stored, std::uint32_t* z,
+                     std::uint8_t* live);
   // interpolate.h's eval() + to_unorm8_interpolated() for the four colour channels.
   void (*eval_colours)(const ColourPlanes& p, const double* l1, const double* l2, int n, Rgba8* out);
   // interpolate.h's eval() + project_texcoord()'s s/q, t/q for a constant q = 1/iq.

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "raster/fixed.h"
 #include "raster/span_kernels.h"
 #include "raster/texture_fixed.h"
 
@@ -392,8 +393,8 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
     const std::int32_t base = c.base, q = c.q, span = c.q - c.base;
     // Chunks that magnify throughout read the base level only: the single-level kernel.
     {
-      std::int32_t max_lambda = m.lambda[0];
-      for (int i = 1; i < n; ++i) max_lambda = m.lambda[i] > max_lambda ? m.lambda[i] : max_lambda;
+      std::int32_t max_lambda = -tex::kLambdaInf - 1;
+      for (int i = 0; i < n; ++i) max_lambda = m.lambda[i] > max_lambda ? m.lambda[i] : max_lambda;
       if (max_lambda <= 0) {
         const RepeatPotLevel lvl{c.texels + c.offset[static_cast<std::size_t>(base)], c.w_log2[static_cast<std::size_t>(base)],
                                  c.h_log2[static_cast<std::size_t>(base)]};
@@ -478,6 +479,45 @@ inline void eval_st_affine(const StPlanes& p, double iq, const double* E, const 
   }
 }
 
+namespace {
+
+template <CompareFunc F>
+bool depth_loop(const double* dp, const double* E, const double* a, int n, const std::uint32_t* __restrict stored, std::uint32_t* __restrict z,
+                std::uint8_t* __restrict live) {
+  constexpr double kMax = 4294967295.0;  // fixed.h kDepthMax
+  const double z0 = dp[0], g1 = dp[1], g2 = dp[2], E1 = E[1], E2 = E[2], a1 = a[1], a2 = a[2];
+  std::uint32_t any = 0;
+  for (int i = 0; i < n; ++i) {
+    const double k = i;
+    // interpolate.h eval_depth(): round_even((z0 + e1·g1) + e2·g2), clamped to [0, 2^32 - 1].
+    const double v = round_even((z0 + (E1 + k * a1) * g1) + (E2 + k * a2) * g2);
+    const double c = v > 0.0 ? (v < kMax ? v : kMax) : 0.0;
+    const std::uint32_t zi = static_cast<std::uint32_t>(c);
+    const std::uint32_t pass = compare(F, zi, stored[i]) ? 1u : 0u;
+    z[i] = zi;
+    live[i] = static_cast<std::uint8_t>(pass);
+    any |= pass;
+  }
+  return any != 0;
+}
+
+}  // namespace
+
+inline bool depth_test(const double* dp, const double* E, const double* a, int n, CompareFunc f, const std::uint32_t* stored, std::uint32_t* z,
+                       std::uint8_t* live) {
+  switch (f) {
+    case CompareFunc::Never: return depth_loop<CompareFunc::Never>(dp, E, a, n, stored, z, live);
+    case CompareFunc::Less: return depth_loop<CompareFunc::Less>(dp, E, a, n, stored, z, live);
+    case CompareFunc::Equal: return depth_loop<CompareFunc::Equal>(dp, E, a, n, stored, z, live);
+    case CompareFunc::Lequal: return depth_loop<CompareFunc::Lequal>(dp, E, a, n, stored, z, live);
+    case CompareFunc::Greater: return depth_loop<CompareFunc::Greater>(dp, E, a, n, stored, z, live);
+    case CompareFunc::Notequal: return depth_loop<CompareFunc::Notequal>(dp, E, a, n, stored, z, live);
+    case CompareFunc::Gequal: return depth_loop<CompareFunc::Gequal>(dp, E, a, n, stored, z, live);
+    case CompareFunc::Always: return depth_loop<CompareFunc::Always>(dp, E, a, n, stored, z, live);
+  }
+  return true;
+}
+
 extern const SpanKernels kKernels;
 const SpanKernels kKernels{.sample_linear_repeat_pot = sample_linear_repeat_pot,
                            .sample_nearest_repeat_pot = sample_nearest_repeat_pot,
@@ -488,6 +528,7 @@ const SpanKernels kKernels{.sample_linear_repeat_pot = sample_linear_repeat_pot,
                            .sample_trilinear_repeat_pot = sample_trilinear_repeat_pot,
                            .eval_colours_affine = eval_colours_affine,
                            .eval_st_affine = eval_st_affine,
+                           .depth_test = depth_test,
                            .eval_colours = eval_colours,
                            .eval_st = eval_st};
 
