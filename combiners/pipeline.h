@@ -82,6 +82,13 @@ class FragmentPipeline {
   // tests to show the specialised kernels and the generic path produce the same bytes.
   void run_generic(const FragmentSpan& span) const;
 
+  // Whether every live fragment's pixel becomes its primary colour unchanged (no texture unit,
+  // colour sum, fog, alpha test or blending; all channels written): callers may then write the
+  // primary colours themselves.
+  bool writes_primary() const {
+    return prog_.kernel == PipelineKernel::Passthrough && prog_.blend_kernel == BlendKernel::Off && !prog_.state.color_sum && !prog_.state.fog &&
+           !prog_.state.alpha_test.enabled && prog_.color_mask_all;
+  }
   PipelineKernel kernel() const { return prog_.kernel; }
   BlendKernel blend_kernel() const { return prog_.blend_kernel; }
   const FragmentState& state() const { return prog_.state; }

@@ -358,11 +358,18 @@ void run_chunk(const FragmentPipeline::Program& prog, const FragmentSpan& span, 
   // The fragment colours from here on: in place in the primary colours for a passthrough.
   const Rgba8* fr = kernel == PipelineKernel::Passthrough && !state_.color_sum && !state_.fog ? primary : frag.data();
 
+  // Which fragments survive: all of them without a live mask or alpha test (no per-fragment
+  // flags then, unless the caller asks for them).
+  const bool all_pass = !span.live && !state_.alpha_test.enabled;
   AlphaChunk pass;
-  if (span.live) std::memcpy(pass.data(), span.live + begin, n);
-  else pass.fill(1);
-  for (std::size_t i = 0; i < n; ++i) pass[i] = pass[i] != 0;
-  if (state_.alpha_test.enabled) alpha_test(state_.alpha_test, fr, pass.data(), n);
+  if (!all_pass) {
+    if (span.live) std::memcpy(pass.data(), span.live + begin, n);
+    else std::memset(pass.data(), 1, n);
+    for (std::size_t i = 0; i < n; ++i) pass[i] = pass[i] != 0;
+    if (state_.alpha_test.enabled) alpha_test(state_.alpha_test, fr, pass.data(), n);
+  } else if (span.passed || !color_mask_all_) {
+    std::memset(pass.data(), 1, n);
+  }
 
   Rgba8* dst = span.color + begin;
   Chunk blended;
@@ -406,7 +413,7 @@ void run_chunk(const FragmentPipeline::Program& prog, const FragmentSpan& span, 
     case BlendKernel::Generic: blend_generic(state_.blend, fr, dst, blended.data(), n); break;
   }
 
-  if (color_mask_all_ && !span.live && !state_.alpha_test.enabled) {
+  if (color_mask_all_ && all_pass) {
     // Every fragment passes: a copy.
     if (out != dst) std::memcpy(static_cast<void*>(dst), out, n * sizeof(Rgba8));
   } else if (color_mask_all_) {

@@ -80,6 +80,11 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     }
   };
 
+  if (!s.depth_test && s.pipeline.writes_primary()) {
+    // The pixels are the primary colours: written in place, no pipeline call (Gouraud fill).
+    colours(planes + L.primary, t.primary_constant, fb.color_row(y) + x);
+    return;
+  }
   colours(planes + L.primary, t.primary_constant, m.primary);
   if (L.secondary >= 0) colours(planes + L.secondary, t.secondary_constant, m.secondary);
   if (L.fog >= 0) {
