@@ -85,7 +85,23 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     colours(planes + L.primary, t.primary_constant, fb.color_row(y) + x);
     return;
   }
-  colours(planes + L.primary, t.primary_constant, m.primary);
+  // The planes whose s/q, t/q m.s and m.t hold: units fed the same coordinates (a normal map
+  // and a base texture on one set of UVs, as in DOT3 bump mapping) evaluate them once. Planes
+  // are compared bit for bit, so the reused values are the ones eval_st() would write.
+  const Plane* st_of = nullptr;
+  const int fu = s.first_fast_unit;
+  if (fu >= 0 && !weights && !t.primary_constant && planes[L.texcoord[fu] + 3].constant()) {
+    // The first unit's coordinates in the colour loop.
+    const Plane* p = planes + L.texcoord[fu];
+    const Plane* c = planes + L.primary;
+    ColourPlanes cp;
+    for (int k = 0; k < 4; ++k) cp.a0[k] = c[k].a0, cp.d1[k] = c[k].d1, cp.d2[k] = c[k].d2;
+    const StPlanes st{{p[0].a0, p[1].a0}, {p[0].d1, p[1].d1}, {p[0].d2, p[1].d2}};
+    s.kernels->eval_colours_st_affine(cp, st, 1.0 / p[3].a0, E, a, t.inv_area2, n, m.primary, m.s, m.t);
+    st_of = p;
+  } else {
+    colours(planes + L.primary, t.primary_constant, m.primary);
+  }
   if (L.secondary >= 0) colours(planes + L.secondary, t.secondary_constant, m.secondary);
   if (L.fog >= 0) {
     need_weights();
@@ -94,10 +110,6 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
   }
 
   FragmentSpan span;
-  // The planes whose s/q, t/q m.s and m.t hold: units fed the same coordinates (a normal map
-  // and a base texture on one set of UVs, as in DOT3 bump mapping) evaluate them once. Planes
-  // are compared bit for bit, so the reused values are the ones eval_st() would write.
-  const Plane* st_of = nullptr;
   auto same_st = [](const Plane* a, const Plane* b) {
     return a && std::memcmp(a, b, sizeof(Plane) * 2) == 0 && std::memcmp(a + 3, b + 3, sizeof(Plane)) == 0;
   };

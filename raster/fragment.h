@@ -43,6 +43,9 @@ struct ShadeState {
   // and level size, or -1. Where the two read the same coordinates (compared per chunk) both
   // are sampled by one pair kernel.
   std::array<std::int8_t, kMaxTextureUnits> tex_pair{-1, -1, -1, -1, -1, -1, -1, -1};
+  // The first textured unit when it takes a LinearRepeatPot or NearestRepeatPot kernel, else -1:
+  // its s/q, t/q can be evaluated in the colour loop of an affine triangle.
+  int first_fast_unit = -1;
   const SpanKernels* kernels = nullptr;  // the instruction set's kernels (DrawOptions::isa)
   bool needs_inv_p = false;  // some unit takes derivatives (TexKernel::General reads 1/P)
   FogParams fog{};

@@ -85,6 +85,12 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
       break;  // only the next textured unit: its coordinates are then still in the scratch
     }
   }
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (L.texcoord[u] < 0) continue;
+    if (sh.tex_kernel[u] == ShadeState::TexKernel::LinearRepeatPot || sh.tex_kernel[u] == ShadeState::TexKernel::NearestRepeatPot)
+      sh.first_fast_unit = u;
+    break;
+  }
   for (int u = 0; u < kMaxTextureUnits; ++u)
     if (L.texcoord[u] >= 0 && (sh.tex_kernel[u] == ShadeState::TexKernel::General || sh.tex_kernel[u] == ShadeState::TexKernel::TrilinearRepeatPot))
       sh.needs_inv_p = true;

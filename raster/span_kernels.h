@@ -69,6 +69,9 @@ struct SpanKernels {
   // storing and reloading the weight arrays.
   void (*eval_colours_affine)(const ColourPlanes& p, const double* E, const double* a, double inv_area2, int n, Rgba8* out);
   void (*eval_st_affine)(const StPlanes& p, double iq, const double* E, const double* a, double inv_area2, int n, float* s, float* t);
+  // Both in one loop (one texture unit's coordinates and the primary colour), the same bits.
+  void (*eval_colours_st_affine)(const ColourPlanes& c, const StPlanes& p, double iq, const double* E, const double* a, double inv_area2, int n,
+                                 Rgba8* out, float* s, float* t);
   // interpolate.h's eval_depth() with edge values E[j] + k·a[j] (j = 1, 2) and the depth test
   // against `stored` (combiners/state.h compare()): z and live (0/1) per fragment; returns
   // whether any fragment passed. dp = {z0, g1, g2} of interpolate.h's DepthPlane.

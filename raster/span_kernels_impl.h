@@ -479,6 +479,35 @@ inline void eval_st_affine(const StPlanes& p, double iq, const double* E, const 
   }
 }
 
+inline void eval_colours_st_affine(const ColourPlanes& c, const StPlanes& p, double iq, const double* E, const double* a, double inv_area2, int n,
+                                   Rgba8* __restrict out, float* __restrict s, float* __restrict t) {
+  constexpr double kLimit = 16777216.0;  // 2^24, interpolate.h kTexCoordLimit
+  const double E1 = E[1], E2 = E[2], a1 = a[1], a2 = a[2];
+  const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
+  std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
+  for (int i = 0; i < n; ++i) {
+    const double k = i;
+    const double w1 = (E1 + k * a1) * inv_area2, w2 = (E2 + k * a2) * inv_area2;
+    std::uint32_t word = 0;
+    for (int ch = 0; ch < 4; ++ch) {
+      const double v = (c.a0[ch] + w1 * c.d1[ch]) + w2 * c.d2[ch];
+      const int q = irint(v * 255.0);
+      word |= static_cast<std::uint32_t>(q < 0 ? 0 : (q > 255 ? 255 : q)) << (8 * ch);
+    }
+    dst[i] = word;
+    double S = ((sa + w1 * s1) + w2 * s2) * iq;
+    double T = ((ta + w1 * t1) + w2 * t2) * iq;
+    S = S == S ? S : 0.0;
+    T = T == T ? T : 0.0;
+    S = S < -kLimit ? -kLimit : S;
+    S = S > kLimit ? kLimit : S;
+    T = T < -kLimit ? -kLimit : T;
+    T = T > kLimit ? kLimit : T;
+    s[i] = static_cast<float>(S);
+    t[i] = static_cast<float>(T);
+  }
+}
+
 namespace {
 
 template <CompareFunc F>
@@ -528,6 +557,7 @@ const SpanKernels kKernels{.sample_linear_repeat_pot = sample_linear_repeat_pot,
                            .sample_trilinear_repeat_pot = sample_trilinear_repeat_pot,
                            .eval_colours_affine = eval_colours_affine,
                            .eval_st_affine = eval_st_affine,
+                           .eval_colours_st_affine = eval_colours_st_affine,
                            .depth_test = depth_test,
                            .eval_colours = eval_colours,
                            .eval_st = eval_st};
