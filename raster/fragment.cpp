@@ -61,11 +61,13 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
   auto need_weights = [&] {
     if (weights) return;
     weights = true;
+    // Whole vectors of 16: the trilinear kernel reads that padding (span_kernels.h).
+    const int nw = std::min(kSpanChunk, (n + 15) & ~15);
     if (t.affine) {
-      s.kernels->affine_weights(E, a, t.inv_area2, n, m.l1, m.l2);
-      if (s.needs_inv_p) std::fill_n(m.ip, n, t.inv_area2);
+      s.kernels->affine_weights(E, a, t.inv_area2, nw, m.l1, m.l2);
+      if (s.needs_inv_p) std::fill_n(m.ip, nw, t.inv_area2);
     } else {
-      s.kernels->perspective_weights(E, a, t.inv_w.data(), n, m.l1, m.l2, m.ip);
+      s.kernels->perspective_weights(E, a, t.inv_w.data(), nw, m.l1, m.l2, m.ip);
     }
   };
   if (!t.affine) need_weights();

@@ -59,7 +59,7 @@ struct ShadeState {
 // canonical states (bench/README.md); a chunk touches only the scratch its state uses (DOT3:
 // about 13 KB of the arrays below).
 inline constexpr int kSpanChunk = 256;
-static_assert(kSpanChunk <= kMaxKernelSpan);
+static_assert(kSpanChunk <= kMaxKernelSpan && kSpanChunk % 16 == 0);
 
 // Per-chunk working storage, owned by the caller (one per band) so that nothing is allocated or
 // zeroed per span. Every array is written before it is read.

@@ -62,6 +62,8 @@ struct SpanKernels {
   // clamps, level selection, two bilinear levels and one rounding). False, writing nothing,
   // when some coordinate is outside the exact range (|256·W_base·s| or |256·H_base·t| >= 2^22);
   // the caller then uses the general path for the chunk.
+  // l1, l2 and inv_p hold round_up(n, 16) (<= kMaxKernelSpan) finite-or-not values: the kernel
+  // computes whole vectors and writes n results.
   bool (*sample_trilinear_repeat_pot)(const RepeatPotChain& c, const TexPlanes& p, const double* l1, const double* l2, const double* inv_p,
                                       int n, Rgba8* out);
   // eval_colours() and eval_st() of an affine triangle with the weights formed inline,

@@ -315,6 +315,10 @@ inline std::uint32_t rne24(std::uint32_t n) { return (n + 8388607u + ((n >> 24) 
 inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes& p, const double* __restrict l1, const double* __restrict l2,
                                         const double* __restrict inv_p, int n, Rgba8* __restrict out) {
   TrilinearScratch m;
+  // Every loop but the range check and the output runs over whole vectors of 16 lanes: spans of
+  // small triangles are short, and scalar tails dominated. The lanes past n read the callers'
+  // padding (span_kernels.h) and are never written out.
+  const int nv = (n + 15) & ~15;
   // (1) project_texcoord() with derivatives: s/q, t/q and d(s/q)/dx ... in double, to float.
   {
     const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
@@ -322,7 +326,7 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
     const double gxs = p.gx[0], gxt = p.gx[1], gxq = p.gx[2], gys = p.gy[0], gyt = p.gy[1], gyq = p.gy[2];
     if (p.q_constant) {
       const double iq = 1.0 / qa;
-      for (int i = 0; i < n; ++i) {
+      for (int i = 0; i < nv; ++i) {
         const double S = ((sa + l1[i] * s1) + l2[i] * s2) * iq, T = ((ta + l1[i] * t1) + l2[i] * t2) * iq;
         const double k = inv_p[i] * iq;
         m.s[i] = clamp_tex(S);
@@ -333,7 +337,7 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
         m.dtdy[i] = clamp_tex((gyt - T * gyq) * k);
       }
     } else {
-      for (int i = 0; i < n; ++i) {
+      for (int i = 0; i < nv; ++i) {
         const double iq = 1.0 / ((qa + l1[i] * q1) + l2[i] * q2);
         const double S = ((sa + l1[i] * s1) + l2[i] * s2) * iq, T = ((ta + l1[i] * t1) + l2[i] * t2) * iq;
         const double k = inv_p[i] * iq;
@@ -359,7 +363,7 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
   // the bits, and the bucket count advances at most twice (texture_fixed.h).
   {
     const double w = c.base_w, h = c.base_h;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < nv; ++i) {
       const double ux = static_cast<double>(m.dsdx[i]) * w, vx = static_cast<double>(m.dtdx[i]) * h;
       const double uy = static_cast<double>(m.dsdy[i]) * w, vy = static_cast<double>(m.dtdy[i]) * h;
       const double rx = ux * ux + vx * vx, ry = uy * uy + vy * vy;
@@ -367,7 +371,7 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
     }
     // 64-bit lanes only (the tables are gathered with 64-bit indices).
     const std::int64_t bias = c.bias_fx, lo = c.min_fx, hi = c.max_fx;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < nv; ++i) {
       const double r = m.rho2[i];
       const std::uint64_t bits = std::bit_cast<std::uint64_t>(r);
       const std::uint64_t mbits = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1023} << 52);
@@ -381,7 +385,7 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
       lambda = lambda > hi ? hi : lambda;
       m.lambda64[i] = lambda;
     }
-    for (int i = 0; i < n; ++i) m.lambda[i] = static_cast<std::int32_t>(m.lambda64[i]);
+    for (int i = 0; i < nv; ++i) m.lambda[i] = static_cast<std::int32_t>(m.lambda64[i]);
   }
   // (3) Levels and the fraction (texture.cpp sample_one(), c = 0): magnification reads the
   // base level; base + ⌊λ⌋ >= q reads q; otherwise levels d1 = base + ⌊λ⌋ and d1 + 1 mixed by
@@ -408,7 +412,8 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
       ct.h_log2[d] = static_cast<std::uint32_t>(c.h_log2[static_cast<std::size_t>(d)]);
     }
     std::uint32_t any_f = 0;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n; ++i) any_f |= m.lambda[i] > 0 && (m.lambda[i] >> 8) < span ? static_cast<std::uint32_t>(m.lambda[i] & 255) : 0u;
+    for (int i = 0; i < nv; ++i) {
       const std::int32_t lambda = m.lambda[i];
       const std::int32_t whole = lambda >> 8;
       const bool minify = lambda > 0;
@@ -416,11 +421,10 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
       m.d1[i] = !minify ? base : (top ? q : base + whole);
       m.f[i] = (minify && !top) ? static_cast<std::uint32_t>(lambda & 255) : 0u;
       m.d2[i] = m.d1[i] + (m.f[i] != 0 ? 1 : 0);
-      any_f |= m.f[i];
     }
     if (any_f == 0) {
       // One level per fragment: rne(A / 2^16), as texture.cpp single_level().
-      for (int i = 0; i < n; ++i) {
+      for (int i = 0; i < nv; ++i) {
         const Sums A = level_sums(ct, tex, m.d1[i], m.s[i], m.t[i]);
         m.out[i] = rne16(A.r) | rne16(A.g) << 8 | rne16(A.b) << 16 | rne16(A.a) << 24;
       }
@@ -428,7 +432,7 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
       // The texels are read-only and never the scratch this loop writes; GCC cannot prove it
       // for the second gather and would keep the loop scalar.
 #pragma GCC ivdep
-      for (int i = 0; i < n; ++i) {
+      for (int i = 0; i < nv; ++i) {
         const std::uint32_t f = m.f[i], f1 = 256u - f;
         const Sums A = level_sums(ct, tex, m.d1[i], m.s[i], m.t[i]);
         const Sums B = level_sums(ct, tex, m.d2[i], m.s[i], m.t[i]);

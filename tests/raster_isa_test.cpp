@@ -170,7 +170,7 @@ TEST(RasterIsa, TrilinearKernelEqualsSample) {
       tp.d2[2] = tp.q_constant ? 0.0 : ru(-0.2, 2);
       tp.gx[2] = ru(-1, 1) * scale * 0.1, tp.gy[2] = ru(-1, 1) * scale * 0.1;
       double l1[64], l2[64], ip[64];
-      for (int i = 0; i < n; ++i) {
+      for (int i = 0; i < 64; ++i) {  // the kernel reads whole vectors of 16 past n
         l1[i] = u01(rng);
         l2[i] = (1.0 - l1[i]) * u01(rng);
         ip[i] = ru(0.5, 2.0);
