@@ -133,9 +133,8 @@ template <int K>
   u32_alias* dst0 = reinterpret_cast<u32_alias*>(out0);
   u32_alias* dst1 = reinterpret_cast<u32_alias*>(out1);
   for (int i = 0; i < n; ++i) {
-    const float xs = s[i] * ws, xt = t[i] * ht;
-    const std::int32_t fs = static_cast<std::int32_t>(xs), ft = static_cast<std::int32_t>(xt);
-    const std::int32_t is = fs - (static_cast<float>(fs) > xs ? 1 : 0), it = ft - (static_cast<float>(ft) > xt ? 1 : 0);
+    // ⌊x⌋ exactly (|x| < 2^22): roundps/vrndscaleps toward -inf where the ISA has it.
+    const std::int32_t is = static_cast<std::int32_t>(std::floor(s[i] * ws)), it = static_cast<std::int32_t>(std::floor(t[i] * ht));
     const std::uint32_t j = static_cast<std::uint32_t>(it) & hm;
     const std::uint32_t k = (j << wl) + j + (static_cast<std::uint32_t>(is) & wm);  // rows of W + 1
     dst0[i] = tex0[k];
