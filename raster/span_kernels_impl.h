@@ -430,7 +430,9 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
     } else {
       // The texels are read-only and never the scratch this loop writes; GCC cannot prove it
       // for the second gather and would keep the loop scalar.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC ivdep
+#endif
       for (int i = 0; i < nv; ++i) {
         const std::uint32_t f = m.f[i], f1 = 256u - f;
         const Sums A = level_sums(ct, tex, m.d1[i], m.s[i], m.t[i]);
