@@ -484,12 +484,17 @@ inline void eval_st_affine(const StPlanes& p, double iq, const double* E, const 
   }
 }
 
-inline void eval_colours_st_affine(const ColourPlanes& c, const StPlanes& p, double iq, const double* E, const double* a, double inv_area2, int n,
-                                   Rgba8* __restrict out, float* __restrict s, float* __restrict t) {
+namespace {
+
+// The loop of eval_colours_st_affine(); Clamp = false where the caller proved |S|, |T| < 2^24
+// and finite, so interpolate.h tex_value()'s NaN and range selects are the identity.
+template <bool Clamp>
+[[gnu::noinline]] void colours_st_affine_loop(const ColourPlanes& c, const StPlanes& p, double iq, const double* E, const double* a,
+                                              double inv_area2, int n, std::uint32_t* __restrict dst, float* __restrict s,
+                                              float* __restrict t) {
   constexpr double kLimit = 16777216.0;  // 2^24, interpolate.h kTexCoordLimit
   const double E1 = E[1], E2 = E[2], a1 = a[1], a2 = a[2];
   const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
-  std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
   for (int i = 0; i < n; ++i) {
     const double k = i;
     const double w1 = (E1 + k * a1) * inv_area2, w2 = (E2 + k * a2) * inv_area2;
@@ -502,15 +507,37 @@ inline void eval_colours_st_affine(const ColourPlanes& c, const StPlanes& p, dou
     dst[i] = word;
     double S = ((sa + w1 * s1) + w2 * s2) * iq;
     double T = ((ta + w1 * t1) + w2 * t2) * iq;
-    S = S == S ? S : 0.0;
-    T = T == T ? T : 0.0;
-    S = S < -kLimit ? -kLimit : S;
-    S = S > kLimit ? kLimit : S;
-    T = T < -kLimit ? -kLimit : T;
-    T = T > kLimit ? kLimit : T;
+    if constexpr (Clamp) {
+      S = S == S ? S : 0.0;
+      T = T == T ? T : 0.0;
+      S = S < -kLimit ? -kLimit : S;
+      S = S > kLimit ? kLimit : S;
+      T = T < -kLimit ? -kLimit : T;
+      T = T > kLimit ? kLimit : T;
+    }
     s[i] = static_cast<float>(S);
     t[i] = static_cast<float>(T);
   }
+}
+
+// Whether (a0 + w1·d1) + w2·d2, times iq, stays finite and below 2^24 in magnitude for every
+// covered pixel. There the weights are w_j = fl(e_j · inv_area2) with 0 <= e_j <= 2·area, so
+// w_j <= (1 + 2^-53)^2, and each of the five roundings grows the bound |a0| + |d1| + |d2| times
+// |iq| by at most a factor 1 + 2^-53: 1 + 2^-40 covers them all.
+inline bool st_in_range(const StPlanes& p, int k, double iq) {
+  const double b = (std::fabs(p.a0[k]) + std::fabs(p.d1[k]) + std::fabs(p.d2[k])) * std::fabs(iq);
+  return b < 16777216.0 / (1.0 + 0x1p-40);  // false for NaN and infinities too
+}
+
+}  // namespace
+
+inline void eval_colours_st_affine(const ColourPlanes& c, const StPlanes& p, double iq, const double* E, const double* a, double inv_area2, int n,
+                                   Rgba8* out, float* s, float* t) {
+  std::uint32_t* dst = reinterpret_cast<std::uint32_t*>(out);
+  if (st_in_range(p, 0, iq) && st_in_range(p, 1, iq))
+    colours_st_affine_loop<false>(c, p, iq, E, a, inv_area2, n, dst, s, t);
+  else
+    colours_st_affine_loop<true>(c, p, iq, E, a, inv_area2, n, dst, s, t);
 }
 
 namespace {
