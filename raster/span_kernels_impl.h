@@ -196,6 +196,28 @@ inline int irint(double x) {
 #endif
 }
 
+// interpolate.h tex_value(): NaN -> 0, clamped to ±2^24, narrowed to float. Selects, not
+// branches (with -fno-trapping-math, raster/CMakeLists.txt, they vectorise).
+inline float clamp_tex(double v) {
+  constexpr double kLimit = 16777216.0;  // interpolate.h tex_value()
+  v = v == v ? v : 0.0;
+  v = v < -kLimit ? -kLimit : v;
+  v = v > kLimit ? kLimit : v;
+  return static_cast<float>(v);
+}
+
+// The four colour planes at weights (w1, w2) as one RGBA word (interpolate.h eval() and fixed.h
+// to_unorm8_interpolated(); the rounding as described at eval_colours()).
+inline std::uint32_t colour_word(const ColourPlanes& p, double w1, double w2) {
+  std::uint32_t word = 0;
+  for (int c = 0; c < 4; ++c) {
+    const double v = (p.a0[c] + w1 * p.d1[c]) + w2 * p.d2[c];
+    const int k = irint(v * 255.0);
+    word |= static_cast<std::uint32_t>(k < 0 ? 0 : (k > 255 ? 255 : k)) << (8 * c);
+  }
+  return word;
+}
+
 // Colour planes to 8 bits (interpolate.h eval() then fixed.h to_unorm8_interpolated()):
 // v = (a0 + l1·d1) + l2·d2, k = round_even(255·v) clamped to [0, 255]. The rounding is irint()
 // in the default rounding mode (nearest, ties to even; cvtpd2dq with -fno-math-errno), equal
@@ -203,36 +225,20 @@ inline int irint(double x) {
 // the weights of a covered pixel are convex, so v stays within rounding of [0, 1].
 inline void eval_colours(const ColourPlanes& p, const double* __restrict l1, const double* __restrict l2, int n, Rgba8* __restrict out) {
   std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
-  for (int i = 0; i < n; ++i) {
-    std::uint32_t word = 0;
-    for (int c = 0; c < 4; ++c) {
-      const double v = (p.a0[c] + l1[i] * p.d1[c]) + l2[i] * p.d2[c];
-      const int k = irint(v * 255.0);
-      word |= static_cast<std::uint32_t>(k < 0 ? 0 : (k > 255 ? 255 : k)) << (8 * c);
-    }
-    dst[i] = word;
-  }
+  for (int i = 0; i < n; ++i) dst[i] = colour_word(p, l1[i], l2[i]);
 }
 
 // s/q and t/q for a 2D lookup without λ, q constant (interpolate.h project_texcoord() and
 // tex_value()): S = eval(s)·iq, NaN -> 0, clamped to ±2^24, narrowed to float.
 inline void eval_st(const StPlanes& p, double iq, const double* __restrict l1, const double* __restrict l2, int n, float* __restrict s,
                     float* __restrict t) {
-  constexpr double kLimit = 16777216.0;  // 2^24, interpolate.h kTexCoordLimit
   // Plane terms in locals: read through `p` inside the loop they could alias the outputs.
   const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
   for (int i = 0; i < n; ++i) {
-    double S = ((sa + l1[i] * s1) + l2[i] * s2) * iq;
-    double T = ((ta + l1[i] * t1) + l2[i] * t2) * iq;
-    // Selects, not branches (with -fno-trapping-math, raster/CMakeLists.txt, they vectorise).
-    S = S == S ? S : 0.0;
-    T = T == T ? T : 0.0;
-    S = S < -kLimit ? -kLimit : S;
-    S = S > kLimit ? kLimit : S;
-    T = T < -kLimit ? -kLimit : T;
-    T = T > kLimit ? kLimit : T;
-    s[i] = static_cast<float>(S);
-    t[i] = static_cast<float>(T);
+    const double S = ((sa + l1[i] * s1) + l2[i] * s2) * iq;
+    const double T = ((ta + l1[i] * t1) + l2[i] * t2) * iq;
+    s[i] = clamp_tex(S);
+    t[i] = clamp_tex(T);
   }
 }
 
@@ -272,13 +278,6 @@ struct TrilinearScratch {
   std::uint32_t f[N], out[N];
 };
 
-inline float clamp_tex(double v) {
-  constexpr double kLimit = 16777216.0;  // interpolate.h tex_value()
-  v = v == v ? v : 0.0;
-  v = v < -kLimit ? -kLimit : v;
-  v = v > kLimit ? kLimit : v;
-  return static_cast<float>(v);
-}
 
 // Σ w·τ per channel of one bilinear footprint at level d (texture.cpp linear_sum(): weights in
 // 1/65536, each sum < 2^24), for REPEAT on a POT level.
@@ -453,34 +452,21 @@ inline void eval_colours_affine(const ColourPlanes& p, const double* E, const do
   for (int i = 0; i < n; ++i) {
     const double k = i;
     const double w1 = (E1 + k * a1) * inv_area2, w2 = (E2 + k * a2) * inv_area2;
-    std::uint32_t word = 0;
-    for (int c = 0; c < 4; ++c) {
-      const double v = (p.a0[c] + w1 * p.d1[c]) + w2 * p.d2[c];
-      const int q = irint(v * 255.0);
-      word |= static_cast<std::uint32_t>(q < 0 ? 0 : (q > 255 ? 255 : q)) << (8 * c);
-    }
-    dst[i] = word;
+    dst[i] = colour_word(p, w1, w2);
   }
 }
 
 inline void eval_st_affine(const StPlanes& p, double iq, const double* E, const double* a, double inv_area2, int n, float* __restrict s,
                            float* __restrict t) {
-  constexpr double kLimit = 16777216.0;  // 2^24, interpolate.h kTexCoordLimit
   const double E1 = E[1], E2 = E[2], a1 = a[1], a2 = a[2];
   const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
   for (int i = 0; i < n; ++i) {
     const double k = i;
     const double w1 = (E1 + k * a1) * inv_area2, w2 = (E2 + k * a2) * inv_area2;
-    double S = ((sa + w1 * s1) + w2 * s2) * iq;
-    double T = ((ta + w1 * t1) + w2 * t2) * iq;
-    S = S == S ? S : 0.0;
-    T = T == T ? T : 0.0;
-    S = S < -kLimit ? -kLimit : S;
-    S = S > kLimit ? kLimit : S;
-    T = T < -kLimit ? -kLimit : T;
-    T = T > kLimit ? kLimit : T;
-    s[i] = static_cast<float>(S);
-    t[i] = static_cast<float>(T);
+    const double S = ((sa + w1 * s1) + w2 * s2) * iq;
+    const double T = ((ta + w1 * t1) + w2 * t2) * iq;
+    s[i] = clamp_tex(S);
+    t[i] = clamp_tex(T);
   }
 }
 
@@ -492,31 +478,16 @@ template <bool Clamp>
 [[gnu::noinline]] void colours_st_affine_loop(const ColourPlanes& c, const StPlanes& p, double iq, const double* E, const double* a,
                                               double inv_area2, int n, std::uint32_t* __restrict dst, float* __restrict s,
                                               float* __restrict t) {
-  constexpr double kLimit = 16777216.0;  // 2^24, interpolate.h kTexCoordLimit
   const double E1 = E[1], E2 = E[2], a1 = a[1], a2 = a[2];
   const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
   for (int i = 0; i < n; ++i) {
     const double k = i;
     const double w1 = (E1 + k * a1) * inv_area2, w2 = (E2 + k * a2) * inv_area2;
-    std::uint32_t word = 0;
-    for (int ch = 0; ch < 4; ++ch) {
-      const double v = (c.a0[ch] + w1 * c.d1[ch]) + w2 * c.d2[ch];
-      const int q = irint(v * 255.0);
-      word |= static_cast<std::uint32_t>(q < 0 ? 0 : (q > 255 ? 255 : q)) << (8 * ch);
-    }
-    dst[i] = word;
-    double S = ((sa + w1 * s1) + w2 * s2) * iq;
-    double T = ((ta + w1 * t1) + w2 * t2) * iq;
-    if constexpr (Clamp) {
-      S = S == S ? S : 0.0;
-      T = T == T ? T : 0.0;
-      S = S < -kLimit ? -kLimit : S;
-      S = S > kLimit ? kLimit : S;
-      T = T < -kLimit ? -kLimit : T;
-      T = T > kLimit ? kLimit : T;
-    }
-    s[i] = static_cast<float>(S);
-    t[i] = static_cast<float>(T);
+    dst[i] = colour_word(c, w1, w2);
+    const double S = ((sa + w1 * s1) + w2 * s2) * iq;
+    const double T = ((ta + w1 * t1) + w2 * t2) * iq;
+    s[i] = Clamp ? clamp_tex(S) : static_cast<float>(S);
+    t[i] = Clamp ? clamp_tex(T) : static_cast<float>(T);
   }
 }
 
