@@ -74,6 +74,10 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
       for (std::uint32_t k = first; k < last; ++k) {
         const TriangleSetup& t = chunk.tris[chunk.band_tris[k]];
         const int n = traverse(t, y0, y1, spans);
+        if (!tracing || ty < y0 || ty >= y1) {
+          shade_spans(plan.shade, t, chunk, spans, n, fb, scratch);
+          continue;
+        }
         for (int i = 0; i < n; ++i) {
           const Span& s = spans[i];
           if (tracing && s.y == ty && s.x0 <= tx && tx < s.x1) {

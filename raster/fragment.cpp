@@ -37,21 +37,63 @@ void project_chunk(const Plane* p, const TexGradient& g, bool d, SpanScratch& m,
   }
 }
 
-void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, int y, int x, int n, Framebuffer& fb,
-                 SpanScratch& m) {
+// One chunk of n fragments of triangle t: the pixels of `count` row pieces, in order. A single
+// piece is read and written in place in the framebuffer, with edge values E + k·a along the row;
+// several pieces (short spans of a small triangle, shade_spans()) are gathered into m.dst and
+// m.zs, with their edge values per fragment in m.e, and scattered back after the pipeline. Every
+// per-fragment formula is the same either way, so the bytes are too.
+void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const RowPiece* pieces, int count, int n,
+                 Framebuffer& fb, SpanScratch& m) {
   const AttributeLayout& L = s.layout;
   const Plane* planes = chunk.planes.data() + t.planes;
-  std::uint32_t* drow = fb.depth_row(y) + x;
+  const bool rows = count > 1;
+  const int y = pieces[0].y, x = pieces[0].x;
+  std::uint32_t* drow = rows ? m.zs : fb.depth_row(y) + x;
+  Rgba8* crow = rows ? m.dst : fb.color_row(y) + x;
 
   // Edge values: exact integers below 2^51 at every covered pixel, so E(x) + i·a is exact in
   // double as well and needs no integer-to-double conversion per pixel.
   const double E[3] = {static_cast<double>(t.edge[0].at(x, y)), static_cast<double>(t.edge[1].at(x, y)),
                        static_cast<double>(t.edge[2].at(x, y))};
   const double a[3] = {static_cast<double>(t.edge[0].a), static_cast<double>(t.edge[1].a), static_cast<double>(t.edge[2].a)};
+  const double* const e[3] = {m.e[0], m.e[1], m.e[2]};
+  if (rows) {
+    int o = 0;
+    for (int p = 0; p < count; ++p) {
+      const RowPiece& r = pieces[p];
+      for (int j = 0; j < 3; ++j) {
+        const double Ej = static_cast<double>(t.edge[j].at(r.x, r.y)), aj = a[j];
+        double* ej = m.e[j] + o;
+        for (int k = 0; k < r.n; ++k) ej[k] = Ej + static_cast<double>(k) * aj;
+      }
+      std::memcpy(m.dst + o, fb.color_row(r.y) + r.x, sizeof(Rgba8) * static_cast<std::size_t>(r.n));
+      if (s.depth_test) std::memcpy(m.zs + o, fb.depth_row(r.y) + r.x, sizeof(std::uint32_t) * static_cast<std::size_t>(r.n));
+      o += r.n;
+    }
+    // The padding the weight kernels compute (below): finite values, read by no result.
+    for (int j = 0; j < 3; ++j) std::fill(m.e[j] + n, m.e[j] + std::min(kSpanChunk, (n + 15) & ~15), 1.0);
+  }
+  // The colours and depths of the pieces back into their rows.
+  auto scatter = [&](bool depth) {
+    int o = 0;
+    for (int p = 0; p < count; ++p) {
+      const RowPiece& r = pieces[p];
+      if (depth) {
+        std::uint32_t* d = fb.depth_row(r.y) + r.x;
+        for (int i = 0; i < r.n; ++i)
+          if (m.passed[o + i]) d[i] = m.z[o + i];
+      } else {
+        std::memcpy(fb.color_row(r.y) + r.x, m.dst + o, sizeof(Rgba8) * static_cast<std::size_t>(r.n));
+      }
+      o += r.n;
+    }
+  };
 
   if (s.depth_test) {
     const double dp[3] = {t.depth.z0, t.depth.g1, t.depth.g2};
-    if (!s.kernels->depth_test(dp, E, a, n, s.depth_func, drow, m.z, m.live)) return;
+    const bool any = rows ? s.kernels->depth_test_given(dp, e, n, s.depth_func, drow, m.z, m.live)
+                          : s.kernels->depth_test(dp, E, a, n, s.depth_func, drow, m.z, m.live);
+    if (!any) return;
   }
 
   // Weights, structure of arrays so the attribute loops below vectorise. Affine triangles form
@@ -64,13 +106,17 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     // Whole vectors of 16: the trilinear kernel reads that padding (span_kernels.h).
     const int nw = std::min(kSpanChunk, (n + 15) & ~15);
     if (t.affine) {
-      s.kernels->affine_weights(E, a, t.inv_area2, nw, m.l1, m.l2);
+      if (rows) s.kernels->affine_weights_given(e, t.inv_area2, nw, m.l1, m.l2);
+      else s.kernels->affine_weights(E, a, t.inv_area2, nw, m.l1, m.l2);
       if (s.needs_inv_p) std::fill_n(m.ip, nw, t.inv_area2);
+    } else if (rows) {
+      s.kernels->perspective_weights_given(e, t.inv_w.data(), nw, m.l1, m.l2, m.ip);
     } else {
       s.kernels->perspective_weights(E, a, t.inv_w.data(), nw, m.l1, m.l2, m.ip);
     }
   };
-  if (!t.affine) need_weights();
+  // The kernels that form the weights inline step along one row.
+  if (!t.affine || rows) need_weights();
   auto eval_at = [&](const Plane& p, int i) { return eval(p, Weights{m.l1[i], m.l2[i], m.ip[i]}); };
   auto colours = [&](const Plane* p, bool constant, Rgba8* out) {
     if (constant || weights) {
@@ -84,7 +130,8 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
 
   if (!s.depth_test && s.pipeline.writes_primary()) {
     // The pixels are the primary colours: written in place, no pipeline call (Gouraud fill).
-    colours(planes + L.primary, t.primary_constant, fb.color_row(y) + x);
+    colours(planes + L.primary, t.primary_constant, crow);
+    if (rows) scatter(false);
     return;
   }
   // The planes whose s/q, t/q m.s and m.t hold: units fed the same coordinates (a normal map
@@ -189,20 +236,54 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
   span.secondary = L.secondary >= 0 ? m.secondary : nullptr;
   span.fog = L.fog >= 0 ? m.fog : nullptr;
   span.live = s.depth_test ? m.live : nullptr;
-  span.color = fb.color_row(y) + x;
+  span.color = crow;
   span.passed = s.depth_write ? m.passed : nullptr;
   s.pipeline.run(span);
 
-  if (s.depth_write)
+  if (rows) {
+    scatter(false);
+    if (s.depth_write) scatter(true);
+  } else if (s.depth_write) {
     for (int i = 0; i < n; ++i)
       if (m.passed[i]) drow[i] = m.z[i];
+  }
 }
 
 }  // namespace
 
 void shade_span(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span& span, Framebuffer& fb,
                 SpanScratch& scratch) {
-  for (int x = span.x0; x < span.x1; x += kSpanChunk) shade_chunk(s, t, chunk, span.y, x, std::min(kSpanChunk, span.x1 - x), fb, scratch);
+  for (int x = span.x0; x < span.x1; x += kSpanChunk) {
+    const RowPiece p{span.y, x, std::min(kSpanChunk, span.x1 - x)};
+    shade_chunk(s, t, chunk, &p, 1, p.n, fb, scratch);
+  }
+}
+
+void shade_spans(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span* spans, int count, Framebuffer& fb,
+                 SpanScratch& scratch) {
+  int total = 0;
+  for (int i = 0; i < count; ++i) total += spans[i].x1 - spans[i].x0;
+  if (count < 2 || total >= kGatherBelow * count) {
+    for (int i = 0; i < count; ++i) shade_span(s, t, chunk, spans[i], fb, scratch);
+    return;
+  }
+  // Chunks of up to kSpanChunk fragments across the rows; a span that does not fit continues in
+  // the next chunk. Each span adds at most one piece to a chunk, so a chunk has at most `count`.
+  RowPiece pieces[kBandRows];
+  int np = 0, n = 0;
+  for (int i = 0; i < count; ++i) {
+    for (int x = spans[i].x0; x < spans[i].x1;) {
+      const int take = std::min(spans[i].x1 - x, kSpanChunk - n);
+      pieces[np++] = {spans[i].y, x, take};
+      n += take;
+      x += take;
+      if (n == kSpanChunk) {
+        shade_chunk(s, t, chunk, pieces, np, n, fb, scratch);
+        np = n = 0;
+      }
+    }
+  }
+  if (n > 0) shade_chunk(s, t, chunk, pieces, np, n, fb, scratch);
 }
 
 }  // namespace ffr

@@ -71,11 +71,31 @@ struct SpanScratch {
   Rgba8 texel[kMaxTextureUnits][kSpanChunk];
   TexCoord tc[kSpanChunk];
   float s[kSpanChunk], t[kSpanChunk];  // s/q, t/q for the span kernels
+  // A chunk gathered from several rows (shade_spans()): edge values per fragment, and the
+  // pixels' colours and stored depths, copied in and back.
+  double e[3][kSpanChunk];
+  Rgba8 dst[kSpanChunk];
+  std::uint32_t zs[kSpanChunk];
 };
+
+// Pixels [x, x + n) of row y: a piece of a span.
+struct RowPiece {
+  int y = 0, x = 0, n = 0;
+};
+
+// Spans shorter than this on average are shaded in chunks gathered across rows (shade_spans()):
+// per chunk, the kernels' set-up and vector tails then repeat once per up to kSpanChunk
+// fragments instead of once per span.
+inline constexpr int kGatherBelow = 64;
 
 // Shades the pixels of `span` (all covered by t) into fb.
 void shade_span(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span& span, Framebuffer& fb,
                 SpanScratch& scratch);
+
+// The same for the spans of one triangle in one band (at most kBandRows, from traverse()), in
+// any order of its pixels: each pixel of a triangle is shaded once, from its own values only.
+void shade_spans(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span* spans, int count, Framebuffer& fb,
+                 SpanScratch& scratch);
 
 // The same for one fragment at (x, y), recording everything into a FragmentTrace.
 void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, int x, int y, Framebuffer& fb,

@@ -79,6 +79,13 @@ struct SpanKernels {
   // whether any fragment passed. dp = {z0, g1, g2} of interpolate.h's DepthPlane.
   bool (*depth_test)(const double* dp, const double* E, const double* a, int n, CompareFunc f, const std::uint32_t* stored, std::uint32_t* z,
                      std::uint8_t* live);
+  // affine_weights(), perspective_weights() and depth_test() with the edge values given per
+  // fragment, e[j][k] (a chunk gathered from several rows of one triangle: fragment.h
+  // shade_spans()); e[0] is read only by the perspective weights.
+  void (*affine_weights_given)(const double* const* e, double inv_area2, int n, double* l1, double* l2);
+  void (*perspective_weights_given)(const double* const* e, const double* iw, int n, double* l1, double* l2, double* inv_p);
+  bool (*depth_test_given)(const double* dp, const double* const* e, int n, CompareFunc f, const std::uint32_t* stored, std::uint32_t* z,
+                           std::uint8_t* live);
   // interpolate.h's eval() + to_unorm8_interpolated() for the four colour channels.
   void (*eval_colours)(const ColourPlanes& p, const double* l1, const double* l2, int n, Rgba8* out);
   // interpolate.h's eval() + project_texcoord()'s s/q, t/q for a constant q = 1/iq.

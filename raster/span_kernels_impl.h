@@ -163,27 +163,59 @@ inline bool sample_nearest_repeat_pot2(const RepeatPotLevel& a, const RepeatPotL
   return nearest_repeat_pot<2>(a, a.texels, b.texels, s, t, n, out_a, out_b);
 }
 
-// Edge values by k·a (exact, see span_kernels.h), then the weights exactly as interpolate.h.
-inline void affine_weights(const double* E, const double* a, double inv_area2, int n, double* __restrict l1, double* __restrict l2) {
-  const double E1 = E[1], E2 = E[2], a1 = a[1], a2 = a[2];
+// The edge values of fragment i of a chunk: along one row E[j] + i·a[j] (exact, see
+// span_kernels.h), or given per fragment (a chunk gathered from several rows of a triangle).
+struct RowEdges {
+  double E0, E1, E2, a0, a1, a2;
+  RowEdges(const double* E, const double* a) : E0(E[0]), E1(E[1]), E2(E[2]), a0(a[0]), a1(a[1]), a2(a[2]) {}
+  double e0(int i) const { return E0 + static_cast<double>(i) * a0; }
+  double e1(int i) const { return E1 + static_cast<double>(i) * a1; }
+  double e2(int i) const { return E2 + static_cast<double>(i) * a2; }
+};
+struct GivenEdges {
+  const double* __restrict p0;
+  const double* __restrict p1;
+  const double* __restrict p2;
+  double e0(int i) const { return p0[i]; }
+  double e1(int i) const { return p1[i]; }
+  double e2(int i) const { return p2[i]; }
+};
+
+// The weights exactly as interpolate.h.
+template <class Edges>
+void affine_weights_loop(const Edges& e, double inv_area2, int n, double* __restrict l1, double* __restrict l2) {
   for (int i = 0; i < n; ++i) {
-    const double k = i;
-    l1[i] = (E1 + k * a1) * inv_area2;
-    l2[i] = (E2 + k * a2) * inv_area2;
+    l1[i] = e.e1(i) * inv_area2;
+    l2[i] = e.e2(i) * inv_area2;
   }
 }
 
-inline void perspective_weights(const double* E, const double* a, const double* iw, int n, double* __restrict l1, double* __restrict l2,
-                                double* __restrict inv_p) {
-  const double E0 = E[0], E1 = E[1], E2 = E[2], a0 = a[0], a1 = a[1], a2 = a[2], w0 = iw[0], w1 = iw[1], w2 = iw[2];
+template <class Edges>
+void perspective_weights_loop(const Edges& e, const double* iw, int n, double* __restrict l1, double* __restrict l2, double* __restrict inv_p) {
+  const double w0 = iw[0], w1 = iw[1], w2 = iw[2];
   for (int i = 0; i < n; ++i) {
-    const double k = i;
-    const double p0 = (E0 + k * a0) * w0, p1 = (E1 + k * a1) * w1, p2 = (E2 + k * a2) * w2;
+    const double p0 = e.e0(i) * w0, p1 = e.e1(i) * w1, p2 = e.e2(i) * w2;
     const double ip = 1.0 / ((p0 + p1) + p2);
     l1[i] = p1 * ip;
     l2[i] = p2 * ip;
     inv_p[i] = ip;
   }
+}
+
+inline void affine_weights(const double* E, const double* a, double inv_area2, int n, double* l1, double* l2) {
+  affine_weights_loop(RowEdges(E, a), inv_area2, n, l1, l2);
+}
+
+inline void perspective_weights(const double* E, const double* a, const double* iw, int n, double* l1, double* l2, double* inv_p) {
+  perspective_weights_loop(RowEdges(E, a), iw, n, l1, l2, inv_p);
+}
+
+inline void affine_weights_given(const double* const* e, double inv_area2, int n, double* l1, double* l2) {
+  affine_weights_loop(GivenEdges{e[0], e[1], e[2]}, inv_area2, n, l1, l2);
+}
+
+inline void perspective_weights_given(const double* const* e, const double* iw, int n, double* l1, double* l2, double* inv_p) {
+  perspective_weights_loop(GivenEdges{e[0], e[1], e[2]}, iw, n, l1, l2, inv_p);
 }
 
 // The nearest int in the current rounding mode (cvtsd2si/cvtpd2dq): GCC vectorises its
@@ -513,16 +545,15 @@ inline void eval_colours_st_affine(const ColourPlanes& c, const StPlanes& p, dou
 
 namespace {
 
-template <CompareFunc F>
-bool depth_loop(const double* dp, const double* E, const double* a, int n, const std::uint32_t* __restrict stored, std::uint32_t* __restrict z,
+template <CompareFunc F, class Edges>
+bool depth_loop(const double* dp, const Edges& e, int n, const std::uint32_t* __restrict stored, std::uint32_t* __restrict z,
                 std::uint8_t* __restrict live) {
   constexpr double kMax = 4294967295.0;  // fixed.h kDepthMax
-  const double z0 = dp[0], g1 = dp[1], g2 = dp[2], E1 = E[1], E2 = E[2], a1 = a[1], a2 = a[2];
+  const double z0 = dp[0], g1 = dp[1], g2 = dp[2];
   std::uint32_t any = 0;
   for (int i = 0; i < n; ++i) {
-    const double k = i;
     // interpolate.h eval_depth(): round_even((z0 + e1·g1) + e2·g2), clamped to [0, 2^32 - 1].
-    const double v = round_even((z0 + (E1 + k * a1) * g1) + (E2 + k * a2) * g2);
+    const double v = round_even((z0 + e.e1(i) * g1) + e.e2(i) * g2);
     const double c = v > 0.0 ? (v < kMax ? v : kMax) : 0.0;
     const std::uint32_t zi = static_cast<std::uint32_t>(c);
     const std::uint32_t pass = compare(F, zi, stored[i]) ? 1u : 0u;
@@ -533,21 +564,31 @@ bool depth_loop(const double* dp, const double* E, const double* a, int n, const
   return any != 0;
 }
 
+template <class Edges>
+bool depth_dispatch(const double* dp, const Edges& e, int n, CompareFunc f, const std::uint32_t* stored, std::uint32_t* z, std::uint8_t* live) {
+  switch (f) {
+    case CompareFunc::Never: return depth_loop<CompareFunc::Never>(dp, e, n, stored, z, live);
+    case CompareFunc::Less: return depth_loop<CompareFunc::Less>(dp, e, n, stored, z, live);
+    case CompareFunc::Equal: return depth_loop<CompareFunc::Equal>(dp, e, n, stored, z, live);
+    case CompareFunc::Lequal: return depth_loop<CompareFunc::Lequal>(dp, e, n, stored, z, live);
+    case CompareFunc::Greater: return depth_loop<CompareFunc::Greater>(dp, e, n, stored, z, live);
+    case CompareFunc::Notequal: return depth_loop<CompareFunc::Notequal>(dp, e, n, stored, z, live);
+    case CompareFunc::Gequal: return depth_loop<CompareFunc::Gequal>(dp, e, n, stored, z, live);
+    case CompareFunc::Always: return depth_loop<CompareFunc::Always>(dp, e, n, stored, z, live);
+  }
+  return true;
+}
+
 }  // namespace
 
 inline bool depth_test(const double* dp, const double* E, const double* a, int n, CompareFunc f, const std::uint32_t* stored, std::uint32_t* z,
                        std::uint8_t* live) {
-  switch (f) {
-    case CompareFunc::Never: return depth_loop<CompareFunc::Never>(dp, E, a, n, stored, z, live);
-    case CompareFunc::Less: return depth_loop<CompareFunc::Less>(dp, E, a, n, stored, z, live);
-    case CompareFunc::Equal: return depth_loop<CompareFunc::Equal>(dp, E, a, n, stored, z, live);
-    case CompareFunc::Lequal: return depth_loop<CompareFunc::Lequal>(dp, E, a, n, stored, z, live);
-    case CompareFunc::Greater: return depth_loop<CompareFunc::Greater>(dp, E, a, n, stored, z, live);
-    case CompareFunc::Notequal: return depth_loop<CompareFunc::Notequal>(dp, E, a, n, stored, z, live);
-    case CompareFunc::Gequal: return depth_loop<CompareFunc::Gequal>(dp, E, a, n, stored, z, live);
-    case CompareFunc::Always: return depth_loop<CompareFunc::Always>(dp, E, a, n, stored, z, live);
-  }
-  return true;
+  return depth_dispatch(dp, RowEdges(E, a), n, f, stored, z, live);
+}
+
+inline bool depth_test_given(const double* dp, const double* const* e, int n, CompareFunc f, const std::uint32_t* stored, std::uint32_t* z,
+                             std::uint8_t* live) {
+  return depth_dispatch(dp, GivenEdges{e[0], e[1], e[2]}, n, f, stored, z, live);
 }
 
 extern const SpanKernels kKernels;
@@ -562,6 +603,9 @@ const SpanKernels kKernels{.sample_linear_repeat_pot = sample_linear_repeat_pot,
                            .eval_st_affine = eval_st_affine,
                            .eval_colours_st_affine = eval_colours_st_affine,
                            .depth_test = depth_test,
+                           .affine_weights_given = affine_weights_given,
+                           .perspective_weights_given = perspective_weights_given,
+                           .depth_test_given = depth_test_given,
                            .eval_colours = eval_colours,
                            .eval_st = eval_st};
 
