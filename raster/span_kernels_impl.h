@@ -14,6 +14,7 @@
 // 2^22 (N <= 16384), so those bits masked by 256·N - 1 are round(x) mod 256·N — texture.cpp's
 // round_even(s·p) & (p - 1) for REPEAT. For NEAREST, ⌊x⌋ is the truncation minus one where it
 // rounded up (exact: |x| < 2^22 converts to and from int32 exactly).
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -228,14 +229,20 @@ inline int irint(double x) {
 #endif
 }
 
-// interpolate.h tex_value(): NaN -> 0, clamped to ±2^24, narrowed to float. Selects, not
-// branches (with -fno-trapping-math, raster/CMakeLists.txt, they vectorise).
+// interpolate.h tex_value(): NaN -> 0, clamped to ±2^24, narrowed to float. The clamp is
+// applied after the narrowing, which gives the same float: rounding to nearest is monotonic
+// and ±2^24 are floats, so a double beyond them (up to ±inf after an overflowing conversion)
+// narrows beyond them too, and one within them narrows within them. In float lanes the
+// selects vectorise without packing 64-bit masks (GCC sinks selects on a double past the
+// conversion, and the mask packing tripled the instructions). Selects, not branches (with
+// -fno-trapping-math, raster/CMakeLists.txt, they vectorise). tests/raster_isa_test
+// (ClampMatchesTexValue) compares it with tex_value() through eval_st().
 inline float clamp_tex(double v) {
-  constexpr double kLimit = 16777216.0;  // interpolate.h tex_value()
-  v = v == v ? v : 0.0;
-  v = v < -kLimit ? -kLimit : v;
-  v = v > kLimit ? kLimit : v;
-  return static_cast<float>(v);
+  constexpr float kLimit = 16777216.0f;  // interpolate.h tex_value()
+  float f = static_cast<float>(v);
+  f = std::bit_cast<float>(std::bit_cast<std::uint32_t>(f) & (f == f ? ~std::uint32_t{0} : 0u));
+  f = std::max(f, -kLimit);
+  return std::min(f, kLimit);
 }
 
 // The four colour planes at weights (w1, w2) as one RGBA word (interpolate.h eval() and fixed.h

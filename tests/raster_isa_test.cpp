@@ -9,7 +9,9 @@
 //      MIN = MAG), and on the canonical benchmark states (bench/canonical.h) at 240x135.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <random>
 
@@ -48,6 +50,51 @@ float random_coord(std::mt19937_64& rng, int n) {
     case 4: return u(rng) * 1000.0f;
     case 5: return std::ldexp(u(rng), -30);
     default: return u(rng);
+  }
+}
+
+// The kernels' clamp of a texture coordinate (NaN -> 0, ±2^24, to float; clamped after the
+// narrowing) against interpolate.h tex_value(), through eval_st() with s = l1 exactly: random
+// doubles of every exponent and sign, and the edges — ±2^24 and their neighbours, the halfway
+// points around them, FLT_MAX and the double that rounds up to infinity, infinities, NaN, zeros,
+// subnormals.
+TEST(RasterIsa, ClampMatchesTexValue) {
+  std::mt19937_64 rng(20261213);
+  std::vector<double> v;
+  for (double e : {16777216.0, 16777217.0, 16777215.0, 16777216.5, 16777215.5, 33554432.0, 8388608.0, 1.0, 0.5,
+                   static_cast<double>(std::numeric_limits<float>::max()), 3.4028235677973366e38, 3.4028235677973362e38, 1e300,
+                   std::numeric_limits<double>::infinity(), std::numeric_limits<double>::denorm_min(), 1e-310, 0.0}) {
+    for (double x : {e, std::nextafter(e, 0.0), std::nextafter(e, 1e308)}) {
+      v.push_back(x);
+      v.push_back(-x);
+    }
+  }
+  v.push_back(std::numeric_limits<double>::quiet_NaN());
+  v.push_back(-std::numeric_limits<double>::quiet_NaN());
+  while (v.size() < (std::size_t{1} << 20)) {
+    // Any sign, exponent and mantissa: NaNs and infinities included.
+    const std::uint64_t bits = rng();
+    v.push_back(rng() % 4 == 0 ? std::bit_cast<double>(bits)
+                               : std::ldexp(std::uniform_real_distribution<double>(-2.0, 2.0)(rng), std::uniform_int_distribution<int>(-30, 30)(rng)));
+  }
+  const StPlanes p{{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}};  // s = (0 + l1·1) + l2·0, t = (0 + l1·0) + l2·1
+  const double zero[kMaxKernelSpan] = {};
+  for (Isa isa : supported_isas()) {
+    const SpanKernels& k = *span_kernels(isa);
+    std::size_t bad = 0;
+    for (std::size_t at = 0; at < v.size(); at += kMaxKernelSpan) {
+      const int n = static_cast<int>(std::min<std::size_t>(kMaxKernelSpan, v.size() - at));
+      float s[kMaxKernelSpan], t[kMaxKernelSpan];
+      k.eval_st(p, 1.0, v.data() + at, zero, n, s, t);
+      for (int i = 0; i < n; ++i) {
+        const double x = v[at + static_cast<std::size_t>(i)];
+        const float want = tex_value((0.0 + x * 1.0) + 0.0 * 0.0);
+        if (std::bit_cast<std::uint32_t>(s[i]) != std::bit_cast<std::uint32_t>(want) || std::bit_cast<std::uint32_t>(t[i]) != 0u) {
+          if (++bad <= 5) ADD_FAILURE() << name(isa) << ": x = " << x << " gives " << s[i] << ", tex_value " << want;
+        }
+      }
+    }
+    EXPECT_EQ(bad, 0u) << name(isa);
   }
 }
 
