@@ -6,6 +6,7 @@
 #include "raster/fragment.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 
 namespace ffr {
@@ -37,6 +38,14 @@ void project_chunk(const Plane* p, const TexGradient& g, bool d, SpanScratch& m,
   }
 }
 
+// 0, 1, 2, ... as doubles: the step counts of a row piece.
+constexpr std::array<double, kSpanChunk> make_steps() {
+  std::array<double, kSpanChunk> k{};
+  for (int i = 0; i < kSpanChunk; ++i) k[static_cast<std::size_t>(i)] = i;
+  return k;
+}
+alignas(64) constexpr std::array<double, kSpanChunk> kSteps = make_steps();
+
 // One chunk of n fragments of triangle t: the pixels of `count` row pieces, in order. A single
 // piece is read and written in place in the framebuffer, with edge values E + k·a along the row;
 // several pieces (short spans of a small triangle, shade_spans()) are gathered into m.dst and
@@ -61,10 +70,17 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     int o = 0;
     for (int p = 0; p < count; ++p) {
       const RowPiece& r = pieces[p];
-      for (int j = 0; j < 3; ++j) {
-        const double Ej = static_cast<double>(t.edge[j].at(r.x, r.y)), aj = a[j];
-        double* ej = m.e[j] + o;
-        for (int k = 0; k < r.n; ++k) ej[k] = Ej + static_cast<double>(k) * aj;
+      const double E0 = static_cast<double>(t.edge[0].at(r.x, r.y)), E1 = static_cast<double>(t.edge[1].at(r.x, r.y)),
+                   E2 = static_cast<double>(t.edge[2].at(r.x, r.y));
+      double* __restrict e0 = m.e[0] + o;
+      double* __restrict e1 = m.e[1] + o;
+      double* __restrict e2 = m.e[2] + o;
+      // k as a double from a table: no integer conversion in the loop.
+      for (int k = 0; k < r.n; ++k) {
+        const double dk = kSteps[k];
+        e0[k] = E0 + dk * a[0];
+        e1[k] = E1 + dk * a[1];
+        e2[k] = E2 + dk * a[2];
       }
       std::memcpy(m.dst + o, fb.color_row(r.y) + r.x, sizeof(Rgba8) * static_cast<std::size_t>(r.n));
       if (s.depth_test) std::memcpy(m.zs + o, fb.depth_row(r.y) + r.x, sizeof(std::uint32_t) * static_cast<std::size_t>(r.n));
@@ -80,8 +96,8 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
       const RowPiece& r = pieces[p];
       if (depth) {
         std::uint32_t* d = fb.depth_row(r.y) + r.x;
-        for (int i = 0; i < r.n; ++i)
-          if (m.passed[o + i]) d[i] = m.z[o + i];
+        // A select, not a branch: the loop vectorises (the band owns these rows).
+        for (int i = 0; i < r.n; ++i) d[i] = m.passed[o + i] ? m.z[o + i] : d[i];
       } else {
         std::memcpy(fb.color_row(r.y) + r.x, m.dst + o, sizeof(Rgba8) * static_cast<std::size_t>(r.n));
       }
