@@ -344,6 +344,22 @@ inline Sums level_sums(const ChainTables& c, const std::uint32_t* __restrict tex
           b0 * (h0ga >> 16) + b1 * (h1ga >> 16)};
 }
 
+// λ_fx + bias, clamped (texture.cpp rho2(), texture_fixed.h lambda_fx_from_rho2()) of a ρ²
+// that is 0 or a normal double (see the trilinear kernel). 64-bit lanes only: the tables are
+// gathered with 64-bit indices.
+inline std::int64_t lambda_of_rho2(double r, std::int64_t bias, std::int64_t lo, std::int64_t hi) {
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(r);
+  const std::uint64_t mbits = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1023} << 52);
+  const double mant = std::bit_cast<double>(mbits);
+  std::int64_t k = kBuckets[(mbits >> 45) & 127];
+  k += mant >= kThresholds[static_cast<std::uint64_t>(k)] ? 1 : 0;
+  k += mant >= kThresholds[static_cast<std::uint64_t>(k)] ? 1 : 0;
+  const std::int64_t e = static_cast<std::int64_t>(bits >> 52) - 1023;
+  std::int64_t lambda = (r > 0.0 ? 128 * e + k : -std::int64_t{tex::kLambdaInf}) + bias;
+  lambda = lambda < lo ? lo : lambda;
+  return lambda > hi ? hi : lambda;
+}
+
 // rne(n / 2^24) for n < 2^32 - 2^23 (texture_fixed.h rne_shift with k = 24).
 inline std::uint32_t rne24(std::uint32_t n) { return (n + 8388607u + ((n >> 24) & 1u)) >> 24; }
 
@@ -406,22 +422,21 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
       const double rx = ux * ux + vx * vx, ry = uy * uy + vy * vy;
       m.rho2[i] = rx < ry ? ry : rx;
     }
-    // 64-bit lanes only (the tables are gathered with 64-bit indices).
-    const std::int64_t bias = c.bias_fx, lo = c.min_fx, hi = c.max_fx;
-    for (int i = 0; i < nv; ++i) {
-      const double r = m.rho2[i];
-      const std::uint64_t bits = std::bit_cast<std::uint64_t>(r);
-      const std::uint64_t mbits = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1023} << 52);
-      const double mant = std::bit_cast<double>(mbits);
-      std::int64_t k = kBuckets[(mbits >> 45) & 127];
-      k += mant >= kThresholds[static_cast<std::uint64_t>(k)] ? 1 : 0;
-      k += mant >= kThresholds[static_cast<std::uint64_t>(k)] ? 1 : 0;
-      const std::int64_t e = static_cast<std::int64_t>(bits >> 52) - 1023;
-      std::int64_t lambda = (r > 0.0 ? 128 * e + k : -std::int64_t{tex::kLambdaInf}) + bias;
-      lambda = lambda < lo ? lo : lambda;
-      lambda = lambda > hi ? hi : lambda;
-      m.lambda64[i] = lambda;
+    // Chunks that magnify throughout read the base level only: the single-level kernel. λ is
+    // a non-decreasing function of ρ² (the bucket count is monotonic in the mantissa and at most
+    // 128, so crossing a power of two never lowers 128·e + k; the bias and clamps keep the
+    // order), so the chunk's largest λ is λ of its largest ρ², and λ <= 0 there means every
+    // fragment magnifies (c = 0).
+    {
+      double rmax = 0.0;
+      for (int i = 0; i < n; ++i) rmax = m.rho2[i] > rmax ? m.rho2[i] : rmax;
+      if (lambda_of_rho2(rmax, c.bias_fx, c.min_fx, c.max_fx) <= 0) {
+        const std::size_t b = static_cast<std::size_t>(c.base);
+        const RepeatPotLevel lvl{c.texels + c.offset[b], c.w_log2[b], c.h_log2[b]};
+        return sample_linear_repeat_pot(lvl, m.s, m.t, n, out);  // in range: checked at the base level above
+      }
     }
+    for (int i = 0; i < nv; ++i) m.lambda64[i] = lambda_of_rho2(m.rho2[i], c.bias_fx, c.min_fx, c.max_fx);
     for (int i = 0; i < nv; ++i) m.lambda[i] = static_cast<std::int32_t>(m.lambda64[i]);
   }
   // (3) Levels and the fraction (texture.cpp sample_one(), c = 0): magnification reads the
@@ -432,16 +447,6 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
     const std::uint32_t* __restrict tex = reinterpret_cast<const std::uint32_t*>(c.texels);
     std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
     const std::int32_t base = c.base, q = c.q, span = c.q - c.base;
-    // Chunks that magnify throughout read the base level only: the single-level kernel.
-    {
-      std::int32_t max_lambda = -tex::kLambdaInf - 1;
-      for (int i = 0; i < n; ++i) max_lambda = m.lambda[i] > max_lambda ? m.lambda[i] : max_lambda;
-      if (max_lambda <= 0) {
-        const RepeatPotLevel lvl{c.texels + c.offset[static_cast<std::size_t>(base)], c.w_log2[static_cast<std::size_t>(base)],
-                                 c.h_log2[static_cast<std::size_t>(base)]};
-        return sample_linear_repeat_pot(lvl, m.s, m.t, n, out);  // in range: checked at the base level above
-      }
-    }
     ChainTables ct;
     for (int d = 0; d < Texture::kMaxPackedLevels; ++d) {
       ct.offset[d] = c.offset[static_cast<std::size_t>(d)];
@@ -562,7 +567,9 @@ bool depth_loop(const double* dp, const Edges& e, int n, const std::uint32_t* __
     // interpolate.h eval_depth(): round_even((z0 + e1·g1) + e2·g2), clamped to [0, 2^32 - 1].
     const double v = round_even((z0 + e.e1(i) * g1) + e.e2(i) * g2);
     const double c = v > 0.0 ? (v < kMax ? v : kMax) : 0.0;
-    const std::uint32_t zi = static_cast<std::uint32_t>(c);
+    // c is an integer in [0, 2^32 - 1]: c - 2^31 is exact and fits int32, so the signed
+    // conversion (one instruction per vector below AVX-512) plus the sign flip is the uint32.
+    const std::uint32_t zi = static_cast<std::uint32_t>(static_cast<std::int32_t>(c - 2147483648.0)) ^ 0x80000000u;
     const std::uint32_t pass = compare(F, zi, stored[i]) ? 1u : 0u;
     z[i] = zi;
     live[i] = static_cast<std::uint8_t>(pass);
