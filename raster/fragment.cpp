@@ -46,6 +46,13 @@ constexpr std::array<double, kSpanChunk> make_steps() {
 }
 alignas(64) constexpr std::array<double, kSpanChunk> kSteps = make_steps();
 
+// d[i] = z[i] where passed[i] (0 or 1), else unchanged: arithmetic, not a branch or a select
+// on bytes, so the loop vectorises on the baseline instruction set. Every d[i] is rewritten (the
+// band owns its rows).
+void write_passed(const std::uint8_t* __restrict passed, const std::uint32_t* __restrict z, int n, std::uint32_t* __restrict d) {
+  for (int i = 0; i < n; ++i) d[i] ^= (d[i] ^ z[i]) & (0u - static_cast<std::uint32_t>(passed[i]));
+}
+
 // One chunk of n fragments of triangle t: the pixels of `count` row pieces, in order. A single
 // piece is read and written in place in the framebuffer, with edge values E + k·a along the row;
 // several pieces (short spans of a small triangle, shade_spans()) are gathered into m.dst and
@@ -75,12 +82,16 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
       double* __restrict e0 = m.e[0] + o;
       double* __restrict e1 = m.e[1] + o;
       double* __restrict e2 = m.e[2] + o;
-      // k as a double from a table: no integer conversion in the loop.
-      for (int k = 0; k < r.n; ++k) {
-        const double dk = kSteps[k];
-        e0[k] = E0 + dk * a[0];
-        e1[k] = E1 + dk * a[1];
-        e2[k] = E2 + dk * a[2];
+      // k as a double from a table: no integer conversion in the loop. Whole blocks of 8, so
+      // the loop has no scalar tail: the values past the piece land where the next piece (or
+      // the padding below) is written next.
+      for (int k0 = 0; k0 < r.n; k0 += 8) {
+        for (int k = k0; k < k0 + 8; ++k) {
+          const double dk = kSteps[static_cast<std::size_t>(k)];
+          e0[k] = E0 + dk * a[0];
+          e1[k] = E1 + dk * a[1];
+          e2[k] = E2 + dk * a[2];
+        }
       }
       std::memcpy(m.dst + o, fb.color_row(r.y) + r.x, sizeof(Rgba8) * static_cast<std::size_t>(r.n));
       if (s.depth_test) std::memcpy(m.zs + o, fb.depth_row(r.y) + r.x, sizeof(std::uint32_t) * static_cast<std::size_t>(r.n));
@@ -89,18 +100,13 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     // The padding the weight kernels compute (below): finite values, read by no result.
     for (int j = 0; j < 3; ++j) std::fill(m.e[j] + n, m.e[j] + std::min(kSpanChunk, (n + 15) & ~15), 1.0);
   }
-  // The colours and depths of the pieces back into their rows.
+  // The colours or depths of the pieces back into their rows.
   auto scatter = [&](bool depth) {
     int o = 0;
     for (int p = 0; p < count; ++p) {
       const RowPiece& r = pieces[p];
-      if (depth) {
-        std::uint32_t* d = fb.depth_row(r.y) + r.x;
-        // A select, not a branch: the loop vectorises (the band owns these rows).
-        for (int i = 0; i < r.n; ++i) d[i] = m.passed[o + i] ? m.z[o + i] : d[i];
-      } else {
-        std::memcpy(fb.color_row(r.y) + r.x, m.dst + o, sizeof(Rgba8) * static_cast<std::size_t>(r.n));
-      }
+      if (depth) std::memcpy(fb.depth_row(r.y) + r.x, m.zs + o, sizeof(std::uint32_t) * static_cast<std::size_t>(r.n));
+      else std::memcpy(fb.color_row(r.y) + r.x, m.dst + o, sizeof(Rgba8) * static_cast<std::size_t>(r.n));
       o += r.n;
     }
   };
@@ -258,10 +264,13 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
 
   if (rows) {
     scatter(false);
-    if (s.depth_write) scatter(true);
+    if (s.depth_write) {
+      // A select over the whole chunk (it vectorises), then the rows.
+      write_passed(m.passed, m.z, n, m.zs);
+      scatter(true);
+    }
   } else if (s.depth_write) {
-    for (int i = 0; i < n; ++i)
-      if (m.passed[i]) drow[i] = m.z[i];
+    write_passed(m.passed, m.z, n, drow);
   }
 }
 
