@@ -66,19 +66,31 @@ inline std::uint32_t load32(const Rgba8* p) {
 }
 inline void store32(Rgba8* p, std::uint32_t v) { std::memcpy(static_cast<void*>(p), &v, 4); }
 
+// texenv.h expand_texel() on pixel words (r in the low byte, a in the high one): masks,
+// shifts and a multiply that replicates a byte, which vectorise in 32-bit lanes (per-member
+// Rgba8 stores interleaved bytes).
+template <BaseFormat F>
+void expand_words(const Rgba8* in, Rgba8* out, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t w = load32(&in[i]), r = w & 0xFFu, a = w & 0xFF000000u;
+    std::uint32_t e = w;
+    if constexpr (F == BaseFormat::Alpha) e = a;
+    if constexpr (F == BaseFormat::Luminance) e = r * 0x00010101u | 0xFF000000u;
+    if constexpr (F == BaseFormat::LuminanceAlpha) e = r * 0x00010101u | a;
+    if constexpr (F == BaseFormat::Intensity) e = r * 0x01010101u;
+    if constexpr (F == BaseFormat::Rgb) e = w | 0xFF000000u;
+    store32(&out[i], e);
+  }
+}
+
 void expand_chunk(BaseFormat format, const Rgba8* in, Rgba8* out, std::size_t n) {
   switch (format) {
-#define FFR_EXPAND(F) \
-  case BaseFormat::F: \
-    for (std::size_t i = 0; i < n; ++i) out[i] = expand_texel(BaseFormat::F, in[i]); \
-    break;
-    FFR_EXPAND(Alpha)
-    FFR_EXPAND(Luminance)
-    FFR_EXPAND(LuminanceAlpha)
-    FFR_EXPAND(Intensity)
-    FFR_EXPAND(Rgb)
-    FFR_EXPAND(Rgba)
-#undef FFR_EXPAND
+    case BaseFormat::Alpha: return expand_words<BaseFormat::Alpha>(in, out, n);
+    case BaseFormat::Luminance: return expand_words<BaseFormat::Luminance>(in, out, n);
+    case BaseFormat::LuminanceAlpha: return expand_words<BaseFormat::LuminanceAlpha>(in, out, n);
+    case BaseFormat::Intensity: return expand_words<BaseFormat::Intensity>(in, out, n);
+    case BaseFormat::Rgb: return expand_words<BaseFormat::Rgb>(in, out, n);
+    case BaseFormat::Rgba: return expand_words<BaseFormat::Rgba>(in, out, n);
   }
 }
 
