@@ -203,6 +203,15 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
         tp.gx[k] = g.gx[k == 2 ? 3 : k], tp.gy[k] = g.gy[k == 2 ? 3 : k];
       }
       tp.q_constant = p[3].constant();
+      const int v = s.tex_pair[u];
+      if (v >= 0 && same_st(p, planes + L.texcoord[v]) &&
+          std::memcmp(&g, &chunk.gradients[t.gradients + L.gradient[v]], sizeof(TexGradient)) == 0) {
+        if (s.kernels->sample_trilinear_repeat_pot2(s.tex_chain[u], s.tex_chain[v].texels, tp, m.l1, m.l2, m.ip, n, m.texel[u], m.texel[v])) {
+          paired = v;
+          span.texel[u] = m.texel[u];
+          continue;
+        }
+      }
       if (!s.kernels->sample_trilinear_repeat_pot(s.tex_chain[u], tp, m.l1, m.l2, m.ip, n, m.texel[u])) {
         project_chunk(p, g, d, m, n);
         sample_span(*s.textures[u], s.samplers[u], m.tc, static_cast<std::size_t>(n), m.texel[u]);

@@ -40,8 +40,9 @@ struct ShadeState {
   std::array<RepeatPotLevel, kMaxTextureUnits> tex_level{};
   std::array<RepeatPotChain, kMaxTextureUnits> tex_chain{};
   // For a LinearRepeatPot or NearestRepeatPot unit: the next textured unit with the same kernel
-  // and level size, or -1. Where the two read the same coordinates (compared per chunk) both
-  // are sampled by one pair kernel.
+  // and level size; for a TrilinearRepeatPot unit: the next one with a chain of the same layout
+  // (texture.h same_layout()); or -1. Where the two read the same coordinates (planes and, for
+  // trilinear, gradients compared per chunk) both are sampled by one pair kernel.
   std::array<std::int8_t, kMaxTextureUnits> tex_pair{-1, -1, -1, -1, -1, -1, -1, -1};
   // The first textured unit when it takes a LinearRepeatPot or NearestRepeatPot kernel, else -1:
   // its s/q, t/q can be evaluated in the colour loop of an affine triangle.

@@ -77,11 +77,13 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   }
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     const auto k = sh.tex_kernel[u];
-    if (L.texcoord[u] < 0 || (k != ShadeState::TexKernel::LinearRepeatPot && k != ShadeState::TexKernel::NearestRepeatPot)) continue;
+    if (L.texcoord[u] < 0 || k == ShadeState::TexKernel::General) continue;
     for (int v = u + 1; v < kMaxTextureUnits; ++v) {
       if (L.texcoord[v] < 0) continue;
-      if (sh.tex_kernel[v] == k && sh.tex_level[v].w_log2 == sh.tex_level[u].w_log2 && sh.tex_level[v].h_log2 == sh.tex_level[u].h_log2)
-        sh.tex_pair[u] = static_cast<std::int8_t>(v);
+      const bool same = k == ShadeState::TexKernel::TrilinearRepeatPot
+                            ? same_layout(sh.tex_chain[u], sh.tex_chain[v])
+                            : sh.tex_level[v].w_log2 == sh.tex_level[u].w_log2 && sh.tex_level[v].h_log2 == sh.tex_level[u].h_log2;
+      if (sh.tex_kernel[v] == k && same) sh.tex_pair[u] = static_cast<std::int8_t>(v);
       break;  // only the next textured unit: its coordinates are then still in the scratch
     }
   }

@@ -66,6 +66,11 @@ struct SpanKernels {
   // computes whole vectors and writes n results.
   bool (*sample_trilinear_repeat_pot)(const RepeatPotChain& c, const TexPlanes& p, const double* l1, const double* l2, const double* inv_p,
                                       int n, Rgba8* out);
+  // The same for two chains of one layout (same_layout(): sizes, levels, LOD parameters) read
+  // at the same coordinates: `a`'s and texels_b (the second chain's packed texels). The same
+  // bytes as two calls; λ, levels and weights are computed once.
+  bool (*sample_trilinear_repeat_pot2)(const RepeatPotChain& a, const Rgba8* texels_b, const TexPlanes& p, const double* l1, const double* l2,
+                                       const double* inv_p, int n, Rgba8* out_a, Rgba8* out_b);
   // eval_colours() and eval_st() of an affine triangle with the weights formed inline,
   // l_j = (E[j] + k·a[j])·inv_area2 as affine_weights() forms them: the same bits without
   // storing and reloading the weight arrays.

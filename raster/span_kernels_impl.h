@@ -314,7 +314,7 @@ struct TrilinearScratch {
   double rho2[N];
   std::int64_t lambda64[N];
   std::int32_t lambda[N], d1[N], d2[N];
-  std::uint32_t f[N], out[N];
+  std::uint32_t f[N];
 };
 
 
@@ -365,8 +365,40 @@ inline std::uint32_t rne24(std::uint32_t n) { return (n + 8388607u + ((n >> 24) 
 
 }  // namespace
 
-inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes& p, const double* __restrict l1, const double* __restrict l2,
-                                        const double* __restrict inv_p, int n, Rgba8* __restrict out) {
+// Step (3) of the trilinear kernel for one chain's texels: the levels d1, d2 and fraction f per
+// fragment (m) to filtered texels.
+inline void filter_levels(const ChainTables& ct, const TrilinearScratch& m, bool two_levels, int nv, int n, const Rgba8* texels, Rgba8* out) {
+  const std::uint32_t* __restrict tex = reinterpret_cast<const std::uint32_t*>(texels);
+  // Results through a frame-local buffer: stored straight to `out` the compiler could not rule
+  // out that they feed later texel loads.
+  std::uint32_t result[kMaxKernelSpan];
+  if (!two_levels) {
+    // One level per fragment: rne(A / 2^16), as texture.cpp single_level().
+    for (int i = 0; i < nv; ++i) {
+      const Sums A = level_sums(ct, tex, m.d1[i], m.s[i], m.t[i]);
+      result[i] = rne16(A.r) | rne16(A.g) << 8 | rne16(A.b) << 16 | rne16(A.a) << 24;
+    }
+  } else {
+    // The texels are read-only and never the buffer this loop writes; GCC cannot prove it
+    // for the second gather and would keep the loop scalar.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC ivdep
+#endif
+    for (int i = 0; i < nv; ++i) {
+      const std::uint32_t f = m.f[i], f1 = 256u - f;
+      const Sums A = level_sums(ct, tex, m.d1[i], m.s[i], m.t[i]);
+      const Sums B = level_sums(ct, tex, m.d2[i], m.s[i], m.t[i]);
+      result[i] = rne24(f1 * A.r + f * B.r) | rne24(f1 * A.g + f * B.g) << 8 | rne24(f1 * A.b + f * B.b) << 16 | rne24(f1 * A.a + f * B.a) << 24;
+    }
+  }
+  std::memcpy(out, result, static_cast<std::size_t>(n) * 4);
+}
+
+// The trilinear kernel for one chain, or for two of the same layout (texels_b: the second
+// chain's packed texels, out_b its results; nullptr for one): λ, levels and weights are then
+// computed once and only the texel reads repeat.
+inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, const TexPlanes& p, const double* __restrict l1, const double* __restrict l2,
+                      const double* __restrict inv_p, int n, Rgba8* __restrict out, Rgba8* __restrict out_b) {
   TrilinearScratch m;
   // Every loop but the range check and the output runs over whole vectors of 16 lanes: spans of
   // small triangles are short, and scalar tails dominated. The lanes past n read the callers'
@@ -433,7 +465,10 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
       if (lambda_of_rho2(rmax, c.bias_fx, c.min_fx, c.max_fx) <= 0) {
         const std::size_t b = static_cast<std::size_t>(c.base);
         const RepeatPotLevel lvl{c.texels + c.offset[b], c.w_log2[b], c.h_log2[b]};
-        return sample_linear_repeat_pot(lvl, m.s, m.t, n, out);  // in range: checked at the base level above
+        // In range: checked at the base level above.
+        if (!texels_b) return sample_linear_repeat_pot(lvl, m.s, m.t, n, out);
+        const RepeatPotLevel lvl_b{texels_b + c.offset[b], c.w_log2[b], c.h_log2[b]};
+        return sample_linear_repeat_pot2(lvl, lvl_b, m.s, m.t, n, out, out_b);
       }
     }
     for (int i = 0; i < nv; ++i) m.lambda64[i] = lambda_of_rho2(m.rho2[i], c.bias_fx, c.min_fx, c.max_fx);
@@ -444,8 +479,6 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
   // f = frac(λ) in 1/256 — f = 0 reads d1 twice, which rounds as one level does (256·A / 2^24
   // = A / 2^16). One rounding of (256 - f)·A + f·B, each sum < 2^24.
   {
-    const std::uint32_t* __restrict tex = reinterpret_cast<const std::uint32_t*>(c.texels);
-    std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
     const std::int32_t base = c.base, q = c.q, span = c.q - c.base;
     ChainTables ct;
     for (int d = 0; d < Texture::kMaxPackedLevels; ++d) {
@@ -464,30 +497,20 @@ inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes
       m.f[i] = (minify && !top) ? static_cast<std::uint32_t>(lambda & 255) : 0u;
       m.d2[i] = m.d1[i] + (m.f[i] != 0 ? 1 : 0);
     }
-    if (any_f == 0) {
-      // One level per fragment: rne(A / 2^16), as texture.cpp single_level().
-      for (int i = 0; i < nv; ++i) {
-        const Sums A = level_sums(ct, tex, m.d1[i], m.s[i], m.t[i]);
-        m.out[i] = rne16(A.r) | rne16(A.g) << 8 | rne16(A.b) << 16 | rne16(A.a) << 24;
-      }
-    } else {
-      // The texels are read-only and never the scratch this loop writes; GCC cannot prove it
-      // for the second gather and would keep the loop scalar.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC ivdep
-#endif
-      for (int i = 0; i < nv; ++i) {
-        const std::uint32_t f = m.f[i], f1 = 256u - f;
-        const Sums A = level_sums(ct, tex, m.d1[i], m.s[i], m.t[i]);
-        const Sums B = level_sums(ct, tex, m.d2[i], m.s[i], m.t[i]);
-        m.out[i] = rne24(f1 * A.r + f * B.r) | rne24(f1 * A.g + f * B.g) << 8 | rne24(f1 * A.b + f * B.b) << 16 | rne24(f1 * A.a + f * B.a) << 24;
-      }
-    }
-    // Results through the frame-local buffer: stored straight to `out` the compiler could not
-    // rule out that they feed later texel loads.
-    std::memcpy(dst, m.out, static_cast<std::size_t>(n) * 4);
+    filter_levels(ct, m, any_f != 0, nv, n, c.texels, out);
+    if (texels_b) filter_levels(ct, m, any_f != 0, nv, n, texels_b, out_b);
   }
   return true;
+}
+
+inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes& p, const double* l1, const double* l2, const double* inv_p, int n,
+                                        Rgba8* out) {
+  return trilinear(c, nullptr, p, l1, l2, inv_p, n, out, nullptr);
+}
+
+inline bool sample_trilinear_repeat_pot2(const RepeatPotChain& a, const Rgba8* texels_b, const TexPlanes& p, const double* l1, const double* l2,
+                                         const double* inv_p, int n, Rgba8* out_a, Rgba8* out_b) {
+  return trilinear(a, texels_b, p, l1, l2, inv_p, n, out_a, out_b);
 }
 
 inline void eval_colours_affine(const ColourPlanes& p, const double* E, const double* a, double inv_area2, int n, Rgba8* __restrict out) {
@@ -613,6 +636,7 @@ const SpanKernels kKernels{.sample_linear_repeat_pot = sample_linear_repeat_pot,
                            .affine_weights = affine_weights,
                            .perspective_weights = perspective_weights,
                            .sample_trilinear_repeat_pot = sample_trilinear_repeat_pot,
+                           .sample_trilinear_repeat_pot2 = sample_trilinear_repeat_pot2,
                            .eval_colours_affine = eval_colours_affine,
                            .eval_st_affine = eval_st_affine,
                            .eval_colours_st_affine = eval_colours_st_affine,

@@ -497,6 +497,11 @@ bool repeat_pot_chain(const Texture& tex, const SamplerState& s, RepeatPotChain&
   return true;
 }
 
+bool same_layout(const RepeatPotChain& a, const RepeatPotChain& b) {
+  return a.offset == b.offset && a.w_log2 == b.w_log2 && a.h_log2 == b.h_log2 && a.base == b.base && a.q == b.q && a.base_w == b.base_w &&
+         a.base_h == b.base_h && a.bias_fx == b.bias_fx && a.min_fx == b.min_fx && a.max_fx == b.max_fx;
+}
+
 void sample_span(const Texture& tex, const SamplerState& s, const TexCoord* tc, std::size_t n, Rgba8* out) {
   const Setup st = prepare(tex, s);
   for (std::size_t i = 0; i < n; ++i) out[i] = sample_one(st, tc[i]);

@@ -123,6 +123,9 @@ struct RepeatPotChain {
 };
 // Whether `tex` with `s` is such a pair; fills `out` when it is. `tex` must be complete for `s`.
 bool repeat_pot_chain(const Texture& tex, const SamplerState& s, RepeatPotChain& out);
+// Whether two chains differ in their texels only (level layout, sizes, base and top level, LOD
+// parameters): then one λ, level choice and weights serve both.
+bool same_layout(const RepeatPotChain& a, const RepeatPotChain& b);
 
 // Per fragment texture coordinate input: (s, t, r) already divided by q; for a cube map the
 // direction (s, t, r) = (rx, ry, rz). Derivatives are with respect to window x and y, used for λ

@@ -3,7 +3,7 @@
 // and the reference path. Requirement: identical bytes, no tolerance.
 //   1. The texel-fetch kernels (single and pair) against sample() on seeded random power-of-two
 //      levels and coordinates (texel centres and edges, negative, large, near the kernels' range
-//      limit); the trilinear kernel against project_texcoord() + sample().
+//      limit); the trilinear kernel (single and pair) against project_texcoord() + sample().
 //   2. draw() with DrawOptions::isa forced against draw_reference() on seeded random corpora
 //      (raster/random_case.h) whose samplers are turned into the kernels' cases (REPEAT,
 //      MIN = MAG), and on the canonical benchmark states (bench/canonical.h) at 240x135.
@@ -14,6 +14,8 @@
 #include <limits>
 #include <cstring>
 #include <random>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "bench/canonical.h"
 #include "raster/random_case.h"
@@ -174,22 +176,27 @@ TEST(RasterIsa, TrilinearKernelEqualsSample) {
   std::size_t samples = 0, fallbacks = 0, two_level = 0;
   for (int k = 0; k < 150; ++k) {
     const int wl = std::uniform_int_distribution<int>(0, 8)(rng), hl = std::uniform_int_distribution<int>(0, 8)(rng);
-    std::vector<TexImage> levels;
     const bool generate = k % 3 != 0;
-    for (int d = 0; d <= std::max(wl, hl); ++d) {
-      TexImage img;
-      img.width = 1 << std::max(0, wl - d);
-      img.height = 1 << std::max(0, hl - d);
-      img.texels.resize(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
-      for (auto& t : img.texels) {
-        const std::uint64_t v = rng();
-        t = {static_cast<std::uint8_t>(v), static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 24)};
+    // Two textures of one layout and different texels: the pair kernel reads both.
+    auto make = [&] {
+      std::vector<TexImage> levels;
+      for (int d = 0; d <= std::max(wl, hl); ++d) {
+        TexImage img;
+        img.width = 1 << std::max(0, wl - d);
+        img.height = 1 << std::max(0, hl - d);
+        img.texels.resize(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
+        for (auto& t : img.texels) {
+          const std::uint64_t v = rng();
+          t = {static_cast<std::uint8_t>(v), static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v >> 16), static_cast<std::uint8_t>(v >> 24)};
+        }
+        levels.push_back(std::move(img));
+        if (generate) break;
       }
-      levels.push_back(std::move(img));
-      if (generate) break;
-    }
-    Texture tex = Texture::make_2d(BaseFormat::Rgba, levels);
-    if (generate) tex.generate_mipmaps();
+      Texture t = Texture::make_2d(BaseFormat::Rgba, levels);
+      if (generate) t.generate_mipmaps();
+      return t;
+    };
+    const Texture tex = make(), tex_b = make();
     SamplerState smp;
     smp.min_filter = Filter::LinearMipmapLinear;
     smp.mag_filter = Filter::Linear;
@@ -201,8 +208,10 @@ TEST(RasterIsa, TrilinearKernelEqualsSample) {
       smp.max_level = std::uniform_int_distribution<int>(smp.base_level, 12)(rng);
     }
     if (!tex.complete(smp)) continue;
-    RepeatPotChain chain;
+    RepeatPotChain chain, chain_b;
     ASSERT_TRUE(repeat_pot_chain(tex, smp, chain)) << "chain " << (1 << wl) << "x" << (1 << hl);
+    ASSERT_TRUE(repeat_pot_chain(tex_b, smp, chain_b));
+    ASSERT_TRUE(same_layout(chain, chain_b));
     for (int chunk = 0; chunk < 30; ++chunk) {
       const int n = std::uniform_int_distribution<int>(1, 64)(rng);
       const double scale = std::ldexp(1.0, std::uniform_int_distribution<int>(-14, 4)(rng));
@@ -226,21 +235,30 @@ TEST(RasterIsa, TrilinearKernelEqualsSample) {
       TexGradient g;
       g.gx = {tp.gx[0], tp.gx[1], 0.0, tp.gx[2]};
       g.gy = {tp.gy[0], tp.gy[1], 0.0, tp.gy[2]};
-      Rgba8 expect[64];
+      Rgba8 expect[64], expect_b[64];
       for (int i = 0; i < n; ++i) {
         const Weights w{l1[i], l2[i], ip[i]};
         const double iq = tp.q_constant ? 1.0 / planes[3].a0 : 1.0 / eval(planes[3], w);
-        expect[i] = sample(tex, smp, project_texcoord(eval(planes[0], w), eval(planes[1], w), eval(planes[2], w), iq, ip[i], g, true));
+        const TexCoord tc = project_texcoord(eval(planes[0], w), eval(planes[1], w), eval(planes[2], w), iq, ip[i], g, true);
+        expect[i] = sample(tex, smp, tc);
+        expect_b[i] = sample(tex_b, smp, tc);
       }
       for (Isa isa : supported_isas()) {
-        Rgba8 got[64];
-        if (!span_kernels(isa)->sample_trilinear_repeat_pot(chain, tp, l1, l2, ip, n, got)) {
+        const SpanKernels& kern = *span_kernels(isa);
+        Rgba8 got[64], got_a[64], got_b[64];
+        const bool one = kern.sample_trilinear_repeat_pot(chain, tp, l1, l2, ip, n, got);
+        const bool two = kern.sample_trilinear_repeat_pot2(chain, chain_b.texels, tp, l1, l2, ip, n, got_a, got_b);
+        ASSERT_EQ(one, two) << name(isa);
+        if (!one) {
           ++fallbacks;
           continue;
         }
         samples += static_cast<std::size_t>(n);
-        for (int i = 0; i < n; ++i)
+        for (int i = 0; i < n; ++i) {
           ASSERT_EQ(got[i], expect[i]) << name(isa) << " " << (1 << wl) << "x" << (1 << hl) << " fragment " << i << " of chunk " << chunk;
+          ASSERT_EQ(got_a[i], expect[i]) << name(isa) << " pair, first, fragment " << i << " of chunk " << chunk;
+          ASSERT_EQ(got_b[i], expect_b[i]) << name(isa) << " pair, second, fragment " << i << " of chunk " << chunk;
+        }
       }
       if (std::abs(tp.gx[0]) * (1 << wl) > 1.5) ++two_level;
     }
@@ -285,6 +303,83 @@ TEST(RasterIsa, RandomCorporaEqualReferenceOnEveryIsa) {
   }
   std::printf("%d cases, %d units on REPEAT with MIN = MAG\n", cases, fast_units);
   EXPECT_GT(fast_units, 1000);
+}
+
+// Bump-mapping draws as the default scene makes them: perspective meshes of small triangles
+// (short spans: chunks gathered across rows), depth test, two LINEAR_MIPMAP_LINEAR units on
+// REPEAT — DOT3_RGB with the primary colour, then MODULATE — whose textures have the same size
+// and the same coordinates in most cases (the trilinear pair kernel) and differ otherwise;
+// RGB and RGBA textures, LOD bias, a second pass at equal depth.
+TEST(RasterIsa, MipmappedMeshesEqualReferenceOnEveryIsa) {
+  int cases = 0, paired = 0;
+  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+    gen::Rng r(seed * 7919);
+    const int w = r.range(24, 96), h = r.range(24, 96);
+    std::vector<std::unique_ptr<Texture>> textures;
+    auto texture = [&](int wl, int hl) {
+      TexImage img;
+      img.width = 1 << wl;
+      img.height = 1 << hl;
+      img.texels.resize(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
+      for (auto& t : img.texels) t = gen::random_rgba(r);
+      textures.push_back(std::make_unique<Texture>(Texture::make_2d(r.chance(50) ? BaseFormat::Rgb : BaseFormat::Rgba, {img})));
+      textures.back()->generate_mipmaps();
+      return textures.back().get();
+    };
+    const int wl = r.range(1, 7), hl = r.range(1, 7);
+    const bool same_size = r.chance(75), same_coords = r.chance(80);
+    DrawState s;
+    s.modelview = glm::translate(glm::mat4(1.0f), glm::vec3(r.f(-0.3, 0.3), r.f(-0.3, 0.3), r.f(-3.5, -1.6)));
+    s.modelview = glm::rotate(s.modelview, r.f(-1.2, 1.2), glm::normalize(glm::vec3(r.f(-1, 1), r.f(-1, 1), 0.3f)));
+    s.projection = glm::perspective(r.f(0.6, 1.2), static_cast<float>(w) / static_cast<float>(h), 0.1f, 20.0f);
+    s.depth.test = true;
+    s.depth.func = CompareFunc::Lequal;
+    s.textures[0] = texture(wl, hl);
+    s.textures[1] = same_size ? texture(wl, hl) : texture(r.range(1, 7), r.range(1, 7));
+    for (int u = 0; u < 2; ++u) {
+      SamplerState& smp = s.samplers[u];
+      smp.min_filter = Filter::LinearMipmapLinear;
+      smp.mag_filter = Filter::Linear;
+      smp.wrap_s = smp.wrap_t = Wrap::Repeat;
+      if (r.chance(20)) smp.lod_bias = r.f(-1.5, 1.5);
+      s.fragment.units[u].enabled = true;
+    }
+    if (r.chance(50)) s.samplers[1] = s.samplers[0];
+    TexEnv& dot3 = s.fragment.units[0].env;
+    dot3.mode = TexEnvMode::Combine;
+    dot3.combine_rgb = CombineFunc::Dot3Rgb;
+    dot3.source_rgb = {Source::Texture, Source::PrimaryColor, Source::Constant};
+    gen::Pass p;
+    p.state = s;
+    gen::random_mesh(r, p, r.range(3, 14), 0.6, r.f(-0.4, 0.4));
+    const double scale = r.uniform(0.5, 12.0);
+    for (std::size_t i = 0; i < p.vertices.positions.size(); ++i) {
+      const glm::vec4 pos = p.vertices.positions[i];
+      // Texture coordinates that follow the surface (smooth minification across the mesh).
+      const glm::vec4 tc{static_cast<float>((pos.x + 1.0) * scale), static_cast<float>((pos.y + 1.0) * scale * 0.7), 0.0f, 1.0f};
+      p.vertices.texcoords[0].push_back(tc);
+      p.vertices.texcoords[1].push_back(same_coords ? tc : glm::vec4{tc.y, tc.x * 1.5f, 0.0f, 1.0f});
+      p.vertices.colors.push_back(gen::random_colour(r));
+    }
+    paired += same_size && same_coords && s.samplers[0] == s.samplers[1];
+    Framebuffer ref(w, h);
+    ref.clear_color({5, 10, 15, 255});
+    ref.clear_depth(1.0);
+    for (int k = 0; k < 2; ++k) draw_reference(ref, p.vertices, p.indices, p.state);
+    for (Isa isa : supported_isas()) {
+      Framebuffer fast(w, h);
+      fast.clear_color({5, 10, 15, 255});
+      fast.clear_depth(1.0);
+      DrawOptions o;
+      o.threads = 1;
+      o.isa = isa;
+      for (int k = 0; k < 2; ++k) draw(fast, p.vertices, p.indices, p.state, o);
+      ASSERT_TRUE(same(fast, ref)) << "seed " << seed << " isa " << name(isa);
+    }
+    ++cases;
+  }
+  std::printf("%d mipmapped mesh cases, %d with equal units on equal coordinates\n", cases, paired);
+  EXPECT_GT(paired, 30);
 }
 
 TEST(RasterIsa, CanonicalStatesEqualReferenceOnEveryIsa) {
