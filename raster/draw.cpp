@@ -7,6 +7,7 @@
 #include "raster/draw.h"
 
 #include <algorithm>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,6 +30,18 @@ constexpr std::size_t kTrianglesPerChunk = 256;
 // 134 ms with two threads on a loaded two-core machine). Output bytes are the same either way.
 constexpr std::int64_t kParallelPixels = 128 * 128;
 
+// The vertex stage's and setup's storage, kept per thread across draws: the vectors keep their
+// capacity, so a frame of many draws allocates (and page-faults in fresh pages) once rather than
+// in every draw — measured at 6 % of the default scene's frame. Everything in them is rewritten
+// before it is read, so they carry no state from one draw to the next.
+struct DrawStorage {
+  std::vector<SetupChunk> setups;  // one per chunk of triangles; only the first `chunks` in use
+};
+DrawStorage& draw_storage() {
+  thread_local DrawStorage s;
+  return s;
+}
+
 }  // namespace
 
 void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
@@ -45,13 +58,20 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
   const int chunks = static_cast<int>((plan.triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
   const int y_first = plan.scissor.y0;
   const int bands = (plan.scissor.y1 - y_first + kBandRows - 1) / kBandRows;
-  std::vector<SetupChunk> setups(static_cast<std::size_t>(chunks));
+  std::vector<SetupChunk>& storage = draw_storage().setups;
+  if (storage.size() < static_cast<std::size_t>(chunks)) storage.resize(static_cast<std::size_t>(chunks));
+  const std::span<SetupChunk> setups(storage.data(), static_cast<std::size_t>(chunks));
   parallel_for(chunks, options.threads, [&](int c) {
     const std::size_t first = static_cast<std::size_t>(c) * kTrianglesPerChunk;
     const std::size_t last = std::min(plan.triangles, first + kTrianglesPerChunk);
-    GeometryChunk geo;
+    thread_local GeometryChunk geo;  // per worker thread, reused like the setups
+    geo.tris.clear();
+    geo.attrs.clear();
     process_triangles(plan.geometry, v, indices, first, last, geo);
     SetupChunk& out = setups[static_cast<std::size_t>(c)];
+    out.tris.clear();
+    out.planes.clear();
+    out.gradients.clear();
     out.tris.reserve(geo.tris.size());
     for (const ScreenTriangle& t : geo.tris)
       setup_triangle(t, geo.attrs.data() + t.attr, plan.geometry.layout, plan.scissor, out);
