@@ -87,30 +87,66 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
   const int tx = tracing ? (*options.trace_pixel)[0] : -1, ty = tracing ? (*options.trace_pixel)[1] : -1;
   parallel_for(bands, band_threads, [&](int b) {
     const int y0 = y_first + b * kBandRows, y1 = std::min(plan.scissor.y1, y0 + kBandRows);
-    Span spans[kBandRows];
     SpanScratch scratch;
+    // One triangle of look-ahead: the next triangle's spans are traversed and their pixels
+    // prefetched before the current one is shaded, so the framebuffer rows a pass touches
+    // first (a 1080p frame's colour and depth do not fit in L2) arrive while other work runs.
+    // Shading stays in submission order.
+    struct Pending {
+      const SetupChunk* chunk = nullptr;
+      const TriangleSetup* t = nullptr;
+      int n = 0;
+      Span spans[kBandRows];
+    } pending[2];
+    int ahead = 0;  // pending[ahead ^ 1] waits to be shaded when `waiting`
+    bool waiting = false;
+    const bool depth = plan.shade.depth_test;
+    auto shade = [&](const Pending& p) {
+      const TriangleSetup& t = *p.t;
+      const SetupChunk& chunk = *p.chunk;
+      const int n = p.n;
+      const Span* spans = p.spans;
+      if (!tracing || ty < y0 || ty >= y1) {
+        shade_spans(plan.shade, t, chunk, spans, n, fb, scratch);
+        return;
+      }
+      for (int i = 0; i < n; ++i) {
+        const Span& s = spans[i];
+        if (s.y == ty && s.x0 <= tx && tx < s.x1) {
+          // The traced pixel is shaded on its own, by the same formulas and pipeline.
+          if (s.x0 < tx) shade_span(plan.shade, t, chunk, {s.y, s.x0, tx}, fb, scratch);
+          shade_traced(plan.shade, t, chunk, tx, ty, fb, *options.trace);
+          if (tx + 1 < s.x1) shade_span(plan.shade, t, chunk, {s.y, tx + 1, s.x1}, fb, scratch);
+        } else {
+          shade_span(plan.shade, t, chunk, s, fb, scratch);
+        }
+      }
+    };
     for (const SetupChunk& chunk : setups) {
       const auto [first, last] = chunk.bin(b);
       for (std::uint32_t k = first; k < last; ++k) {
-        const TriangleSetup& t = chunk.tris[chunk.band_tris[k]];
-        const int n = traverse(t, y0, y1, spans);
-        if (!tracing || ty < y0 || ty >= y1) {
-          shade_spans(plan.shade, t, chunk, spans, n, fb, scratch);
-          continue;
-        }
-        for (int i = 0; i < n; ++i) {
-          const Span& s = spans[i];
-          if (tracing && s.y == ty && s.x0 <= tx && tx < s.x1) {
-            // The traced pixel is shaded on its own, by the same formulas and pipeline.
-            if (s.x0 < tx) shade_span(plan.shade, t, chunk, {s.y, s.x0, tx}, fb, scratch);
-            shade_traced(plan.shade, t, chunk, tx, ty, fb, *options.trace);
-            if (tx + 1 < s.x1) shade_span(plan.shade, t, chunk, {s.y, tx + 1, s.x1}, fb, scratch);
-          } else {
-            shade_span(plan.shade, t, chunk, s, fb, scratch);
+        Pending& p = pending[ahead];
+        p.chunk = &chunk;
+        p.t = &chunk.tris[chunk.band_tris[k]];
+        p.n = traverse(*p.t, y0, y1, p.spans);
+        for (int i = 0; i < p.n; ++i) {
+          const Span& sp = p.spans[i];
+          const Rgba8* c = fb.color_row(sp.y);
+          const std::uint32_t* z = fb.depth_row(sp.y);
+          // One prefetch per 64-byte line (16 pixels) and the last pixel's.
+          for (int x = sp.x0; x < sp.x1; x += 16) {
+            __builtin_prefetch(c + x, 1);
+            if (depth) __builtin_prefetch(z + x, 1);
           }
+          __builtin_prefetch(c + sp.x1 - 1, 1);
+          if (depth) __builtin_prefetch(z + sp.x1 - 1, 1);
         }
+        if (waiting) shade(pending[ahead ^ 1]);
+        waiting = true;
+        ahead ^= 1;
       }
     }
+    if (waiting) shade(pending[ahead ^ 1]);
   });
 }
 
