@@ -6,7 +6,6 @@
 #include "raster/fragment.h"
 
 #include <algorithm>
-#include <array>
 #include <cstring>
 
 namespace ffr {
@@ -38,21 +37,6 @@ void project_chunk(const Plane* p, const TexGradient& g, bool d, SpanScratch& m,
   }
 }
 
-// 0, 1, 2, ... as doubles: the step counts of a row piece.
-constexpr std::array<double, kSpanChunk> make_steps() {
-  std::array<double, kSpanChunk> k{};
-  for (int i = 0; i < kSpanChunk; ++i) k[static_cast<std::size_t>(i)] = i;
-  return k;
-}
-alignas(64) constexpr std::array<double, kSpanChunk> kSteps = make_steps();
-
-// d[i] = z[i] where passed[i] (0 or 1), else unchanged: arithmetic, not a branch or a select
-// on bytes, so the loop vectorises on the baseline instruction set. Every d[i] is rewritten (the
-// band owns its rows).
-void write_passed(const std::uint8_t* __restrict passed, const std::uint32_t* __restrict z, int n, std::uint32_t* __restrict d) {
-  for (int i = 0; i < n; ++i) d[i] ^= (d[i] ^ z[i]) & (0u - static_cast<std::uint32_t>(passed[i]));
-}
-
 // One chunk of n fragments of triangle t: the pixels of `count` row pieces, in order. A single
 // piece is read and written in place in the framebuffer, with edge values E + k·a along the row;
 // several pieces (short spans of a small triangle, shade_spans()) are gathered into m.dst and
@@ -74,29 +58,19 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
   const double a[3] = {static_cast<double>(t.edge[0].a), static_cast<double>(t.edge[1].a), static_cast<double>(t.edge[2].a)};
   const double* const e[3] = {m.e[0], m.e[1], m.e[2]};
   if (rows) {
+    double Ep[3 * kBandRows];
+    int len[kBandRows];
     int o = 0;
     for (int p = 0; p < count; ++p) {
       const RowPiece& r = pieces[p];
-      const double E0 = static_cast<double>(t.edge[0].at(r.x, r.y)), E1 = static_cast<double>(t.edge[1].at(r.x, r.y)),
-                   E2 = static_cast<double>(t.edge[2].at(r.x, r.y));
-      double* __restrict e0 = m.e[0] + o;
-      double* __restrict e1 = m.e[1] + o;
-      double* __restrict e2 = m.e[2] + o;
-      // k as a double from a table: no integer conversion in the loop. Whole blocks of 8, so
-      // the loop has no scalar tail: the values past the piece land where the next piece (or
-      // the padding below) is written next.
-      for (int k0 = 0; k0 < r.n; k0 += 8) {
-        for (int k = k0; k < k0 + 8; ++k) {
-          const double dk = kSteps[static_cast<std::size_t>(k)];
-          e0[k] = E0 + dk * a[0];
-          e1[k] = E1 + dk * a[1];
-          e2[k] = E2 + dk * a[2];
-        }
-      }
+      for (int j = 0; j < 3; ++j) Ep[3 * p + j] = static_cast<double>(t.edge[j].at(r.x, r.y));
+      len[p] = r.n;
       std::memcpy(m.dst + o, fb.color_row(r.y) + r.x, sizeof(Rgba8) * static_cast<std::size_t>(r.n));
       if (s.depth_test) std::memcpy(m.zs + o, fb.depth_row(r.y) + r.x, sizeof(std::uint32_t) * static_cast<std::size_t>(r.n));
       o += r.n;
     }
+    double* const ew[3] = {m.e[0], m.e[1], m.e[2]};
+    s.kernels->fill_edges(Ep, len, count, a, ew);
     // The padding the weight kernels compute (below): finite values, read by no result.
     for (int j = 0; j < 3; ++j) std::fill(m.e[j] + n, m.e[j] + std::min(kSpanChunk, (n + 15) & ~15), 1.0);
   }
@@ -275,11 +249,11 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     scatter(false);
     if (s.depth_write) {
       // A select over the whole chunk (it vectorises), then the rows.
-      write_passed(m.passed, m.z, n, m.zs);
+      s.kernels->write_passed(m.passed, m.z, n, m.zs);
       scatter(true);
     }
   } else if (s.depth_write) {
-    write_passed(m.passed, m.z, n, drow);
+    s.kernels->write_passed(m.passed, m.z, n, drow);
   }
 }
 

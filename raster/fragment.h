@@ -74,7 +74,7 @@ struct SpanScratch {
   float s[kSpanChunk], t[kSpanChunk];  // s/q, t/q for the span kernels
   // A chunk gathered from several rows (shade_spans()): edge values per fragment, and the
   // pixels' colours and stored depths, copied in and back.
-  double e[3][kSpanChunk + 8];  // + 8: fragment.cpp fills whole blocks of 8
+  double e[3][kSpanChunk + 8];  // + 8: SpanKernels::fill_edges() writes whole blocks of 8
   Rgba8 dst[kSpanChunk];
   std::uint32_t zs[kSpanChunk];
 };

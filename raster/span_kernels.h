@@ -91,6 +91,13 @@ struct SpanKernels {
   void (*perspective_weights_given)(const double* const* e, const double* iw, int n, double* l1, double* l2, double* inv_p);
   bool (*depth_test_given)(const double* dp, const double* const* e, int n, CompareFunc f, const std::uint32_t* stored, std::uint32_t* z,
                            std::uint8_t* live);
+  // The edge values of a chunk gathered from `count` row pieces: piece p has len[p] fragments
+  // and edge values E[3p + j] at its first; fragment k of it gets E[3p + j] + k·a[j] (exact, as
+  // above) in e[j], the pieces one after another. Whole blocks of 8 per piece: up to 7 values
+  // past the chunk's end are written (e[j] holds kMaxKernelSpan + 8).
+  void (*fill_edges)(const double* E, const int* len, int count, const double* a, double* const* e);
+  // d[k] = z[k] where passed[k] (0 or 1), else unchanged, for k < n: the depth write.
+  void (*write_passed)(const std::uint8_t* passed, const std::uint32_t* z, int n, std::uint32_t* d);
   // interpolate.h's eval() + to_unorm8_interpolated() for the four colour channels.
   void (*eval_colours)(const ColourPlanes& p, const double* l1, const double* l2, int n, Rgba8* out);
   // interpolate.h's eval() + project_texcoord()'s s/q, t/q for a constant q = 1/iq.

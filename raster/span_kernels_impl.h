@@ -628,6 +628,40 @@ inline bool depth_test_given(const double* dp, const double* const* e, int n, Co
   return depth_dispatch(dp, GivenEdges{e[0], e[1], e[2]}, n, f, stored, z, live);
 }
 
+namespace {
+
+// 0, 1, 2, ... as doubles: the step counts of a row piece (no integer conversion in the loop).
+constexpr std::array<double, kMaxKernelSpan> make_steps() {
+  std::array<double, kMaxKernelSpan> k{};
+  for (int i = 0; i < kMaxKernelSpan; ++i) k[static_cast<std::size_t>(i)] = i;
+  return k;
+}
+alignas(64) constexpr std::array<double, kMaxKernelSpan> kSteps = make_steps();
+
+}  // namespace
+
+// out[k] = E + k·a for k < n (a multiple of 8).
+inline void fill_row(double E, double a, int n, double* __restrict out) {
+  // Blocks of a fixed 8: straight-line vector code, no prologue or epilogue per row.
+  for (int k0 = 0; k0 < n; k0 += 8)
+    for (int k = k0; k < k0 + 8; ++k) out[k] = E + kSteps[static_cast<std::size_t>(k)] * a;
+}
+
+inline void fill_edges(const double* E, const int* len, int count, const double* a, double* const* e) {
+  int o = 0;
+  for (int p = 0; p < count; ++p) {
+    // Whole blocks of 8, so the loop has no scalar tail: the values past the piece land where
+    // the next piece (or the caller's padding) is written next.
+    const int n8 = (len[p] + 7) & ~7;
+    for (int j = 0; j < 3; ++j) fill_row(E[3 * p + j], a[j], n8, e[j] + o);
+    o += len[p];
+  }
+}
+
+inline void write_passed(const std::uint8_t* __restrict passed, const std::uint32_t* __restrict z, int n, std::uint32_t* __restrict d) {
+  for (int i = 0; i < n; ++i) d[i] ^= (d[i] ^ z[i]) & (0u - static_cast<std::uint32_t>(passed[i]));
+}
+
 extern const SpanKernels kKernels;
 const SpanKernels kKernels{.sample_linear_repeat_pot = sample_linear_repeat_pot,
                            .sample_nearest_repeat_pot = sample_nearest_repeat_pot,
@@ -644,6 +678,8 @@ const SpanKernels kKernels{.sample_linear_repeat_pot = sample_linear_repeat_pot,
                            .affine_weights_given = affine_weights_given,
                            .perspective_weights_given = perspective_weights_given,
                            .depth_test_given = depth_test_given,
+                           .fill_edges = fill_edges,
+                           .write_passed = write_passed,
                            .eval_colours = eval_colours,
                            .eval_st = eval_st};
 
