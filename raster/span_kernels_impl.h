@@ -460,9 +460,14 @@ inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, const TexP
     // order), so the chunk's largest λ is λ of its largest ρ², and λ <= 0 there means every
     // fragment magnifies (c = 0).
     {
-      double rmax = 0.0;
-      for (int i = 0; i < n; ++i) rmax = m.rho2[i] > rmax ? m.rho2[i] : rmax;
-      if (lambda_of_rho2(rmax, c.bias_fx, c.min_fx, c.max_fx) <= 0) {
+      // ρ² >= +0 (a sum of squares) is never NaN, so its bits order as unsigned integers: an
+      // integer maximum, which vectorises (a floating-point one stays a serial chain).
+      std::uint64_t rmax = 0;
+      for (int i = 0; i < n; ++i) {
+        const std::uint64_t b = std::bit_cast<std::uint64_t>(m.rho2[i]);
+        rmax = b > rmax ? b : rmax;
+      }
+      if (lambda_of_rho2(std::bit_cast<double>(rmax), c.bias_fx, c.min_fx, c.max_fx) <= 0) {
         const std::size_t b = static_cast<std::size_t>(c.base);
         const RepeatPotLevel lvl{c.texels + c.offset[b], c.w_log2[b], c.h_log2[b]};
         // In range: checked at the base level above.
