@@ -124,10 +124,14 @@ void BM_Frame(benchmark::State& st) {
   Framebuffer fb(bench::kWidth, bench::kHeight);
   DrawOptions o;
   o.threads = thread_count();
-  for (auto _ : st) {
+  auto frame = [&] {
     fb.clear_color(f.scene.clear_color);
     fb.clear_depth(f.scene.clear_depth);
     for (const Pass& p : f.passes) draw(fb, p.geometry->arrays, p.geometry->indices, p.state, o);
+  };
+  frame();  // warm-up: the textures' packed levels are built on their first draw
+  for (auto _ : st) {
+    frame();
     benchmark::DoNotOptimize(fb.color().data());
     benchmark::ClobberMemory();
   }
