@@ -7,6 +7,7 @@
 #include <string>
 
 #include "raster/fixed.h"
+#include "raster/parallel.h"
 
 namespace ffr {
 
@@ -19,12 +20,34 @@ Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height)
   depth_.assign(n, depth_from_unit(1.0));
 }
 
-void Framebuffer::clear_color(Rgba8 c) { std::fill(color_.begin(), color_.end(), c); }
+namespace {
+
+// Buffers of at least this many pixels are cleared in blocks of rows on OpenMP's default number
+// of threads (OMP_NUM_THREADS); a 1080p clear is 8 MB per buffer, memory-bound on one core.
+constexpr std::size_t kParallelClear = std::size_t{1} << 18;
+
+template <class T>
+void fill_parallel(std::vector<T>& v, T value) {
+  if (v.size() < kParallelClear) {
+    std::fill(v.begin(), v.end(), value);
+    return;
+  }
+  constexpr std::size_t kBlock = std::size_t{1} << 16;
+  const int blocks = static_cast<int>((v.size() + kBlock - 1) / kBlock);
+  parallel_for(blocks, 0, [&](int b) {
+    const std::size_t first = static_cast<std::size_t>(b) * kBlock, last = std::min(v.size(), first + kBlock);
+    std::fill(v.begin() + static_cast<std::ptrdiff_t>(first), v.begin() + static_cast<std::ptrdiff_t>(last), value);
+  });
+}
+
+}  // namespace
+
+void Framebuffer::clear_color(Rgba8 c) { fill_parallel(color_, c); }
 
 void Framebuffer::clear_color(Rgba8 c, std::array<bool, 4> mask) {
   for (Rgba8& p : color_) p = {mask[0] ? c.r : p.r, mask[1] ? c.g : p.g, mask[2] ? c.b : p.b, mask[3] ? c.a : p.a};
 }
 
-void Framebuffer::clear_depth(double d) { std::fill(depth_.begin(), depth_.end(), depth_from_unit(d)); }
+void Framebuffer::clear_depth(double d) { fill_parallel(depth_, depth_from_unit(d)); }
 
 }  // namespace ffr
