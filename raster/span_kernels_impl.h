@@ -310,6 +310,7 @@ struct ChainTables {
 // Per-chunk scratch of the trilinear kernel.
 struct TrilinearScratch {
   static constexpr int N = kMaxKernelSpan;
+  double S[N], T[N], K[N];  // s/q, t/q and (1/P)·(1/q) per fragment
   float s[N], t[N], dsdx[N], dtdx[N], dsdy[N], dtdy[N];
   double rho2[N];
   std::int64_t lambda64[N];
@@ -405,33 +406,27 @@ inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, const TexP
   // padding (span_kernels.h) and are never written out.
   const int nv = (n + 15) & ~15;
   // (1) project_texcoord() with derivatives: s/q, t/q and d(s/q)/dx ... in double, to float.
+  // First S = s/q, T = t/q and k = (1/P)·(1/q) (kept in double), then — unless the chunk is
+  // proven to magnify throughout, below — the derivatives (gx_s − S·gx_q)·k etc.
+  const double gxs = p.gx[0], gxt = p.gx[1], gxq = p.gx[2], gys = p.gy[0], gyt = p.gy[1], gyq = p.gy[2];
   {
     const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
     const double qa = p.a0[2], q1 = p.d1[2], q2 = p.d2[2];
-    const double gxs = p.gx[0], gxt = p.gx[1], gxq = p.gx[2], gys = p.gy[0], gyt = p.gy[1], gyq = p.gy[2];
     if (p.q_constant) {
       const double iq = 1.0 / qa;
       for (int i = 0; i < nv; ++i) {
         const double S = ((sa + l1[i] * s1) + l2[i] * s2) * iq, T = ((ta + l1[i] * t1) + l2[i] * t2) * iq;
-        const double k = inv_p[i] * iq;
+        m.S[i] = S, m.T[i] = T, m.K[i] = inv_p[i] * iq;
         m.s[i] = clamp_tex(S);
         m.t[i] = clamp_tex(T);
-        m.dsdx[i] = clamp_tex((gxs - S * gxq) * k);
-        m.dtdx[i] = clamp_tex((gxt - T * gxq) * k);
-        m.dsdy[i] = clamp_tex((gys - S * gyq) * k);
-        m.dtdy[i] = clamp_tex((gyt - T * gyq) * k);
       }
     } else {
       for (int i = 0; i < nv; ++i) {
         const double iq = 1.0 / ((qa + l1[i] * q1) + l2[i] * q2);
         const double S = ((sa + l1[i] * s1) + l2[i] * s2) * iq, T = ((ta + l1[i] * t1) + l2[i] * t2) * iq;
-        const double k = inv_p[i] * iq;
+        m.S[i] = S, m.T[i] = T, m.K[i] = inv_p[i] * iq;
         m.s[i] = clamp_tex(S);
         m.t[i] = clamp_tex(T);
-        m.dsdx[i] = clamp_tex((gxs - S * gxq) * k);
-        m.dtdx[i] = clamp_tex((gxt - T * gxq) * k);
-        m.dsdy[i] = clamp_tex((gys - S * gyq) * k);
-        m.dtdy[i] = clamp_tex((gyt - T * gyq) * k);
       }
     }
   }
@@ -441,6 +436,45 @@ inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, const TexP
     int ok = 1;
     for (int i = 0; i < n; ++i) ok &= in_range(m.s[i] * ps) & in_range(m.t[i] * pt);
     if (!ok) return false;
+  }
+  // A chunk proven to magnify throughout needs no derivatives: the single-level kernel on s, t.
+  // Every fragment's derivative is at most (|g_s| + max|S|·|g_q|)·max|k| in magnitude, up to
+  // the roundings of its evaluation (three double operations and the narrowing to float, below
+  // 2^-23 relative; tex_value()'s clamp only shrinks it), so B = max over x, y of
+  // (D_s·w)² + (D_t·h)², scaled by 1 + 2^-16, is at least every fragment's ρ², and λ is
+  // non-decreasing in ρ²: λ(B) <= 0 means every λ <= 0 (c = 0). The maxima are taken over the
+  // bits of |x| (integer maxima vectorise; a NaN's bits exceed infinity's, so a NaN or infinite
+  // value gives a non-finite B, and the full path).
+  {
+    std::uint64_t smax = 0, tmax = 0, kmax = 0;
+    constexpr std::uint64_t kAbs = ~(std::uint64_t{1} << 63);
+    for (int i = 0; i < n; ++i) {
+      const std::uint64_t bs = std::bit_cast<std::uint64_t>(m.S[i]) & kAbs, bt = std::bit_cast<std::uint64_t>(m.T[i]) & kAbs,
+                          bk = std::bit_cast<std::uint64_t>(m.K[i]) & kAbs;
+      smax = bs > smax ? bs : smax;
+      tmax = bt > tmax ? bt : tmax;
+      kmax = bk > kmax ? bk : kmax;
+    }
+    const double S = std::bit_cast<double>(smax), T = std::bit_cast<double>(tmax), K = std::bit_cast<double>(kmax);
+    const double w = c.base_w, h = c.base_h;
+    const double dxs = (std::fabs(gxs) + S * std::fabs(gxq)) * K * w, dxt = (std::fabs(gxt) + T * std::fabs(gxq)) * K * h;
+    const double dys = (std::fabs(gys) + S * std::fabs(gyq)) * K * w, dyt = (std::fabs(gyt) + T * std::fabs(gyq)) * K * h;
+    const double bx = dxs * dxs + dxt * dxt, by = dys * dys + dyt * dyt;
+    const double bound = (bx < by ? by : bx) * (1.0 + 0x1p-16);
+    if (bound < 0x1p1000 && lambda_of_rho2(bound, c.bias_fx, c.min_fx, c.max_fx) <= 0) {
+      const std::size_t b = static_cast<std::size_t>(c.base);
+      const RepeatPotLevel lvl{c.texels + c.offset[b], c.w_log2[b], c.h_log2[b]};
+      if (!texels_b) return sample_linear_repeat_pot(lvl, m.s, m.t, n, out);
+      const RepeatPotLevel lvl_b{texels_b + c.offset[b], c.w_log2[b], c.h_log2[b]};
+      return sample_linear_repeat_pot2(lvl, lvl_b, m.s, m.t, n, out, out_b);
+    }
+  }
+  for (int i = 0; i < nv; ++i) {
+    const double S = m.S[i], T = m.T[i], k = m.K[i];
+    m.dsdx[i] = clamp_tex((gxs - S * gxq) * k);
+    m.dtdx[i] = clamp_tex((gxt - T * gxq) * k);
+    m.dsdy[i] = clamp_tex((gys - S * gyq) * k);
+    m.dtdy[i] = clamp_tex((gyt - T * gyq) * k);
   }
   // (2) λ_fx = round(128·log2 ρ²) + bias, clamped (texture.cpp rho2(), texture_fixed.h
   // lambda_fx_from_rho2()). ρ² of float derivatives times sizes >= 1 is 0 or a normal double
