@@ -267,17 +267,24 @@ inline void eval_colours(const ColourPlanes& p, const double* __restrict l1, con
   for (int i = 0; i < n; ++i) dst[i] = colour_word(p, l1[i], l2[i]);
 }
 
+// The s and t planes with a constant 1/q, by value: plane terms in locals, since read through
+// a StPlanes reference inside a loop they could alias the outputs. S(w1, w2) = eval(s)·iq as
+// interpolate.h eval() and project_texcoord() compute it.
+struct StTerms {
+  double sa, s1, s2, ta, t1, t2, iq;
+  StTerms(const StPlanes& p, double iq_) : sa(p.a0[0]), s1(p.d1[0]), s2(p.d2[0]), ta(p.a0[1]), t1(p.d1[1]), t2(p.d2[1]), iq(iq_) {}
+  double S(double w1, double w2) const { return ((sa + w1 * s1) + w2 * s2) * iq; }
+  double T(double w1, double w2) const { return ((ta + w1 * t1) + w2 * t2) * iq; }
+};
+
 // s/q and t/q for a 2D lookup without λ, q constant (interpolate.h project_texcoord() and
 // tex_value()): S = eval(s)·iq, NaN -> 0, clamped to ±2^24, narrowed to float.
 inline void eval_st(const StPlanes& p, double iq, const double* __restrict l1, const double* __restrict l2, int n, float* __restrict s,
                     float* __restrict t) {
-  // Plane terms in locals: read through `p` inside the loop they could alias the outputs.
-  const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
+  const StTerms st(p, iq);
   for (int i = 0; i < n; ++i) {
-    const double S = ((sa + l1[i] * s1) + l2[i] * s2) * iq;
-    const double T = ((ta + l1[i] * t1) + l2[i] * t2) * iq;
-    s[i] = clamp_tex(S);
-    t[i] = clamp_tex(T);
+    s[i] = clamp_tex(st.S(l1[i], l2[i]));
+    t[i] = clamp_tex(st.T(l1[i], l2[i]));
   }
 }
 
@@ -552,27 +559,21 @@ inline bool sample_trilinear_repeat_pot2(const RepeatPotChain& a, const Rgba8* t
   return trilinear(a, texels_b, p, l1, l2, inv_p, n, out_a, out_b);
 }
 
+// The affine kernels form the weights as affine_weights() does: RowEdges' e_j(i) · inv_area2.
 inline void eval_colours_affine(const ColourPlanes& p, const double* E, const double* a, double inv_area2, int n, Rgba8* __restrict out) {
-  const double E1 = E[1], E2 = E[2], a1 = a[1], a2 = a[2];
+  const RowEdges e(E, a);
   std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
-  for (int i = 0; i < n; ++i) {
-    const double k = i;
-    const double w1 = (E1 + k * a1) * inv_area2, w2 = (E2 + k * a2) * inv_area2;
-    dst[i] = colour_word(p, w1, w2);
-  }
+  for (int i = 0; i < n; ++i) dst[i] = colour_word(p, e.e1(i) * inv_area2, e.e2(i) * inv_area2);
 }
 
 inline void eval_st_affine(const StPlanes& p, double iq, const double* E, const double* a, double inv_area2, int n, float* __restrict s,
                            float* __restrict t) {
-  const double E1 = E[1], E2 = E[2], a1 = a[1], a2 = a[2];
-  const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
+  const RowEdges e(E, a);
+  const StTerms st(p, iq);
   for (int i = 0; i < n; ++i) {
-    const double k = i;
-    const double w1 = (E1 + k * a1) * inv_area2, w2 = (E2 + k * a2) * inv_area2;
-    const double S = ((sa + w1 * s1) + w2 * s2) * iq;
-    const double T = ((ta + w1 * t1) + w2 * t2) * iq;
-    s[i] = clamp_tex(S);
-    t[i] = clamp_tex(T);
+    const double w1 = e.e1(i) * inv_area2, w2 = e.e2(i) * inv_area2;
+    s[i] = clamp_tex(st.S(w1, w2));
+    t[i] = clamp_tex(st.T(w1, w2));
   }
 }
 
@@ -584,14 +585,12 @@ template <bool Clamp>
 [[gnu::noinline]] void colours_st_affine_loop(const ColourPlanes& c, const StPlanes& p, double iq, const double* E, const double* a,
                                               double inv_area2, int n, std::uint32_t* __restrict dst, float* __restrict s,
                                               float* __restrict t) {
-  const double E1 = E[1], E2 = E[2], a1 = a[1], a2 = a[2];
-  const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
+  const RowEdges e(E, a);
+  const StTerms st(p, iq);
   for (int i = 0; i < n; ++i) {
-    const double k = i;
-    const double w1 = (E1 + k * a1) * inv_area2, w2 = (E2 + k * a2) * inv_area2;
+    const double w1 = e.e1(i) * inv_area2, w2 = e.e2(i) * inv_area2;
     dst[i] = colour_word(c, w1, w2);
-    const double S = ((sa + w1 * s1) + w2 * s2) * iq;
-    const double T = ((ta + w1 * t1) + w2 * t2) * iq;
+    const double S = st.S(w1, w2), T = st.T(w1, w2);
     s[i] = Clamp ? clamp_tex(S) : static_cast<float>(S);
     t[i] = Clamp ? clamp_tex(T) : static_cast<float>(T);
   }
