@@ -56,7 +56,7 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
   const double E[3] = {static_cast<double>(t.edge[0].at(x, y)), static_cast<double>(t.edge[1].at(x, y)),
                        static_cast<double>(t.edge[2].at(x, y))};
   const double a[3] = {static_cast<double>(t.edge[0].a), static_cast<double>(t.edge[1].a), static_cast<double>(t.edge[2].a)};
-  const double* const e[3] = {m.e[0], m.e[1], m.e[2]};
+  double* const e[3] = {m.e[0], m.e[1], m.e[2]};
   if (rows) {
     double Ep[3 * kBandRows];
     int len[kBandRows];
@@ -69,8 +69,7 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
       if (s.depth_test) std::memcpy(m.zs + o, fb.depth_row(r.y) + r.x, sizeof(std::uint32_t) * static_cast<std::size_t>(r.n));
       o += r.n;
     }
-    double* const ew[3] = {m.e[0], m.e[1], m.e[2]};
-    s.kernels->fill_edges(Ep, len, count, a, ew);
+    s.kernels->fill_edges(Ep, len, count, a, e);
     // The padding the weight kernels compute (below): finite values, read by no result.
     for (int j = 0; j < 3; ++j) std::fill(m.e[j] + n, m.e[j] + std::min(kSpanChunk, (n + 15) & ~15), 1.0);
   }

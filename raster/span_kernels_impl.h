@@ -444,6 +444,15 @@ inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, const TexP
     for (int i = 0; i < n; ++i) ok &= in_range(m.s[i] * ps) & in_range(m.t[i] * pt);
     if (!ok) return false;
   }
+  // Magnified throughout: the single-level kernel (or its pair) on the base level at s, t, which
+  // the range check above has admitted.
+  const auto base_level_only = [&] {
+    const std::size_t b = static_cast<std::size_t>(c.base);
+    const RepeatPotLevel lvl{c.texels + c.offset[b], c.w_log2[b], c.h_log2[b]};
+    if (!texels_b) return sample_linear_repeat_pot(lvl, m.s, m.t, n, out);
+    const RepeatPotLevel lvl_b{texels_b + c.offset[b], c.w_log2[b], c.h_log2[b]};
+    return sample_linear_repeat_pot2(lvl, lvl_b, m.s, m.t, n, out, out_b);
+  };
   // A chunk proven to magnify throughout needs no derivatives: the single-level kernel on s, t.
   // Every fragment's derivative is at most (|g_s| + max|S|·|g_q|)·max|k| in magnitude, up to
   // the roundings of its evaluation (three double operations and the narrowing to float, below
@@ -469,11 +478,7 @@ inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, const TexP
     const double bx = dxs * dxs + dxt * dxt, by = dys * dys + dyt * dyt;
     const double bound = (bx < by ? by : bx) * (1.0 + 0x1p-16);
     if (bound < 0x1p1000 && lambda_of_rho2(bound, c.bias_fx, c.min_fx, c.max_fx) <= 0) {
-      const std::size_t b = static_cast<std::size_t>(c.base);
-      const RepeatPotLevel lvl{c.texels + c.offset[b], c.w_log2[b], c.h_log2[b]};
-      if (!texels_b) return sample_linear_repeat_pot(lvl, m.s, m.t, n, out);
-      const RepeatPotLevel lvl_b{texels_b + c.offset[b], c.w_log2[b], c.h_log2[b]};
-      return sample_linear_repeat_pot2(lvl, lvl_b, m.s, m.t, n, out, out_b);
+      return base_level_only();
     }
   }
   for (int i = 0; i < nv; ++i) {
@@ -509,12 +514,7 @@ inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, const TexP
         rmax = b > rmax ? b : rmax;
       }
       if (lambda_of_rho2(std::bit_cast<double>(rmax), c.bias_fx, c.min_fx, c.max_fx) <= 0) {
-        const std::size_t b = static_cast<std::size_t>(c.base);
-        const RepeatPotLevel lvl{c.texels + c.offset[b], c.w_log2[b], c.h_log2[b]};
-        // In range: checked at the base level above.
-        if (!texels_b) return sample_linear_repeat_pot(lvl, m.s, m.t, n, out);
-        const RepeatPotLevel lvl_b{texels_b + c.offset[b], c.w_log2[b], c.h_log2[b]};
-        return sample_linear_repeat_pot2(lvl, lvl_b, m.s, m.t, n, out, out_b);
+        return base_level_only();
       }
     }
     for (int i = 0; i < nv; ++i) m.lambda64[i] = lambda_of_rho2(m.rho2[i], c.bias_fx, c.min_fx, c.max_fx);
