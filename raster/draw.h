@@ -59,6 +59,13 @@ struct FogState {
   friend bool operator==(const FogState&, const FogState&) = default;
 };
 
+// glScissor + GL_SCISSOR_TEST (GL 1.5 §4.1.2): fragments outside the rectangle are discarded.
+struct ScissorState {
+  bool enabled = false;
+  int x = 0, y = 0, width = 0, height = 0;  // GL window coordinates; sizes >= 0
+  friend bool operator==(const ScissorState&, const ScissorState&) = default;
+};
+
 struct CullState {
   bool enabled = false;
   CullFace mode = CullFace::Back;
@@ -71,6 +78,10 @@ struct DrawState {
   glm::mat4 modelview{1.0f};
   glm::mat4 projection{1.0f};
   Viewport viewport{};
+  ScissorState scissor{};
+  // The texture matrix of each unit (GL 1.5 §2.10.2), applied to (s, t, r, q) in double in the
+  // vertex stage; an identity matrix is skipped, so it changes no byte.
+  std::array<glm::mat4, kMaxTextureUnits> texture_matrix{};
   ShadeModel shade_model = ShadeModel::Smooth;
   CullState cull{};
   glm::vec4 current_color{1, 1, 1, 1};            // used when VertexArrays::colors is empty
@@ -87,7 +98,9 @@ struct DrawState {
   DepthState depth{};
   DrawState() {
     for (auto& t : current_texcoord) t = {0, 0, 0, 1};
+    for (auto& m : texture_matrix) m = glm::mat4(1.0f);
   }
+  friend bool operator==(const DrawState&, const DrawState&) = default;
 };
 
 // How to run a draw; none of it changes the output bytes.

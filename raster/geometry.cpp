@@ -49,7 +49,8 @@ bool fetch(const GeometryState& g, const VertexArrays& v, std::uint32_t i, ClipV
   }
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     if (L.texcoord[u] < 0) continue;
-    const glm::dvec4 t = v.texcoords[u].empty() ? g.texcoord[u] : glm::dvec4(v.texcoords[u][i]);
+    glm::dvec4 t = v.texcoords[u].empty() ? g.texcoord[u] : glm::dvec4(v.texcoords[u][i]);
+    if (!g.texture_identity[u]) t = g.texture_matrix[u] * t;
     for (int k = 0; k < 4; ++k) out.attr[L.texcoord[u] + k] = clean(t[k]);
   }
   return true;

@@ -45,6 +45,8 @@ struct GeometryState {
   glm::dvec4 color{1.0}, secondary{0, 0, 0, 1};
   std::array<glm::dvec4, kMaxTextureUnits> texcoord{};
   double fog_coord = 0.0;
+  std::array<glm::dmat4, kMaxTextureUnits> texture_matrix{};
+  std::array<bool, kMaxTextureUnits> texture_identity{true, true, true, true, true, true, true, true};
 };
 
 // Builds the viewport transform and the clip planes. vx, vy, vw, vh: the viewport (vw, vh > 0).

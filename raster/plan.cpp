@@ -24,6 +24,7 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   const Viewport& vp = state.viewport;
   if (vp.width < 0 || vp.height < 0) reject("negative viewport size");
   if (!(state.fog.density >= 0.0f)) reject("negative fog density");
+  if (state.scissor.width < 0 || state.scissor.height < 0) reject("negative scissor size");
 
   const std::size_t nv = v.positions.size();
   check_size(v.colors.size(), nv, "colors");
@@ -42,6 +43,14 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   vh = std::min(vh, kMaxFramebufferSize);
   plan.scissor = {std::max(vx, 0), std::max(vy, 0), static_cast<int>(std::min<long long>(static_cast<long long>(vx) + vw, fb.width())),
                   static_cast<int>(std::min<long long>(static_cast<long long>(vy) + vh, fb.height()))};
+  if (state.scissor.enabled) {
+    const ScissorState& s = state.scissor;
+    Scissor& p = plan.scissor;
+    p.x0 = static_cast<int>(std::max<long long>(p.x0, s.x));
+    p.y0 = static_cast<int>(std::max<long long>(p.y0, s.y));
+    p.x1 = static_cast<int>(std::min<long long>(p.x1, static_cast<long long>(s.x) + s.width));
+    p.y1 = static_cast<int>(std::min<long long>(p.y1, static_cast<long long>(s.y) + s.height));
+  }
   plan.empty = plan.scissor.empty() || plan.triangles == 0 || fb.width() == 0;
 
   // Effective texture units: flagged, bound and complete (§3.8.10); the format is the texture's.
@@ -118,7 +127,11 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   g.layout = L;
   g.color = glm::dvec4(state.current_color);
   g.secondary = glm::dvec4(state.current_secondary_color);
-  for (int u = 0; u < kMaxTextureUnits; ++u) g.texcoord[u] = glm::dvec4(state.current_texcoord[u]);
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    g.texcoord[u] = glm::dvec4(state.current_texcoord[u]);
+    g.texture_matrix[u] = glm::dmat4(state.texture_matrix[u]);
+    g.texture_identity[u] = state.texture_matrix[u] == glm::mat4(1.0f);
+  }
   g.fog_coord = state.current_fog_coord;
   return plan;
 }

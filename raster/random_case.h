@@ -276,6 +276,7 @@ inline DrawState random_state(Rng& r, RandomCase& c, const CaseOptions& o) {
   DrawState s;
   s.projection = random_projection(r, s.modelview);
   if (r.chance(20)) s.viewport = {r.range(-10, c.width / 2), r.range(-10, c.height / 2), r.range(1, c.width + 10), r.range(1, c.height + 10)};
+  if (r.chance(15)) s.scissor = {true, r.range(-5, c.width / 2), r.range(-5, c.height / 2), r.range(0, c.width), r.range(0, c.height)};
   s.shade_model = r.chance(25) ? ShadeModel::Flat : ShadeModel::Smooth;
   s.cull = {r.chance(30), r.pick<CullFace>(3), r.chance(50) ? FrontFace::Ccw : FrontFace::Cw};
   s.current_color = random_colour(r);
@@ -296,6 +297,11 @@ inline DrawState random_state(Rng& r, RandomCase& c, const CaseOptions& o) {
       if (r.chance(50)) s.samplers[u].min_filter = r.chance(50) ? Filter::Nearest : Filter::Linear;  // fewer incomplete units
       f.units[u].enabled = r.chance(90);
       f.units[u].env = random_env(r);
+      if (r.chance(15)) {
+        glm::mat4& m = s.texture_matrix[u];
+        for (int i = 0; i < 4; ++i)
+          for (int j = 0; j < 4; ++j) m[i][j] = (i == j ? 1.0f : 0.0f) + r.f(-0.5, 0.5);
+      }
     }
   }
   if (o.fragment_ops) {

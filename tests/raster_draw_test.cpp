@@ -87,6 +87,49 @@ TEST(RasterDraw, ViewportLimitsTheDrawnPixels) {
   EXPECT_TRUE(same(fb, ref));
 }
 
+TEST(RasterDraw, ScissorTestLimitsTheDrawnPixels) {
+  for (const bool enabled : {false, true}) {
+    Framebuffer fb(20, 20), ref(20, 20);
+    DrawState s;
+    s.viewport = {3, 5, 10, 7};
+    s.scissor = {enabled, -4, 7, 10, 30};  // intersects the viewport in x 3..5, y 7..11
+    draw(fb, quad(), kQuad, s);
+    draw_reference(ref, quad(), kQuad, s);
+    for (int y = 0; y < 20; ++y)
+      for (int x = 0; x < 20; ++x) {
+        const bool in_viewport = x >= 3 && x < 13 && y >= 5 && y < 12;
+        const bool inside = in_viewport && (!enabled || (x < 6 && y >= 7));
+        EXPECT_EQ(fb.pixel(x, y).r, inside ? 255 : 0) << x << "," << y << " scissor " << enabled;
+      }
+    EXPECT_TRUE(same(fb, ref));
+  }
+  Framebuffer fb(4, 4);
+  DrawState s;
+  s.scissor = {true, 0, 0, -1, 2};
+  EXPECT_THROW(draw(fb, quad(), kQuad, s), std::invalid_argument);
+}
+
+TEST(RasterDraw, TextureMatrixTransformsTexcoords) {
+  // An 8x1 NEAREST texture with texel i = (32 i, 0, 0, 255), drawn texel for pixel over 8x1
+  // pixels; a texture matrix translating s by 2/8 shifts the texels by two pixels (REPEAT).
+  std::vector<Rgba8> texels;
+  for (int i = 0; i < 8; ++i) texels.push_back({static_cast<std::uint8_t>(32 * i), 0, 0, 255});
+  const Texture tex = Texture::make_2d(BaseFormat::Rgba, {TexImage{8, 1, texels}});
+  VertexArrays v = quad();
+  v.texcoords[0] = {{0, 0, 0, 1}, {1, 0, 0, 1}, {1, 1, 0, 1}, {0, 1, 0, 1}};
+  DrawState s;
+  s.textures[0] = &tex;
+  s.samplers[0].min_filter = s.samplers[0].mag_filter = Filter::Nearest;
+  s.fragment.units[0].enabled = true;
+  s.fragment.units[0].env.mode = TexEnvMode::Replace;
+  s.texture_matrix[0][3][0] = 2.0f / 8.0f;
+  Framebuffer fb(8, 1), ref(8, 1);
+  draw(fb, v, kQuad, s);
+  draw_reference(ref, v, kQuad, s);
+  for (int x = 0; x < 8; ++x) EXPECT_EQ(fb.pixel(x, 0).r, 32 * ((x + 2) % 8)) << x;
+  EXPECT_TRUE(same(fb, ref));
+}
+
 TEST(RasterDraw, CullingFollowsFrontFaceAndCullFace) {
   // kQuad is counter-clockwise in window coordinates (y up).
   struct Case {
