@@ -1,6 +1,6 @@
 // combiners/blend.h — framebuffer blending (GL 1.5 §4.1.8; EXT_blend_color, EXT_blend_minmax,
 // EXT_blend_subtract, EXT_blend_func_separate) on 8-bit source, destination and factors.
-// Rounded once per equation (shared/spec/README.md §6):
+// Rounded once per equation (docs/datapath.md §6):
 //   FUNC_ADD               (s·S + d·D)/255   min(255, div255_round(s·S + d·D))
 //   FUNC_SUBTRACT          (s·S - d·D)/255   n <= 0 -> 0, else min(255, div255_round(n))
 //   FUNC_REVERSE_SUBTRACT  (d·D - s·S)/255   likewise

@@ -69,7 +69,7 @@ FragmentPipeline FragmentPipeline::compile(const FragmentState& state, Isa isa) 
     // Resolve the sources of the arguments the functions read: TEXTUREn naming this unit is
     // TEXTURE; at the first enabled unit PREVIOUS is the primary colour (GL 1.5 §3.8.13, a
     // disabled unit passes its input on); TEXTUREn naming a disabled unit reads (0,0,0,0)
-    // (shared/spec/README.md §3). Unread arguments keep their sources and never read zero, so
+    // (docs/datapath.md §3). Unread arguments keep their sources and never read zero, so
     // they cannot keep a kernel from matching.
     const int n_rgb = is_dot3(s.env.combine_rgb) ? 2 : combine_arg_count(s.env.combine_rgb);
     const int n_alpha = is_dot3_rgba(s.env.combine_rgb) ? 0 : combine_arg_count(s.env.combine_alpha);

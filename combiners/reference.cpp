@@ -125,7 +125,7 @@ Colour legacy(TexEnvMode mode, BaseFormat f, const Colour& cf, const Colour& cs,
         case F::Rgb: return {cs.r, cs.g, cs.b, cf.a};
         case F::Rgba:
           return {cf.r * (one() - cs.a) + cs.r * cs.a, cf.g * (one() - cs.a) + cs.g * cs.a, cf.b * (one() - cs.a) + cs.b * cs.a, cf.a};
-        default: return cf;  // undefined in GL; passes the incoming colour (spec README §5)
+        default: return cf;  // undefined in GL; passes the incoming colour (docs/datapath.md §5)
       }
     case TexEnvMode::Blend: {
       const Colour rgb{blend(cf.r, cs.r, cc.r), blend(cf.g, cs.g, cc.g), blend(cf.b, cs.b, cc.b), q(0)};
@@ -156,7 +156,7 @@ struct UnitInputs {
 };
 
 // GL 1.5 table 3.25 (with ARB_texture_env_crossbar): the colour a source names. A crossbar
-// source naming a disabled unit reads (0,0,0,0), as llvmpipe does (spec README §3).
+// source naming a disabled unit reads (0,0,0,0), as llvmpipe does (docs/datapath.md §3).
 Colour source_colour(Source s, const UnitInputs& in) {
   switch (s) {
     case Source::Texture: return texture_source(in.state.units[in.unit].format, in.f.texel[in.unit]);
@@ -276,7 +276,7 @@ Rgba8 texture_unit(const FragmentState& state, int unit, Rgba8 incoming, const F
       const bool rgba = e.combine_rgb == CombineFunc::Dot3Rgba || e.combine_rgb == CombineFunc::Dot3RgbaExt;
       const Q dot = dot3_value(rgb[0], rgb[1]);
       out.r = out.g = out.b = to_unorm8(dot * (ext ? one() : rgb_scale));
-      // DOT3_RGBA writes the dot to alpha with ALPHA_SCALE (spec README §4); DOT3_RGB leaves
+      // DOT3_RGBA writes the dot to alpha with ALPHA_SCALE (docs/datapath.md §4); DOT3_RGB leaves
       // alpha to COMBINE_ALPHA. The EXT tokens never scale the dot.
       out.a = rgba ? to_unorm8(dot * (ext ? one() : alpha_scale))
                    : to_unorm8(combine_function(e.combine_alpha, alpha[0], alpha[1], alpha[2]) * alpha_scale);

@@ -3,7 +3,7 @@
 // It shares no arithmetic with the fast path: legacy modes are the GL 1.5 tables 3.21-3.23 as
 // printed, COMBINE is table 3.24 with tables 3.25-3.26, blending is §4.1.8 table 4.1, and the
 // only rounding is to_unorm8() at each stage's output (clamp to [0,1], nearest k/255, ties to
-// even: shared/spec/README.md §2).
+// even: docs/datapath.md §2).
 #pragma once
 
 #include <array>

@@ -2,7 +2,7 @@
 // Mirrors the texture environment of each unit (GL 1.5 §3.8.13, ARB_texture_env_combine,
 // ARB_texture_env_dot3, ARB_texture_env_crossbar, EXT_texture_env_dot3), colour sum (§3.9), fog
 // (§3.10), alpha test (§4.1.4), blending (§4.1.8, GL 1.4 factors and equations) and the colour
-// mask. Defaults are GL's initial state (spec digest §3). Plain aggregates: compare with ==.
+// mask. Defaults are GL's initial state (docs/gl-rules.md §3). Plain aggregates: compare with ==.
 #pragma once
 
 #include <array>
@@ -136,7 +136,7 @@ struct BlendState {
   BlendFactor dst_alpha = BlendFactor::Zero;
   BlendEquation equation_rgb = BlendEquation::FuncAdd;
   BlendEquation equation_alpha = BlendEquation::FuncAdd;
-  Rgba8 color{};  // BLEND_COLOR, clamped and converted to 8 bits before use (spec README §6)
+  Rgba8 color{};  // BLEND_COLOR, clamped and converted to 8 bits before use (docs/datapath.md §6)
   friend bool operator==(const BlendState&, const BlendState&) = default;
 };
 

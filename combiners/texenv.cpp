@@ -50,7 +50,7 @@ TexEnv to_combine(const TexEnv& env, BaseFormat f) {
       return make(env, has_color ? kMul : kPrev, kMul);
     case TexEnvMode::Decal:
       // Undefined on ALPHA, LUMINANCE, LUMINANCE_ALPHA and INTENSITY: the incoming colour passes
-      // through (Mesa; shared/spec/README.md §5).
+      // through (Mesa; docs/datapath.md §5).
       if (f == F::Rgb) return make(env, kTex, kPrev);
       if (f == F::Rgba) return make(env, kDecalRgba, kPrev);
       return make(env, kPrev, kPrev);

@@ -1,5 +1,5 @@
 // combiners/unorm8.h — the 8-bit primitives every pipeline stage is built from.
-// Inputs and outputs: integers k in 0..255 meaning k/255 (shared/spec/README.md §1).
+// Inputs and outputs: integers k in 0..255 meaning k/255 (docs/datapath.md §1).
 // This file states the datapath's rounding rule once; every op in combine.h, texenv.h and
 // blend.h composes these functions and never re-derives rounding.
 #pragma once
@@ -19,12 +19,12 @@ struct Rgba8 {
 using Chan = std::int32_t;
 
 // ---------------------------------------------------------------------------------------------
-// The rounding rule (shared/spec/README.md §2):
+// The rounding rule (docs/datapath.md §2):
 //   a stage computes the exact rational value v of the spec formula on its 8-bit inputs,
 //   multiplies by the scale, clamps to [0, 1] and returns round(255 v) with ties to even.
 //
 // Almost every stage's value is n/255 for an integer n (products of two 8-bit values over 255,
-// sums of such, DOT3's S/255). Lemma (spec digest §5.3): n/255 is never a half-integer, because
+// sums of such, DOT3's S/255). Lemma (docs/datapath.md §2): n/255 is never a half-integer, because
 // 2n is even and 255·(odd) is odd; so no tie can occur and
 //     round(n / 255) = floor((n + 127) / 255)            for every integer n >= 0.
 // The only stages that can tie are ADD_SIGNED at scale 1 (a + b - 127.5, always a tie) and

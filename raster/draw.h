@@ -2,7 +2,7 @@
 // state (value type) and draw(). This is what scenes/, the tests and the benchmarks call.
 // In: vertex arrays in object space, an index list (independent triangles), the GL state.
 // Out: the framebuffer's colour and depth, updated as GL 1.5 chapters 2-4 prescribe, with the
-// choices of shared/spec/README.md (8-bit datapath, coverage rule §8) and raster/README.md.
+// choices of docs/datapath.md (8-bit datapath, coverage rule §8) and raster/README.md.
 #pragma once
 
 #include <array>

@@ -1,5 +1,5 @@
 // raster/fixed.h — the number formats of geometry, setup and traversal, their limits, and the
-// overflow budget that ties them together (shared/spec/README.md §8, GL 1.5 §3.5.1).
+// overflow budget that ties them together (docs/datapath.md §8, GL 1.5 §3.5.1).
 // In: window coordinates as doubles. Out: vertices snapped to 1/256 pixel (ties to even), the
 // exact integer edge functions built from them, and the two rounding helpers every later stage
 // uses (round_even, to_unorm8_unit). Nothing here allocates or has state.

@@ -1,6 +1,6 @@
 // raster/setup.h — triangle setup: one ScreenTriangle -> one TriangleSetup value, with every
 // product, division and rule decision the traversal and the span shader need, done once
-// (GL 1.5 §3.5.1; shared/spec/README.md §8 for the ownership rule).
+// (GL 1.5 §3.5.1; docs/datapath.md §8 for the ownership rule).
 // In: a snapped counter-clockwise triangle, its vertex attributes, the draw's attribute layout
 // and scissor. Out: exact integer edge functions at pixel centres with the fill-rule threshold,
 // the pixel bounding box, the depth plane and the attribute planes and gradients.

@@ -24,7 +24,7 @@ struct Figure {
   std::string text;       // the scene file text
 };
 
-// Figures 1-9 of the article (shared/seed/README.md): 1 flat vs bumped; 2 the halved height
+// Figures 1-9 of the article (docs/article.md): 1 flat vs bumped; 2 the halved height
 // map; 3 the inverted, light-shifted height; 4 the embossed sum; 5 emboss over the base texture;
 // 6 tangent frames on a mesh; 7 the base texture; 8 the height map and its normal map; 9 DOT3
 // beside emboss (the default scene).

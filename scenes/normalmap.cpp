@@ -1,4 +1,4 @@
-// scenes/normalmap.cpp — height map -> tangent-space normal map (shared/seed/README.md §5).
+// scenes/normalmap.cpp — height map -> tangent-space normal map (docs/article.md §5).
 // In: Image, first channel as height H = byte / 255, top row first. Out: RGB Image, top row first.
 // The gradient is exact in double (sums of at most 8 bytes over 2 or 8); the normal and its
 // packing are double too, so with -ffp-contract=off the bytes are the same everywhere.

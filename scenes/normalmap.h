@@ -1,4 +1,4 @@
-// scenes/normalmap.h — height map -> normal map, for DOT3 (shared/seed/README.md §5).
+// scenes/normalmap.h — height map -> normal map, for DOT3 (docs/article.md §5).
 // In: a greyscale height image (first channel, H = byte / 255), top row first.
 // Out: an RGB image of unit normals n = normalize(-dH/du * s, -dH/dv * s, 1), packed per
 // component as byte = floor(127.5 n + 128) = round-half-up(255 (0.5 + 0.5 n)), computed in double.

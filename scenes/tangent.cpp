@@ -1,5 +1,5 @@
 // scenes/tangent.cpp — per-vertex tangent frames: the article's per-axis method (errata fixed,
-// shared/seed/README.md §3) and Lengyel's per-triangle solve, handedness, Gram-Schmidt.
+// docs/article.md §3) and Lengyel's per-triangle solve, handedness, Gram-Schmidt.
 // In: Mesh positions, uvs, normals, indices. Out: Mesh tangents (xyz, w = ±1) and bitangents.
 // Sums are kept in double so the result does not depend on the order of float additions more
 // than necessary; the per-vertex finish is the same code for both methods.

@@ -1,5 +1,5 @@
 // scenes/tangent.h — per-vertex tangent frames (T, B, N) for bump mapping in tangent space
-// (shared/seed/README.md §3). In: a Mesh with positions, uvs, normals and indices. Out: its
+// (docs/article.md §3). In: a Mesh with positions, uvs, normals and indices. Out: its
 // tangents (unit T, w = handedness) and bitangents (unit B); the normals stay as they are.
 //
 // Per triangle, with edges dP1 = p2 - p1, dP2 = p3 - p1 and (du1, dv1), (du2, dv2) in uv:
@@ -54,7 +54,7 @@ struct TangentStats {
 TangentStats compute_tangents(Mesh& mesh, const TangentOptions& options = {});
 
 // A vector in tangent space at one vertex: (v.T, v.B, v.N) with the stored T (xyz), B and N, in
-// the article's corrected order (seed README §4: blue = along N). Needs compute_tangents first.
+// the article's corrected order (docs/article.md §4: blue = along N). Needs compute_tangents first.
 glm::vec3 to_tangent_space(const Mesh& mesh, std::size_t vertex, glm::vec3 v);
 
 }  // namespace ffr

@@ -1,11 +1,11 @@
 // scenes/technique.cpp — each technique as the passes it draws, with the GL state of
-// shared/spec/gl-fixed-function.md §8 and the per-vertex CPU work of shared/seed/README.md.
+// docs/gl-rules.md §8 and the per-vertex CPU work of docs/article.md.
 //
-// Per vertex, in object space (seed §4): the light is moved into object space once with the
-// inverse of the model matrix (the full inverse, so a point light's translation is right, the
+// Per vertex, in object space (docs/article.md §4): the light is moved into object space once with
+// the inverse of the model matrix (the full inverse, so a point light's translation is right, the
 // erratum of the article's code), then L = normalize(L_object - P) for a point light or
-// normalize(L_direction_object) for a directional one. Tangent-space vectors are (L.T, L.B, L.N)
-// in the corrected order (blue = along N).
+// normalize(L_direction_object) for a directional one. Tangent-space vectors are (L.T, L.B, L.N) in
+// the corrected order (blue = along N).
 #include "scenes/technique.h"
 
 #include <algorithm>
@@ -155,9 +155,10 @@ Pass make_pass(const ObjectFrame& f, std::string what, std::shared_ptr<const Geo
 
 std::shared_ptr<Geometry> copy(const ObjectFrame& f) { return std::make_shared<Geometry>(*f.plain); }
 
-// Emboss shift per vertex (seed §2; NeHe 22): the unit light vector projected on T and B, times
-// the shift, added to the texture coordinate, so that the inverted height is sampled towards
-// the light: E = 1/2 + (H(uv) - H(uv + shift)) / 2 is bright where the surface faces the light.
+// Emboss shift per vertex (docs/article.md §2; NeHe 22): the unit light vector projected on T and
+// B, times the shift, added to the texture coordinate, so that the inverted height is sampled
+// towards the light: E = 1/2 + (H(uv) - H(uv + shift)) / 2 is bright where the surface faces the
+// light.
 std::vector<glm::vec4> shifted_uvs(const ObjectFrame& f) {
   const Mesh& m = f.mesh.mesh;
   const auto& uv = f.plain->arrays.texcoords[0];
@@ -265,9 +266,9 @@ void modulate_by_color(Pass& p, int unit, const ObjectFrame& f) {
   bind_unit(p, unit, f.scene, f.object.base, e);
 }
 
-// The article's DOT3 (seed §5): the tangent-space unit light vector per vertex, range-compressed
-// into the primary colour (0.5 + 0.5 c); unit 0 the normal map, DOT3_RGB(PRIMARY_COLOR, TEXTURE);
-// unit 1 the base texture, MODULATE.
+// The article's DOT3 (docs/article.md §5): the tangent-space unit light vector per vertex,
+// range-compressed into the primary colour (0.5 + 0.5 c); unit 0 the normal map,
+// DOT3_RGB(PRIMARY_COLOR, TEXTURE); unit 1 the base texture, MODULATE.
 void dot3(const ObjectFrame& f, std::vector<Pass>& out) {
   const Mesh& m = f.mesh.mesh;
   auto g = copy(f);
@@ -285,9 +286,9 @@ void dot3(const ObjectFrame& f, std::vector<Pass>& out) {
   out.push_back(std::move(p));
 }
 
-// Paul's Projects "Simple Bump Mapping" (spec digest §8.2): the unnormalised tangent-space light
-// vector per vertex as unit 1's (s, t, r) into the normalisation cube map, which normalises it
-// per fragment. Pass 1: unit 0 normal map REPLACE, unit 1 cube map DOT3_RGB(TEXTURE, PREVIOUS),
+// Paul's Projects "Simple Bump Mapping" (docs/gl-rules.md §8.2): the unnormalised tangent-space
+// light vector per vertex as unit 1's (s, t, r) into the normalisation cube map, which normalises
+// it per fragment. Pass 1: unit 0 normal map REPLACE, unit 1 cube map DOT3_RGB(TEXTURE, PREVIOUS),
 // no blending. Pass 2: the base texture MODULATE (white), blend DST_COLOR/ZERO.
 void dot3_cubemap(const ObjectFrame& f, std::vector<Pass>& out) {
   const Mesh& m = f.mesh.mesh;

@@ -1,8 +1,8 @@
 // scenes/technique.h — the techniques layer: an object (mesh, transform, textures, parameters)
 // lit by the scene's light, expanded into passes of the low-level layer for one frame.
 // In: a Scene, an Object, the framebuffer size and the animation time. Out: Passes whose
-// DrawStates are exactly the GL state of each technique's passes (shared/spec/gl-fixed-function.md
-// §8; shared/seed/README.md §2, §4, §5). All per-vertex work (lighting, emboss shifts, tangent-space
+// DrawStates are exactly the GL state of each technique's passes (docs/gl-rules.md §8;
+// docs/article.md §2, §4, §5). All per-vertex work (lighting, emboss shifts, tangent-space
 // light vectors) happens here, in object space, as the article's CPU code does it.
 #pragma once
 

@@ -1,5 +1,5 @@
 // tests/combiners_blend_test.cpp — framebuffer blending (GL 1.5 §4.1.8 table 4.1; EXT_blend_color,
-// _minmax, _subtract, _func_separate), rounded once per equation (shared/spec/README.md §6).
+// _minmax, _subtract, _func_separate), rounded once per equation (docs/datapath.md §6).
 // Every source factor (SRC_ALPHA_SATURATE and the CONSTANT_* ones included) × every destination
 // factor × every equation, over all 65,536 (source, destination) pairs in every channel at three
 // fixed (source alpha, destination alpha, constant colour) settings, plus 10^6 random full

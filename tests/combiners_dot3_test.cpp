@@ -1,5 +1,5 @@
 // tests/combiners_dot3_test.cpp — DOT3_RGB, DOT3_RGBA and the EXT_texture_env_dot3 tokens
-// (ARB_texture_env_dot3; shared/spec/README.md §4): each per-channel term on all 65,536 pairs,
+// (ARB_texture_env_dot3; docs/datapath.md §4): each per-channel term on all 65,536 pairs,
 // every operand on all 4^8 combinations of the edge values {0, 127, 128, 255}, and 10^8 seeded
 // random six-tuples, with RGB_SCALE / ALPHA_SCALE varied (DOT3_RGBA alpha takes ALPHA_SCALE;
 // the EXT tokens never scale the dot). Bit-exact, zero tolerance: FragmentPipeline::run and

@@ -103,7 +103,7 @@ TEST(CombinersInvariants, Dot3OfPlusZNormalWithItselfIs255) {
   const Rgba8 z{128, 128, 255, 255};
   EXPECT_EQ(dot3_term(128, 128) + dot3_term(128, 128) + dot3_term(255, 255), 65027);  // S = 1 + 1 + 65025
   for (Chan k : {1, 2, 4}) EXPECT_EQ(dot3(z, z, k), 255) << "x" << k;
-  // The digest's second example: (255,128,128)·(128,128,255): S = 511 -> round(2.004) = 2.
+  // docs/datapath.md §2's second example: (255,128,128)·(128,128,255): S = 511 -> round(2.004) = 2.
   EXPECT_EQ(dot3({255, 128, 128, 0}, z, 1), 2);
   Inputs in(1);
   in.texel[0][0] = in.primary[0] = z;

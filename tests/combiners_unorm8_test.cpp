@@ -1,5 +1,5 @@
 // tests/combiners_unorm8_test.cpp — the 8-bit primitives of combiners/unorm8.h against exact
-// rounding, on every input they can receive from the pipeline (shared/spec/README.md §2).
+// rounding, on every input they can receive from the pipeline (docs/datapath.md §2).
 // Bit-exact equality, zero tolerance (stricter than llvmpipe's lp_test_* eps). The expected
 // values are computed here independently: quotient and remainder with an explicit tie rule,
 // and the rational reference's to_unorm8().
@@ -35,7 +35,7 @@ class Mismatches {
 #define EXPECT_NO_MISMATCH(mm, checked) \
   EXPECT_EQ((mm).count(), 0) << (mm).count() << " mismatches (stopped after " << Mismatches::kShown << ") in " << (checked) << " cases:\n" << (mm).text()
 
-// round(n / d) for n >= 0, d > 0, ties to even: the rule of shared/spec/README.md §2 written
+// round(n / d) for n >= 0, d > 0, ties to even: the rule of docs/datapath.md §2 written
 // out with quotient and remainder. `ties` counts the exact halves it met.
 long round_half_even(long n, long d, long* ties = nullptr) {
   const long q = n / d, r = n % d;

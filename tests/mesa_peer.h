@@ -1,5 +1,5 @@
 // tests/mesa_peer.h — Mesa's llvmpipe, driven through OSMesa, as the real OpenGL that the
-// differential tests and the benchmarks stand next to (shared/spec/mesa-peer.md).
+// differential tests and the benchmarks stand next to (docs/mesa-peer.md).
 // In: the same Framebuffer size, VertexArrays, indices and DrawState that raster/draw.h takes.
 // Out: llvmpipe's RGBA8 colour buffer, row 0 at window y = 0 like ffr::Framebuffer.
 // The state is translated to GL 1.5 calls one to one; GL_DITHER is off for determinism.

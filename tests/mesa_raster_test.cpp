@@ -1,7 +1,7 @@
 // tests/mesa_raster_test.cpp — differential tests of raster/ against Mesa's llvmpipe (OSMesa).
 // Coverage must be identical pixel for pixel (counted by additive blending of 1/255 per hit);
 // Gouraud colour within ±1 (llvmpipe keeps the interpolated colour in float and rounds it at the
-// end of a float combiner chain, we round it once to 8 bits on entry: spec README §7); NEAREST
+// end of a float combiner chain, we round it once to 8 bits on entry: docs/datapath.md §7); NEAREST
 // texture sampling identical where the texel choice is not on a texel boundary.
 // llvmpipe environment: recorded in every failure message (mesa::environment()); the suite
 // sets LP_NUM_THREADS=1 only to keep the comparison cheap — coverage does not depend on it.

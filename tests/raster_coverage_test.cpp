@@ -1,4 +1,4 @@
-// tests/raster_coverage_test.cpp — coverage (GL 1.5 §3.5.1 point sampling, shared/spec/README.md
+// tests/raster_coverage_test.cpp — coverage (GL 1.5 §3.5.1 point sampling, docs/datapath.md
 // §8): the scanline traversal against a brute-force sign test at every pixel centre on random
 // triangles anywhere in the guard band; shared-edge meshes covering every pixel exactly once
 // (counted by additive blending of 1/255); the ownership rule on hand-made cases.

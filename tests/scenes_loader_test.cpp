@@ -256,7 +256,7 @@ TEST(SceneLoader, BuiltInScenesAndExamplesLoad) {
   EXPECT_EQ(text, default_scene_text());
 }
 
-// Each technique expands into the passes the article and the spec digest §8 prescribe.
+// Each technique expands into the passes the article and docs/gl-rules.md §8 prescribe.
 TEST(SceneLoader, TechniquesExpandIntoTheirPasses) {
   const Scene s = default_scene();
   ASSERT_EQ(s.objects.size(), 2u);
