@@ -3,8 +3,9 @@
 // (per-file flags in raster/CMakeLists.txt). Scalar loops written so the compiler vectorises
 // them: structure of arrays in, no branch per fragment but the range check, which is
 // accumulated and tested once per chunk. Only integer arithmetic and exact float products and
-// one correctly rounded float addition: the same bytes on every ISA (no FMA is involved: the
-// build has -ffp-contract=off and the ISA flags do not enable FMA).
+// one correctly rounded float addition: the same bytes on every ISA. No product is fused with
+// a sum: the build has -ffp-contract=off, which is the guarantee (under clang the AVX-512 flags
+// enable FMA; only the AVX2 file has -mno-fma; docs/datapath.md §9).
 //
 // Why the float arithmetic is exact. A coordinate s is a float; N and 256·N are powers of two,
 // so x = s·256·N is an exact float product (no overflow below |x| < 2^22, and scaling by a power
