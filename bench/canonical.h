@@ -1,4 +1,4 @@
-// bench/canonical.h — the canonical fill-rate states of issue "bench/ and speed", shared by
+// bench/canonical.h — the canonical fill-rate states (bench/README.md), shared by
 // bench/fillrate.cpp (ffraster and llvmpipe side by side) and the tests that check the
 // benchmarked output against the reference path.
 // One screen-filling quad (two triangles) at the clip-space corners with identity matrices, no

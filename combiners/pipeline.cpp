@@ -83,7 +83,7 @@ FragmentPipeline FragmentPipeline::compile(const FragmentState& state, Isa isa) 
   }
   prog.color_mask_all = state.color_mask == std::array<bool, 4>{true, true, true, true};
 
-  // Kernel choice: the common chains named in the issue, else the generic stage loop.
+  // Kernel choice: the chains the bump-mapping techniques draw, else the generic stage loop.
   const auto no_zero = [](const Stage& s) {
     return s.zero_rgb == std::array<bool, 3>{} && s.zero_alpha == std::array<bool, 3>{};
   };

@@ -1,4 +1,4 @@
-// tests/raster_threads_test.cpp — parallelism (issue 3, deliverable 7): a busy multi-pass,
+// tests/raster_threads_test.cpp — parallelism: a busy multi-pass,
 // multi-texture, blended scene and a set of large random draws render to the same bytes with
 // 1, 2, 3 and 7 threads (DrawOptions::threads and omp_set_num_threads), and equal the serial
 // reference path.

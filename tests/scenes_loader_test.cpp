@@ -1,5 +1,5 @@
 // tests/scenes_loader_test.cpp — the scene format (scenes/README.md) as scenes/scene.h loads it:
-// the issue's passes example renders as specified (DOT3 of texture and primary equals the
+// README.md's passes example renders as specified (DOT3 of texture and primary equals the
 // combiners' rational reference at every pixel), every GL enum is accepted by its lower-case
 // name, defaults are GL's, images are upright, and every malformed input is a SceneError with
 // the file, the JSON pointer of the fault, what was expected and the nearest valid name.
@@ -52,9 +52,9 @@ std::string unit_scene(const std::string& unit, const std::string& extra_pass = 
 std::string env_scene(const std::string& env) { return unit_scene(R"({"texture": "t0", "env": )" + env + "}"); }
 
 // ---------------------------------------------------------------------------------------------
-// The issue's example
+// README.md's passes example (scenes/examples/dot3_passes.json)
 
-TEST(SceneLoader, IssueExampleLoadsAsSpecified) {
+TEST(SceneLoader, PassesExampleLoadsAsSpecified) {
   const Scene s = load_scene(kExamples + "/dot3_passes.json");
   EXPECT_EQ(s.width, 128);
   EXPECT_EQ(s.height, 128);
@@ -89,7 +89,7 @@ TEST(SceneLoader, IssueExampleLoadsAsSpecified) {
 // upright: output pixel (x, y) from the top is the file's pixel (x, y) from the top. Each pixel is
 // DOT3_RGB(texel, primary) with alpha texel.a * primary.a, added ONE/ONE to the clear colour —
 // exactly what the combiners' rational reference computes for that fragment.
-TEST(SceneLoader, IssueExampleRendersDot3OfTextureAndPrimaryPerPixel) {
+TEST(SceneLoader, PassesExampleRendersDot3OfTextureAndPrimaryPerPixel) {
   const Scene s = load_scene(kExamples + "/dot3_passes.json");
   const Image out = render(s);
   const Image noise = read_image(kExamples + "/noise.png");

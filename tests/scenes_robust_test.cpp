@@ -1,5 +1,5 @@
-// tests/scenes_robust_test.cpp — hostile input through the program (issue "Robustness"):
-// every malformed scene of the issue's list exits with 2 and ONE line on stderr,
+// tests/scenes_robust_test.cpp — hostile input through the program: every malformed scene
+// below exits with 2 and ONE line on stderr,
 //   ffraster: FILE: PLACE: MESSAGE
 // whose place is the JSON pointer of the fault (or "line L, column C" of a JSON syntax error, or
 // "line N" of an OBJ file), whose message says what was expected and, for an unknown name or
