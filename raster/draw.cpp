@@ -26,13 +26,13 @@ namespace {
 constexpr std::size_t kTrianglesPerChunk = 256;
 
 // Below this many bounding-box pixels a draw runs its bands serially: waking a thread team costs
-// more than shading a small draw (measured: a 32x32 triangle took 17 ms for 52 draws serial and
-// 134 ms with two threads on a loaded two-core machine). Output bytes are the same either way.
+// more than shading a small draw, and a frame of many small draws would pay it in every one
+// (bench/LOG.md). Output bytes are the same either way.
 constexpr std::int64_t kParallelPixels = 128 * 128;
 
 // The vertex stage's and setup's storage, kept per thread across draws: the vectors keep their
 // capacity, so a frame of many draws allocates (and page-faults in fresh pages) once rather than
-// in every draw — measured at 6 % of the default scene's frame. Everything in them is rewritten
+// in every draw. Everything in them is rewritten
 // before it is read, so they carry no state from one draw to the next.
 struct DrawStorage {
   std::vector<SetupChunk> setups;  // one per chunk of triangles; only the first `chunks` in use

@@ -56,9 +56,9 @@ struct ShadeState {
 };
 
 // Fragments per chunk: the combiners' chunk size, so one pipeline call is one of its chunks.
-// Per-chunk overhead against cache footprint: 256 measured faster than 64 and 128 on the
-// canonical states (bench/README.md); a chunk touches only the scratch its state uses (DOT3:
-// about 13 KB of the arrays below).
+// Per-chunk overhead against cache footprint: longer chunks spread the kernels' set-up and vector
+// tails over more fragments, while a chunk touches only the scratch its state uses (DOT3: about
+// 13 KB of the arrays below). bench/LOG.md compares 64, 128 and 256.
 inline constexpr int kSpanChunk = 256;
 static_assert(kSpanChunk <= kMaxKernelSpan && kSpanChunk % 16 == 0);
 

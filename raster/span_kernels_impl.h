@@ -235,7 +235,7 @@ inline int irint(double x) {
 // and ±2^24 are floats, so a double beyond them (up to ±inf after an overflowing conversion)
 // narrows beyond them too, and one within them narrows within them. In float lanes the
 // selects vectorise without packing 64-bit masks (GCC sinks selects on a double past the
-// conversion, and the mask packing tripled the instructions). Selects, not branches (with
+// conversion, then packs the masks: more work than the clamp). Selects, not branches (with
 // -fno-trapping-math, raster/CMakeLists.txt, they vectorise). tests/raster_isa_test
 // (ClampMatchesTexValue) compares it with tex_value() through eval_st().
 inline float clamp_tex(double v) {

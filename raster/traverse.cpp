@@ -40,8 +40,8 @@ Walker start(const EdgeSetup& e, int y) {
 void step(Walker& w) {
   w.q += w.dq;
   if (w.kind == 0) return;
-  // The carry without a branch: it follows the edge's slope, which a predictor cannot (three
-  // mispredictions per row were 6 % of a frame of small triangles).
+  // The carry without a branch: it follows the edge's slope, which a predictor cannot, and a
+  // mispredicted carry per edge and row is a large share of a small triangle's rows.
   w.r += w.dr;
   const std::int64_t carry = w.r >= w.d ? 1 : 0;
   w.q += carry;

@@ -32,8 +32,8 @@ constexpr ffr::BaseFormat kFormats[] = {ffr::BaseFormat::Alpha,     ffr::BaseFor
 
 }  // namespace
 
-// One thread in OIIO and none in OpenEXR: each read is small, and OpenEXR's pool handing every
-// scanline to a worker made an EXR input 4x slower (76 ms under ASan on a loaded machine).
+// One thread in OIIO and none in OpenEXR: each read is small, and OpenEXR's pool hands every
+// scanline to a worker, whose hand-off costs far more than decoding a small input.
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   OIIO::attribute("threads", 1);
   OIIO::attribute("exr_threads", -1);
