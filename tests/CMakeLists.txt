@@ -1,6 +1,7 @@
 # One GoogleTest executable per tests/<name>_test.cpp, so a test file links only what it needs
 # and the suite runs in parallel under CTest. The file name's prefix says what it tests:
-# combiners_*, raster_*, scenes_*, mesa_* (differential tests against OSMesa/llvmpipe).
+# combiners_*, raster_*, scenes_*, mesa_* (differential tests against OSMesa/llvmpipe), docs_*
+# (the tracked documentation: no reference outside the repository, every relative link resolves).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
