@@ -3,8 +3,9 @@
 // (per-file flags in raster/CMakeLists.txt). Scalar loops written so the compiler vectorises
 // them: structure of arrays in, no branch per fragment but the range check, which is
 // accumulated and tested once per chunk. Only integer arithmetic and exact float products and
-// one correctly rounded float addition: the same bytes on every ISA (no FMA is involved: the
-// build has -ffp-contract=off and the ISA flags do not enable FMA).
+// one correctly rounded float addition: the same bytes on every ISA. No product is fused with
+// a sum: the build has -ffp-contract=off, which is the guarantee (under clang the AVX-512 flags
+// enable FMA; only the AVX2 file has -mno-fma; docs/datapath.md §9).
 //
 // Why the float arithmetic is exact. A coordinate s is a float; N and 256·N are powers of two,
 // so x = s·256·N is an exact float product (no overflow below |x| < 2^22, and scaling by a power
@@ -234,7 +235,7 @@ inline int irint(double x) {
 // and ±2^24 are floats, so a double beyond them (up to ±inf after an overflowing conversion)
 // narrows beyond them too, and one within them narrows within them. In float lanes the
 // selects vectorise without packing 64-bit masks (GCC sinks selects on a double past the
-// conversion, and the mask packing tripled the instructions). Selects, not branches (with
+// conversion, then packs the masks: more work than the clamp). Selects, not branches (with
 // -fno-trapping-math, raster/CMakeLists.txt, they vectorise). tests/raster_isa_test
 // (ClampMatchesTexValue) compares it with tex_value() through eval_st().
 inline float clamp_tex(double v) {
