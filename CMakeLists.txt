@@ -18,6 +18,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static libraries also link into libffraster-gl.so.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Float math that feeds 8-bit results must not be contracted into FMAs: the reference and the
 # fast paths, and every CPU, have to round identically.
@@ -44,6 +46,7 @@ find_package(OpenMP)
 add_subdirectory(combiners)
 add_subdirectory(raster)
 add_subdirectory(scenes)
+add_subdirectory(gl)
 
 # Mesa's llvmpipe through OSMesa: the real OpenGL that tests/mesa_*_test.cpp and the benchmarks
 # compare against. Optional: without it those are skipped.

@@ -1,0 +1,492 @@
+// gl/api_state.cpp — enables, per-fragment operation state, viewport, scissor, masks, clears,
+// hints, glFinish/glFlush and the attribute stacks (GL 1.5 §2.11.1, §2.14.1, §3.10, §4.1, §4.2,
+// §5.6, §6.1.14). Each call validates its arguments first and changes nothing on an error.
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include <GL/osmesa.h>
+
+#include "gl/api.h"
+#include "raster/convert.h"
+#include "raster/fixed.h"
+
+using namespace ffr;
+using namespace ffr::gl;
+
+namespace {
+
+// The enable flag a capability names; nullptr for one that is not a capability.
+bool* capability(Context& c, GLenum cap) {
+  ServerState& s = c.s;
+  switch (cap) {
+    case GL_ALPHA_TEST: return &s.alpha_test;
+    case GL_BLEND: return &s.blend;
+    case GL_CULL_FACE: return &s.cull;
+    case GL_DEPTH_TEST: return &s.depth_test;
+    case GL_FOG: return &s.fog;
+    case GL_SCISSOR_TEST: return &s.scissor_test;
+    case GL_COLOR_SUM: return &s.color_sum;
+    case GL_DITHER: return &s.dither;
+    case GL_NORMALIZE: return &s.normalize;
+    case GL_RESCALE_NORMAL: return &s.rescale_normal;
+    case GL_LIGHTING: return &s.lighting;
+    case GL_COLOR_LOGIC_OP: return &s.color_logic_op;
+    case GL_STENCIL_TEST: return &s.stencil_test;
+    case GL_MULTISAMPLE: return &s.multisample;
+    case GL_SAMPLE_ALPHA_TO_COVERAGE: return &s.sample_alpha_to_coverage;
+    case GL_SAMPLE_ALPHA_TO_ONE: return &s.sample_alpha_to_one;
+    case GL_SAMPLE_COVERAGE: return &s.sample_coverage_enable;
+    case GL_POLYGON_OFFSET_FILL: return &s.polygon_offset_fill;
+    case GL_TEXTURE_2D: return &c.active().enable_2d;
+    case GL_TEXTURE_CUBE_MAP: return &c.active().enable_cube;
+    default: return nullptr;
+  }
+}
+
+// Capabilities that only gate features ffraster does not have yet: setting them is recorded
+// (glIsEnabled reports it) and, enabled, they have no effect; FFRASTER_GL_DEBUG says so.
+bool unimplemented_effect(GLenum cap) {
+  switch (cap) {
+    case GL_LIGHTING: case GL_COLOR_LOGIC_OP: case GL_STENCIL_TEST: case GL_POLYGON_OFFSET_FILL:
+    case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
+      return true;
+    default:
+      return false;
+  }
+}
+
+void set_capability(const char* entry, GLenum cap, bool on) {
+  FFR_ENTER_OUTSIDE(entry);
+  bool* flag = capability(*ctx, cap);
+  if (!flag) {
+    ctx->set_error(GL_INVALID_ENUM, token_name(cap) + " is not a capability ffraster implements");
+    return;
+  }
+  if (on && unimplemented_effect(cap) && ctx->debug)
+    std::fprintf(stderr, "ffraster-gl: call %llu %s(%s): recorded; the feature is not implemented yet and has no effect\n",
+                 static_cast<unsigned long long>(ctx->call_count), entry, token_name(cap).c_str());
+  *flag = on;
+}
+
+bool blend_factor_ok(GLenum f, bool dst) {
+  if (!is_token(kBlendFactors, f)) return false;
+  return !(dst && f == GL_SRC_ALPHA_SATURATE);  // GL 1.5 table 4.2: a source factor only
+}
+
+void blend_func_separate(const char* entry, GLenum sr, GLenum dr, GLenum sa, GLenum da) {
+  FFR_ENTER_OUTSIDE(entry);
+  if (!blend_factor_ok(sr, false) || !blend_factor_ok(dr, true) || !blend_factor_ok(sa, false) || !blend_factor_ok(da, true)) {
+    ctx->set_error(GL_INVALID_ENUM, "not a blend factor (SRC_ALPHA_SATURATE is a source factor only)");
+    return;
+  }
+  ctx->s.blend_src_rgb = sr, ctx->s.blend_dst_rgb = dr, ctx->s.blend_src_alpha = sa, ctx->s.blend_dst_alpha = da;
+}
+
+void blend_equation_separate(const char* entry, GLenum rgb, GLenum alpha) {
+  FFR_ENTER_OUTSIDE(entry);
+  if (!is_token(kBlendEquations, rgb) || !is_token(kBlendEquations, alpha)) {
+    ctx->set_error(GL_INVALID_ENUM, "not a blend equation");
+    return;
+  }
+  ctx->s.blend_eq_rgb = rgb, ctx->s.blend_eq_alpha = alpha;
+}
+
+void fog_value(const char* entry, GLenum pname, const float* v, bool vector) {
+  FFR_ENTER_OUTSIDE(entry);
+  ServerState& s = ctx->s;
+  switch (pname) {
+    case GL_FOG_MODE: {
+      const auto m = static_cast<GLenum>(v[0]);
+      if (!is_token(kFogModes, m)) return ctx->set_error(GL_INVALID_ENUM, "GL_FOG_MODE must be LINEAR, EXP or EXP2");
+      s.fog_mode = m;
+      return;
+    }
+    case GL_FOG_DENSITY:
+      if (v[0] < 0.0f) return ctx->set_error(GL_INVALID_VALUE, "GL_FOG_DENSITY is negative");
+      s.fog_density = v[0];
+      return;
+    case GL_FOG_START: s.fog_start = v[0]; return;
+    case GL_FOG_END: s.fog_end = v[0]; return;
+    case GL_FOG_INDEX: s.fog_index = v[0]; return;
+    case GL_FOG_COORD_SRC: {
+      const auto m = static_cast<GLenum>(v[0]);
+      if (m != GL_FOG_COORD && m != GL_FRAGMENT_DEPTH)
+        return ctx->set_error(GL_INVALID_ENUM, "GL_FOG_COORD_SRC must be FOG_COORD or FRAGMENT_DEPTH");
+      s.fog_coord_src = m;
+      return;
+    }
+    case GL_FOG_COLOR:
+      if (!vector) return ctx->set_error(GL_INVALID_ENUM, "GL_FOG_COLOR needs the vector form");
+      for (int i = 0; i < 4; ++i) s.fog_color[i] = clamp01f(v[i]);
+      return;
+    default:
+      ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a fog parameter");
+  }
+}
+
+// The fog parameters that are enums or integers, converted from integer forms without rounding.
+void fog_int(const char* entry, GLenum pname, const GLint* v, bool vector) {
+  float f[4] = {static_cast<float>(v[0]), 0, 0, 0};
+  if (pname == GL_FOG_COLOR && vector)
+    for (int i = 0; i < 4; ++i) f[i] = convert::color_from_signed(v[i], 32);
+  fog_value(entry, pname, f, vector);
+}
+
+void clear_color(const char* entry, float r, float g, float b, float a) {
+  FFR_ENTER_OUTSIDE(entry);
+  ctx->s.clear_color = {clamp01f(r), clamp01f(g), clamp01f(b), clamp01f(a)};
+}
+
+}  // namespace
+
+extern "C" {
+
+void glEnable(GLenum cap) { set_capability("glEnable", cap, true); }
+void glDisable(GLenum cap) { set_capability("glDisable", cap, false); }
+
+GLboolean glIsEnabled(GLenum cap) {
+  Context* ctx = enter_outside("glIsEnabled");
+  if (!ctx) return GL_FALSE;
+  switch (cap) {
+    case GL_VERTEX_ARRAY: return ctx->c.vertex.enabled;
+    case GL_COLOR_ARRAY: return ctx->c.color.enabled;
+    case GL_SECONDARY_COLOR_ARRAY: return ctx->c.secondary_color.enabled;
+    case GL_NORMAL_ARRAY: return ctx->c.normal.enabled;
+    case GL_FOG_COORD_ARRAY: return ctx->c.fog_coord.enabled;
+    case GL_INDEX_ARRAY: return ctx->c.index.enabled;
+    case GL_EDGE_FLAG_ARRAY: return ctx->c.edge_flag.enabled;
+    case GL_TEXTURE_COORD_ARRAY: return ctx->c.texcoord[ctx->c.client_active_unit].enabled;
+    default: break;
+  }
+  bool* flag = capability(*ctx, cap);
+  if (!flag) {
+    ctx->set_error(GL_INVALID_ENUM, token_name(cap) + " is not a capability ffraster implements");
+    return GL_FALSE;
+  }
+  return *flag ? GL_TRUE : GL_FALSE;
+}
+
+void glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {
+  FFR_ENTER_OUTSIDE("glViewport");
+  if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative viewport size");
+  // GL_MAX_VIEWPORT_DIMS: sizes are clamped to it (§2.11.1).
+  ctx->s.viewport[0] = x, ctx->s.viewport[1] = y;
+  ctx->s.viewport[2] = w < kMaxFramebufferSize ? w : kMaxFramebufferSize;
+  ctx->s.viewport[3] = h < kMaxFramebufferSize ? h : kMaxFramebufferSize;
+}
+
+void glDepthRange(GLclampd n, GLclampd f) {
+  FFR_ENTER_OUTSIDE("glDepthRange");
+  ctx->s.depth_near = clamp01d(n), ctx->s.depth_far = clamp01d(f);
+}
+
+void glScissor(GLint x, GLint y, GLsizei w, GLsizei h) {
+  FFR_ENTER_OUTSIDE("glScissor");
+  if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative scissor size");
+  ctx->s.scissor[0] = x, ctx->s.scissor[1] = y, ctx->s.scissor[2] = w, ctx->s.scissor[3] = h;
+}
+
+void glShadeModel(GLenum mode) {
+  FFR_ENTER_OUTSIDE("glShadeModel");
+  if (mode != GL_FLAT && mode != GL_SMOOTH) return ctx->set_error(GL_INVALID_ENUM, "shade model must be FLAT or SMOOTH");
+  ctx->s.shade_model = mode;
+}
+
+void glCullFace(GLenum mode) {
+  FFR_ENTER_OUTSIDE("glCullFace");
+  if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK)
+    return ctx->set_error(GL_INVALID_ENUM, "cull face must be FRONT, BACK or FRONT_AND_BACK");
+  ctx->s.cull_face = mode;
+}
+
+void glFrontFace(GLenum mode) {
+  FFR_ENTER_OUTSIDE("glFrontFace");
+  if (mode != GL_CW && mode != GL_CCW) return ctx->set_error(GL_INVALID_ENUM, "front face must be CW or CCW");
+  ctx->s.front_face = mode;
+}
+
+void glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+  FFR_ENTER_OUTSIDE("glColorMask");
+  ctx->s.color_mask = {r != 0, g != 0, b != 0, a != 0};
+}
+
+void glDepthMask(GLboolean flag) {
+  FFR_ENTER_OUTSIDE("glDepthMask");
+  ctx->s.depth_mask = flag != 0;
+}
+
+void glStencilMask(GLuint mask) {
+  FFR_ENTER_OUTSIDE("glStencilMask");
+  ctx->s.stencil_writemask = mask;
+}
+
+void glIndexMask(GLuint mask) {
+  FFR_ENTER_OUTSIDE("glIndexMask");
+  ctx->s.index_mask = mask;
+}
+
+void glHint(GLenum target, GLenum mode) {
+  FFR_ENTER_OUTSIDE("glHint");
+  if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE)
+    return ctx->set_error(GL_INVALID_ENUM, "hint mode must be FASTEST, NICEST or DONT_CARE");
+  ServerState& s = ctx->s;
+  switch (target) {
+    case GL_PERSPECTIVE_CORRECTION_HINT: s.hint_perspective = mode; return;
+    case GL_POINT_SMOOTH_HINT: s.hint_point = mode; return;
+    case GL_LINE_SMOOTH_HINT: s.hint_line = mode; return;
+    case GL_POLYGON_SMOOTH_HINT: s.hint_polygon = mode; return;
+    case GL_FOG_HINT: s.hint_fog = mode; return;
+    case GL_GENERATE_MIPMAP_HINT: s.hint_mipmap = mode; return;
+    case GL_TEXTURE_COMPRESSION_HINT: s.hint_compression = mode; return;
+    default: ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a hint target");
+  }
+}
+
+void glDrawBuffer(GLenum mode) {
+  FFR_ENTER_OUTSIDE("glDrawBuffer");
+  // A single-buffered context without stereo or aux buffers (as OSMesa's): the front buffers.
+  switch (mode) {
+    case GL_FRONT: case GL_FRONT_LEFT: case GL_LEFT: case GL_FRONT_AND_BACK: case GL_NONE: ctx->s.draw_buffer = mode; return;
+    case GL_BACK: case GL_BACK_LEFT: case GL_BACK_RIGHT: case GL_FRONT_RIGHT: case GL_RIGHT: case GL_AUX0: case GL_AUX1:
+    case GL_AUX2: case GL_AUX3:
+      return ctx->set_error(GL_INVALID_OPERATION, token_name(mode) + ": the context has no such buffer");
+    default: ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a draw buffer");
+  }
+}
+
+void glReadBuffer(GLenum mode) {
+  FFR_ENTER_OUTSIDE("glReadBuffer");
+  switch (mode) {
+    case GL_FRONT: case GL_FRONT_LEFT: case GL_LEFT: ctx->s.read_buffer = mode; return;
+    case GL_BACK: case GL_BACK_LEFT: case GL_BACK_RIGHT: case GL_FRONT_RIGHT: case GL_RIGHT: case GL_AUX0: case GL_AUX1:
+    case GL_AUX2: case GL_AUX3:
+      return ctx->set_error(GL_INVALID_OPERATION, token_name(mode) + ": the context has no such buffer");
+    default: ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a read buffer");
+  }
+}
+
+void glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) { clear_color("glClearColor", r, g, b, a); }
+
+void glClearDepth(GLclampd d) {
+  FFR_ENTER_OUTSIDE("glClearDepth");
+  ctx->s.clear_depth = clamp01d(d);
+}
+
+void glClearStencil(GLint s) {
+  FFR_ENTER_OUTSIDE("glClearStencil");
+  ctx->s.clear_stencil = s;
+}
+
+void glClearIndex(GLfloat c) {
+  FFR_ENTER_OUTSIDE("glClearIndex");
+  ctx->s.clear_index = c;
+}
+
+void glClearAccum(GLfloat, GLfloat, GLfloat, GLfloat) {
+  FFR_ENTER_OUTSIDE("glClearAccum");
+  ctx->set_error(GL_INVALID_OPERATION, "the context has no accumulation buffer");
+}
+
+void glClear(GLbitfield mask) {
+  FFR_ENTER_OUTSIDE("glClear");
+  if (mask & ~static_cast<GLbitfield>(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT))
+    return ctx->set_error(GL_INVALID_VALUE, "glClear mask has bits other than the four buffer bits");
+  if (!ctx->buffer) return;
+  ctx->flush_pending();
+  ctx->ensure_fb();
+  ServerState& s = ctx->s;
+  // The clear honours the scissor box (§4.2.3); raster clears whole buffers, so a scissored
+  // clear is the same operation on the rectangle's pixels here, byte for byte.
+  int x0 = 0, y0 = 0, x1 = ctx->width, y1 = ctx->height;
+  if (s.scissor_test) {
+    x0 = std::max(x0, s.scissor[0]), y0 = std::max(y0, s.scissor[1]);
+    x1 = static_cast<int>(std::min<long long>(x1, static_cast<long long>(s.scissor[0]) + s.scissor[2]));
+    y1 = static_cast<int>(std::min<long long>(y1, static_cast<long long>(s.scissor[1]) + s.scissor[3]));
+  }
+  const bool whole = x0 == 0 && y0 == 0 && x1 == ctx->width && y1 == ctx->height;
+  Framebuffer& fb = ctx->fb;
+  if (mask & GL_COLOR_BUFFER_BIT && ctx->s.draw_buffer != GL_NONE) {
+    const Rgba8 c{to_unorm8_unit(s.clear_color[0]), to_unorm8_unit(s.clear_color[1]), to_unorm8_unit(s.clear_color[2]),
+                  to_unorm8_unit(s.clear_color[3])};
+    std::array<bool, 4> m = s.color_mask;
+    if (ctx->format == GL_RGB || ctx->format == OSMESA_BGR) m[3] = false;
+    if (whole) {
+      fb.clear_color(c, m);
+    } else {
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          Rgba8& p = fb.pixel(x, y);
+          if (m[0]) p.r = c.r;
+          if (m[1]) p.g = c.g;
+          if (m[2]) p.b = c.b;
+          if (m[3]) p.a = c.a;
+        }
+    }
+  }
+  if (mask & GL_DEPTH_BUFFER_BIT && ctx->depth_bits > 0 && s.depth_mask) {
+    if (whole) {
+      fb.clear_depth(s.clear_depth);
+    } else {
+      const std::uint32_t d = depth_from_unit(s.clear_depth);
+      for (int y = y0; y < y1; ++y) std::fill(fb.depth_row(y) + x0, fb.depth_row(y) + x1, d);
+    }
+  }
+  if (mask & GL_STENCIL_BUFFER_BIT && ctx->stencil_bits > 0) {
+    const auto v = static_cast<std::uint8_t>(s.clear_stencil & 0xff);
+    const auto wm = static_cast<std::uint8_t>(s.stencil_writemask & 0xff);
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        std::uint8_t& p = ctx->stencil[static_cast<std::size_t>(y) * ctx->width + x];
+        p = static_cast<std::uint8_t>((p & ~wm) | (v & wm));
+      }
+  }
+}
+
+void glFinish() {
+  FFR_ENTER_OUTSIDE("glFinish");
+  ctx->finish();
+}
+
+void glFlush() {
+  FFR_ENTER_OUTSIDE("glFlush");
+  ctx->finish();
+}
+
+void glAlphaFunc(GLenum func, GLclampf ref) {
+  FFR_ENTER_OUTSIDE("glAlphaFunc");
+  if (!is_token(kCompareFuncs, func)) return ctx->set_error(GL_INVALID_ENUM, token_name(func) + " is not a comparison function");
+  ctx->s.alpha_func = func;
+  ctx->s.alpha_ref = clamp01f(ref);
+}
+
+void glDepthFunc(GLenum func) {
+  FFR_ENTER_OUTSIDE("glDepthFunc");
+  if (!is_token(kCompareFuncs, func)) return ctx->set_error(GL_INVALID_ENUM, token_name(func) + " is not a comparison function");
+  ctx->s.depth_func = func;
+}
+
+void glBlendFunc(GLenum src, GLenum dst) { blend_func_separate("glBlendFunc", src, dst, src, dst); }
+void glBlendFuncSeparate(GLenum sr, GLenum dr, GLenum sa, GLenum da) { blend_func_separate("glBlendFuncSeparate", sr, dr, sa, da); }
+void glBlendEquation(GLenum mode) { blend_equation_separate("glBlendEquation", mode, mode); }
+void glBlendEquationSeparateEXT(GLenum rgb, GLenum alpha) { blend_equation_separate("glBlendEquationSeparateEXT", rgb, alpha); }
+void glBlendEquationSeparateATI(GLenum rgb, GLenum alpha) { blend_equation_separate("glBlendEquationSeparateATI", rgb, alpha); }
+
+void glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  FFR_ENTER_OUTSIDE("glBlendColor");
+  ctx->s.blend_color = {clamp01f(r), clamp01f(g), clamp01f(b), clamp01f(a)};
+}
+
+void glFogf(GLenum pname, GLfloat param) { fog_value("glFogf", pname, &param, false); }
+void glFogfv(GLenum pname, const GLfloat* params) { fog_value("glFogfv", pname, params, true); }
+void glFogi(GLenum pname, GLint param) { fog_int("glFogi", pname, &param, false); }
+void glFogiv(GLenum pname, const GLint* params) { fog_int("glFogiv", pname, params, true); }
+
+void glSampleCoverage(GLclampf value, GLboolean invert) {
+  FFR_ENTER_OUTSIDE("glSampleCoverage");
+  ctx->s.sample_coverage = clamp01f(value);
+  ctx->s.sample_coverage_invert = invert != 0;
+}
+
+GLenum glGetError() {
+  Context* ctx = enter_outside("glGetError");
+  if (!ctx) return GL_NO_ERROR;
+  const GLenum e = ctx->error;
+  ctx->error = GL_NO_ERROR;
+  return e;
+}
+
+// ---- attribute stacks (§6.1.14): the groups this layer implements, saved whole ---------------
+
+void glPushAttrib(GLbitfield mask) {
+  FFR_ENTER_OUTSIDE("glPushAttrib");
+  if (ctx->attrib_stack.size() >= static_cast<std::size_t>(kAttribStackDepth))
+    return ctx->set_error(GL_STACK_OVERFLOW, "the attribute stack is full");
+  ctx->attrib_stack.push_back({mask, ctx->s});
+}
+
+void glPopAttrib() {
+  FFR_ENTER_OUTSIDE("glPopAttrib");
+  if (ctx->attrib_stack.empty()) return ctx->set_error(GL_STACK_UNDERFLOW, "the attribute stack is empty");
+  const AttribFrame f = std::move(ctx->attrib_stack.back());
+  ctx->attrib_stack.pop_back();
+  const GLbitfield m = f.mask;
+  ServerState& s = ctx->s;
+  const ServerState& o = f.state;
+  if (m & GL_COLOR_BUFFER_BIT) {
+    s.alpha_test = o.alpha_test, s.alpha_func = o.alpha_func, s.alpha_ref = o.alpha_ref;
+    s.blend = o.blend, s.blend_src_rgb = o.blend_src_rgb, s.blend_dst_rgb = o.blend_dst_rgb;
+    s.blend_src_alpha = o.blend_src_alpha, s.blend_dst_alpha = o.blend_dst_alpha;
+    s.blend_eq_rgb = o.blend_eq_rgb, s.blend_eq_alpha = o.blend_eq_alpha, s.blend_color = o.blend_color;
+    s.dither = o.dither, s.color_logic_op = o.color_logic_op, s.draw_buffer = o.draw_buffer;
+    s.color_mask = o.color_mask, s.clear_color = o.clear_color, s.index_mask = o.index_mask, s.clear_index = o.clear_index;
+  }
+  if (m & GL_DEPTH_BUFFER_BIT)
+    s.depth_test = o.depth_test, s.depth_func = o.depth_func, s.depth_mask = o.depth_mask, s.clear_depth = o.clear_depth;
+  if (m & GL_ENABLE_BIT) {
+    s.alpha_test = o.alpha_test, s.blend = o.blend, s.cull = o.cull, s.depth_test = o.depth_test, s.fog = o.fog;
+    s.scissor_test = o.scissor_test, s.color_sum = o.color_sum, s.dither = o.dither, s.normalize = o.normalize;
+    s.rescale_normal = o.rescale_normal, s.lighting = o.lighting, s.color_logic_op = o.color_logic_op;
+    s.stencil_test = o.stencil_test, s.multisample = o.multisample, s.polygon_offset_fill = o.polygon_offset_fill;
+    s.sample_alpha_to_coverage = o.sample_alpha_to_coverage, s.sample_alpha_to_one = o.sample_alpha_to_one;
+    s.sample_coverage_enable = o.sample_coverage_enable;
+    for (int u = 0; u < kUnits; ++u) s.units[u].enable_2d = o.units[u].enable_2d, s.units[u].enable_cube = o.units[u].enable_cube;
+  }
+  if (m & GL_FOG_BIT) {
+    s.fog = o.fog, s.fog_mode = o.fog_mode, s.fog_coord_src = o.fog_coord_src, s.fog_density = o.fog_density;
+    s.fog_start = o.fog_start, s.fog_end = o.fog_end, s.fog_index = o.fog_index, s.fog_color = o.fog_color;
+  }
+  if (m & GL_HINT_BIT) {
+    s.hint_perspective = o.hint_perspective, s.hint_point = o.hint_point, s.hint_line = o.hint_line;
+    s.hint_polygon = o.hint_polygon, s.hint_fog = o.hint_fog, s.hint_mipmap = o.hint_mipmap;
+    s.hint_compression = o.hint_compression;
+  }
+  if (m & GL_LIGHTING_BIT) s.shade_model = o.shade_model, s.lighting = o.lighting;
+  if (m & GL_POLYGON_BIT) s.cull = o.cull, s.cull_face = o.cull_face, s.front_face = o.front_face, s.polygon_offset_fill = o.polygon_offset_fill;
+  if (m & GL_SCISSOR_BIT) {
+    s.scissor_test = o.scissor_test;
+    std::memcpy(s.scissor, o.scissor, sizeof s.scissor);
+  }
+  if (m & GL_STENCIL_BUFFER_BIT) s.stencil_test = o.stencil_test, s.clear_stencil = o.clear_stencil, s.stencil_writemask = o.stencil_writemask;
+  if (m & GL_TEXTURE_BIT) {
+    s.active_unit = o.active_unit;
+    for (int u = 0; u < kUnits; ++u) {
+      UnitState& d = s.units[u];
+      const UnitState& src = o.units[u];
+      d.enable_2d = src.enable_2d, d.enable_cube = src.enable_cube, d.binding_2d = src.binding_2d, d.binding_cube = src.binding_cube;
+      d.env = src.env, d.env_color = src.env_color, d.lod_bias = src.lod_bias;
+    }
+  }
+  if (m & GL_TRANSFORM_BIT) s.normalize = o.normalize, s.rescale_normal = o.rescale_normal;
+  if (m & GL_VIEWPORT_BIT) {
+    std::memcpy(s.viewport, o.viewport, sizeof s.viewport);
+    s.depth_near = o.depth_near, s.depth_far = o.depth_far;
+  }
+  if (m & GL_MULTISAMPLE_BIT) {
+    s.multisample = o.multisample, s.sample_alpha_to_coverage = o.sample_alpha_to_coverage;
+    s.sample_alpha_to_one = o.sample_alpha_to_one, s.sample_coverage_enable = o.sample_coverage_enable;
+    s.sample_coverage = o.sample_coverage, s.sample_coverage_invert = o.sample_coverage_invert;
+  }
+}
+
+void glPushClientAttrib(GLbitfield mask) {
+  FFR_ENTER_OUTSIDE("glPushClientAttrib");
+  if (ctx->client_attrib_stack.size() >= static_cast<std::size_t>(kAttribStackDepth))
+    return ctx->set_error(GL_STACK_OVERFLOW, "the client attribute stack is full");
+  ctx->client_attrib_stack.push_back({mask, ctx->c});
+}
+
+void glPopClientAttrib() {
+  FFR_ENTER_OUTSIDE("glPopClientAttrib");
+  if (ctx->client_attrib_stack.empty()) return ctx->set_error(GL_STACK_UNDERFLOW, "the client attribute stack is empty");
+  const ClientAttribFrame f = ctx->client_attrib_stack.back();
+  ctx->client_attrib_stack.pop_back();
+  if (f.mask & GL_CLIENT_PIXEL_STORE_BIT) ctx->c.pack = f.state.pack, ctx->c.unpack = f.state.unpack;
+  if (f.mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
+    const PixelStore pack = ctx->c.pack, unpack = ctx->c.unpack;
+    ctx->c = f.state;
+    ctx->c.pack = pack, ctx->c.unpack = unpack;
+  }
+}
+
+}  // extern "C"

@@ -1,0 +1,730 @@
+// gl/api_texture.cpp — texture objects, images, parameters and environments, pixel-store state,
+// texture units (GL 1.5 §3.6.1, §3.8, §3.8.13; ARB_texture_env_combine/_crossbar/_dot3,
+// EXT_texture_env_dot3). Images are unpacked by raster/pixels.h and stored per level at 8 bits
+// per component, whatever sized internal format was asked for (GL allows it; gl/README.md).
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "gl/api.h"
+#include "raster/convert.h"
+#include "raster/pixels.h"
+
+using namespace ffr;
+using namespace ffr::gl;
+
+namespace {
+
+bool pixel_format(GLenum f, pixels::Format& out) {
+  switch (f) {
+    case GL_RED: out = pixels::Format::Red; return true;
+    case GL_GREEN: out = pixels::Format::Green; return true;
+    case GL_BLUE: out = pixels::Format::Blue; return true;
+    case GL_ALPHA: out = pixels::Format::Alpha; return true;
+    case GL_RGB: out = pixels::Format::Rgb; return true;
+    case GL_RGBA: out = pixels::Format::Rgba; return true;
+    case GL_BGR: out = pixels::Format::Bgr; return true;
+    case GL_BGRA: out = pixels::Format::Bgra; return true;
+    case GL_LUMINANCE: out = pixels::Format::Luminance; return true;
+    case GL_LUMINANCE_ALPHA: out = pixels::Format::LuminanceAlpha; return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+namespace ffr::gl {
+
+bool pixel_type(GLenum t, pixels::Type& out) {
+  using T = pixels::Type;
+  switch (t) {
+    case GL_UNSIGNED_BYTE: out = T::UnsignedByte; return true;
+    case GL_BYTE: out = T::Byte; return true;
+    case GL_UNSIGNED_SHORT: out = T::UnsignedShort; return true;
+    case GL_SHORT: out = T::Short; return true;
+    case GL_UNSIGNED_INT: out = T::UnsignedInt; return true;
+    case GL_INT: out = T::Int; return true;
+    case GL_FLOAT: out = T::Float; return true;
+    case GL_UNSIGNED_BYTE_3_3_2: out = T::UnsignedByte332; return true;
+    case GL_UNSIGNED_BYTE_2_3_3_REV: out = T::UnsignedByte233Rev; return true;
+    case GL_UNSIGNED_SHORT_5_6_5: out = T::UnsignedShort565; return true;
+    case GL_UNSIGNED_SHORT_5_6_5_REV: out = T::UnsignedShort565Rev; return true;
+    case GL_UNSIGNED_SHORT_4_4_4_4: out = T::UnsignedShort4444; return true;
+    case GL_UNSIGNED_SHORT_4_4_4_4_REV: out = T::UnsignedShort4444Rev; return true;
+    case GL_UNSIGNED_SHORT_5_5_5_1: out = T::UnsignedShort5551; return true;
+    case GL_UNSIGNED_SHORT_1_5_5_5_REV: out = T::UnsignedShort1555Rev; return true;
+    case GL_UNSIGNED_INT_8_8_8_8: out = T::UnsignedInt8888; return true;
+    case GL_UNSIGNED_INT_8_8_8_8_REV: out = T::UnsignedInt8888Rev; return true;
+    case GL_UNSIGNED_INT_10_10_10_2: out = T::UnsignedInt1010102; return true;
+    case GL_UNSIGNED_INT_2_10_10_10_REV: out = T::UnsignedInt2101010Rev; return true;
+    default: return false;
+  }
+}
+
+pixels::Store store_of(const PixelStore& p) { return {p.swap_bytes, p.row_length, p.skip_rows, p.skip_pixels, p.alignment}; }
+
+// Validates (format, type) for a colour transfer; records the error and returns false.
+bool color_transfer(Context* ctx, GLenum format, GLenum type, pixels::Format& f, pixels::Type& t) {
+  if (!pixel_format(format, f)) {
+    ctx->set_error(GL_INVALID_ENUM, token_name(format) + " is not a colour pixel format");
+    return false;
+  }
+  if (!pixel_type(type, t)) {
+    ctx->set_error(GL_INVALID_ENUM, token_name(type) + " is not a pixel type");
+    return false;
+  }
+  if (!pixels::compatible(f, t)) {
+    ctx->set_error(GL_INVALID_OPERATION, "a packed pixel type with a format of another component count");
+    return false;
+  }
+  return true;
+}
+
+// The image's texels at their GL places for a base internal format (as raster/texenv expects:
+// L and I replicated into R, G, B, I into A as well, A alone in A).
+void to_base_format(BaseFormat b, std::vector<Rgba8>& texels) {
+  for (Rgba8& p : texels) {
+    switch (b) {
+      case BaseFormat::Alpha: p = {0, 0, 0, p.a}; break;
+      case BaseFormat::Luminance: p = {p.r, p.r, p.r, 255}; break;
+      case BaseFormat::LuminanceAlpha: p = {p.r, p.r, p.r, p.a}; break;
+      case BaseFormat::Intensity: p = {p.r, p.r, p.r, p.r}; break;
+      case BaseFormat::Rgb: p.a = 255; break;
+      case BaseFormat::Rgba: break;
+    }
+  }
+}
+
+}  // namespace ffr::gl
+
+namespace {
+
+// The face index of a 2D or cube-face image target, or -1; `cube` tells which object it names.
+int face_of(GLenum target, bool& cube) {
+  cube = false;
+  if (target == GL_TEXTURE_2D) return 0;
+  if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) {
+    cube = true;
+    return static_cast<int>(target - GL_TEXTURE_CUBE_MAP_POSITIVE_X);
+  }
+  return -1;
+}
+
+// glTexImage2D's checks (GL 1.5 §3.8.1); the error to record, or GL_NO_ERROR.
+GLenum check_image(GLint level, GLsizei w, GLsizei h, GLint border, bool cube, std::string& why) {
+  if (level < 0 || level >= kMaxTextureLevels) return why = "level out of range", GL_INVALID_VALUE;
+  if (w < 0 || h < 0 || w > kMaxTextureSize || h > kMaxTextureSize) return why = "size out of range", GL_INVALID_VALUE;
+  if ((w >> level) > kMaxTextureSize || (h >> level) > kMaxTextureSize) return why = "size out of range", GL_INVALID_VALUE;
+  if (border != 0) return why = "texture borders are not supported (border must be 0)", GL_INVALID_VALUE;
+  if (cube && w != h) return why = "cube-map faces must be square", GL_INVALID_VALUE;
+  return GL_NO_ERROR;
+}
+
+void invalidate(TextureObject& t) { t.built_valid = false; }
+
+// GENERATE_MIPMAP (GL 1.4): after level base changes, levels base+1..q are rebuilt from it by
+// raster's generate_mipmaps (a 2×2 box filter, one rounding per level).
+void maybe_generate(TextureObject& t, int face, int level) {
+  if (!t.generate_mipmap || level != t.sampler.base_level || !t.faces[face][level]) return;
+  const Level& base = *t.faces[face][level];
+  if (base.image.width == 0 || base.image.height == 0) return;
+  Texture tex = Texture::make_2d(base.format, {base.image});
+  tex.generate_mipmaps();
+  for (int l = 1; l < tex.level_count() && level + l < kMaxTextureLevels; ++l)
+    t.faces[face][level + l] = Level{tex.level(l), base.format, base.internal_format};
+}
+
+void tex_image(const char* entry, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLint border,
+               GLenum format, GLenum type, const GLvoid* data) {
+  FFR_ENTER_OUTSIDE(entry);
+  const bool proxy = target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP;
+  bool cube = target == GL_PROXY_TEXTURE_CUBE_MAP;
+  const int face = proxy ? 0 : face_of(target, cube);
+  if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
+  BaseFormat bf;
+  if (!base_format_of(internal_format, bf))
+    return ctx->set_error(GL_INVALID_VALUE, "internal format " + token_name(static_cast<GLenum>(internal_format)) + " is not one GL 1.5 lists");
+  pixels::Format pf;
+  pixels::Type pt;
+  if (!color_transfer(ctx, format, type, pf, pt)) return;
+  std::string why;
+  if (const GLenum e = check_image(level, w, h, border, cube, why); e != GL_NO_ERROR) {
+    if (proxy) {
+      // A proxy that cannot be made leaves every level parameter of the proxy 0 (§3.8.1).
+      return;
+    }
+    return ctx->set_error(e, why);
+  }
+  if (proxy) return;  // every valid size can be made: nothing to record beyond acceptance
+  TextureObject* obj = ctx->bound_texture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
+  if (!obj) return;
+  Level lv;
+  lv.format = bf;
+  lv.internal_format = internal_format;
+  lv.image.width = w;
+  lv.image.height = h;
+  try {
+    lv.image.texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  } catch (const std::exception&) {
+    return ctx->set_error(GL_OUT_OF_MEMORY, "cannot allocate the texture image");
+  }
+  if (data && w > 0 && h > 0) {
+    pixels::unpack(pf, pt, w, h, data, store_of(ctx->c.unpack), lv.image.texels.data());
+    to_base_format(bf, lv.image.texels);
+  } else {
+    to_base_format(bf, lv.image.texels);  // NULL data: contents undefined; ffraster's are zero
+  }
+  if (w == 0 || h == 0) obj->faces[face][level].reset();  // a zero-size image: the level is absent
+  else obj->faces[face][level] = std::move(lv);
+  maybe_generate(*obj, face, level);
+  invalidate(*obj);
+}
+
+void tex_sub_image(const char* entry, GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format,
+                   GLenum type, const GLvoid* data) {
+  FFR_ENTER_OUTSIDE(entry);
+  bool cube = false;
+  const int face = face_of(target, cube);
+  if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
+  pixels::Format pf;
+  pixels::Type pt;
+  if (!color_transfer(ctx, format, type, pf, pt)) return;
+  if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
+  TextureObject* obj = ctx->bound_texture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
+  if (!obj || !obj->faces[face][level]) return ctx->set_error(GL_INVALID_OPERATION, "the level has no image");
+  Level& lv = *obj->faces[face][level];
+  if (w < 0 || h < 0 || xo < 0 || yo < 0 || static_cast<long long>(xo) + w > lv.image.width || static_cast<long long>(yo) + h > lv.image.height)
+    return ctx->set_error(GL_INVALID_VALUE, "the region lies outside the level");
+  if (w == 0 || h == 0 || !data) return;
+  std::vector<Rgba8> sub(static_cast<std::size_t>(w) * h);
+  pixels::unpack(pf, pt, w, h, data, store_of(ctx->c.unpack), sub.data());
+  to_base_format(lv.format, sub);
+  for (int y = 0; y < h; ++y)
+    std::copy_n(sub.begin() + static_cast<std::ptrdiff_t>(y) * w, w,
+                lv.image.texels.begin() + static_cast<std::ptrdiff_t>(yo + y) * lv.image.width + xo);
+  maybe_generate(*obj, face, level);
+  invalidate(*obj);
+}
+
+// The framebuffer's pixels of a rectangle (clipped to the buffer; outside pixels are zero, GL
+// leaves them undefined), after executing what is recorded.
+std::vector<Rgba8> read_rect(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h) {
+  ctx->flush_pending();
+  ctx->ensure_fb();
+  std::vector<Rgba8> out(static_cast<std::size_t>(w) * h, Rgba8{0, 0, 0, 0});
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const long long px = static_cast<long long>(x) + i, py = static_cast<long long>(y) + j;
+      if (px >= 0 && py >= 0 && px < ctx->width && py < ctx->height)
+        out[static_cast<std::size_t>(j) * w + i] = ctx->fb.pixel(static_cast<int>(px), static_cast<int>(py));
+    }
+  return out;
+}
+
+// ---- parameters --------------------------------------------------------------------------------
+
+void tex_parameter(const char* entry, GLenum target, GLenum pname, const double* v, int n_given, bool int_form) {
+  FFR_ENTER_OUTSIDE(entry);
+  if (target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP)
+    return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture target");
+  TextureObject* obj = ctx->bound_texture(target);
+  if (!obj) return;
+  SamplerState& s = obj->sampler;
+  const auto e = static_cast<GLenum>(v[0]);
+  switch (pname) {
+    case GL_TEXTURE_MIN_FILTER: {
+      Filter f;
+      if (!from_gl(kFilters, e, f)) return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a minification filter");
+      s.min_filter = f;
+      break;
+    }
+    case GL_TEXTURE_MAG_FILTER: {
+      if (e != GL_NEAREST && e != GL_LINEAR) return ctx->set_error(GL_INVALID_ENUM, "the magnification filter must be NEAREST or LINEAR");
+      s.mag_filter = e == GL_NEAREST ? Filter::Nearest : Filter::Linear;
+      break;
+    }
+    case GL_TEXTURE_WRAP_S: case GL_TEXTURE_WRAP_T: case GL_TEXTURE_WRAP_R: {
+      Wrap w;
+      if (!from_gl(kWraps, e, w)) return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a wrap mode");
+      (pname == GL_TEXTURE_WRAP_S ? s.wrap_s : pname == GL_TEXTURE_WRAP_T ? s.wrap_t : s.wrap_r) = w;
+      break;
+    }
+    case GL_TEXTURE_BORDER_COLOR:
+      if (n_given < 4) return ctx->set_error(GL_INVALID_ENUM, "GL_TEXTURE_BORDER_COLOR needs the vector form");
+      for (int i = 0; i < 4; ++i)
+        obj->border_color[i] = int_form ? convert::color_from_signed(static_cast<std::int64_t>(v[i]), 32) : clamp01f(static_cast<float>(v[i]));
+      break;
+    case GL_TEXTURE_MIN_LOD: s.min_lod = static_cast<float>(v[0]); break;
+    case GL_TEXTURE_MAX_LOD: s.max_lod = static_cast<float>(v[0]); break;
+    case GL_TEXTURE_BASE_LEVEL:
+      if (v[0] < 0) return ctx->set_error(GL_INVALID_VALUE, "negative base level");
+      s.base_level = static_cast<int>(std::min(v[0], 1000.0));
+      break;
+    case GL_TEXTURE_MAX_LEVEL:
+      if (v[0] < 0) return ctx->set_error(GL_INVALID_VALUE, "negative max level");
+      s.max_level = static_cast<int>(std::min(v[0], 1000.0));
+      break;
+    case GL_TEXTURE_LOD_BIAS: s.lod_bias = static_cast<float>(v[0]); break;
+    case GL_GENERATE_MIPMAP: obj->generate_mipmap = v[0] != 0; break;
+    case GL_TEXTURE_PRIORITY: obj->priority = clamp01f(static_cast<float>(v[0])); break;
+    case GL_DEPTH_TEXTURE_MODE: case GL_TEXTURE_COMPARE_MODE: case GL_TEXTURE_COMPARE_FUNC:
+      return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + ": depth textures are not implemented yet");
+    default: return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture parameter");
+  }
+}
+
+// ---- texture environment -----------------------------------------------------------------------
+
+void tex_env(const char* entry, GLenum target, GLenum pname, const double* v, int n_given, bool int_form) {
+  FFR_ENTER_OUTSIDE(entry);
+  UnitState& u = ctx->active();
+  if (target == GL_TEXTURE_FILTER_CONTROL) {
+    if (pname != GL_TEXTURE_LOD_BIAS) return ctx->set_error(GL_INVALID_ENUM, "TEXTURE_FILTER_CONTROL takes TEXTURE_LOD_BIAS only");
+    u.lod_bias = static_cast<float>(v[0]);
+    return;
+  }
+  if (target != GL_TEXTURE_ENV) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture environment target");
+  TexEnv& env = u.env;
+  const auto e = static_cast<GLenum>(v[0]);
+  auto source = [&](int i, bool alpha) {
+    Source s;
+    if (!from_gl(kSources, e, s)) return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a combiner source");
+    (alpha ? env.source_alpha : env.source_rgb)[static_cast<std::size_t>(i)] = s;
+  };
+  auto operand = [&](int i, bool alpha) {
+    Operand o;
+    if (!from_gl(kOperands, e, o)) return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a combiner operand");
+    if (alpha && o != Operand::SrcAlpha && o != Operand::OneMinusSrcAlpha)
+      return ctx->set_error(GL_INVALID_ENUM, "an alpha operand must be SRC_ALPHA or ONE_MINUS_SRC_ALPHA");
+    (alpha ? env.operand_alpha : env.operand_rgb)[static_cast<std::size_t>(i)] = o;
+  };
+  switch (pname) {
+    case GL_TEXTURE_ENV_MODE: {
+      TexEnvMode m;
+      if (!from_gl(kTexEnvModes, e, m)) return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a texture environment mode");
+      env.mode = m;
+      return;
+    }
+    case GL_COMBINE_RGB: {
+      CombineFunc f;
+      if (!from_gl(kCombineFuncs, e, f)) return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a COMBINE_RGB function");
+      env.combine_rgb = f;
+      return;
+    }
+    case GL_COMBINE_ALPHA: {
+      CombineFunc f;
+      if (!from_gl(kCombineFuncs, e, f) || f >= CombineFunc::Dot3Rgb)
+        return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a COMBINE_ALPHA function (no DOT3 for alpha)");
+      env.combine_alpha = f;
+      return;
+    }
+    case GL_SOURCE0_RGB: return source(0, false);
+    case GL_SOURCE1_RGB: return source(1, false);
+    case GL_SOURCE2_RGB: return source(2, false);
+    case GL_SOURCE0_ALPHA: return source(0, true);
+    case GL_SOURCE1_ALPHA: return source(1, true);
+    case GL_SOURCE2_ALPHA: return source(2, true);
+    case GL_OPERAND0_RGB: return operand(0, false);
+    case GL_OPERAND1_RGB: return operand(1, false);
+    case GL_OPERAND2_RGB: return operand(2, false);
+    case GL_OPERAND0_ALPHA: return operand(0, true);
+    case GL_OPERAND1_ALPHA: return operand(1, true);
+    case GL_OPERAND2_ALPHA: return operand(2, true);
+    case GL_RGB_SCALE: case GL_ALPHA_SCALE: {
+      const double sc = v[0];
+      if (sc != 1.0 && sc != 2.0 && sc != 4.0) return ctx->set_error(GL_INVALID_VALUE, "a scale must be 1.0, 2.0 or 4.0");
+      (pname == GL_RGB_SCALE ? env.rgb_scale : env.alpha_scale) = static_cast<int>(sc);
+      return;
+    }
+    case GL_TEXTURE_ENV_COLOR:
+      if (n_given < 4) return ctx->set_error(GL_INVALID_ENUM, "GL_TEXTURE_ENV_COLOR needs the vector form");
+      for (int i = 0; i < 4; ++i)
+        u.env_color[i] = int_form ? convert::color_from_signed(static_cast<std::int64_t>(v[i]), 32) : clamp01f(static_cast<float>(v[i]));
+      return;
+    default: ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture environment parameter");
+  }
+}
+
+GLint env_int(const UnitState& u, GLenum pname, bool& ok) {
+  const TexEnv& env = u.env;
+  ok = true;
+  switch (pname) {
+    case GL_TEXTURE_ENV_MODE: return static_cast<GLint>(to_gl(kTexEnvModes, env.mode));
+    case GL_COMBINE_RGB: return static_cast<GLint>(to_gl(kCombineFuncs, env.combine_rgb));
+    case GL_COMBINE_ALPHA: return static_cast<GLint>(to_gl(kCombineFuncs, env.combine_alpha));
+    case GL_SOURCE0_RGB: return static_cast<GLint>(to_gl(kSources, env.source_rgb[0]));
+    case GL_SOURCE1_RGB: return static_cast<GLint>(to_gl(kSources, env.source_rgb[1]));
+    case GL_SOURCE2_RGB: return static_cast<GLint>(to_gl(kSources, env.source_rgb[2]));
+    case GL_SOURCE0_ALPHA: return static_cast<GLint>(to_gl(kSources, env.source_alpha[0]));
+    case GL_SOURCE1_ALPHA: return static_cast<GLint>(to_gl(kSources, env.source_alpha[1]));
+    case GL_SOURCE2_ALPHA: return static_cast<GLint>(to_gl(kSources, env.source_alpha[2]));
+    case GL_OPERAND0_RGB: return static_cast<GLint>(to_gl(kOperands, env.operand_rgb[0]));
+    case GL_OPERAND1_RGB: return static_cast<GLint>(to_gl(kOperands, env.operand_rgb[1]));
+    case GL_OPERAND2_RGB: return static_cast<GLint>(to_gl(kOperands, env.operand_rgb[2]));
+    case GL_OPERAND0_ALPHA: return static_cast<GLint>(to_gl(kOperands, env.operand_alpha[0]));
+    case GL_OPERAND1_ALPHA: return static_cast<GLint>(to_gl(kOperands, env.operand_alpha[1]));
+    case GL_OPERAND2_ALPHA: return static_cast<GLint>(to_gl(kOperands, env.operand_alpha[2]));
+    case GL_RGB_SCALE: return env.rgb_scale;
+    case GL_ALPHA_SCALE: return env.alpha_scale;
+    default: ok = false; return 0;
+  }
+}
+
+template <class T>
+void get_tex_env(const char* entry, GLenum target, GLenum pname, T* out) {
+  FFR_ENTER_OUTSIDE(entry);
+  const UnitState& u = ctx->active();
+  if (target == GL_TEXTURE_FILTER_CONTROL && pname == GL_TEXTURE_LOD_BIAS) {
+    *out = static_cast<T>(u.lod_bias);
+    return;
+  }
+  if (target != GL_TEXTURE_ENV) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture environment target");
+  if (pname == GL_TEXTURE_ENV_COLOR) {
+    for (int i = 0; i < 4; ++i) {
+      if constexpr (std::is_same_v<T, GLint>)
+        out[i] = static_cast<GLint>(std::llround(static_cast<double>(u.env_color[i]) * 2147483647.0));  // GL 1.5 §6.1.2 table
+      else out[i] = u.env_color[i];
+    }
+    return;
+  }
+  bool ok = false;
+  const GLint v = env_int(u, pname, ok);
+  if (!ok) return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture environment parameter");
+  *out = static_cast<T>(v);
+}
+
+template <class T>
+void get_tex_parameter(const char* entry, GLenum target, GLenum pname, T* out) {
+  FFR_ENTER_OUTSIDE(entry);
+  if (target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP)
+    return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture target");
+  const TextureObject* obj = ctx->bound_texture(target);
+  const SamplerState& s = obj->sampler;
+  switch (pname) {
+    case GL_TEXTURE_MIN_FILTER: *out = static_cast<T>(to_gl(kFilters, s.min_filter)); return;
+    case GL_TEXTURE_MAG_FILTER: *out = static_cast<T>(to_gl(kFilters, s.mag_filter)); return;
+    case GL_TEXTURE_WRAP_S: *out = static_cast<T>(to_gl(kWraps, s.wrap_s)); return;
+    case GL_TEXTURE_WRAP_T: *out = static_cast<T>(to_gl(kWraps, s.wrap_t)); return;
+    case GL_TEXTURE_WRAP_R: *out = static_cast<T>(to_gl(kWraps, s.wrap_r)); return;
+    case GL_TEXTURE_BORDER_COLOR:
+      for (int i = 0; i < 4; ++i) {
+        if constexpr (std::is_same_v<T, GLint>) out[i] = static_cast<GLint>(std::llround(static_cast<double>(obj->border_color[i]) * 2147483647.0));
+        else out[i] = obj->border_color[i];
+      }
+      return;
+    case GL_TEXTURE_MIN_LOD: *out = static_cast<T>(s.min_lod); return;
+    case GL_TEXTURE_MAX_LOD: *out = static_cast<T>(s.max_lod); return;
+    case GL_TEXTURE_BASE_LEVEL: *out = static_cast<T>(s.base_level); return;
+    case GL_TEXTURE_MAX_LEVEL: *out = static_cast<T>(s.max_level); return;
+    case GL_TEXTURE_LOD_BIAS: *out = static_cast<T>(s.lod_bias); return;
+    case GL_GENERATE_MIPMAP: *out = static_cast<T>(obj->generate_mipmap); return;
+    case GL_TEXTURE_PRIORITY: *out = static_cast<T>(obj->priority); return;
+    case GL_TEXTURE_RESIDENT: *out = static_cast<T>(GL_TRUE); return;
+    default: ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture parameter");
+  }
+}
+
+template <class T>
+void get_tex_level_parameter(const char* entry, GLenum target, GLint level, GLenum pname, T* out) {
+  FFR_ENTER_OUTSIDE(entry);
+  const bool proxy = target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP;
+  bool cube = target == GL_PROXY_TEXTURE_CUBE_MAP;
+  const int face = proxy ? 0 : face_of(target, cube);
+  if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture image target");
+  if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
+  const TextureObject* obj = proxy ? nullptr : ctx->bound_texture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
+  const Level* lv = obj && obj->faces[face][level] ? &*obj->faces[face][level] : nullptr;
+  auto bits = [&](int which) -> int {  // which: 0 R, 1 G, 2 B, 3 A, 4 L, 5 I
+    if (!lv) return 0;
+    switch (lv->format) {
+      case BaseFormat::Alpha: return which == 3 ? 8 : 0;
+      case BaseFormat::Luminance: return which == 4 ? 8 : 0;
+      case BaseFormat::LuminanceAlpha: return which == 4 || which == 3 ? 8 : 0;
+      case BaseFormat::Intensity: return which == 5 ? 8 : 0;
+      case BaseFormat::Rgb: return which <= 2 ? 8 : 0;
+      case BaseFormat::Rgba: return which <= 3 ? 8 : 0;
+    }
+    return 0;
+  };
+  switch (pname) {
+    case GL_TEXTURE_WIDTH: *out = static_cast<T>(lv ? lv->image.width : 0); return;
+    case GL_TEXTURE_HEIGHT: *out = static_cast<T>(lv ? lv->image.height : 0); return;
+    case GL_TEXTURE_DEPTH: *out = static_cast<T>(lv ? 1 : 0); return;
+    case GL_TEXTURE_BORDER: *out = 0; return;
+    case GL_TEXTURE_INTERNAL_FORMAT: *out = static_cast<T>(lv ? lv->internal_format : 1); return;
+    case GL_TEXTURE_RED_SIZE: *out = static_cast<T>(bits(0)); return;
+    case GL_TEXTURE_GREEN_SIZE: *out = static_cast<T>(bits(1)); return;
+    case GL_TEXTURE_BLUE_SIZE: *out = static_cast<T>(bits(2)); return;
+    case GL_TEXTURE_ALPHA_SIZE: *out = static_cast<T>(bits(3)); return;
+    case GL_TEXTURE_LUMINANCE_SIZE: *out = static_cast<T>(bits(4)); return;
+    case GL_TEXTURE_INTENSITY_SIZE: *out = static_cast<T>(bits(5)); return;
+    case GL_TEXTURE_DEPTH_SIZE: *out = 0; return;
+    case GL_TEXTURE_COMPRESSED: *out = 0; return;
+    case GL_TEXTURE_COMPRESSED_IMAGE_SIZE: return ctx->set_error(GL_INVALID_OPERATION, "the image is not compressed");
+    default: ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture level parameter");
+  }
+}
+
+void pixel_store(const char* entry, GLenum pname, double v) {
+  FFR_ENTER_OUTSIDE(entry);
+  PixelStore* p = nullptr;
+  GLenum base = pname;
+  switch (pname) {
+    case GL_PACK_SWAP_BYTES: case GL_PACK_LSB_FIRST: case GL_PACK_ROW_LENGTH: case GL_PACK_SKIP_ROWS: case GL_PACK_SKIP_PIXELS:
+    case GL_PACK_ALIGNMENT: case GL_PACK_IMAGE_HEIGHT: case GL_PACK_SKIP_IMAGES:
+      p = &ctx->c.pack;
+      break;
+    case GL_UNPACK_SWAP_BYTES: case GL_UNPACK_LSB_FIRST: case GL_UNPACK_ROW_LENGTH: case GL_UNPACK_SKIP_ROWS:
+    case GL_UNPACK_SKIP_PIXELS: case GL_UNPACK_ALIGNMENT: case GL_UNPACK_IMAGE_HEIGHT: case GL_UNPACK_SKIP_IMAGES:
+      p = &ctx->c.unpack;
+      break;
+    default: return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a pixel-store parameter");
+  }
+  const bool pack = p == &ctx->c.pack;
+  auto is = [&](GLenum packname, GLenum unpackname) { return base == (pack ? packname : unpackname); };
+  const long long i = std::llround(v);
+  if (is(GL_PACK_SWAP_BYTES, GL_UNPACK_SWAP_BYTES)) p->swap_bytes = v != 0;
+  else if (is(GL_PACK_LSB_FIRST, GL_UNPACK_LSB_FIRST)) p->lsb_first = v != 0;
+  else if (is(GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT)) {
+    if (i != 1 && i != 2 && i != 4 && i != 8) return ctx->set_error(GL_INVALID_VALUE, "alignment must be 1, 2, 4 or 8");
+    p->alignment = static_cast<GLint>(i);
+  } else {
+    if (i < 0 || i > (1 << 30)) return ctx->set_error(GL_INVALID_VALUE, "a negative (or absurd) pixel-store value");
+    const auto g = static_cast<GLint>(i);
+    if (is(GL_PACK_ROW_LENGTH, GL_UNPACK_ROW_LENGTH)) p->row_length = g;
+    else if (is(GL_PACK_SKIP_ROWS, GL_UNPACK_SKIP_ROWS)) p->skip_rows = g;
+    else if (is(GL_PACK_SKIP_PIXELS, GL_UNPACK_SKIP_PIXELS)) p->skip_pixels = g;
+    else if (is(GL_PACK_IMAGE_HEIGHT, GL_UNPACK_IMAGE_HEIGHT)) p->image_height = g;
+    else p->skip_images = g;
+  }
+}
+
+}  // namespace
+
+extern "C" {
+
+void glGenTextures(GLsizei n, GLuint* names) {
+  FFR_ENTER_OUTSIDE("glGenTextures");
+  if (n < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  for (GLsizei i = 0; i < n; ++i) {
+    while (ctx->textures.count(ctx->next_texture_name) || ctx->next_texture_name == 0) ++ctx->next_texture_name;
+    names[i] = ctx->next_texture_name;
+    ctx->textures[names[i]];  // reserved; its target is fixed at the first bind
+  }
+}
+
+void glDeleteTextures(GLsizei n, const GLuint* names) {
+  FFR_ENTER_OUTSIDE("glDeleteTextures");
+  if (n < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  for (GLsizei i = 0; i < n; ++i) {
+    const GLuint t = names[i];
+    if (t == 0 || !ctx->textures.erase(t)) continue;
+    // A deleted texture that is bound reverts the binding to 0 (§3.8.12); a recorded draw keeps
+    // the raster texture it holds.
+    for (auto& u : ctx->s.units) {
+      if (u.binding_2d == t) u.binding_2d = 0;
+      if (u.binding_cube == t) u.binding_cube = 0;
+    }
+  }
+}
+
+void glBindTexture(GLenum target, GLuint name) {
+  FFR_ENTER_OUTSIDE("glBindTexture");
+  if (target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP) {
+    if (target == GL_TEXTURE_1D || target == GL_TEXTURE_3D)
+      return ctx->set_error(GL_INVALID_ENUM, token_name(target) + ": 1D and 3D textures are not implemented yet");
+    return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture target");
+  }
+  if (name != 0) {
+    TextureObject& t = ctx->textures[name];
+    if (t.target == 0) {
+      t.target = target;
+      if (target == GL_TEXTURE_CUBE_MAP) t.sampler = SamplerState{};  // the same defaults
+    } else if (t.target != target) {
+      return ctx->set_error(GL_INVALID_OPERATION, "the texture was first bound to another target");
+    }
+  }
+  (target == GL_TEXTURE_2D ? ctx->active().binding_2d : ctx->active().binding_cube) = name;
+}
+
+GLboolean glIsTexture(GLuint name) {
+  Context* ctx = enter_outside("glIsTexture");
+  if (!ctx || name == 0) return GL_FALSE;
+  auto it = ctx->textures.find(name);
+  return it != ctx->textures.end() && it->second.target != 0 ? GL_TRUE : GL_FALSE;
+}
+
+GLboolean glAreTexturesResident(GLsizei n, const GLuint* names, GLboolean* residences) {
+  Context* ctx = enter_outside("glAreTexturesResident");
+  if (!ctx) return GL_FALSE;
+  if (n < 0) {
+    ctx->set_error(GL_INVALID_VALUE, "negative count");
+    return GL_FALSE;
+  }
+  for (GLsizei i = 0; i < n; ++i)
+    if (names[i] == 0 || !ctx->textures.count(names[i])) {
+      ctx->set_error(GL_INVALID_VALUE, "a name is not a texture");
+      return GL_FALSE;
+    }
+  (void)residences;  // every texture is resident: GL then leaves residences unchanged
+  return GL_TRUE;
+}
+
+void glPrioritizeTextures(GLsizei n, const GLuint* names, const GLclampf* priorities) {
+  FFR_ENTER_OUTSIDE("glPrioritizeTextures");
+  if (n < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  for (GLsizei i = 0; i < n; ++i) {
+    auto it = ctx->textures.find(names[i]);
+    if (names[i] != 0 && it != ctx->textures.end()) it->second.priority = clamp01f(priorities[i]);
+  }
+}
+
+void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLint border, GLenum format, GLenum type,
+                  const GLvoid* data) {
+  tex_image("glTexImage2D", target, level, internal_format, w, h, border, format, type, data);
+}
+
+void glTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format, GLenum type,
+                     const GLvoid* data) {
+  tex_sub_image("glTexSubImage2D", target, level, xo, yo, w, h, format, type, data);
+}
+
+void glCopyTexImage2D(GLenum target, GLint level, GLenum internal_format, GLint x, GLint y, GLsizei w, GLsizei h, GLint border) {
+  FFR_ENTER_OUTSIDE("glCopyTexImage2D");
+  bool cube = false;
+  if (face_of(target, cube) < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
+  BaseFormat bf;
+  if (!base_format_of(static_cast<GLint>(internal_format), bf) || internal_format == 1 || internal_format == 2 || internal_format == 3 ||
+      internal_format == 4)
+    return ctx->set_error(GL_INVALID_ENUM, "internal format " + token_name(internal_format) + " is not a copy format");
+  std::string why;
+  if (const GLenum e = check_image(level, w, h, border, cube, why); e != GL_NO_ERROR) return ctx->set_error(e, why);
+  const std::vector<Rgba8> px = read_rect(ctx, x, y, w, h);
+  // The copy is a glTexImage2D of the framebuffer's RGBA bytes.
+  PixelStore saved = ctx->c.unpack;
+  ctx->c.unpack = PixelStore{};
+  ctx->c.unpack.alignment = 1;
+  const std::uint64_t calls = ctx->call_count;
+  tex_image("glCopyTexImage2D", target, level, static_cast<GLint>(internal_format), w, h, border, GL_RGBA, GL_UNSIGNED_BYTE,
+            px.empty() ? nullptr : px.data());
+  ctx->call_count = calls;
+  ctx->c.unpack = saved;
+}
+
+void glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x, GLint y, GLsizei w, GLsizei h) {
+  FFR_ENTER_OUTSIDE("glCopyTexSubImage2D");
+  if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
+  const std::vector<Rgba8> px = read_rect(ctx, x, y, w, h);
+  PixelStore saved = ctx->c.unpack;
+  ctx->c.unpack = PixelStore{};
+  ctx->c.unpack.alignment = 1;
+  const std::uint64_t calls = ctx->call_count;
+  tex_sub_image("glCopyTexSubImage2D", target, level, xo, yo, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.empty() ? nullptr : px.data());
+  ctx->call_count = calls;
+  ctx->c.unpack = saved;
+}
+
+void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* out) {
+  FFR_ENTER_OUTSIDE("glGetTexImage");
+  bool cube = false;
+  const int face = face_of(target, cube);
+  if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture image target");
+  if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
+  pixels::Format pf;
+  pixels::Type pt;
+  if (!color_transfer(ctx, format, type, pf, pt)) return;
+  const TextureObject* obj = ctx->bound_texture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
+  if (!obj || !obj->faces[face][level] || !out) return;
+  const Level& lv = *obj->faces[face][level];
+  // GL 1.5 §6.1.4: the image's components as R, G, B, A with L in R (not R + G + B).
+  std::vector<Rgba8> px = lv.image.texels;
+  for (Rgba8& p : px) {
+    switch (lv.format) {
+      case BaseFormat::Alpha: p = {0, 0, 0, p.a}; break;
+      case BaseFormat::Luminance: p = {p.r, 0, 0, 255}; break;
+      case BaseFormat::LuminanceAlpha: p = {p.r, 0, 0, p.a}; break;
+      case BaseFormat::Intensity: p = {p.r, 0, 0, p.r}; break;
+      default: break;
+    }
+  }
+  if (pf == pixels::Format::Luminance || pf == pixels::Format::LuminanceAlpha)
+    for (Rgba8& p : px) p.g = p.b = 0;  // so that the pack's R + G + B is R
+  pixels::pack(pf, pt, lv.image.width, lv.image.height, px.data(), store_of(ctx->c.pack), out);
+}
+
+void glTexParameterf(GLenum t, GLenum p, GLfloat v) { const double d[4] = {v, 0, 0, 0}; tex_parameter("glTexParameterf", t, p, d, 1, false); }
+void glTexParameteri(GLenum t, GLenum p, GLint v) { const double d[4] = {static_cast<double>(v), 0, 0, 0}; tex_parameter("glTexParameteri", t, p, d, 1, true); }
+void glTexParameterfv(GLenum t, GLenum p, const GLfloat* v) {
+  const int n = p == GL_TEXTURE_BORDER_COLOR ? 4 : 1;
+  double d[4] = {};
+  for (int i = 0; i < n; ++i) d[i] = v[i];
+  tex_parameter("glTexParameterfv", t, p, d, n, false);
+}
+void glTexParameteriv(GLenum t, GLenum p, const GLint* v) {
+  const int n = p == GL_TEXTURE_BORDER_COLOR ? 4 : 1;
+  double d[4] = {};
+  for (int i = 0; i < n; ++i) d[i] = v[i];
+  tex_parameter("glTexParameteriv", t, p, d, n, true);
+}
+void glGetTexParameterfv(GLenum t, GLenum p, GLfloat* v) { get_tex_parameter("glGetTexParameterfv", t, p, v); }
+void glGetTexParameteriv(GLenum t, GLenum p, GLint* v) { get_tex_parameter("glGetTexParameteriv", t, p, v); }
+void glGetTexLevelParameterfv(GLenum t, GLint l, GLenum p, GLfloat* v) { get_tex_level_parameter("glGetTexLevelParameterfv", t, l, p, v); }
+void glGetTexLevelParameteriv(GLenum t, GLint l, GLenum p, GLint* v) { get_tex_level_parameter("glGetTexLevelParameteriv", t, l, p, v); }
+
+void glTexEnvf(GLenum t, GLenum p, GLfloat v) { const double d[4] = {v, 0, 0, 0}; tex_env("glTexEnvf", t, p, d, 1, false); }
+void glTexEnvi(GLenum t, GLenum p, GLint v) { const double d[4] = {static_cast<double>(v), 0, 0, 0}; tex_env("glTexEnvi", t, p, d, 1, true); }
+void glTexEnvfv(GLenum t, GLenum p, const GLfloat* v) {
+  const int n = p == GL_TEXTURE_ENV_COLOR ? 4 : 1;
+  double d[4] = {};
+  for (int i = 0; i < n; ++i) d[i] = v[i];
+  tex_env("glTexEnvfv", t, p, d, n, false);
+}
+void glTexEnviv(GLenum t, GLenum p, const GLint* v) {
+  const int n = p == GL_TEXTURE_ENV_COLOR ? 4 : 1;
+  double d[4] = {};
+  for (int i = 0; i < n; ++i) d[i] = v[i];
+  tex_env("glTexEnviv", t, p, d, n, true);
+}
+void glGetTexEnvfv(GLenum t, GLenum p, GLfloat* v) { get_tex_env("glGetTexEnvfv", t, p, v); }
+void glGetTexEnviv(GLenum t, GLenum p, GLint* v) { get_tex_env("glGetTexEnviv", t, p, v); }
+
+void glActiveTexture(GLenum texture) {
+  FFR_ENTER_OUTSIDE("glActiveTexture");
+  if (texture < GL_TEXTURE0 || texture >= GL_TEXTURE0 + kUnits)
+    return ctx->set_error(GL_INVALID_ENUM, token_name(texture) + " is not GL_TEXTUREi for i < 8");
+  ctx->s.active_unit = static_cast<GLint>(texture - GL_TEXTURE0);
+}
+
+void glPixelStorei(GLenum p, GLint v) { pixel_store("glPixelStorei", p, v); }
+void glPixelStoref(GLenum p, GLfloat v) { pixel_store("glPixelStoref", p, v); }
+
+void glCompressedTexImage2D(GLenum, GLint, GLenum internal_format, GLsizei, GLsizei, GLint, GLsizei, const GLvoid*) {
+  FFR_ENTER_OUTSIDE("glCompressedTexImage2D");
+  ctx->set_error(GL_INVALID_ENUM, token_name(internal_format) + ": ffraster has no specific compressed formats (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0)");
+}
+void glCompressedTexImage1D(GLenum, GLint, GLenum internal_format, GLsizei, GLint, GLsizei, const GLvoid*) {
+  FFR_ENTER_OUTSIDE("glCompressedTexImage1D");
+  ctx->set_error(GL_INVALID_ENUM, token_name(internal_format) + ": ffraster has no specific compressed formats");
+}
+void glCompressedTexImage3D(GLenum, GLint, GLenum internal_format, GLsizei, GLsizei, GLsizei, GLint, GLsizei, const GLvoid*) {
+  FFR_ENTER_OUTSIDE("glCompressedTexImage3D");
+  ctx->set_error(GL_INVALID_ENUM, token_name(internal_format) + ": ffraster has no specific compressed formats");
+}
+void glCompressedTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum format, GLsizei, const GLvoid*) {
+  FFR_ENTER_OUTSIDE("glCompressedTexSubImage2D");
+  ctx->set_error(GL_INVALID_ENUM, token_name(format) + ": ffraster has no specific compressed formats");
+}
+void glCompressedTexSubImage1D(GLenum, GLint, GLint, GLsizei, GLenum format, GLsizei, const GLvoid*) {
+  FFR_ENTER_OUTSIDE("glCompressedTexSubImage1D");
+  ctx->set_error(GL_INVALID_ENUM, token_name(format) + ": ffraster has no specific compressed formats");
+}
+void glCompressedTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLsizei, GLsizei, GLsizei, GLenum format, GLsizei, const GLvoid*) {
+  FFR_ENTER_OUTSIDE("glCompressedTexSubImage3D");
+  ctx->set_error(GL_INVALID_ENUM, token_name(format) + ": ffraster has no specific compressed formats");
+}
+void glGetCompressedTexImage(GLenum, GLint, GLvoid*) {
+  FFR_ENTER_OUTSIDE("glGetCompressedTexImage");
+  ctx->set_error(GL_INVALID_OPERATION, "the texture image is not compressed");
+}
+
+}  // extern "C"

@@ -1,0 +1,831 @@
+// gl/api_vertex.cpp — vertices: current attributes (GL 1.5 §2.7), glBegin/glEnd (§2.6), client
+// arrays and the draw calls (§2.8), buffer objects (§2.9), primitive assembly into independent
+// triangles for raster (§2.6.1 with the provoking vertices of table 2.12 kept last).
+// In: attribute calls and arrays. Out: PendingDraws (Context::submit) whose vertex data are
+// copies, so later changes to client memory do not reach a recorded draw.
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include "gl/api.h"
+#include "raster/convert.h"
+
+using namespace ffr;
+using namespace ffr::gl;
+
+namespace {
+
+// ---- primitive assembly ----------------------------------------------------------------------
+// Independent triangles over vertices 0..n-1 whose last vertex is GL's provoking vertex (raster's
+// flat shading takes the last), in GL's winding: strips alternate, quads split along the
+// diagonal that ends in their provoking vertex.
+bool is_triangle_mode(GLenum m) {
+  return m == GL_TRIANGLES || m == GL_TRIANGLE_STRIP || m == GL_TRIANGLE_FAN || m == GL_QUADS || m == GL_QUAD_STRIP || m == GL_POLYGON;
+}
+bool is_mode(GLenum m) { return is_triangle_mode(m) || m == GL_POINTS || m == GL_LINES || m == GL_LINE_STRIP || m == GL_LINE_LOOP; }
+
+void assemble(GLenum mode, std::uint32_t n, std::vector<std::uint32_t>& out) {
+  auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) { out.insert(out.end(), {a, b, c}); };
+  switch (mode) {
+    case GL_TRIANGLES:
+      for (std::uint32_t i = 0; i + 2 < n; i += 3) tri(i, i + 1, i + 2);
+      break;
+    case GL_TRIANGLE_STRIP:
+      for (std::uint32_t i = 0; i + 2 < n; ++i) (i % 2 == 0) ? tri(i, i + 1, i + 2) : tri(i + 1, i, i + 2);
+      break;
+    case GL_TRIANGLE_FAN:
+      for (std::uint32_t i = 1; i + 1 < n; ++i) tri(0, i, i + 1);
+      break;
+    case GL_QUADS:
+      for (std::uint32_t i = 0; i + 3 < n; i += 4) tri(i, i + 1, i + 3), tri(i + 1, i + 2, i + 3);
+      break;
+    case GL_QUAD_STRIP:
+      for (std::uint32_t i = 0; i + 3 < n; i += 2) tri(i, i + 1, i + 3), tri(i + 2, i, i + 3);
+      break;
+    case GL_POLYGON:  // provoking vertex: the first (table 2.12)
+      for (std::uint32_t i = 1; i + 1 < n; ++i) tri(i, i + 1, 0);
+      break;
+    default:
+      break;
+  }
+}
+
+// Which attributes a draw issued now reads per vertex (the rest take their current values).
+struct Layout {
+  std::array<bool, kUnits> units{};
+  bool secondary = false, fog = false;
+};
+Layout layout_now(const Context& c) {
+  Layout l;
+  for (int u = 0; u < kUnits; ++u) l.units[u] = c.s.units[u].enable_2d || c.s.units[u].enable_cube;
+  l.secondary = c.s.color_sum;
+  l.fog = c.s.fog && c.s.fog_coord_src == GL_FOG_COORD;
+  return l;
+}
+
+void draw_vertices(Context* ctx, GLenum mode, VertexArrays v, const char* entry) {
+  const auto n = static_cast<std::uint32_t>(v.positions.size());
+  if (!is_triangle_mode(mode)) {
+    if (ctx->debug && n > 0)
+      std::fprintf(stderr, "ffraster-gl: call %llu %s: %s are not drawn yet (points and lines come with GL 1.5's rest)\n",
+                   static_cast<unsigned long long>(ctx->call_count), entry, token_name(mode).c_str());
+    return;
+  }
+  std::vector<std::uint32_t> indices;
+  assemble(mode, n, indices);
+  if (indices.empty()) return;
+  std::vector<std::shared_ptr<const Texture>> used;
+  DrawState state = ctx->draw_state(used);
+  ctx->submit(std::move(state), std::move(used), std::move(v), std::move(indices), entry);
+}
+
+// ---- immediate mode ----------------------------------------------------------------------------
+
+void emit_vertex(Context* ctx, glm::vec4 p) {
+  VertexArrays& v = ctx->immediate;
+  v.positions.push_back(p);
+  v.colors.push_back(ctx->current_color);
+  if (ctx->immediate_secondary) v.secondary_colors.push_back(ctx->current_secondary);
+  if (ctx->immediate_fog) v.fog_coords.push_back(ctx->current_fog_coord);
+  for (int u = 0; u < kUnits; ++u)
+    if (ctx->immediate_units[u]) v.texcoords[u].push_back(ctx->s.units[u].current_texcoord);
+}
+
+void vertex(const char* entry, float x, float y, float z, float w) {
+  FFR_ENTER(entry);
+  if (ctx->in_begin) emit_vertex(ctx, {x, y, z, w});
+  // Outside glBegin/glEnd GL leaves glVertex undefined; ffraster ignores it.
+}
+
+void color(const char* entry, float r, float g, float b, float a) {
+  FFR_ENTER(entry);
+  ctx->current_color = {r, g, b, a};
+}
+void secondary(const char* entry, float r, float g, float b) {
+  FFR_ENTER(entry);
+  ctx->current_secondary = {r, g, b, 1.0f};  // EXT_secondary_color: alpha is 1 (GL 1.5 §2.7)
+}
+void texcoord(const char* entry, GLenum target, float s, float t, float r, float q) {
+  FFR_ENTER(entry);
+  int unit = ctx->s.active_unit;
+  if (target != 0) {
+    if (target < GL_TEXTURE0 || target >= GL_TEXTURE0 + kUnits)
+      return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not GL_TEXTUREi for i < 8");
+    unit = static_cast<int>(target - GL_TEXTURE0);
+  } else {
+    unit = 0;  // glTexCoord sets unit 0's (GL 1.5 §2.7)
+  }
+  ctx->s.units[unit].current_texcoord = {s, t, r, q};
+}
+void normal(const char* entry, float x, float y, float z) {
+  FFR_ENTER(entry);
+  ctx->current_normal = {x, y, z};
+}
+void fog_coord(const char* entry, float f) {
+  FFR_ENTER(entry);
+  ctx->current_fog_coord = f;
+}
+void index_value(const char* entry, float i) {
+  FFR_ENTER(entry);
+  ctx->current_index = i;
+}
+
+// Integer colour components as GL table 2.9 maps them.
+template <class T>
+float ncolor(T v);
+template <> float ncolor(GLbyte v) { return convert::color_from_signed(v, 8); }
+template <> float ncolor(GLubyte v) { return convert::color_from_unsigned(v, 8); }
+template <> float ncolor(GLshort v) { return convert::color_from_signed(v, 16); }
+template <> float ncolor(GLushort v) { return convert::color_from_unsigned(v, 16); }
+template <> float ncolor(GLint v) { return convert::color_from_signed(v, 32); }
+template <> float ncolor(GLuint v) { return convert::color_from_unsigned(v, 32); }
+template <> float ncolor(GLfloat v) { return v; }
+template <> float ncolor(GLdouble v) { return static_cast<float>(v); }
+
+// ---- client arrays -----------------------------------------------------------------------------
+
+int type_size(GLenum type) {
+  switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: return 4;
+    case GL_DOUBLE: return 8;
+    default: return 0;
+  }
+}
+
+double read_raw(const std::uint8_t* p, GLenum type) {
+  switch (type) {
+    case GL_BYTE: { GLbyte v; std::memcpy(&v, p, 1); return v; }
+    case GL_UNSIGNED_BYTE: return *p;
+    case GL_SHORT: { GLshort v; std::memcpy(&v, p, 2); return v; }
+    case GL_UNSIGNED_SHORT: { GLushort v; std::memcpy(&v, p, 2); return v; }
+    case GL_INT: { GLint v; std::memcpy(&v, p, 4); return v; }
+    case GL_UNSIGNED_INT: { GLuint v; std::memcpy(&v, p, 4); return v; }
+    case GL_FLOAT: { GLfloat v; std::memcpy(&v, p, 4); return v; }
+    case GL_DOUBLE: { GLdouble v; std::memcpy(&v, p, 8); return v; }
+    default: return 0;
+  }
+}
+
+float read_color(const std::uint8_t* p, GLenum type) {
+  switch (type) {
+    case GL_BYTE: { GLbyte v; std::memcpy(&v, p, 1); return ncolor(v); }
+    case GL_UNSIGNED_BYTE: return ncolor(GLubyte{*p});
+    case GL_SHORT: { GLshort v; std::memcpy(&v, p, 2); return ncolor(v); }
+    case GL_UNSIGNED_SHORT: { GLushort v; std::memcpy(&v, p, 2); return ncolor(v); }
+    case GL_INT: { GLint v; std::memcpy(&v, p, 4); return ncolor(v); }
+    case GL_UNSIGNED_INT: { GLuint v; std::memcpy(&v, p, 4); return ncolor(v); }
+    default: return static_cast<float>(read_raw(p, type));
+  }
+}
+
+// The bytes of an array, or nullptr (with an error) when its buffer range is out of bounds.
+struct ArrayView {
+  const std::uint8_t* base = nullptr;
+  std::size_t stride = 0, elem = 0, limit = 0;  // limit: bytes available (SIZE_MAX for client memory)
+  GLenum type = GL_FLOAT;
+  int size = 4;
+  bool ok(std::size_t i) const { return base && (limit == SIZE_MAX || (i * stride + elem <= limit && i * stride / stride == i)); }
+  const std::uint8_t* at(std::size_t i) const { return base + i * stride; }
+};
+
+ArrayView view(Context* ctx, const ClientArray& a) {
+  ArrayView v;
+  v.type = a.type;
+  v.size = a.size;
+  v.elem = static_cast<std::size_t>(type_size(a.type) * a.size);
+  v.stride = a.stride ? static_cast<std::size_t>(a.stride) : v.elem;
+  if (a.buffer) {
+    auto it = ctx->buffers.find(a.buffer);
+    const auto off = reinterpret_cast<std::uintptr_t>(a.pointer);
+    if (it == ctx->buffers.end() || off > it->second.data.size()) return {};
+    v.base = it->second.data.data() + off;
+    v.limit = it->second.data.size() - off;
+  } else {
+    v.base = static_cast<const std::uint8_t*>(a.pointer);
+    v.limit = SIZE_MAX;
+  }
+  return v;
+}
+
+// Appends array element i (GL 1.5 §2.8, glArrayElement's order: attributes, then the vertex).
+// False when a buffer-object array does not hold element i.
+bool fetch_element(Context* ctx, std::size_t i, const Layout& l, VertexArrays& out) {
+  ClientState& c = ctx->c;
+  if (c.vertex.enabled) {
+    const ArrayView pv = view(ctx, c.vertex);
+    if (!pv.ok(i)) return false;
+  }
+  auto read4 = [&](const ClientArray& a, glm::vec4 def, bool colour, glm::vec4& out4) -> bool {
+    if (!a.enabled) {
+      out4 = def;
+      return true;
+    }
+    const ArrayView av = view(ctx, a);
+    if (!av.ok(i)) return false;
+    const std::uint8_t* p = av.at(i);
+    const int ts = type_size(a.type);
+    glm::vec4 r = colour ? glm::vec4(0, 0, 0, 1) : glm::vec4(0, 0, 0, 1);
+    for (int k = 0; k < a.size && k < 4; ++k) r[k] = colour ? read_color(p + k * ts, a.type) : static_cast<float>(read_raw(p + k * ts, a.type));
+    out4 = r;
+    return true;
+  };
+  glm::vec4 col, sec, tc;
+  if (!read4(c.color, ctx->current_color, true, col)) return false;
+  if (l.secondary) {
+    if (!read4(c.secondary_color, ctx->current_secondary, true, sec)) return false;
+    if (c.secondary_color.enabled) sec.a = 1.0f;
+  }
+  float fogc = ctx->current_fog_coord;
+  if (l.fog && c.fog_coord.enabled) {
+    const ArrayView av = view(ctx, c.fog_coord);
+    if (!av.ok(i)) return false;
+    fogc = static_cast<float>(read_raw(av.at(i), c.fog_coord.type));
+  }
+  std::array<glm::vec4, kUnits> tcs{};
+  for (int u = 0; u < kUnits; ++u) {
+    if (!l.units[u]) continue;
+    if (!read4(c.texcoord[u], ctx->s.units[u].current_texcoord, false, tc)) return false;
+    tcs[u] = tc;
+  }
+  // The array values become the current values, as glArrayElement's calls would make them.
+  if (c.color.enabled) ctx->current_color = col;
+  if (l.secondary && c.secondary_color.enabled) ctx->current_secondary = sec;
+  if (l.fog && c.fog_coord.enabled) ctx->current_fog_coord = fogc;
+  for (int u = 0; u < kUnits; ++u)
+    if (l.units[u] && c.texcoord[u].enabled) ctx->s.units[u].current_texcoord = tcs[u];
+  if (!c.vertex.enabled) return true;
+  glm::vec4 pos;
+  read4(c.vertex, {0, 0, 0, 1}, false, pos);
+  out.positions.push_back(pos);
+  out.colors.push_back(col);
+  if (l.secondary) out.secondary_colors.push_back(sec);
+  if (l.fog) out.fog_coords.push_back(fogc);
+  for (int u = 0; u < kUnits; ++u)
+    if (l.units[u]) out.texcoords[u].push_back(tcs[u]);
+  return true;
+}
+
+bool index_type_ok(GLenum t) { return t == GL_UNSIGNED_BYTE || t == GL_UNSIGNED_SHORT || t == GL_UNSIGNED_INT; }
+
+// Reads `count` indices of `type` from `indices` (an offset into the element array buffer when
+// one is bound). False when the buffer does not hold them.
+bool read_indices(Context* ctx, GLsizei count, GLenum type, const void* indices, std::vector<std::uint32_t>& out) {
+  const std::size_t ts = static_cast<std::size_t>(type_size(type));
+  const std::uint8_t* base = static_cast<const std::uint8_t*>(indices);
+  if (ctx->c.element_array_buffer) {
+    auto it = ctx->buffers.find(ctx->c.element_array_buffer);
+    const auto off = reinterpret_cast<std::uintptr_t>(indices);
+    if (it == ctx->buffers.end() || off > it->second.data.size() || (it->second.data.size() - off) / ts < static_cast<std::size_t>(count))
+      return false;
+    base = it->second.data.data() + off;
+  }
+  if (!base && count > 0) return false;
+  out.resize(static_cast<std::size_t>(count));
+  for (GLsizei k = 0; k < count; ++k) out[k] = static_cast<std::uint32_t>(read_raw(base + k * ts, type));
+  return true;
+}
+
+bool buffer_mapped(Context* ctx) {
+  auto mapped = [&](GLuint b) {
+    if (!b) return false;
+    auto it = ctx->buffers.find(b);
+    return it != ctx->buffers.end() && it->second.mapped;
+  };
+  const ClientState& c = ctx->c;
+  if (mapped(c.element_array_buffer) || mapped(c.vertex.buffer) || mapped(c.color.buffer) || mapped(c.secondary_color.buffer) ||
+      mapped(c.fog_coord.buffer))
+    return true;
+  for (const auto& t : c.texcoord)
+    if (mapped(t.buffer)) return true;
+  return false;
+}
+
+// The draw calls' shared body: vertex k of the primitive is array element elements[k].
+void draw_elements_list(Context* ctx, GLenum mode, const std::vector<std::uint32_t>& elements, const char* entry) {
+  if (buffer_mapped(ctx)) return ctx->set_error(GL_INVALID_OPERATION, "a buffer object the draw reads is mapped");
+  if (!ctx->c.vertex.enabled) return;  // no vertex array: nothing is drawn (§2.8)
+  const Layout l = layout_now(*ctx);
+  VertexArrays v;
+  v.positions.reserve(elements.size());
+  for (const std::uint32_t e : elements)
+    if (!fetch_element(ctx, e, l, v))
+      return ctx->set_error(GL_INVALID_OPERATION, "an array element lies outside its buffer object");
+  draw_vertices(ctx, mode, std::move(v), entry);
+}
+
+void set_array(const char* entry, ClientArray& (*pick)(Context&), GLint size, GLenum type, GLsizei stride, const void* ptr,
+               std::initializer_list<GLint> sizes, std::initializer_list<GLenum> types) {
+  FFR_ENTER_OUTSIDE(entry);
+  if (std::find(sizes.begin(), sizes.end(), size) == sizes.end()) return ctx->set_error(GL_INVALID_VALUE, "array size not allowed");
+  if (stride < 0) return ctx->set_error(GL_INVALID_VALUE, "negative stride");
+  if (std::find(types.begin(), types.end(), type) == types.end())
+    return ctx->set_error(GL_INVALID_ENUM, token_name(type) + " is not a type of this array");
+  ClientArray& a = pick(*ctx);
+  a.size = size, a.type = type, a.stride = stride, a.pointer = ptr, a.buffer = ctx->c.array_buffer;
+}
+
+ClientArray* client_array(Context& c, GLenum cap) {
+  switch (cap) {
+    case GL_VERTEX_ARRAY: return &c.c.vertex;
+    case GL_COLOR_ARRAY: return &c.c.color;
+    case GL_SECONDARY_COLOR_ARRAY: return &c.c.secondary_color;
+    case GL_NORMAL_ARRAY: return &c.c.normal;
+    case GL_FOG_COORD_ARRAY: return &c.c.fog_coord;
+    case GL_INDEX_ARRAY: return &c.c.index;
+    case GL_EDGE_FLAG_ARRAY: return &c.c.edge_flag;
+    case GL_TEXTURE_COORD_ARRAY: return &c.c.texcoord[c.c.client_active_unit];
+    default: return nullptr;
+  }
+}
+
+void client_state(const char* entry, GLenum cap, bool on) {
+  FFR_ENTER_OUTSIDE(entry);
+  ClientArray* a = client_array(*ctx, cap);
+  if (!a) return ctx->set_error(GL_INVALID_ENUM, token_name(cap) + " is not a client array");
+  a->enabled = on;
+}
+
+// ---- buffer objects ----------------------------------------------------------------------------
+
+GLuint* buffer_binding(Context& c, GLenum target) {
+  switch (target) {
+    case GL_ARRAY_BUFFER: return &c.c.array_buffer;
+    case GL_ELEMENT_ARRAY_BUFFER: return &c.c.element_array_buffer;
+    default: return nullptr;
+  }
+}
+
+BufferObject* bound_buffer(Context* ctx, GLenum target, const char* what) {
+  GLuint* b = buffer_binding(*ctx, target);
+  if (!b) {
+    ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a buffer target");
+    return nullptr;
+  }
+  if (*b == 0) {
+    ctx->set_error(GL_INVALID_OPERATION, std::string(what) + " with buffer object 0 bound");
+    return nullptr;
+  }
+  return &ctx->buffers[*b];
+}
+
+}  // namespace
+
+// ---- entry points --------------------------------------------------------------------------------
+
+#define FFR_VERTEX_FORMS(T, suffix)                                                                                        \
+  void glVertex2##suffix(T x, T y) { vertex("glVertex2" #suffix, static_cast<float>(x), static_cast<float>(y), 0.f, 1.f); } \
+  void glVertex3##suffix(T x, T y, T z) {                                                                                   \
+    vertex("glVertex3" #suffix, static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), 1.f);                  \
+  }                                                                                                                         \
+  void glVertex4##suffix(T x, T y, T z, T w) {                                                                              \
+    vertex("glVertex4" #suffix, static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), static_cast<float>(w)); \
+  }                                                                                                                         \
+  void glVertex2##suffix##v(const T* v) { vertex("glVertex2" #suffix "v", static_cast<float>(v[0]), static_cast<float>(v[1]), 0.f, 1.f); } \
+  void glVertex3##suffix##v(const T* v) {                                                                                   \
+    vertex("glVertex3" #suffix "v", static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 1.f);     \
+  }                                                                                                                         \
+  void glVertex4##suffix##v(const T* v) {                                                                                   \
+    vertex("glVertex4" #suffix "v", static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]),           \
+           static_cast<float>(v[3]));                                                                                       \
+  }
+
+#define FFR_TEXCOORD_FORMS(T, suffix)                                                                                      \
+  void glTexCoord1##suffix(T s) { texcoord("glTexCoord1" #suffix, 0, static_cast<float>(s), 0.f, 0.f, 1.f); }              \
+  void glTexCoord2##suffix(T s, T t) { texcoord("glTexCoord2" #suffix, 0, static_cast<float>(s), static_cast<float>(t), 0.f, 1.f); } \
+  void glTexCoord3##suffix(T s, T t, T r) {                                                                                 \
+    texcoord("glTexCoord3" #suffix, 0, static_cast<float>(s), static_cast<float>(t), static_cast<float>(r), 1.f);          \
+  }                                                                                                                         \
+  void glTexCoord4##suffix(T s, T t, T r, T q) {                                                                            \
+    texcoord("glTexCoord4" #suffix, 0, static_cast<float>(s), static_cast<float>(t), static_cast<float>(r), static_cast<float>(q)); \
+  }                                                                                                                         \
+  void glTexCoord1##suffix##v(const T* v) { texcoord("glTexCoord1" #suffix "v", 0, static_cast<float>(v[0]), 0.f, 0.f, 1.f); } \
+  void glTexCoord2##suffix##v(const T* v) {                                                                                 \
+    texcoord("glTexCoord2" #suffix "v", 0, static_cast<float>(v[0]), static_cast<float>(v[1]), 0.f, 1.f);                  \
+  }                                                                                                                         \
+  void glTexCoord3##suffix##v(const T* v) {                                                                                 \
+    texcoord("glTexCoord3" #suffix "v", 0, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 1.f); \
+  }                                                                                                                         \
+  void glTexCoord4##suffix##v(const T* v) {                                                                                 \
+    texcoord("glTexCoord4" #suffix "v", 0, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]),   \
+             static_cast<float>(v[3]));                                                                                     \
+  }                                                                                                                         \
+  void glMultiTexCoord1##suffix(GLenum u, T s) { texcoord("glMultiTexCoord1" #suffix, u, static_cast<float>(s), 0.f, 0.f, 1.f); } \
+  void glMultiTexCoord2##suffix(GLenum u, T s, T t) {                                                                       \
+    texcoord("glMultiTexCoord2" #suffix, u, static_cast<float>(s), static_cast<float>(t), 0.f, 1.f);                        \
+  }                                                                                                                         \
+  void glMultiTexCoord3##suffix(GLenum u, T s, T t, T r) {                                                                  \
+    texcoord("glMultiTexCoord3" #suffix, u, static_cast<float>(s), static_cast<float>(t), static_cast<float>(r), 1.f);     \
+  }                                                                                                                         \
+  void glMultiTexCoord4##suffix(GLenum u, T s, T t, T r, T q) {                                                             \
+    texcoord("glMultiTexCoord4" #suffix, u, static_cast<float>(s), static_cast<float>(t), static_cast<float>(r),           \
+             static_cast<float>(q));                                                                                        \
+  }                                                                                                                         \
+  void glMultiTexCoord1##suffix##v(GLenum u, const T* v) {                                                                  \
+    texcoord("glMultiTexCoord1" #suffix "v", u, static_cast<float>(v[0]), 0.f, 0.f, 1.f);                                   \
+  }                                                                                                                         \
+  void glMultiTexCoord2##suffix##v(GLenum u, const T* v) {                                                                  \
+    texcoord("glMultiTexCoord2" #suffix "v", u, static_cast<float>(v[0]), static_cast<float>(v[1]), 0.f, 1.f);              \
+  }                                                                                                                         \
+  void glMultiTexCoord3##suffix##v(GLenum u, const T* v) {                                                                  \
+    texcoord("glMultiTexCoord3" #suffix "v", u, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 1.f); \
+  }                                                                                                                         \
+  void glMultiTexCoord4##suffix##v(GLenum u, const T* v) {                                                                  \
+    texcoord("glMultiTexCoord4" #suffix "v", u, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), \
+             static_cast<float>(v[3]));                                                                                     \
+  }
+
+#define FFR_COLOR_FORMS(T, suffix)                                                                                         \
+  void glColor3##suffix(T r, T g, T b) { color("glColor3" #suffix, ncolor(r), ncolor(g), ncolor(b), 1.f); }                \
+  void glColor4##suffix(T r, T g, T b, T a) { color("glColor4" #suffix, ncolor(r), ncolor(g), ncolor(b), ncolor(a)); }     \
+  void glColor3##suffix##v(const T* v) { color("glColor3" #suffix "v", ncolor(v[0]), ncolor(v[1]), ncolor(v[2]), 1.f); }   \
+  void glColor4##suffix##v(const T* v) { color("glColor4" #suffix "v", ncolor(v[0]), ncolor(v[1]), ncolor(v[2]), ncolor(v[3])); } \
+  void glSecondaryColor3##suffix(T r, T g, T b) { secondary("glSecondaryColor3" #suffix, ncolor(r), ncolor(g), ncolor(b)); } \
+  void glSecondaryColor3##suffix##v(const T* v) { secondary("glSecondaryColor3" #suffix "v", ncolor(v[0]), ncolor(v[1]), ncolor(v[2])); }
+
+#define FFR_NORMAL_FORMS(T, suffix)                                                                                        \
+  void glNormal3##suffix(T x, T y, T z) { normal("glNormal3" #suffix, nnormal(x), nnormal(y), nnormal(z)); }               \
+  void glNormal3##suffix##v(const T* v) { normal("glNormal3" #suffix "v", nnormal(v[0]), nnormal(v[1]), nnormal(v[2])); }
+
+namespace {
+template <class T>
+float nnormal(T v) {
+  if constexpr (std::is_same_v<T, GLfloat> || std::is_same_v<T, GLdouble>) return static_cast<float>(v);
+  else return ncolor(v);  // signed normalised, table 2.9
+}
+}  // namespace
+
+extern "C" {
+
+FFR_VERTEX_FORMS(GLshort, s)
+FFR_VERTEX_FORMS(GLint, i)
+FFR_VERTEX_FORMS(GLfloat, f)
+FFR_VERTEX_FORMS(GLdouble, d)
+FFR_TEXCOORD_FORMS(GLshort, s)
+FFR_TEXCOORD_FORMS(GLint, i)
+FFR_TEXCOORD_FORMS(GLfloat, f)
+FFR_TEXCOORD_FORMS(GLdouble, d)
+FFR_COLOR_FORMS(GLbyte, b)
+FFR_COLOR_FORMS(GLubyte, ub)
+FFR_COLOR_FORMS(GLshort, s)
+FFR_COLOR_FORMS(GLushort, us)
+FFR_COLOR_FORMS(GLint, i)
+FFR_COLOR_FORMS(GLuint, ui)
+FFR_COLOR_FORMS(GLfloat, f)
+FFR_COLOR_FORMS(GLdouble, d)
+FFR_NORMAL_FORMS(GLbyte, b)
+FFR_NORMAL_FORMS(GLshort, s)
+FFR_NORMAL_FORMS(GLint, i)
+FFR_NORMAL_FORMS(GLfloat, f)
+FFR_NORMAL_FORMS(GLdouble, d)
+
+void glFogCoordf(GLfloat f) { fog_coord("glFogCoordf", f); }
+void glFogCoordd(GLdouble f) { fog_coord("glFogCoordd", static_cast<float>(f)); }
+void glFogCoordfv(const GLfloat* f) { fog_coord("glFogCoordfv", f[0]); }
+void glFogCoorddv(const GLdouble* f) { fog_coord("glFogCoorddv", static_cast<float>(f[0])); }
+void glIndexs(GLshort c) { index_value("glIndexs", c); }
+void glIndexi(GLint c) { index_value("glIndexi", static_cast<float>(c)); }
+void glIndexf(GLfloat c) { index_value("glIndexf", c); }
+void glIndexd(GLdouble c) { index_value("glIndexd", static_cast<float>(c)); }
+void glIndexub(GLubyte c) { index_value("glIndexub", c); }
+void glIndexsv(const GLshort* c) { index_value("glIndexsv", c[0]); }
+void glIndexiv(const GLint* c) { index_value("glIndexiv", static_cast<float>(c[0])); }
+void glIndexfv(const GLfloat* c) { index_value("glIndexfv", c[0]); }
+void glIndexdv(const GLdouble* c) { index_value("glIndexdv", static_cast<float>(c[0])); }
+void glIndexubv(const GLubyte* c) { index_value("glIndexubv", c[0]); }
+void glEdgeFlag(GLboolean f) {
+  FFR_ENTER("glEdgeFlag");
+  ctx->current_edge_flag = f != 0;
+}
+void glEdgeFlagv(const GLboolean* f) {
+  FFR_ENTER("glEdgeFlagv");
+  ctx->current_edge_flag = f[0] != 0;
+}
+
+void glRectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) {
+  // GL 1.5 §2.10: glBegin(POLYGON) with (x1,y1), (x2,y1), (x2,y2), (x1,y2).
+  glBegin(GL_POLYGON);
+  glVertex2f(x1, y1);
+  glVertex2f(x2, y1);
+  glVertex2f(x2, y2);
+  glVertex2f(x1, y2);
+  glEnd();
+}
+void glRectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2) {
+  glRectf(static_cast<float>(x1), static_cast<float>(y1), static_cast<float>(x2), static_cast<float>(y2));
+}
+void glRecti(GLint x1, GLint y1, GLint x2, GLint y2) {
+  glRectf(static_cast<float>(x1), static_cast<float>(y1), static_cast<float>(x2), static_cast<float>(y2));
+}
+void glRects(GLshort x1, GLshort y1, GLshort x2, GLshort y2) { glRectf(x1, y1, x2, y2); }
+void glRectfv(const GLfloat* a, const GLfloat* b) { glRectf(a[0], a[1], b[0], b[1]); }
+void glRectdv(const GLdouble* a, const GLdouble* b) { glRectd(a[0], a[1], b[0], b[1]); }
+void glRectiv(const GLint* a, const GLint* b) { glRecti(a[0], a[1], b[0], b[1]); }
+void glRectsv(const GLshort* a, const GLshort* b) { glRects(a[0], a[1], b[0], b[1]); }
+
+void glBegin(GLenum mode) {
+  FFR_ENTER("glBegin");
+  if (ctx->in_begin) return ctx->set_error(GL_INVALID_OPERATION, "glBegin inside glBegin/glEnd");
+  if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
+  ctx->in_begin = true;
+  ctx->begin_mode = mode;
+  const Layout l = layout_now(*ctx);
+  ctx->immediate_units = l.units;
+  ctx->immediate_secondary = l.secondary;
+  ctx->immediate_fog = l.fog;
+  ctx->immediate = VertexArrays{};
+}
+
+void glEnd() {
+  FFR_ENTER("glEnd");
+  if (!ctx->in_begin) return ctx->set_error(GL_INVALID_OPERATION, "glEnd without glBegin");
+  ctx->in_begin = false;
+  draw_vertices(ctx, ctx->begin_mode, std::move(ctx->immediate), "glBegin/glEnd");
+  ctx->immediate = VertexArrays{};
+}
+
+void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+  set_array("glVertexPointer", [](Context& c) -> ClientArray& { return c.c.vertex; }, size, type, stride, ptr, {2, 3, 4},
+            {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE});
+}
+void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+  set_array("glColorPointer", [](Context& c) -> ClientArray& { return c.c.color; }, size, type, stride, ptr, {3, 4},
+            {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE});
+}
+void glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+  set_array("glSecondaryColorPointer", [](Context& c) -> ClientArray& { return c.c.secondary_color; }, size, type, stride, ptr, {3},
+            {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE});
+}
+void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+  set_array("glTexCoordPointer", [](Context& c) -> ClientArray& { return c.c.texcoord[c.c.client_active_unit]; }, size, type, stride,
+            ptr, {1, 2, 3, 4}, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE});
+}
+void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
+  set_array("glNormalPointer", [](Context& c) -> ClientArray& { return c.c.normal; }, 3, type, stride, ptr, {3},
+            {GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE});
+}
+void glFogCoordPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
+  set_array("glFogCoordPointer", [](Context& c) -> ClientArray& { return c.c.fog_coord; }, 1, type, stride, ptr, {1},
+            {GL_FLOAT, GL_DOUBLE});
+}
+void glIndexPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
+  set_array("glIndexPointer", [](Context& c) -> ClientArray& { return c.c.index; }, 1, type, stride, ptr, {1},
+            {GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE});
+}
+void glEdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
+  set_array("glEdgeFlagPointer", [](Context& c) -> ClientArray& { return c.c.edge_flag; }, 1, GL_UNSIGNED_BYTE, stride, ptr, {1},
+            {GL_UNSIGNED_BYTE});
+}
+
+void glEnableClientState(GLenum cap) { client_state("glEnableClientState", cap, true); }
+void glDisableClientState(GLenum cap) { client_state("glDisableClientState", cap, false); }
+
+void glClientActiveTexture(GLenum texture) {
+  FFR_ENTER_OUTSIDE("glClientActiveTexture");
+  if (texture < GL_TEXTURE0 || texture >= GL_TEXTURE0 + kUnits)
+    return ctx->set_error(GL_INVALID_ENUM, token_name(texture) + " is not GL_TEXTUREi for i < 8");
+  ctx->c.client_active_unit = static_cast<GLint>(texture - GL_TEXTURE0);
+}
+
+void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
+  FFR_ENTER_OUTSIDE("glInterleavedArrays");
+  // GL 1.5 table 2.5: (texcoord size, colour size and type, normal, vertex size) per format.
+  struct Fmt { GLenum f; int t, c; GLenum ct; bool n; int v; };
+  static constexpr Fmt kFormats[] = {
+      {GL_V2F, 0, 0, 0, false, 2}, {GL_V3F, 0, 0, 0, false, 3}, {GL_C4UB_V2F, 0, 4, GL_UNSIGNED_BYTE, false, 2},
+      {GL_C4UB_V3F, 0, 4, GL_UNSIGNED_BYTE, false, 3}, {GL_C3F_V3F, 0, 3, GL_FLOAT, false, 3}, {GL_N3F_V3F, 0, 0, 0, true, 3},
+      {GL_C4F_N3F_V3F, 0, 4, GL_FLOAT, true, 3}, {GL_T2F_V3F, 2, 0, 0, false, 3}, {GL_T4F_V4F, 4, 0, 0, false, 4},
+      {GL_T2F_C4UB_V3F, 2, 4, GL_UNSIGNED_BYTE, false, 3}, {GL_T2F_C3F_V3F, 2, 3, GL_FLOAT, false, 3},
+      {GL_T2F_N3F_V3F, 2, 0, 0, true, 3}, {GL_T2F_C4F_N3F_V3F, 2, 4, GL_FLOAT, true, 3}, {GL_T4F_C4F_N3F_V4F, 4, 4, GL_FLOAT, true, 4},
+  };
+  const Fmt* f = nullptr;
+  for (const auto& k : kFormats)
+    if (k.f == format) f = &k;
+  if (!f) return ctx->set_error(GL_INVALID_ENUM, token_name(format) + " is not an interleaved array format");
+  if (stride < 0) return ctx->set_error(GL_INVALID_VALUE, "negative stride");
+  const int csize = f->c == 0 ? 0 : (f->ct == GL_UNSIGNED_BYTE ? 4 : 4 * f->c);
+  const int pc = 4 * f->t, pn = pc + csize, pv = pn + (f->n ? 12 : 0);
+  const int s = stride ? stride : pv + 4 * f->v;
+  const auto* base = static_cast<const std::uint8_t*>(pointer);
+  ClientState& c = ctx->c;
+  ClientArray& tc = c.texcoord[c.client_active_unit];
+  const GLuint buf = c.array_buffer;
+  c.edge_flag.enabled = c.index.enabled = c.secondary_color.enabled = c.fog_coord.enabled = false;
+  tc = {f->t > 0, f->t ? f->t : 4, GL_FLOAT, s, base, buf};
+  c.color = {f->c > 0, f->c ? f->c : 4, f->c ? f->ct : GL_FLOAT, s, base + pc, buf};
+  c.normal = {f->n, 3, GL_FLOAT, s, base + pn, buf};
+  c.vertex = {true, f->v, GL_FLOAT, s, base + pv, buf};
+}
+
+void glArrayElement(GLint i) {
+  FFR_ENTER("glArrayElement");
+  if (i < 0) return;
+  if (!ctx->in_begin) {
+    // Outside glBegin/glEnd only the current values change (GL leaves the vertex undefined).
+    VertexArrays scratch;
+    fetch_element(ctx, static_cast<std::size_t>(i), layout_now(*ctx), scratch);
+    return;
+  }
+  Layout l;
+  l.units = ctx->immediate_units;
+  l.secondary = ctx->immediate_secondary;
+  l.fog = ctx->immediate_fog;
+  if (!fetch_element(ctx, static_cast<std::size_t>(i), l, ctx->immediate))
+    ctx->set_error(GL_INVALID_OPERATION, "an array element lies outside its buffer object");
+}
+
+void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
+  FFR_ENTER_OUTSIDE("glDrawArrays");
+  if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
+  if (count < 0 || first < 0) return ctx->set_error(GL_INVALID_VALUE, "negative first or count");
+  std::vector<std::uint32_t> e(static_cast<std::size_t>(count));
+  for (GLsizei k = 0; k < count; ++k) e[k] = static_cast<std::uint32_t>(first) + static_cast<std::uint32_t>(k);
+  draw_elements_list(ctx, mode, e, "glDrawArrays");
+}
+
+void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
+  FFR_ENTER_OUTSIDE("glDrawElements");
+  if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
+  if (count < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  if (!index_type_ok(type)) return ctx->set_error(GL_INVALID_ENUM, "index type must be UNSIGNED_BYTE, _SHORT or _INT");
+  std::vector<std::uint32_t> e;
+  if (!read_indices(ctx, count, type, indices, e)) return ctx->set_error(GL_INVALID_OPERATION, "the indices lie outside the element array buffer");
+  draw_elements_list(ctx, mode, e, "glDrawElements");
+}
+
+void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const GLvoid* indices) {
+  FFR_ENTER_OUTSIDE("glDrawRangeElements");
+  if (end < start) return ctx->set_error(GL_INVALID_VALUE, "end < start");
+  if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
+  if (count < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  if (!index_type_ok(type)) return ctx->set_error(GL_INVALID_ENUM, "index type must be UNSIGNED_BYTE, _SHORT or _INT");
+  std::vector<std::uint32_t> e;
+  if (!read_indices(ctx, count, type, indices, e)) return ctx->set_error(GL_INVALID_OPERATION, "the indices lie outside the element array buffer");
+  draw_elements_list(ctx, mode, e, "glDrawRangeElements");
+}
+
+void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
+  FFR_ENTER_OUTSIDE("glMultiDrawArrays");
+  if (primcount < 0) return ctx->set_error(GL_INVALID_VALUE, "negative primcount");
+  for (GLsizei i = 0; i < primcount; ++i) glDrawArrays(mode, first[i], count[i]);
+}
+
+void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const GLvoid* const* indices, GLsizei primcount) {
+  FFR_ENTER_OUTSIDE("glMultiDrawElements");
+  if (primcount < 0) return ctx->set_error(GL_INVALID_VALUE, "negative primcount");
+  for (GLsizei i = 0; i < primcount; ++i) glDrawElements(mode, count[i], type, indices[i]);
+}
+
+void glGenBuffers(GLsizei n, GLuint* out) {
+  FFR_ENTER_OUTSIDE("glGenBuffers");
+  if (n < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  for (GLsizei i = 0; i < n; ++i) {
+    while (ctx->buffers.count(ctx->next_buffer_name) || ctx->next_buffer_name == 0) ++ctx->next_buffer_name;
+    out[i] = ctx->next_buffer_name;
+    ctx->buffers[out[i]];  // names are reserved at once
+  }
+}
+
+void glDeleteBuffers(GLsizei n, const GLuint* names) {
+  FFR_ENTER_OUTSIDE("glDeleteBuffers");
+  if (n < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  for (GLsizei i = 0; i < n; ++i) {
+    const GLuint b = names[i];
+    if (b == 0 || !ctx->buffers.erase(b)) continue;
+    ClientState& c = ctx->c;
+    for (GLuint* binding : {&c.array_buffer, &c.element_array_buffer, &c.vertex.buffer, &c.color.buffer, &c.secondary_color.buffer,
+                            &c.normal.buffer, &c.fog_coord.buffer, &c.index.buffer, &c.edge_flag.buffer})
+      if (*binding == b) *binding = 0;
+    for (auto& t : c.texcoord)
+      if (t.buffer == b) t.buffer = 0;
+  }
+}
+
+GLboolean glIsBuffer(GLuint b) {
+  Context* ctx = enter_outside("glIsBuffer");
+  return ctx && b != 0 && ctx->buffers.count(b) ? GL_TRUE : GL_FALSE;
+}
+
+void glBindBuffer(GLenum target, GLuint b) {
+  FFR_ENTER_OUTSIDE("glBindBuffer");
+  GLuint* binding = buffer_binding(*ctx, target);
+  if (!binding) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a buffer target");
+  if (b) ctx->buffers[b];
+  *binding = b;
+}
+
+void glBufferData(GLenum target, GLsizeiptr size, const GLvoid* data, GLenum usage) {
+  FFR_ENTER_OUTSIDE("glBufferData");
+  if (!buffer_binding(*ctx, target)) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a buffer target");
+  if (size < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
+  switch (usage) {
+    case GL_STREAM_DRAW: case GL_STREAM_READ: case GL_STREAM_COPY: case GL_STATIC_DRAW: case GL_STATIC_READ:
+    case GL_STATIC_COPY: case GL_DYNAMIC_DRAW: case GL_DYNAMIC_READ: case GL_DYNAMIC_COPY: break;
+    default: return ctx->set_error(GL_INVALID_ENUM, token_name(usage) + " is not a buffer usage");
+  }
+  BufferObject* b = bound_buffer(ctx, target, "glBufferData");
+  if (!b) return;
+  std::vector<std::uint8_t> bytes;
+  try {
+    bytes.resize(static_cast<std::size_t>(size));
+  } catch (const std::exception&) {
+    return ctx->set_error(GL_OUT_OF_MEMORY, "cannot allocate the buffer's storage");
+  }
+  if (data) std::memcpy(bytes.data(), data, bytes.size());
+  b->data = std::move(bytes);
+  b->usage = usage;
+  b->mapped = false;
+  b->access = GL_READ_WRITE;
+}
+
+void glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const GLvoid* data) {
+  FFR_ENTER_OUTSIDE("glBufferSubData");
+  BufferObject* b = bound_buffer(ctx, target, "glBufferSubData");
+  if (!b) return;
+  if (offset < 0 || size < 0 || static_cast<std::size_t>(offset) + static_cast<std::size_t>(size) > b->data.size())
+    return ctx->set_error(GL_INVALID_VALUE, "the range lies outside the buffer");
+  if (b->mapped) return ctx->set_error(GL_INVALID_OPERATION, "the buffer is mapped");
+  if (size) std::memcpy(b->data.data() + offset, data, static_cast<std::size_t>(size));
+}
+
+void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, GLvoid* data) {
+  FFR_ENTER_OUTSIDE("glGetBufferSubData");
+  BufferObject* b = bound_buffer(ctx, target, "glGetBufferSubData");
+  if (!b) return;
+  if (offset < 0 || size < 0 || static_cast<std::size_t>(offset) + static_cast<std::size_t>(size) > b->data.size())
+    return ctx->set_error(GL_INVALID_VALUE, "the range lies outside the buffer");
+  if (b->mapped) return ctx->set_error(GL_INVALID_OPERATION, "the buffer is mapped");
+  if (size) std::memcpy(data, b->data.data() + offset, static_cast<std::size_t>(size));
+}
+
+GLvoid* glMapBuffer(GLenum target, GLenum access) {
+  Context* ctx = enter_outside("glMapBuffer");
+  if (!ctx) return nullptr;
+  if (access != GL_READ_ONLY && access != GL_WRITE_ONLY && access != GL_READ_WRITE) {
+    ctx->set_error(GL_INVALID_ENUM, token_name(access) + " is not a buffer access");
+    return nullptr;
+  }
+  BufferObject* b = bound_buffer(ctx, target, "glMapBuffer");
+  if (!b) return nullptr;
+  if (b->mapped) {
+    ctx->set_error(GL_INVALID_OPERATION, "the buffer is already mapped");
+    return nullptr;
+  }
+  b->mapped = true;
+  b->access = access;
+  return b->data.empty() ? static_cast<void*>(b) : b->data.data();  // a zero-size map still returns non-null
+}
+
+GLboolean glUnmapBuffer(GLenum target) {
+  Context* ctx = enter_outside("glUnmapBuffer");
+  if (!ctx) return GL_FALSE;
+  BufferObject* b = bound_buffer(ctx, target, "glUnmapBuffer");
+  if (!b) return GL_FALSE;
+  if (!b->mapped) {
+    ctx->set_error(GL_INVALID_OPERATION, "the buffer is not mapped");
+    return GL_FALSE;
+  }
+  b->mapped = false;
+  return GL_TRUE;
+}
+
+void glGetBufferParameteriv(GLenum target, GLenum pname, GLint* params) {
+  FFR_ENTER_OUTSIDE("glGetBufferParameteriv");
+  BufferObject* b = bound_buffer(ctx, target, "glGetBufferParameteriv");
+  if (!b) return;
+  switch (pname) {
+    case GL_BUFFER_SIZE: *params = static_cast<GLint>(b->data.size()); return;
+    case GL_BUFFER_USAGE: *params = static_cast<GLint>(b->usage); return;
+    case GL_BUFFER_ACCESS: *params = static_cast<GLint>(b->access); return;
+    case GL_BUFFER_MAPPED: *params = b->mapped; return;
+    default: ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a buffer parameter");
+  }
+}
+
+void glGetBufferPointerv(GLenum target, GLenum pname, GLvoid** params) {
+  FFR_ENTER_OUTSIDE("glGetBufferPointerv");
+  if (pname != GL_BUFFER_MAP_POINTER) return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not GL_BUFFER_MAP_POINTER");
+  BufferObject* b = bound_buffer(ctx, target, "glGetBufferPointerv");
+  if (!b) return;
+  *params = b->mapped ? (b->data.empty() ? static_cast<void*>(b) : b->data.data()) : nullptr;
+}
+
+void glGetPointerv(GLenum pname, GLvoid** params) {
+  FFR_ENTER_OUTSIDE("glGetPointerv");
+  const ClientState& c = ctx->c;
+  switch (pname) {
+    case GL_VERTEX_ARRAY_POINTER: *params = const_cast<void*>(c.vertex.pointer); return;
+    case GL_COLOR_ARRAY_POINTER: *params = const_cast<void*>(c.color.pointer); return;
+    case GL_SECONDARY_COLOR_ARRAY_POINTER: *params = const_cast<void*>(c.secondary_color.pointer); return;
+    case GL_NORMAL_ARRAY_POINTER: *params = const_cast<void*>(c.normal.pointer); return;
+    case GL_FOG_COORD_ARRAY_POINTER: *params = const_cast<void*>(c.fog_coord.pointer); return;
+    case GL_INDEX_ARRAY_POINTER: *params = const_cast<void*>(c.index.pointer); return;
+    case GL_EDGE_FLAG_ARRAY_POINTER: *params = const_cast<void*>(c.edge_flag.pointer); return;
+    case GL_TEXTURE_COORD_ARRAY_POINTER: *params = const_cast<void*>(c.texcoord[c.client_active_unit].pointer); return;
+    case GL_FEEDBACK_BUFFER_POINTER: case GL_SELECTION_BUFFER_POINTER: *params = nullptr; return;
+    default: ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a pointer");
+  }
+}
+
+}  // extern "C"

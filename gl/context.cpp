@@ -1,0 +1,269 @@
+// gl/context.cpp — the context's shared operations: errors, the draw state of a draw issued now,
+// recording and executing draws, and the copies between the caller's buffer and the framebuffer.
+#include "gl/context.h"
+
+#include <GL/osmesa.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <stdexcept>
+
+#include "gl/enums.h"
+#include "raster/fixed.h"
+
+namespace ffr::gl {
+namespace {
+
+thread_local Context* g_current = nullptr;
+
+// A draw is recorded until its state changes, something reads the framebuffer, or it holds this
+// many vertices (then the copy costs more than a fresh draw saves).
+constexpr std::size_t kMaxPendingVertices = 1u << 20;
+
+Rgba8 rgba8(const std::array<float, 4>& c) {
+  return {to_unorm8_unit(c[0]), to_unorm8_unit(c[1]), to_unorm8_unit(c[2]), to_unorm8_unit(c[3])};
+}
+
+glm::mat4 to_float(const glm::dmat4& m) { return glm::mat4(m); }
+
+int bytes_per_pixel(GLenum format) { return (format == GL_RGB || format == OSMESA_BGR) ? 3 : 4; }
+
+// Where each of R, G, B, A sits in a pixel of the caller's format (-1: not stored).
+std::array<int, 4> channel_offsets(GLenum format) {
+  switch (format) {
+    case OSMESA_BGRA: return {2, 1, 0, 3};
+    case OSMESA_ARGB: return {1, 2, 3, 0};
+    case GL_RGB: return {0, 1, 2, -1};
+    case OSMESA_BGR: return {2, 1, 0, -1};
+    default: return {0, 1, 2, 3};
+  }
+}
+
+}  // namespace
+
+Context* current() { return g_current; }
+void make_current(Context* ctx) { g_current = ctx; }
+
+Context::Context(GLenum format_, int depth, int stencil_, int accum)
+    : format(format_), depth_bits(depth), stencil_bits(stencil_), accum_bits(accum) {
+  for (auto& u : s.units) u.env = TexEnv{};
+  default_2d.target = GL_TEXTURE_2D;
+  default_cube.target = GL_TEXTURE_CUBE_MAP;
+  const char* dbg = std::getenv("FFRASTER_GL_DEBUG");
+  debug = dbg && *dbg && std::strcmp(dbg, "0") != 0;
+  if (const char* tp = std::getenv("FFRASTER_TRACE_PIXEL")) {
+    int x = 0, y = 0;
+    if (std::sscanf(tp, "%d,%d", &x, &y) == 2) trace_pixel = std::array{x, y};
+  }
+}
+
+void Context::set_error(GLenum e, const std::string& why) {
+  if (debug)
+    std::fprintf(stderr, "ffraster-gl: call %llu %s: %s: %s\n", static_cast<unsigned long long>(call_count), current_entry,
+                 token_name(e).c_str(), why.c_str());
+  if (error == GL_NO_ERROR) error = e;
+}
+
+std::vector<glm::dmat4>& Context::matrix_stack() {
+  switch (matrix_mode) {
+    case GL_PROJECTION: return projection;
+    case GL_TEXTURE: return active().matrix;
+    default: return modelview;
+  }
+}
+
+TextureObject* Context::texture_object(GLenum target, GLuint name) {
+  if (name == 0) return target == GL_TEXTURE_CUBE_MAP ? &default_cube : &default_2d;
+  auto it = textures.find(name);
+  return it == textures.end() ? nullptr : &it->second;
+}
+
+TextureObject* Context::bound_texture(GLenum target) {
+  UnitState& u = active();
+  switch (target) {
+    case GL_TEXTURE_2D: return texture_object(GL_TEXTURE_2D, u.binding_2d);
+    case GL_TEXTURE_CUBE_MAP: return texture_object(GL_TEXTURE_CUBE_MAP, u.binding_cube);
+    default: return nullptr;
+  }
+}
+
+const std::shared_ptr<const Texture>& Context::built(TextureObject& t) {
+  if (t.built_valid) return t.built;
+  t.built_valid = true;
+  t.built.reset();
+  const int faces = t.target == GL_TEXTURE_CUBE_MAP ? 6 : 1;
+  if (!t.faces[0][0]) return t.built;
+  const BaseFormat format = t.faces[0][0]->format;
+  // Each face's chain: levels 0.. up to the first missing level or one of another format
+  // (such a chain is incomplete for mipmapping, §3.8.10, as raster decides from its sizes).
+  std::array<std::vector<TexImage>, 6> chains;
+  for (int f = 0; f < faces; ++f) {
+    for (int l = 0; l < kMaxTextureLevels; ++l) {
+      const auto& lv = t.faces[f][l];
+      if (!lv || lv->format != format) break;
+      chains[f].push_back(lv->image);
+    }
+    if (chains[f].empty()) return t.built;
+  }
+  try {
+    if (faces == 1) t.built = std::make_shared<const Texture>(Texture::make_2d(format, std::move(chains[0])));
+    else t.built = std::make_shared<const Texture>(Texture::make_cube(format, std::move(chains)));
+  } catch (const std::invalid_argument&) {
+    t.built.reset();  // e.g. cube faces of different sizes: not cube complete, the unit is disabled
+  }
+  return t.built;
+}
+
+DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used) {
+  DrawState d;
+  d.modelview = to_float(modelview.back());
+  d.projection = to_float(projection.back());
+  d.viewport = {s.viewport[0], s.viewport[1], s.viewport[2], s.viewport[3]};
+  d.scissor = {s.scissor_test, s.scissor[0], s.scissor[1], s.scissor[2], s.scissor[3]};
+  d.shade_model = s.shade_model == GL_FLAT ? ShadeModel::Flat : ShadeModel::Smooth;
+  d.cull.enabled = s.cull;
+  d.cull.mode = s.cull_face == GL_FRONT ? CullFace::Front : s.cull_face == GL_BACK ? CullFace::Back : CullFace::FrontAndBack;
+  d.cull.front = s.front_face == GL_CW ? FrontFace::Cw : FrontFace::Ccw;
+  d.current_color = current_color;
+  d.current_secondary_color = current_secondary;
+  d.current_fog_coord = current_fog_coord;
+  FragmentState& f = d.fragment;
+  for (int u = 0; u < kUnits; ++u) {
+    UnitState& us = s.units[u];
+    d.current_texcoord[u] = us.current_texcoord;
+    d.texture_matrix[u] = to_float(us.matrix.back());
+    TextureObject* obj = nullptr;
+    if (us.enable_cube) obj = texture_object(GL_TEXTURE_CUBE_MAP, us.binding_cube);
+    else if (us.enable_2d) obj = texture_object(GL_TEXTURE_2D, us.binding_2d);
+    f.units[u].env = us.env;
+    f.units[u].env.env_color = rgba8(us.env_color);
+    if (!obj) continue;
+    const auto& tex = built(*obj);
+    if (!tex) continue;
+    used.push_back(tex);
+    d.textures[u] = tex.get();
+    d.samplers[u] = obj->sampler;
+    d.samplers[u].border_color = rgba8(obj->border_color);
+    d.samplers[u].lod_bias = obj->sampler.lod_bias + us.lod_bias;
+    f.units[u].enabled = true;
+  }
+  f.color_sum = s.color_sum;
+  f.fog = s.fog;
+  f.fog_color = rgba8(s.fog_color);
+  f.alpha_test.enabled = s.alpha_test;
+  from_gl(kCompareFuncs, s.alpha_func, f.alpha_test.func);
+  f.alpha_test.ref = to_unorm8_unit(s.alpha_ref);
+  BlendState& b = f.blend;
+  b.enabled = s.blend;
+  from_gl(kBlendFactors, s.blend_src_rgb, b.src_rgb);
+  from_gl(kBlendFactors, s.blend_dst_rgb, b.dst_rgb);
+  from_gl(kBlendFactors, s.blend_src_alpha, b.src_alpha);
+  from_gl(kBlendFactors, s.blend_dst_alpha, b.dst_alpha);
+  from_gl(kBlendEquations, s.blend_eq_rgb, b.equation_rgb);
+  from_gl(kBlendEquations, s.blend_eq_alpha, b.equation_alpha);
+  b.color = rgba8(s.blend_color);
+  f.color_mask = s.color_mask;
+  // A buffer without alpha: alpha stays 1 (255, set when it is copied in), which is what
+  // DST_ALPHA reads where there are no alpha bitplanes (GL 1.5 §4.1.8).
+  if (bytes_per_pixel(format) == 3) f.color_mask[3] = false;
+  from_gl(kFogModes, s.fog_mode, d.fog.mode);
+  d.fog.source = s.fog_coord_src == GL_FOG_COORD ? FogSource::FogCoord : FogSource::FragmentDepth;
+  d.fog.density = s.fog_density;
+  d.fog.start = s.fog_start;
+  d.fog.end = s.fog_end;
+  d.depth.test = s.depth_test && depth_bits > 0;  // no depth buffer: the test always passes
+  from_gl(kCompareFuncs, s.depth_func, d.depth.func);
+  d.depth.mask = s.depth_mask;
+  d.depth.range_near = s.depth_near;
+  d.depth.range_far = s.depth_far;
+  return d;
+}
+
+void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>> used, VertexArrays v,
+                     std::vector<std::uint32_t> indices, const char* entry) {
+  if (indices.size() < 3 || width == 0) return;
+  if (s.viewport[2] == 0 || s.viewport[3] == 0) return;  // an empty viewport draws nothing
+  if (pending && pending->state == state && pending->vertices.positions.size() + v.positions.size() <= kMaxPendingVertices) {
+    PendingDraw& p = *pending;
+    const auto base = static_cast<std::uint32_t>(p.vertices.positions.size());
+    auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
+    // Attributes an earlier draw had and this one has not (or the reverse) cannot be merged.
+    bool same_layout = p.vertices.colors.empty() == v.colors.empty() &&
+                       p.vertices.secondary_colors.empty() == v.secondary_colors.empty() &&
+                       p.vertices.fog_coords.empty() == v.fog_coords.empty();
+    for (int u = 0; u < kUnits; ++u) same_layout = same_layout && p.vertices.texcoords[u].empty() == v.texcoords[u].empty();
+    if (same_layout) {
+      append(p.vertices.positions, v.positions);
+      append(p.vertices.colors, v.colors);
+      append(p.vertices.secondary_colors, v.secondary_colors);
+      append(p.vertices.fog_coords, v.fog_coords);
+      for (int u = 0; u < kUnits; ++u) append(p.vertices.texcoords[u], v.texcoords[u]);
+      for (auto i : indices) p.indices.push_back(i + base);
+      return;
+    }
+  }
+  flush_pending();
+  pending = PendingDraw{std::move(state), std::move(v), std::move(indices), std::move(used), call_count, entry};
+}
+
+void Context::flush_pending() {
+  if (!pending) return;
+  ensure_fb();
+  PendingDraw p = std::move(*pending);
+  pending.reset();
+  DrawOptions o;
+  std::vector<FragmentTrace> trace;
+  if (trace_pixel) {
+    o.trace_pixel = trace_pixel;
+    o.trace = &trace;
+  }
+  try {
+    draw(fb, p.vertices, p.indices, p.state, o);
+  } catch (const std::bad_alloc&) {
+    set_error(GL_OUT_OF_MEMORY, "out of memory while drawing");
+  } catch (const std::exception& e) {
+    set_error(GL_INVALID_OPERATION, std::string("the draw was refused: ") + e.what());
+  }
+  for (const FragmentTrace& t : trace)
+    std::printf("ffraster-gl: pixel %d,%d: draw from call %llu (%s)\n%s\n", (*trace_pixel)[0], (*trace_pixel)[1],
+                static_cast<unsigned long long>(p.call), p.entry, to_string(t).c_str());
+}
+
+void Context::ensure_fb() {
+  if (fb_valid || !buffer || width == 0) return;
+  const int bpp = bytes_per_pixel(format);
+  const auto off = channel_offsets(format);
+  const std::size_t stride = static_cast<std::size_t>(row_length > 0 ? row_length : width) * bpp;
+  const auto* src = static_cast<const std::uint8_t*>(buffer);
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* row = src + stride * static_cast<std::size_t>(y_up ? y : height - 1 - y);
+    Rgba8* out = fb.color_row(y);
+    for (int x = 0; x < width; ++x, row += bpp)
+      out[x] = {row[off[0]], row[off[1]], row[off[2]], off[3] >= 0 ? row[off[3]] : std::uint8_t{255}};
+  }
+  fb_valid = true;
+}
+
+void Context::finish() {
+  flush_pending();
+  if (!fb_valid || !buffer) return;
+  const int bpp = bytes_per_pixel(format);
+  const auto off = channel_offsets(format);
+  const std::size_t stride = static_cast<std::size_t>(row_length > 0 ? row_length : width) * bpp;
+  auto* dst = static_cast<std::uint8_t*>(buffer);
+  for (int y = 0; y < height; ++y) {
+    std::uint8_t* row = dst + stride * static_cast<std::size_t>(y_up ? y : height - 1 - y);
+    const Rgba8* in = fb.color_row(y);
+    for (int x = 0; x < width; ++x, row += bpp) {
+      row[off[0]] = in[x].r;
+      row[off[1]] = in[x].g;
+      row[off[2]] = in[x].b;
+      if (off[3] >= 0) row[off[3]] = in[x].a;
+    }
+  }
+  fb_valid = false;
+}
+
+}  // namespace ffr::gl

@@ -1,0 +1,236 @@
+// gl/context.h — one GL context: the state GL 1.5 chapter 6 lists for the fragment pipeline and
+// everything that feeds it, as value types, and the few operations every entry point shares
+// (error recording, the current draw state, executing draws). gl/ adds no arithmetic of its own:
+// a draw becomes a raster::DrawState and a call of ffr::draw(); matrices are glm's double
+// products in GL's order (gl/README.md, "Matrices").
+// In: GL calls (gl/api_*.cpp), OSMesa calls (gl/osmesa.cpp). Out: draws into a Framebuffer that
+// mirrors the caller's colour buffer (copied in and out at GL's synchronisation points).
+#pragma once
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "raster/draw.h"
+
+namespace ffr::gl {
+
+inline constexpr int kUnits = kMaxTextureUnits;  // GL_MAX_TEXTURE_UNITS
+inline constexpr int kModelviewStackDepth = 32;  // GL_MAX_MODELVIEW_STACK_DEPTH (GL: at least 32)
+inline constexpr int kProjectionStackDepth = 4;  // GL_MAX_PROJECTION_STACK_DEPTH (at least 2)
+inline constexpr int kTextureStackDepth = 4;     // GL_MAX_TEXTURE_STACK_DEPTH (at least 2)
+inline constexpr int kAttribStackDepth = 16;     // GL_MAX_ATTRIB_STACK_DEPTH (at least 16)
+inline constexpr int kMaxTextureLevels = 15;     // levels 0..14: 16384 = 2^14 (kMaxTextureSize)
+
+// One mipmap level of one face as the application specified it.
+struct Level {
+  TexImage image;
+  BaseFormat format = BaseFormat::Rgba;
+  GLint internal_format = GL_RGBA;  // as given (GL_TEXTURE_INTERNAL_FORMAT)
+};
+
+struct TextureObject {
+  GLenum target = 0;  // GL_TEXTURE_2D or GL_TEXTURE_CUBE_MAP once bound
+  std::array<std::array<std::optional<Level>, kMaxTextureLevels>, 6> faces{};
+  SamplerState sampler{};  // the object's parameters; lod_bias is TEXTURE_LOD_BIAS of the object
+  std::array<float, 4> border_color{0, 0, 0, 0};
+  bool generate_mipmap = false;
+  float priority = 1.0f;
+  // The raster texture built from the levels, shared with draws that use it; rebuilt after a
+  // change (a recorded draw keeps the one it was recorded with).
+  std::shared_ptr<const Texture> built;
+  bool built_valid = false;
+};
+
+struct ClientArray {
+  bool enabled = false;
+  GLint size = 4;
+  GLenum type = GL_FLOAT;
+  GLsizei stride = 0;
+  const void* pointer = nullptr;  // an offset when buffer != 0
+  GLuint buffer = 0;              // GL_ARRAY_BUFFER_BINDING when the pointer was set
+};
+
+struct BufferObject {
+  std::vector<std::uint8_t> data;
+  GLenum usage = GL_STATIC_DRAW;
+  GLenum access = GL_READ_WRITE;
+  bool mapped = false;
+};
+
+// The texture-unit state of GL 1.5 table 6.19-6.21 beside raster's TexEnv.
+struct UnitState {
+  bool enable_2d = false, enable_cube = false;
+  GLuint binding_2d = 0, binding_cube = 0;
+  TexEnv env{};
+  std::array<float, 4> env_color{0, 0, 0, 0};
+  float lod_bias = 0.0f;  // TEXTURE_FILTER_CONTROL's TEXTURE_LOD_BIAS
+  std::vector<glm::dmat4> matrix{glm::dmat4(1.0)};
+  glm::vec4 current_texcoord{0, 0, 0, 1};
+};
+
+// Everything glPushAttrib can save that this layer implements, as one value.
+struct ServerState {
+  // enables
+  bool alpha_test = false, blend = false, cull = false, depth_test = false, fog = false, scissor_test = false;
+  bool color_sum = false, dither = true, normalize = false, rescale_normal = false, lighting = false;
+  bool color_logic_op = false, stencil_test = false, multisample = true, polygon_offset_fill = false;
+  // fragment
+  GLenum alpha_func = GL_ALWAYS;
+  float alpha_ref = 0.0f;
+  GLenum blend_src_rgb = GL_ONE, blend_dst_rgb = GL_ZERO, blend_src_alpha = GL_ONE, blend_dst_alpha = GL_ZERO;
+  GLenum blend_eq_rgb = GL_FUNC_ADD, blend_eq_alpha = GL_FUNC_ADD;
+  std::array<float, 4> blend_color{0, 0, 0, 0};
+  GLenum depth_func = GL_LESS;
+  bool depth_mask = true;
+  double depth_near = 0.0, depth_far = 1.0;
+  std::array<bool, 4> color_mask{true, true, true, true};
+  GLenum fog_mode = GL_EXP, fog_coord_src = GL_FRAGMENT_DEPTH;
+  float fog_density = 1.0f, fog_start = 0.0f, fog_end = 1.0f, fog_index = 0.0f;
+  std::array<float, 4> fog_color{0, 0, 0, 0};
+  // clears
+  std::array<float, 4> clear_color{0, 0, 0, 0};
+  double clear_depth = 1.0;
+  GLint clear_stencil = 0;
+  float clear_index = 0.0f;
+  GLuint index_mask = ~0u;
+  GLuint stencil_writemask = ~0u;
+  // geometry
+  GLint viewport[4] = {0, 0, 0, 0};
+  GLint scissor[4] = {0, 0, 0, 0};
+  GLenum shade_model = GL_SMOOTH, cull_face = GL_BACK, front_face = GL_CCW;
+  GLenum draw_buffer = GL_FRONT, read_buffer = GL_FRONT;
+  // hints
+  GLenum hint_perspective = GL_DONT_CARE, hint_point = GL_DONT_CARE, hint_line = GL_DONT_CARE,
+         hint_polygon = GL_DONT_CARE, hint_fog = GL_DONT_CARE, hint_mipmap = GL_DONT_CARE,
+         hint_compression = GL_DONT_CARE;
+  float sample_coverage = 1.0f;
+  bool sample_coverage_invert = false;
+  bool sample_alpha_to_coverage = false, sample_alpha_to_one = false, sample_coverage_enable = false;
+  // texture units
+  GLint active_unit = 0;
+  std::array<UnitState, kUnits> units{};
+};
+
+struct PixelStore {
+  bool swap_bytes = false, lsb_first = false;
+  GLint row_length = 0, skip_rows = 0, skip_pixels = 0, alignment = 4, image_height = 0, skip_images = 0;
+};
+
+struct ClientState {
+  PixelStore pack{}, unpack{};
+  ClientArray vertex{}, color{}, secondary_color{}, normal{}, fog_coord{}, index{}, edge_flag{};
+  std::array<ClientArray, kUnits> texcoord{};
+  GLint client_active_unit = 0;
+  GLuint array_buffer = 0, element_array_buffer = 0;
+};
+
+struct AttribFrame {
+  GLbitfield mask = 0;
+  ServerState state;
+};
+struct ClientAttribFrame {
+  GLbitfield mask = 0;
+  ClientState state;
+};
+
+// A draw recorded for later execution: its state, its vertex data (copied at the call) and the
+// textures it reads (kept alive even if the application changes or deletes them).
+struct PendingDraw {
+  DrawState state;
+  VertexArrays vertices;
+  std::vector<std::uint32_t> indices;
+  std::vector<std::shared_ptr<const Texture>> textures;
+  std::uint64_t call = 0;  // the GL call number of the first draw (traces)
+  const char* entry = "";  // and its entry point
+};
+
+class Context {
+ public:
+  Context(GLenum format, int depth_bits, int stencil_bits, int accum_bits);
+
+  // ---- OSMesa binding ------------------------------------------------------------------------
+  GLenum format;  // OSMESA_RGBA, BGRA, ARGB, RGB, BGR
+  int depth_bits, stencil_bits, accum_bits;
+  void* buffer = nullptr;  // the caller's colour buffer
+  int width = 0, height = 0;
+  GLint row_length = 0;  // OSMESA_ROW_LENGTH (0 = width)
+  bool y_up = true;      // OSMESA_Y_UP
+  bool clamp_colors = true;  // OSMesaColorClamp
+  bool ever_current = false;
+
+  // ---- GL state -----------------------------------------------------------------------------
+  ServerState s;
+  ClientState c;
+  GLenum matrix_mode = GL_MODELVIEW;
+  std::vector<glm::dmat4> modelview{glm::dmat4(1.0)}, projection{glm::dmat4(1.0)};
+  std::vector<AttribFrame> attrib_stack;
+  std::vector<ClientAttribFrame> client_attrib_stack;
+  std::map<GLuint, TextureObject> textures;  // name 0 of each target: the default textures
+  TextureObject default_2d, default_cube;
+  std::map<GLuint, BufferObject> buffers;
+  GLuint next_texture_name = 1, next_buffer_name = 1;
+  // current vertex attributes
+  glm::vec4 current_color{1, 1, 1, 1}, current_secondary{0, 0, 0, 1};
+  glm::vec3 current_normal{0, 0, 1};
+  float current_fog_coord = 0.0f, current_index = 1.0f;
+  bool current_edge_flag = true;
+  std::vector<std::uint8_t> stencil;  // width × height, row 0 at the bottom
+  GLenum error = GL_NO_ERROR;
+
+  // ---- glBegin/glEnd -------------------------------------------------------------------------
+  bool in_begin = false;
+  GLenum begin_mode = 0;
+  VertexArrays immediate;  // the vertices since glBegin, every used attribute per vertex
+  std::array<bool, kUnits> immediate_units{};
+  bool immediate_secondary = false, immediate_fog = false;
+
+  // ---- the framebuffer -------------------------------------------------------------------------
+  Framebuffer fb;
+  bool fb_valid = false;  // fb holds the caller's buffer (copied in since the last copy out)
+  std::optional<PendingDraw> pending;
+
+  // ---- tools ---------------------------------------------------------------------------------
+  std::uint64_t call_count = 0;  // GL calls made (for traces)
+  const char* current_entry = "";
+  std::optional<std::array<int, 2>> trace_pixel;  // FFRASTER_TRACE_PIXEL
+  bool debug = false;                             // FFRASTER_GL_DEBUG
+
+  // Records `e` unless an error is already pending (GL keeps the first until glGetError).
+  void set_error(GLenum e, const std::string& why);
+  // The matrix stack glMatrixMode selects.
+  std::vector<glm::dmat4>& matrix_stack();
+  TextureObject* bound_texture(GLenum target);  // nullptr for a target that is not one
+  TextureObject* texture_object(GLenum target, GLuint name);
+  UnitState& active() { return s.units[static_cast<std::size_t>(s.active_unit)]; }
+
+  // The raster state of a draw issued now, and the textures it reads.
+  DrawState draw_state(std::vector<std::shared_ptr<const Texture>>& textures);
+  // Records (or appends to the recorded) draw; executes the recorded one when the state differs.
+  void submit(DrawState state, std::vector<std::shared_ptr<const Texture>> textures, VertexArrays v,
+              std::vector<std::uint32_t> indices, const char* entry);
+  // Executes the recorded draw, if any.
+  void flush_pending();
+  // Makes fb hold the caller's buffer (before anything reads or writes it).
+  void ensure_fb();
+  // Executes what is recorded and writes fb into the caller's buffer (GL's finish).
+  void finish();
+  // Rebuilds a texture object's raster texture if its levels changed.
+  const std::shared_ptr<const Texture>& built(TextureObject& t);
+};
+
+// The calling thread's current context (OSMesaMakeCurrent), or nullptr.
+Context* current();
+void make_current(Context* ctx);
+
+}  // namespace ffr::gl

@@ -1,0 +1,50 @@
+// raster/pixels.h — the pixel path's client memory layouts (GL 1.5 §3.6: unpacking for texture
+// images; §4.3.2: packing for glReadPixels and glGetTexImage).
+// In: a format, a type, a size, the pixel-store modes and client memory. Out: RGBA8 pixels
+// (components at their RGBA places, missing ones 0 and alpha 255 — the 8-bit image of GL's
+// (0, 0, 0, 1) fill), or client memory from RGBA8, depth or stencil values. Every component
+// conversion is one of raster/convert.h; the addressing is GL's, alignment and skips included.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+
+#include "combiners/unorm8.h"
+
+namespace ffr::pixels {
+
+enum class Format : std::uint8_t { Red, Green, Blue, Alpha, Rgb, Rgba, Bgr, Bgra, Luminance, LuminanceAlpha, Depth, Stencil };
+enum class Type : std::uint8_t {
+  UnsignedByte, Byte, UnsignedShort, Short, UnsignedInt, Int, Float,
+  // packed (GL 1.5 table 3.8)
+  UnsignedByte332, UnsignedByte233Rev, UnsignedShort565, UnsignedShort565Rev, UnsignedShort4444, UnsignedShort4444Rev,
+  UnsignedShort5551, UnsignedShort1555Rev, UnsignedInt8888, UnsignedInt8888Rev, UnsignedInt1010102, UnsignedInt2101010Rev,
+};
+
+struct Store {
+  bool swap_bytes = false;
+  int row_length = 0, skip_rows = 0, skip_pixels = 0, alignment = 4;
+};
+
+int components(Format f);
+bool is_packed(Type t);
+// Whether a packed type may be used with a format (GL 1.5 §3.6.4: 3_3_2 and 5_6_5 with RGB only,
+// the four-component types with RGBA or BGRA); unpacked types go with every format.
+bool compatible(Format f, Type t);
+
+// The bytes from the start of client memory to the end of the last pixel of a w × h image, or
+// nullopt when it overflows size_t. Requires compatible(f, t).
+std::optional<std::size_t> extent(Format f, Type t, int w, int h, const Store& s);
+
+// Unpacks w × h pixels (rows bottom first) into out (w·h entries). Colour formats only.
+void unpack(Format f, Type t, int w, int h, const void* data, const Store& s, Rgba8* out);
+// Packs w × h RGBA8 pixels; LUMINANCE is min(255, R + G + B) (GL 1.5 §4.3.2: L = R + G + B,
+// clamped), LUMINANCE_ALPHA the same with A.
+void pack(Format f, Type t, int w, int h, const Rgba8* in, const Store& s, void* data);
+// Packs depth values (32-bit units k / (2^32 − 1)) as DEPTH_COMPONENT of an unpacked type.
+void pack_depth(Type t, int w, int h, const std::uint32_t* in, const Store& s, void* data);
+// Packs stencil indices as STENCIL_INDEX of an unpacked type (integers, not normalised).
+void pack_stencil(Type t, int w, int h, const std::uint8_t* in, const Store& s, void* data);
+
+}  // namespace ffr::pixels
