@@ -62,6 +62,14 @@ if(FFRASTER_WITH_OSMESA AND TARGET ffraster_raster)
   endif()
 endif()
 
+# The same DrawState -> GL translation driving libffraster-gl instead: tests/gl_conformance_test
+# draws random states through the GL API and requires raster's bytes. Never linked with OSMesa.
+if(TARGET ffraster_gl AND TARGET ffraster_raster)
+  add_library(ffraster_gl_peer STATIC tests/mesa_peer.cpp)
+  target_include_directories(ffraster_gl_peer PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(ffraster_gl_peer PUBLIC ffraster_raster ffraster_gl PRIVATE ffraster_warnings)
+endif()
+
 if(FFRASTER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

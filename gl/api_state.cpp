@@ -369,7 +369,7 @@ void glDepthFunc(GLenum func) {
 void glBlendFunc(GLenum src, GLenum dst) { blend_func_separate("glBlendFunc", src, dst, src, dst); }
 void glBlendFuncSeparate(GLenum sr, GLenum dr, GLenum sa, GLenum da) { blend_func_separate("glBlendFuncSeparate", sr, dr, sa, da); }
 void glBlendEquation(GLenum mode) { blend_equation_separate("glBlendEquation", mode, mode); }
-void glBlendEquationSeparateEXT(GLenum rgb, GLenum alpha) { blend_equation_separate("glBlendEquationSeparateEXT", rgb, alpha); }
+void glBlendEquationSeparate(GLenum rgb, GLenum alpha) { blend_equation_separate("glBlendEquationSeparate", rgb, alpha); }
 void glBlendEquationSeparateATI(GLenum rgb, GLenum alpha) { blend_equation_separate("glBlendEquationSeparateATI", rgb, alpha); }
 
 void glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {

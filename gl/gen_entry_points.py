@@ -14,7 +14,8 @@ In: <GL/gl.h> and <GL/glext.h>. Out: one C file with
 import re
 import sys
 
-# glext.h sections exported besides gl.h (which holds GL 1.0-1.3, ARB_imaging, ARB_multitexture).
+# glext.h sections whose names ffraster implements or aliases (checked to exist; gl.h holds GL
+# 1.0-1.3, ARB_imaging and ARB_multitexture).
 SECTIONS = [
     "GL_VERSION_1_4", "GL_VERSION_1_5",
     "GL_ARB_transpose_matrix", "GL_ARB_texture_compression", "GL_ARB_vertex_buffer_object",
@@ -64,13 +65,14 @@ def main():
             seen.add(p[0])
             entries.append(p)
     for sec in SECTIONS:
-        m = re.search(r"#ifndef %s\n#define %s 1\n(.*?)#endif /\* %s \*/" % (sec, sec, sec), ext, re.S)
-        if not m:
+        if not re.search(r"#ifndef %s\n#define %s 1\n" % (sec, sec), ext):
             raise SystemExit("section %s not found in %s" % (sec, glext_h))
-        for p in protos(m.group(1)):
-            if p[0] not in seen:
-                seen.add(p[0])
-                entries.append(p)
+    # Every other glext.h prototype too, as a link-only stub: libOSMesa exports the whole API, so a
+    # program linking against it may name any of them (OSMesaGetProcAddress still says NULL).
+    for p in protos(ext):
+        if p[0] not in seen:
+            seen.add(p[0])
+            entries.append(p)
     by_name = {e[0]: e for e in entries}
     index = {e[0]: i for i, e in enumerate(entries)}
 

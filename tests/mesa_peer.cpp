@@ -197,6 +197,7 @@ std::string Context::renderer() const { return reinterpret_cast<const char*>(glG
 void Context::clear(Rgba8 c, double depth) {
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
+  glDisable(GL_SCISSOR_TEST);  // a clear of the whole buffer
   glClearColor(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, c.a / 255.0f);
   glClearDepth(depth);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -206,6 +207,12 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
   const Viewport vp = s.viewport.width > 0 ? s.viewport : Viewport{0, 0, width_, height_};
   glViewport(vp.x, vp.y, vp.width, vp.height);
   glDepthRange(s.depth.range_near, s.depth.range_far);
+  if (s.scissor.enabled) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(s.scissor.x, s.scissor.y, s.scissor.width, s.scissor.height);
+  } else {
+    glDisable(GL_SCISSOR_TEST);
+  }
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixf(glm::value_ptr(s.projection));
   glMatrixMode(GL_MODELVIEW);
@@ -223,6 +230,9 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
     glClientActiveTexture(GL_TEXTURE0 + u);
     glDisable(GL_TEXTURE_2D);
     glDisable(GL_TEXTURE_CUBE_MAP);
+    glMatrixMode(GL_TEXTURE);
+    glLoadMatrixf(glm::value_ptr(s.texture_matrix[u]));
+    glMatrixMode(GL_MODELVIEW);
     const Texture* tex = s.textures[u];
     if (!f.units[u].enabled || tex == nullptr) {
       glDisableClientState(GL_TEXTURE_COORD_ARRAY);
@@ -241,7 +251,6 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
           glTexImage2D(img_target, lvl, static_cast<GLint>(gl(tex->format())), im.width, im.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, im.texels.data());
         }
       }
-      glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, tex->level_count() - 1);
     }
     glBindTexture(target, it->second);
     const SamplerState& sm = s.samplers[u];
@@ -255,6 +264,7 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
     glTexParameterf(target, GL_TEXTURE_MIN_LOD, sm.min_lod);
     glTexParameterf(target, GL_TEXTURE_MAX_LOD, sm.max_lod);
     glTexParameteri(target, GL_TEXTURE_BASE_LEVEL, sm.base_level);
+    glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, sm.max_level);
     glTexParameterf(target, GL_TEXTURE_LOD_BIAS, sm.lod_bias);
     glEnable(target);
 
@@ -324,22 +334,23 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
     glDisableClientState(GL_COLOR_ARRAY);
     glColor4fv(glm::value_ptr(s.current_color));
   }
+  std::vector<glm::vec3> sec;
   if (!v.secondary_colors.empty()) {
     glEnableClientState(GL_SECONDARY_COLOR_ARRAY);
-    std::vector<glm::vec3> sec(v.secondary_colors.size());
+    sec.resize(v.secondary_colors.size());
     for (std::size_t i = 0; i < sec.size(); ++i) sec[i] = glm::vec3(v.secondary_colors[i]);
     glSecondaryColorPointer(3, GL_FLOAT, 0, sec.data());
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, indices.data());
-    glDisableClientState(GL_SECONDARY_COLOR_ARRAY);
   } else {
     glSecondaryColor3fv(glm::value_ptr(glm::vec3(s.current_secondary_color)));
-    if (!v.fog_coords.empty()) {
-      glEnableClientState(GL_FOG_COORD_ARRAY);
-      glFogCoordPointer(GL_FLOAT, 0, v.fog_coords.data());
-    }
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, indices.data());
-    glDisableClientState(GL_FOG_COORD_ARRAY);
   }
+  glFogCoordf(s.current_fog_coord);
+  if (!v.fog_coords.empty()) {
+    glEnableClientState(GL_FOG_COORD_ARRAY);
+    glFogCoordPointer(GL_FLOAT, 0, v.fog_coords.data());
+  }
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, indices.data());
+  glDisableClientState(GL_SECONDARY_COLOR_ARRAY);
+  glDisableClientState(GL_FOG_COORD_ARRAY);
 }
 
 std::span<const Rgba8> Context::pixels() {
