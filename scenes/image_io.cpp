@@ -754,11 +754,14 @@ void write_png(const std::string& path, const Image& img) {
   } catch (const SceneError& e) {
     throw SceneError(path, "", e.message);
   }
+  write_file_atomic(path, bytes);
+}
 
+void write_file_atomic(const std::string& path, std::span<const std::uint8_t> bytes) {
   const fs::path target(path);
   if (target.filename().empty()) throw SceneError(path, "", "is not a file name");
   std::error_code ec;
-  if (fs::is_directory(target, ec)) throw SceneError(path, "", "is a directory; cannot write an image over it");
+  if (fs::is_directory(target, ec)) throw SceneError(path, "", "is a directory; cannot write a file over it");
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   // Built with append: GCC 12 gives a false -Wrestrict for "." + std::string.
   std::string tmp_name(".");

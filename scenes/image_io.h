@@ -79,6 +79,9 @@ std::vector<std::uint8_t> encode_png(const Image& img);
 // is left untouched, and SceneError(path, "", reason) is thrown. The new file gets mode 0666 & ~umask.
 void write_png(const std::string& path, const Image& img);
 
+// The same atomic write for any bytes (write_png's second half; quality.json uses it).
+void write_file_atomic(const std::string& path, std::span<const std::uint8_t> bytes);
+
 // Framebuffer (row 0 = bottom) -> RGBA Image (row 0 = top): the bytes as they are, rows flipped.
 Image image_from_framebuffer(const Framebuffer& fb);
 
