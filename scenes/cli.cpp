@@ -3,9 +3,11 @@
 //   ffraster render [SCENE.json] -o OUT.png [--size WxH] [--threads N] [--trace-pixel X,Y]
 //                   [--frames N] [--frame-range A:B] [--limit NAME=VALUE]...
 //   ffraster figures -o DIR
+//   ffraster quality -o DIR [--size N] [--threads N]
 //   ffraster normalmap HEIGHT.png -o NORMALS.png [--strength S] [--gradient G] [--edges E]
 // Exit status: 0 success; 2 bad input or usage (the message names the file and the place);
 // 1 internal failure. Every output is written atomically (scenes/image_io.h write_png).
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -21,6 +23,8 @@
 
 #include "scenes/default_scene.h"
 #include "scenes/normalmap.h"
+#include "scenes/quality.h"
+#include "scenes/quality_charts.h"
 #include "scenes/scene.h"
 #include "scenes/scene_json.h"
 
@@ -193,12 +197,20 @@ int cmd_render(const RenderArgs& a, std::ostream& out) {
   return 0;
 }
 
-int cmd_figures(const std::string& dir, int threads, std::ostream& out) {
+// The output folder of figures and quality: created if missing; refused (exit 2, naming it)
+// when it cannot be created or written, before any work is done.
+void make_output_folder(const std::string& dir) {
   namespace fs = std::filesystem;
   if (dir.empty()) throw UsageError("-o: give the output folder");
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) throw SceneError(dir, "", "cannot create the output folder" + (ec ? ": " + ec.message() : std::string()));
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) throw SceneError(dir, "", "the output folder is not writable");
+}
+
+int cmd_figures(const std::string& dir, int threads, std::ostream& out) {
+  namespace fs = std::filesystem;
+  make_output_folder(dir);
   RenderOptions options;
   options.threads = threads;
   for (const Figure& f : figures()) {
@@ -206,6 +218,35 @@ int cmd_figures(const std::string& dir, int threads, std::ostream& out) {
     write_png(path, render(figure_scene(f), options));
     out << path << "  " << f.caption << "\n";
   }
+  return 0;
+}
+
+int cmd_quality(const std::string& dir, int size, int threads, std::ostream& out) {
+  namespace fs = std::filesystem;
+  if (size < 64 || size > 4096) throw UsageError("--size " + std::to_string(size) + ": expected a side of 64..4096 pixels");
+  if (threads < 0) throw UsageError("--threads " + std::to_string(threads) + ": expected 0 (all cores) or more");
+  make_output_folder(dir);
+  chart_font();  // a missing font fails now, not after the measurements
+  const auto start = std::chrono::steady_clock::now();
+  QualityOptions o;
+  o.size = size;
+  o.threads = threads;
+  const QualityReport report = measure_quality(o);
+  const Image charts[] = {psnr_chart(report), shift_chart(report), comparison_figure(report)};
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string json = quality_json(report, seconds);
+  const std::string names[] = {"quality_psnr.png", "quality_shift.png", "quality_figure.png"};
+  const std::string captions[] = {"PSNR against light elevation, one line per technique", "emboss PSNR against the shift",
+                                  "reference, techniques and difference heat maps at a grazing and a steep light"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string path = (fs::path(dir) / names[i]).string();
+    write_png(path, charts[i]);
+    out << path << "  " << captions[i] << "\n";
+  }
+  const std::string path = (fs::path(dir) / "quality.json").string();
+  write_file_atomic(path, std::span(reinterpret_cast<const std::uint8_t*>(json.data()), json.size()));
+  out << path << "  every record (technique x light, emboss shifts); " << report.records.size() + report.shifts.size()
+      << " measurements in " << static_cast<int>(std::lround(seconds)) << " s\n";
   return 0;
 }
 
@@ -253,6 +294,14 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   figures_cmd->add_option("-o,--output", fig_dir, "Output folder (created if missing)")->required();
   figures_cmd->add_option("--threads", fig_threads, "Threads (0: all cores)");
 
+  std::string q_dir;
+  int q_size = 512, q_threads = 0;
+  CLI::App* quality_cmd = app.add_subcommand("quality", "Measure each bump-mapping technique against a per-pixel reference: "
+                                                         "quality.json and charts into a folder");
+  quality_cmd->add_option("-o,--output", q_dir, "Output folder (created if missing)")->required();
+  quality_cmd->add_option("--size", q_size, "Framebuffer side in pixels (square), default 512");
+  quality_cmd->add_option("--threads", q_threads, "Threads (0: all cores)");
+
   std::string nm_in, nm_out, nm_gradient = "central_difference", nm_edges = "wrap";
   double nm_strength = 1.0;
   CLI::App* nm_cmd = app.add_subcommand("normalmap", "Compute a normal map (RGB PNG) from a height map (first channel)");
@@ -276,6 +325,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
 
   if (*render_cmd) return cmd_render(ra, out);
   if (*figures_cmd) return cmd_figures(fig_dir, fig_threads, out);
+  if (*quality_cmd) return cmd_quality(q_dir, q_size, q_threads, out);
   return cmd_normalmap(nm_in, nm_out, nm_strength, nm_gradient, nm_edges);
 }
 

@@ -3,6 +3,7 @@
 //   ffraster render [SCENE.json] -o OUT.png [--size WxH] [--threads N] [--trace-pixel X,Y]
 //                   [--frames N] [--frame-range A:B] [--limit NAME=VALUE]...
 //   ffraster figures -o DIR [--threads N]
+//   ffraster quality -o DIR [--size N] [--threads N]
 //   ffraster normalmap HEIGHT.png -o NORMALS.png [--strength S] [--gradient G] [--edges E]
 // Returns the exit status: 0 success; 2 bad input or usage (one message on `err` naming the
 // file and the place); 1 internal failure. Outputs are written atomically, only on success.
