@@ -56,7 +56,10 @@ struct Footprint {
 };
 
 Footprint footprint(const TexImage& level, const SamplerState& sampler, double s, double t) {
-  const double u = s * level.width - 0.5, v = t * level.height - 0.5;
+  // Far-off coordinates are clamped before the conversion to int (which they would overflow);
+  // at 2^30 texels a double has no fraction left to filter with anyway.
+  constexpr double kFar = 1 << 30;
+  const double u = std::clamp(s * level.width - 0.5, -kFar, kFar), v = std::clamp(t * level.height - 0.5, -kFar, kFar);
   const double fu = std::floor(u), fv = std::floor(v);
   const int i = static_cast<int>(fu), j = static_cast<int>(fv);
   return {wrap_index(i, level.width, sampler.wrap_s), wrap_index(i + 1, level.width, sampler.wrap_s),
@@ -181,6 +184,9 @@ ReferenceImage bump_reference(const Scene& scene, const Object& object, const Bu
       }
       const dvec3 c = glm::inverse(M) * dvec3(X, Y, 1.0);
       const dvec3 b = c / (c.x + c.y + c.z);
+      // A triangle seen exactly edge-on can cover a pixel in raster's fixed point and still be
+      // singular here; such a pixel is left out rather than poisoning the sums with NaN.
+      if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.z)) continue;
       auto lerp3 = [&](auto get) { return b.x * get(tri[0]) + b.y * get(tri[1]) + b.z * get(tri[2]); };
       const dvec3 P = lerp3([&](std::uint32_t i) { return dvec3(m.positions[i]); });
       const glm::dvec2 uv = lerp3([&](std::uint32_t i) { return glm::dvec2(m.uvs[i]) * uv_scale; });

@@ -26,7 +26,7 @@ namespace ffr {
 struct ReferenceImage {
   int width = 0, height = 0;
   std::vector<glm::dvec3> rgb;        // width * height; (0, 0, 0) where not covered
-  std::vector<std::uint8_t> covered;  // 1 where the object covers the pixel
+  std::vector<std::uint8_t> covered;  // 1 where the object covers the pixel (and its barycentrics are finite)
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
 };
 
