@@ -24,7 +24,8 @@ set_target_properties(ffraster_gl PROPERTIES OUTPUT_NAME ffraster-gl VERSION ${P
                       C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_compile_definitions(ffraster_gl PRIVATE GL_GLEXT_PROTOTYPES=1)
 target_include_directories(ffraster_gl PRIVATE ${PROJECT_SOURCE_DIR} INTERFACE ${FFRASTER_GL_INCLUDE})
-target_link_libraries(ffraster_gl PRIVATE ffraster_raster ffraster_warnings)
+# scenes/ only for FFRASTER_CAPTURE's scene files and PNGs (gl -> scenes, capture only).
+target_link_libraries(ffraster_gl PRIVATE ffraster_raster ffraster_scenes ffraster_warnings)
 # Nothing but the GL and OSMesa entry points is exported: the static libraries' symbols stay inside.
 target_link_options(ffraster_gl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map -Wl,--no-undefined)
 set_property(TARGET ffraster_gl APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)

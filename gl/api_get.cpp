@@ -288,6 +288,7 @@ void glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum 
   if (!data || w == 0 || h == 0 || !ctx->buffer) return;
   ctx->flush_pending();
   ctx->ensure_fb();
+  ctx->end_frame();
   const pixels::Store st = store_of(ctx->c.pack);
   // Pixels outside the framebuffer are undefined in GL; ffraster leaves those bytes untouched by
   // reading only the part inside, one packed sub-rectangle per source row.

@@ -293,45 +293,24 @@ void glClear(GLbitfield mask) {
   if (mask & ~static_cast<GLbitfield>(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT))
     return ctx->set_error(GL_INVALID_VALUE, "glClear mask has bits other than the four buffer bits");
   if (!ctx->buffer) return;
-  ctx->flush_pending();
-  ctx->ensure_fb();
   ServerState& s = ctx->s;
-  // The clear honours the scissor box (§4.2.3); raster clears whole buffers, so a scissored
-  // clear is the same operation on the rectangle's pixels here, byte for byte.
+  // The clear honours the scissor box (§4.2.3) and the colour and depth masks.
   int x0 = 0, y0 = 0, x1 = ctx->width, y1 = ctx->height;
   if (s.scissor_test) {
     x0 = std::max(x0, s.scissor[0]), y0 = std::max(y0, s.scissor[1]);
     x1 = static_cast<int>(std::min<long long>(x1, static_cast<long long>(s.scissor[0]) + s.scissor[2]));
     y1 = static_cast<int>(std::min<long long>(y1, static_cast<long long>(s.scissor[1]) + s.scissor[3]));
   }
-  const bool whole = x0 == 0 && y0 == 0 && x1 == ctx->width && y1 == ctx->height;
-  Framebuffer& fb = ctx->fb;
-  if (mask & GL_COLOR_BUFFER_BIT && ctx->s.draw_buffer != GL_NONE) {
-    const Rgba8 c{to_unorm8_unit(s.clear_color[0]), to_unorm8_unit(s.clear_color[1]), to_unorm8_unit(s.clear_color[2]),
-                  to_unorm8_unit(s.clear_color[3])};
-    std::array<bool, 4> m = s.color_mask;
-    if (ctx->format == GL_RGB || ctx->format == OSMESA_BGR) m[3] = false;
-    if (whole) {
-      fb.clear_color(c, m);
-    } else {
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-          Rgba8& p = fb.pixel(x, y);
-          if (m[0]) p.r = c.r;
-          if (m[1]) p.g = c.g;
-          if (m[2]) p.b = c.b;
-          if (m[3]) p.a = c.a;
-        }
-    }
-  }
-  if (mask & GL_DEPTH_BUFFER_BIT && ctx->depth_bits > 0 && s.depth_mask) {
-    if (whole) {
-      fb.clear_depth(s.clear_depth);
-    } else {
-      const std::uint32_t d = depth_from_unit(s.clear_depth);
-      for (int y = y0; y < y1; ++y) std::fill(fb.depth_row(y) + x0, fb.depth_row(y) + x1, d);
-    }
-  }
+  ClearOp op;
+  op.color = (mask & GL_COLOR_BUFFER_BIT) && s.draw_buffer != GL_NONE;
+  op.depth = (mask & GL_DEPTH_BUFFER_BIT) && ctx->depth_bits > 0 && s.depth_mask;
+  op.clear_color = {to_unorm8_unit(s.clear_color[0]), to_unorm8_unit(s.clear_color[1]), to_unorm8_unit(s.clear_color[2]),
+                    to_unorm8_unit(s.clear_color[3])};
+  op.color_mask = s.color_mask;
+  if (ctx->format == GL_RGB || ctx->format == OSMESA_BGR) op.color_mask[3] = false;
+  op.clear_depth = s.clear_depth;
+  op.x0 = x0, op.y0 = y0, op.x1 = x1, op.y1 = y1;
+  ctx->clear(op);
   if (mask & GL_STENCIL_BUFFER_BIT && ctx->stencil_bits > 0) {
     const auto v = static_cast<std::uint8_t>(s.clear_stencil & 0xff);
     const auto wm = static_cast<std::uint8_t>(s.stencil_writemask & 0xff);
@@ -346,6 +325,7 @@ void glClear(GLbitfield mask) {
 void glFinish() {
   FFR_ENTER_OUTSIDE("glFinish");
   ctx->finish();
+  ctx->end_frame();
 }
 
 void glFlush() {

@@ -10,6 +10,7 @@
 #include <new>
 #include <stdexcept>
 
+#include "gl/capture.h"
 #include "gl/enums.h"
 #include "raster/fixed.h"
 
@@ -53,10 +54,18 @@ Context::Context(GLenum format_, int depth, int stencil_, int accum)
   default_cube.target = GL_TEXTURE_CUBE_MAP;
   const char* dbg = std::getenv("FFRASTER_GL_DEBUG");
   debug = dbg && *dbg && std::strcmp(dbg, "0") != 0;
+  if (const char* dir = std::getenv("FFRASTER_CAPTURE"); dir && *dir) capture = std::make_unique<Capture>(dir);
   if (const char* tp = std::getenv("FFRASTER_TRACE_PIXEL")) {
     int x = 0, y = 0;
     if (std::sscanf(tp, "%d,%d", &x, &y) == 2) trace_pixel = std::array{x, y};
   }
+}
+
+Context::~Context() = default;
+Context::Context(Context&&) noexcept = default;
+
+void Context::end_frame() {
+  if (capture) capture->end_frame(width, height, depth_bits > 0);
 }
 
 void Context::set_error(GLenum e, const std::string& why) {
@@ -185,7 +194,8 @@ void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>
                      std::vector<std::uint32_t> indices, const char* entry) {
   if (indices.size() < 3 || width == 0) return;
   if (s.viewport[2] == 0 || s.viewport[3] == 0) return;  // an empty viewport draws nothing
-  if (pending && pending->state == state && pending->vertices.positions.size() + v.positions.size() <= kMaxPendingVertices) {
+  // A traced pixel names the GL call of each fragment: then every call is its own draw.
+  if (!trace_pixel && pending && pending->state == state && pending->vertices.positions.size() + v.positions.size() <= kMaxPendingVertices) {
     PendingDraw& p = *pending;
     const auto base = static_cast<std::uint32_t>(p.vertices.positions.size());
     auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
@@ -219,6 +229,7 @@ void Context::flush_pending() {
     o.trace_pixel = trace_pixel;
     o.trace = &trace;
   }
+  if (capture) capture->draw(std::make_shared<const PendingDraw>(p));
   try {
     draw(fb, p.vertices, p.indices, p.state, o);
   } catch (const std::bad_alloc&) {
@@ -229,6 +240,14 @@ void Context::flush_pending() {
   for (const FragmentTrace& t : trace)
     std::printf("ffraster-gl: pixel %d,%d: draw from call %llu (%s)\n%s\n", (*trace_pixel)[0], (*trace_pixel)[1],
                 static_cast<unsigned long long>(p.call), p.entry, to_string(t).c_str());
+}
+
+void Context::clear(const ClearOp& op) {
+  flush_pending();
+  ensure_fb();
+  if (capture) capture->clear(op);
+  if (op.color) fb.clear_color(op.clear_color, op.color_mask, op.x0, op.y0, op.x1, op.y1);
+  if (op.depth) fb.clear_depth(op.clear_depth, op.x0, op.y0, op.x1, op.y1);
 }
 
 void Context::ensure_fb() {

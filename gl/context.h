@@ -155,9 +155,22 @@ struct PendingDraw {
   const char* entry = "";  // and its entry point
 };
 
+class Capture;
+
+// One glClear of colour and/or depth, as raster's Framebuffer clears take it.
+struct ClearOp {
+  bool color = false, depth = false;
+  Rgba8 clear_color{};
+  std::array<bool, 4> color_mask{true, true, true, true};
+  double clear_depth = 1.0;
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the scissored rectangle, half-open
+};
+
 class Context {
  public:
   Context(GLenum format, int depth_bits, int stencil_bits, int accum_bits);
+  ~Context();
+  Context(Context&&) noexcept;
 
   // ---- OSMesa binding ------------------------------------------------------------------------
   GLenum format;  // OSMESA_RGBA, BGRA, ARGB, RGB, BGR
@@ -205,6 +218,7 @@ class Context {
   const char* current_entry = "";
   std::optional<std::array<int, 2>> trace_pixel;  // FFRASTER_TRACE_PIXEL
   bool debug = false;                             // FFRASTER_GL_DEBUG
+  std::unique_ptr<Capture> capture;               // FFRASTER_CAPTURE
 
   // Records `e` unless an error is already pending (GL keeps the first until glGetError).
   void set_error(GLenum e, const std::string& why);
@@ -221,10 +235,15 @@ class Context {
               std::vector<std::uint32_t> indices, const char* entry);
   // Executes the recorded draw, if any.
   void flush_pending();
+  // Executes what is recorded, then the clear.
+  void clear(const ClearOp& op);
   // Makes fb hold the caller's buffer (before anything reads or writes it).
   void ensure_fb();
   // Executes what is recorded and writes fb into the caller's buffer (GL's finish).
   void finish();
+  // A point where the program reads the framebuffer (glFinish, glReadPixels,
+  // OSMesaGetColorBuffer, destruction): the end of a captured frame.
+  void end_frame();
   // Rebuilds a texture object's raster texture if its levels changed.
   const std::shared_ptr<const Texture>& built(TextureObject& t);
 };

@@ -77,6 +77,7 @@ OSMesaContext OSMesaCreateContextAttribs(const int* attribs, OSMesaContext) {
 void OSMesaDestroyContext(OSMesaContext ctx) {
   if (!ctx) return;
   ctx->gl.finish();
+  ctx->gl.end_frame();
   if (current() == &ctx->gl) make_current(nullptr), g_current_os = nullptr;
   delete ctx;
 }
@@ -177,6 +178,7 @@ GLboolean OSMesaGetColorBuffer(OSMesaContext ctx, GLint* width, GLint* height, G
   }
   Context& c = ctx->gl;
   c.finish();
+  c.end_frame();
   *width = c.width;
   *height = c.height;
   *format = static_cast<GLint>(c.format);

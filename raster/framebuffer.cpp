@@ -50,4 +50,22 @@ void Framebuffer::clear_color(Rgba8 c, std::array<bool, 4> mask) {
 
 void Framebuffer::clear_depth(double d) { fill_parallel(depth_, depth_from_unit(d)); }
 
+void Framebuffer::clear_color(Rgba8 c, std::array<bool, 4> mask, int x0, int y0, int x1, int y1) {
+  x0 = std::max(x0, 0), y0 = std::max(y0, 0), x1 = std::min(x1, width_), y1 = std::min(y1, height_);
+  if (x0 == 0 && y0 == 0 && x1 == width_ && y1 == height_) return clear_color(c, mask);
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      Rgba8& p = color_[index(x, y)];
+      p = {mask[0] ? c.r : p.r, mask[1] ? c.g : p.g, mask[2] ? c.b : p.b, mask[3] ? c.a : p.a};
+    }
+}
+
+void Framebuffer::clear_depth(double d, int x0, int y0, int x1, int y1) {
+  x0 = std::max(x0, 0), y0 = std::max(y0, 0), x1 = std::min(x1, width_), y1 = std::min(y1, height_);
+  if (x0 == 0 && y0 == 0 && x1 == width_ && y1 == height_) return clear_depth(d);
+  const std::uint32_t v = depth_from_unit(d);
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) depth_[index(x, y)] = v;
+}
+
 }  // namespace ffr

@@ -29,6 +29,10 @@ class Framebuffer {
   // glClear of the depth buffer: d clamped to [0, 1], converted like a fragment's depth
   // (depth_from_unit in raster/fixed.h: round(d · (2^32 - 1)), ties to even).
   void clear_depth(double d = 1.0);
+  // The same restricted to the pixels x0 <= x < x1, y0 <= y < y1 (clipped to the buffer): glClear
+  // with the scissor test on (GL 1.5 §4.2.3).
+  void clear_color(Rgba8 c, std::array<bool, 4> mask, int x0, int y0, int x1, int y1);
+  void clear_depth(double d, int x0, int y0, int x1, int y1);
   Rgba8& pixel(int x, int y) { return color_[index(x, y)]; }
   Rgba8 pixel(int x, int y) const { return color_[index(x, y)]; }
   std::uint32_t depth_at(int x, int y) const { return depth_[index(x, y)]; }

@@ -360,13 +360,15 @@ class Loader {
   }
 
   TextureDef texture(const Node& n) {
-    std::vector<std::string_view> keys = {"description", "file", "faces", "generator", "format", "mipmaps", "normal_map"};
+    std::vector<std::string_view> keys = {"description", "file", "levels", "faces", "generator", "format", "mipmaps", "normal_map"};
     keys.insert(keys.end(), std::begin(kSamplerKeys), std::end(kSamplerKeys));
     n.expect_object(keys, "a texture");
-    const int sources = n.has("file") + n.has("faces") + n.has("generator");
+    const int sources = n.has("file") + n.has("levels") + n.has("faces") + n.has("generator");
     if (sources != 1)
-      n.fail(sources == 0 ? "a texture needs one of \"file\", \"faces\" (a cube map) or \"generator\""
-                          : "a texture takes only one of \"file\", \"faces\" and \"generator\"");
+      n.fail(sources == 0 ? "a texture needs one of \"file\", \"levels\" (a mipmap chain), \"faces\" (a cube map) or \"generator\""
+                          : "a texture takes only one of \"file\", \"levels\", \"faces\" and \"generator\"");
+    if (n.has("levels") || (n.has("faces") && n.at("faces").is_array() && n.at("faces").size() == 6 && n.at("faces")[0].is_array()))
+      return texture_levels(n);
     TextureDef def;
     def.pointer = n.pointer();
     def.sampler = sampler(n, SamplerState{});
@@ -424,6 +426,45 @@ class Loader {
         Texture t = Texture::make_2d(f, {to_teximage(*image, f)});
         if (mipmaps) t.generate_mipmaps();
         def.texture = std::make_shared<const Texture>(std::move(t));
+      }
+    } catch (const std::invalid_argument& e) {
+      n.fail(e.what());
+    }
+    return def;
+  }
+
+  // "levels": [file, ...] (a 2D texture's mipmap chain from level 0, GL's glTexImage2D per level)
+  // or "faces": six such arrays (a cube map's). The chain is used as given: a chain that does not
+  // halve is incomplete for mipmapping filters, as in GL.
+  TextureDef texture_levels(const Node& n) {
+    if (auto v = n.find("mipmaps")) v->fail("\"mipmaps\" builds a chain; a texture with its levels given has one");
+    if (auto v = n.find("normal_map")) v->fail("normal_map converts one height image, not a chain of levels");
+    TextureDef def;
+    def.pointer = n.pointer();
+    def.sampler = sampler(n, SamplerState{});
+    std::optional<BaseFormat> fmt;
+    if (auto v = n.find("format")) fmt = read_name<BaseFormat>(*v, "format");
+    auto chain = [&](const Node& l) {
+      const std::size_t count = l.expect_array(1, Texture::kMaxPackedLevels, "an array of image files, level 0 first");
+      std::vector<TexImage> out;
+      for (std::size_t i = 0; i < count; ++i) {
+        const Image img = read_texture_file(l[i]);
+        const BaseFormat f = fmt.value_or(default_format(img.channels));
+        if (std::string why = channel_fit_error(img.channels, f); !why.empty()) l[i].fail(why);
+        if (!fmt) fmt = f;
+        out.push_back(to_teximage(img, f));
+      }
+      return out;
+    };
+    try {
+      if (auto l = n.find("levels")) {
+        std::vector<TexImage> levels = chain(*l);
+        def.texture = std::make_shared<const Texture>(Texture::make_2d(*fmt, std::move(levels)));
+      } else {
+        const Node fl = n.at("faces");
+        std::array<std::vector<TexImage>, 6> faces;
+        for (std::size_t i = 0; i < 6; ++i) faces[i] = chain(fl[i]);
+        def.texture = std::make_shared<const Texture>(Texture::make_cube(*fmt, std::move(faces)));
       }
     } catch (const std::invalid_argument& e) {
       n.fail(e.what());
@@ -644,7 +685,37 @@ class Loader {
     if (static_cast<std::int64_t>(count) > limits_.max_passes)
       n.fail("has " + std::to_string(count) + " passes, more than the limit of " + std::to_string(limits_.max_passes) +
              " (raise it with --limit passes=N)");
-    for (std::size_t i = 0; i < count; ++i) scene_.passes.push_back(pass(n[i]));
+    for (std::size_t i = 0; i < count; ++i) scene_.passes.push_back(n[i].has("clear") ? clear_pass(n[i]) : pass(n[i]));
+  }
+
+  // {"clear": {"color": colour, "depth": number, "color_mask": [4 booleans], "scissor": [x, y, w, h]}}:
+  // glClear of the buffers named (at least one of color and depth).
+  Pass clear_pass(const Node& n) {
+    n.expect_object({"clear", "name", "description"}, "a clear pass");
+    Pass p;
+    p.label = n.pointer();
+    if (auto v = n.find("name")) p.label += " (" + v->string() + ")";
+    if (auto v = n.find("description")) v->string();
+    const Node c = n.at("clear");
+    c.expect_object({"color", "depth", "color_mask", "scissor"}, "a clear");
+    ClearPass cp;
+    if (auto v = c.find("color")) cp.color = true, cp.color_value = read_rgba8(*v);
+    if (auto v = c.find("depth")) cp.depth = true, cp.depth_value = v->number(0.0, 1.0);
+    if (!cp.color && !cp.depth) c.fail("a clear names \"color\", \"depth\" or both");
+    if (auto v = c.find("color_mask")) {
+      v->expect_array(4, 4, "[red, green, blue, alpha] booleans");
+      for (std::size_t i = 0; i < 4; ++i) cp.color_mask[i] = (*v)[i].boolean();
+    }
+    if (auto v = c.find("scissor")) cp.scissor = scissor(*v);
+    p.clear = cp;
+    return p;
+  }
+
+  std::array<int, 4> scissor(const Node& v) {
+    v.expect_array(4, 4, "[x, y, width, height] in pixels (GL window coordinates, origin at the bottom left)");
+    const std::int64_t side = limits_.max_framebuffer_side;
+    return {v[0].int32(static_cast<int>(-side), static_cast<int>(side)), v[1].int32(static_cast<int>(-side), static_cast<int>(side)),
+            v[2].int32(0, static_cast<int>(side)), v[3].int32(0, static_cast<int>(side))};
   }
 
   static constexpr std::string_view kSourceKeys[2][3] = {{"source0_rgb", "source1_rgb", "source2_rgb"},
@@ -746,7 +817,7 @@ class Loader {
 
   Pass pass(const Node& n) {
     n.expect_object({"name", "description", "mesh", "color", "secondary_color", "color_sum", "shade_model", "modelview", "projection",
-                     "viewport", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "units"},
+                     "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "units"},
                     "a pass");
     Pass p;
     p.label = n.pointer();
@@ -775,6 +846,10 @@ class Loader {
       s.viewport.y = vp[1].int32(static_cast<int>(-side), static_cast<int>(side));
       s.viewport.width = vp[2].int32(1, static_cast<int>(side));
       s.viewport.height = vp[3].int32(1, static_cast<int>(side));
+    }
+    if (auto v = n.find("scissor")) {
+      const auto sc = scissor(*v);
+      s.scissor = {true, sc[0], sc[1], sc[2], sc[3]};
     }
     if (auto v = n.find("cull_face")) {
       if (v->is_bool()) {
@@ -837,7 +912,7 @@ class Loader {
 
   void unit(const Node& n, int u, Pass& p, const MeshDef& md, int& set) {
     if (n.is_null()) return;  // null: a disabled unit, like {}
-    std::vector<std::string_view> keys = {"texture", "env", "texcoord_set", "texcoord"};
+    std::vector<std::string_view> keys = {"texture", "env", "texcoord_set", "texcoord", "texture_matrix"};
     keys.insert(keys.end(), std::begin(kSamplerKeys), std::end(kSamplerKeys));
     n.expect_object(keys, "a texture unit");
     TextureUnit& tu = p.state.fragment.units[u];
@@ -859,6 +934,7 @@ class Loader {
       if (md.geometry->arrays.texcoords[set].empty())
         v->fail("mesh has no texture coordinate set " + std::to_string(set));
     }
+    if (auto v = n.find("texture_matrix")) p.state.texture_matrix[u] = read_matrix(*v);
     if (auto v = n.find("texcoord")) {
       const auto c = v->numbers_between(2, 4, -1e30, 1e30);
       p.state.current_texcoord[u] = glm::vec4(static_cast<float>(c[0]), static_cast<float>(c[1]), c.size() > 2 ? static_cast<float>(c[2]) : 0.0f,

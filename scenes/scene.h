@@ -56,8 +56,19 @@ struct Geometry {
   std::vector<std::uint32_t> indices;
 };
 
+// A pass that clears instead of drawing: glClear of the colour and/or depth buffer with the
+// colour mask and, when given, the scissor box (GL 1.5 §4.2.3).
+struct ClearPass {
+  bool color = false, depth = false;
+  Rgba8 color_value{};
+  std::array<bool, 4> color_mask{true, true, true, true};
+  double depth_value = 1.0;
+  std::optional<std::array<int, 4>> scissor;  // x, y, width, height in GL window coordinates
+};
+
 // One draw call: everything glDraw* would see. The low-level layer of the scene format.
 struct Pass {
+  std::optional<ClearPass> clear;  // set: this pass clears (geometry is null) instead of drawing
   std::string label;  // "/passes/2", or "/objects/0 emboss pass 2 (inverted height, ONE/ONE)"
   std::shared_ptr<const Geometry> geometry;
   DrawState state;    // state.textures[u] points into textures[u]

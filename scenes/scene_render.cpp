@@ -1,6 +1,7 @@
 // scenes/scene_render.cpp — one code path renders every scene: the objects' techniques expand
 // into passes, the scene's own passes follow, and each pass is one raster draw() into a cleared
 // framebuffer. The pixel trace prints raster's per-fragment records with the pass they came from.
+#include <algorithm>
 #include <ostream>
 #include <sstream>
 
@@ -65,6 +66,20 @@ Framebuffer render_framebuffer(const Scene& scene, const RenderOptions& options,
   }
   for (std::size_t i = 0; i < passes.size(); ++i) {
     const Pass& p = passes[i];
+    if (p.clear) {
+      const ClearPass& c = *p.clear;
+      int x0 = 0, y0 = 0, x1 = w, y1 = h;
+      if (c.scissor) {
+        const auto& sc = *c.scissor;
+        x0 = std::max(x0, sc[0]), y0 = std::max(y0, sc[1]);
+        x1 = static_cast<int>(std::min<long long>(x1, static_cast<long long>(sc[0]) + sc[2]));
+        y1 = static_cast<int>(std::min<long long>(y1, static_cast<long long>(sc[1]) + sc[3]));
+      }
+      if (c.color) fb.clear_color(c.color_value, c.color_mask, x0, y0, x1, y1);
+      if (c.depth) fb.clear_depth(c.depth_value, x0, y0, x1, y1);
+      if (window && out) *out << "\npass " << i << ": " << p.label << ": clear\n";
+      continue;
+    }
     DrawOptions o;
     o.threads = options.threads;
     std::vector<FragmentTrace> records;

@@ -640,5 +640,39 @@ TEST(SceneJson, EditDistanceAndNearest) {
   EXPECT_EQ(sj::escape_token("a/b~c"), "a~1b~0c");
 }
 
+
+// ---------------------------------------------------------------------------------------------
+// The keys GL captures need: clear passes, scissor boxes, texture matrices, explicit mip levels.
+
+TEST(SceneLoader, ClearPassesScissorAndTextureMatrix) {
+  const Scene s = load_text(R"({"framebuffer": {"width": 8, "height": 4, "clear_color": [0, 0, 0, 1]},
+    "textures": {"t0": {"levels": ["noise.png"], "min_filter": "nearest", "mag_filter": "nearest"}},
+    "meshes": {"screen": {"builtin": "quad"}},
+    "passes": [{"clear": {"color": [1, 0, 0, 1], "color_mask": [true, false, true, true], "scissor": [2, 0, 4, 4]}},
+               {"mesh": "screen", "color": [0, 1, 0, 1], "scissor": [0, 0, 2, 4]},
+               {"mesh": "screen", "scissor": [6, 0, 2, 2], "units": [{"texture": "t0", "env": {"mode": "replace"},
+                 "texture_matrix": [2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.25, 0, 0, 1]}]}]})");
+  ASSERT_EQ(s.passes.size(), 3u);
+  ASSERT_TRUE(s.passes[0].clear);
+  EXPECT_EQ(s.passes[1].state.scissor, (ScissorState{true, 0, 0, 2, 4}));
+  EXPECT_EQ(s.passes[2].state.texture_matrix[0][3][0], 0.25f);
+  EXPECT_EQ(s.passes[2].state.texture_matrix[0][0][0], 2.0f);
+  const Image img = render(s);
+  auto px = [&](int x, int y) { const std::uint8_t* p = &img.data[(static_cast<std::size_t>(y) * 8 + x) * 4]; return Rgba8{p[0], p[1], p[2], p[3]}; };
+  EXPECT_EQ(px(0, 0), (Rgba8{0, 255, 0, 255}));  // the scissored draw
+  EXPECT_EQ(px(3, 0), (Rgba8{255, 0, 0, 255}));  // the masked clear kept green 0
+  EXPECT_EQ(px(6, 0), (Rgba8{0, 0, 0, 255}));    // outside the third draw's scissor (rows 0-1 from the bottom)
+}
+
+TEST(SceneErrors, ClearPassesAndLevels) {
+  const std::string head = R"({"meshes": {"screen": {"builtin": "quad"}}, "passes": [)";
+  expect_error(head + R"({"clear": {}}]})", "/passes/0/clear", {"names \"color\", \"depth\" or both"});
+  expect_error(head + R"({"clear": {"depth": 2}}]})", "/passes/0/clear/depth", {});
+  expect_error(head + R"({"clear": {"depth": 1}, "mesh": "screen"}]})", "/passes/0/mesh", {});
+  expect_error(head + R"({"mesh": "screen", "scissor": [0, 0, -1, 2]}]})", "/passes/0/scissor/2", {});
+  expect_error(R"({"textures": {"t": {"levels": ["noise.png"], "mipmaps": true}}, "meshes": {"screen": {"builtin": "quad"}},
+    "passes": [{"mesh": "screen"}]})", "/textures/t/mipmaps", {"levels given"});
+}
+
 }  // namespace
 }  // namespace ffr

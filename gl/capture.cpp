@@ -1,0 +1,291 @@
+// gl/capture.cpp — a frame of GL calls as a scene file (see capture.h).
+#include "gl/capture.h"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "scenes/image_io.h"
+#include "scenes/scene_names.h"
+
+namespace ffr::gl {
+namespace {
+
+using nlohmann::ordered_json;
+
+std::atomic<int> g_frame{0};  // frames are numbered across the process's contexts
+
+double unit(std::uint8_t k) { return k / 255.0; }  // reads back as exactly k (round(255 · k/255))
+ordered_json rgba(Rgba8 c) { return {unit(c.r), unit(c.g), unit(c.b), unit(c.a)}; }
+// A float as JSON: the double it widens to, printed so that it reads back to the same double.
+double num(float f) { return static_cast<double>(f); }
+
+ordered_json matrix(const glm::mat4& m) {
+  ordered_json a = ordered_json::array();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) a.push_back(num(m[c][r]));
+  return a;
+}
+
+template <class E>
+std::string nm(E v) {
+  return std::string(names::of(v));
+}
+
+// Colours in [0, 1] as the scene format requires: raster clamps vertex colours to [0, 1] (NaN
+// to 0) at the vertex, so writing the clamped value changes no byte.
+double colour01(float v) { return v > 0.0f ? (v < 1.0f ? num(v) : 1.0) : 0.0; }
+
+struct Writer {
+  std::string dir, stem;
+  std::vector<std::string> notes;
+  ordered_json textures = ordered_json::object();
+  std::map<const Texture*, std::string> texture_names;
+
+  void note(const std::string& s) {
+    for (const auto& n : notes)
+      if (n == s) return;
+    notes.push_back(s);
+  }
+
+  std::string texture(const Texture& t) {
+    if (auto it = texture_names.find(&t); it != texture_names.end()) return it->second;
+    const std::string id = "tex" + std::to_string(texture_names.size());
+    texture_names[&t] = id;
+    ordered_json def;
+    def["format"] = nm(t.format());
+    auto level_files = [&](int face) {
+      ordered_json files = ordered_json::array();
+      for (int l = 0; l < t.level_count(face); ++l) {
+        std::string file = stem + "_" + id + (t.face_count() > 1 ? "_face" + std::to_string(face) : "") + "_level" + std::to_string(l) + ".png";
+        write_png((std::filesystem::path(dir) / file).string(), image_from_teximage(t.level(l, face)));
+        files.push_back(file);
+      }
+      return files;
+    };
+    if (t.target() == TextureTarget::CubeMap) {
+      ordered_json faces = ordered_json::array();
+      for (int f = 0; f < 6; ++f) faces.push_back(level_files(f));
+      def["faces"] = faces;
+    } else {
+      def["levels"] = level_files(0);
+    }
+    textures[id] = def;
+    return id;
+  }
+
+  ordered_json sampler_keys(const SamplerState& s, ordered_json& unit) {
+    unit["min_filter"] = nm(s.min_filter);
+    unit["mag_filter"] = nm(s.mag_filter);
+    unit["wrap_s"] = nm(s.wrap_s);
+    unit["wrap_t"] = nm(s.wrap_t);
+    unit["wrap_r"] = nm(s.wrap_r);
+    unit["border_color"] = rgba(s.border_color);
+    auto lod = [&](float v, const char* key) {
+      if (!(v >= -1000.0f && v <= 1000.0f)) note(std::string(key) + " outside [-1000, 1000] is written clamped");
+      return num(std::fmax(-1000.0f, std::fmin(1000.0f, v)));
+    };
+    unit["min_lod"] = lod(s.min_lod, "min_lod");
+    unit["max_lod"] = lod(s.max_lod, "max_lod");
+    unit["base_level"] = std::min(s.base_level, 1000);
+    unit["max_level"] = std::min(s.max_level, 1000);
+    // raster clamps the bias sum to ±MAX_TEXTURE_LOD_BIAS: the clamped sum is the same bias.
+    unit["lod_bias"] = num(std::fmax(-kMaxTextureLodBias, std::fmin(kMaxTextureLodBias, s.lod_bias)));
+    return unit;
+  }
+
+  ordered_json mesh(const PendingDraw& d, std::array<int, kMaxTextureUnits>& set_of_unit) {
+    const VertexArrays& v = d.vertices;
+    ordered_json m;
+    ordered_json pos = ordered_json::array();
+    bool non_finite = false;
+    for (const glm::vec4& p : v.positions) {
+      ordered_json a = ordered_json::array();
+      for (int k = 0; k < 4; ++k) {
+        float c = p[k];
+        if (!std::isfinite(c) || std::fabs(c) > 1e30f) non_finite = true, c = 0.0f;
+        a.push_back(num(c));
+      }
+      pos.push_back(a);
+    }
+    if (non_finite) note("a vertex coordinate that is not finite (or beyond 1e30) is written as 0; the replay may differ there");
+    m["positions"] = pos;
+    auto colours = [&](const std::vector<glm::vec4>& cs) {
+      ordered_json a = ordered_json::array();
+      for (const glm::vec4& c : cs) a.push_back({colour01(c.r), colour01(c.g), colour01(c.b), colour01(c.a)});
+      return a;
+    };
+    if (!v.colors.empty()) m["colors"] = colours(v.colors);
+    if (!v.secondary_colors.empty()) m["secondary_colors"] = colours(v.secondary_colors);
+    ordered_json sets = ordered_json::array();
+    set_of_unit.fill(-1);
+    for (int u = 0; u < kMaxTextureUnits; ++u) {
+      if (v.texcoords[u].empty()) continue;
+      ordered_json set = ordered_json::array();
+      for (const glm::vec4& t : v.texcoords[u]) {
+        ordered_json a = ordered_json::array();
+        for (int k = 0; k < 4; ++k) a.push_back(std::isfinite(t[k]) && std::fabs(t[k]) <= 1e30f ? num(t[k]) : 0.0);
+        set.push_back(a);
+      }
+      set_of_unit[u] = static_cast<int>(sets.size());
+      sets.push_back(set);
+    }
+    if (!sets.empty()) m["texcoords"] = sets;
+    if (!v.fog_coords.empty()) {
+      ordered_json f = ordered_json::array();
+      for (float c : v.fog_coords) f.push_back(std::isfinite(c) && std::fabs(c) <= 1e30f ? num(c) : 0.0);
+      m["fog_coords"] = f;
+    }
+    m["indices"] = d.indices;
+    return m;
+  }
+
+  ordered_json pass(const PendingDraw& d, const std::string& mesh_name, const std::array<int, kMaxTextureUnits>& set_of_unit) {
+    const DrawState& s = d.state;
+    const FragmentState& f = s.fragment;
+    ordered_json p;
+    p["name"] = "GL call " + std::to_string(d.call) + " " + d.entry;
+    p["mesh"] = mesh_name;
+    p["secondary_color"] = {colour01(s.current_secondary_color.r), colour01(s.current_secondary_color.g),
+                            colour01(s.current_secondary_color.b), colour01(s.current_secondary_color.a)};
+    p["color_sum"] = f.color_sum;
+    p["shade_model"] = s.shade_model == ShadeModel::Flat ? "flat" : "smooth";
+    p["modelview"] = matrix(s.modelview);
+    p["projection"] = matrix(s.projection);
+    p["viewport"] = {s.viewport.x, s.viewport.y, s.viewport.width, s.viewport.height};
+    if (s.scissor.enabled) p["scissor"] = {s.scissor.x, s.scissor.y, s.scissor.width, s.scissor.height};
+    if (s.cull.enabled) p["cull_face"] = nm(s.cull.mode);
+    else p["cull_face"] = false;
+    p["front_face"] = nm(s.cull.front);
+    if (f.alpha_test.enabled) p["alpha_test"] = {{"func", nm(f.alpha_test.func)}, {"ref", unit(f.alpha_test.ref)}};
+    if (f.fog) {
+      if (s.fog.mode == FogMode::Linear && s.fog.start == s.fog.end) note("linear fog with start == end cannot be written (scene files refuse it); fog is dropped");
+      else if (!(std::fabs(s.fog.density) <= 1e6f && std::fabs(s.fog.start) <= 1e6f && std::fabs(s.fog.end) <= 1e6f))
+        note("a fog parameter beyond 1e6 cannot be written; fog is dropped");
+      else
+        p["fog"] = {{"mode", nm(s.fog.mode)}, {"density", num(s.fog.density)}, {"start", num(s.fog.start)}, {"end", num(s.fog.end)},
+                    {"color", rgba(f.fog_color)}, {"coord_src", s.fog.source == FogSource::FogCoord ? "fog_coord" : "fragment_depth"}};
+    }
+    p["color_mask"] = f.color_mask;
+    p["depth"] = {{"test", s.depth.test}, {"func", nm(s.depth.func)}, {"mask", s.depth.mask}, {"range", {s.depth.range_near, s.depth.range_far}}};
+    if (f.blend.enabled) {
+      const BlendState& b = f.blend;
+      p["blend"] = {{"src_rgb", nm(b.src_rgb)}, {"dst_rgb", nm(b.dst_rgb)}, {"src_alpha", nm(b.src_alpha)}, {"dst_alpha", nm(b.dst_alpha)},
+                    {"equation_rgb", nm(b.equation_rgb)}, {"equation_alpha", nm(b.equation_alpha)}, {"color", rgba(b.color)}};
+    }
+    ordered_json units = ordered_json::array();
+    int last = -1;
+    for (int u = 0; u < kMaxTextureUnits; ++u)
+      if (f.units[u].enabled && s.textures[u]) last = u;
+    for (int u = 0; u <= last; ++u) {
+      if (!f.units[u].enabled || !s.textures[u]) {
+        units.push_back(nullptr);
+        continue;
+      }
+      ordered_json un;
+      un["texture"] = texture(*s.textures[u]);
+      const TexEnv& e = f.units[u].env;
+      ordered_json env;
+      env["mode"] = nm(e.mode);
+      env["combine_rgb"] = nm(e.combine_rgb);
+      env["combine_alpha"] = nm(e.combine_alpha);
+      static constexpr const char* kSrc[2][3] = {{"source0_rgb", "source1_rgb", "source2_rgb"}, {"source0_alpha", "source1_alpha", "source2_alpha"}};
+      static constexpr const char* kOp[2][3] = {{"operand0_rgb", "operand1_rgb", "operand2_rgb"}, {"operand0_alpha", "operand1_alpha", "operand2_alpha"}};
+      for (int i = 0; i < 3; ++i) {
+        env[kSrc[0][i]] = nm(e.source_rgb[i]);
+        env[kOp[0][i]] = nm(e.operand_rgb[i]);
+        env[kSrc[1][i]] = nm(e.source_alpha[i]);
+        env[kOp[1][i]] = nm(e.operand_alpha[i]);
+      }
+      env["rgb_scale"] = e.rgb_scale;
+      env["alpha_scale"] = e.alpha_scale;
+      env["env_color"] = rgba(e.env_color);
+      un["env"] = env;
+      if (set_of_unit[u] >= 0) un["texcoord_set"] = set_of_unit[u];
+      const glm::vec4 tc = s.current_texcoord[u];
+      un["texcoord"] = {num(tc[0]), num(tc[1]), num(tc[2]), num(tc[3])};
+      if (s.texture_matrix[u] != glm::mat4(1.0f)) un["texture_matrix"] = matrix(s.texture_matrix[u]);
+      sampler_keys(s.samplers[u], un);
+      units.push_back(un);
+    }
+    if (!units.empty()) p["units"] = units;
+    return p;
+  }
+};
+
+ordered_json clear_pass(const ClearOp& c, int width, int height) {
+  ordered_json cl;
+  if (c.color) cl["color"] = rgba(c.clear_color);
+  if (c.depth) cl["depth"] = c.clear_depth;
+  cl["color_mask"] = c.color_mask;
+  if (c.x0 != 0 || c.y0 != 0 || c.x1 != width || c.y1 != height) cl["scissor"] = {c.x0, c.y0, std::max(0, c.x1 - c.x0), std::max(0, c.y1 - c.y0)};
+  return {{"clear", cl}};
+}
+
+}  // namespace
+
+void Capture::end_frame(int width, int height, bool depth) {
+  if (ops_.empty()) return;
+  std::vector<Op> ops = std::move(ops_);
+  ops_.clear();
+  char stem[32];
+  std::snprintf(stem, sizeof stem, "frame_%04d", g_frame.fetch_add(1));
+  Writer w;
+  w.dir = dir_;
+  w.stem = stem;
+  try {
+    std::filesystem::create_directories(dir_);
+    ordered_json scene;
+    ordered_json fbj = {{"width", width}, {"height", height}};
+    std::size_t first = 0;
+    const ClearOp& c0 = ops[0].clear;
+    // A frame that starts with a full clear of every buffer it has starts from the scene's clear.
+    if (!ops[0].draw && c0.color && (c0.depth || !depth) && c0.x0 == 0 && c0.y0 == 0 && c0.x1 == width && c0.y1 == height &&
+        c0.color_mask == std::array<bool, 4>{true, true, true, true}) {
+      fbj["clear_color"] = rgba(c0.clear_color);
+      fbj["clear_depth"] = c0.depth ? c0.clear_depth : 1.0;
+      first = 1;
+    } else {
+      w.note("the frame does not start with a full glClear of colour and depth: the replay starts from colour (0, 0, 0, 0) and depth 1, "
+             "not from the previous frame's contents");
+    }
+    ordered_json meshes = ordered_json::object();
+    ordered_json passes = ordered_json::array();
+    for (std::size_t i = first; i < ops.size(); ++i) {
+      if (!ops[i].draw) {
+        passes.push_back(clear_pass(ops[i].clear, width, height));
+        continue;
+      }
+      const std::string mesh_name = "m" + std::to_string(meshes.size());
+      std::array<int, kMaxTextureUnits> sets{};
+      meshes[mesh_name] = w.mesh(*ops[i].draw, sets);
+      passes.push_back(w.pass(*ops[i].draw, mesh_name, sets));
+    }
+    std::string description = std::string("captured by libffraster-gl (FFRASTER_CAPTURE): ") + stem;
+    for (const auto& n : w.notes) {
+      description += "; " + n;
+      std::fprintf(stderr, "ffraster-gl: capture %s: %s\n", stem, n.c_str());
+    }
+    scene["description"] = description;
+    scene["framebuffer"] = fbj;
+    if (!w.textures.empty()) scene["textures"] = w.textures;
+    if (!meshes.empty()) scene["meshes"] = meshes;
+    if (passes.empty()) passes.push_back(clear_pass(c0, width, height));
+    scene["passes"] = passes;
+    const std::filesystem::path path = std::filesystem::path(dir_) / (std::string(stem) + ".json");
+    std::ofstream out(path.string() + ".tmp");
+    out << scene.dump(1) << "\n";
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + path.string());
+    std::filesystem::rename(path.string() + ".tmp", path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ffraster-gl: capture %s into %s failed: %s\n", stem, dir_.c_str(), e.what());
+  }
+}
+
+}  // namespace ffr::gl

@@ -1,0 +1,294 @@
+// tests/gl_capture_test.cpp — a GL frame equals, byte for byte, the CLI's render of the same
+// state written as a scene file. GL programs (written here with the system's GL headers, linked
+// against libffraster-gl) draw multi-pass, multi-texture frames with FFRASTER_CAPTURE set; each
+// frame's scene file is rendered by the `ffraster` program in a separate process and its PNG
+// must equal the GL colour buffer. The frames cover immediate mode and arrays, every primitive
+// type GL 1.5 draws as polygons, mipmaps (given and generated), cube maps, DOT3 and the
+// three-pass emboss, texture matrices, fog, alpha test, colour sum, scissored clears and draws.
+#include <gtest/gtest.h>
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scenes/image_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kW = 96, kH = 80;
+
+std::vector<std::uint8_t> pattern(int w, int h, int seed, int channels) {
+  std::vector<std::uint8_t> p(static_cast<std::size_t>(w) * h * channels);
+  std::uint32_t x = 2463534242u + static_cast<std::uint32_t>(seed);
+  for (auto& b : p) {
+    x ^= x << 13, x ^= x >> 17, x ^= x << 5;
+    b = static_cast<std::uint8_t>(x >> 24);
+  }
+  return p;
+}
+
+GLuint texture_2d(int w, int h, int seed, GLenum internal, GLenum format, int channels, bool mipmaps) {
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  if (mipmaps) glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+  const auto px = pattern(w, h, seed, channels);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), w, h, 0, format, GL_UNSIGNED_BYTE, px.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  return t;
+}
+
+void sphere(float r, int seg, int rings) {
+  // Triangle strips of a UV sphere, colour from the normal, two texcoord sets.
+  for (int i = 0; i < rings; ++i) {
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int j = 0; j <= seg; ++j)
+      for (int k = 1; k >= 0; --k) {
+        const float th = 3.14159265f * static_cast<float>(i + k) / rings, ph = 6.2831853f * static_cast<float>(j) / seg;
+        const float x = std::sin(th) * std::cos(ph), y = std::cos(th), z = std::sin(th) * std::sin(ph);
+        glColor4f(0.5f + 0.5f * x, 0.5f + 0.5f * y, 0.5f + 0.5f * z, 1.0f);
+        glMultiTexCoord2f(GL_TEXTURE0, 2.0f * static_cast<float>(j) / seg, static_cast<float>(i + k) / rings);
+        glMultiTexCoord2f(GL_TEXTURE1, 2.0f * static_cast<float>(j) / seg, static_cast<float>(i + k) / rings);
+        glVertex3f(r * x, r * y, r * z);
+      }
+    glEnd();
+  }
+}
+
+void perspective() {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-0.6, 0.6, -0.5, 0.5, 1.0, 10.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTranslatef(0.0f, 0.0f, -3.0f);
+  glRotatef(25.0f, 1.0f, 0.3f, 0.0f);
+}
+
+// The DOT3 pass of the article: DOT3_RGB(PRIMARY_COLOR, TEXTURE) on unit 0, MODULATE on unit 1.
+void frame_dot3() {
+  glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);
+  perspective();
+  glActiveTextureARB(GL_TEXTURE0_ARB);
+  glEnable(GL_TEXTURE_2D);
+  texture_2d(64, 64, 1, GL_RGB, GL_RGB, 3, true);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE_ARB);
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB_ARB, GL_DOT3_RGB_ARB);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB_ARB, GL_PRIMARY_COLOR_ARB);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB_ARB, GL_TEXTURE);
+  glActiveTextureARB(GL_TEXTURE1_ARB);
+  glEnable(GL_TEXTURE_2D);
+  texture_2d(32, 32, 2, GL_RGBA, GL_RGBA, 4, true);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  sphere(1.0f, 24, 12);
+  glDisable(GL_TEXTURE_2D);
+  glActiveTextureARB(GL_TEXTURE0_ARB);
+  glDisable(GL_TEXTURE_2D);
+}
+
+// The three-pass emboss with a texture-matrix shift, depth LEQUAL, ONE/ONE then DST_COLOR/SRC_COLOR.
+void frame_emboss() {
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  perspective();
+  glEnable(GL_TEXTURE_2D);
+  const GLuint height = texture_2d(64, 64, 3, GL_LUMINANCE, GL_LUMINANCE, 1, false);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  sphere(1.0f, 20, 10);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glMatrixMode(GL_TEXTURE);
+  glTranslatef(0.01f, -0.006f, 0.0f);
+  glMatrixMode(GL_MODELVIEW);
+  glBindTexture(GL_TEXTURE_2D, height);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_BLEND);
+  const GLfloat half[4] = {0.5f, 0.5f, 0.5f, 0.5f};
+  glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, half);
+  sphere(1.0f, 20, 10);
+  glMatrixMode(GL_TEXTURE);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glBlendFunc(GL_DST_COLOR, GL_SRC_COLOR);
+  texture_2d(32, 32, 4, GL_RGB5, GL_BGR, 3, true);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  sphere(1.0f, 20, 10);
+  glDisable(GL_BLEND);
+  glDisable(GL_TEXTURE_2D);
+}
+
+// Arrays and buffer objects, fog, alpha test, colour sum, scissored clear and draw, a cube map,
+// flat shading, quads, quad strips, fans and polygons, crossbar combine.
+void frame_misc() {
+  glClearColor(0.5f, 0.25f, 0.75f, 1.0f);
+  glClearDepth(0.75);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(10, 5, 40, 30);
+  glClearColor(1, 0, 0, 1);
+  glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glScissor(4, 4, 80, 60);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, kW, 0, kH, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_FOG);
+  glFogi(GL_FOG_MODE, GL_LINEAR);
+  glFogf(GL_FOG_START, 0.0f);
+  glFogf(GL_FOG_END, 1.5f);
+  const GLfloat fogc[4] = {0.2f, 0.9f, 0.4f, 1.0f};
+  glFogfv(GL_FOG_COLOR, fogc);
+  glEnable(GL_COLOR_SUM);
+  glSecondaryColor3f(0.1f, 0.05f, 0.2f);
+  glShadeModel(GL_FLAT);
+  // quads and a quad strip from arrays in a buffer object
+  const GLfloat verts[] = {5, 5, 0.2f, 40, 8, 0.2f, 38, 40, 0.2f, 6, 36, 0.2f, 45, 5, -0.5f, 90, 5, -0.5f, 45, 30, 0.1f, 90, 35, 0.1f,
+                           45, 60, 0.5f, 90, 70, 0.5f};
+  const GLubyte cols[] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255, 10, 20, 30, 255,
+                          200, 100, 50, 255, 90, 180, 45, 255, 7, 77, 177, 255, 255, 128, 0, 255, 33, 66, 99, 255};
+  GLuint vbo = 0;
+  glGenBuffers(1, &vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, sizeof verts, verts, GL_STATIC_DRAW);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, nullptr);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glColorPointer(4, GL_UNSIGNED_BYTE, 0, cols);
+  glDrawArrays(GL_QUADS, 0, 4);
+  glShadeModel(GL_SMOOTH);
+  glDrawArrays(GL_QUAD_STRIP, 4, 6);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisable(GL_COLOR_SUM);
+  glDisable(GL_FOG);
+  // a cube map on unit 1 with a crossbar combine reading unit 0
+  glEnable(GL_ALPHA_TEST);
+  glAlphaFunc(GL_GEQUAL, 0.3f);
+  glActiveTexture(GL_TEXTURE0);
+  glEnable(GL_TEXTURE_2D);
+  texture_2d(16, 16, 5, GL_LUMINANCE_ALPHA, GL_LUMINANCE_ALPHA, 2, false);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glActiveTexture(GL_TEXTURE1);
+  GLuint cube = 0;
+  glGenTextures(1, &cube);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, cube);
+  for (int f = 0; f < 6; ++f) {
+    const auto px = pattern(8, 8, 10 + f, 4);
+    glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(f), 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  }
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glEnable(GL_TEXTURE_CUBE_MAP);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_TEXTURE0);
+  glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_RGB, GL_PRIMARY_COLOR);
+  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_ALPHA);
+  glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 2.0f);
+  glBegin(GL_TRIANGLE_FAN);
+  for (int i = 0; i < 8; ++i) {
+    const float a = 6.2831853f * static_cast<float>(i) / 8.0f;
+    glColor4f(0.5f + 0.5f * std::cos(a), 0.6f, 0.5f + 0.5f * std::sin(a), 0.2f + 0.1f * static_cast<float>(i));
+    glMultiTexCoord2f(GL_TEXTURE0, 0.5f + std::cos(a), 0.5f + std::sin(a));
+    glMultiTexCoord3f(GL_TEXTURE1, std::cos(a), std::sin(a), 0.7f);
+    glVertex3f(30.0f + 22.0f * std::cos(a), 50.0f + 22.0f * std::sin(a), -0.2f);
+  }
+  glEnd();
+  glDisable(GL_TEXTURE_CUBE_MAP);
+  glActiveTexture(GL_TEXTURE0);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_ALPHA_TEST);
+  glRectf(60, 40, 70, 75);
+  glBegin(GL_POLYGON);
+  glColor3ub(1, 2, 3);
+  glVertex2f(72, 10);
+  glColor3ub(250, 200, 100);
+  glVertex2f(92, 12);
+  glVertex2f(94, 30);
+  glVertex2f(80, 34);
+  glVertex2f(70, 20);
+  glEnd();
+  glDisable(GL_SCISSOR_TEST);
+}
+
+struct Result {
+  std::vector<std::uint8_t> gl;  // RGBA, top row first
+  std::string scene;
+};
+
+Result run_frame(const std::function<void()>& draw, const fs::path& dir) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  setenv("FFRASTER_CAPTURE", dir.c_str(), 1);
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  unsetenv("FFRASTER_CAPTURE");
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(kW) * kH * 4);
+  EXPECT_TRUE(OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, kW, kH));
+  draw();
+  glFinish();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(ctx);
+  Result r;
+  r.gl.resize(buf.size());
+  for (int y = 0; y < kH; ++y)
+    std::copy_n(buf.begin() + static_cast<std::ptrdiff_t>(kH - 1 - y) * kW * 4, kW * 4, r.gl.begin() + static_cast<std::ptrdiff_t>(y) * kW * 4);
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".json") r.scene = e.path().string();
+  return r;
+}
+
+void expect_replay_equal(const std::function<void()>& draw, const char* name) {
+  const fs::path dir = fs::path(FFRASTER_BINARY_DIR) / "gl_capture_test" / name;
+  const Result r = run_frame(draw, dir);
+  ASSERT_FALSE(r.scene.empty()) << "no scene file was captured in " << dir;
+  const fs::path png = dir / "replay.png";
+  const std::string cmd = std::string(FFRASTER_PROGRAM) + " render " + r.scene + " -o " + png.string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const ffr::Image img = ffr::read_image(png.string());
+  ASSERT_EQ(img.width, kW);
+  ASSERT_EQ(img.height, kH);
+  ASSERT_EQ(img.channels, 4);
+  std::size_t differ = 0, first = SIZE_MAX;
+  for (std::size_t i = 0; i < r.gl.size(); ++i)
+    if (img.data[i] != r.gl[i]) {
+      ++differ;
+      if (first == SIZE_MAX) first = i;
+    }
+  std::size_t distinct = 0;
+  for (std::size_t i = 4; i < r.gl.size(); i += 4) distinct += r.gl[i] != r.gl[i - 4];
+  EXPECT_GT(distinct, 100u) << name << ": the frame is nearly flat";
+  EXPECT_EQ(differ, 0u) << name << ": first differing byte " << first << " (pixel " << first / 4 % kW << "," << first / 4 / kW
+                        << " from the top): GL " << int(r.gl[first == SIZE_MAX ? 0 : first]) << ", replay "
+                        << int(img.data[first == SIZE_MAX ? 0 : first]);
+}
+
+TEST(GlCapture, Dot3FrameReplaysByteForByte) { expect_replay_equal(frame_dot3, "dot3"); }
+TEST(GlCapture, EmbossFrameReplaysByteForByte) { expect_replay_equal(frame_emboss, "emboss"); }
+TEST(GlCapture, ArraysFogScissorCubeFrameReplaysByteForByte) { expect_replay_equal(frame_misc, "misc"); }
+
+}  // namespace
