@@ -80,3 +80,6 @@ endif()
 if(FFRASTER_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# cmake --install: the program, the libraries, the headers, the CMake package, pkg-config files.
+include(cmake/install.cmake)
