@@ -42,3 +42,11 @@ foreach(src ${FFRASTER_TEST_SOURCES})
                              FFRASTER_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# install_test: cmake --install into a temporary prefix (BUILD/install_test/prefix), then a C++
+# and a C GL consumer built against it with find_package and with pkg-config. Not in sanitizer
+# or fuzzing builds: their libraries need the sanitizer runtimes in every consumer's link.
+if(NOT FFRASTER_SANITIZE AND NOT FFRASTER_FUZZ AND TARGET ffraster_scenes)
+  add_test(NAME install_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_test PROPERTIES TIMEOUT 600 LABELS install)
+endif()
