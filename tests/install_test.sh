@@ -92,10 +92,12 @@ run_consumer() {
 cmake_consumer() {
   local name=$1 lang_flags=$2
   # shellcheck disable=SC2086
-  cmake -S "$source/tests/install/$name" -B "$work/cmake-$name" -DCMAKE_PREFIX_PATH="$prefix" \
-    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF $lang_flags > "$work/cmake-$name.log" 2>&1 &&
-    cmake --build "$work/cmake-$name" >> "$work/cmake-$name.log" 2>&1 ||
-    { cat "$work/cmake-$name.log"; fail "the CMake consumer tests/install/$name does not build"; }
+  if ! { cmake -S "$source/tests/install/$name" -B "$work/cmake-$name" -DCMAKE_PREFIX_PATH="$prefix" \
+           -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF $lang_flags > "$work/cmake-$name.log" 2>&1 &&
+         cmake --build "$work/cmake-$name" >> "$work/cmake-$name.log" 2>&1; }; then
+    cat "$work/cmake-$name.log"
+    fail "the CMake consumer tests/install/$name does not build"
+  fi
 }
 cmake_consumer cxx "-DCMAKE_CXX_COMPILER=$cxx"
 run_consumer "$work/cmake-cxx/cxx_consumer" "ffraster C++ consumer: ok"
