@@ -113,8 +113,9 @@ std::string slug(std::string heading) {
   return out;
 }
 
-// Lines of a Markdown file outside fenced code blocks, with inline code spans blanked out.
-std::vector<std::pair<std::size_t, std::string>> prose_lines(const std::string& text) {
+// Lines of a Markdown file outside fenced code blocks, with inline code spans blanked out (kept
+// for headings: GitHub's slug keeps a code span's text and drops its backticks).
+std::vector<std::pair<std::size_t, std::string>> prose_lines(const std::string& text, bool blank_code = true) {
   std::vector<std::pair<std::size_t, std::string>> out;
   const auto lines = lines_of(text);
   std::string fence;  // the open fence's marker ("```" or "~~~"), empty outside a fence
@@ -130,7 +131,7 @@ std::vector<std::pair<std::size_t, std::string>> prose_lines(const std::string& 
     if (!fence.empty()) continue;
     // Blank out code spans: a run of n backticks up to the next run of exactly n.
     std::string line = lines[i];
-    for (std::size_t p = 0; p < line.size();) {
+    for (std::size_t p = 0; blank_code && p < line.size();) {
       if (line[p] != '`') { ++p; continue; }
       std::size_t n = 0;
       while (p + n < line.size() && line[p + n] == '`') ++n;
@@ -158,7 +159,7 @@ std::set<std::string> anchors_of(const std::string& text) {
   std::map<std::string, int> seen;
   static const std::regex heading_re(R"(^ {0,3}#{1,6}\s+(.*?)\s*#*\s*$)");
   static const std::regex html_re(R"#((?:name|id)\s*=\s*"([^"]+)")#");
-  for (const auto& [number, line] : prose_lines(text)) {
+  for (const auto& [number, line] : prose_lines(text, false)) {
     (void)number;
     std::smatch m;
     if (std::regex_match(line, m, heading_re)) {
@@ -374,6 +375,7 @@ TEST(DocsChecker, SlugsFollowGitHub) {
   EXPECT_EQ(slug("The datapath (the contract)"), "the-datapath-the-contract");
   EXPECT_EQ(slug("Coverage (setup.cpp, traverse.cpp)"), "coverage-setupcpp-traversecpp");
   EXPECT_EQ(slug("scenes/ — scene files"), "scenes--scene-files");
+  EXPECT_TRUE(anchors_of("## Measuring: `ffraster quality`\n").count("measuring-ffraster-quality"));
   EXPECT_EQ(slug("8.2 DOT3, after Paul's Projects \"Simple Bump Mapping\""), "82-dot3-after-pauls-projects-simple-bump-mapping");
   EXPECT_EQ(slug("What \"exact\" means here"), "what-exact-means-here");
   EXPECT_EQ(slug("`code` and [a link](x.md)"), "code-and-a-link");
