@@ -7,7 +7,8 @@
 //   - <name> against `ffraster render` of the frame written as a passes-layer scene file by the
 //     program's --emit-scene: byte for byte, for the full example and for the --scene-compatible
 //     variant, whose scene file is committed as gl/examples/<name>_scene.json (with its textures)
-//     and must be what the program writes today.
+//     and must be what the program writes today;
+//   - <name> against gl/examples/<name>.png, the image its README shows.
 // The executables' paths come as compile definitions (tests/CMakeLists.txt).
 #include <gtest/gtest.h>
 
@@ -272,6 +273,17 @@ TEST_P(GlExamples, SceneCompatibleEqualsCommittedScene) {
   const Image gl = read_png(dir / "gl.png"), cli = read_png(dir / "cli.png");
   ASSERT_EQ(gl.width, 128);
   EXPECT_EQ(first_difference(gl, cli), "") << "(images in " << dir << ")";
+}
+
+// The images gl/examples/README.md shows are the programs' output at their default size (after a
+// deliberate change of the pixels, regenerate them: gl/examples/README.md).
+TEST_P(GlExamples, CommittedImageIsCurrent) {
+  const Example& e = GetParam();
+  const fs::path dir = scratch(std::string(e.name) + "_image");
+  RUN_OK({e.ffraster, (dir / "gl.png").string()});
+  const fs::path committed = kSource / "gl" / "examples" / (std::string(e.name) + ".png");
+  EXPECT_EQ(first_difference(read_png(dir / "gl.png"), read_png(committed)), "")
+      << committed << " is not what `" << e.name << " " << committed.filename().string() << "` draws today";
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, GlExamples, ::testing::ValuesIn(kExamples), param_name);
