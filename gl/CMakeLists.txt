@@ -30,3 +30,4 @@ target_link_libraries(ffraster_gl PRIVATE ffraster_raster ffraster_scenes ffrast
 target_link_options(ffraster_gl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map -Wl,--no-undefined)
 set_property(TARGET ffraster_gl APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
 set_source_files_properties(${entry_points} PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
+add_subdirectory(examples)
