@@ -63,7 +63,7 @@ Layout layout_now(const Context& c) {
   return l;
 }
 
-void draw_vertices(Context* ctx, GLenum mode, VertexArrays v, const char* entry) {
+void draw_vertices(Context* ctx, GLenum mode, VertexArrays v, const char* entry, std::uint64_t call) {
   const auto n = static_cast<std::uint32_t>(v.positions.size());
   if (!is_triangle_mode(mode)) {
     if (ctx->debug && n > 0)
@@ -76,7 +76,7 @@ void draw_vertices(Context* ctx, GLenum mode, VertexArrays v, const char* entry)
   if (indices.empty()) return;
   std::vector<std::shared_ptr<const Texture>> used;
   DrawState state = ctx->draw_state(used);
-  ctx->submit(std::move(state), std::move(used), std::move(v), std::move(indices), entry);
+  ctx->submit(std::move(state), std::move(used), std::move(v), std::move(indices), call, entry);
 }
 
 // ---- immediate mode ----------------------------------------------------------------------------
@@ -312,7 +312,7 @@ void draw_elements_list(Context* ctx, GLenum mode, const std::vector<std::uint32
   for (const std::uint32_t e : elements)
     if (!fetch_element(ctx, e, l, v))
       return ctx->set_error(GL_INVALID_OPERATION, "an array element lies outside its buffer object");
-  draw_vertices(ctx, mode, std::move(v), entry);
+  draw_vertices(ctx, mode, std::move(v), entry, ctx->call_count);
 }
 
 void set_array(const char* entry, ClientArray& (*pick)(Context&), GLint size, GLenum type, GLsizei stride, const void* ptr,
@@ -530,6 +530,7 @@ void glBegin(GLenum mode) {
   if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
   ctx->in_begin = true;
   ctx->begin_mode = mode;
+  ctx->begin_call = ctx->call_count;
   const Layout l = layout_now(*ctx);
   ctx->immediate_units = l.units;
   ctx->immediate_secondary = l.secondary;
@@ -541,7 +542,7 @@ void glEnd() {
   FFR_ENTER("glEnd");
   if (!ctx->in_begin) return ctx->set_error(GL_INVALID_OPERATION, "glEnd without glBegin");
   ctx->in_begin = false;
-  draw_vertices(ctx, ctx->begin_mode, std::move(ctx->immediate), "glBegin/glEnd");
+  draw_vertices(ctx, ctx->begin_mode, std::move(ctx->immediate), "glBegin/glEnd", ctx->begin_call);
   ctx->immediate = VertexArrays{};
 }
 

@@ -204,6 +204,7 @@ class Context {
   // ---- glBegin/glEnd -------------------------------------------------------------------------
   bool in_begin = false;
   GLenum begin_mode = 0;
+  std::uint64_t begin_call = 0;  // the glBegin's call number (traces name a draw by it)
   VertexArrays immediate;  // the vertices since glBegin, every used attribute per vertex
   std::array<bool, kUnits> immediate_units{};
   bool immediate_secondary = false, immediate_fog = false;
@@ -232,7 +233,7 @@ class Context {
   DrawState draw_state(std::vector<std::shared_ptr<const Texture>>& textures);
   // Records (or appends to the recorded) draw; executes the recorded one when the state differs.
   void submit(DrawState state, std::vector<std::shared_ptr<const Texture>> textures, VertexArrays v,
-              std::vector<std::uint32_t> indices, const char* entry);
+              std::vector<std::uint32_t> indices, std::uint64_t call, const char* entry);
   // Executes the recorded draw, if any.
   void flush_pending();
   // Executes what is recorded, then the clear.

@@ -291,4 +291,56 @@ TEST(GlCapture, Dot3FrameReplaysByteForByte) { expect_replay_equal(frame_dot3, "
 TEST(GlCapture, EmbossFrameReplaysByteForByte) { expect_replay_equal(frame_emboss, "emboss"); }
 TEST(GlCapture, ArraysFogScissorCubeFrameReplaysByteForByte) { expect_replay_equal(frame_misc, "misc"); }
 
+// FFRASTER_TRACE_PIXEL prints raster's trace of each fragment at the pixel with the GL call that
+// drew it; FFRASTER_GL_DEBUG prints each error with the call and why.
+TEST(GlTools, TracePixelNamesEachFragmentsCall) {
+  setenv("FFRASTER_TRACE_PIXEL", "10,5", 1);
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  unsetenv("FFRASTER_TRACE_PIXEL");
+  std::vector<std::uint8_t> buf(32 * 16 * 4);
+  ASSERT_TRUE(OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, 32, 16));
+  testing::internal::CaptureStdout();
+  glClear(GL_COLOR_BUFFER_BIT);  // call 1
+  glColor3ub(10, 20, 30);        // call 2
+  glRectf(-1, -1, 1, 1);         // calls 3-8: glBegin, 4 glVertex2f, glEnd
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glColor3ub(1, 2, 3);
+  glBegin(GL_TRIANGLES);         // call 12: a triangle that misses pixel 10,5 and one that covers it
+  glVertex2f(-1, 0.9f);
+  glVertex2f(-0.9f, 0.9f);
+  glVertex2f(-1, 1);
+  glVertex2f(-1, -1);
+  glVertex2f(1, -1);
+  glVertex2f(-1, 1);
+  glEnd();
+  glFinish();
+  const std::string out = testing::internal::GetCapturedStdout();
+  OSMesaDestroyContext(ctx);
+  EXPECT_EQ(buf[(5 * 32 + 10) * 4], 11);
+  EXPECT_NE(out.find("pixel 10,5: draw from call 3 (glBegin/glEnd)"), std::string::npos) << out;
+  EXPECT_NE(out.find("pixel 10,5: draw from call 12 (glBegin/glEnd)"), std::string::npos) << out;
+  EXPECT_NE(out.find("(10,20,30,255)"), std::string::npos) << out;
+}
+
+TEST(GlTools, DebugPrintsEachErrorWithTheCall) {
+  setenv("FFRASTER_GL_DEBUG", "1", 1);
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+  unsetenv("FFRASTER_GL_DEBUG");
+  std::vector<std::uint8_t> buf(4 * 4 * 4);
+  ASSERT_TRUE(OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, 4, 4));
+  testing::internal::CaptureStderr();
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_DOT3_RGB);
+  glBegin(GL_TRIANGLES);
+  glViewport(0, 0, 1, 1);
+  glEnd();
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));  // the first error is kept
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  OSMesaDestroyContext(ctx);
+  EXPECT_NE(err.find("call 1 glTexEnvi: GL_INVALID_ENUM:"), std::string::npos) << err;
+  EXPECT_NE(err.find("no DOT3 for alpha"), std::string::npos) << err;
+  EXPECT_NE(err.find("call 3 glViewport: GL_INVALID_OPERATION: not allowed between glBegin and glEnd"), std::string::npos) << err;
+}
+
 }  // namespace
