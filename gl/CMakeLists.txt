@@ -27,7 +27,11 @@ target_include_directories(ffraster_gl PRIVATE ${PROJECT_SOURCE_DIR} INTERFACE $
 # scenes/ only for FFRASTER_CAPTURE's scene files and PNGs (gl -> scenes, capture only).
 target_link_libraries(ffraster_gl PRIVATE ffraster_raster ffraster_scenes ffraster_warnings)
 # Nothing but the GL and OSMesa entry points is exported: the static libraries' symbols stay inside.
-target_link_options(ffraster_gl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map -Wl,--no-undefined)
+target_link_options(ffraster_gl PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+if(NOT FFRASTER_SANITIZE AND NOT FFRASTER_FUZZ)
+  # Every symbol resolved inside the library (the sanitizer runtimes come from the executable).
+  target_link_options(ffraster_gl PRIVATE -Wl,--no-undefined)
+endif()
 set_property(TARGET ffraster_gl APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
 set_source_files_properties(${entry_points} PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
 add_subdirectory(examples)
