@@ -148,14 +148,18 @@ void tex_image(const char* entry, GLenum target, GLint level, GLint internal_for
   pixels::Type pt;
   if (!color_transfer(ctx, format, type, pf, pt)) return;
   std::string why;
-  if (const GLenum e = check_image(level, w, h, border, cube, why); e != GL_NO_ERROR) {
-    if (proxy) {
-      // A proxy that cannot be made leaves every level parameter of the proxy 0 (§3.8.1).
-      return;
-    }
-    return ctx->set_error(e, why);
+  const GLenum e = check_image(level, w, h, border, cube, why);
+  if (proxy) {
+    // GL 1.5 §3.8.1: a proxy records the level's size and format when the image could be made
+    // and zeroes its level state when it could not (level and border errors stay errors).
+    TextureObject& px = target == GL_PROXY_TEXTURE_CUBE_MAP ? ctx->proxy_cube : ctx->proxy_2d;
+    if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
+    if (border != 0) return ctx->set_error(GL_INVALID_VALUE, "texture borders are not supported (border must be 0)");
+    if (e != GL_NO_ERROR || w == 0 || h == 0) px.faces[0][level].reset();
+    else px.faces[0][level] = Level{TexImage{w, h, {}}, bf, internal_format};
+    return;
   }
-  if (proxy) return;  // every valid size can be made: nothing to record beyond acceptance
+  if (e != GL_NO_ERROR) return ctx->set_error(e, why);
   TextureObject* obj = ctx->bound_texture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
   if (!obj) return;
   Level lv;
@@ -432,7 +436,8 @@ void get_tex_level_parameter(const char* entry, GLenum target, GLint level, GLen
   const int face = proxy ? 0 : face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture image target");
   if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
-  const TextureObject* obj = proxy ? nullptr : ctx->bound_texture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
+  const TextureObject* obj = proxy ? (target == GL_PROXY_TEXTURE_CUBE_MAP ? &ctx->proxy_cube : &ctx->proxy_2d)
+                                   : ctx->bound_texture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
   const Level* lv = obj && obj->faces[face][level] ? &*obj->faces[face][level] : nullptr;
   auto bits = [&](int which) -> int {  // which: 0 R, 1 G, 2 B, 3 A, 4 L, 5 I
     if (!lv) return 0;

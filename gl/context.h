@@ -191,6 +191,7 @@ class Context {
   std::vector<ClientAttribFrame> client_attrib_stack;
   std::map<GLuint, TextureObject> textures;  // name 0 of each target: the default textures
   TextureObject default_2d, default_cube;
+  TextureObject proxy_2d, proxy_cube;  // PROXY_TEXTURE_2D / _CUBE_MAP: level sizes and formats only
   std::map<GLuint, BufferObject> buffers;
   GLuint next_texture_name = 1, next_buffer_name = 1;
   // current vertex attributes
