@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <new>
 
 #include "gl/api.h"
 #include "raster/convert.h"
@@ -63,7 +64,7 @@ Layout layout_now(const Context& c) {
   return l;
 }
 
-void draw_vertices(Context* ctx, GLenum mode, VertexArrays v, const char* entry, std::uint64_t call) {
+void draw_vertices_unguarded(Context* ctx, GLenum mode, VertexArrays v, const char* entry, std::uint64_t call) {
   const auto n = static_cast<std::uint32_t>(v.positions.size());
   if (!is_triangle_mode(mode)) {
     if (ctx->debug && n > 0)
@@ -79,9 +80,18 @@ void draw_vertices(Context* ctx, GLenum mode, VertexArrays v, const char* entry,
   ctx->submit(std::move(state), std::move(used), std::move(v), std::move(indices), call, entry);
 }
 
+// GL leaves the state undefined after GL_OUT_OF_MEMORY; ffraster records it and draws nothing.
+void draw_vertices(Context* ctx, GLenum mode, VertexArrays v, const char* entry, std::uint64_t call) {
+  try {
+    draw_vertices_unguarded(ctx, mode, std::move(v), entry, call);
+  } catch (const std::bad_alloc&) {
+    ctx->set_error(GL_OUT_OF_MEMORY, "out of memory recording the draw");
+  }
+}
+
 // ---- immediate mode ----------------------------------------------------------------------------
 
-void emit_vertex(Context* ctx, glm::vec4 p) {
+void emit_vertex_unguarded(Context* ctx, glm::vec4 p) {
   VertexArrays& v = ctx->immediate;
   v.positions.push_back(p);
   v.colors.push_back(ctx->current_color);
@@ -89,6 +99,14 @@ void emit_vertex(Context* ctx, glm::vec4 p) {
   if (ctx->immediate_fog) v.fog_coords.push_back(ctx->current_fog_coord);
   for (int u = 0; u < kUnits; ++u)
     if (ctx->immediate_units[u]) v.texcoords[u].push_back(ctx->s.units[u].current_texcoord);
+}
+
+void emit_vertex(Context* ctx, glm::vec4 p) {
+  try {
+    emit_vertex_unguarded(ctx, p);
+  } catch (const std::bad_alloc&) {
+    ctx->set_error(GL_OUT_OF_MEMORY, "out of memory storing the vertex");
+  }
 }
 
 void vertex(const char* entry, float x, float y, float z, float w) {
@@ -282,7 +300,11 @@ bool read_indices(Context* ctx, GLsizei count, GLenum type, const void* indices,
     base = it->second.data.data() + off;
   }
   if (!base && count > 0) return false;
-  out.resize(static_cast<std::size_t>(count));
+  try {
+    out.resize(static_cast<std::size_t>(count));
+  } catch (const std::bad_alloc&) {
+    return false;
+  }
   for (GLsizei k = 0; k < count; ++k) out[k] = static_cast<std::uint32_t>(read_raw(base + k * ts, type));
   return true;
 }
@@ -303,7 +325,7 @@ bool buffer_mapped(Context* ctx) {
 }
 
 // The draw calls' shared body: vertex k of the primitive is array element elements[k].
-void draw_elements_list(Context* ctx, GLenum mode, const std::vector<std::uint32_t>& elements, const char* entry) {
+void draw_elements_list_unguarded(Context* ctx, GLenum mode, const std::vector<std::uint32_t>& elements, const char* entry) {
   if (buffer_mapped(ctx)) return ctx->set_error(GL_INVALID_OPERATION, "a buffer object the draw reads is mapped");
   if (!ctx->c.vertex.enabled) return;  // no vertex array: nothing is drawn (§2.8)
   const Layout l = layout_now(*ctx);
@@ -313,6 +335,14 @@ void draw_elements_list(Context* ctx, GLenum mode, const std::vector<std::uint32
     if (!fetch_element(ctx, e, l, v))
       return ctx->set_error(GL_INVALID_OPERATION, "an array element lies outside its buffer object");
   draw_vertices(ctx, mode, std::move(v), entry, ctx->call_count);
+}
+
+void draw_elements_list(Context* ctx, GLenum mode, const std::vector<std::uint32_t>& elements, const char* entry) {
+  try {
+    draw_elements_list_unguarded(ctx, mode, elements, entry);
+  } catch (const std::bad_alloc&) {
+    ctx->set_error(GL_OUT_OF_MEMORY, "out of memory fetching the arrays");
+  }
 }
 
 void set_array(const char* entry, ClientArray& (*pick)(Context&), GLint size, GLenum type, GLsizei stride, const void* ptr,
@@ -640,7 +670,12 @@ void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   FFR_ENTER_OUTSIDE("glDrawArrays");
   if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
   if (count < 0 || first < 0) return ctx->set_error(GL_INVALID_VALUE, "negative first or count");
-  std::vector<std::uint32_t> e(static_cast<std::size_t>(count));
+  std::vector<std::uint32_t> e;
+  try {
+    e.resize(static_cast<std::size_t>(count));
+  } catch (const std::bad_alloc&) {
+    return ctx->set_error(GL_OUT_OF_MEMORY, "out of memory for the element list");
+  }
   for (GLsizei k = 0; k < count; ++k) e[k] = static_cast<std::uint32_t>(first) + static_cast<std::uint32_t>(k);
   draw_elements_list(ctx, mode, e, "glDrawArrays");
 }
