@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# gl/piglit/run.sh — builds piglit's fixed-function tests against ffraster's stand-in of piglit's
+# framework (gl/piglit/piglit_standin.{h,c}) and runs them (gl/piglit/README.md).
+#
+#   gl/piglit/run.sh PIGLIT_DIR BUILD_DIR [ffraster|mesa|both] [TEST...]
+#
+# PIGLIT_DIR: a piglit source tree (only its tests/ is read). BUILD_DIR: ffraster's build
+# directory, holding gl/libffraster-gl.so (cmake --build BUILD_DIR --target ffraster_gl).
+# ffraster (the default) links each test with libffraster-gl; mesa with the system's libOSMesa, as
+# the reference; both does each, one executable per library (never both in one). TEST... limits
+# the run to the named tests. Executables and logs go to BUILD_DIR/piglit/<library>/.
+# Prints one line per test and a summary; exits 1 if a test fails against ffraster (or against
+# Mesa when only Mesa runs), 2 on bad usage.
+set -u -o pipefail
+
+if [ $# -lt 2 ]; then
+  sed -n '4,13p' "$0" | sed 's/^# \{0,1\}//'
+  exit 2
+fi
+PIGLIT_DIR=$(cd "$1" && pwd) || exit 2
+BUILD_DIR=$(cd "$2" && pwd) || exit 2
+WHICH=${3:-ffraster}
+shift $(( $# >= 3 ? 3 : 2 ))
+case $WHICH in ffraster) LIBS=(ffraster) ;; mesa) LIBS=(mesa) ;; both) LIBS=(ffraster mesa) ;;
+  *) echo "run.sh: unknown library '$WHICH' (ffraster, mesa or both)" >&2; exit 2 ;; esac
+HERE=$(cd "$(dirname "$0")" && pwd)
+CC=${CC:-cc}
+TIMEOUT=${PIGLIT_TIMEOUT:-900}
+# One thread each by default: the machine is shared, and it keeps runs comparable.
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} LP_NUM_THREADS=${LP_NUM_THREADS:-1}
+
+# name | source under tests/ | arguments (piglit's tests/opengl.py names and arguments; -auto is
+# added unless the arguments say -noauto, for a test that probes only when not automatic)
+TESTS=(
+  "texunits|general/texunits.c|"
+  "tex-skipped-unit|texturing/tex-skipped-unit.c|"
+  "tex-border-1|texturing/tex-border-1.c|"
+  "gl-1.3-texture-env|spec/gl-1.3/texture-env.c|"
+  "ext_texture_env_combine-combine|spec/ext_texture_env_combine/combine.c|"
+  "crossbar|texturing/crossbar.c|"
+  "crossbar-probed|texturing/crossbar.c|-noauto"
+  "gl-1.0-blend-func|spec/gl-1.0/blend.c|"
+  "blendminmax|general/blendminmax.c|"
+  "blendsquare|general/blendsquare.c|"
+  "fog-modes|general/fog-modes.c|"
+  "ext_fog_coord-modes|spec/ext_fog_coord/modes.c|"
+  "depthfunc|general/depthfunc.c|"
+  "gl-1.0-no-op-paths|spec/gl-1.0/no-op-paths.c|"
+)
+
+for lib in "${LIBS[@]}"; do
+  if [ "$lib" = ffraster ] && [ ! -e "$BUILD_DIR/gl/libffraster-gl.so" ]; then
+    echo "run.sh: $BUILD_DIR/gl/libffraster-gl.so is missing (build the ffraster_gl target)" >&2
+    exit 2
+  fi
+  out=$BUILD_DIR/piglit/$lib
+  mkdir -p "$out"
+  # The stand-in once per library (it calls OSMesa*, resolved by the library it is linked with).
+  "$CC" -std=gnu11 -O1 -g -Wall -Wextra -Werror -c "$HERE/piglit_standin.c" -o "$out/piglit_standin.o" || exit 1
+done
+
+declare -A RESULT
+selected() {
+  [ ${#SELECT[@]} -eq 0 ] && return 0
+  for s in "${SELECT[@]}"; do [ "$s" = "$1" ] && return 0; done
+  return 1
+}
+SELECT=("$@")
+for s in "${SELECT[@]}"; do
+  printf '%s\n' "${TESTS[@]}" | grep -q "^$s|" || { echo "run.sh: no test named '$s'" >&2; exit 2; }
+done
+
+for entry in "${TESTS[@]}"; do
+  IFS='|' read -r name src args <<<"$entry"
+  selected "$name" || continue
+  for lib in "${LIBS[@]}"; do
+    out=$BUILD_DIR/piglit/$lib
+    case $lib in
+      ffraster) LINK=(-L"$BUILD_DIR/gl" -lffraster-gl "-Wl,-rpath,$BUILD_DIR/gl") ;;
+      mesa) LINK=(-lOSMesa) ;;
+    esac
+    log=$out/$name.log
+    # piglit's own sources, unchanged; a piglit call the stand-in lacks is an implicit
+    # declaration, which is an error here (piglit's other warnings only go to the log).
+    if ! "$CC" -std=gnu11 -O1 -g -Werror=implicit-function-declaration -Werror=implicit-int \
+         -I"$HERE/include" \
+         "$PIGLIT_DIR/tests/$src" "$out/piglit_standin.o" "${LINK[@]}" -lm -o "$out/$name" >"$log" 2>&1; then
+      RESULT[$name,$lib]=build-error
+      continue
+    fi
+    if [ "$args" = -noauto ]; then args=; else args="$args -auto"; fi
+    # shellcheck disable=SC2086
+    (cd "$out" && timeout "$TIMEOUT" "./$name" $args) >>"$log" 2>&1
+    rc=$?
+    r=$(sed -n 's/^PIGLIT: {"result": "\([a-z]*\)" }$/\1/p' "$log" | tail -1)
+    if [ -z "$r" ]; then
+      if [ $rc -eq 124 ]; then r=timeout; else r="crash($rc)"; fi
+    elif [ "$r" != fail ] && [ $rc -ne 0 ]; then
+      r="crash($rc)"  # reported, then died on the way out
+    fi
+    RESULT[$name,$lib]=$r
+  done
+  line=$(printf '%-34s' "$name")
+  for lib in "${LIBS[@]}"; do line+=$(printf ' %-9s %-12s' "$lib:" "${RESULT[$name,$lib]}"); done
+  echo "$line"
+done
+
+status=0
+for lib in "${LIBS[@]}"; do
+  declare -A count=()
+  for entry in "${TESTS[@]}"; do
+    IFS='|' read -r name _ _ <<<"$entry"
+    selected "$name" || continue
+    r=${RESULT[$name,$lib]}
+    count[$r]=$(( ${count[$r]:-0} + 1 ))
+    case $r in pass|skip|warn) ;; *) if [ "$lib" = ffraster ] || [ "${#LIBS[@]}" -eq 1 ]; then status=1; fi ;; esac
+  done
+  summary="$lib:"
+  for r in $(printf '%s\n' "${!count[@]}" | sort); do summary+=" ${count[$r]} $r,"; done
+  echo "${summary%,}  (logs: $BUILD_DIR/piglit/$lib/)"
+  unset count
+done
+exit $status
