@@ -14,8 +14,8 @@ float piglit_tolerance[4] = {0.01f, 0.01f, 0.01f, 0.01f};
 static OSMesaContext g_context;
 static void* g_buffer;
 
-/* The context is destroyed before exit(), not by an atexit handler: both libraries crash when
- * OSMesaDestroyContext runs from one after a draw (gl/piglit/README.md, "Found on the way"). */
+/* The context is destroyed before exit(), not by an atexit handler: both libraries can crash
+ * when OSMesaDestroyContext runs from one after drawing (repro/atexit_destroy.c). */
 static void destroy(void) {
   if (g_context) OSMesaDestroyContext(g_context);
   g_context = NULL;
