@@ -28,6 +28,10 @@ if(FFRASTER_SCENES_SOURCES AND TARGET ffraster_raster)
   target_include_directories(ffraster_scenes PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(ffraster_scenes PUBLIC ffraster_raster OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
                         tinyobjloader::tinyobjloader PRIVATE CLI11::CLI11 ffraster_warnings)
+  # tinygltf's implementation (Debian's header, scenes/tinygltf.h) is compiled here, not linked
+  # from libtinygltf.so, so that the sanitizers and the fuzzers reach it; it is not our code, so
+  # without our warning flags.
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
   if(ZLIB_FOUND)
     target_link_libraries(ffraster_scenes PRIVATE ZLIB::ZLIB)
     target_compile_definitions(ffraster_scenes PUBLIC FFRASTER_HAVE_ZLIB=1)

@@ -22,11 +22,13 @@
 #include "scenes/cli.h"
 
 #include "scenes/default_scene.h"
+#include "scenes/model.h"
 #include "scenes/normalmap.h"
 #include "scenes/quality.h"
 #include "scenes/quality_charts.h"
 #include "scenes/scene.h"
 #include "scenes/scene_json.h"
+#include "scenes/scene_names.h"
 
 namespace ffr {
 
@@ -138,7 +140,8 @@ void progress(int done, int total, bool tty) {
 }
 
 struct RenderArgs {
-  std::string scene, out, size, trace, range;
+  std::string scene, out, size, trace, range, technique;
+  bool flat_normals = false;
   int threads = 0, frames = 0;
   std::vector<std::string> limits;
 };
@@ -150,7 +153,22 @@ SceneLimits parse_limits(const std::vector<std::string>& items) {
   return l;
 }
 
-int cmd_render(const RenderArgs& a, std::ostream& out) {
+// --technique NAME for a model file.
+std::optional<Technique> parse_technique(const RenderArgs& a) {
+  const bool model = !a.scene.empty() && !model_format(a.scene).empty();
+  if (!a.technique.empty() && !model) throw UsageError("--technique " + a.technique + ": applies to model files (.gltf, .glb, .obj), not scene files");
+  if (a.flat_normals && (!model || model_format(a.scene) != ".obj")) throw UsageError("--flat-normals: applies to OBJ model files");
+  if (a.technique.empty()) return std::nullopt;
+  std::vector<std::string_view> names;
+  for (const auto& n : names::table<Technique>()) {
+    if (n.name == a.technique) return n.value;
+    names.push_back(n.name);
+  }
+  throw UsageError("--technique " + a.technique + ": unknown technique" + sj::did_you_mean(a.technique, names) + " (expected " +
+                   sj::join_or(names) + ")");
+}
+
+int cmd_render(const RenderArgs& a, std::ostream& out, std::ostream& err) {
   const SceneLimits limits = parse_limits(a.limits);
   check_png_output(a.out);
   RenderOptions options;
@@ -165,7 +183,11 @@ int cmd_render(const RenderArgs& a, std::ostream& out) {
     throw UsageError("--frames " + std::to_string(a.frames) + ": expected 1.." + std::to_string(limits.max_frames));
   if (!a.range.empty() && a.frames == 0) throw UsageError("--frame-range needs --frames N");
 
-  Scene scene = a.scene.empty() ? default_scene(limits) : load_scene(a.scene, limits);
+  const std::optional<Technique> technique = parse_technique(a);
+  Scene scene = a.scene.empty()                   ? default_scene(limits)
+                : !model_format(a.scene).empty() ? model_scene(a.scene, technique, limits, a.flat_normals)
+                                                  : load_scene(a.scene, limits);
+  for (const std::string& w : scene.warnings) err << "ffraster: warning: " << w << "\n";
 
   if (a.frames == 0) {
     write_png(a.out, render(scene, options, limits));
@@ -276,7 +298,12 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
 
   RenderArgs ra;
   CLI::App* render_cmd = app.add_subcommand("render", "Render a scene file (or the built-in default scene) to PNG");
-  render_cmd->add_option("scene", ra.scene, "Scene file (JSON); without one, the default scene (the article's figure 9)");
+  render_cmd->add_option("scene", ra.scene,
+                         "Scene file (JSON) or model file (.gltf, .glb, .obj); without one, the default scene (the article's figure 9)");
+  render_cmd->add_option("--technique", ra.technique,
+                         "Model files: draw every part with this technique where its material allows (default: dot3 where there is a normal "
+                         "or height map, textured where there is a base texture, else gouraud)");
+  render_cmd->add_flag("--flat-normals", ra.flat_normals, "OBJ model files: one normal per face (ignoring vn and smoothing groups)");
   render_cmd->add_option("-o,--output", ra.out, "Output PNG; with --frames a pattern such as out_%04d.png, or OUT.png -> OUT_0000.png")->required();
   render_cmd->add_option("--size", ra.size, "Framebuffer size WIDTHxHEIGHT, overriding the scene's");
   render_cmd->add_option("--threads", ra.threads, "Threads (0: all cores); the image is the same for every count");
@@ -323,7 +350,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
     return 2;
   }
 
-  if (*render_cmd) return cmd_render(ra, out);
+  if (*render_cmd) return cmd_render(ra, out, err);
   if (*figures_cmd) return cmd_figures(fig_dir, fig_threads, out);
   if (*quality_cmd) return cmd_quality(q_dir, q_size, q_threads, out);
   return cmd_normalmap(nm_in, nm_out, nm_strength, nm_gradient, nm_edges);

@@ -420,6 +420,10 @@ Mesh parse_obj(const std::string& text, const std::string& name, const MeshLimit
   return m;
 }
 
+std::uint64_t check_obj_text(const std::string& text, const std::string& name, const MeshLimits& limits) {
+  return validate_obj(text, name, limits).triangles;
+}
+
 Mesh load_obj(const std::string& path, const MeshLimits& limits) {
   const std::string text =
       read_input_file(path, "an OBJ file", FileKind::Regular, limits.max_file_bytes, "raise it with --limit obj_bytes=N");

@@ -81,6 +81,11 @@ Mesh load_obj(const std::string& path, const MeshLimits& limits = {});
 // The same from OBJ text in memory; name_for_errors names it in errors.
 Mesh parse_obj(const std::string& text, const std::string& name_for_errors, const MeshLimits& limits = {});
 
+// The checks parse_obj() makes before tinyobjloader reads the text (numbers, face indices against
+// the records, sizes against the limits), for the other OBJ reader (scenes/model_obj.cpp).
+// Returns the number of triangles the faces make (0 when there are no 'f' lines).
+std::uint64_t check_obj_text(const std::string& text, const std::string& name_for_errors, const MeshLimits& limits = {});
+
 // Positions (w = 1), normals, and the uvs as (s, t, 0, 1) on texture units [0, uv_units).
 VertexArrays mesh_vertex_arrays(const Mesh& mesh, int uv_units = 1);
 

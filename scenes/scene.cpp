@@ -15,6 +15,7 @@
 #include "combiners/combine.h"
 #include "raster/fixed.h"
 #include "scenes/input_file.h"
+#include "scenes/model.h"
 #include "scenes/normalmap.h"
 #include "scenes/scene_json.h"
 #include "scenes/scene_names.h"
@@ -595,10 +596,13 @@ class Loader {
   }
 
   MeshDef mesh(const Node& n) {
-    if (!n.is_object()) n.fail("expected a mesh object ({\"builtin\": \"sphere\"}, {\"file\": \"x.obj\"} or inline arrays), got " + n.describe());
+    if (!n.is_object())
+      n.fail("expected a mesh object ({\"builtin\": \"sphere\"}, {\"file\": \"x.obj\"}, {\"gltf\": \"x.glb\"}, {\"obj\": \"x.obj\"} or inline arrays), got " +
+             n.describe());
     MeshDef def;
     def.pointer = n.pointer();
     auto geometry = std::make_shared<Geometry>();
+    if (n.has("gltf") || n.has("obj")) return model_mesh(n, base_dir_, limits_, file_);
     if (n.has("builtin") || n.has("file")) {
       if (n.has("builtin") && n.has("file")) n.fail("a mesh takes \"builtin\" or \"file\", not both");
       if (n.has("builtin")) {
@@ -962,7 +966,16 @@ class Loader {
     const std::size_t count = n.expect_array(0, SIZE_MAX, "an array of objects");
     if (static_cast<std::int64_t>(count) > limits_.max_passes)
       n.fail("has " + std::to_string(count) + " objects, more than the pass limit of " + std::to_string(limits_.max_passes));
-    for (std::size_t i = 0; i < count; ++i) scene_.objects.push_back(object(n[i], i));
+    for (std::size_t i = 0; i < count; ++i) {
+      Object o = object(n[i], i);
+      if (const auto& model = scene_.meshes.at(o.mesh).model) {
+        std::optional<Technique> t;
+        if (n[i].has("technique")) t = o.technique;
+        append_model_objects(scene_, *model, "#model:" + o.mesh, o, t, scene_.objects, scene_.warnings);
+      } else {
+        scene_.objects.push_back(std::move(o));
+      }
+    }
   }
 
   Object object(const Node& n, std::size_t index) {
@@ -986,8 +999,9 @@ class Loader {
       o.mesh = mn.reference(keys_of(scene_.meshes), "mesh");
     }
     const MeshDef& md = scene_.meshes.at(o.mesh);
-    if (!md.has_normals) mn.fail("technique " + tname + " needs normals on the mesh");
-    const bool needs_uv = t != Technique::Gouraud;
+    const bool model = md.model != nullptr;  // expanded into its parts by objects()
+    if (!md.has_normals && !model) mn.fail("technique " + tname + " needs normals on the mesh");
+    const bool needs_uv = t != Technique::Gouraud && !model;
     if (needs_uv && !md.has_uvs) mn.fail("technique " + tname + " needs texture coordinates (texcoords) on the mesh");
     if (needs_uv && t != Technique::Textured && !md.has_tangents) mn.fail("technique " + tname + " needs tangent frames, and they could not be computed");
 
@@ -1043,6 +1057,11 @@ class Loader {
       if (r[2] <= 0 || r[3] <= 0) v->fail("region width and height must be positive");
       if (r[0] + r[2] > 1.0 + 1e-9 || r[1] + r[3] > 1.0 + 1e-9) v->fail("region must lie inside [0, 1] x [0, 1] (x + width <= 1, y + height <= 1)");
       for (int i = 0; i < 4; ++i) o.region[i] = static_cast<float>(r[static_cast<std::size_t>(i)]);
+    }
+
+    if (model) {
+      if (auto tx = n.find("textures")) tx->fail("a model's textures come from its materials");
+      return o;
     }
 
     // Textures by role.

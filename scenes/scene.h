@@ -28,6 +28,8 @@
 
 namespace ffr {
 
+struct Model;  // scenes/model.h
+
 // Resource limits, checked before allocating. The defaults bound one render to about 1 GiB; the
 // program's --limit option raises them (a scene file cannot).
 struct SceneLimits {
@@ -79,6 +81,7 @@ struct MeshDef {
   Mesh mesh;                                // positions, normals, uvs (set 0), tangents if computed
   std::shared_ptr<const Geometry> geometry; // the passes layer's arrays: all texcoord sets, colours
   bool has_normals = false, has_uvs = false, has_tangents = false;
+  std::shared_ptr<const Model> model;        // {"gltf": ...} and {"obj": ...}: objects expand into its parts
 };
 
 enum class Technique : std::uint8_t { Gouraud, Textured, Emboss, EmbossCombine, Dot3, Dot3Cubemap, TangentFrames };
@@ -141,6 +144,7 @@ struct Scene {
   std::optional<Light> light;
   std::vector<Object> objects;              // drawn first, object by object, pass by pass
   std::vector<Pass> passes;                 // then these
+  std::vector<std::string> warnings;        // what a model file had that is not drawn (one line each)
   bool animated() const;                    // has an orbiting light or a spinning object
 };
 
