@@ -699,6 +699,22 @@ Model parse_gltf(const std::string& bytes, const std::string& name, const std::s
     model.warnings.push_back("extensions used and ignored (not required): " + list);
   }
 
+  // External buffers must be readable files (tinygltf would only say "File not found").
+  if (json.contains("buffers") && json["buffers"].is_array())
+    for (std::size_t i = 0; i < json["buffers"].size(); ++i) {
+      const auto& buf = json["buffers"][i];
+      if (!buf.contains("uri") || !buf["uri"].is_string()) continue;
+      const std::string uri = buf["uri"].get<std::string>();
+      if (uri.starts_with("data:")) continue;
+      const std::string where = "/buffers/" + std::to_string(i) + "/uri";
+      if (base_dir.empty()) throw SceneError(name, where, "external buffer \"" + uri + "\" cannot be read from memory");
+      try {
+        check_input_file((fs::path(base_dir) / uri).lexically_normal().string(), "a glTF buffer", FileKind::Regular);
+      } catch (const SceneError& e) {
+        throw SceneError(name, where, "cannot read buffer \"" + uri + "\": " + e.message);
+      }
+    }
+
   Context ctx;
   ctx.file = name;
   ctx.base_dir = base_dir;

@@ -155,8 +155,11 @@ Model parse_obj_model(const std::string& obj, const std::string& mtl, const std:
     mm.normal = texture(m.normal_texname, "norm", m.name);
     mm.height = texture(m.bump_texname, "map_bump", m.name);
     if (std::isfinite(m.bump_texopt.bump_multiplier)) mm.bump_multiplier = static_cast<float>(m.bump_texopt.bump_multiplier);
+    // OBJ has no face-culling convention and exporters wind faces either way: drawn two-sided.
+    mm.double_sided = true;
     model.materials.push_back(std::move(mm));
   }
+  int default_material = -1;
 
   // The triangles, grouped by material.
   struct Tri {
@@ -181,7 +184,16 @@ Model parse_obj_model(const std::string& obj, const std::string& mtl, const std:
           t.c[c] = i;
         }
         int mid = f < shape.mesh.material_ids.size() ? shape.mesh.material_ids[f] : -1;
-        if (mid < 0 || static_cast<std::size_t>(mid) >= model.materials.size()) mid = -1;
+        if (mid < 0 || static_cast<std::size_t>(mid) >= model.materials.size()) {
+          if (default_material < 0) {
+            ModelMaterial d;
+            d.label = "the faces without a material";
+            d.double_sided = true;
+            default_material = static_cast<int>(model.materials.size());
+            model.materials.push_back(std::move(d));
+          }
+          mid = default_material;
+        }
         t.material = mid;
         t.group = f < shape.mesh.smoothing_group_ids.size() ? shape.mesh.smoothing_group_ids[f] : 0;
         tris.push_back(t);

@@ -4,7 +4,7 @@ file(GLOB FFRASTER_FUZZERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.
 foreach(src ${FFRASTER_FUZZERS})
   get_filename_component(name ${src} NAME_WE)
   set(libs ffraster_raster)
-  if(name MATCHES "^fuzz_(scene|texture|obj)$")
+  if(name MATCHES "^fuzz_(scene|texture|obj|obj_model|gltf)$")
     if(NOT TARGET ffraster_scenes)
       continue()
     endif()
