@@ -191,6 +191,7 @@ class Context {
   std::vector<ClientAttribFrame> client_attrib_stack;
   std::map<GLuint, TextureObject> textures;  // name 0 of each target: the default textures
   TextureObject default_2d, default_cube;
+  TextureObject proxy_2d, proxy_cube;  // PROXY_TEXTURE_2D / _CUBE_MAP: level sizes and formats only
   std::map<GLuint, BufferObject> buffers;
   GLuint next_texture_name = 1, next_buffer_name = 1;
   // current vertex attributes
@@ -204,6 +205,7 @@ class Context {
   // ---- glBegin/glEnd -------------------------------------------------------------------------
   bool in_begin = false;
   GLenum begin_mode = 0;
+  std::uint64_t begin_call = 0;  // the glBegin's call number (traces name a draw by it)
   VertexArrays immediate;  // the vertices since glBegin, every used attribute per vertex
   std::array<bool, kUnits> immediate_units{};
   bool immediate_secondary = false, immediate_fog = false;
@@ -232,7 +234,7 @@ class Context {
   DrawState draw_state(std::vector<std::shared_ptr<const Texture>>& textures);
   // Records (or appends to the recorded) draw; executes the recorded one when the state differs.
   void submit(DrawState state, std::vector<std::shared_ptr<const Texture>> textures, VertexArrays v,
-              std::vector<std::uint32_t> indices, const char* entry);
+              std::vector<std::uint32_t> indices, std::uint64_t call, const char* entry);
   // Executes the recorded draw, if any.
   void flush_pending();
   // Executes what is recorded, then the clear.
