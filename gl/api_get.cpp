@@ -89,6 +89,14 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_CURRENT_FOG_COORD: out.add(ctx->current_fog_coord); return true;
     case GL_CURRENT_INDEX: out.add(ctx->current_index); return true;
     case GL_EDGE_FLAG: b(ctx->current_edge_flag); return true;
+    // the raster position
+    case GL_CURRENT_RASTER_POSITION: for (int i = 0; i < 4; ++i) out.add(ctx->raster_pos.window[i]); return true;
+    case GL_CURRENT_RASTER_POSITION_VALID: b(ctx->raster_pos.valid); return true;
+    case GL_CURRENT_RASTER_DISTANCE: out.add(ctx->raster_pos.distance); return true;
+    case GL_CURRENT_RASTER_COLOR: color4(ctx->raster_pos.color); return true;
+    case GL_CURRENT_RASTER_SECONDARY_COLOR: color4(ctx->raster_pos.secondary); return true;
+    case GL_CURRENT_RASTER_INDEX: out.add(ctx->raster_pos.index); return true;
+    case GL_CURRENT_RASTER_TEXTURE_COORDS: for (int i = 0; i < 4; ++i) out.add(ctx->raster_pos.texcoord[s.active_unit][i]); return true;
     // transformation
     case GL_MATRIX_MODE: out.add(ctx->matrix_mode); return true;
     case GL_MODELVIEW_MATRIX: matrix(ctx->modelview.back(), false); return true;

@@ -8,6 +8,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gl/api.h"
+#include "raster/geometry.h"
 
 using namespace ffr;
 using namespace ffr::gl;
@@ -130,4 +131,62 @@ void glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdou
   mult_by(ctx, glm::frustum(l, r, b, t, n, f));
 }
 
+}  // extern "C"
+
+// ---- the raster position (GL 1.5 §2.13, GL 1.4's glWindowPos) -----------------------------------
+
+namespace {
+
+glm::vec4 clamp01v(const glm::vec4& c) { return {clamp01f(c.r), clamp01f(c.g), clamp01f(c.b), clamp01f(c.a)}; }
+
+void raster_pos(const char* entry, double x, double y, double z, double w) {
+  FFR_ENTER_OUTSIDE(entry);
+  std::vector<std::shared_ptr<const Texture>> unused;
+  const DrawState st = ctx->draw_state(unused);
+  const RasterPosition r = raster_position(st, ctx->width, ctx->height,
+                                           glm::vec4(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), static_cast<float>(w)));
+  Context::RasterPos& rp = ctx->raster_pos;
+  rp.valid = r.valid;
+  if (!r.valid) return;  // the other raster state is left as it was (§2.13)
+  rp.window = r.window;
+  rp.distance = r.distance;
+  rp.color = clamp01v(ctx->current_color);
+  rp.secondary = clamp01v(ctx->current_secondary);
+  rp.texcoord = r.texcoord;
+  rp.index = ctx->current_index;
+}
+
+void window_pos(const char* entry, double x, double y, double z) {
+  FFR_ENTER_OUTSIDE(entry);
+  Context::RasterPos& rp = ctx->raster_pos;
+  // GL 1.4 §2.13: x and y as given, z mapped into the depth range, valid, no transformation.
+  const double n = ctx->s.depth_near, f = ctx->s.depth_far, zc = clamp01d(z);
+  rp.valid = true;
+  rp.window = {x, y, n + zc * (f - n), 1.0};
+  rp.distance = ctx->s.fog_coord_src == GL_FOG_COORD ? ctx->current_fog_coord : 0.0;
+  rp.color = clamp01v(ctx->current_color);
+  rp.secondary = clamp01v(ctx->current_secondary);
+  for (int u = 0; u < kUnits; ++u) rp.texcoord[u] = ctx->s.units[u].current_texcoord;
+  rp.index = ctx->current_index;
+}
+
+}  // namespace
+
+#define FFR_RASTER_POS_FORMS(T, s)                                                                       \
+  void glRasterPos2##s(T x, T y) { raster_pos("glRasterPos2" #s, x, y, 0, 1); }                          \
+  void glRasterPos3##s(T x, T y, T z) { raster_pos("glRasterPos3" #s, x, y, z, 1); }                     \
+  void glRasterPos4##s(T x, T y, T z, T w) { raster_pos("glRasterPos4" #s, x, y, z, w); }                \
+  void glRasterPos2##s##v(const T* v) { raster_pos("glRasterPos2" #s "v", v[0], v[1], 0, 1); }           \
+  void glRasterPos3##s##v(const T* v) { raster_pos("glRasterPos3" #s "v", v[0], v[1], v[2], 1); }        \
+  void glRasterPos4##s##v(const T* v) { raster_pos("glRasterPos4" #s "v", v[0], v[1], v[2], v[3]); }     \
+  void glWindowPos2##s(T x, T y) { window_pos("glWindowPos2" #s, x, y, 0); }                             \
+  void glWindowPos3##s(T x, T y, T z) { window_pos("glWindowPos3" #s, x, y, z); }                        \
+  void glWindowPos2##s##v(const T* v) { window_pos("glWindowPos2" #s "v", v[0], v[1], 0); }              \
+  void glWindowPos3##s##v(const T* v) { window_pos("glWindowPos3" #s "v", v[0], v[1], v[2]); }
+
+extern "C" {
+FFR_RASTER_POS_FORMS(GLshort, s)
+FFR_RASTER_POS_FORMS(GLint, i)
+FFR_RASTER_POS_FORMS(GLfloat, f)
+FFR_RASTER_POS_FORMS(GLdouble, d)
 }  // extern "C"

@@ -50,6 +50,7 @@ void make_current(Context* ctx) { g_current = ctx; }
 Context::Context(GLenum format_, int depth, int stencil_, int accum)
     : format(format_), depth_bits(depth), stencil_bits(stencil_), accum_bits(accum) {
   for (auto& u : s.units) u.env = TexEnv{};
+  for (auto& t : raster_pos.texcoord) t = {0, 0, 0, 1};
   default_2d.target = GL_TEXTURE_2D;
   default_cube.target = GL_TEXTURE_CUBE_MAP;
   const char* dbg = std::getenv("FFRASTER_GL_DEBUG");

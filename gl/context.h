@@ -200,6 +200,15 @@ class Context {
   float current_fog_coord = 0.0f, current_index = 1.0f;
   bool current_edge_flag = true;
   std::vector<std::uint8_t> stencil;  // width × height, row 0 at the bottom
+  // The current raster position (GL 1.5 §2.13, table 6.5).
+  struct RasterPos {
+    bool valid = true;
+    glm::dvec4 window{0, 0, 0, 1};
+    double distance = 0;
+    glm::vec4 color{1, 1, 1, 1}, secondary{0, 0, 0, 1};
+    std::array<glm::vec4, kUnits> texcoord{};
+    float index = 1;
+  } raster_pos;
   GLenum error = GL_NO_ERROR;
 
   // ---- glBegin/glEnd -------------------------------------------------------------------------

@@ -142,6 +142,26 @@ void set_viewport(GeometryState& g, int vx, int vy, int vw, int vh, double near,
               glm::dvec4(-g.sx, 0, 0, G - g.ox), glm::dvec4(0, g.sy, 0, G + g.oy), glm::dvec4(0, -g.sy, 0, G - g.oy)};
 }
 
+RasterPosition raster_position(const DrawState& s, int fb_width, int fb_height, const glm::vec4& object) {
+  RasterPosition r;
+  const glm::dvec4 eye = glm::dmat4(s.modelview) * glm::dvec4(object);
+  const glm::dvec4 clip = glm::dmat4(s.projection) * eye;
+  r.distance = std::sqrt((eye.x * eye.x + eye.y * eye.y) + eye.z * eye.z);
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    const glm::dvec4 t(s.current_texcoord[u]);
+    r.texcoord[u] = s.texture_matrix[u] == glm::mat4(1.0f) ? s.current_texcoord[u] : glm::vec4(glm::dmat4(s.texture_matrix[u]) * t);
+  }
+  r.valid = finite(clip) && clip.w > 0.0 && std::abs(clip.x) <= clip.w && std::abs(clip.y) <= clip.w && std::abs(clip.z) <= clip.w;
+  if (!r.valid) return r;
+  int vx = s.viewport.x, vy = s.viewport.y, vw = s.viewport.width, vh = s.viewport.height;
+  if (vw == 0 && vh == 0) vx = 0, vy = 0, vw = fb_width, vh = fb_height;
+  GeometryState g;
+  set_viewport(g, vx, vy, std::max(vw, 1), std::max(vh, 1), std::clamp(s.depth.range_near, 0.0, 1.0), std::clamp(s.depth.range_far, 0.0, 1.0));
+  const double iw = 1.0 / clip.w;
+  r.window = {g.ox + g.sx * (clip.x * iw), g.oy + g.sy * (clip.y * iw), g.oz + g.sz * (clip.z * iw), clip.w};
+  return r;
+}
+
 void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
                        std::size_t last, GeometryChunk& out) {
   const AttributeLayout& L = g.layout;

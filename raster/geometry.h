@@ -20,6 +20,7 @@
 namespace ffr {
 
 struct VertexArrays;
+struct DrawState;
 
 // The pixels a draw may touch: the viewport intersected with the framebuffer, half-open.
 struct Scissor {
@@ -48,6 +49,19 @@ struct GeometryState {
   std::array<glm::dmat4, kMaxTextureUnits> texture_matrix{};
   std::array<bool, kMaxTextureUnits> texture_identity{true, true, true, true, true, true, true, true};
 };
+
+// The current raster position (GL 1.5 §2.13) of an object-space point under the state's
+// matrices, viewport and depth range, by the vertex stage's own arithmetic: valid when its clip
+// coordinates lie in the view volume (−w ≤ x, y, z ≤ w, w > 0); window x, y, z as the viewport
+// transform gives them and w the clip w; distance the eye-space distance to the eye; each unit's
+// texture coordinate its current one times its texture matrix (in double, rounded to float).
+struct RasterPosition {
+  bool valid = false;
+  glm::dvec4 window{0, 0, 0, 1};
+  double distance = 0;
+  std::array<glm::vec4, kMaxTextureUnits> texcoord{};
+};
+RasterPosition raster_position(const DrawState& state, int fb_width, int fb_height, const glm::vec4& object);
 
 // Builds the viewport transform and the clip planes. vx, vy, vw, vh: the viewport (vw, vh > 0).
 void set_viewport(GeometryState& g, int vx, int vy, int vw, int vh, double near, double far);

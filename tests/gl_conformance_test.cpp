@@ -15,6 +15,10 @@
 
 #include <cstdio>
 
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
 #include "combiners/reference.h"
 #include "mesa_peer.h"
 #include "raster/fixed.h"
@@ -193,6 +197,55 @@ TEST(GlConformance, EveryDepthFunctionPassesAsGlSays) {
       const bool pass = compare(s.depth.func, depth_from_unit(0.5), depth_from_unit(d));
       EXPECT_EQ(gl.pixels()[5].r, pass ? 255 : 0) << "func " << func << " cleared depth " << d;
     }
+}
+
+// GL 1.5 §2.13: the raster position is a point transformed like a vertex; valid inside the view
+// volume; its texture coordinates go through the texture matrix. glWindowPos sets it directly.
+TEST(GlConformance, RasterPositionFollowsTheVertexTransform) {
+  mesa::Context gl(40, 20);  // makes a libffraster-gl context current
+  glViewport(0, 0, 40, 20);
+  glDepthRange(0.0, 1.0);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, 40, 0, 20, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glActiveTexture(GL_TEXTURE2);
+  glMatrixMode(GL_TEXTURE);
+  glLoadIdentity();
+  glScalef(2, 3, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glMultiTexCoord4f(GL_TEXTURE2, 0.25f, 0.5f, 0.75f, 1.0f);
+  glColor4f(2.0f, 0.5f, -1.0f, 1.0f);
+  glRasterPos3f(10, 5, 0.5f);
+  GLfloat p[4], t[4], c[4];
+  GLboolean valid = GL_FALSE;
+  glGetFloatv(GL_CURRENT_RASTER_POSITION, p);
+  glGetFloatv(GL_CURRENT_RASTER_TEXTURE_COORDS, t);
+  glGetFloatv(GL_CURRENT_RASTER_COLOR, c);
+  glGetBooleanv(GL_CURRENT_RASTER_POSITION_VALID, &valid);
+  EXPECT_TRUE(valid);
+  EXPECT_EQ(p[0], 10.0f);
+  EXPECT_EQ(p[1], 5.0f);
+  EXPECT_EQ(p[2], 0.25f);  // z_ndc = -0.5 -> 0.25 in [0, 1]
+  EXPECT_EQ(t[0], 0.5f);
+  EXPECT_EQ(t[1], 1.5f);
+  EXPECT_EQ(t[2], 0.75f);
+  EXPECT_EQ(c[0], 1.0f);   // clamped
+  EXPECT_EQ(c[2], 0.0f);
+  glRasterPos2f(50, 5);    // outside the view volume: invalid, the rest unchanged
+  glGetBooleanv(GL_CURRENT_RASTER_POSITION_VALID, &valid);
+  glGetFloatv(GL_CURRENT_RASTER_POSITION, p);
+  EXPECT_FALSE(valid);
+  EXPECT_EQ(p[0], 10.0f);
+  glWindowPos2i(3, 4);
+  glGetBooleanv(GL_CURRENT_RASTER_POSITION_VALID, &valid);
+  glGetFloatv(GL_CURRENT_RASTER_POSITION, p);
+  EXPECT_TRUE(valid);
+  EXPECT_EQ(p[0], 3.0f);
+  EXPECT_EQ(p[1], 4.0f);
+  EXPECT_EQ(p[2], 0.0f);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
 }  // namespace
