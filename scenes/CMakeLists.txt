@@ -32,6 +32,16 @@ if(FFRASTER_SCENES_SOURCES AND TARGET ffraster_raster)
     target_link_libraries(ffraster_scenes PRIVATE ZLIB::ZLIB)
     target_compile_definitions(ffraster_scenes PUBLIC FFRASTER_HAVE_ZLIB=1)
   endif()
+  # ffraster --version: the project's version and, when the source is a git work tree, the
+  # commit it was at when CMake configured (a later commit shows after the next configure).
+  set(ffraster_git_commit "")
+  find_package(Git QUIET)
+  if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+    execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
+                    OUTPUT_VARIABLE ffraster_git_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  endif()
+  set_property(SOURCE cli.cpp APPEND PROPERTY COMPILE_DEFINITIONS FFRASTER_VERSION="${PROJECT_VERSION}"
+               FFRASTER_GIT_COMMIT="${ffraster_git_commit}")
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
     add_executable(ffraster main.cpp)
     target_link_libraries(ffraster PRIVATE ffraster_scenes CLI11::CLI11 ffraster_warnings)
