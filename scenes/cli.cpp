@@ -5,6 +5,8 @@
 //   ffraster figures -o DIR
 //   ffraster quality -o DIR [--size N] [--threads N]
 //   ffraster normalmap HEIGHT.png -o NORMALS.png [--strength S] [--gradient G] [--edges E]
+//   ffraster texture NAME -o OUT.png [--size N|WxH] [--face F] ...   (a built-in generated texture)
+//   ffraster --help | --version
 // Exit status: 0 success; 2 bad input or usage (the message names the file and the place);
 // 1 internal failure. Every output is written atomically (scenes/image_io.h write_png).
 #include <algorithm>

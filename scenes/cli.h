@@ -5,6 +5,8 @@
 //   ffraster figures -o DIR [--threads N]
 //   ffraster quality -o DIR [--size N] [--threads N]
 //   ffraster normalmap HEIGHT.png -o NORMALS.png [--strength S] [--gradient G] [--edges E]
+//   ffraster texture NAME -o OUT.png [--size N|WxH] [--face F] ...   (a built-in generated texture)
+//   ffraster --help | --version
 // Returns the exit status: 0 success; 2 bad input or usage (one message on `err` naming the
 // file and the place); 1 internal failure. Outputs are written atomically, only on success.
 #pragma once
