@@ -27,11 +27,13 @@
 #include "raster/fixed.h"
 
 #include "scenes/default_scene.h"
+#include "scenes/model.h"
 #include "scenes/normalmap.h"
 #include "scenes/quality.h"
 #include "scenes/quality_charts.h"
 #include "scenes/scene.h"
 #include "scenes/scene_json.h"
+#include "scenes/scene_names.h"
 #include "scenes/texgen.h"
 
 namespace ffr {
@@ -199,7 +201,8 @@ void progress(int done, int total, bool tty) {
 }
 
 struct RenderArgs {
-  std::string scene, out, size, trace, range;
+  std::string scene, out, size, trace, range, technique;
+  bool flat_normals = false;
   int threads = 0, frames = 0;
   bool frames_given = false;  // --frames N was given (then N must be 1 or more)
   std::vector<std::string> limits;
@@ -212,7 +215,22 @@ SceneLimits parse_limits(const std::vector<std::string>& items) {
   return l;
 }
 
-int cmd_render(const RenderArgs& a, std::ostream& out) {
+// --technique NAME for a model file.
+std::optional<Technique> parse_technique(const RenderArgs& a) {
+  const bool model = !a.scene.empty() && !model_format(a.scene).empty();
+  if (!a.technique.empty() && !model) throw UsageError("--technique " + a.technique + ": applies to model files (.gltf, .glb, .obj), not scene files");
+  if (a.flat_normals && (!model || model_format(a.scene) != ".obj")) throw UsageError("--flat-normals: applies to OBJ model files");
+  if (a.technique.empty()) return std::nullopt;
+  std::vector<std::string_view> names;
+  for (const auto& n : names::table<Technique>()) {
+    if (n.name == a.technique) return n.value;
+    names.push_back(n.name);
+  }
+  throw UsageError("--technique " + a.technique + ": unknown technique" + sj::did_you_mean(a.technique, names) + " (expected " +
+                   sj::join_or(names) + ")");
+}
+
+int cmd_render(const RenderArgs& a, std::ostream& out, std::ostream& err) {
   const SceneLimits limits = parse_limits(a.limits);
   const FramePattern pattern(a.out, a.frames_given);
   check_png_output(a.out.empty() ? a.out : a.frames_given ? pattern.name(0) : pattern.name());
@@ -228,7 +246,11 @@ int cmd_render(const RenderArgs& a, std::ostream& out) {
     throw UsageError("--frames " + std::to_string(a.frames) + ": expected 1.." + std::to_string(limits.max_frames));
   if (!a.range.empty() && !a.frames_given) throw UsageError("--frame-range needs --frames N");
 
-  Scene scene = a.scene.empty() ? default_scene(limits) : load_scene(a.scene, limits);
+  const std::optional<Technique> technique = parse_technique(a);
+  Scene scene = a.scene.empty()                   ? default_scene(limits)
+                : !model_format(a.scene).empty() ? model_scene(a.scene, technique, limits, a.flat_normals)
+                                                  : load_scene(a.scene, limits);
+  for (const std::string& w : scene.warnings) err << "ffraster: warning: " << w << "\n";
 
   if (!a.frames_given) {
     write_png(pattern.name(), render(scene, options, limits));
@@ -443,7 +465,12 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
 
   RenderArgs ra;
   CLI::App* render_cmd = app.add_subcommand("render", "Render a scene file (or the built-in default scene) to PNG");
-  render_cmd->add_option("scene", ra.scene, "Scene file (JSON); without one, the default scene (the article's figure 9)");
+  render_cmd->add_option("scene", ra.scene,
+                         "Scene file (JSON) or model file (.gltf, .glb, .obj); without one, the default scene (the article's figure 9)");
+  render_cmd->add_option("--technique", ra.technique,
+                         "Model files: draw every part with this technique where its material allows (default: dot3 where there is a normal "
+                         "or height map, textured where there is a base texture, else gouraud)");
+  render_cmd->add_flag("--flat-normals", ra.flat_normals, "OBJ model files: one normal per face (ignoring vn and smoothing groups)");
   render_cmd->add_option("-o,--output", ra.out, "Output PNG; with --frames a pattern such as out_%04d.png, or OUT.png -> OUT_0000.png")->required();
   render_cmd->add_option("--size", ra.size, "Framebuffer size WIDTHxHEIGHT, overriding the scene's");
   render_cmd->add_option("--threads", ra.threads, "Threads (0: all cores); the image is the same for every count");
@@ -536,7 +563,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   for (const CLI::Option* o : tex_cmd->get_options())
     if (o->count() > 0) ta.given.push_back(o->get_name());
 
-  if (*render_cmd) return cmd_render(ra, out);
+  if (*render_cmd) return cmd_render(ra, out, err);
   if (*figures_cmd) return cmd_figures(fig_dir, fig_threads, out);
   if (*quality_cmd) return cmd_quality(q_dir, q_size, q_threads, out);
   if (*tex_cmd) return cmd_texture(ta);
