@@ -652,8 +652,9 @@ TEST_F(Robust, BmpRleWithoutColourTableIsCorrupt) {
 }
 
 TEST_F(RobustLimits, AbsurdFramebuffersFailAtOnce) {
-  expect_fast_refusal({"render", "-o", "x.png", "--size", "100000000x100000000"}, "--size 100000000x100000000: over the limits",
-                      "--limit framebuffer_side=N");
+  // Past raster's 16384-pixel side no --limit helps, and the message says so.
+  expect_fast_refusal({"render", "-o", "x.png", "--size", "100000000x100000000"},
+                      "--size 100000000x100000000: a side can be at most 16384 pixels", "no --limit raises it");
   write("huge.json", R"({"framebuffer": {"width": 100000000, "height": 100000000}, "passes": []})");
   expect_fast_refusal({"render", "huge.json", "-o", "x.png"}, "huge.json: /framebuffer/width: ", "got 100000000");
   write("wide.json", R"({"framebuffer": {"width": 16384, "height": 16384}, "passes": []})");
@@ -664,7 +665,7 @@ TEST_F(RobustLimits, AbsurdFramebuffersFailAtOnce) {
                       "must be an integer in [1, 16384]");
   // The pixel limit raised far (2^40), a 16384 x 16384 request is still checked by raster's own size.
   expect_fast_refusal({"render", "wide.json", "-o", "x.png", "--limit", "framebuffer_pixels=1000000000000", "--size", "16385x2"},
-                      "--size 16385x2: over the limits", "side 16384");
+                      "--size 16385x2: a side can be at most 16384 pixels", "no --limit raises it");
 }
 
 TEST_F(RobustLimits, AbsurdTexturesFailAtOnce) {
