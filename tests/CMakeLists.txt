@@ -1,7 +1,9 @@
 # One GoogleTest executable per tests/<name>_test.cpp, so a test file links only what it needs
 # and the suite runs in parallel under CTest. The file name's prefix says what it tests:
 # combiners_*, raster_*, scenes_*, mesa_* (differential tests against OSMesa/llvmpipe), docs_*
-# (the tracked documentation: no reference outside the repository, every relative link resolves).
+# (the tracked documentation: no reference outside the repository, every relative link resolves),
+# gl_* (libffraster-gl through the system's GL and OSMesa headers; never linked with libOSMesa,
+# which exports the same symbols).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -40,5 +42,9 @@ foreach(src ${FFRASTER_TEST_SOURCES})
   target_link_libraries(${test_name} PRIVATE ${libs} GTest::gtest GTest::gtest_main ffraster_warnings)
   target_compile_definitions(${test_name} PRIVATE FFRASTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              FFRASTER_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(test_name MATCHES "^gl_")
+    # The library file itself, for the tests that read its dynamic symbol table.
+    target_compile_definitions(${test_name} PRIVATE GL_GLEXT_PROTOTYPES=1 FFRASTER_GL_LIBRARY="$<TARGET_FILE:ffraster_gl>")
+  endif()
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
