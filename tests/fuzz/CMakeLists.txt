@@ -9,6 +9,15 @@ foreach(src ${FFRASTER_FUZZERS})
       continue()
     endif()
     set(libs ffraster_scenes)
+  elseif(name STREQUAL "fuzz_gl")
+    # GL calls on an OSMesa context of libffraster-gl (never libOSMesa: the same symbols).
+    if(NOT TARGET ffraster_gl)
+      continue()
+    endif()
+    set(libs ffraster_gl)
+    # Under the sanitizers the shared library takes the ASan/UBSan runtime from the executable
+    # (clang links it into executables only), so gl/'s -Wl,--no-undefined must not apply to it.
+    target_link_options(ffraster_gl PRIVATE -Wl,-z,undefs)
   endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE ${libs})
