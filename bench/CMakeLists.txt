@@ -25,3 +25,15 @@ if(TARGET ffraster_raster)
     target_compile_definitions(fillrate PRIVATE FFRASTER_HAVE_OSMESA=1)
   endif()
 endif()
+
+# Immediate-mode call throughput: libffraster-gl linked, Mesa's libOSMesa (the same symbols)
+# dlopen()ed with RTLD_LOCAL | RTLD_DEEPBIND and called through dlsym(), never linked.
+if(TARGET ffraster_gl)
+  find_library(FFRASTER_OSMESA_SO NAMES OSMesa HINTS ${OSMESA_LIBDIR})
+  if(NOT FFRASTER_OSMESA_SO)
+    set(FFRASTER_OSMESA_SO libOSMesa.so.8)  # BM_Immediate/mesa reports the dlopen error
+  endif()
+  add_executable(immediate immediate.cpp)
+  target_link_libraries(immediate PRIVATE ffraster_gl benchmark::benchmark ${CMAKE_DL_LIBS} ffraster_warnings)
+  target_compile_definitions(immediate PRIVATE FFRASTER_OSMESA_LIBRARY="${FFRASTER_OSMESA_SO}")
+endif()
