@@ -838,6 +838,23 @@ TEST_F(Gl, DISABLED_RectInsideBeginEndIsIgnored) {
   EXPECT_EQ(px[0], 255) << "the user's triangle was not drawn";
 }
 
+// Bug (gl/api_state.cpp glClear): a scissored depth clear whose box lies right of the buffer
+// (or left of it) fills std::fill(row + x0, row + x1) with x0 > x1: a heap overflow.
+TEST_F(Gl, DISABLED_ScissoredDepthClearOutsideTheBufferClearsNothing) {
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(kW + 4, 0, 4, 4);
+  glClearDepth(0.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glScissor(-10, 0, 4, 4);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  std::vector<float> d(kW * kH, -1.0f);
+  glReadPixels(0, 0, kW, kH, GL_DEPTH_COMPONENT, GL_FLOAT, d.data());
+  for (float v : d) EXPECT_EQ(v, 1.0f);
+}
+
 // ---- glGetError ---------------------------------------------------------------------------------
 
 TEST_F(Gl, GetErrorReturnsTheFirstErrorAndResets) {
