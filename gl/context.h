@@ -155,9 +155,22 @@ struct PendingDraw {
   const char* entry = "";  // and its entry point
 };
 
+class Capture;
+
+// One glClear of colour and/or depth, as raster's Framebuffer clears take it.
+struct ClearOp {
+  bool color = false, depth = false;
+  Rgba8 clear_color{};
+  std::array<bool, 4> color_mask{true, true, true, true};
+  double clear_depth = 1.0;
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the scissored rectangle, half-open
+};
+
 class Context {
  public:
   Context(GLenum format, int depth_bits, int stencil_bits, int accum_bits);
+  ~Context();
+  Context(Context&&) noexcept;
 
   // ---- OSMesa binding ------------------------------------------------------------------------
   GLenum format;  // OSMESA_RGBA, BGRA, ARGB, RGB, BGR
@@ -178,6 +191,7 @@ class Context {
   std::vector<ClientAttribFrame> client_attrib_stack;
   std::map<GLuint, TextureObject> textures;  // name 0 of each target: the default textures
   TextureObject default_2d, default_cube;
+  TextureObject proxy_2d, proxy_cube;  // PROXY_TEXTURE_2D / _CUBE_MAP: level sizes and formats only
   std::map<GLuint, BufferObject> buffers;
   GLuint next_texture_name = 1, next_buffer_name = 1;
   // current vertex attributes
@@ -191,6 +205,7 @@ class Context {
   // ---- glBegin/glEnd -------------------------------------------------------------------------
   bool in_begin = false;
   GLenum begin_mode = 0;
+  std::uint64_t begin_call = 0;  // the glBegin's call number (traces name a draw by it)
   VertexArrays immediate;  // the vertices since glBegin, every used attribute per vertex
   std::array<bool, kUnits> immediate_units{};
   bool immediate_secondary = false, immediate_fog = false;
@@ -205,6 +220,7 @@ class Context {
   const char* current_entry = "";
   std::optional<std::array<int, 2>> trace_pixel;  // FFRASTER_TRACE_PIXEL
   bool debug = false;                             // FFRASTER_GL_DEBUG
+  std::unique_ptr<Capture> capture;               // FFRASTER_CAPTURE
 
   // Records `e` unless an error is already pending (GL keeps the first until glGetError).
   void set_error(GLenum e, const std::string& why);
@@ -218,13 +234,18 @@ class Context {
   DrawState draw_state(std::vector<std::shared_ptr<const Texture>>& textures);
   // Records (or appends to the recorded) draw; executes the recorded one when the state differs.
   void submit(DrawState state, std::vector<std::shared_ptr<const Texture>> textures, VertexArrays v,
-              std::vector<std::uint32_t> indices, const char* entry);
+              std::vector<std::uint32_t> indices, std::uint64_t call, const char* entry);
   // Executes the recorded draw, if any.
   void flush_pending();
+  // Executes what is recorded, then the clear.
+  void clear(const ClearOp& op);
   // Makes fb hold the caller's buffer (before anything reads or writes it).
   void ensure_fb();
   // Executes what is recorded and writes fb into the caller's buffer (GL's finish).
   void finish();
+  // A point where the program reads the framebuffer (glFinish, glReadPixels,
+  // OSMesaGetColorBuffer, destruction): the end of a captured frame.
+  void end_frame();
   // Rebuilds a texture object's raster texture if its levels changed.
   const std::shared_ptr<const Texture>& built(TextureObject& t);
 };
