@@ -838,9 +838,9 @@ TEST_F(Gl, DISABLED_RectInsideBeginEndIsIgnored) {
   EXPECT_EQ(px[0], 255) << "the user's triangle was not drawn";
 }
 
-// Bug (gl/api_state.cpp glClear): a scissored depth clear whose box lies right of the buffer
-// (or left of it) fills std::fill(row + x0, row + x1) with x0 > x1: a heap overflow.
-TEST_F(Gl, DISABLED_ScissoredDepthClearOutsideTheBufferClearsNothing) {
+// A scissored depth clear whose box lies right or left of the buffer clears nothing (fuzz_gl
+// found it filling from x0 to x1 < x0, a heap overflow, before glClear became Context::clear).
+TEST_F(Gl, ScissoredDepthClearOutsideTheBufferClearsNothing) {
   glClearDepth(1.0);
   glClear(GL_DEPTH_BUFFER_BIT);
   glEnable(GL_SCISSOR_TEST);

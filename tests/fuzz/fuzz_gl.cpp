@@ -16,7 +16,6 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 
-#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -540,18 +539,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const std::uint8_t k = in.byte();
         if (k % 3 == 0) glClearColor(in.f(), in.f(), in.f(), in.f());
         else if (k % 3 == 1) glClearDepth(in.f());
-        else {
-          const auto mask = static_cast<GLbitfield>(in.byte() & 1 ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : in.u32() & 0x4f0fu);
-          if ((mask & GL_DEPTH_BUFFER_BIT) && !inside_begin() && glIsEnabled(GL_SCISSOR_TEST)) {
-            // A scissored depth clear whose box lies left or right of the buffer writes past the
-            // depth rows (a library bug, reported): skipped.
-            GLint box[4];
-            glGetIntegerv(GL_SCISSOR_BOX, box);
-            const long long x0 = box[0] > 0 ? box[0] : 0, x1 = std::min<long long>(width, static_cast<long long>(box[0]) + box[2]);
-            if (x0 > x1) break;
-          }
-          glClear(mask);
-        }
+        else glClear(static_cast<GLbitfield>(in.byte() & 1 ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : in.u32() & 0x4f0fu));
         break;
       }
       case 27: {
