@@ -855,6 +855,45 @@ TEST_F(Gl, ScissoredDepthClearOutsideTheBufferClearsNothing) {
   for (float v : d) EXPECT_EQ(v, 1.0f);
 }
 
+// Bug (gl/api_vertex.cpp glInterleavedArrays): the arrays' pointers are computed by pointer
+// arithmetic on the argument, undefined for NULL, which is GL's usual offset 0 into a buffer
+// object (UBSan stops here in .ci/sanitize).
+TEST_F(Gl, DISABLED_InterleavedArraysFromABufferObject) {
+  const float data[] = {-1, -1, 0, 3, -1, 0, -1, 3, 0};  // V3F: one triangle over the buffer
+  GLuint b = 0;
+  glGenBuffers(1, &b);
+  glBindBuffer(GL_ARRAY_BUFFER, b);
+  glBufferData(GL_ARRAY_BUFFER, sizeof data, data, GL_STATIC_DRAW);
+  glInterleavedArrays(GL_V3F, 0, nullptr);
+  glColor4ub(10, 20, 30, 40);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  std::uint8_t px[4] = {};
+  glReadPixels(kW / 2, kH / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  EXPECT_EQ(std::vector<std::uint8_t>(px, px + 4), (std::vector<std::uint8_t>{10, 20, 30, 40}));
+}
+
+// Bug (gl/api_vertex.cpp glBufferData): size 0 with a data pointer copies into the empty
+// vector's NULL data(), undefined for memcpy (UBSan stops here in .ci/sanitize).
+TEST_F(Gl, DISABLED_BufferDataOfSizeZeroWithData) {
+  GLuint b = 0;
+  glGenBuffers(1, &b);
+  glBindBuffer(GL_ARRAY_BUFFER, b);
+  glBufferData(GL_ARRAY_BUFFER, 0, g_bytes, GL_STATIC_DRAW);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  GLint size = -1;
+  glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_SIZE, &size);
+  EXPECT_EQ(size, 0);
+}
+
+// Bug (gl/api_vertex.cpp glDrawArrays): the element list of `count` entries is built before
+// anything says whether a vertex can be drawn: with no array enabled, INT_MAX takes 8 GiB and
+// about two minutes here, to draw nothing.
+TEST_F(Gl, DISABLED_DrawArraysOfAHugeCountWithoutArraysIsCheap) {
+  glDrawArrays(GL_TRIANGLES, 0, 0x7fffffff);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 // ---- glGetError ---------------------------------------------------------------------------------
 
 TEST_F(Gl, GetErrorReturnsTheFirstErrorAndResets) {
