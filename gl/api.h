@@ -34,6 +34,11 @@ bool pixel_type(GLenum t, pixels::Type& out);
 pixels::Store store_of(const PixelStore& p);
 bool color_transfer(Context* ctx, GLenum format, GLenum type, pixels::Format& f, pixels::Type& t);
 
+// A parameter given as a number, read as an enum (or an int): values that are not one (negative,
+// NaN, too large) become 0, which no enum is, instead of undefined conversions.
+inline GLenum as_enum(double v) { return v >= 0.0 && v <= 4294967295.0 ? static_cast<GLenum>(v) : 0; }
+inline int as_int_clamped(double v, int lo, int hi) { return v >= hi ? hi : (v >= lo ? static_cast<int>(v) : lo); }
+
 inline float clamp01f(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }  // NaN -> 0
 inline double clamp01d(double v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }
 

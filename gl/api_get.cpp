@@ -249,7 +249,8 @@ void get(const char* entry, GLenum pname, T* params) {
         // [-1, 1] -> [-2^31 + 1, 2^31 - 1] linearly (GL 1.5 §6.1.2).
         params[i] = static_cast<GLint>(std::llround(std::fmax(-1.0, std::fmin(1.0, x)) * 2147483647.0));
       } else {
-        params[i] = static_cast<GLint>(std::llround(x));
+        // Rounded and saturated (a huge float state is INT_MAX, NaN 0).
+        params[i] = !(x == x) ? 0 : x >= 2147483647.0 ? 2147483647 : x <= -2147483648.0 ? -2147483647 - 1 : static_cast<GLint>(std::llround(x));
       }
     } else {
       params[i] = static_cast<T>(x);

@@ -97,7 +97,7 @@ void fog_value(const char* entry, GLenum pname, const float* v, bool vector) {
   ServerState& s = ctx->s;
   switch (pname) {
     case GL_FOG_MODE: {
-      const auto m = static_cast<GLenum>(v[0]);
+      const GLenum m = as_enum(v[0]);
       if (!is_token(kFogModes, m)) return ctx->set_error(GL_INVALID_ENUM, "GL_FOG_MODE must be LINEAR, EXP or EXP2");
       s.fog_mode = m;
       return;
@@ -110,7 +110,7 @@ void fog_value(const char* entry, GLenum pname, const float* v, bool vector) {
     case GL_FOG_END: s.fog_end = v[0]; return;
     case GL_FOG_INDEX: s.fog_index = v[0]; return;
     case GL_FOG_COORD_SRC: {
-      const auto m = static_cast<GLenum>(v[0]);
+      const GLenum m = as_enum(v[0]);
       if (m != GL_FOG_COORD && m != GL_FRAGMENT_DEPTH)
         return ctx->set_error(GL_INVALID_ENUM, "GL_FOG_COORD_SRC must be FOG_COORD or FRAGMENT_DEPTH");
       s.fog_coord_src = m;

@@ -27,6 +27,7 @@ bool pixel_format(GLenum f, pixels::Format& out) {
     case GL_BGRA: out = pixels::Format::Bgra; return true;
     case GL_LUMINANCE: out = pixels::Format::Luminance; return true;
     case GL_LUMINANCE_ALPHA: out = pixels::Format::LuminanceAlpha; return true;
+    case GL_ABGR_EXT: out = pixels::Format::Abgr; return true;
     default: return false;
   }
 }
@@ -234,7 +235,7 @@ void tex_parameter(const char* entry, GLenum target, GLenum pname, const double*
   TextureObject* obj = ctx->bound_texture(target);
   if (!obj) return;
   SamplerState& s = obj->sampler;
-  const auto e = static_cast<GLenum>(v[0]);
+  const GLenum e = as_enum(v[0]);
   switch (pname) {
     case GL_TEXTURE_MIN_FILTER: {
       Filter f;
@@ -261,12 +262,12 @@ void tex_parameter(const char* entry, GLenum target, GLenum pname, const double*
     case GL_TEXTURE_MIN_LOD: s.min_lod = static_cast<float>(v[0]); break;
     case GL_TEXTURE_MAX_LOD: s.max_lod = static_cast<float>(v[0]); break;
     case GL_TEXTURE_BASE_LEVEL:
-      if (v[0] < 0) return ctx->set_error(GL_INVALID_VALUE, "negative base level");
-      s.base_level = static_cast<int>(std::min(v[0], 1000.0));
+      if (!(v[0] >= 0)) return ctx->set_error(GL_INVALID_VALUE, "negative base level");
+      s.base_level = as_int_clamped(v[0], 0, 1000);
       break;
     case GL_TEXTURE_MAX_LEVEL:
-      if (v[0] < 0) return ctx->set_error(GL_INVALID_VALUE, "negative max level");
-      s.max_level = static_cast<int>(std::min(v[0], 1000.0));
+      if (!(v[0] >= 0)) return ctx->set_error(GL_INVALID_VALUE, "negative max level");
+      s.max_level = as_int_clamped(v[0], 0, 1000);
       break;
     case GL_TEXTURE_LOD_BIAS: s.lod_bias = static_cast<float>(v[0]); break;
     case GL_GENERATE_MIPMAP: obj->generate_mipmap = v[0] != 0; break;
@@ -289,7 +290,7 @@ void tex_env(const char* entry, GLenum target, GLenum pname, const double* v, in
   }
   if (target != GL_TEXTURE_ENV) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture environment target");
   TexEnv& env = u.env;
-  const auto e = static_cast<GLenum>(v[0]);
+  const GLenum e = as_enum(v[0]);
   auto source = [&](int i, bool alpha) {
     Source s;
     if (!from_gl(kSources, e, s)) return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a combiner source");
@@ -349,6 +350,20 @@ void tex_env(const char* entry, GLenum target, GLenum pname, const double* v, in
   }
 }
 
+// A queried value in the caller's type: an integer query rounds and saturates (GL 1.5 §6.1.2), so
+// a huge float state (a LOD bias of 1e10) is INT_MAX, never an undefined conversion.
+template <class T>
+T out_value(double v) {
+  if constexpr (std::is_same_v<T, GLint>) {
+    if (!(v == v)) return 0;
+    if (v >= 2147483647.0) return 2147483647;
+    if (v <= -2147483648.0) return -2147483647 - 1;
+    return static_cast<GLint>(std::llround(v));
+  } else {
+    return static_cast<T>(v);
+  }
+}
+
 GLint env_int(const UnitState& u, GLenum pname, bool& ok) {
   const TexEnv& env = u.env;
   ok = true;
@@ -379,7 +394,7 @@ void get_tex_env(const char* entry, GLenum target, GLenum pname, T* out) {
   FFR_ENTER_OUTSIDE(entry);
   const UnitState& u = ctx->active();
   if (target == GL_TEXTURE_FILTER_CONTROL && pname == GL_TEXTURE_LOD_BIAS) {
-    *out = static_cast<T>(u.lod_bias);
+    *out = out_value<T>(u.lod_bias);
     return;
   }
   if (target != GL_TEXTURE_ENV) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture environment target");
@@ -394,7 +409,7 @@ void get_tex_env(const char* entry, GLenum target, GLenum pname, T* out) {
   bool ok = false;
   const GLint v = env_int(u, pname, ok);
   if (!ok) return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture environment parameter");
-  *out = static_cast<T>(v);
+  *out = out_value<T>(v);
 }
 
 template <class T>
@@ -405,25 +420,25 @@ void get_tex_parameter(const char* entry, GLenum target, GLenum pname, T* out) {
   const TextureObject* obj = ctx->bound_texture(target);
   const SamplerState& s = obj->sampler;
   switch (pname) {
-    case GL_TEXTURE_MIN_FILTER: *out = static_cast<T>(to_gl(kFilters, s.min_filter)); return;
-    case GL_TEXTURE_MAG_FILTER: *out = static_cast<T>(to_gl(kFilters, s.mag_filter)); return;
-    case GL_TEXTURE_WRAP_S: *out = static_cast<T>(to_gl(kWraps, s.wrap_s)); return;
-    case GL_TEXTURE_WRAP_T: *out = static_cast<T>(to_gl(kWraps, s.wrap_t)); return;
-    case GL_TEXTURE_WRAP_R: *out = static_cast<T>(to_gl(kWraps, s.wrap_r)); return;
+    case GL_TEXTURE_MIN_FILTER: *out = out_value<T>(to_gl(kFilters, s.min_filter)); return;
+    case GL_TEXTURE_MAG_FILTER: *out = out_value<T>(to_gl(kFilters, s.mag_filter)); return;
+    case GL_TEXTURE_WRAP_S: *out = out_value<T>(to_gl(kWraps, s.wrap_s)); return;
+    case GL_TEXTURE_WRAP_T: *out = out_value<T>(to_gl(kWraps, s.wrap_t)); return;
+    case GL_TEXTURE_WRAP_R: *out = out_value<T>(to_gl(kWraps, s.wrap_r)); return;
     case GL_TEXTURE_BORDER_COLOR:
       for (int i = 0; i < 4; ++i) {
         if constexpr (std::is_same_v<T, GLint>) out[i] = static_cast<GLint>(std::llround(static_cast<double>(obj->border_color[i]) * 2147483647.0));
         else out[i] = obj->border_color[i];
       }
       return;
-    case GL_TEXTURE_MIN_LOD: *out = static_cast<T>(s.min_lod); return;
-    case GL_TEXTURE_MAX_LOD: *out = static_cast<T>(s.max_lod); return;
-    case GL_TEXTURE_BASE_LEVEL: *out = static_cast<T>(s.base_level); return;
-    case GL_TEXTURE_MAX_LEVEL: *out = static_cast<T>(s.max_level); return;
-    case GL_TEXTURE_LOD_BIAS: *out = static_cast<T>(s.lod_bias); return;
-    case GL_GENERATE_MIPMAP: *out = static_cast<T>(obj->generate_mipmap); return;
-    case GL_TEXTURE_PRIORITY: *out = static_cast<T>(obj->priority); return;
-    case GL_TEXTURE_RESIDENT: *out = static_cast<T>(GL_TRUE); return;
+    case GL_TEXTURE_MIN_LOD: *out = out_value<T>(s.min_lod); return;
+    case GL_TEXTURE_MAX_LOD: *out = out_value<T>(s.max_lod); return;
+    case GL_TEXTURE_BASE_LEVEL: *out = out_value<T>(s.base_level); return;
+    case GL_TEXTURE_MAX_LEVEL: *out = out_value<T>(s.max_level); return;
+    case GL_TEXTURE_LOD_BIAS: *out = out_value<T>(s.lod_bias); return;
+    case GL_GENERATE_MIPMAP: *out = out_value<T>(obj->generate_mipmap); return;
+    case GL_TEXTURE_PRIORITY: *out = out_value<T>(obj->priority); return;
+    case GL_TEXTURE_RESIDENT: *out = out_value<T>(GL_TRUE); return;
     default: ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture parameter");
   }
 }
@@ -452,17 +467,17 @@ void get_tex_level_parameter(const char* entry, GLenum target, GLint level, GLen
     return 0;
   };
   switch (pname) {
-    case GL_TEXTURE_WIDTH: *out = static_cast<T>(lv ? lv->image.width : 0); return;
-    case GL_TEXTURE_HEIGHT: *out = static_cast<T>(lv ? lv->image.height : 0); return;
-    case GL_TEXTURE_DEPTH: *out = static_cast<T>(lv ? 1 : 0); return;
+    case GL_TEXTURE_WIDTH: *out = out_value<T>(lv ? lv->image.width : 0); return;
+    case GL_TEXTURE_HEIGHT: *out = out_value<T>(lv ? lv->image.height : 0); return;
+    case GL_TEXTURE_DEPTH: *out = out_value<T>(lv ? 1 : 0); return;
     case GL_TEXTURE_BORDER: *out = 0; return;
-    case GL_TEXTURE_INTERNAL_FORMAT: *out = static_cast<T>(lv ? lv->internal_format : 1); return;
-    case GL_TEXTURE_RED_SIZE: *out = static_cast<T>(bits(0)); return;
-    case GL_TEXTURE_GREEN_SIZE: *out = static_cast<T>(bits(1)); return;
-    case GL_TEXTURE_BLUE_SIZE: *out = static_cast<T>(bits(2)); return;
-    case GL_TEXTURE_ALPHA_SIZE: *out = static_cast<T>(bits(3)); return;
-    case GL_TEXTURE_LUMINANCE_SIZE: *out = static_cast<T>(bits(4)); return;
-    case GL_TEXTURE_INTENSITY_SIZE: *out = static_cast<T>(bits(5)); return;
+    case GL_TEXTURE_INTERNAL_FORMAT: *out = out_value<T>(lv ? lv->internal_format : 1); return;
+    case GL_TEXTURE_RED_SIZE: *out = out_value<T>(bits(0)); return;
+    case GL_TEXTURE_GREEN_SIZE: *out = out_value<T>(bits(1)); return;
+    case GL_TEXTURE_BLUE_SIZE: *out = out_value<T>(bits(2)); return;
+    case GL_TEXTURE_ALPHA_SIZE: *out = out_value<T>(bits(3)); return;
+    case GL_TEXTURE_LUMINANCE_SIZE: *out = out_value<T>(bits(4)); return;
+    case GL_TEXTURE_INTENSITY_SIZE: *out = out_value<T>(bits(5)); return;
     case GL_TEXTURE_DEPTH_SIZE: *out = 0; return;
     case GL_TEXTURE_COMPRESSED: *out = 0; return;
     case GL_TEXTURE_COMPRESSED_IMAGE_SIZE: return ctx->set_error(GL_INVALID_OPERATION, "the image is not compressed");
@@ -487,7 +502,7 @@ void pixel_store(const char* entry, GLenum pname, double v) {
   }
   const bool pack = p == &ctx->c.pack;
   auto is = [&](GLenum packname, GLenum unpackname) { return base == (pack ? packname : unpackname); };
-  const long long i = std::llround(v);
+  const long long i = std::isfinite(v) && std::fabs(v) < 1e18 ? std::llround(v) : -1;
   if (is(GL_PACK_SWAP_BYTES, GL_UNPACK_SWAP_BYTES)) p->swap_bytes = v != 0;
   else if (is(GL_PACK_LSB_FIRST, GL_UNPACK_LSB_FIRST)) p->lsb_first = v != 0;
   else if (is(GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT)) {

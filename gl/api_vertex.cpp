@@ -534,7 +534,11 @@ void glEdgeFlagv(const GLboolean* f) {
 }
 
 void glRectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) {
-  // GL 1.5 §2.10: glBegin(POLYGON) with (x1,y1), (x2,y1), (x2,y2), (x1,y2).
+  // GL 1.5 §2.10: glBegin(POLYGON) with (x1,y1), (x2,y1), (x2,y2), (x1,y2); not inside glBegin.
+  if (ffr::gl::Context* ctx = current(); ctx && ctx->in_begin) {
+    enter("glRectf");
+    return ctx->set_error(GL_INVALID_OPERATION, "glRect between glBegin and glEnd");
+  }
   glBegin(GL_POLYGON);
   glVertex2f(x1, y1);
   glVertex2f(x2, y1);
@@ -565,7 +569,8 @@ void glBegin(GLenum mode) {
   ctx->immediate_units = l.units;
   ctx->immediate_secondary = l.secondary;
   ctx->immediate_fog = l.fog;
-  ctx->immediate = VertexArrays{};
+  ctx->immediate = std::move(ctx->spare);  // empty vectors with the capacity of an earlier draw
+  ctx->spare = VertexArrays{};
 }
 
 void glEnd() {
@@ -638,15 +643,17 @@ void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
   const int csize = f->c == 0 ? 0 : (f->ct == GL_UNSIGNED_BYTE ? 4 : 4 * f->c);
   const int pc = 4 * f->t, pn = pc + csize, pv = pn + (f->n ? 12 : 0);
   const int s = stride ? stride : pv + 4 * f->v;
-  const auto* base = static_cast<const std::uint8_t*>(pointer);
+  // The pointer is an offset when a buffer object is bound (often 0): offsets are added as integers.
+  const auto base = reinterpret_cast<std::uintptr_t>(pointer);
+  auto at = [&](int off) { return reinterpret_cast<const void*>(base + static_cast<std::uintptr_t>(off)); };
   ClientState& c = ctx->c;
   ClientArray& tc = c.texcoord[c.client_active_unit];
   const GLuint buf = c.array_buffer;
   c.edge_flag.enabled = c.index.enabled = c.secondary_color.enabled = c.fog_coord.enabled = false;
-  tc = {f->t > 0, f->t ? f->t : 4, GL_FLOAT, s, base, buf};
-  c.color = {f->c > 0, f->c ? f->c : 4, f->c ? f->ct : GL_FLOAT, s, base + pc, buf};
-  c.normal = {f->n, 3, GL_FLOAT, s, base + pn, buf};
-  c.vertex = {true, f->v, GL_FLOAT, s, base + pv, buf};
+  tc = {f->t > 0, f->t ? f->t : 4, GL_FLOAT, s, at(0), buf};
+  c.color = {f->c > 0, f->c ? f->c : 4, f->c ? f->ct : GL_FLOAT, s, at(pc), buf};
+  c.normal = {f->n, 3, GL_FLOAT, s, at(pn), buf};
+  c.vertex = {true, f->v, GL_FLOAT, s, at(pv), buf};
 }
 
 void glArrayElement(GLint i) {
@@ -670,6 +677,7 @@ void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   FFR_ENTER_OUTSIDE("glDrawArrays");
   if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
   if (count < 0 || first < 0) return ctx->set_error(GL_INVALID_VALUE, "negative first or count");
+  if (!ctx->c.vertex.enabled) return;  // nothing can be drawn: no element list is built
   std::vector<std::uint32_t> e;
   try {
     e.resize(static_cast<std::size_t>(count));
@@ -685,6 +693,7 @@ void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indic
   if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
   if (count < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
   if (!index_type_ok(type)) return ctx->set_error(GL_INVALID_ENUM, "index type must be UNSIGNED_BYTE, _SHORT or _INT");
+  if (!ctx->c.vertex.enabled) return;
   std::vector<std::uint32_t> e;
   if (!read_indices(ctx, count, type, indices, e)) return ctx->set_error(GL_INVALID_OPERATION, "the indices lie outside the element array buffer");
   draw_elements_list(ctx, mode, e, "glDrawElements");
@@ -696,6 +705,7 @@ void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, G
   if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
   if (count < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
   if (!index_type_ok(type)) return ctx->set_error(GL_INVALID_ENUM, "index type must be UNSIGNED_BYTE, _SHORT or _INT");
+  if (!ctx->c.vertex.enabled) return;
   std::vector<std::uint32_t> e;
   if (!read_indices(ctx, count, type, indices, e)) return ctx->set_error(GL_INVALID_OPERATION, "the indices lie outside the element array buffer");
   draw_elements_list(ctx, mode, e, "glDrawRangeElements");
@@ -768,7 +778,7 @@ void glBufferData(GLenum target, GLsizeiptr size, const GLvoid* data, GLenum usa
   } catch (const std::exception&) {
     return ctx->set_error(GL_OUT_OF_MEMORY, "cannot allocate the buffer's storage");
   }
-  if (data) std::memcpy(bytes.data(), data, bytes.size());
+  if (data && !bytes.empty()) std::memcpy(bytes.data(), data, bytes.size());
   b->data = std::move(bytes);
   b->usage = usage;
   b->mapped = false;

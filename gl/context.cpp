@@ -238,6 +238,13 @@ void Context::flush_pending() {
   } catch (const std::exception& e) {
     set_error(GL_INVALID_OPERATION, std::string("the draw was refused: ") + e.what());
   }
+  // Keep the largest arrays' memory for the next glBegin (a frame of immediate mode otherwise
+  // grows and page-faults fresh vectors for every primitive batch).
+  if (p.vertices.positions.capacity() > spare.positions.capacity()) {
+    spare = std::move(p.vertices);
+    spare.positions.clear(), spare.colors.clear(), spare.secondary_colors.clear(), spare.normals.clear(), spare.fog_coords.clear();
+    for (auto& t : spare.texcoords) t.clear();
+  }
   for (const FragmentTrace& t : trace)
     std::printf("ffraster-gl: pixel %d,%d: draw from call %llu (%s)\n%s\n", (*trace_pixel)[0], (*trace_pixel)[1],
                 static_cast<unsigned long long>(p.call), p.entry, to_string(t).c_str());

@@ -216,6 +216,7 @@ class Context {
   GLenum begin_mode = 0;
   std::uint64_t begin_call = 0;  // the glBegin's call number (traces name a draw by it)
   VertexArrays immediate;  // the vertices since glBegin, every used attribute per vertex
+  VertexArrays spare;      // an executed draw's arrays, emptied: glBegin reuses their memory
   std::array<bool, kUnits> immediate_units{};
   bool immediate_secondary = false, immediate_fog = false;
 

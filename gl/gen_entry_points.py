@@ -52,6 +52,27 @@ def param_names(params):
     return names
 
 
+# Parameter types that differ between an alias and its core function only in a typedef's name.
+SAME_TYPES = {"GLsizeiptrARB": "GLsizeiptr", "GLintptrARB": "GLintptr", "GLclampf": "GLfloat", "GLclampd": "GLdouble",
+              "GLvoid": "void", "GLcharARB": "GLchar"}
+
+
+def param_types(params):
+    """The parameter list without names, typedef spellings unified and arrays as pointers."""
+    if params.strip() in ("", "void"):
+        return []
+    out = []
+    for p in params.split(","):
+        array = "[" in p
+        p = re.sub(r"\[[^\]]*\]", "", p).strip()
+        p = re.sub(r"\w+\s*$", "", p).strip()  # the name
+        words = [SAME_TYPES.get(w, w) for w in re.findall(r"\w+|\*", p)]
+        if array:
+            words.append("*")
+        out.append(" ".join(words))
+    return out
+
+
 def main():
     gl_h, glext_h, out_path = sys.argv[1:4]
     gl = open(gl_h).read()
@@ -92,7 +113,7 @@ def main():
     for name, ret, params in entries:
         base = None
         for suf in SUFFIXES:
-            if name.endswith(suf) and name[: -len(suf)] in by_name and by_name[name[: -len(suf)]][2].replace(" ", "") == params.replace(" ", ""):
+            if name.endswith(suf) and name[: -len(suf)] in by_name and param_types(by_name[name[: -len(suf)]][2]) == param_types(params):
                 base = name[: -len(suf)]
         bases.append(base)
         decl_params = params if params.strip() else "void"

@@ -56,6 +56,7 @@ std::array<int, 4> places(Format f) {
     case Format::Rgba: return {0, 1, 2, 3};
     case Format::Bgr: return {2, 1, 0, -1};
     case Format::Bgra: return {2, 1, 0, 3};
+    case Format::Abgr: return {3, 2, 1, 0};
     case Format::Luminance: return {0, -1, -1, -1};
     case Format::LuminanceAlpha: return {0, 3, -1, -1};
     default: return {0, -1, -1, -1};
@@ -157,7 +158,7 @@ std::uint32_t unorm8_to_component(std::uint8_t k, Type t) {
 int components(Format f) {
   switch (f) {
     case Format::Rgb: case Format::Bgr: return 3;
-    case Format::Rgba: case Format::Bgra: return 4;
+    case Format::Rgba: case Format::Bgra: case Format::Abgr: return 4;
     case Format::LuminanceAlpha: return 2;
     default: return 1;
   }
@@ -169,7 +170,7 @@ bool compatible(Format f, Type t) {
   if (!is_packed(t)) return true;
   const int n = packing(t).count;
   if (n == 3) return f == Format::Rgb;
-  return f == Format::Rgba || f == Format::Bgra;
+  return f == Format::Rgba || f == Format::Bgra || f == Format::Abgr;
 }
 
 std::optional<std::size_t> extent(Format f, Type t, int w, int h, const Store& s) {

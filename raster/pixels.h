@@ -14,7 +14,8 @@
 
 namespace ffr::pixels {
 
-enum class Format : std::uint8_t { Red, Green, Blue, Alpha, Rgb, Rgba, Bgr, Bgra, Luminance, LuminanceAlpha, Depth, Stencil };
+// Abgr is EXT_abgr's ABGR_EXT: A, B, G, R in memory order.
+enum class Format : std::uint8_t { Red, Green, Blue, Alpha, Rgb, Rgba, Bgr, Bgra, Luminance, LuminanceAlpha, Depth, Stencil, Abgr };
 enum class Type : std::uint8_t {
   UnsignedByte, Byte, UnsignedShort, Short, UnsignedInt, Int, Float,
   // packed (GL 1.5 table 3.8)

@@ -632,9 +632,9 @@ TEST_P(GlError, RaisesItAndChangesNoState) {
 INSTANTIATE_TEST_SUITE_P(Cases, GlError, ::testing::ValuesIn(kErrorCases),
                          [](const ::testing::TestParamInfo<ErrorCase>& i) { return std::string(i.param.name); });
 
-// Bug (gl/api_texture.cpp tex_parameter): the value is converted to GLenum before the pname is
-// looked at, undefined behaviour for a negative one (UBSan stops here in .ci/sanitize).
-TEST_F(Gl, DISABLED_TexParameterNegativeLevelsAreInvalidValue) {
+// A negative or non-integral value is checked as a number before it is read as an enum or a
+// level (an early version converted it to GLenum first: undefined, UBSan stopped here).
+TEST_F(Gl, TexParameterNegativeLevelsAreInvalidValue) {
   const Snapshot before = snapshot();
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, -1);
   EXPECT_EQ(hex(glGetError()), hex(GL_INVALID_VALUE));
@@ -815,9 +815,8 @@ TEST_F(Gl, GetErrorInsideBeginEndReturnsZero) {
   EXPECT_EQ(hex(glGetError()), hex(GL_INVALID_OPERATION));
 }
 
-// Bug (gl/api_vertex.cpp glRectf): inside glBegin/glEnd it appends its vertices to the open
-// primitive and ends it, instead of being ignored.
-TEST_F(Gl, DISABLED_RectInsideBeginEndIsIgnored) {
+// glRect between glBegin and glEnd is GL_INVALID_OPERATION and leaves the open primitive alone.
+TEST_F(Gl, RectInsideBeginEndIsIgnored) {
   glMatrixMode(GL_PROJECTION);
   glOrtho(0, kW, 0, kH, -1, 1);
   glClearColor(0, 0, 0, 0);
@@ -855,10 +854,9 @@ TEST_F(Gl, ScissoredDepthClearOutsideTheBufferClearsNothing) {
   for (float v : d) EXPECT_EQ(v, 1.0f);
 }
 
-// Bug (gl/api_vertex.cpp glInterleavedArrays): the arrays' pointers are computed by pointer
-// arithmetic on the argument, undefined for NULL, which is GL's usual offset 0 into a buffer
-// object (UBSan stops here in .ci/sanitize).
-TEST_F(Gl, DISABLED_InterleavedArraysFromABufferObject) {
+// glInterleavedArrays with NULL, GL's usual offset 0 into a buffer object: the arrays' offsets
+// are integers added to it, not pointer arithmetic on NULL.
+TEST_F(Gl, InterleavedArraysFromABufferObject) {
   const float data[] = {-1, -1, 0, 3, -1, 0, -1, 3, 0};  // V3F: one triangle over the buffer
   GLuint b = 0;
   glGenBuffers(1, &b);
@@ -873,9 +871,9 @@ TEST_F(Gl, DISABLED_InterleavedArraysFromABufferObject) {
   EXPECT_EQ(std::vector<std::uint8_t>(px, px + 4), (std::vector<std::uint8_t>{10, 20, 30, 40}));
 }
 
-// Bug (gl/api_vertex.cpp glBufferData): size 0 with a data pointer copies into the empty
-// vector's NULL data(), undefined for memcpy (UBSan stops here in .ci/sanitize).
-TEST_F(Gl, DISABLED_BufferDataOfSizeZeroWithData) {
+// glBufferData of size 0 with a data pointer copies nothing (memcpy into an empty vector's
+// NULL data() would be undefined).
+TEST_F(Gl, BufferDataOfSizeZeroWithData) {
   GLuint b = 0;
   glGenBuffers(1, &b);
   glBindBuffer(GL_ARRAY_BUFFER, b);
@@ -886,10 +884,9 @@ TEST_F(Gl, DISABLED_BufferDataOfSizeZeroWithData) {
   EXPECT_EQ(size, 0);
 }
 
-// Bug (gl/api_vertex.cpp glDrawArrays): the element list of `count` entries is built before
-// anything says whether a vertex can be drawn: with no array enabled, INT_MAX takes 8 GiB and
-// about two minutes here, to draw nothing.
-TEST_F(Gl, DISABLED_DrawArraysOfAHugeCountWithoutArraysIsCheap) {
+// With no vertex array enabled nothing can be drawn, so no element list of `count` entries is
+// built (INT_MAX once took 8 GiB and two minutes to draw nothing).
+TEST_F(Gl, DrawArraysOfAHugeCountWithoutArraysIsCheap) {
   glDrawArrays(GL_TRIANGLES, 0, 0x7fffffff);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
@@ -1279,9 +1276,9 @@ TEST(OSMesa, GetProcAddress) {
 }
 
 // The extensions' entry points whose prototypes differ from the core ones only in a typedef's
-// name (GLsizeiptrARB, GLclampf/GLfloat, m[16]/ *m, GLvoid/void). Bug (gl/gen_entry_points.py
-// compares parameter text): they are unimplemented stubs although their extensions are advertised.
-TEST(OSMesa, DISABLED_GetProcAddressAliasesWithOtherTypedefs) {
+// name (GLsizeiptrARB, GLclampf/GLfloat, m[16]/ *m, GLvoid/void) forward to the core ones
+// (gl/gen_entry_points.py compares parameter types, not their text).
+TEST(OSMesa, GetProcAddressAliasesWithOtherTypedefs) {
   for (const char* name : {"glBufferDataARB", "glBufferSubDataARB", "glGetBufferSubDataARB", "glLoadTransposeMatrixfARB",
                            "glLoadTransposeMatrixdARB", "glMultTransposeMatrixfARB", "glMultTransposeMatrixdARB", "glBlendColorEXT",
                            "glDrawRangeElementsEXT", "glMultiDrawArraysEXT", "glMultiDrawElementsEXT", "glTexSubImage2DEXT",
@@ -1338,8 +1335,8 @@ TEST_F(Gl, AdvertisedExtensionsHaveTheirEntryPoints) {
   }
 }
 
-// Bug (gl/api_texture.cpp pixel_format): GL_EXT_abgr is advertised but GL_ABGR_EXT is refused.
-TEST_F(Gl, DISABLED_AbgrFormatOfTheAdvertisedExtension) {
+// GL_EXT_abgr is advertised: GL_ABGR_EXT unpacks A, B, G, R.
+TEST_F(Gl, AbgrFormatOfTheAdvertisedExtension) {
   glBindTexture(GL_TEXTURE_2D, 1);
   const std::uint8_t px[4] = {0x44, 0x33, 0x22, 0x11};  // A, B, G, R
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_ABGR_EXT, GL_UNSIGNED_BYTE, px);
