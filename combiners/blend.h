@@ -54,24 +54,4 @@ constexpr Chan blend_channel(Chan s, Chan sf, Chan d, Chan df) {
   }
 }
 
-constexpr Chan blend_channel(BlendEquation e, Chan s, Chan sf, Chan d, Chan df) {
-  switch (e) {
-    case BlendEquation::FuncAdd: return blend_channel<BlendEquation::FuncAdd>(s, sf, d, df);
-    case BlendEquation::FuncSubtract: return blend_channel<BlendEquation::FuncSubtract>(s, sf, d, df);
-    case BlendEquation::FuncReverseSubtract: return blend_channel<BlendEquation::FuncReverseSubtract>(s, sf, d, df);
-    case BlendEquation::Min: return blend_channel<BlendEquation::Min>(s, sf, d, df);
-    case BlendEquation::Max: return blend_channel<BlendEquation::Max>(s, sf, d, df);
-  }
-  return 0;
-}
-
-// The blended pixel, all four channels (no colour mask).
-constexpr Rgba8 blend_pixel(const BlendState& b, Rgba8 src, Rgba8 dst) {
-  auto one = [&](int c, BlendFactor sf, BlendFactor df, BlendEquation e, Chan s, Chan d) {
-    return static_cast<std::uint8_t>(blend_channel(e, s, blend_factor(sf, c, src, dst, b.color), d, blend_factor(df, c, src, dst, b.color)));
-  };
-  return {one(0, b.src_rgb, b.dst_rgb, b.equation_rgb, src.r, dst.r), one(1, b.src_rgb, b.dst_rgb, b.equation_rgb, src.g, dst.g),
-          one(2, b.src_rgb, b.dst_rgb, b.equation_rgb, src.b, dst.b), one(3, b.src_alpha, b.dst_alpha, b.equation_alpha, src.a, dst.a)};
-}
-
 }  // namespace ffr
