@@ -46,12 +46,28 @@ const Byte* bytes(const Rgba8* p) { return reinterpret_cast<const Byte*>(p); }
 Byte* bytes(Rgba8* p) { return reinterpret_cast<Byte*>(p); }
 
 // round(t / 255) as a multiply-shift: equal to div255_round(t) = floor((t + 127) / 255) for
-// every 0 <= t <= 65,662 (checked exhaustively; no ties exist, unorm8.h's lemma), so for any
-// product of two 8-bit values and for s·a + d·(255 - a). Every intermediate fits in 16 bits.
-inline Byte div255_u16(std::uint16_t t) {
+// every 0 <= t <= 65,152 (checked exhaustively by the static_asserts below; no ties exist,
+// unorm8.h's lemma), so for any product of two 8-bit values and for s·a + d·(255 - a), both at
+// most 255² = 65,025. Every intermediate fits in 16 bits (in wider integers the same formula
+// holds up to 65,662; t + 128 wraps in 16 bits from 65,408, and from 65,153 on the result is
+// 256, which a byte cannot hold anyway).
+constexpr Byte div255_u16(std::uint16_t t) {
   const std::uint16_t u = static_cast<std::uint16_t>(t + 128);
   return static_cast<Byte>(static_cast<std::uint16_t>(u + (u >> 8)) >> 8);
 }
+
+// The exhaustive check over [lo, hi], in slices small enough for clang's default
+// -fconstexpr-steps.
+constexpr bool div255_u16_exact(std::uint32_t lo, std::uint32_t hi) {
+  for (std::uint32_t t = lo; t <= hi; ++t)
+    if (div255_u16(static_cast<std::uint16_t>(t)) != div255_round(static_cast<Chan>(t))) return false;
+  return true;
+}
+static_assert(div255_u16_exact(0, 16383));
+static_assert(div255_u16_exact(16384, 32767));
+static_assert(div255_u16_exact(32768, 49151));
+static_assert(div255_u16_exact(49152, 65152));
+static_assert(div255_u16(65025) == 255 && div255_u16(65152) == 255);
 
 // out[j] = mul8(a[j], b[j]) for j < m.
 void mul8_bytes(const Byte* __restrict__ a, const Byte* __restrict__ b, Byte* __restrict__ out, std::size_t m) {
