@@ -1,5 +1,5 @@
 // tests/gl_conformance_test.cpp — GL programs get the declared model's exact pixels.
-// Random states of raster's seeded corpus (raster/random_case.h: every texture environment and
+// Random states of raster's seeded corpus (tests/random_case.h: every texture environment and
 // combine function, crossbar sources, base formats, filters, wraps, LOD bias and clamps, cube
 // maps, blend factor pairs and equations, fog modes and sources, alpha and depth functions,
 // colour masks, scissor boxes, texture matrices, multi-pass LEQUAL/EQUAL) are drawn twice: by
@@ -22,7 +22,7 @@
 #include "combiners/reference.h"
 #include "mesa_peer.h"
 #include "raster/fixed.h"
-#include "raster/random_case.h"
+#include "random_case.h"
 
 namespace {
 

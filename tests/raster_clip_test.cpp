@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "raster/draw.h"
-#include "raster/random_case.h"
+#include "random_case.h"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // tests/raster_corpus_test.cpp — the fast scanline path against the per-pixel reference on a
-// seeded corpus of random draws (raster/random_case.h): random triangles of every kind (on pixel
+// seeded corpus of random draws (tests/random_case.h): random triangles of every kind (on pixel
 // centres, slivers, shared-edge meshes, huge, off-screen, crossing the near plane, behind the
 // eye, NaN/inf/1e30), random states (culling, flat shading, the 8 depth functions and the mask,
 // depth range, viewports, up to 8 textured units with random environments and samplers, colour
@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "raster/random_case.h"
+#include "random_case.h"
 
 namespace {
 

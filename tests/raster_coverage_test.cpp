@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "raster/draw.h"
-#include "raster/random_case.h"
+#include "random_case.h"
 #include "raster/setup.h"
 #include "raster/traverse.h"
 

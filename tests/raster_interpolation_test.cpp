@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "raster/draw.h"
-#include "raster/random_case.h"
+#include "random_case.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 //      levels and coordinates (texel centres and edges, negative, large, near the kernels' range
 //      limit); the trilinear kernel (single and pair) against project_texcoord() + sample().
 //   2. draw() with DrawOptions::isa forced against draw_reference() on seeded random corpora
-//      (raster/random_case.h) whose samplers are turned into the kernels' cases (REPEAT,
+//      (tests/random_case.h) whose samplers are turned into the kernels' cases (REPEAT,
 //      MIN = MAG), and on the canonical benchmark states (bench/canonical.h) at 240x135.
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "bench/canonical.h"
-#include "raster/random_case.h"
+#include "random_case.h"
 #include "raster/interpolate.h"
 #include "raster/span_kernels.h"
 

@@ -15,7 +15,7 @@
 
 #include "raster/draw.h"
 #include "raster/parallel.h"
-#include "raster/random_case.h"
+#include "random_case.h"
 
 namespace {
 

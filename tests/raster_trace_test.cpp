@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "raster/draw.h"
-#include "raster/random_case.h"
+#include "random_case.h"
 
 namespace {
 

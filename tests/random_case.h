@@ -1,4 +1,4 @@
-// raster/random_case.h — seeded random draws for the differential tests: fast vs reference here,
+// tests/random_case.h — seeded random draws for the differential tests: fast vs reference here,
 // ffraster vs llvmpipe (tests/mesa_*) later. Not used by draw() itself.
 // In: a seed and what to include. Out: a RandomCase — a framebuffer size, clear values and one
 // or more passes (vertex arrays, indices, a valid DrawState, owned textures) — that is the same
