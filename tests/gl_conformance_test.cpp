@@ -55,9 +55,10 @@ std::string first_difference(const Framebuffer& a, std::span<const Rgba8> b) {
 std::size_t run(std::uint64_t first_seed, int cases, const gen::CaseOptions& o) {
   int failures = 0;
   std::size_t pixels = 0, triangles = 0, textured = 0;
-  for (int i = 0; i < cases; ++i) {
-    const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
+  const std::vector<std::uint64_t> seeds = gen::corpus_seeds(first_seed, static_cast<std::uint64_t>(cases));
+  for (const std::uint64_t seed : seeds) {
     const gen::RandomCase c = gen::random_case(seed, o);
+    gen::print_replayed(seed, c);
     Framebuffer fb(c.width, c.height);
     render_raster(c, fb);
     mesa::Context gl(c.width, c.height);
@@ -70,10 +71,10 @@ std::size_t run(std::uint64_t first_seed, int cases, const gen::CaseOptions& o) 
     const std::string diff = first_difference(fb, out);
     pixels += out.size();
     triangles += c.triangle_count();
-    if (!diff.empty() && ++failures <= 5) ADD_FAILURE() << "seed " << seed << ": " << diff;
+    if (!diff.empty() && ++failures <= 5) ADD_FAILURE() << "seed " << seed << ": " << diff << " (replay it: FFRASTER_SEED=" << seed << ")";
   }
-  std::printf("%d cases, %zu triangles, %zu textured units, %zu pixels compared, %d cases differ\n", cases, triangles, textured, pixels,
-              failures);
+  std::printf("%zu cases, %zu triangles, %zu textured units, %zu pixels compared, %d cases differ\n", seeds.size(), triangles, textured,
+              pixels, failures);
   EXPECT_EQ(failures, 0);
   return pixels;
 }

@@ -10,10 +10,17 @@
 #pragma once
 
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <optional>
 #include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -358,6 +365,102 @@ inline RandomCase random_case(std::uint64_t seed, const CaseOptions& o = {}) {
     c.passes.push_back(std::move(p));
   }
   return c;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Replaying one case: FFRASTER_SEED=N (decimal, or hex with 0x) makes every seeded corpus of
+// the test run only seed N, with that corpus's own options, and print the case's details
+// (print_replayed), e.g. FFRASTER_SEED=4711 build/tests/raster_corpus_test
+// --gtest_filter='*FullStates'. Aggregate checks of a whole corpus (enough triangles, ...) are
+// skipped then (replaying()).
+
+// The seed FFRASTER_SEED names; nullopt when it is unset or empty. Throws std::invalid_argument
+// for anything but a non-negative integer (GoogleTest reports it as the test's failure).
+inline std::optional<std::uint64_t> replay_seed() {
+  const char* v = std::getenv("FFRASTER_SEED");
+  if (v == nullptr || *v == '\0') return std::nullopt;
+  const std::string text(v);
+  const bool hex = text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X');
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long n = std::strtoull(text.c_str(), &end, hex ? 16 : 10);
+  if (text[0] == '-' || text[0] == '+' || text[0] == ' ' || errno != 0 || end == nullptr || *end != '\0' || end == text.c_str())
+    throw std::invalid_argument("FFRASTER_SEED=" + text + ": expected a seed, a non-negative integer (decimal or 0x hex)");
+  return static_cast<std::uint64_t>(n);
+}
+
+inline bool replaying() { return replay_seed().has_value(); }
+
+// The seeds of a corpus: first .. first + count - 1 ...
+inline std::vector<std::uint64_t> corpus_seeds_unreplayed(std::uint64_t first, std::uint64_t count) {
+  std::vector<std::uint64_t> seeds(static_cast<std::size_t>(count));
+  for (std::uint64_t i = 0; i < count; ++i) seeds[static_cast<std::size_t>(i)] = first + i;
+  return seeds;
+}
+// ... or only FFRASTER_SEED's when it is set.
+inline std::vector<std::uint64_t> corpus_seeds(std::uint64_t first, std::uint64_t count) {
+  if (const auto n = replay_seed()) return {*n};
+  return corpus_seeds_unreplayed(first, count);
+}
+
+// One case in words: its size and clear values, then per pass its geometry, the draw state
+// beyond the fragment state (matrices, viewport, scissor, culling, shading, depth, fog), the
+// fragment state (combiners' to_string) and each enabled unit's texture and sampler.
+inline std::string describe(const RandomCase& c) {
+  std::ostringstream s;
+  auto mat = [&](const glm::mat4& m) {
+    s << "[";
+    for (int col = 0; col < 4; ++col)
+      for (int row = 0; row < 4; ++row) s << (col + row > 0 ? " " : "") << m[col][row];
+    s << "]";
+  };
+  s << c.width << "x" << c.height << ", clear colour " << to_string(c.clear_color) << ", clear depth " << c.clear_depth << ", "
+    << c.passes.size() << " pass(es), " << c.triangle_count() << " triangle(s)\n";
+  for (std::size_t k = 0; k < c.passes.size(); ++k) {
+    const Pass& p = c.passes[k];
+    const DrawState& d = p.state;
+    const VertexArrays& v = p.vertices;
+    s << "pass " << k << ": " << v.positions.size() << " vertices, " << p.indices.size() / 3 << " triangles; colours " << v.colors.size()
+      << ", secondary " << v.secondary_colors.size() << ", normals " << v.normals.size() << ", fog coords " << v.fog_coords.size() << "\n";
+    s << "  modelview ";
+    mat(d.modelview);
+    s << "\n  projection ";
+    mat(d.projection);
+    s << "\n  viewport " << d.viewport.x << " " << d.viewport.y << " " << d.viewport.width << "x" << d.viewport.height << ", scissor "
+      << (d.scissor.enabled ? "on " : "off ") << d.scissor.x << " " << d.scissor.y << " " << d.scissor.width << "x" << d.scissor.height
+      << ", cull " << (d.cull.enabled ? "on" : "off") << " mode " << static_cast<int>(d.cull.mode) << " front "
+      << static_cast<int>(d.cull.front) << ", shade " << static_cast<int>(d.shade_model) << "\n";
+    s << "  depth test " << d.depth.test << " func " << name(d.depth.func) << " mask " << d.depth.mask << " range [" << d.depth.range_near
+      << ", " << d.depth.range_far << "]; fog mode " << static_cast<int>(d.fog.mode) << " source " << static_cast<int>(d.fog.source)
+      << " density " << d.fog.density << " start " << d.fog.start << " end " << d.fog.end << "\n";
+    s << "  current colour (" << d.current_color.r << ", " << d.current_color.g << ", " << d.current_color.b << ", " << d.current_color.a
+      << ")\n";
+    s << "  fragment state: " << to_string(d.fragment) << "\n";
+    for (int u = 0; u < kMaxTextureUnits; ++u) {
+      if (!d.fragment.units[u].enabled) continue;
+      const Texture* t = d.textures[u];
+      const SamplerState& sm = d.samplers[u];
+      s << "  unit " << u << ": ";
+      if (t == nullptr) {
+        s << "no texture\n";
+        continue;
+      }
+      s << (t->target() == TextureTarget::CubeMap ? "cube map " : "2D ") << name(t->format()) << " " << t->level(0).width << "x"
+        << t->level(0).height << ", " << t->level_count() << " level(s), " << (t->complete(sm) ? "complete" : "incomplete")
+        << "; min " << static_cast<int>(sm.min_filter) << " mag " << static_cast<int>(sm.mag_filter) << " wrap "
+        << static_cast<int>(sm.wrap_s) << static_cast<int>(sm.wrap_t) << static_cast<int>(sm.wrap_r) << " lod [" << sm.min_lod << ", "
+        << sm.max_lod << "] bias " << sm.lod_bias << " levels " << sm.base_level << ".." << sm.max_level << "\n";
+    }
+  }
+  return s.str();
+}
+
+// When replaying, prints the case under a heading naming the seed (stdout, which GoogleTest
+// shows); otherwise nothing.
+inline void print_replayed(std::uint64_t seed, const RandomCase& c) {
+  if (!replaying()) return;
+  std::printf("FFRASTER_SEED=%llu:\n%s", static_cast<unsigned long long>(seed), describe(c).c_str());
+  std::fflush(stdout);
 }
 
 }  // namespace ffr::gen

@@ -54,9 +54,10 @@ void run_corpus(std::uint64_t first_seed, int cases, const gen::CaseOptions& opt
   std::size_t triangles = 0, changed = 0, textured = 0;
   int failures = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < cases; ++i) {
-    const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
+  const std::vector<std::uint64_t> seeds = gen::corpus_seeds(first_seed, static_cast<std::uint64_t>(cases));
+  for (const std::uint64_t seed : seeds) {
     const gen::RandomCase c = gen::random_case(seed, options);
+    gen::print_replayed(seed, c);
     triangles += c.triangle_count();
     Framebuffer fast(c.width, c.height), ref(c.width, c.height);
     render(c, fast, false);
@@ -69,14 +70,17 @@ void run_corpus(std::uint64_t first_seed, int cases, const gen::CaseOptions& opt
                        std::memcmp(fast.depth().data(), ref.depth().data(), fast.depth().size_bytes()) == 0;
     if (!equal) {
       ADD_FAILURE() << "seed " << seed << " (" << c.width << "x" << c.height << ", " << c.passes.size() << " passes, " << c.triangle_count()
-                    << " triangles): " << describe_first_difference(fast, ref) << "\n  state of pass 0: " << to_string(c.passes[0].state.fragment);
+                    << " triangles): " << describe_first_difference(fast, ref) << "\n  state of pass 0: " << to_string(c.passes[0].state.fragment)
+                    << "\n  replay it: FFRASTER_SEED=" << seed;
       if (++failures >= 5) break;
     }
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("corpus from seed %llu: %d cases, %zu triangles, %zu pixels changed, %zu textured units, %.2f s\n",
-              static_cast<unsigned long long>(first_seed), cases, triangles, changed, textured, s);
-  EXPECT_GE(triangles, min_triangles);
+  std::printf("corpus from seed %llu: %zu cases, %zu triangles, %zu pixels changed, %zu textured units, %.2f s\n",
+              static_cast<unsigned long long>(seeds.front()), seeds.size(), triangles, changed, textured, s);
+  if (!gen::replaying()) {
+    EXPECT_GE(triangles, min_triangles);
+  }
 }
 
 TEST(RasterCorpus, FastEqualsReferenceFullStates) {

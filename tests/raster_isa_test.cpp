@@ -275,7 +275,7 @@ bool same(const Framebuffer& a, const Framebuffer& b) {
 
 TEST(RasterIsa, RandomCorporaEqualReferenceOnEveryIsa) {
   int cases = 0, fast_units = 0;
-  for (std::uint64_t seed = 7000; seed < 9000; ++seed) {
+  for (const std::uint64_t seed : gen::corpus_seeds(7000, 2000)) {
     gen::RandomCase c = gen::random_case(seed);
     gen::Rng r(seed);
     for (gen::Pass& p : c.passes)
@@ -285,6 +285,7 @@ TEST(RasterIsa, RandomCorporaEqualReferenceOnEveryIsa) {
         s.min_filter = s.mag_filter = r.chance(50) ? Filter::Linear : Filter::Nearest;
         fast_units += p.state.fragment.units[u].enabled && p.state.textures[u] != nullptr;
       }
+    gen::print_replayed(seed, c);
     Framebuffer ref(c.width, c.height);
     ref.clear_color(c.clear_color);
     ref.clear_depth(c.clear_depth);
@@ -297,12 +298,14 @@ TEST(RasterIsa, RandomCorporaEqualReferenceOnEveryIsa) {
       o.threads = 1;
       o.isa = isa;
       for (const gen::Pass& p : c.passes) draw(fast, p.vertices, p.indices, p.state, o);
-      ASSERT_TRUE(same(fast, ref)) << "seed " << seed << " isa " << name(isa);
+      ASSERT_TRUE(same(fast, ref)) << "seed " << seed << " isa " << name(isa) << " (replay it: FFRASTER_SEED=" << seed << ")";
     }
     ++cases;
   }
   std::printf("%d cases, %d units on REPEAT with MIN = MAG\n", cases, fast_units);
-  EXPECT_GT(fast_units, 1000);
+  if (!gen::replaying()) {
+    EXPECT_GT(fast_units, 1000);
+  }
 }
 
 // Bump-mapping draws as the default scene makes them: perspective meshes of small triangles
@@ -312,7 +315,7 @@ TEST(RasterIsa, RandomCorporaEqualReferenceOnEveryIsa) {
 // RGB and RGBA textures, LOD bias, a second pass at equal depth.
 TEST(RasterIsa, MipmappedMeshesEqualReferenceOnEveryIsa) {
   int cases = 0, paired = 0;
-  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+  for (const std::uint64_t seed : gen::corpus_seeds(1, 120)) {
     gen::Rng r(seed * 7919);
     const int w = r.range(24, 96), h = r.range(24, 96);
     std::vector<std::unique_ptr<Texture>> textures;
@@ -362,6 +365,14 @@ TEST(RasterIsa, MipmappedMeshesEqualReferenceOnEveryIsa) {
       p.vertices.colors.push_back(gen::random_colour(r));
     }
     paired += same_size && same_coords && s.samplers[0] == s.samplers[1];
+    if (gen::replaying()) {
+      gen::RandomCase d;  // the case as the corpus printer sees it: the pass drawn twice
+      d.width = w;
+      d.height = h;
+      d.clear_color = {5, 10, 15, 255};
+      d.passes = {p, p};
+      gen::print_replayed(seed, d);
+    }
     Framebuffer ref(w, h);
     ref.clear_color({5, 10, 15, 255});
     ref.clear_depth(1.0);
@@ -374,12 +385,14 @@ TEST(RasterIsa, MipmappedMeshesEqualReferenceOnEveryIsa) {
       o.threads = 1;
       o.isa = isa;
       for (int k = 0; k < 2; ++k) draw(fast, p.vertices, p.indices, p.state, o);
-      ASSERT_TRUE(same(fast, ref)) << "seed " << seed << " isa " << name(isa);
+      ASSERT_TRUE(same(fast, ref)) << "seed " << seed << " isa " << name(isa) << " (replay it: FFRASTER_SEED=" << seed << ")";
     }
     ++cases;
   }
   std::printf("%d mipmapped mesh cases, %d with equal units on equal coordinates\n", cases, paired);
-  EXPECT_GT(paired, 30);
+  if (!gen::replaying()) {
+    EXPECT_GT(paired, 30);
+  }
 }
 
 TEST(RasterIsa, CanonicalStatesEqualReferenceOnEveryIsa) {

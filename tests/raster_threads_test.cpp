@@ -141,8 +141,9 @@ TEST(RasterThreads, LargeRandomDrawsAreByteIdenticalForAnyThreadCount) {
   gen::CaseOptions o;
   o.max_size = 300;
   o.max_triangles = 60;
-  for (std::uint64_t seed = 500; seed < 530; ++seed) {
+  for (const std::uint64_t seed : gen::corpus_seeds(500, 30)) {
     const gen::RandomCase c = gen::random_case(seed, o);
+    gen::print_replayed(seed, c);
     Framebuffer base(c.width, c.height);
     for (int t : {1, 2, 3, 7}) {
       Framebuffer fb(c.width, c.height);
@@ -152,7 +153,7 @@ TEST(RasterThreads, LargeRandomDrawsAreByteIdenticalForAnyThreadCount) {
       d.threads = t;
       for (const gen::Pass& p : c.passes) draw(fb, p.vertices, p.indices, p.state, d);
       if (t == 1) base = fb;
-      else EXPECT_TRUE(same(base, fb)) << "seed " << seed << ", " << t << " threads";
+      else EXPECT_TRUE(same(base, fb)) << "seed " << seed << ", " << t << " threads (replay it: FFRASTER_SEED=" << seed << ")";
     }
   }
 }

@@ -20,14 +20,22 @@ bool same(const Framebuffer& a, const Framebuffer& b) {
 TEST(RasterTrace, TracingDoesNotChangeTheBytesAndRecordsAreConsistent) {
   gen::Rng pick(4);
   std::size_t records = 0;
-  for (std::uint64_t seed = 1; seed <= 600; ++seed) {
+  // The traced pixel comes from one generator across the seeds, so FFRASTER_SEED=N within
+  // 1..600 walks the seeds before N (generating their cases, drawing nothing) to trace the
+  // same pixel as the full run; a seed past 600 starts the generator afresh.
+  const std::optional<std::uint64_t> only = gen::replay_seed();
+  const std::vector<std::uint64_t> seeds = only && *only > 600 ? gen::corpus_seeds(1, 600) : gen::corpus_seeds_unreplayed(1, 600);
+  for (const std::uint64_t seed : seeds) {
     const gen::RandomCase c = gen::random_case(seed);
+    const int tx = pick.below(c.width), ty = pick.below(c.height);
+    if (only && seed != *only) continue;
+    gen::print_replayed(seed, c);
+    if (only) std::printf("traced pixel (%d, %d)\n", tx, ty);
     Framebuffer plain(c.width, c.height), traced(c.width, c.height);
     for (Framebuffer* fb : {&plain, &traced}) {
       fb->clear_color(c.clear_color);
       fb->clear_depth(c.clear_depth);
     }
-    const int tx = pick.below(c.width), ty = pick.below(c.height);
     for (const gen::Pass& p : c.passes) {
       draw(plain, p.vertices, p.indices, p.state);
       std::vector<FragmentTrace> trace;
@@ -66,9 +74,11 @@ TEST(RasterTrace, TracingDoesNotChangeTheBytesAndRecordsAreConsistent) {
       }
       ASSERT_EQ(dst, traced.pixel(tx, ty)) << "seed " << seed;
     }
-    ASSERT_TRUE(same(plain, traced)) << "seed " << seed;
+    ASSERT_TRUE(same(plain, traced)) << "seed " << seed << " (replay it: FFRASTER_SEED=" << seed << ")";
   }
-  EXPECT_GT(records, 200u);
+  if (!only) {
+    EXPECT_GT(records, 200u);
+  }
 }
 
 TEST(RasterTrace, OneRecordPerFragmentInOrder) {
