@@ -5,6 +5,9 @@
 // bottom: GL 1.5 §3.8.1 unpacks rows bottom-up), and PNG files written atomically.
 // Pixel values pass through unchanged: no colour-space conversion, no gamma, alpha unassociated
 // (OIIO would otherwise premultiply PNG alpha on read and un-premultiply on write).
+// Implemented in three parts, one concern each: image_guards.cpp (sizes against the limits and
+// the pre-decode structure checks), image_io.cpp (OpenImageIO reading and writing, the atomic
+// write) and image_rows.cpp (the conversions between file order and GL order).
 #pragma once
 
 #include <cstdint>
