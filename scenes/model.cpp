@@ -14,6 +14,7 @@
 #include "scenes/normalmap.h"
 #include "scenes/scene.h"
 #include "scenes/scene_json.h"
+#include "scenes/technique.h"
 #include "scenes/texgen.h"
 
 namespace ffr {
@@ -121,19 +122,6 @@ Image scale_normals(const Image& rgb, float scale) {
       for (int c = 0; c < 3; ++c) out.at(x, y, c) = pack_signed_unit(n[c]);
     }
   return out;
-}
-
-// The multipass emboss's derived heights (as the scene loader makes them): H >> 1 and
-// (255 - H) >> 1 of the first component.
-TextureDef derived_height(const TextureDef& h, bool invert) {
-  TexImage img = h.texture->level(0);
-  for (Rgba8& t : img.texels) {
-    const auto v = static_cast<std::uint8_t>((invert ? 255 - t.r : t.r) >> 1);
-    t = {v, v, v, 255};
-  }
-  Texture tex = Texture::make_2d(BaseFormat::Luminance, {std::move(img)});
-  if (is_mipmap(h.sampler.min_filter)) tex.generate_mipmaps();
-  return TextureDef{h.pointer, std::make_shared<const Texture>(std::move(tex)), h.sampler};
 }
 
 }  // namespace
@@ -248,26 +236,10 @@ void append_model_objects(Scene& scene, const Model& model, const std::string& p
       if (mat.normal.image >= 0) o.normal = image_texture(mat.normal.image, "normal", mat.normal, mat.normal_scale);
       else o.normal = image_texture(mat.height.image, "bumpnormal", mat.height, mat.bump_multiplier);
     }
-    if (t == Technique::Emboss || t == Technique::EmbossCombine) {
-      o.height = image_texture(mat.height.image, "height", mat.height, 1.0f);
-      if (t == Technique::Emboss && !scene.textures.contains("#halved:" + o.height)) {
-        scene.textures["#halved:" + o.height] = derived_height(scene.textures.at(o.height), false);
-        scene.textures["#inverted:" + o.height] = derived_height(scene.textures.at(o.height), true);
-      }
-    }
-    if (t == Technique::Dot3Cubemap && !scene.textures.contains("#cube")) {
-      std::array<std::vector<TexImage>, 6> faces;
-      auto images = normalization_cube_map(64, CubeMapRounding::Truncate);
-      for (int f = 0; f < 6; ++f) faces[static_cast<std::size_t>(f)].push_back(std::move(images[static_cast<std::size_t>(f)]));
-      TextureDef d;
-      d.pointer = o.pointer;
-      d.texture = std::make_shared<const Texture>(Texture::make_cube(BaseFormat::Rgb, std::move(faces)));
-      d.sampler.min_filter = Filter::Linear;
-      d.sampler.mag_filter = Filter::Linear;
-      d.sampler.wrap_s = d.sampler.wrap_t = d.sampler.wrap_r = Wrap::ClampToEdge;
-      scene.textures["#cube"] = std::move(d);
-    }
-    if (t == Technique::Dot3Cubemap) o.cube = "#cube";
+    if (t == Technique::Emboss || t == Technique::EmbossCombine) o.height = image_texture(mat.height.image, "height", mat.height, 1.0f);
+    // The textures the technique derives (the emboss's halved heights, DOT3's cube map), as
+    // the scene loader derives them for its objects: scenes/technique.cpp's descriptor table.
+    derive_textures(scene, o);
     // The part's mesh.
     const std::string mesh_name = prefix + "/part" + std::to_string(k);
     if (!scene.meshes.contains(mesh_name)) {

@@ -20,6 +20,7 @@
 #include "scenes/scene_json.h"
 #include "scenes/scene_names.h"
 #include "scenes/tangent.h"
+#include "scenes/technique.h"
 #include "scenes/texgen.h"
 
 namespace ffr {
@@ -1063,6 +1064,7 @@ class Loader {
     if (auto v = n.find("description")) v->string();
     if (auto v = n.find("technique")) o.technique = read_name<Technique>(*v, "technique");
     const Technique t = o.technique;
+    const TechniqueDescriptor& td = technique_descriptor(t);
     const std::string tname(technique_name(t));
 
     // The mesh: a name, or an inline definition.
@@ -1077,9 +1079,8 @@ class Loader {
     const MeshDef& md = scene_.meshes.at(o.mesh);
     const bool model = md.model != nullptr;  // expanded into its parts by objects()
     if (!md.has_normals && !model) mn.fail("technique " + tname + " needs normals on the mesh");
-    const bool needs_uv = t != Technique::Gouraud && !model;
-    if (needs_uv && !md.has_uvs) mn.fail("technique " + tname + " needs texture coordinates (texcoords) on the mesh");
-    if (needs_uv && t != Technique::Textured && !md.has_tangents) mn.fail("technique " + tname + " needs tangent frames, and they could not be computed");
+    if (td.needs_uvs && !model && !md.has_uvs) mn.fail("technique " + tname + " needs texture coordinates (texcoords) on the mesh");
+    if (td.needs_tangents && !model && !md.has_tangents) mn.fail("technique " + tname + " needs tangent frames, and they could not be computed");
 
     if (auto v = n.find("transform")) {
       o.model = transform(*v);
@@ -1106,28 +1107,19 @@ class Loader {
       const auto s = v->numbers(2, -1e4, 1e4);
       o.uv_scale = {static_cast<float>(s[0]), static_cast<float>(s[1])};
     }
-    if (auto v = n.find("lighting")) {
-      if (t == Technique::Dot3 || t == Technique::Dot3Cubemap)
-        v->fail("lighting is not a parameter of technique " + tname + " (its lighting is per pixel)");
-      o.lighting = v->boolean();
-    }
+    // The parameters only some techniques take (the descriptor table, scenes/technique.cpp).
+    auto param = [&](TechniqueParam p) -> std::optional<Node> {
+      auto v = n.find(param_name(p));
+      if (v)
+        if (std::string why = param_refusal(p, t); !why.empty()) v->fail(why);
+      return v;
+    };
+    if (auto v = param(TechniqueParam::Lighting)) o.lighting = v->boolean();
     if (auto v = n.find("cull_face")) o.cull = v->boolean();
-    if (auto v = n.find("emboss_shift")) {
-      if (t != Technique::Emboss && t != Technique::EmbossCombine) v->fail("emboss_shift is a parameter of emboss and emboss_combine, not " + tname);
-      o.emboss_shift = v->number_f(-1.0, 1.0);
-    }
-    if (auto v = n.find("stage")) {
-      if (t != Technique::Emboss) v->fail("stage is a parameter of emboss, not " + tname);
-      o.stage = read_name<EmbossStage>(*v, "emboss stage");
-    }
-    if (auto v = n.find("frame_length")) {
-      if (t != Technique::TangentFrames) v->fail("frame_length is a parameter of tangent_frames, not " + tname);
-      o.frame_length = v->number_f(1e-6, 1e6);
-    }
-    if (auto v = n.find("frame_width")) {
-      if (t != Technique::TangentFrames) v->fail("frame_width is a parameter of tangent_frames, not " + tname);
-      o.frame_width_px = v->number_f(0.1, 100.0);
-    }
+    if (auto v = param(TechniqueParam::EmbossShift)) o.emboss_shift = v->number_f(-1.0, 1.0);
+    if (auto v = param(TechniqueParam::Stage)) o.stage = read_name<EmbossStage>(*v, "emboss stage");
+    if (auto v = param(TechniqueParam::FrameLength)) o.frame_length = v->number_f(1e-6, 1e6);
+    if (auto v = param(TechniqueParam::FrameWidth)) o.frame_width_px = v->number_f(0.1, 100.0);
     if (auto v = n.find("region")) {
       const auto r = v->numbers(4, 0.0, 1.0);
       if (r[2] <= 0 || r[3] <= 0) v->fail("region width and height must be positive");
@@ -1140,118 +1132,38 @@ class Loader {
       return o;
     }
 
-    // Textures by role.
-    std::vector<std::string_view> roles;
-    switch (t) {
-      case Technique::Gouraud:
-      case Technique::TangentFrames: break;
-      case Technique::Textured: roles = {"base"}; break;
-      case Technique::Emboss:
-      case Technique::EmbossCombine: roles = {"base", "height"}; break;
-      case Technique::Dot3: roles = {"base", "normal", "height"}; break;
-      case Technique::Dot3Cubemap: roles = {"base", "normal", "height", "cube"}; break;
-    }
+    // Textures by role (the descriptor table, scenes/technique.cpp).
     if (auto tx = n.find("textures")) {
-      if (roles.empty()) tx->fail("technique " + tname + " takes no textures");
+      if (td.roles.empty()) tx->fail("technique " + tname + " takes no textures");
+      std::vector<std::string_view> roles;
+      for (TextureRole r : td.roles) roles.push_back(role_name(r));
       tx->expect_object(roles, "the textures of technique " + tname);
       const auto names = keys_of(scene_.textures);
-      auto ref = [&](const char* role, std::string& out) {
-        if (auto v = tx->find(role)) out = v->reference(names, "texture");
-      };
-      ref("base", o.base);
-      ref("height", o.height);
-      ref("normal", o.normal);
-      ref("cube", o.cube);
+      for (TextureRole r : {TextureRole::Base, TextureRole::Height, TextureRole::Normal, TextureRole::Cube})
+        if (auto v = tx->find(role_name(r))) role_texture(o, r) = v->reference(names, "texture");
       if (!o.cube.empty() && scene_.textures.at(o.cube).texture->target() != TextureTarget::CubeMap)
         tx->at("cube").fail("texture \"" + o.cube + "\" is not a cube map");
       for (const std::string* s : {&o.base, &o.height, &o.normal})
         if (!s->empty() && scene_.textures.at(*s).texture->target() != TextureTarget::Texture2D)
           tx->fail("texture \"" + *s + "\" is a cube map; this role needs a 2D texture");
     }
-    auto need = [&](const std::string& name, const char* role) {
-      if (name.empty()) n.fail("technique " + tname + " needs a \"" + role + "\" texture in \"textures\"");
-    };
-    switch (t) {
-      case Technique::Textured: need(o.base, "base"); break;
-      case Technique::Emboss:
-        need(o.height, "height");
-        if (o.stage == EmbossStage::Full) need(o.base, "base");
-        break;
-      case Technique::EmbossCombine:
-        need(o.base, "base");
-        need(o.height, "height");
-        break;
-      case Technique::Dot3:
-      case Technique::Dot3Cubemap:
-        need(o.base, "base");
-        if (o.normal.empty() && o.height.empty()) n.fail("technique " + tname + " needs a \"normal\" texture (or a \"height\" texture to derive it from)");
-        break;
-      default: break;
+    for (const RoleNeed& r : td.required) {
+      const std::string role(role_name(r.role));
+      switch (r.need) {
+        case Need::FullEmboss:
+          if (o.stage != EmbossStage::Full) break;
+          [[fallthrough]];
+        case Need::Always:
+          if (role_texture(o, r.role).empty()) n.fail("technique " + tname + " needs a \"" + role + "\" texture in \"textures\"");
+          break;
+        case Need::NormalOrHeight:
+          if (o.normal.empty() && o.height.empty())
+            n.fail("technique " + tname + " needs a \"normal\" texture (or a \"height\" texture to derive it from)");
+          break;
+      }
     }
-    derive_textures(o);
+    derive_textures(scene_, o);
     return o;
-  }
-
-  // The textures a technique computes from the scene's: the halved and the inverted-halved
-  // height of the multipass emboss, a normal map from a height map, the normalisation cube map.
-  // Stored under names starting with '#', which scene files cannot use.
-  void derive_textures(Object& o) {
-    const Technique t = o.technique;
-    if (t == Technique::Emboss) {
-      const std::string halved = "#halved:" + o.height, inverted = "#inverted:" + o.height;
-      if (!scene_.textures.contains(halved)) {
-        const TextureDef& h = scene_.textures.at(o.height);
-        scene_.textures[halved] = derived_height(h, false);
-        scene_.textures[inverted] = derived_height(h, true);
-      }
-    }
-    if ((t == Technique::Dot3 || t == Technique::Dot3Cubemap) && o.normal.empty()) {
-      const std::string name = "#normal:" + o.height;
-      if (!scene_.textures.contains(name)) {
-        const TextureDef& h = scene_.textures.at(o.height);
-        const Image normals = height_to_normal_map(image_from_teximage(h.texture->level(0)));
-        TextureDef d{h.pointer, nullptr, h.sampler};
-        Texture tex = Texture::make_2d(BaseFormat::Rgb, {to_teximage(normals, BaseFormat::Rgb)});
-        if (is_mipmap_filter(h.sampler.min_filter)) tex.generate_mipmaps();
-        d.texture = std::make_shared<const Texture>(std::move(tex));
-        scene_.textures[name] = std::move(d);
-      }
-      o.normal = name;
-    }
-    if (t == Technique::Dot3Cubemap && o.cube.empty()) {
-      // PaulSB's cube map: LINEAR, CLAMP_TO_EDGE, bytes truncated; 64 texels a side.
-      const std::string name = "#cube";
-      if (!scene_.textures.contains(name)) {
-        std::array<std::vector<TexImage>, 6> faces;
-        auto images = normalization_cube_map(64, CubeMapRounding::Truncate);
-        for (int f = 0; f < 6; ++f) faces[f].push_back(std::move(images[f]));
-        TextureDef d;
-        d.pointer = o.pointer;
-        d.texture = std::make_shared<const Texture>(Texture::make_cube(BaseFormat::Rgb, std::move(faces)));
-        d.sampler.min_filter = Filter::Linear;
-        d.sampler.mag_filter = Filter::Linear;
-        d.sampler.wrap_s = d.sampler.wrap_t = d.sampler.wrap_r = Wrap::ClampToEdge;
-        scene_.textures[name] = std::move(d);
-      }
-      o.cube = name;
-    }
-  }
-
-  // NeHe 22 uploads the bump map with a pixel-transfer scale of 0.5 (H/2, at most 127) and its
-  // inverse (255 - H)/2; here both are computed exactly in integers, rounding down, so that
-  // halved + inverted = 127 wherever the height is flat (H/2 + (255 - H)/2 with one of the two
-  // odd). The height is the texture's first component (red, or luminance).
-  static TextureDef derived_height(const TextureDef& h, bool invert) {
-    std::vector<TexImage> levels;
-    TexImage img = h.texture->level(0);
-    for (Rgba8& t : img.texels) {
-      const std::uint8_t v = static_cast<std::uint8_t>((invert ? 255 - t.r : t.r) >> 1);
-      t = {v, v, v, 255};
-    }
-    Texture tex = Texture::make_2d(BaseFormat::Luminance, {std::move(img)});
-    if (is_mipmap_filter(h.sampler.min_filter)) tex.generate_mipmaps();
-    TextureDef d{h.pointer, std::make_shared<const Texture>(std::move(tex)), h.sampler};
-    return d;
   }
 
   const std::string& file_;

@@ -10,11 +10,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "scenes/normalmap.h"
+#include "scenes/scene_json.h"
 #include "scenes/tangent.h"
+#include "scenes/texgen.h"
 
 namespace ffr {
 
@@ -191,7 +196,8 @@ void textured(const ObjectFrame& f, std::vector<Pass>& out) {
 // vertex-lit colour, blended DST_COLOR/SRC_COLOR (= 2 src dst).
 void emboss(const ObjectFrame& f, std::vector<Pass>& out) {
   const Object& o = f.object;
-  const std::string halved = "#halved:" + o.height, inverted = "#inverted:" + o.height;
+  const std::string halved = derived_texture_name(Derived::HalvedHeights, o.height),
+                    inverted = derived_texture_name(Derived::HalvedHeights, o.height, true);
   if (o.stage != EmbossStage::Inverted) {
     Pass p = make_pass(f, "pass 1 (halved height H/2, REPLACE, no blending)", f.plain);
     bind_unit(p, 0, f.scene, halved, legacy(TexEnvMode::Replace));
@@ -416,18 +422,178 @@ Viewport region_viewport(const Object& o, int width, int height) {
   return v;
 }
 
+// ---------------------------------------------------------------------------------------------
+// The descriptor table
+
+namespace {
+
+using Expand = void (*)(const ObjectFrame&, std::vector<Pass>&);
+
+bool is_mipmap_filter(Filter f) { return f != Filter::Nearest && f != Filter::Linear; }
+
+// The passes of each technique, in Technique order (as the descriptor table below).
+constexpr Expand kExpand[] = {gouraud, textured, emboss, emboss_combine, dot3, dot3_cubemap, tangent_frames};
+
+constexpr std::uint8_t kVertexLit = param_bit(TechniqueParam::Lighting);
+constexpr std::uint8_t kEmboss = kVertexLit | param_bit(TechniqueParam::EmbossShift);
+
+std::vector<TechniqueDescriptor> make_descriptors() {
+  using R = TextureRole;
+  using P = TechniqueParam;
+  std::vector<TechniqueDescriptor> d;
+  d.push_back({Technique::Gouraud, false, false, {}, {}, kVertexLit, {}});
+  d.push_back({Technique::Textured, true, false, {R::Base}, {{R::Base, Need::Always}}, kVertexLit, {}});
+  d.push_back({Technique::Emboss, true, true, {R::Base, R::Height}, {{R::Height, Need::Always}, {R::Base, Need::FullEmboss}},
+               static_cast<std::uint8_t>(kEmboss | param_bit(P::Stage)), {Derived::HalvedHeights}});
+  d.push_back({Technique::EmbossCombine, true, true, {R::Base, R::Height}, {{R::Base, Need::Always}, {R::Height, Need::Always}}, kEmboss, {}});
+  d.push_back({Technique::Dot3, true, true, {R::Base, R::Normal, R::Height}, {{R::Base, Need::Always}, {R::Normal, Need::NormalOrHeight}}, 0,
+               {Derived::NormalFromHeight}});
+  d.push_back({Technique::Dot3Cubemap, true, true, {R::Base, R::Normal, R::Height, R::Cube},
+               {{R::Base, Need::Always}, {R::Normal, Need::NormalOrHeight}}, 0, {Derived::NormalFromHeight, Derived::NormalizationCube}});
+  d.push_back({Technique::TangentFrames, true, true, {}, {}, static_cast<std::uint8_t>(kVertexLit | param_bit(P::FrameLength) | param_bit(P::FrameWidth)),
+               {}});
+  return d;
+}
+
+// NeHe 22 uploads the bump map with a pixel-transfer scale of 0.5 (H/2, at most 127) and its
+// inverse (255 - H)/2; here both are computed exactly in integers, rounding down, so that
+// halved + inverted = 127 wherever the height is flat (H/2 + (255 - H)/2 with one of the two
+// odd). The height is the texture's first component (red, or luminance).
+TextureDef derived_height(const TextureDef& h, bool invert) {
+  TexImage img = h.texture->level(0);
+  for (Rgba8& t : img.texels) {
+    const std::uint8_t v = static_cast<std::uint8_t>((invert ? 255 - t.r : t.r) >> 1);
+    t = {v, v, v, 255};
+  }
+  Texture tex = Texture::make_2d(BaseFormat::Luminance, {std::move(img)});
+  if (is_mipmap_filter(h.sampler.min_filter)) tex.generate_mipmaps();
+  return TextureDef{h.pointer, std::make_shared<const Texture>(std::move(tex)), h.sampler};
+}
+
+}  // namespace
+
+std::string_view role_name(TextureRole role) {
+  switch (role) {
+    case TextureRole::Base: return "base";
+    case TextureRole::Height: return "height";
+    case TextureRole::Normal: return "normal";
+    case TextureRole::Cube: return "cube";
+  }
+  return "?";
+}
+
+std::string& role_texture(Object& o, TextureRole role) {
+  switch (role) {
+    case TextureRole::Base: return o.base;
+    case TextureRole::Height: return o.height;
+    case TextureRole::Normal: return o.normal;
+    case TextureRole::Cube: break;
+  }
+  return o.cube;
+}
+
+bool TechniqueDescriptor::takes(TextureRole r) const { return std::find(roles.begin(), roles.end(), r) != roles.end(); }
+
+const std::vector<TechniqueDescriptor>& technique_descriptors() {
+  static const std::vector<TechniqueDescriptor> table = [] {
+    std::vector<TechniqueDescriptor> d = make_descriptors();
+    if (d.size() != std::size(kExpand)) throw std::logic_error("technique descriptors: one per technique");
+    for (std::size_t i = 0; i < d.size(); ++i)
+      if (static_cast<std::size_t>(d[i].technique) != i) throw std::logic_error("technique descriptors: not in Technique order");
+    return d;
+  }();
+  return table;
+}
+
+const TechniqueDescriptor& technique_descriptor(Technique t) { return technique_descriptors().at(static_cast<std::size_t>(t)); }
+
+std::string_view param_name(TechniqueParam p) {
+  switch (p) {
+    case TechniqueParam::Lighting: return "lighting";
+    case TechniqueParam::EmbossShift: return "emboss_shift";
+    case TechniqueParam::Stage: return "stage";
+    case TechniqueParam::FrameLength: return "frame_length";
+    case TechniqueParam::FrameWidth: return "frame_width";
+  }
+  return "?";
+}
+
+std::string param_refusal(TechniqueParam p, Technique t) {
+  if (technique_descriptor(t).takes(p)) return {};
+  const std::string tname(technique_name(t));
+  // Only the per-pixel techniques lack lighting: say why rather than list the others.
+  if (p == TechniqueParam::Lighting) return "lighting is not a parameter of technique " + tname + " (its lighting is per pixel)";
+  std::vector<std::string_view> takers;
+  for (const TechniqueDescriptor& d : technique_descriptors())
+    if (d.takes(p)) takers.push_back(technique_name(d.technique));
+  std::string list;
+  for (std::size_t i = 0; i < takers.size(); ++i) list += (i == 0 ? "" : i + 1 == takers.size() ? " and " : ", ") + std::string(takers[i]);
+  return std::string(param_name(p)) + " is a parameter of " + list + ", not " + tname;
+}
+
+std::string derived_texture_name(Derived d, const std::string& source, bool inverted) {
+  switch (d) {
+    case Derived::HalvedHeights: return (inverted ? "#inverted:" : "#halved:") + source;
+    case Derived::NormalFromHeight: return "#normal:" + source;
+    case Derived::NormalizationCube: break;
+  }
+  return "#cube";
+}
+
+void derive_textures(Scene& scene, Object& o) {
+  for (const Derived d : technique_descriptor(o.technique).derived) {
+    switch (d) {
+      case Derived::HalvedHeights: {
+        const std::string halved = derived_texture_name(d, o.height), inverted = derived_texture_name(d, o.height, true);
+        if (!scene.textures.contains(halved)) {
+          const TextureDef& h = scene.textures.at(o.height);
+          scene.textures[halved] = derived_height(h, false);
+          scene.textures[inverted] = derived_height(h, true);
+        }
+        break;
+      }
+      case Derived::NormalFromHeight: {
+        if (!o.normal.empty()) break;
+        const std::string name = derived_texture_name(d, o.height);
+        if (!scene.textures.contains(name)) {
+          const TextureDef& h = scene.textures.at(o.height);
+          const Image normals = height_to_normal_map(image_from_teximage(h.texture->level(0)));
+          TextureDef def{h.pointer, nullptr, h.sampler};
+          Texture tex = Texture::make_2d(BaseFormat::Rgb, {to_teximage(normals, BaseFormat::Rgb)});
+          if (is_mipmap_filter(h.sampler.min_filter)) tex.generate_mipmaps();
+          def.texture = std::make_shared<const Texture>(std::move(tex));
+          scene.textures[name] = std::move(def);
+        }
+        o.normal = name;
+        break;
+      }
+      case Derived::NormalizationCube: {
+        if (!o.cube.empty()) break;
+        // PaulSB's cube map: LINEAR, CLAMP_TO_EDGE, bytes truncated; 64 texels a side.
+        const std::string name = derived_texture_name(d, "");
+        if (!scene.textures.contains(name)) {
+          std::array<std::vector<TexImage>, 6> faces;
+          auto images = normalization_cube_map(64, CubeMapRounding::Truncate);
+          for (std::size_t f = 0; f < 6; ++f) faces[f].push_back(std::move(images[f]));
+          TextureDef def;
+          def.pointer = o.pointer;
+          def.texture = std::make_shared<const Texture>(Texture::make_cube(BaseFormat::Rgb, std::move(faces)));
+          def.sampler.min_filter = Filter::Linear;
+          def.sampler.mag_filter = Filter::Linear;
+          def.sampler.wrap_s = def.sampler.wrap_t = def.sampler.wrap_r = Wrap::ClampToEdge;
+          scene.textures[name] = std::move(def);
+        }
+        o.cube = name;
+        break;
+      }
+    }
+  }
+}
+
 std::vector<Pass> expand_object(const Scene& scene, const Object& object, int width, int height, double time) {
   const ObjectFrame f = make_frame(scene, object, width, height, time);
   std::vector<Pass> out;
-  switch (object.technique) {
-    case Technique::Gouraud: gouraud(f, out); break;
-    case Technique::Textured: textured(f, out); break;
-    case Technique::Emboss: emboss(f, out); break;
-    case Technique::EmbossCombine: emboss_combine(f, out); break;
-    case Technique::Dot3: dot3(f, out); break;
-    case Technique::Dot3Cubemap: dot3_cubemap(f, out); break;
-    case Technique::TangentFrames: tangent_frames(f, out); break;
-  }
+  kExpand[static_cast<std::size_t>(object.technique)](f, out);
   for (Pass& p : out) {
     p.bind_textures();
     sanitize(p);

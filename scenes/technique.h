@@ -6,6 +6,9 @@
 // light vectors) happens here, in object space, as the article's CPU code does it.
 #pragma once
 
+#include <cstdint>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -29,5 +32,67 @@ Viewport region_viewport(const Object& object, int width, int height);
 
 // The passes of one object for one frame, in drawing order.
 std::vector<Pass> expand_object(const Scene& scene, const Object& object, int width, int height, double time);
+
+// ---------------------------------------------------------------------------------------------
+// The technique descriptors: what each technique takes and makes, one table (technique.cpp)
+// that the scene loader checks objects against and that model files' parts are built from.
+
+// A texture an object names by role in its "textures" (Object::base, height, normal, cube).
+enum class TextureRole : std::uint8_t { Base, Height, Normal, Cube };
+std::string_view role_name(TextureRole role);                // "base", "height", ...
+std::string& role_texture(Object& object, TextureRole role);  // the Object member of the role
+
+// When a role's texture must be given.
+enum class Need : std::uint8_t {
+  Always,          // "technique T needs a "R" texture in "textures""
+  FullEmboss,      // the same, when the emboss stage is full (the base of the multipass emboss)
+  NormalOrHeight,  // a normal map, or a height map to derive it from (then optional)
+};
+
+struct RoleNeed {
+  TextureRole role;
+  Need need;
+};
+
+// An object parameter that only some techniques take.
+enum class TechniqueParam : std::uint8_t { Lighting, EmbossShift, Stage, FrameLength, FrameWidth };
+inline constexpr std::uint8_t param_bit(TechniqueParam p) { return static_cast<std::uint8_t>(1u << static_cast<unsigned>(p)); }
+
+// A texture a technique computes from the object's (stored in Scene::textures under a name
+// starting with '#', which scene files cannot use; see derived_texture_name).
+enum class Derived : std::uint8_t {
+  HalvedHeights,     // "#halved:H" and "#inverted:H": H >> 1 and (255 - H) >> 1 (multipass emboss)
+  NormalFromHeight,  // "#normal:H": the height map's normal map, when no normal map is given
+  NormalizationCube, // "#cube": PaulSB's normalisation cube map, when no cube map is given
+};
+
+struct TechniqueDescriptor {
+  Technique technique;
+  bool needs_uvs = false, needs_tangents = false;   // on the mesh (normals: every technique)
+  std::vector<TextureRole> roles;                   // the keys of "textures", in message order
+  std::vector<RoleNeed> required;                   // checked in this order
+  std::uint8_t params = 0;                          // param_bit()s of the parameters it takes
+  std::vector<Derived> derived;                     // made by derive_textures()
+  bool takes(TechniqueParam p) const { return (params & param_bit(p)) != 0; }
+  bool takes(TextureRole r) const;
+};
+
+// Every technique's descriptor, in Technique order; and one.
+const std::vector<TechniqueDescriptor>& technique_descriptors();
+const TechniqueDescriptor& technique_descriptor(Technique t);
+
+// The name of a parameter ("emboss_shift"), and why technique t does not take it ("" when it
+// does): "emboss_shift is a parameter of emboss and emboss_combine, not dot3".
+std::string_view param_name(TechniqueParam p);
+std::string param_refusal(TechniqueParam p, Technique t);
+
+// The names under which derived textures of `source` are stored: HalvedHeights gives the
+// halved one ("#halved:" + source) and, with inverted, the inverted one ("#inverted:" + ...).
+std::string derived_texture_name(Derived d, const std::string& source, bool inverted = false);
+
+// Adds the derived textures of the object's technique to scene.textures (once per source: a
+// name already present is reused) and points the object's roles at them where it gave none
+// (normal, cube). Used by the scene loader and by model files' parts alike.
+void derive_textures(Scene& scene, Object& object);
 
 }  // namespace ffr
