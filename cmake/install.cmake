@@ -83,13 +83,14 @@ install(EXPORT ffraster-targets NAMESPACE ffraster:: FILE ffraster-targets.cmake
         DESTINATION ${FFRASTER_INSTALL_CMAKEDIR})
 
 # Headers, folder structure kept: include/ffraster/combiners/state.h, .../raster/draw.h, ...
-# Not installed: the ISA kernels' bodies (compiled into the libraries) and the bundled parsers' internals.
+# Not installed: the ISA kernels' bodies (compiled into the libraries), the bundled parsers'
+# internals and the private headers shared by the parts of one component.
 foreach(part combiners raster scenes)
   if(NOT TARGET ffraster_${part})
     continue()
   endif()
   file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${part}/*.h)
-  list(FILTER headers EXCLUDE REGEX "/(pipeline_kernels|span_kernels_impl|tinygltf|model_gltf_schema)\\.h$")
+  list(FILTER headers EXCLUDE REGEX "/(pipeline_kernels|span_kernels_impl|tinygltf|model_gltf_schema|image_io_internal|scene_loader)\\.h$")
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ffraster/${part})
 endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/include/ffraster/ffraster.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ffraster)

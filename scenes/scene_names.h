@@ -1,6 +1,6 @@
 // scenes/scene_names.h — the name tables of the scene format: every GL enum the pipeline
 // supports by its lower-case GL name (no GL_ prefix), with the aliases scene files may use
-// ("func_add" for "add", "src0_rgb" spellings are keys and live in scene.cpp).
+// ("func_add" for "add", "src0_rgb" spellings are keys and live in scene_passes.cpp).
 // In: nothing. Out: tables of (name, value) for scene_json.h's Node::name().
 #pragma once
 

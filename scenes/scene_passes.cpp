@@ -1,0 +1,263 @@
+// scenes/scene_passes.cpp — the scene loader's passes section (scenes/README.md "passes"): raw
+// GL state per draw call (texture units and environments, blending, depth, fog, alpha test,
+// masks, scissor) and clear passes, each a complete DrawState validated by combiners/.
+#include "scenes/scene_loader.h"
+
+namespace ffr::scene_detail {
+
+void Loader::passes(const Node& n) {
+  const std::size_t count = n.expect_array(0, SIZE_MAX, "an array of passes");
+  if (static_cast<std::int64_t>(count) > limits_.max_passes)
+    n.fail("has " + std::to_string(count) + " passes, more than the limit of " + std::to_string(limits_.max_passes) +
+           " (raise it with --limit passes=N)");
+  for (std::size_t i = 0; i < count; ++i) scene_.passes.push_back(n[i].has("clear") ? clear_pass(n[i]) : pass(n[i]));
+}
+
+// {"clear": {"color": colour, "depth": number, "color_mask": [4 booleans], "scissor": [x, y, w, h]}}:
+// glClear of the buffers named (at least one of color and depth).
+Pass Loader::clear_pass(const Node& n) {
+  n.expect_object({"clear", "name", "description"}, "a clear pass");
+  Pass p;
+  p.label = n.pointer();
+  if (auto v = n.find("name")) p.label += " (" + v->string() + ")";
+  if (auto v = n.find("description")) v->string();
+  const Node c = n.at("clear");
+  c.expect_object({"color", "depth", "color_mask", "scissor"}, "a clear");
+  ClearPass cp;
+  if (auto v = c.find("color")) cp.color = true, cp.color_value = read_rgba8(*v);
+  if (auto v = c.find("depth")) cp.depth = true, cp.depth_value = v->number(0.0, 1.0);
+  if (!cp.color && !cp.depth) c.fail("a clear names \"color\", \"depth\" or both");
+  if (auto v = c.find("color_mask")) {
+    v->expect_array(4, 4, "[red, green, blue, alpha] booleans");
+    for (std::size_t i = 0; i < 4; ++i) cp.color_mask[i] = (*v)[i].boolean();
+  }
+  if (auto v = c.find("scissor")) cp.scissor = scissor(*v);
+  p.clear = cp;
+  return p;
+}
+
+std::array<int, 4> Loader::scissor(const Node& v) {
+  v.expect_array(4, 4, "[x, y, width, height] in pixels (GL window coordinates, origin at the bottom left)");
+  const std::int64_t side = limits_.max_framebuffer_side;
+  return {v[0].int32(static_cast<int>(-side), static_cast<int>(side)), v[1].int32(static_cast<int>(-side), static_cast<int>(side)),
+          v[2].int32(0, static_cast<int>(side)), v[3].int32(0, static_cast<int>(side))};
+}
+
+TexEnv Loader::env(const Node& n) {
+  std::vector<std::string_view> keys = {"mode", "combine_rgb", "combine_alpha", "rgb_scale", "alpha_scale", "env_color"};
+  for (int c = 0; c < 2; ++c)
+    for (int i = 0; i < 3; ++i) {
+      keys.push_back(kSourceKeys[c][i]);
+      keys.push_back(kSrcKeys[c][i]);
+      keys.push_back(kOperandKeys[c][i]);
+    }
+  n.expect_object(keys, "a texture environment");
+  TexEnv e;
+  if (auto v = n.find("mode")) e.mode = read_name<TexEnvMode>(*v, "texture_env_mode");
+  if (auto v = n.find("combine_rgb")) e.combine_rgb = read_name<CombineFunc>(*v, "combine_rgb");
+  if (auto v = n.find("combine_alpha")) {
+    e.combine_alpha = read_name<CombineFunc>(*v, "combine_alpha");
+    if (is_dot3(e.combine_alpha))
+      v->fail("combine_alpha cannot be \"" + v->string() + "\": DOT3 functions are for combine_rgb only (use dot3_rgba there to write alpha)");
+  }
+  for (int c = 0; c < 2; ++c) {
+    for (int i = 0; i < 3; ++i) {
+      auto a = n.find(kSourceKeys[c][i]);
+      auto b = n.find(kSrcKeys[c][i]);
+      if (a && b) b->fail(std::string(kSrcKeys[c][i]) + " and " + std::string(kSourceKeys[c][i]) + " are the same state; give one");
+      if (auto v = a ? a : b) (c == 0 ? e.source_rgb : e.source_alpha)[i] = read_name<Source>(*v, kSourceKeys[c][i]);
+      if (auto v = n.find(kOperandKeys[c][i])) {
+        const Operand o = read_name<Operand>(*v, kOperandKeys[c][i]);
+        if (c == 1 && o != Operand::SrcAlpha && o != Operand::OneMinusSrcAlpha)
+          v->fail("an alpha operand must be src_alpha or one_minus_src_alpha, got \"" + v->string() + "\"");
+        (c == 0 ? e.operand_rgb : e.operand_alpha)[i] = o;
+      }
+    }
+  }
+  auto scale = [&](const char* key, int& out) {
+    if (auto v = n.find(key)) {
+      if (!v->is_number()) v->fail("expected 1, 2 or 4, got " + v->describe());
+      const double d = v->number();
+      if (d != 1 && d != 2 && d != 4) v->fail(std::string(key) + " must be 1, 2 or 4, got " + v->json().dump());
+      out = static_cast<int>(d);
+    }
+  };
+  scale("rgb_scale", e.rgb_scale);
+  scale("alpha_scale", e.alpha_scale);
+  if (auto v = n.find("env_color")) e.env_color = read_rgba8(*v);
+  return e;
+}
+
+BlendState Loader::blend(const Node& n) {
+  n.expect_object({"src", "dst", "src_rgb", "dst_rgb", "src_alpha", "dst_alpha", "equation", "equation_rgb", "equation_alpha", "color"},
+                  "blend state");
+  BlendState b;
+  b.enabled = true;
+  auto factor = [&](std::string_view both, std::string_view rgb, std::string_view alpha, BlendFactor& out_rgb, BlendFactor& out_alpha, bool dst) {
+    if (auto v = n.find(both)) {
+      if (n.has(rgb) || n.has(alpha))
+        v->fail(std::string(both) + " sets both " + std::string(rgb) + " and " + std::string(alpha) + "; give either it or them");
+      out_rgb = out_alpha = read_name<BlendFactor>(*v, "blend factor");
+      if (dst && out_rgb == BlendFactor::SrcAlphaSaturate) v->fail("src_alpha_saturate is a source factor only");
+    }
+    for (auto [key, out] : {std::pair{rgb, &out_rgb}, std::pair{alpha, &out_alpha}}) {
+      if (auto v = n.find(key)) {
+        *out = read_name<BlendFactor>(*v, "blend factor");
+        if (dst && *out == BlendFactor::SrcAlphaSaturate) v->fail("src_alpha_saturate is a source factor only");
+      }
+    }
+  };
+  factor("src", "src_rgb", "src_alpha", b.src_rgb, b.src_alpha, false);
+  factor("dst", "dst_rgb", "dst_alpha", b.dst_rgb, b.dst_alpha, true);
+  if (auto v = n.find("equation")) {
+    if (n.has("equation_rgb") || n.has("equation_alpha")) v->fail("equation sets both equation_rgb and equation_alpha; give either it or them");
+    b.equation_rgb = b.equation_alpha = read_name<BlendEquation>(*v, "blend equation");
+  }
+  if (auto v = n.find("equation_rgb")) b.equation_rgb = read_name<BlendEquation>(*v, "blend equation");
+  if (auto v = n.find("equation_alpha")) b.equation_alpha = read_name<BlendEquation>(*v, "blend equation");
+  if (auto v = n.find("color")) b.color = read_rgba8(*v);
+  return b;
+}
+
+DepthState Loader::depth(const Node& n) {
+  n.expect_object({"test", "func", "mask", "range"}, "depth state");
+  DepthState d;
+  if (auto v = n.find("test")) d.test = v->boolean();
+  if (auto v = n.find("func")) d.func = read_name<CompareFunc>(*v, "depth func");
+  if (auto v = n.find("mask")) d.mask = v->boolean();
+  if (auto v = n.find("range")) {
+    const auto r = v->numbers(2, 0.0, 1.0);
+    d.range_near = r[0];
+    d.range_far = r[1];
+  }
+  return d;
+}
+
+Pass Loader::pass(const Node& n) {
+  n.expect_object({"name", "description", "mesh", "color", "secondary_color", "color_sum", "shade_model", "modelview", "projection",
+                   "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "units"},
+                  "a pass");
+  Pass p;
+  p.label = n.pointer();
+  if (auto v = n.find("name")) p.label += " (" + v->string() + ")";
+  if (auto v = n.find("description")) v->string();
+  const Node mn = n.at("mesh");
+  const std::string mesh_name = mn.reference(keys_of(scene_.meshes), "mesh");
+  const MeshDef& md = scene_.meshes.at(mesh_name);
+  DrawState& s = p.state;
+
+  bool drop_colors = false;
+  if (auto v = n.find("color")) {
+    s.current_color = read_color(*v);
+    drop_colors = !md.geometry->arrays.colors.empty();
+  }
+  if (auto v = n.find("secondary_color")) s.current_secondary_color = read_color(*v);
+  if (auto v = n.find("color_sum")) s.fragment.color_sum = v->boolean();
+  if (auto v = n.find("shade_model")) s.shade_model = read_name<ShadeModel>(*v, "shade_model");
+  if (auto v = n.find("modelview")) s.modelview = read_matrix(*v);
+  if (auto v = n.find("projection")) s.projection = read_matrix(*v);
+  if (auto v = n.find("viewport")) {
+    const Node& vp = *v;
+    vp.expect_array(4, 4, "[x, y, width, height] in pixels (GL window coordinates, origin at the bottom left)");
+    const std::int64_t side = limits_.max_framebuffer_side;
+    s.viewport.x = vp[0].int32(static_cast<int>(-side), static_cast<int>(side));
+    s.viewport.y = vp[1].int32(static_cast<int>(-side), static_cast<int>(side));
+    s.viewport.width = vp[2].int32(1, static_cast<int>(side));
+    s.viewport.height = vp[3].int32(1, static_cast<int>(side));
+  }
+  if (auto v = n.find("scissor")) {
+    const auto sc = scissor(*v);
+    s.scissor = {true, sc[0], sc[1], sc[2], sc[3]};
+  }
+  if (auto v = n.find("cull_face")) {
+    if (v->is_bool()) {
+      if (v->boolean()) v->fail("cull_face takes \"back\", \"front\", \"front_and_back\" or false");
+    } else {
+      s.cull.enabled = true;
+      s.cull.mode = read_name<CullFace>(*v, "cull_face");
+    }
+  }
+  if (auto v = n.find("front_face")) s.cull.front = read_name<FrontFace>(*v, "front_face");
+  if (auto v = n.find("alpha_test")) {
+    v->expect_object({"func", "ref"}, "alpha test state");
+    s.fragment.alpha_test.enabled = true;
+    if (auto f = v->find("func")) s.fragment.alpha_test.func = read_name<CompareFunc>(*f, "alpha func");
+    if (auto f = v->find("ref")) s.fragment.alpha_test.ref = to_byte(f->number_f(0.0, 1.0));
+  }
+  if (auto v = n.find("fog")) {
+    v->expect_object({"mode", "density", "start", "end", "color", "coord_src"}, "fog state");
+    s.fragment.fog = true;
+    if (auto f = v->find("mode")) s.fog.mode = read_name<FogMode>(*f, "fog mode");
+    if (auto f = v->find("density")) s.fog.density = f->number_f(0.0, 1e6);
+    if (auto f = v->find("start")) s.fog.start = f->number_f(-1e6, 1e6);
+    if (auto f = v->find("end")) s.fog.end = f->number_f(-1e6, 1e6);
+    if (auto f = v->find("color")) s.fragment.fog_color = read_rgba8(*f);
+    if (auto f = v->find("coord_src")) s.fog.source = read_name<FogSource>(*f, "fog coord_src");
+    if (s.fog.mode == FogMode::Linear && s.fog.start == s.fog.end)
+      v->fail("linear fog needs start != end (GL leaves start == end undefined)");
+    if (s.fog.source == FogSource::FogCoord && md.geometry->arrays.fog_coords.empty())
+      v->fail("coord_src fog_coord needs \"fog_coords\" on mesh \"" + mesh_name + "\"");
+  }
+  if (auto v = n.find("color_mask")) {
+    v->expect_array(4, 4, "[red, green, blue, alpha] booleans");
+    for (std::size_t i = 0; i < 4; ++i) s.fragment.color_mask[i] = (*v)[i].boolean();
+  }
+  if (auto v = n.find("depth")) s.depth = depth(*v);
+  if (auto v = n.find("blend")) s.fragment.blend = blend(*v);
+
+  std::array<int, kMaxTextureUnits> set_for_unit{};
+  for (int u = 0; u < kMaxTextureUnits; ++u) set_for_unit[u] = u;
+  if (auto us = n.find("units")) {
+    const std::size_t nu = us->expect_array(0, kMaxTextureUnits, "an array of at most 8 texture units");
+    for (std::size_t u = 0; u < nu; ++u) unit((*us)[u], static_cast<int>(u), p, md, set_for_unit[u]);
+  }
+
+  // Share the mesh's arrays unless this pass reads them differently.
+  bool remap = drop_colors;
+  for (int u = 0; u < kMaxTextureUnits; ++u) remap |= set_for_unit[u] != u;
+  if (remap) {
+    auto g = std::make_shared<Geometry>(*md.geometry);
+    if (drop_colors) g->arrays.colors.clear();
+    for (int u = 0; u < kMaxTextureUnits; ++u) g->arrays.texcoords[u] = md.geometry->arrays.texcoords[set_for_unit[u]];
+    p.geometry = std::move(g);
+  } else {
+    p.geometry = md.geometry;
+  }
+  p.bind_textures();
+  if (std::string why = validate(s.fragment); !why.empty()) n.fail("invalid GL state: " + why);
+  return p;
+}
+
+void Loader::unit(const Node& n, int u, Pass& p, const MeshDef& md, int& set) {
+  if (n.is_null()) return;  // null: a disabled unit, like {}
+  std::vector<std::string_view> keys = {"texture", "env", "texcoord_set", "texcoord", "texture_matrix"};
+  keys.insert(keys.end(), std::begin(kSamplerKeys), std::end(kSamplerKeys));
+  n.expect_object(keys, "a texture unit");
+  TextureUnit& tu = p.state.fragment.units[u];
+  if (auto v = n.find("texture")) {
+    const std::string name = v->reference(keys_of(scene_.textures), "texture");
+    const TextureDef& td = scene_.textures.at(name);
+    p.textures[u] = td.texture;
+    p.texture_names[u] = name;
+    tu.enabled = true;
+    tu.format = td.texture->format();
+    p.state.samplers[u] = sampler(n, td.sampler);
+  } else {
+    for (std::string_view k : kSamplerKeys)
+      if (auto v = n.find(k)) v->fail(std::string(k) + " needs a \"texture\" on this unit");
+  }
+  if (auto v = n.find("env")) tu.env = env(*v);
+  if (auto v = n.find("texcoord_set")) {
+    set = v->int32(0, kMaxTextureUnits - 1);
+    if (md.geometry->arrays.texcoords[set].empty())
+      v->fail("mesh has no texture coordinate set " + std::to_string(set));
+  }
+  if (auto v = n.find("texture_matrix")) p.state.texture_matrix[u] = read_matrix(*v);
+  if (auto v = n.find("texcoord")) {
+    const auto c = v->numbers_between(2, 4, -1e30, 1e30);
+    p.state.current_texcoord[u] = glm::vec4(static_cast<float>(c[0]), static_cast<float>(c[1]), c.size() > 2 ? static_cast<float>(c[2]) : 0.0f,
+                                            c.size() > 3 ? static_cast<float>(c[3]) : 1.0f);
+  }
+}
+
+}  // namespace ffr::scene_detail
