@@ -27,6 +27,11 @@ foreach(name dot3 emboss)
       target_link_libraries(${exe} PRIVATE PkgConfig::FFRASTER_EXAMPLES_OSMESA)
     else()
       target_link_libraries(${exe} PRIVATE ffraster::gl)
+      if(FFRASTER_SANITIZE OR FFRASTER_FUZZ)
+        # libffraster-gl's C++ code carries UBSan's C++ checks: the C program links the C++
+        # sanitizer runtime, which the C driver leaves out.
+        set_target_properties(${exe} PROPERTIES LINKER_LANGUAGE CXX)
+      endif()
     endif()
     target_link_libraries(${exe} PRIVATE PNG::PNG)
     if(FFRASTER_LIBM)
