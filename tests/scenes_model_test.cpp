@@ -436,9 +436,14 @@ TEST(ModelAssimp, EveryModelIsClassifiedAndBehaves) {
       EXPECT_EQ(r.status, 0) << m.path << ": " << r.err;
       if (r.status != 0) continue;
       EXPECT_FALSE(flat(read_image(out))) << m.path << ": the picture is flat";
-      if (m.expect == Expect::Draw) EXPECT_EQ(r.err, "") << m.path;
-      else EXPECT_NE(r.err.find(std::string("ffraster: warning: ") + file + ": "), std::string::npos) << m.path << ": " << r.err;
-      if (m.expect == Expect::DrawWarns) EXPECT_NE(r.err.find(m.says), std::string::npos) << m.path << ": " << r.err;
+      if (m.expect == Expect::Draw) {
+        EXPECT_EQ(r.err, "") << m.path;
+      } else {
+        EXPECT_NE(r.err.find(std::string("ffraster: warning: ") + file + ": "), std::string::npos) << m.path << ": " << r.err;
+      }
+      if (m.expect == Expect::DrawWarns) {
+        EXPECT_NE(r.err.find(m.says), std::string::npos) << m.path << ": " << r.err;
+      }
     }
   }
   std::cout << table.str() << "total " << total << " s\n";
