@@ -198,6 +198,15 @@ static inline void tangent_frames(Mesh* m) {
 
 /* A unit sphere: `segments` around (u = 0 at the back, 0.5 facing +z), `rings` from the south pole
  * (v = 0) to the north pole (v = 1); the seam's column is duplicated, the pole triangles are single. */
+static inline void free_mesh(Mesh* m) {
+  free(m->position);
+  free(m->normal);
+  free(m->tangent);
+  free(m->binormal);
+  free(m->uv);
+  free(m->index);
+}
+
 static inline Mesh make_sphere(int segments, int rings) {
   const float pi = 3.14159265358979323846f;
   Mesh m;

@@ -206,5 +206,11 @@ int main(int argc, char** argv) {
   if (ok && o.emit_scene) ok = emit_scene(o.emit_scene, &o, &m, (const float(*)[3])color, tex_size, base, normal);
   if (ok) ok = write_png(o.output, pixels, o.width, o.height, 4);
   OSMesaDestroyContext(ctx);
+  free(color);
+  free_mesh(&m);
+  free(height);
+  free(base);
+  free(normal);
+  free(pixels);
   return ok ? 0 : 1;
 }

@@ -222,5 +222,13 @@ int main(int argc, char** argv) {
   if (ok && o.emit_scene) ok = emit_scene(o.emit_scene, &o, &m, &p, tex_size, halved, inverted, base);
   if (ok) ok = write_png(o.output, pixels, o.width, o.height, 4);
   OSMesaDestroyContext(ctx);
+  free(p.shifted);
+  free(p.lit);
+  free_mesh(&m);
+  free(height);
+  free(halved);
+  free(inverted);
+  free(base);
+  free(pixels);
   return ok ? 0 : 1;
 }
