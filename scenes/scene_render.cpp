@@ -50,10 +50,14 @@ Framebuffer render_framebuffer(const Scene& scene, const RenderOptions& options,
     window = std::array<int, 2>{t.x, h - 1 - t.y};
   }
 
-  const std::vector<Pass> passes = expand_passes(scene, w, h, options.time);
-  if (static_cast<std::int64_t>(passes.size()) > limits.max_passes)
-    throw SceneError(scene.file, "", "the scene expands to " + std::to_string(passes.size()) + " passes, more than the limit of " +
+  // The passes are counted object by object before any is kept: a scene of thousands of objects
+  // is refused holding one object's passes at a time, not all of them.
+  std::size_t total = scene.passes.size();
+  for (const Object& o : scene.objects) total += expand_object(scene, o, w, h, options.time).size();
+  if (static_cast<std::int64_t>(total) > limits.max_passes)
+    throw SceneError(scene.file, "", "the scene expands to " + std::to_string(total) + " passes, more than the limit of " +
                                          std::to_string(limits.max_passes) + " (raise it with --limit passes=N)");
+  const std::vector<Pass> passes = expand_passes(scene, w, h, options.time);
 
   Framebuffer fb(w, h);
   fb.clear_color(scene.clear_color);
