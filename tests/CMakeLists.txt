@@ -57,7 +57,13 @@ foreach(src ${FFRASTER_TEST_SOURCES})
     target_compile_definitions(${test_name} PRIVATE FFRASTER_PROGRAM="$<TARGET_FILE:ffraster>")
     add_dependencies(${test_name} ffraster)
   endif()
-  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(test_name STREQUAL "gl_api_test")
+    # 438 cases of well under a millisecond each: one CTest entry, not one process per case.
+    add_test(NAME gl_api_test COMMAND ${test_name})
+    set_tests_properties(gl_api_test PROPERTIES TIMEOUT 600)
+  else()
+    gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endforeach()
 
 # install_test: cmake --install into a temporary prefix (BUILD/install_test/prefix), then a C++
