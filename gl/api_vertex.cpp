@@ -345,6 +345,17 @@ void draw_elements_list(Context* ctx, GLenum mode, const std::vector<std::uint32
   }
 }
 
+// glDrawElements' checks (GL 1.5 §2.8) and draw, shared with glDrawRangeElements.
+void draw_elements(Context* ctx, GLenum mode, GLsizei count, GLenum type, const GLvoid* indices, const char* entry) {
+  if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
+  if (count < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  if (!index_type_ok(type)) return ctx->set_error(GL_INVALID_ENUM, "index type must be UNSIGNED_BYTE, _SHORT or _INT");
+  if (!ctx->c.vertex.enabled) return;
+  std::vector<std::uint32_t> e;
+  if (!read_indices(ctx, count, type, indices, e)) return ctx->set_error(GL_INVALID_OPERATION, "the indices lie outside the element array buffer");
+  draw_elements_list(ctx, mode, e, entry);
+}
+
 void set_array(const char* entry, ClientArray& (*pick)(Context&), GLint size, GLenum type, GLsizei stride, const void* ptr,
                std::initializer_list<GLint> sizes, std::initializer_list<GLenum> types) {
   FFR_ENTER_OUTSIDE(entry);
@@ -690,25 +701,13 @@ void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
 
 void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
   FFR_ENTER_OUTSIDE("glDrawElements");
-  if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
-  if (count < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
-  if (!index_type_ok(type)) return ctx->set_error(GL_INVALID_ENUM, "index type must be UNSIGNED_BYTE, _SHORT or _INT");
-  if (!ctx->c.vertex.enabled) return;
-  std::vector<std::uint32_t> e;
-  if (!read_indices(ctx, count, type, indices, e)) return ctx->set_error(GL_INVALID_OPERATION, "the indices lie outside the element array buffer");
-  draw_elements_list(ctx, mode, e, "glDrawElements");
+  draw_elements(ctx, mode, count, type, indices, "glDrawElements");
 }
 
 void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const GLvoid* indices) {
   FFR_ENTER_OUTSIDE("glDrawRangeElements");
   if (end < start) return ctx->set_error(GL_INVALID_VALUE, "end < start");
-  if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
-  if (count < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
-  if (!index_type_ok(type)) return ctx->set_error(GL_INVALID_ENUM, "index type must be UNSIGNED_BYTE, _SHORT or _INT");
-  if (!ctx->c.vertex.enabled) return;
-  std::vector<std::uint32_t> e;
-  if (!read_indices(ctx, count, type, indices, e)) return ctx->set_error(GL_INVALID_OPERATION, "the indices lie outside the element array buffer");
-  draw_elements_list(ctx, mode, e, "glDrawRangeElements");
+  draw_elements(ctx, mode, count, type, indices, "glDrawRangeElements");
 }
 
 void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
