@@ -23,6 +23,10 @@ thread_local Context* g_current = nullptr;
 // many vertices (then the copy costs more than a fresh draw saves).
 constexpr std::size_t kMaxPendingVertices = 1u << 20;
 
+// A frame executes early once it holds this many set-up triangles (a few hundred bytes each),
+// so that a program that never reads the framebuffer keeps bounded memory.
+constexpr std::size_t kMaxFrameTriangles = std::size_t{1} << 20;
+
 Rgba8 rgba8(const std::array<float, 4>& c) {
   return {to_unorm8_unit(c[0]), to_unorm8_unit(c[1]), to_unorm8_unit(c[2]), to_unorm8_unit(c[3])};
 }
@@ -215,24 +219,28 @@ void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>
       return;
     }
   }
-  flush_pending();
+  record_pending();
   pending = PendingDraw{std::move(state), std::move(v), std::move(indices), std::move(used), call, entry};
 }
 
-void Context::flush_pending() {
+void Context::record_pending() {
   if (!pending) return;
   ensure_fb();
   PendingDraw p = std::move(*pending);
   pending.reset();
-  DrawOptions o;
-  std::vector<FragmentTrace> trace;
-  if (trace_pixel) {
-    o.trace_pixel = trace_pixel;
-    o.trace = &trace;
-  }
   if (capture) capture->draw(std::make_shared<const PendingDraw>(p));
+  if (!frame) {
+    FrameOptions o;
+    o.trace_pixel = trace_pixel;
+    frame = std::make_unique<Frame>(fb, o);
+  }
+  std::vector<FragmentTrace> trace;
   try {
-    draw(fb, p.vertices, p.indices, p.state, o);
+    frame->draw(p.vertices, p.indices, p.state, trace_pixel ? &trace : nullptr);
+    for (auto& t : p.textures) frame_textures.push_back(std::move(t));
+    // A traced pixel prints each call's fragments as it is drawn; a frame too large to keep
+    // executes early (the bytes are the same).
+    if (trace_pixel || frame->triangles() > kMaxFrameTriangles) flush_pending();
   } catch (const std::bad_alloc&) {
     set_error(GL_OUT_OF_MEMORY, "out of memory while drawing");
   } catch (const std::exception& e) {
@@ -250,10 +258,27 @@ void Context::flush_pending() {
                 static_cast<unsigned long long>(p.call), p.entry, to_string(t).c_str());
 }
 
+void Context::flush_pending() {
+  record_pending();
+  if (!frame) return;
+  try {
+    frame->flush();
+  } catch (const std::bad_alloc&) {
+    set_error(GL_OUT_OF_MEMORY, "out of memory while drawing");
+  }
+  frame.reset();
+  frame_textures.clear();
+}
+
 void Context::clear(const ClearOp& op) {
-  flush_pending();
+  record_pending();
   ensure_fb();
   if (capture) capture->clear(op);
+  if (frame) {
+    if (op.color) frame->clear_color(op.clear_color, op.color_mask, op.x0, op.y0, op.x1, op.y1);
+    if (op.depth) frame->clear_depth(op.clear_depth, op.x0, op.y0, op.x1, op.y1);
+    return;
+  }
   if (op.color) fb.clear_color(op.clear_color, op.color_mask, op.x0, op.y0, op.x1, op.y1);
   if (op.depth) fb.clear_depth(op.clear_depth, op.x0, op.y0, op.x1, op.y1);
 }

@@ -22,6 +22,7 @@
 #include <glm/glm.hpp>
 
 #include "raster/draw.h"
+#include "raster/frame.h"
 
 namespace ffr::gl {
 
@@ -223,7 +224,11 @@ class Context {
   // ---- the framebuffer -------------------------------------------------------------------------
   Framebuffer fb;
   bool fb_valid = false;  // fb holds the caller's buffer (copied in since the last copy out)
+  // Draws are merged while their state is equal (pending), then recorded into the frame, which
+  // executes them band by band when the program reads the framebuffer (flush_pending()).
   std::optional<PendingDraw> pending;
+  std::unique_ptr<Frame> frame;                                  // nullptr when nothing is recorded
+  std::vector<std::shared_ptr<const Texture>> frame_textures;    // what the recorded draws read
 
   // ---- tools ---------------------------------------------------------------------------------
   std::uint64_t call_count = 0;  // GL calls made (for traces)
@@ -245,9 +250,11 @@ class Context {
   // Records (or appends to the recorded) draw; executes the recorded one when the state differs.
   void submit(DrawState state, std::vector<std::shared_ptr<const Texture>> textures, VertexArrays v,
               std::vector<std::uint32_t> indices, std::uint64_t call, const char* entry);
-  // Executes the recorded draw, if any.
+  // Moves the merged draw, if any, into the frame (its vertex stage and set-up run now).
+  void record_pending();
+  // Executes everything recorded.
   void flush_pending();
-  // Executes what is recorded, then the clear.
+  // Records the clear after what is recorded.
   void clear(const ClearOp& op);
   // Makes fb hold the caller's buffer (before anything reads or writes it).
   void ensure_fb();

@@ -42,6 +42,16 @@ void fill_parallel(std::vector<T>& v, T value) {
 
 }  // namespace
 
+PixelRect clear_rect(int width, int height, const std::optional<std::array<int, 4>>& scissor) {
+  PixelRect r{0, 0, width, height};
+  if (!scissor) return r;
+  const auto& [x, y, w, h] = *scissor;
+  r.x0 = std::max(r.x0, x), r.y0 = std::max(r.y0, y);
+  r.x1 = static_cast<int>(std::min<long long>(r.x1, static_cast<long long>(x) + w));
+  r.y1 = static_cast<int>(std::min<long long>(r.y1, static_cast<long long>(y) + h));
+  return r;
+}
+
 void Framebuffer::clear_color(Rgba8 c) { fill_parallel(color_, c); }
 
 void Framebuffer::clear_color(Rgba8 c, std::array<bool, 4> mask) {

@@ -6,12 +6,24 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "combiners/unorm8.h"
 
 namespace ffr {
+
+// Pixels x0 <= x < x1, y0 <= y < y1 in window coordinates.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  friend bool operator==(const PixelRect&, const PixelRect&) = default;
+};
+
+// The pixels glClear touches in a width x height buffer (GL 1.5 §4.2.3): all of them, or with
+// the scissor test on those inside the box {x, y, w, h} (w, h >= 0; sums that overflow int
+// are taken in 64 bits).
+PixelRect clear_rect(int width, int height, const std::optional<std::array<int, 4>>& scissor);
 
 // Colour buffer RGBA8 and a depth buffer, row 0 at window y = 0 (the bottom, GL order).
 class Framebuffer {

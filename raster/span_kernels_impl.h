@@ -405,8 +405,9 @@ inline void filter_levels(const ChainTables& ct, const TrilinearScratch& m, bool
 
 // The trilinear kernel for one chain, or for two of the same layout (texels_b: the second
 // chain's packed texels, out_b its results; nullptr for one): λ, levels and weights are then
-// computed once and only the texel reads repeat.
-inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, const TexPlanes& p, const double* __restrict l1, const double* __restrict l2,
+// computed once and only the texel reads repeat. Internal linkage, like the scratch type its
+// lambdas capture.
+static inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, const TexPlanes& p, const double* __restrict l1, const double* __restrict l2,
                       const double* __restrict inv_p, int n, Rgba8* __restrict out, Rgba8* __restrict out_b) {
   TrilinearScratch m;
   // Every loop but the range check and the output runs over whole vectors of 16 lanes: spans of

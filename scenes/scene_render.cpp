@@ -1,10 +1,11 @@
 // scenes/scene_render.cpp — one code path renders every scene: the objects' techniques expand
-// into passes, the scene's own passes follow, and each pass is one raster draw() into a cleared
-// framebuffer. The pixel trace prints raster's per-fragment records with the pass they came from.
+// into passes, the scene's own passes follow, and the passes are one raster Frame (each pass a
+// draw or a clear) into a cleared framebuffer. The pixel trace prints raster's per-fragment records with the pass they came from.
 #include <algorithm>
 #include <ostream>
 #include <sstream>
 
+#include "raster/frame.h"
 #include "scenes/scene.h"
 #include "scenes/technique.h"
 
@@ -68,36 +69,31 @@ Framebuffer render_framebuffer(const Scene& scene, const RenderOptions& options,
          << (*window)[0] << "," << (*window)[1] << " (GL, y up) of a " << w << "x" << h << " framebuffer\n";
     *out << "cleared to " << to_string(scene.clear_color) << ", depth " << scene.clear_depth << "\n";
   }
+  // All passes go into one frame, executed band by band at the end; a traced render runs each
+  // pass as its own frame so that its records print with it (the same bytes either way).
+  FrameOptions fo;
+  fo.threads = options.threads;
+  fo.trace_pixel = window;
+  Frame frame(fb, fo);
   for (std::size_t i = 0; i < passes.size(); ++i) {
     const Pass& p = passes[i];
     if (p.clear) {
       const ClearPass& c = *p.clear;
-      int x0 = 0, y0 = 0, x1 = w, y1 = h;
-      if (c.scissor) {
-        const auto& sc = *c.scissor;
-        x0 = std::max(x0, sc[0]), y0 = std::max(y0, sc[1]);
-        x1 = static_cast<int>(std::min<long long>(x1, static_cast<long long>(sc[0]) + sc[2]));
-        y1 = static_cast<int>(std::min<long long>(y1, static_cast<long long>(sc[1]) + sc[3]));
-      }
-      if (c.color) fb.clear_color(c.color_value, c.color_mask, x0, y0, x1, y1);
-      if (c.depth) fb.clear_depth(c.depth_value, x0, y0, x1, y1);
+      const PixelRect r = clear_rect(w, h, c.scissor);
+      if (c.color) frame.clear_color(c.color_value, c.color_mask, r.x0, r.y0, r.x1, r.y1);
+      if (c.depth) frame.clear_depth(c.depth_value, r.x0, r.y0, r.x1, r.y1);
       if (window && out) *out << "\npass " << i << ": " << p.label << ": clear\n";
       continue;
     }
-    DrawOptions o;
-    o.threads = options.threads;
     std::vector<FragmentTrace> records;
-    if (window) {
-      o.trace_pixel = window;
-      o.trace = &records;
-    }
     try {
-      draw(fb, p.geometry->arrays, p.geometry->indices, p.state, o);
+      frame.draw(p.geometry->arrays, p.geometry->indices, p.state, window ? &records : nullptr);
     } catch (const std::invalid_argument& e) {
       // The loader validates everything draw() checks; reaching this is a loader bug, but the
       // message should still say which pass.
       throw std::runtime_error("pass " + p.label + ": " + e.what());
     }
+    if (window) frame.flush();
     if (window && out) {
       *out << "\npass " << i << ": " << p.label << "\n";
       *out << "  state: " << to_string(p.state.fragment) << "\n";
@@ -111,6 +107,7 @@ Framebuffer render_framebuffer(const Scene& scene, const RenderOptions& options,
       }
     }
   }
+  frame.flush();
   if (window && out) *out << "\nfinal pixel: " << to_string(fb.pixel((*window)[0], (*window)[1])) << "\n";
   return fb;
 }

@@ -1,0 +1,80 @@
+// raster/frame.h — a frame of draws and clears, recorded and then executed band by band: the
+// vertex stage and set-up of a draw run when it is recorded; at flush() every band of rows
+// replays the frame's operations in submission order while its colour and depth rows stay in
+// cache, instead of each draw sweeping the whole framebuffer through memory.
+// In: draws (vertex arrays, indices, DrawState) and clears, in GL order. Out: the framebuffer
+// bytes a sequence of draw() and Framebuffer clears would produce, for any thread count.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "raster/draw.h"
+#include "raster/framebuffer.h"
+
+namespace ffr {
+
+// How a frame runs; none of it changes the output bytes.
+struct FrameOptions {
+  int threads = 0;      // as DrawOptions::threads: 0 = OpenMP's default, 1 = serial
+  Isa isa = Isa::Auto;  // as DrawOptions::isa
+  // The pixel trace: a draw recorded with a trace vector appends one record per fragment that
+  // reaches this pixel (window x, y), in submission order, when the frame is flushed.
+  std::optional<std::array<int, 2>> trace_pixel;
+};
+
+class Frame {
+ public:
+  explicit Frame(Framebuffer& fb, FrameOptions options = {});
+  ~Frame();
+  Frame(const Frame&) = delete;
+  Frame& operator=(const Frame&) = delete;
+
+  // Records independent triangles, as draw(): validates (std::invalid_argument and nothing is
+  // recorded when draw() would throw), runs the vertex stage and set-up now, and keeps their
+  // result; the arrays and indices are not needed after the call. The textures of state must
+  // stay alive and unchanged until flush(). trace, when set, receives the fragments reaching
+  // FrameOptions::trace_pixel.
+  void draw(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
+            std::vector<FragmentTrace>* trace = nullptr);
+
+  // Records Framebuffer::clear_color / clear_depth of the pixels x0 <= x < x1, y0 <= y < y1
+  // (clipped to the buffer). With nothing recorded before them they run at once.
+  void clear_color(Rgba8 c, std::array<bool, 4> mask, int x0, int y0, int x1, int y1);
+  void clear_depth(double d, int x0, int y0, int x1, int y1);
+
+  // Executes everything recorded, in order, and empties the frame (its storage is kept for the
+  // next frame).
+  void flush();
+
+  bool empty() const { return ops_.empty(); }
+  // Triangles recorded and not yet flushed (callers bound a frame's memory with it).
+  std::size_t triangles() const { return triangles_; }
+
+  struct RecordedDraw;
+
+ private:
+  struct Op {
+    enum class Kind : std::uint8_t { Draw, ClearColor, ClearDepth } kind;
+    std::uint32_t index = 0;  // into draws_ for a draw
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    Rgba8 color{};
+    std::array<bool, 4> mask{};
+    std::uint32_t depth = 0;
+  };
+  void run_band(int band);
+
+  Framebuffer& fb_;
+  FrameOptions options_;
+  std::vector<Op> ops_;
+  std::vector<RecordedDraw> draws_;  // only the first `used_` are part of the frame
+  std::size_t used_ = 0;
+  std::size_t triangles_ = 0;
+  std::int64_t pixels_ = 0;  // bounding-box pixels of the recorded triangles and clears
+};
+
+}  // namespace ffr
