@@ -4,7 +4,8 @@
 //   BM_Mesa/<state>   the same through OSMesa, LP_NUM_THREADS set from OMP_NUM_THREADS
 //   BM_TriangleSize/<pixels>  random triangles of about that many pixels (modulate state)
 //   BM_Frame          the default scene (scenes/default_scene.h: DOT3 and emboss bump mapping)
-//                     at 1920×1080, frames per second: clear + every pass's draw call
+//                     at 1920×1080, frames per second: clear + every pass in one raster Frame
+//   BM_FrameByDraw    the same with each pass a draw() of its own
 //   BM_MesaFrame      the same draw calls through OSMesa
 // items_per_second counts pixels; the sweep also reports triangles per second.
 #include <benchmark/benchmark.h>
@@ -16,6 +17,7 @@
 
 #include "bench/canonical.h"
 #include "raster/draw.h"
+#include "raster/frame.h"
 #ifdef FFRASTER_HAVE_SCENES
 #include "scenes/default_scene.h"
 #include "scenes/scene.h"
@@ -109,7 +111,7 @@ void BM_TriangleSize(benchmark::State& st) {
 #ifdef FFRASTER_HAVE_SCENES
 // The default scene's passes at 1920×1080, expanded once (vertex arrays and states); a frame is
 // a colour and depth clear and the draw calls, as an application would submit them.
-struct Frame {
+struct DefaultFrame {
   Scene scene = default_scene();
   std::vector<Pass> passes = expand_passes(scene, bench::kWidth, bench::kHeight, 0.0);
   std::size_t triangles() const {
@@ -119,15 +121,25 @@ struct Frame {
   }
 };
 
-void BM_Frame(benchmark::State& st) {
-  const Frame f;
+// by_draw: each pass a draw() of its own, sweeping the whole colour and depth buffers (the
+// frame before raster::Frame); otherwise one Frame with every pass, executed band by band.
+void frame_benchmark(benchmark::State& st, bool by_draw) {
+  const DefaultFrame f;
   Framebuffer fb(bench::kWidth, bench::kHeight);
   DrawOptions o;
   o.threads = thread_count();
+  FrameOptions fo;
+  fo.threads = thread_count();
   auto frame = [&] {
     fb.clear_color(f.scene.clear_color);
     fb.clear_depth(f.scene.clear_depth);
-    for (const Pass& p : f.passes) draw(fb, p.geometry->arrays, p.geometry->indices, p.state, o);
+    if (by_draw) {
+      for (const Pass& p : f.passes) draw(fb, p.geometry->arrays, p.geometry->indices, p.state, o);
+      return;
+    }
+    ffr::Frame frame(fb, fo);
+    for (const Pass& p : f.passes) frame.draw(p.geometry->arrays, p.geometry->indices, p.state);
+    frame.flush();
   };
   frame();  // warm-up: the textures' packed levels are built on their first draw
   for (auto _ : st) {
@@ -141,9 +153,12 @@ void BM_Frame(benchmark::State& st) {
   st.counters["threads"] = thread_count();
 }
 
+void BM_Frame(benchmark::State& st) { frame_benchmark(st, false); }
+void BM_FrameByDraw(benchmark::State& st) { frame_benchmark(st, true); }
+
 #ifdef FFRASTER_HAVE_OSMESA
 void BM_MesaFrame(benchmark::State& st) {
-  const Frame f;
+  const DefaultFrame f;
   mesa::Context& ctx = mesa_context();
   auto frame = [&] {
     ctx.clear(f.scene.clear_color, f.scene.clear_depth);
@@ -169,6 +184,7 @@ const bool registered = [] {
   benchmark::RegisterBenchmark("BM_TriangleSize", BM_TriangleSize)->Arg(8)->Arg(32)->Arg(128)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();
 #ifdef FFRASTER_HAVE_SCENES
   benchmark::RegisterBenchmark("BM_Frame", BM_Frame)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("BM_FrameByDraw", BM_FrameByDraw)->Unit(benchmark::kMillisecond)->UseRealTime();
 #ifdef FFRASTER_HAVE_OSMESA
   benchmark::RegisterBenchmark("BM_MesaFrame", BM_MesaFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 #endif
