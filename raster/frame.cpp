@@ -8,6 +8,7 @@
 #include "raster/frame.h"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -29,12 +30,27 @@ constexpr std::size_t kTrianglesPerChunk = 256;
 // thread team costs more than shading a small frame. Output bytes are the same either way.
 constexpr std::int64_t kParallelPixels = 128 * 128;
 
+// Chunks set up at a time: a draw is recorded in groups of this many chunks, and after each
+// group the frame executes early if its set-up storage is over budget (below).
+constexpr int kChunksPerGroup = 4;
+
+// The set-up storage a frame may hold before it executes early: at least this much, or as much
+// as the framebuffer's colour and depth bytes. Executing a frame sweeps the pixels its draws
+// touch once; holding more set-ups than that streams more bytes through memory than it saves
+// (a frame of many tiny triangles in a small viewport is then shaded in L2-sized slices).
+constexpr std::size_t kMinSetupBudget = std::size_t{512} << 10;
+
 int band_count(const Framebuffer& fb) { return (fb.height() + kBandRows - 1) / kBandRows; }
+
+std::size_t setup_bytes(const SetupChunk& c) {
+  return c.tris.size() * sizeof(TriangleSetup) + c.planes.size() * sizeof(Plane) + c.gradients.size() * sizeof(TexGradient) +
+         c.band_tris.size() * sizeof(std::uint32_t);
+}
 
 }  // namespace
 
 struct Frame::RecordedDraw {
-  DrawPlan plan;
+  std::shared_ptr<const DrawPlan> plan;  // shared by the groups of one draw
   std::vector<SetupChunk> setups;  // one per chunk of triangles; only the first `chunks` in use
   int chunks = 0;
   int band_lo = 0, band_hi = 0;  // the bands its triangles touch: [band_lo, band_hi)
@@ -63,30 +79,39 @@ Frame::~Frame() {
 
 void Frame::draw(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
                  std::vector<FragmentTrace>* trace) {
-  DrawPlan plan = prepare(fb_, v, indices, state);
-  plan.shade.kernels = span_kernels(options_.isa);
-  if (!plan.shade.kernels || !plan.shade.pipeline.select_isa(options_.isa)) {
+  auto plan = std::make_shared<DrawPlan>(prepare(fb_, v, indices, state));
+  plan->shade.kernels = span_kernels(options_.isa);
+  if (!plan->shade.kernels || !plan->shade.pipeline.select_isa(options_.isa)) {
     std::string why = "draw: this CPU cannot run the span kernels for ";
     why += name(options_.isa);
     throw std::invalid_argument(why);
   }
-  if (plan.empty) return;
+  if (plan->empty) return;
+  const std::size_t budget = std::max(kMinSetupBudget, static_cast<std::size_t>(fb_.width()) * static_cast<std::size_t>(fb_.height()) * 8);
+  const int chunks = static_cast<int>((plan->triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
+  for (int c0 = 0; c0 < chunks; c0 += kChunksPerGroup) {
+    record_chunks(plan, v, indices, c0, std::min(chunks, c0 + kChunksPerGroup), trace);
+    if (setup_bytes_ > budget) flush();
+  }
+}
 
+void Frame::record_chunks(const std::shared_ptr<const DrawPlan>& plan, const VertexArrays& v, std::span<const std::uint32_t> indices,
+                          int c0, int c1, std::vector<FragmentTrace>* trace) {
   if (draws_.size() <= used_) draws_.resize(used_ + 1);
   RecordedDraw& d = draws_[used_];
-  d.plan = std::move(plan);
+  d.plan = plan;
   d.trace = options_.trace_pixel ? trace : nullptr;
-  const DrawPlan& p = d.plan;
-  d.chunks = static_cast<int>((p.triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
+  const DrawPlan& p = *plan;
+  d.chunks = c1 - c0;
   if (d.setups.size() < static_cast<std::size_t>(d.chunks)) d.setups.resize(static_cast<std::size_t>(d.chunks));
-  parallel_for(d.chunks, options_.threads, [&](int c) {
-    const std::size_t first = static_cast<std::size_t>(c) * kTrianglesPerChunk;
+  parallel_for(d.chunks, options_.threads, [&](int k) {
+    const std::size_t first = static_cast<std::size_t>(c0 + k) * kTrianglesPerChunk;
     const std::size_t last = std::min(p.triangles, first + kTrianglesPerChunk);
     thread_local GeometryChunk geo;  // per worker thread, reused like the setups
     geo.tris.clear();
     geo.attrs.clear();
     process_triangles(p.geometry, v, indices, first, last, geo);
-    SetupChunk& out = d.setups[static_cast<std::size_t>(c)];
+    SetupChunk& out = d.setups[static_cast<std::size_t>(k)];
     out.tris.clear();
     out.planes.clear();
     out.gradients.clear();
@@ -96,21 +121,25 @@ void Frame::draw(const VertexArrays& v, std::span<const std::uint32_t> indices, 
   });
 
   std::int64_t pixels = 0;
+  std::size_t bytes = 0;
   int lo = band_count(fb_), hi = 0;
-  for (int c = 0; c < d.chunks; ++c) {
-    const SetupChunk& chunk = d.setups[static_cast<std::size_t>(c)];
+  for (int k = 0; k < d.chunks; ++k) {
+    const SetupChunk& chunk = d.setups[static_cast<std::size_t>(k)];
+    bytes += setup_bytes(chunk);
     for (const TriangleSetup& t : chunk.tris) {
       pixels += std::int64_t{t.x_max - t.x_min + 1} * (t.y_max - t.y_min + 1);
       lo = std::min(lo, t.y_min / kBandRows);
       hi = std::max(hi, t.y_max / kBandRows + 1);
     }
   }
+  triangles_ += static_cast<std::size_t>(std::min(p.triangles, static_cast<std::size_t>(c1) * kTrianglesPerChunk) -
+                                         static_cast<std::size_t>(c0) * kTrianglesPerChunk);
   if (lo >= hi) return;  // no triangle survived clipping, culling and the scissor
   d.band_lo = lo, d.band_hi = hi;
   ops_.push_back(Op{Op::Kind::Draw, static_cast<std::uint32_t>(used_)});
   ++used_;
-  triangles_ += p.triangles;
   pixels_ += pixels;
+  setup_bytes_ += bytes;
 }
 
 void Frame::clear_color(Rgba8 c, std::array<bool, 4> mask, int x0, int y0, int x1, int y1) {
@@ -139,9 +168,11 @@ void Frame::flush() {
     parallel_for(band_count(fb_), band_threads, [&](int b) { run_band(b); });
   }
   ops_.clear();
+  for (std::size_t i = 0; i < used_; ++i) draws_[i].plan.reset();
   used_ = 0;
   triangles_ = 0;
   pixels_ = 0;
+  setup_bytes_ = 0;
 }
 
 void Frame::run_band(int b) {
@@ -177,7 +208,7 @@ void Frame::run_band(int b) {
     }
     const RecordedDraw& d = draws_[op.index];
     if (b < d.band_lo || b >= d.band_hi) continue;
-    const ShadeState& shade_state = d.plan.shade;
+    const ShadeState& shade_state = d.plan->shade;
     const bool trace_here = d.trace && ty >= y0 && ty < y1;
     int ahead = 0;  // pending[ahead ^ 1] waits to be shaded when `waiting`
     bool waiting = false;

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -17,6 +18,8 @@
 #include "raster/framebuffer.h"
 
 namespace ffr {
+
+struct DrawPlan;  // raster/plan.h
 
 // How a frame runs; none of it changes the output bytes.
 struct FrameOptions {
@@ -36,7 +39,9 @@ class Frame {
 
   // Records independent triangles, as draw(): validates (std::invalid_argument and nothing is
   // recorded when draw() would throw), runs the vertex stage and set-up now, and keeps their
-  // result; the arrays and indices are not needed after the call. The textures of state must
+  // result; the arrays and indices are not needed after the call. A frame whose set-ups outgrow
+  // their budget (the framebuffer's size in bytes, at least 512 KiB) executes what it holds
+  // early, within a draw if need be: the same bytes, in cache-sized slices. The textures of state must
   // stay alive and unchanged until flush(). trace, when set, receives the fragments reaching
   // FrameOptions::trace_pixel.
   void draw(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
@@ -66,6 +71,8 @@ class Frame {
     std::array<bool, 4> mask{};
     std::uint32_t depth = 0;
   };
+  void record_chunks(const std::shared_ptr<const DrawPlan>& plan, const VertexArrays& v, std::span<const std::uint32_t> indices,
+                     int c0, int c1, std::vector<FragmentTrace>* trace);
   void run_band(int band);
 
   Framebuffer& fb_;
@@ -75,6 +82,7 @@ class Frame {
   std::size_t used_ = 0;
   std::size_t triangles_ = 0;
   std::int64_t pixels_ = 0;  // bounding-box pixels of the recorded triangles and clears
+  std::size_t setup_bytes_ = 0;  // the recorded set-ups' storage
 };
 
 }  // namespace ffr

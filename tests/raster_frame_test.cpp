@@ -7,6 +7,7 @@
 // Requirement: identical colour and depth buffers, byte for byte — no tolerance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -198,6 +199,51 @@ TEST(RasterFrame, TraceEqualsEachDrawsTrace) {
     }
   }
   EXPECT_GT(traced, 50);
+}
+
+// Draws of many small triangles outgrow the frame's set-up budget and are executed in slices,
+// within a draw and across draws: blended and depth-tested, so any change of order would show.
+TEST(RasterFrame, ABigDrawIsExecutedInSlices) {
+  gen::Rng r(7400001);
+  const int side = 24;
+  std::vector<VertexArrays> arrays(3);
+  std::vector<std::vector<std::uint32_t>> indices(3);
+  DrawState state;
+  state.viewport = {0, 0, side, side};
+  state.depth.test = true;
+  state.depth.func = CompareFunc::Lequal;
+  state.fragment.blend.enabled = true;
+  state.fragment.blend.src_rgb = BlendFactor::SrcAlpha;
+  state.fragment.blend.dst_rgb = BlendFactor::OneMinusSrcAlpha;
+  std::size_t triangles = 0;
+  for (std::size_t d = 0; d < arrays.size(); ++d) {
+    const int n = d == 1 ? 300 : 12000;  // two draws far over the 512 KiB budget, one under
+    for (int i = 0; i < n; ++i) {
+      const float cx = r.f(-1, 1), cy = r.f(-1, 1), z = r.f(-1, 1);
+      for (int k = 0; k < 3; ++k) {
+        arrays[d].positions.push_back({cx + r.f(-0.3, 0.3), cy + r.f(-0.3, 0.3), z, 1});
+        arrays[d].colors.push_back(gen::random_colour(r));
+        indices[d].push_back(static_cast<std::uint32_t>(arrays[d].positions.size() - 1));
+      }
+    }
+    triangles += static_cast<std::size_t>(n);
+  }
+  Framebuffer ref(side, side);
+  for (std::size_t d = 0; d < arrays.size(); ++d) draw_reference(ref, arrays[d], indices[d], state);
+  for (int threads : {1, 2}) {
+    Framebuffer fb(side, side);
+    FrameOptions o;
+    o.threads = threads;
+    Frame frame(fb, o);
+    std::size_t most = 0;
+    for (std::size_t d = 0; d < arrays.size(); ++d) {
+      frame.draw(arrays[d], indices[d], state);
+      most = std::max(most, frame.triangles());
+    }
+    EXPECT_LT(most, triangles) << "the budget never made the frame execute early";
+    frame.flush();
+    EXPECT_TRUE(same(fb, ref)) << threads << " threads";
+  }
 }
 
 // A draw draw() refuses is refused by the frame too, at the call, and leaves what is recorded.
