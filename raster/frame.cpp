@@ -34,11 +34,12 @@ constexpr std::int64_t kParallelPixels = 128 * 128;
 // group the frame executes early if its set-up storage is over budget (below).
 constexpr int kChunksPerGroup = 4;
 
-// The set-up storage a frame may hold before it executes early: at least this much, or as much
-// as the framebuffer's colour and depth bytes. Executing a frame sweeps the pixels its draws
-// touch once; holding more set-ups than that streams more bytes through memory than it saves
-// (a frame of many tiny triangles in a small viewport is then shaded in L2-sized slices).
-constexpr std::size_t kMinSetupBudget = std::size_t{512} << 10;
+// The set-up storage a frame may hold before it executes early: about half of a core's L2.
+// Holding more lets a band of the framebuffer stay in cache across more draws, but streams the
+// set-ups themselves through memory; for small triangles that costs far more than it saves
+// (a frame of many tiny triangles is then shaded in L2-sized slices), and for large ones the
+// slices still share each band's rows across the draws inside them.
+constexpr std::size_t kSetupBudget = std::size_t{512} << 10;
 
 int band_count(const Framebuffer& fb) { return (fb.height() + kBandRows - 1) / kBandRows; }
 
@@ -87,11 +88,10 @@ void Frame::draw(const VertexArrays& v, std::span<const std::uint32_t> indices, 
     throw std::invalid_argument(why);
   }
   if (plan->empty) return;
-  const std::size_t budget = std::max(kMinSetupBudget, static_cast<std::size_t>(fb_.width()) * static_cast<std::size_t>(fb_.height()) * 8);
   const int chunks = static_cast<int>((plan->triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
   for (int c0 = 0; c0 < chunks; c0 += kChunksPerGroup) {
     record_chunks(plan, v, indices, c0, std::min(chunks, c0 + kChunksPerGroup), trace);
-    if (setup_bytes_ > budget) flush();
+    if (setup_bytes_ > kSetupBudget) flush();
   }
 }
 

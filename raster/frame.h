@@ -40,8 +40,8 @@ class Frame {
   // Records independent triangles, as draw(): validates (std::invalid_argument and nothing is
   // recorded when draw() would throw), runs the vertex stage and set-up now, and keeps their
   // result; the arrays and indices are not needed after the call. A frame whose set-ups outgrow
-  // their budget (the framebuffer's size in bytes, at least 512 KiB) executes what it holds
-  // early, within a draw if need be: the same bytes, in cache-sized slices. The textures of state must
+  // their budget (512 KiB) executes what it holds early, within a draw if need be: the same
+  // bytes, in cache-sized slices. The textures of state must
   // stay alive and unchanged until flush(). trace, when set, receives the fragments reaching
   // FrameOptions::trace_pixel.
   void draw(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,

@@ -175,7 +175,10 @@ struct Context::Impl {
   OSMesaContext ctx = nullptr;
   std::vector<Rgba8> buffer;
   std::map<std::pair<const Texture*, std::uint64_t>, GLuint> textures;
+  bool by_address = false;
 };
+
+void Context::cache_textures_by_address(bool on) { impl_->by_address = on; }
 
 Context::Context(int width, int height) : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
   impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
@@ -239,7 +242,7 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
       continue;
     }
     const GLenum target = tex->target() == TextureTarget::CubeMap ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
-    auto [it, fresh] = impl_->textures.try_emplace({tex, fingerprint(*tex)}, 0);
+    auto [it, fresh] = impl_->textures.try_emplace({tex, impl_->by_address ? 0 : fingerprint(*tex)}, 0);
     if (fresh) {
       glGenTextures(1, &it->second);
       glBindTexture(target, it->second);

@@ -39,6 +39,9 @@ class Context {
   // Draws independent triangles with the state; textures are uploaded (and cached by pointer
   // and contents for the lifetime of the context).
   void draw(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state);
+  // Caches uploaded textures by address alone, for callers whose textures never change while
+  // the context lives (the benchmarks: hashing every texel per draw would be charged to Mesa).
+  void cache_textures_by_address(bool on);
   // glFinish, then the colour buffer.
   std::span<const Rgba8> pixels();
   // The colour buffer copied into a Framebuffer's colour (depth untouched).
