@@ -18,6 +18,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -32,19 +33,33 @@ namespace ffr::gen {
 class Rng {
  public:
   explicit Rng(std::uint64_t seed) : g_(seed) {}
-  std::uint64_t bits() { return g_(); }
-  int below(int n) { return static_cast<int>(g_() % static_cast<std::uint64_t>(n)); }  // 0 .. n-1
+  // Draws its bits from `bytes` (four at a time, little-endian, the 32 bits repeated in both
+  // halves; zeros once they run out) instead of the generator: the fuzz targets steer the same
+  // case generator with their input.
+  explicit Rng(std::span<const std::uint8_t> bytes) : bytes_(bytes), from_bytes_(true) {}
+  std::uint64_t bits() {
+    if (!from_bytes_) return g_();
+    std::uint64_t v = 0;
+    for (int i = 0; i < 4 && !bytes_.empty(); ++i) {
+      v |= static_cast<std::uint64_t>(bytes_.front()) << (8 * i);
+      bytes_ = bytes_.subspan(1);
+    }
+    return v << 32 | v;
+  }
+  int below(int n) { return static_cast<int>(bits() % static_cast<std::uint64_t>(n)); }  // 0 .. n-1
   int range(int lo, int hi) { return lo + below(hi - lo + 1); }                           // lo .. hi
   bool chance(int percent) { return below(100) < percent; }
-  double unit() { return static_cast<double>(g_() >> 11) * 0x1p-53; }  // [0, 1)
+  double unit() { return static_cast<double>(bits() >> 11) * 0x1p-53; }  // [0, 1)
   double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
   float f(double lo, double hi) { return static_cast<float>(uniform(lo, hi)); }
-  std::uint8_t byte() { return static_cast<std::uint8_t>(g_()); }
+  std::uint8_t byte() { return static_cast<std::uint8_t>(bits()); }
   template <class E>
   E pick(int count) { return static_cast<E>(below(count)); }
 
  private:
   std::mt19937_64 g_;
+  std::span<const std::uint8_t> bytes_;
+  bool from_bytes_ = false;
 };
 
 struct Pass {
@@ -332,8 +347,7 @@ inline DrawState random_state(Rng& r, RandomCase& c, const CaseOptions& o) {
   return s;
 }
 
-inline RandomCase random_case(std::uint64_t seed, const CaseOptions& o = {}) {
-  Rng r(seed * 0x9E3779B97F4A7C15ull + 1);
+inline RandomCase random_case(Rng& r, const CaseOptions& o = {}) {
   RandomCase c;
   c.width = r.range(1, o.max_size);
   c.height = r.range(1, o.max_size);
@@ -365,6 +379,11 @@ inline RandomCase random_case(std::uint64_t seed, const CaseOptions& o = {}) {
     c.passes.push_back(std::move(p));
   }
   return c;
+}
+
+inline RandomCase random_case(std::uint64_t seed, const CaseOptions& o = {}) {
+  Rng r(seed * 0x9E3779B97F4A7C15ull + 1);
+  return random_case(r, o);
 }
 
 // ---------------------------------------------------------------------------------------------

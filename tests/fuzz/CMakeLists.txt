@@ -18,6 +18,8 @@ foreach(src ${FFRASTER_FUZZERS})
   endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE ${libs})
+  # fuzz_frame steers the differential tests' case generator (tests/random_case.h).
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   # fuzz_scene reads texture and OBJ files from here only (scenes name them relative to it).
