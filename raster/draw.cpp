@@ -3,7 +3,8 @@
 // Determinism: a chunk's output depends only on its triangles; a band is owned by one thread,
 // which visits every chunk in order and the chunk's triangles binned to the band in order —
 // submission order — and only writes its own rows. So the bytes do not depend on the thread
-// count or the schedule.
+// count or the schedule. On one thread the two loops are fused: each chunk is shaded right after
+// its setup, its triangles in order, each band of a triangle as the band loop would shade it.
 #include "raster/draw.h"
 
 #include <algorithm>
@@ -42,6 +43,89 @@ DrawStorage& draw_storage() {
   return s;
 }
 
+// Traversal and shading of one band's share of triangles, in the order they are pushed. One
+// triangle of look-ahead: the next triangle's spans are traversed and their pixels prefetched
+// before the current one is shaded, so the framebuffer rows a pass touches first (a 1080p
+// frame's colour and depth do not fit in L2) arrive while other work runs. Shading stays in
+// push order. The pushed setups must stay alive until drain().
+class BandShader {
+ public:
+  struct Trace {
+    bool on = false;
+    int x = -1, y = -1;
+    std::vector<FragmentTrace>* out = nullptr;
+  };
+  BandShader(const ShadeState& s, Framebuffer& fb, const Trace& trace) : s_(s), fb_(fb), trace_(trace) {}
+
+  // Rows [y0, y1) of t (a band or the part of it inside the scissor).
+  void push(const SetupChunk& chunk, const TriangleSetup& t, int y0, int y1) {
+    Pending& p = pending_[ahead_];
+    p.chunk = &chunk;
+    p.t = &t;
+    p.y0 = y0;
+    p.y1 = y1;
+    p.n = traverse(t, y0, y1, p.spans);
+    const bool depth = s_.depth_test;
+    for (int i = 0; i < p.n; ++i) {
+      const Span& sp = p.spans[i];
+      const Rgba8* c = fb_.color_row(sp.y);
+      const std::uint32_t* z = fb_.depth_row(sp.y);
+      // One prefetch per 64-byte line (16 pixels) and the last pixel's.
+      for (int x = sp.x0; x < sp.x1; x += 16) {
+        __builtin_prefetch(c + x, 1);
+        if (depth) __builtin_prefetch(z + x, 1);
+      }
+      __builtin_prefetch(c + sp.x1 - 1, 1);
+      if (depth) __builtin_prefetch(z + sp.x1 - 1, 1);
+    }
+    if (waiting_) shade(pending_[ahead_ ^ 1]);
+    waiting_ = true;
+    ahead_ ^= 1;
+  }
+
+  void drain() {
+    if (waiting_) shade(pending_[ahead_ ^ 1]);
+    waiting_ = false;
+  }
+
+ private:
+  struct Pending {
+    const SetupChunk* chunk = nullptr;
+    const TriangleSetup* t = nullptr;
+    int y0 = 0, y1 = 0, n = 0;
+    Span spans[kBandRows];
+  };
+
+  void shade(const Pending& p) {
+    const TriangleSetup& t = *p.t;
+    const SetupChunk& chunk = *p.chunk;
+    const int tx = trace_.x, ty = trace_.y;
+    if (!trace_.on || ty < p.y0 || ty >= p.y1) {
+      shade_spans(s_, t, chunk, p.spans, p.n, fb_, scratch_);
+      return;
+    }
+    for (int i = 0; i < p.n; ++i) {
+      const Span& sp = p.spans[i];
+      if (sp.y == ty && sp.x0 <= tx && tx < sp.x1) {
+        // The traced pixel is shaded on its own, by the same formulas and pipeline.
+        if (sp.x0 < tx) shade_span(s_, t, chunk, {sp.y, sp.x0, tx}, fb_, scratch_);
+        shade_traced(s_, t, chunk, tx, ty, fb_, *trace_.out);
+        if (tx + 1 < sp.x1) shade_span(s_, t, chunk, {sp.y, tx + 1, sp.x1}, fb_, scratch_);
+      } else {
+        shade_span(s_, t, chunk, sp, fb_, scratch_);
+      }
+    }
+  }
+
+  const ShadeState& s_;
+  Framebuffer& fb_;
+  Trace trace_;
+  SpanScratch scratch_;
+  Pending pending_[2];
+  int ahead_ = 0;  // pending_[ahead_ ^ 1] waits to be shaded when waiting_
+  bool waiting_ = false;
+};
+
 }  // namespace
 
 void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
@@ -58,23 +142,53 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
   const int chunks = static_cast<int>((plan.triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
   const int y_first = plan.scissor.y0;
   const int bands = (plan.scissor.y1 - y_first + kBandRows - 1) / kBandRows;
-  std::vector<SetupChunk>& storage = draw_storage().setups;
-  if (storage.size() < static_cast<std::size_t>(chunks)) storage.resize(static_cast<std::size_t>(chunks));
-  const std::span<SetupChunk> setups(storage.data(), static_cast<std::size_t>(chunks));
-  parallel_for(chunks, options.threads, [&](int c) {
+  const bool tracing = options.trace != nullptr && options.trace_pixel.has_value();
+  const BandShader::Trace trace{tracing, tracing ? (*options.trace_pixel)[0] : -1, tracing ? (*options.trace_pixel)[1] : -1, options.trace};
+  // The vertex stage and setup of chunk c into `out`.
+  auto set_up = [&](int c, SetupChunk& out) {
     const std::size_t first = static_cast<std::size_t>(c) * kTrianglesPerChunk;
     const std::size_t last = std::min(plan.triangles, first + kTrianglesPerChunk);
     thread_local GeometryChunk geo;  // per worker thread, reused like the setups
     geo.tris.clear();
     geo.attrs.clear();
     process_triangles(plan.geometry, v, indices, first, last, geo);
-    SetupChunk& out = setups[static_cast<std::size_t>(c)];
     out.tris.clear();
     out.planes.clear();
     out.gradients.clear();
     out.tris.reserve(geo.tris.size());
     for (const ScreenTriangle& t : geo.tris)
       setup_triangle(t, geo.attrs.data() + t.attr, plan.geometry.layout, plan.scissor, out);
+  };
+
+  if (team_size(options.threads) == 1) {
+    // One thread: each chunk is shaded as soon as it is set up, triangle by triangle and, within
+    // a triangle, band by band — the band loop's calls in another order. A pixel still sees the
+    // triangles in submission order, each shaded from its own values, so the bytes are the band
+    // loop's; the chunk's setups are still in cache and need no bins.
+    std::vector<SetupChunk>& storage = draw_storage().setups;
+    if (storage.empty()) storage.resize(1);
+    SetupChunk& one = storage.front();
+    BandShader shader(plan.shade, fb, trace);
+    for (int c = 0; c < chunks; ++c) {
+      set_up(c, one);
+      for (const TriangleSetup& t : one.tris) {
+        const int b0 = (t.y_min - y_first) / kBandRows, b1 = (t.y_max - y_first) / kBandRows;
+        for (int b = b0; b <= b1; ++b) {
+          const int y0 = y_first + b * kBandRows;
+          shader.push(one, t, y0, std::min(plan.scissor.y1, y0 + kBandRows));
+        }
+      }
+      shader.drain();  // before the chunk's storage is reused
+    }
+    return;
+  }
+
+  std::vector<SetupChunk>& storage = draw_storage().setups;
+  if (storage.size() < static_cast<std::size_t>(chunks)) storage.resize(static_cast<std::size_t>(chunks));
+  const std::span<SetupChunk> setups(storage.data(), static_cast<std::size_t>(chunks));
+  parallel_for(chunks, options.threads, [&](int c) {
+    SetupChunk& out = setups[static_cast<std::size_t>(c)];
+    set_up(c, out);
     bin_triangles(out, y_first, kBandRows);
   });
 
@@ -83,70 +197,14 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
     for (const TriangleSetup& t : chunk.tris) pixels += std::int64_t{t.x_max - t.x_min + 1} * (t.y_max - t.y_min + 1);
   const int band_threads = pixels < kParallelPixels ? 1 : options.threads;
 
-  const bool tracing = options.trace != nullptr && options.trace_pixel.has_value();
-  const int tx = tracing ? (*options.trace_pixel)[0] : -1, ty = tracing ? (*options.trace_pixel)[1] : -1;
   parallel_for(bands, band_threads, [&](int b) {
     const int y0 = y_first + b * kBandRows, y1 = std::min(plan.scissor.y1, y0 + kBandRows);
-    SpanScratch scratch;
-    // One triangle of look-ahead: the next triangle's spans are traversed and their pixels
-    // prefetched before the current one is shaded, so the framebuffer rows a pass touches
-    // first (a 1080p frame's colour and depth do not fit in L2) arrive while other work runs.
-    // Shading stays in submission order.
-    struct Pending {
-      const SetupChunk* chunk = nullptr;
-      const TriangleSetup* t = nullptr;
-      int n = 0;
-      Span spans[kBandRows];
-    } pending[2];
-    int ahead = 0;  // pending[ahead ^ 1] waits to be shaded when `waiting`
-    bool waiting = false;
-    const bool depth = plan.shade.depth_test;
-    auto shade = [&](const Pending& p) {
-      const TriangleSetup& t = *p.t;
-      const SetupChunk& chunk = *p.chunk;
-      const int n = p.n;
-      const Span* spans = p.spans;
-      if (!tracing || ty < y0 || ty >= y1) {
-        shade_spans(plan.shade, t, chunk, spans, n, fb, scratch);
-        return;
-      }
-      for (int i = 0; i < n; ++i) {
-        const Span& s = spans[i];
-        if (s.y == ty && s.x0 <= tx && tx < s.x1) {
-          // The traced pixel is shaded on its own, by the same formulas and pipeline.
-          if (s.x0 < tx) shade_span(plan.shade, t, chunk, {s.y, s.x0, tx}, fb, scratch);
-          shade_traced(plan.shade, t, chunk, tx, ty, fb, *options.trace);
-          if (tx + 1 < s.x1) shade_span(plan.shade, t, chunk, {s.y, tx + 1, s.x1}, fb, scratch);
-        } else {
-          shade_span(plan.shade, t, chunk, s, fb, scratch);
-        }
-      }
-    };
+    BandShader shader(plan.shade, fb, trace);
     for (const SetupChunk& chunk : setups) {
       const auto [first, last] = chunk.bin(b);
-      for (std::uint32_t k = first; k < last; ++k) {
-        Pending& p = pending[ahead];
-        p.chunk = &chunk;
-        p.t = &chunk.tris[chunk.band_tris[k]];
-        p.n = traverse(*p.t, y0, y1, p.spans);
-        for (int i = 0; i < p.n; ++i) {
-          const Span& sp = p.spans[i];
-          const Rgba8* c = fb.color_row(sp.y);
-          const std::uint32_t* z = fb.depth_row(sp.y);
-          // One prefetch per 64-byte line (16 pixels) and the last pixel's.
-          for (int x = sp.x0; x < sp.x1; x += 16) {
-            __builtin_prefetch(c + x, 1);
-            if (depth) __builtin_prefetch(z + x, 1);
-          }
-          __builtin_prefetch(c + sp.x1 - 1, 1);
-          if (depth) __builtin_prefetch(z + sp.x1 - 1, 1);
-        }
-        if (waiting) shade(pending[ahead ^ 1]);
-        waiting = true;
-        ahead ^= 1;
-      }
+      for (std::uint32_t k = first; k < last; ++k) shader.push(chunk, chunk.tris[chunk.band_tris[k]], y0, y1);
     }
-    if (waiting) shade(pending[ahead ^ 1]);
+    shader.drain();
   });
 }
 

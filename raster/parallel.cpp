@@ -12,7 +12,7 @@ namespace ffr {
 void parallel_for(int count, int threads, const std::function<void(int)>& body) {
   if (count <= 0) return;
 #ifdef _OPENMP
-  const int n = threads > 0 ? threads : omp_get_max_threads();
+  const int n = team_size(threads);
   if (n > 1 && count > 1) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(n)
     for (int i = 0; i < count; ++i) body(i);
@@ -22,6 +22,15 @@ void parallel_for(int count, int threads, const std::function<void(int)>& body) 
   (void)threads;
 #endif
   for (int i = 0; i < count; ++i) body(i);
+}
+
+int team_size(int threads) {
+#ifdef _OPENMP
+  return threads > 0 ? threads : omp_get_max_threads();
+#else
+  (void)threads;
+  return 1;
+#endif
 }
 
 bool have_openmp() {

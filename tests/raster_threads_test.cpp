@@ -1,11 +1,15 @@
 // tests/raster_threads_test.cpp — parallelism: a busy multi-pass,
 // multi-texture, blended scene and a set of large random draws render to the same bytes with
 // 1, 2, 3 and 7 threads (DrawOptions::threads and omp_set_num_threads), and equal the serial
-// reference path.
+// reference path. One thread runs draw()'s fused loop (each chunk shaded right after its setup),
+// more threads the chunk and band loops: many chunks of small overlapping triangles, blended and
+// traced, compare the two.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
+#include <string>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -155,6 +159,68 @@ TEST(RasterThreads, LargeRandomDrawsAreByteIdenticalForAnyThreadCount) {
       if (t == 1) base = fb;
       else EXPECT_TRUE(same(base, fb)) << "seed " << seed << ", " << t << " threads (replay it: FFRASTER_SEED=" << seed << ")";
     }
+  }
+}
+
+// The immediate-mode benchmark's kind of draw (bench/immediate.cpp): thousands of triangles of
+// a few pixels piled on a small framebuffer, so every pixel is written by many triangles of
+// many chunks (256 triangles each) and the order of the writes decides the bytes: blended,
+// depth-tested with LEQUAL, textured, in chunks and bands of different triangles. The fused
+// one-thread loop and the band loop must give the same colours, depths and pixel traces.
+TEST(RasterThreads, SmallTrianglesFusedLoopEqualsBandLoop) {
+  gen::Rng r(2024);
+  const int w = 64, h = 48;
+  gen::Pass p;
+  for (int t = 0; t < 4000; ++t) {
+    const double cx = r.uniform(-2, w + 2), cy = r.uniform(-2, h + 2), z = r.uniform(-1, 1);
+    for (int k = 0; k < 3; ++k) {
+      p.vertices.positions.push_back(gen::clip_at_window(cx + r.uniform(-3, 3), cy + r.uniform(-3, 3), z + r.uniform(-0.1, 0.1), w, h));
+      p.vertices.colors.push_back(gen::random_colour(r));
+      p.vertices.texcoords[0].push_back({r.f(0, 1), r.f(0, 1), 0, 1});
+      p.indices.push_back(static_cast<std::uint32_t>(p.indices.size()));
+    }
+  }
+  const Texture tex = noise_texture(16, BaseFormat::Rgba, 7);
+  DrawState& s = p.state;
+  s.fragment.units[0].enabled = true;
+  s.textures[0] = &tex;
+  s.samplers[0].min_filter = s.samplers[0].mag_filter = Filter::Linear;
+  s.fragment.blend.enabled = true;
+  s.fragment.blend.src_rgb = s.fragment.blend.src_alpha = BlendFactor::SrcAlpha;
+  s.fragment.blend.dst_rgb = s.fragment.blend.dst_alpha = BlendFactor::OneMinusSrcAlpha;
+  s.depth.test = true;
+  s.depth.func = CompareFunc::Lequal;
+  auto render = [&](int threads, std::string& trace_text, bool depth) {
+    Framebuffer fb(w, h);
+    fb.clear_color({10, 20, 30, 255});
+    fb.clear_depth(1.0);
+    DrawState st = s;
+    st.depth.test = depth;
+    std::vector<FragmentTrace> trace;
+    DrawOptions o;
+    o.threads = threads;
+    o.trace_pixel = std::array<int, 2>{21, 30};
+    o.trace = &trace;
+    draw(fb, p.vertices, p.indices, st, o);
+    trace_text.clear();
+    for (const FragmentTrace& t : trace) trace_text += to_string(t) + "\n";
+    return fb;
+  };
+  for (const bool depth : {true, false}) {
+    std::string one_trace, trace;
+    const Framebuffer one = render(1, one_trace, depth);
+    EXPECT_GT(std::count(one_trace.begin(), one_trace.end(), '\n'), 20) << "the traced pixel is drawn many times";
+    for (int t : {2, 3}) {
+      EXPECT_TRUE(same(one, render(t, trace, depth))) << t << " threads, depth test " << depth;
+      EXPECT_EQ(one_trace, trace) << t << " threads, depth test " << depth;
+    }
+    Framebuffer ref(w, h);
+    ref.clear_color({10, 20, 30, 255});
+    ref.clear_depth(1.0);
+    DrawState st = s;
+    st.depth.test = depth;
+    draw_reference(ref, p.vertices, p.indices, st);
+    EXPECT_TRUE(same(one, ref)) << "reference path, depth test " << depth;
   }
 }
 
