@@ -6,7 +6,10 @@
 #include "raster/geometry.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 
 #include "raster/draw.h"
 
@@ -56,6 +59,84 @@ bool fetch(const GeometryState& g, const VertexArrays& v, std::uint32_t i, ClipV
   return true;
 }
 
+// m·v as glm computes it, or v itself where that gives the same bits: for the identity, component k
+// is ((1·v_k + 0·v_j) + 0·v_l) + 0·v_m, and when every component is finite and nonzero the zero
+// products are zeros, which added to the nonzero v_k leave it unchanged. A zero component (the
+// sign of a sum of zeros depends on the others) or a non-finite one (0·inf is NaN) takes the
+// product.
+bool regular(double c) { return std::abs(c) > 0.0 && std::abs(c) < HUGE_VAL; }  // NaN: false
+glm::dvec4 transform(const glm::dmat4& m, bool identity, const glm::dvec4& v) {
+  if (identity && regular(v.x) && regular(v.y) && regular(v.z) && regular(v.w)) return v;
+  return m * v;
+}
+// A float that is neither zero, nor subnormal, nor infinite or NaN: its widened double is
+// regular() (a subnormal float is a regular double too, but the test need not be sharp).
+bool regular_float(float f) {
+  const std::uint32_t e = std::bit_cast<std::uint32_t>(f) & 0x7F800000u;
+  return e != 0u && e != 0x7F800000u;
+}
+
+// fetch() for draw(), with the per-draw decisions taken once: which arrays are empty, which
+// units the layout has, which matrices are the identity (skipped where transform() allows).
+// The same values, bit for bit.
+struct FastFetch {
+  const glm::vec4* colors = nullptr;
+  const glm::vec4* secondary = nullptr;
+  const float* fog = nullptr;
+  struct Unit {
+    int u, slot;
+    const glm::vec4* texcoords;  // nullptr: the current texture coordinate
+  };
+  Unit units[kMaxTextureUnits];
+  int n_units = 0;
+  bool both_identity = false;
+
+  FastFetch(const GeometryState& g, const VertexArrays& v) {
+    if (!v.colors.empty()) colors = v.colors.data();
+    if (!v.secondary_colors.empty()) secondary = v.secondary_colors.data();
+    if (!v.fog_coords.empty()) fog = v.fog_coords.data();
+    for (int u = 0; u < kMaxTextureUnits; ++u)
+      if (g.layout.texcoord[u] >= 0) units[n_units++] = {u, g.layout.texcoord[u], v.texcoords[u].empty() ? nullptr : v.texcoords[u].data()};
+    both_identity = g.modelview_identity && g.projection_identity;
+  }
+
+  bool operator()(const GeometryState& g, const VertexArrays& v, std::uint32_t i, ClipVertex& out) const {
+    const glm::vec4 pf = v.positions[i];
+    const glm::dvec4 obj(pf);
+    glm::dvec4 eye;
+    if (both_identity && regular_float(pf.x) && regular_float(pf.y) && regular_float(pf.z) && regular_float(pf.w)) {
+      eye = obj;  // finite
+      out.pos = obj;
+    } else {
+      eye = transform(g.modelview, g.modelview_identity, obj);
+      out.pos = transform(g.projection, g.projection_identity, eye);
+      if (!finite(out.pos) || !finite(eye)) return false;
+    }
+    const AttributeLayout& L = g.layout;
+    double* attr = out.attr.data();
+    const glm::dvec4 c = colors ? glm::dvec4(colors[i]) : g.color;
+    for (int k = 0; k < 4; ++k) attr[L.primary + k] = colour01(c[k]);
+    if (L.secondary >= 0) {
+      const glm::dvec4 s = secondary ? glm::dvec4(secondary[i]) : g.secondary;
+      for (int k = 0; k < 4; ++k) attr[L.secondary + k] = colour01(s[k]);
+    }
+    if (L.fog >= 0) {
+      double f;
+      if (g.fog_from_coord) f = fog ? static_cast<double>(fog[i]) : g.fog_coord;
+      else f = std::abs(eye.z);
+      attr[L.fog] = clean(f);
+    }
+    for (int j = 0; j < n_units; ++j) {
+      const Unit& un = units[j];
+      glm::dvec4 t = un.texcoords ? glm::dvec4(un.texcoords[i]) : g.texcoord[un.u];
+      if (!g.texture_identity[un.u]) t = g.texture_matrix[un.u] * t;
+      double* a = attr + un.slot;
+      for (int k = 0; k < 4; ++k) a[k] = clean(t[k]);
+    }
+    return true;
+  }
+};
+
 // in + t·(out - in): the intersection of an edge with a plane, from its inside end.
 void intersect(const ClipVertex& in, const ClipVertex& out, double t, int n_attr, ClipVertex& r) {
   r.pos = in.pos + t * (out.pos - in.pos);
@@ -87,7 +168,7 @@ struct Projected {
 
 // Divide, viewport, depth range, snap. False for a vertex that cannot be projected (w <= 0 or
 // a non-finite result: only a degenerate polygon through the eye point has one).
-bool project(const GeometryState& g, const glm::dvec4& p, Projected& out) {
+[[gnu::always_inline]] inline bool project(const GeometryState& g, const glm::dvec4& p, Projected& out) {
   if (!(p.w > 0.0)) return false;
   const double iw = 1.0 / p.w;
   if (!std::isfinite(iw)) return false;
@@ -123,8 +204,81 @@ void emit(const GeometryState& g, const Projected* pv, const ClipVertex* cv, int
   }
   t.source = source;
   t.attr = static_cast<std::uint32_t>(out.attrs.size());
-  for (int k = 0; k < 3; ++k) out.attrs.insert(out.attrs.end(), cv[idx[k]].attr.begin(), cv[idx[k]].attr.begin() + n_attr);
+  double a[3 * kMaxAttributes];
+  for (int k = 0; k < 3; ++k) std::copy_n(cv[idx[k]].attr.data(), n_attr, a + k * n_attr);
+  out.attrs.insert(out.attrs.end(), a, a + 3 * n_attr);
   out.tris.push_back(t);
+}
+
+// Clipping (the planes in `cut`), divide and snap, facing and culling, and the fan triangles of
+// one triangle whose vertices are poly[0..2]; `spare` holds kMaxPolygon vertices.
+void finish_triangle(const GeometryState& g, ClipVertex* poly, ClipVertex* spare, unsigned cut, std::uint32_t source,
+                     GeometryChunk& out) {
+  Projected proj[kMaxPolygon];
+  if (cut == 0) {
+    // The whole triangle is inside every plane: the code below for n = 3, straight through.
+    if (!project(g, poly[0].pos, proj[0]) || !project(g, poly[1].pos, proj[1]) || !project(g, poly[2].pos, proj[2])) return;
+    const std::int64_t area = cross(proj[0], proj[1], proj[2]);
+    if (area == 0) return;
+    const bool front = (area > 0) == g.front_ccw;
+    if (g.cull == Cull::Both || (g.cull == Cull::Front && front) || (g.cull == Cull::Back && !front)) return;
+    if (area > 0) emit(g, proj, poly, 0, 1, 2, source, out);
+    else emit(g, proj, poly, 0, 2, 1, source, out);
+    return;
+  }
+  const int n_attr = g.layout.count;
+  int n = 3;
+  for (int p = 0; p < 6 && n >= 3; ++p) {
+    if (!(cut & (1u << p))) continue;
+    n = clip_plane(g.planes[p], poly, n, spare, n_attr);
+    std::swap(poly, spare);
+  }
+  if (n < 3) return;
+  bool ok = true;
+  for (int k = 0; k < n && ok; ++k) ok = project(g, poly[k].pos, proj[k]);
+  if (!ok) return;
+  // Facing from the signed area of the whole (clipped) polygon in window coordinates
+  // (§2.14.1), computed exactly on the snapped vertices; y is up, so > 0 is counter-clockwise.
+  std::int64_t area = 0;
+  for (int k = 1; k + 1 < n; ++k) area += cross(proj[0], proj[k], proj[k + 1]);
+  if (area == 0) return;
+  const bool front = (area > 0) == g.front_ccw;
+  if (g.cull == Cull::Both || (g.cull == Cull::Front && front) || (g.cull == Cull::Back && !front)) return;
+  // Fan triangles, each made counter-clockwise. A piece whose snapped orientation disagrees
+  // with the polygon's (a sliver that snapping turned over) or has no area is dropped.
+  for (int k = 1; k + 1 < n; ++k) {
+    const std::int64_t a = cross(proj[0], proj[k], proj[k + 1]);
+    if (a == 0 || (a > 0) != (area > 0)) continue;
+    if (a > 0) emit(g, proj, poly, 0, k, k + 1, source, out);
+    else emit(g, proj, poly, 0, k + 1, k, source, out);
+  }
+}
+
+// Flat shading: the provoking vertex of independent triangle i is vertex 3i (1-based), its last
+// (GL 1.5 table 2.12); its colours apply to the whole triangle and every piece clipping makes
+// of it.
+void flat_colours(const AttributeLayout& L, ClipVertex* poly) {
+  for (int k = 0; k < 2; ++k) {
+    for (int c = 0; c < 4; ++c) poly[k].attr[L.primary + c] = poly[2].attr[L.primary + c];
+    if (L.secondary >= 0)
+      for (int c = 0; c < 4; ++c) poly[k].attr[L.secondary + c] = poly[2].attr[L.secondary + c];
+  }
+}
+
+// Bit p set when plane p of set_viewport() has clip position c outside, plane_distance() < 0,
+// with the planes' zero coefficients left out: near (0, 0, 1, 1), far (0, 0, -1, 1), then
+// (±sx, 0, 0, ·) and (0, ±sy, 0, ·). With c finite each left-out product is a zero, and adding
+// a zero to a sum changes at most the sign of a zero result, which the comparison does not see:
+// the same bits as the six plane_distance() tests.
+[[gnu::always_inline]] inline unsigned outside_mask(const std::array<glm::dvec4, 6>& P, const glm::dvec4& c) {
+  unsigned m = 0;
+  m |= static_cast<unsigned>(P[0].z * c.z + P[0].w * c.w < 0.0) << 0;
+  m |= static_cast<unsigned>(P[1].z * c.z + P[1].w * c.w < 0.0) << 1;
+  m |= static_cast<unsigned>(P[2].x * c.x + P[2].w * c.w < 0.0) << 2;
+  m |= static_cast<unsigned>(P[3].x * c.x + P[3].w * c.w < 0.0) << 3;
+  m |= static_cast<unsigned>(P[4].y * c.y + P[4].w * c.w < 0.0) << 4;
+  m |= static_cast<unsigned>(P[5].y * c.y + P[5].w * c.w < 0.0) << 5;
+  return m;
 }
 
 }  // namespace
@@ -162,29 +316,16 @@ RasterPosition raster_position(const DrawState& s, int fb_width, int fb_height, 
   return r;
 }
 
-void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
-                       std::size_t last, GeometryChunk& out) {
-  const AttributeLayout& L = g.layout;
-  const int n_attr = L.count;
+void process_triangles_reference(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices,
+                                 std::size_t first, std::size_t last, GeometryChunk& out) {
   ClipVertex buf_a[kMaxPolygon], buf_b[kMaxPolygon];
-  Projected proj[kMaxPolygon];
   for (std::size_t tri = first; tri < last; ++tri) {
     ClipVertex* poly = buf_a;
     bool ok = true;
     for (int k = 0; k < 3 && ok; ++k) ok = fetch(g, v, indices[3 * tri + k], poly[k]);
     if (!ok) continue;  // NaN or infinite position: the triangle is dropped
-    if (g.flat) {
-      // Flat shading: the provoking vertex of independent triangle i is vertex 3i (1-based),
-      // its last (GL 1.5 table 2.12); its colours apply to the whole triangle and every piece
-      // clipping makes of it.
-      for (int k = 0; k < 2; ++k) {
-        for (int c = 0; c < 4; ++c) poly[k].attr[L.primary + c] = poly[2].attr[L.primary + c];
-        if (L.secondary >= 0)
-          for (int c = 0; c < 4; ++c) poly[k].attr[L.secondary + c] = poly[2].attr[L.secondary + c];
-      }
-    }
+    if (g.flat) flat_colours(g.layout, poly);
     // Trivial accept and reject, then Sutherland-Hodgman over the planes that cut.
-    int n = 3;
     bool rejected = false;
     unsigned cut = 0;
     for (int p = 0; p < 6; ++p) {
@@ -194,31 +335,25 @@ void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<
       if (outside > 0) cut |= 1u << p;
     }
     if (rejected) continue;
-    ClipVertex* spare = buf_b;
-    for (int p = 0; p < 6 && n >= 3; ++p) {
-      if (!(cut & (1u << p))) continue;
-      n = clip_plane(g.planes[p], poly, n, spare, n_attr);
-      std::swap(poly, spare);
-    }
-    if (n < 3) continue;
-    for (int k = 0; k < n && ok; ++k) ok = project(g, poly[k].pos, proj[k]);
+    finish_triangle(g, poly, buf_b, cut, static_cast<std::uint32_t>(tri), out);
+  }
+}
+
+void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
+                       std::size_t last, GeometryChunk& out) {
+  const FastFetch fetch_fast(g, v);
+  out.tris.reserve(out.tris.size() + (last - first));
+  out.attrs.reserve(out.attrs.size() + 3 * static_cast<std::size_t>(g.layout.count) * (last - first));
+  ClipVertex buf_a[kMaxPolygon], buf_b[kMaxPolygon];
+  for (std::size_t tri = first; tri < last; ++tri) {
+    bool ok = true;
+    for (int k = 0; k < 3 && ok; ++k) ok = fetch_fast(g, v, indices[3 * tri + k], buf_a[k]);
     if (!ok) continue;
-    // Facing from the signed area of the whole (clipped) polygon in window coordinates
-    // (§2.14.1), computed exactly on the snapped vertices; y is up, so > 0 is counter-clockwise.
-    std::int64_t area = 0;
-    for (int k = 1; k + 1 < n; ++k) area += cross(proj[0], proj[k], proj[k + 1]);
-    if (area == 0) continue;
-    const bool front = (area > 0) == g.front_ccw;
-    if (g.cull == Cull::Both || (g.cull == Cull::Front && front) || (g.cull == Cull::Back && !front)) continue;
-    // Fan triangles, each made counter-clockwise. A piece whose snapped orientation disagrees
-    // with the polygon's (a sliver that snapping turned over) or has no area is dropped.
-    const auto source = static_cast<std::uint32_t>(tri);
-    for (int k = 1; k + 1 < n; ++k) {
-      const std::int64_t a = cross(proj[0], proj[k], proj[k + 1]);
-      if (a == 0 || (a > 0) != (area > 0)) continue;
-      if (a > 0) emit(g, proj, poly, 0, k, k + 1, source, out);
-      else emit(g, proj, poly, 0, k + 1, k, source, out);
-    }
+    if (g.flat) flat_colours(g.layout, buf_a);
+    const unsigned m0 = outside_mask(g.planes, buf_a[0].pos), m1 = outside_mask(g.planes, buf_a[1].pos),
+                   m2 = outside_mask(g.planes, buf_a[2].pos);
+    if (m0 & m1 & m2) continue;  // all three outside one plane
+    finish_triangle(g, buf_a, buf_b, m0 | m1 | m2, static_cast<std::uint32_t>(tri), out);
   }
 }
 

@@ -3,8 +3,8 @@
 // culling, flat shading (GL 1.5 §2.10-2.14; §2.14.7 table 2.12 for the provoking vertex).
 // In: vertex arrays, indices, a GeometryState built once per draw. Out: ScreenTriangles —
 // snapped, counter-clockwise in GL window coordinates, with their vertex attributes — in
-// submission order. Shared by the fast path and the reference: both rasterize the same
-// snapped vertices.
+// submission order. The fast path and the reference rasterize the same snapped vertices: each
+// from its own statement of the stage, which agree bit for bit.
 #pragma once
 
 #include <array>
@@ -46,6 +46,7 @@ struct GeometryState {
   glm::dvec4 color{1.0}, secondary{0, 0, 0, 1};
   std::array<glm::dvec4, kMaxTextureUnits> texcoord{};
   double fog_coord = 0.0;
+  bool modelview_identity = true, projection_identity = true;  // the float matrices equal the identity
   std::array<glm::dmat4, kMaxTextureUnits> texture_matrix{};
   std::array<bool, kMaxTextureUnits> texture_identity{true, true, true, true, true, true, true, true};
 };
@@ -84,6 +85,13 @@ struct GeometryChunk {
 // 3i..3i+2), appending to out. Indices must be in range (checked by the caller).
 // Triangles with a non-finite clip coordinate are dropped; clipped polygons are fan
 // triangulated from their first vertex; zero-area and culled triangles produce nothing.
+// process_triangles_reference() is the plain statement of it (draw_reference() runs it):
+// every matrix product, every attribute slot tested, six plane distances per vertex.
+// process_triangles() (draw()) gives the same bits, triangle for triangle: it skips an identity
+// matrix where the product is exactly its input, fetches only the layout's units and tests the
+// planes without their zero coefficients (raster_geometry_test compares the two).
+void process_triangles_reference(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices,
+                                 std::size_t first, std::size_t last, GeometryChunk& out);
 void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
                        std::size_t last, GeometryChunk& out);
 

@@ -115,6 +115,8 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   GeometryState& g = plan.geometry;
   g.modelview = glm::dmat4(state.modelview);
   g.projection = glm::dmat4(state.projection);
+  g.modelview_identity = state.modelview == glm::mat4(1.0f);
+  g.projection_identity = state.projection == glm::mat4(1.0f);
   const double near = std::clamp(state.depth.range_near, 0.0, 1.0), far = std::clamp(state.depth.range_far, 0.0, 1.0);
   set_viewport(g, vx, vy, std::max(vw, 1), std::max(vh, 1), near, far);
   g.flat = state.shade_model == ShadeModel::Flat;

@@ -1,5 +1,5 @@
 // raster/reference.cpp — draw_reference(): the slow, obviously right rasterizer the fast path is
-// held to. Per triangle (the same snapped ScreenTriangles from the shared vertex stage), for
+// held to. Per triangle (the snapped ScreenTriangles of process_triangles_reference()), for
 // every pixel centre of the bounding box: the three edge functions by direct products, the
 // ownership rule written from its definition, the raster/interpolate.h formulas per pixel, the
 // combiners' rational reference (ref::run on one fragment) per fragment. No spans, no increments, no setup
@@ -19,7 +19,7 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
   const DrawPlan plan = prepare(fb, v, indices, state);
   if (plan.empty) return;
   GeometryChunk geo;
-  process_triangles(plan.geometry, v, indices, 0, plan.triangles, geo);
+  process_triangles_reference(plan.geometry, v, indices, 0, plan.triangles, geo);
   const ShadeState& sh = plan.shade;
   const AttributeLayout& L = plan.geometry.layout;
   const int n = L.count;
