@@ -8,33 +8,28 @@
 namespace ffr {
 
 EdgeSetup make_edge(const ScreenTriangle& t, int i) {
-  const int ia = (i + 1) % 3, ib = (i + 2) % 3;
-  const std::int64_t xa = t.x[ia], ya = t.y[ia], xb = t.x[ib], yb = t.y[ib];
-  // E(X, Y) = A·X + B·Y + C on the 1/256 grid, with X = 256·px + 128, Y = 256·py + 128.
-  const std::int64_t A = ya - yb, B = xb - xa, C = -(A * xa) - B * ya;
-  EdgeSetup e;
-  e.a = A * kSubpixel;
-  e.b = B * kSubpixel;
-  e.c = (A + B) * (kSubpixel / 2) + C;
-  const bool owns = A > 0 || (A == 0 && B > 0);
-  e.t = owns ? 0 : 1;
-  return e;
+  switch (i) {
+    case 0: return make_edge_from<0>(t);
+    case 1: return make_edge_from<1>(t);
+    default: return make_edge_from<2>(t);
+  }
 }
 
 void setup_triangle(const ScreenTriangle& t, const double* attrs, const AttributeLayout& layout, const Scissor& scissor,
                     SetupChunk& out) {
-  TriangleSetup s;
   // Pixel rows and columns whose centres 256·p + 128 lie within the vertices' extent.
   const std::int64_t xlo = std::min({t.x[0], t.x[1], t.x[2]}), xhi = std::max({t.x[0], t.x[1], t.x[2]});
   const std::int64_t ylo = std::min({t.y[0], t.y[1], t.y[2]}), yhi = std::max({t.y[0], t.y[1], t.y[2]});
   const std::int64_t half = kSubpixel / 2;
-  s.x_min = static_cast<int>(std::max<std::int64_t>(scissor.x0, -floor_div(half - xlo, kSubpixel)));
-  s.x_max = static_cast<int>(std::min<std::int64_t>(scissor.x1 - 1, floor_div(xhi - half, kSubpixel)));
-  s.y_min = static_cast<int>(std::max<std::int64_t>(scissor.y0, -floor_div(half - ylo, kSubpixel)));
-  s.y_max = static_cast<int>(std::min<std::int64_t>(scissor.y1 - 1, floor_div(yhi - half, kSubpixel)));
-  if (s.x_min > s.x_max || s.y_min > s.y_max) return;
+  const int x_min = static_cast<int>(std::max<std::int64_t>(scissor.x0, -floor_div(half - xlo, kSubpixel)));
+  const int x_max = static_cast<int>(std::min<std::int64_t>(scissor.x1 - 1, floor_div(xhi - half, kSubpixel)));
+  const int y_min = static_cast<int>(std::max<std::int64_t>(scissor.y0, -floor_div(half - ylo, kSubpixel)));
+  const int y_max = static_cast<int>(std::min<std::int64_t>(scissor.y1 - 1, floor_div(yhi - half, kSubpixel)));
+  if (x_min > x_max || y_min > y_max) return;
 
-  for (int i = 0; i < 3; ++i) s.edge[i] = make_edge(t, i);
+  TriangleSetup& s = out.tris.emplace_back();
+  s.x_min = x_min, s.x_max = x_max, s.y_min = y_min, s.y_max = y_max;
+  s.edge = {make_edge_from<0>(t), make_edge_from<1>(t), make_edge_from<2>(t)};
   // 2·area = E0 + E1 + E2 at any point; at pixel (0, 0) the c terms.
   const double area2 = static_cast<double>(s.edge[0].c + s.edge[1].c + s.edge[2].c);
   s.depth = make_depth_plane(t.z, area2);
@@ -47,11 +42,14 @@ void setup_triangle(const ScreenTriangle& t, const double* attrs, const Attribut
   const double* v0 = attrs;
   const double* v1 = attrs + n;
   const double* v2 = attrs + 2 * n;
-  s.planes = static_cast<std::uint32_t>(out.planes.size());
-  for (int k = 0; k < n; ++k) out.planes.push_back(make_plane(v0[k], v1[k], v2[k]));
+  const std::size_t first_plane = out.planes.size();
+  s.planes = static_cast<std::uint32_t>(first_plane);
+  out.planes.resize(first_plane + static_cast<std::size_t>(n));
+  Plane* planes = out.planes.data() + first_plane;
+  for (int k = 0; k < n; ++k) planes[k] = make_plane(v0[k], v1[k], v2[k]);
   auto all_constant = [&](int first) {
     for (int k = first; k < first + 4; ++k)
-      if (!out.planes[s.planes + k].constant()) return false;
+      if (!planes[k].constant()) return false;
     return true;
   };
   s.primary_constant = all_constant(layout.primary);
@@ -73,7 +71,6 @@ void setup_triangle(const ScreenTriangle& t, const double* attrs, const Attribut
       out.gradients.push_back(make_gradient(kx, ky, v));
     }
   }
-  out.tris.push_back(s);
 }
 
 void bin_triangles(SetupChunk& chunk, int y0, int band_rows) {

@@ -66,6 +66,20 @@ void bin_triangles(SetupChunk& chunk, int y0, int band_rows);
 
 // Edge i of triangle t (from vertex i+1 to vertex i+2) with its fill-rule threshold.
 EdgeSetup make_edge(const ScreenTriangle& t, int i);
+template <int I>
+EdgeSetup make_edge_from(const ScreenTriangle& t) {
+  constexpr int ia = (I + 1) % 3, ib = (I + 2) % 3;
+  const std::int64_t xa = t.x[ia], ya = t.y[ia], xb = t.x[ib], yb = t.y[ib];
+  // E(X, Y) = A·X + B·Y + C on the 1/256 grid, with X = 256·px + 128, Y = 256·py + 128.
+  const std::int64_t A = ya - yb, B = xb - xa, C = -(A * xa) - B * ya;
+  EdgeSetup e;
+  e.a = A * kSubpixel;
+  e.b = B * kSubpixel;
+  e.c = (A + B) * (kSubpixel / 2) + C;
+  const bool owns = A > 0 || (A == 0 && B > 0);
+  e.t = owns ? 0 : 1;
+  return e;
+}
 
 // Sets up t (its attributes at `attrs`: 3 · layout.count doubles, vertex-major) and appends it
 // to out, unless no pixel centre of the scissor can be covered.
