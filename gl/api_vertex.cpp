@@ -97,8 +97,10 @@ void emit_vertex_unguarded(Context* ctx, glm::vec4 p) {
   v.colors.push_back(ctx->current_color);
   if (ctx->immediate_secondary) v.secondary_colors.push_back(ctx->current_secondary);
   if (ctx->immediate_fog) v.fog_coords.push_back(ctx->current_fog_coord);
-  for (int u = 0; u < kUnits; ++u)
-    if (ctx->immediate_units[u]) v.texcoords[u].push_back(ctx->s.units[u].current_texcoord);
+  for (int j = 0; j < ctx->immediate_unit_count; ++j) {
+    const int u = ctx->immediate_unit_list[j];
+    v.texcoords[u].push_back(ctx->s.units[u].current_texcoord);
+  }
 }
 
 void emit_vertex(Context* ctx, glm::vec4 p) {
@@ -578,6 +580,9 @@ void glBegin(GLenum mode) {
   ctx->begin_call = ctx->call_count;
   const Layout l = layout_now(*ctx);
   ctx->immediate_units = l.units;
+  ctx->immediate_unit_count = 0;
+  for (int u = 0; u < kUnits; ++u)
+    if (l.units[u]) ctx->immediate_unit_list[ctx->immediate_unit_count++] = static_cast<std::uint8_t>(u);
   ctx->immediate_secondary = l.secondary;
   ctx->immediate_fog = l.fog;
   ctx->immediate = std::move(ctx->spare);  // empty vectors with the capacity of an earlier draw

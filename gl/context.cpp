@@ -17,8 +17,6 @@
 namespace ffr::gl {
 namespace {
 
-thread_local Context* g_current = nullptr;
-
 // A draw is recorded until its state changes, something reads the framebuffer, or it holds this
 // many vertices (then the copy costs more than a fresh draw saves).
 constexpr std::size_t kMaxPendingVertices = 1u << 20;
@@ -44,8 +42,8 @@ std::array<int, 4> channel_offsets(GLenum format) {
 
 }  // namespace
 
-Context* current() { return g_current; }
-void make_current(Context* ctx) { g_current = ctx; }
+__thread Context* current_context __attribute__((tls_model("initial-exec"))) = nullptr;
+void make_current(Context* ctx) { current_context = ctx; }
 
 Context::Context(GLenum format_, int depth, int stencil_, int accum)
     : format(format_), depth_bits(depth), stencil_bits(stencil_), accum_bits(accum) {

@@ -218,6 +218,8 @@ class Context {
   VertexArrays immediate;  // the vertices since glBegin, every used attribute per vertex
   VertexArrays spare;      // an executed draw's arrays, emptied: glBegin reuses their memory
   std::array<bool, kUnits> immediate_units{};
+  std::array<std::uint8_t, kUnits> immediate_unit_list{};  // the units set in immediate_units
+  int immediate_unit_count = 0;
   bool immediate_secondary = false, immediate_fog = false;
 
   // ---- the framebuffer -------------------------------------------------------------------------
@@ -260,8 +262,12 @@ class Context {
   const std::shared_ptr<const Texture>& built(TextureObject& t);
 };
 
-// The calling thread's current context (OSMesaMakeCurrent), or nullptr.
-Context* current();
+// The calling thread's current context (OSMesaMakeCurrent), or nullptr. Every GL call reads it,
+// so it is a plain __thread variable with the initial-exec model: one load relative to the
+// thread pointer, where a C++ thread_local of a shared library costs a __tls_get_addr call
+// (Mesa's libGL does the same; a dlopen()ed library takes it from glibc's static TLS surplus).
+extern __thread Context* current_context __attribute__((tls_model("initial-exec")));
+inline Context* current() { return current_context; }
 void make_current(Context* ctx);
 
 }  // namespace ffr::gl
