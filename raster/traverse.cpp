@@ -48,9 +48,39 @@ void step(Walker& w) {
   w.r -= carry * w.d;
 }
 
+// The spans of a narrow triangle by the definition: E >= t for each edge at each pixel centre
+// of the box, the edge values stepped by a along the row (exact integers). The covered pixels
+// of a row are contiguous (three half-planes meet a line in an interval), so its first and last
+// covered pixel bound its span. For a box this narrow that costs less than the walkers' six
+// divisions.
+int traverse_direct(const TriangleSetup& t, int y0, int y1, Span* out) {
+  const EdgeSetup &e0 = t.edge[0], &e1 = t.edge[1], &e2 = t.edge[2];
+  int count = 0;
+  for (int y = y0; y <= y1; ++y) {
+    std::int64_t v0 = e0.at(t.x_min, y), v1 = e1.at(t.x_min, y), v2 = e2.at(t.x_min, y);
+    int lo = t.x_max + 1, hi = t.x_min - 1;
+    for (int x = t.x_min; x <= t.x_max; ++x) {
+      if (v0 >= e0.t && v1 >= e1.t && v2 >= e2.t) {
+        lo = std::min(lo, x);
+        hi = x;
+      }
+      v0 += e0.a, v1 += e1.a, v2 += e2.a;
+    }
+    if (lo <= hi) out[count++] = {y, lo, hi + 1};
+  }
+  return count;
+}
+
 }  // namespace
 
 int traverse(const TriangleSetup& t, int y_begin, int y_end, Span* out) {
+  const int y0 = std::max(y_begin, t.y_min), y1 = std::min(y_end - 1, t.y_max);
+  if (y0 > y1) return 0;
+  if (t.x_max - t.x_min < kDirectWidth) return traverse_direct(t, y0, y1, out);
+  return traverse_walkers(t, y_begin, y_end, out);
+}
+
+int traverse_walkers(const TriangleSetup& t, int y_begin, int y_end, Span* out) {
   const int y0 = std::max(y_begin, t.y_min), y1 = std::min(y_end - 1, t.y_max);
   if (y0 > y1) return 0;
   Walker w[3] = {start(t.edge[0], y0), start(t.edge[1], y0), start(t.edge[2], y0)};

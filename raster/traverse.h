@@ -19,6 +19,10 @@ struct Span {
 inline constexpr int kBandRows = 16;
 
 // Writes the spans of rows [y_begin, y_end) (at most kBandRows rows) to out; returns how many.
+// A box narrower than kDirectWidth pixels is tested pixel by pixel (the definition), any other
+// by the edge walkers; traverse_walkers() always walks (raster_coverage_test compares them).
+inline constexpr int kDirectWidth = 8;
 int traverse(const TriangleSetup& t, int y_begin, int y_end, Span* out);
+int traverse_walkers(const TriangleSetup& t, int y_begin, int y_end, Span* out);
 
 }  // namespace ffr

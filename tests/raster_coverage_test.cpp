@@ -4,6 +4,7 @@
 // (counted by additive blending of 1/255); the ownership rule on hand-made cases.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "raster/draw.h"
@@ -71,7 +72,12 @@ TEST(RasterCoverage, TraversalEqualsBruteForceAcrossTheGuardBand) {
       for (int y0 = sc.y0; y0 < sc.y1; y0 += kBandRows) {
         Span spans[kBandRows];
         const int count = traverse(chunk.tris[0], y0, std::min(sc.y1, y0 + kBandRows), spans);
+        Span walked[kBandRows];
+        ASSERT_EQ(count, traverse_walkers(chunk.tris[0], y0, std::min(sc.y1, y0 + kBandRows), walked));
         for (int i = 0; i < count; ++i) {
+          ASSERT_EQ(spans[i].y, walked[i].y);
+          ASSERT_EQ(spans[i].x0, walked[i].x0);
+          ASSERT_EQ(spans[i].x1, walked[i].x1);
           ASSERT_GE(spans[i].x0, sc.x0);
           ASSERT_LE(spans[i].x1, sc.x1);
           ASSERT_LT(spans[i].x0, spans[i].x1);
@@ -90,6 +96,65 @@ TEST(RasterCoverage, TraversalEqualsBruteForceAcrossTheGuardBand) {
   std::printf("%ld triangles, %ld covered pixels checked\n", triangles, pixels);
   EXPECT_GT(triangles, 25000);
   EXPECT_GT(pixels, 1000000);
+}
+
+// Small triangles, whose boxes traverse() tests pixel by pixel below kDirectWidth columns:
+// the same spans as the walkers and as the brute-force test, in windows of rows starting
+// anywhere (the one-thread loop of draw() starts them at a triangle's first row).
+TEST(RasterCoverage, NarrowBoxesEqualTheWalkersAndBruteForce) {
+  gen::Rng r(19);
+  AttributeLayout layout;
+  const std::vector<double> attrs(3 * 4, 0.5);
+  long direct = 0, pixels = 0;
+  for (int n = 0; n < 200000; ++n) {
+    const int size = r.range(1, 12);
+    const int cx = r.range(-20, 100), cy = r.range(-20, 100);
+    const Scissor sc{0, 0, r.range(40, 80), r.range(40, 80)};
+    ScreenTriangle t;
+    for (int k = 0; k < 3; ++k) {
+      // Pixel centres, pixel corners or any 1/256 point, within `size` pixels of (cx, cy).
+      const int grid = r.below(3);
+      auto coord = [&](int c) {
+        const std::int64_t p = (c + r.range(0, size)) * 256;
+        return static_cast<Fx24_8>(grid == 0 ? p + 128 : grid == 1 ? p : p + r.range(0, 255));
+      };
+      t.x[k] = coord(cx);
+      t.y[k] = coord(cy);
+      t.inv_w[k] = 1;
+    }
+    const std::int64_t area = (std::int64_t{t.x[1]} - t.x[0]) * (std::int64_t{t.y[2]} - t.y[0]) -
+                              (std::int64_t{t.y[1]} - t.y[0]) * (std::int64_t{t.x[2]} - t.x[0]);
+    if (area == 0) continue;
+    if (area < 0) std::swap(t.x[1], t.x[2]), std::swap(t.y[1], t.y[2]);
+    SetupChunk chunk;
+    setup_triangle(t, attrs.data(), layout, sc, chunk);
+    if (chunk.tris.empty()) continue;
+    const TriangleSetup& s = chunk.tris[0];
+    direct += s.x_max - s.x_min < kDirectWidth;
+    for (int y0 = s.y_min - r.below(kBandRows); y0 <= s.y_max; y0 += kBandRows) {
+      Span spans[kBandRows], walked[kBandRows];
+      const int count = traverse(s, y0, y0 + kBandRows, spans);
+      ASSERT_EQ(count, traverse_walkers(s, y0, y0 + kBandRows, walked)) << "triangle " << n;
+      int row = 0;
+      for (int y = std::max(y0, sc.y0); y < std::min(y0 + kBandRows, sc.y1); ++y) {
+        int lo = sc.x1, hi = sc.x0 - 1;
+        for (int x = sc.x0; x < sc.x1; ++x)
+          if (covered_brute_force(t, x, y)) lo = std::min(lo, x), hi = x, ++pixels;
+        if (lo > hi) continue;
+        ASSERT_LT(row, count) << "triangle " << n << " row " << y;
+        ASSERT_EQ(spans[row].y, y) << "triangle " << n;
+        ASSERT_EQ(spans[row].x0, lo) << "triangle " << n << " row " << y;
+        ASSERT_EQ(spans[row].x1, hi + 1) << "triangle " << n << " row " << y;
+        ASSERT_EQ(walked[row].y, y);
+        ASSERT_EQ(walked[row].x0, lo);
+        ASSERT_EQ(walked[row].x1, hi + 1);
+        ++row;
+      }
+      ASSERT_EQ(row, count) << "triangle " << n;
+    }
+  }
+  std::printf("%ld narrow boxes, %ld covered pixels checked\n", direct, pixels);
+  EXPECT_GT(direct, 40000);
 }
 
 DrawState counting_state() {
