@@ -4,7 +4,7 @@
 // which visits every chunk in order and the chunk's triangles binned to the band in order —
 // submission order — and only writes its own rows. So the bytes do not depend on the thread
 // count or the schedule. On one thread the two loops are fused: each chunk is shaded right after
-// its setup, its triangles in order, each band of a triangle as the band loop would shade it.
+// its setup, its triangles in order, each in windows of rows as tall as a band.
 #include "raster/draw.h"
 
 #include <algorithm>
@@ -57,7 +57,7 @@ class BandShader {
   };
   BandShader(const ShadeState& s, Framebuffer& fb, const Trace& trace) : s_(s), fb_(fb), trace_(trace) {}
 
-  // Rows [y0, y1) of t (a band or the part of it inside the scissor).
+  // Rows [y0, y1) of t, at most kBandRows (a band, or a window of the triangle's rows).
   void push(const SetupChunk& chunk, const TriangleSetup& t, int y0, int y1) {
     Pending& p = pending_[ahead_];
     p.chunk = &chunk;
@@ -161,23 +161,19 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
   };
 
   if (team_size(options.threads) == 1) {
-    // One thread: each chunk is shaded as soon as it is set up, triangle by triangle and, within
-    // a triangle, band by band — the band loop's calls in another order. A pixel still sees the
-    // triangles in submission order, each shaded from its own values, so the bytes are the band
-    // loop's; the chunk's setups are still in cache and need no bins.
+    // One thread: each chunk is shaded as soon as it is set up, triangle by triangle, each in
+    // windows of kBandRows rows from its first row (a small triangle is one window wherever the
+    // band edges fall). A pixel still sees the triangles in submission order, each shaded from
+    // its own values, so the bytes are the band loop's; the chunk's setups are still in cache
+    // and need no bins.
     std::vector<SetupChunk>& storage = draw_storage().setups;
     if (storage.empty()) storage.resize(1);
     SetupChunk& one = storage.front();
     BandShader shader(plan.shade, fb, trace);
     for (int c = 0; c < chunks; ++c) {
       set_up(c, one);
-      for (const TriangleSetup& t : one.tris) {
-        const int b0 = (t.y_min - y_first) / kBandRows, b1 = (t.y_max - y_first) / kBandRows;
-        for (int b = b0; b <= b1; ++b) {
-          const int y0 = y_first + b * kBandRows;
-          shader.push(one, t, y0, std::min(plan.scissor.y1, y0 + kBandRows));
-        }
-      }
+      for (const TriangleSetup& t : one.tris)
+        for (int y0 = t.y_min; y0 <= t.y_max; y0 += kBandRows) shader.push(one, t, y0, std::min(t.y_max + 1, y0 + kBandRows));
       shader.drain();  // before the chunk's storage is reused
     }
     return;
