@@ -27,7 +27,9 @@ void setup_triangle(const ScreenTriangle& t, const double* attrs, const Attribut
   const int y_max = static_cast<int>(std::min<std::int64_t>(scissor.y1 - 1, floor_div(yhi - half, kSubpixel)));
   if (x_min > x_max || y_min > y_max) return;
 
-  TriangleSetup& s = out.tris.emplace_back();
+  // Built on the stack and copied in: emplace_back() would value-initialise the element in
+  // place with a rep stos, a fifth of this function's time in BM_Immediate.
+  TriangleSetup s;
   s.x_min = x_min, s.x_max = x_max, s.y_min = y_min, s.y_max = y_max;
   s.edge = {make_edge_from<0>(t), make_edge_from<1>(t), make_edge_from<2>(t)};
   // 2·area = E0 + E1 + E2 at any point; at pixel (0, 0) the c terms.
@@ -71,6 +73,7 @@ void setup_triangle(const ScreenTriangle& t, const double* attrs, const Attribut
       out.gradients.push_back(make_gradient(kx, ky, v));
     }
   }
+  out.tris.push_back(s);
 }
 
 void bin_triangles(SetupChunk& chunk, int y0, int band_rows) {
