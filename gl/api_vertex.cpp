@@ -26,7 +26,20 @@ bool is_triangle_mode(GLenum m) {
 bool is_mode(GLenum m) { return is_triangle_mode(m) || m == GL_POINTS || m == GL_LINES || m == GL_LINE_STRIP || m == GL_LINE_LOOP; }
 
 void assemble(GLenum mode, std::uint32_t n, std::vector<std::uint32_t>& out) {
-  auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) { out.insert(out.end(), {a, b, c}); };
+  auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    out.push_back(a);
+    out.push_back(b);
+    out.push_back(c);
+  };
+  const std::size_t m = n;
+  std::size_t count = 0;  // the indices the loops below append
+  switch (mode) {
+    case GL_TRIANGLES: count = m / 3 * 3; break;
+    case GL_QUADS: count = m / 4 * 6; break;
+    case GL_QUAD_STRIP: count = m >= 4 ? (m - 2) / 2 * 6 : 0; break;
+    default: count = m >= 3 ? 3 * (m - 2) : 0; break;  // strips, fans, polygons
+  }
+  out.reserve(out.size() + count);
   switch (mode) {
     case GL_TRIANGLES:
       for (std::uint32_t i = 0; i + 2 < n; i += 3) tri(i, i + 1, i + 2);
@@ -72,7 +85,10 @@ void draw_vertices_unguarded(Context* ctx, GLenum mode, VertexArrays v, const ch
                    static_cast<unsigned long long>(ctx->call_count), entry, token_name(mode).c_str());
     return;
   }
-  std::vector<std::uint32_t> indices;
+  // The index list of an earlier executed draw, emptied: its memory is reused.
+  std::vector<std::uint32_t> indices = std::move(ctx->spare_indices);
+  ctx->spare_indices = {};
+  indices.clear();
   assemble(mode, n, indices);
   if (indices.empty()) return;
   std::vector<std::shared_ptr<const Texture>> used;

@@ -243,6 +243,7 @@ void Context::flush_pending() {
     spare.positions.clear(), spare.colors.clear(), spare.secondary_colors.clear(), spare.normals.clear(), spare.fog_coords.clear();
     for (auto& t : spare.texcoords) t.clear();
   }
+  if (p.indices.capacity() > spare_indices.capacity()) spare_indices = std::move(p.indices);
   for (const FragmentTrace& t : trace)
     std::printf("ffraster-gl: pixel %d,%d: draw from call %llu (%s)\n%s\n", (*trace_pixel)[0], (*trace_pixel)[1],
                 static_cast<unsigned long long>(p.call), p.entry, to_string(t).c_str());

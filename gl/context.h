@@ -217,6 +217,7 @@ class Context {
   std::uint64_t begin_call = 0;  // the glBegin's call number (traces name a draw by it)
   VertexArrays immediate;  // the vertices since glBegin, every used attribute per vertex
   VertexArrays spare;      // an executed draw's arrays, emptied: glBegin reuses their memory
+  std::vector<std::uint32_t> spare_indices;  // and its index list, for the next draw's
   std::array<bool, kUnits> immediate_units{};
   std::array<std::uint8_t, kUnits> immediate_unit_list{};  // the units set in immediate_units
   int immediate_unit_count = 0;
