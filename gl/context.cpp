@@ -17,8 +17,6 @@
 namespace ffr::gl {
 namespace {
 
-thread_local Context* g_current = nullptr;
-
 // A draw is recorded until its state changes, something reads the framebuffer, or it holds this
 // many vertices (then the copy costs more than a fresh draw saves).
 constexpr std::size_t kMaxPendingVertices = 1u << 20;
@@ -48,8 +46,8 @@ std::array<int, 4> channel_offsets(GLenum format) {
 
 }  // namespace
 
-Context* current() { return g_current; }
-void make_current(Context* ctx) { g_current = ctx; }
+__thread Context* current_context __attribute__((tls_model("initial-exec"))) = nullptr;
+void make_current(Context* ctx) { current_context = ctx; }
 
 Context::Context(GLenum format_, int depth, int stencil_, int accum)
     : format(format_), depth_bits(depth), stencil_bits(stencil_), accum_bits(accum) {
@@ -253,6 +251,7 @@ void Context::record_pending() {
     spare.positions.clear(), spare.colors.clear(), spare.secondary_colors.clear(), spare.normals.clear(), spare.fog_coords.clear();
     for (auto& t : spare.texcoords) t.clear();
   }
+  if (p.indices.capacity() > spare_indices.capacity()) spare_indices = std::move(p.indices);
   for (const FragmentTrace& t : trace)
     std::printf("ffraster-gl: pixel %d,%d: draw from call %llu (%s)\n%s\n", (*trace_pixel)[0], (*trace_pixel)[1],
                 static_cast<unsigned long long>(p.call), p.entry, to_string(t).c_str());

@@ -1,5 +1,6 @@
 // raster/frame.cpp — Frame: draws recorded with their vertex stage and set-up done, executed at
-// flush() band by band across all draws and clears (GL 1.5 chapters 2-4).
+// flush() band by band across all draws and clears (GL 1.5 chapters 2-4); on one thread, each
+// draw and clear executed when it is made, chunk by chunk while its set-ups are in cache.
 // Determinism: a chunk's output depends only on its triangles; a band is owned by one thread,
 // which replays the frame's operations in order, each draw's chunks in order and each chunk's
 // triangles binned to the band in order — submission order — and only writes its own rows. So
@@ -48,6 +49,103 @@ std::size_t setup_bytes(const SetupChunk& c) {
          c.band_tris.size() * sizeof(std::uint32_t);
 }
 
+// The vertex stage and set-up of triangles [first, last) of a draw into `out`.
+void set_up_chunk(const DrawPlan& p, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
+                  std::size_t last, SetupChunk& out) {
+  thread_local GeometryChunk geo;  // per worker thread, reused like the set-ups
+  geo.tris.clear();
+  geo.attrs.clear();
+  process_triangles(p.geometry, v, indices, first, last, geo);
+  out.tris.clear();
+  out.planes.clear();
+  out.gradients.clear();
+  out.tris.reserve(geo.tris.size());
+  for (const ScreenTriangle& t : geo.tris) setup_triangle(t, geo.attrs.data() + t.attr, p.geometry.layout, p.scissor, out);
+}
+
+// Traversal and shading of one band's share of triangles, in the order they are pushed. One
+// triangle of look-ahead: the next triangle's spans are traversed and their pixels prefetched
+// before the current one is shaded, so the framebuffer rows a pass touches first (a 1080p
+// frame's colour and depth do not fit in L2) arrive while other work runs. Shading stays in
+// push order. The pushed setups must stay alive until drain().
+class BandShader {
+ public:
+  struct Trace {
+    bool on = false;
+    int x = -1, y = -1;
+    std::vector<FragmentTrace>* out = nullptr;
+  };
+  BandShader(const ShadeState& s, Framebuffer& fb, const Trace& trace) : s_(s), fb_(fb), trace_(trace) {}
+
+  // Rows [y0, y1) of t, at most kBandRows (a band, or a window of the triangle's rows).
+  void push(const SetupChunk& chunk, const TriangleSetup& t, int y0, int y1) {
+    Pending& p = pending_[ahead_];
+    p.chunk = &chunk;
+    p.t = &t;
+    p.y0 = y0;
+    p.y1 = y1;
+    p.n = traverse(t, y0, y1, p.spans);
+    const bool depth = s_.depth_test;
+    for (int i = 0; i < p.n; ++i) {
+      const Span& sp = p.spans[i];
+      const Rgba8* c = fb_.color_row(sp.y);
+      const std::uint32_t* z = fb_.depth_row(sp.y);
+      // One prefetch per 64-byte line (16 pixels) and the last pixel's.
+      for (int x = sp.x0; x < sp.x1; x += 16) {
+        __builtin_prefetch(c + x, 1);
+        if (depth) __builtin_prefetch(z + x, 1);
+      }
+      __builtin_prefetch(c + sp.x1 - 1, 1);
+      if (depth) __builtin_prefetch(z + sp.x1 - 1, 1);
+    }
+    if (waiting_) shade(pending_[ahead_ ^ 1]);
+    waiting_ = true;
+    ahead_ ^= 1;
+  }
+
+  void drain() {
+    if (waiting_) shade(pending_[ahead_ ^ 1]);
+    waiting_ = false;
+  }
+
+ private:
+  struct Pending {
+    const SetupChunk* chunk = nullptr;
+    const TriangleSetup* t = nullptr;
+    int y0 = 0, y1 = 0, n = 0;
+    Span spans[kBandRows];
+  };
+
+  void shade(const Pending& p) {
+    const TriangleSetup& t = *p.t;
+    const SetupChunk& chunk = *p.chunk;
+    const int tx = trace_.x, ty = trace_.y;
+    if (!trace_.on || ty < p.y0 || ty >= p.y1) {
+      shade_spans(s_, t, chunk, p.spans, p.n, fb_, scratch_);
+      return;
+    }
+    for (int i = 0; i < p.n; ++i) {
+      const Span& sp = p.spans[i];
+      if (sp.y == ty && sp.x0 <= tx && tx < sp.x1) {
+        // The traced pixel is shaded on its own, by the same formulas and pipeline.
+        if (sp.x0 < tx) shade_span(s_, t, chunk, {sp.y, sp.x0, tx}, fb_, scratch_);
+        shade_traced(s_, t, chunk, tx, ty, fb_, *trace_.out);
+        if (tx + 1 < sp.x1) shade_span(s_, t, chunk, {sp.y, tx + 1, sp.x1}, fb_, scratch_);
+      } else {
+        shade_span(s_, t, chunk, sp, fb_, scratch_);
+      }
+    }
+  }
+
+  const ShadeState& s_;
+  Framebuffer& fb_;
+  Trace trace_;
+  SpanScratch scratch_;
+  Pending pending_[2];
+  int ahead_ = 0;  // pending_[ahead_ ^ 1] waits to be shaded when waiting_
+  bool waiting_ = false;
+};
+
 }  // namespace
 
 struct Frame::RecordedDraw {
@@ -71,7 +169,9 @@ std::vector<Frame::RecordedDraw>& spare_draws() {
 
 }  // namespace
 
-Frame::Frame(Framebuffer& fb, FrameOptions options) : fb_(fb), options_(options) { draws_.swap(spare_draws()); }
+Frame::Frame(Framebuffer& fb, FrameOptions options) : fb_(fb), options_(options), serial_(team_size(options.threads) == 1) {
+  draws_.swap(spare_draws());
+}
 
 Frame::~Frame() {
   std::vector<RecordedDraw>& spare = spare_draws();
@@ -89,9 +189,33 @@ void Frame::draw(const VertexArrays& v, std::span<const std::uint32_t> indices, 
   }
   if (plan->empty) return;
   const int chunks = static_cast<int>((plan->triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
+  if (serial_) return draw_now(*plan, v, indices, chunks, trace);
   for (int c0 = 0; c0 < chunks; c0 += kChunksPerGroup) {
     record_chunks(plan, v, indices, c0, std::min(chunks, c0 + kChunksPerGroup), trace);
     if (setup_bytes_ > kSetupBudget) flush();
+  }
+}
+
+void Frame::draw_now(const DrawPlan& p, const VertexArrays& v, std::span<const std::uint32_t> indices, int chunks,
+                     std::vector<FragmentTrace>* trace) {
+  // One thread: each chunk is shaded as soon as it is set up, triangle by triangle, each in
+  // windows of kBandRows rows from its first row (a small triangle is one window wherever the
+  // band edges fall). A pixel still sees the triangles in submission order, each shaded from
+  // its own values, so the bytes are the band loop's; the chunk's set-ups are still in cache
+  // and need no bins.
+  if (draws_.empty()) draws_.resize(1);
+  if (draws_[0].setups.empty()) draws_[0].setups.resize(1);
+  SetupChunk& one = draws_[0].setups[0];
+  const bool tracing = trace != nullptr && options_.trace_pixel.has_value();
+  const BandShader::Trace t{tracing, tracing ? (*options_.trace_pixel)[0] : -1, tracing ? (*options_.trace_pixel)[1] : -1, trace};
+  BandShader shader(p.shade, fb_, t);
+  for (int c = 0; c < chunks; ++c) {
+    const std::size_t first = static_cast<std::size_t>(c) * kTrianglesPerChunk;
+    const std::size_t last = std::min(p.triangles, first + kTrianglesPerChunk);
+    set_up_chunk(p, v, indices, first, last, one);
+    for (const TriangleSetup& tri : one.tris)
+      for (int y0 = tri.y_min; y0 <= tri.y_max; y0 += kBandRows) shader.push(one, tri, y0, std::min(tri.y_max + 1, y0 + kBandRows));
+    shader.drain();  // before the chunk's storage is reused
   }
 }
 
@@ -107,16 +231,8 @@ void Frame::record_chunks(const std::shared_ptr<const DrawPlan>& plan, const Ver
   parallel_for(d.chunks, options_.threads, [&](int k) {
     const std::size_t first = static_cast<std::size_t>(c0 + k) * kTrianglesPerChunk;
     const std::size_t last = std::min(p.triangles, first + kTrianglesPerChunk);
-    thread_local GeometryChunk geo;  // per worker thread, reused like the setups
-    geo.tris.clear();
-    geo.attrs.clear();
-    process_triangles(p.geometry, v, indices, first, last, geo);
     SetupChunk& out = d.setups[static_cast<std::size_t>(k)];
-    out.tris.clear();
-    out.planes.clear();
-    out.gradients.clear();
-    out.tris.reserve(geo.tris.size());
-    for (const ScreenTriangle& t : geo.tris) setup_triangle(t, geo.attrs.data() + t.attr, p.geometry.layout, p.scissor, out);
+    set_up_chunk(p, v, indices, first, last, out);
     bin_triangles(out, 0, kBandRows);
   });
 
@@ -145,7 +261,7 @@ void Frame::record_chunks(const std::shared_ptr<const DrawPlan>& plan, const Ver
 void Frame::clear_color(Rgba8 c, std::array<bool, 4> mask, int x0, int y0, int x1, int y1) {
   x0 = std::max(x0, 0), y0 = std::max(y0, 0), x1 = std::min(x1, fb_.width()), y1 = std::min(y1, fb_.height());
   if (x0 >= x1 || y0 >= y1 || mask == std::array<bool, 4>{}) return;
-  if (ops_.empty()) return fb_.clear_color(c, mask, x0, y0, x1, y1);
+  if (serial_ || ops_.empty()) return fb_.clear_color(c, mask, x0, y0, x1, y1);
   Op op{Op::Kind::ClearColor};
   op.x0 = x0, op.y0 = y0, op.x1 = x1, op.y1 = y1, op.color = c, op.mask = mask;
   ops_.push_back(op);
@@ -155,7 +271,7 @@ void Frame::clear_color(Rgba8 c, std::array<bool, 4> mask, int x0, int y0, int x
 void Frame::clear_depth(double d, int x0, int y0, int x1, int y1) {
   x0 = std::max(x0, 0), y0 = std::max(y0, 0), x1 = std::min(x1, fb_.width()), y1 = std::min(y1, fb_.height());
   if (x0 >= x1 || y0 >= y1) return;
-  if (ops_.empty()) return fb_.clear_depth(d, x0, y0, x1, y1);
+  if (serial_ || ops_.empty()) return fb_.clear_depth(d, x0, y0, x1, y1);
   Op op{Op::Kind::ClearDepth};
   op.x0 = x0, op.y0 = y0, op.x1 = x1, op.y1 = y1, op.depth = depth_from_unit(d);
   ops_.push_back(op);
@@ -178,17 +294,6 @@ void Frame::flush() {
 void Frame::run_band(int b) {
   const int y0 = b * kBandRows, y1 = std::min(fb_.height(), y0 + kBandRows);
   const bool tracing = options_.trace_pixel.has_value();
-  const int tx = tracing ? (*options_.trace_pixel)[0] : -1, ty = tracing ? (*options_.trace_pixel)[1] : -1;
-  SpanScratch scratch;
-  // One triangle of look-ahead: the next triangle's spans are traversed and their pixels
-  // prefetched before the current one is shaded, so rows not yet in cache arrive while other
-  // work runs. Shading stays in submission order.
-  struct Pending {
-    const SetupChunk* chunk = nullptr;
-    const TriangleSetup* t = nullptr;
-    int n = 0;
-    Span spans[kBandRows];
-  } pending[2];
   for (const Op& op : ops_) {
     if (op.kind != Op::Kind::Draw) {
       const int r0 = std::max(y0, op.y0), r1 = std::min(y1, op.y1);
@@ -208,56 +313,15 @@ void Frame::run_band(int b) {
     }
     const RecordedDraw& d = draws_[op.index];
     if (b < d.band_lo || b >= d.band_hi) continue;
-    const ShadeState& shade_state = d.plan->shade;
-    const bool trace_here = d.trace && ty >= y0 && ty < y1;
-    int ahead = 0;  // pending[ahead ^ 1] waits to be shaded when `waiting`
-    bool waiting = false;
-    const bool depth = shade_state.depth_test;
-    auto shade = [&](const Pending& p) {
-      const TriangleSetup& t = *p.t;
-      const SetupChunk& chunk = *p.chunk;
-      if (!trace_here) {
-        shade_spans(shade_state, t, chunk, p.spans, p.n, fb_, scratch);
-        return;
-      }
-      for (int i = 0; i < p.n; ++i) {
-        const Span& s = p.spans[i];
-        if (s.y == ty && s.x0 <= tx && tx < s.x1) {
-          // The traced pixel is shaded on its own, by the same formulas and pipeline.
-          if (s.x0 < tx) shade_span(shade_state, t, chunk, {s.y, s.x0, tx}, fb_, scratch);
-          shade_traced(shade_state, t, chunk, tx, ty, fb_, *d.trace);
-          if (tx + 1 < s.x1) shade_span(shade_state, t, chunk, {s.y, tx + 1, s.x1}, fb_, scratch);
-        } else {
-          shade_span(shade_state, t, chunk, s, fb_, scratch);
-        }
-      }
-    };
+    const bool trace_on = tracing && d.trace != nullptr;
+    const BandShader::Trace t{trace_on, trace_on ? (*options_.trace_pixel)[0] : -1, trace_on ? (*options_.trace_pixel)[1] : -1, d.trace};
+    BandShader shader(d.plan->shade, fb_, t);
     for (int c = 0; c < d.chunks; ++c) {
       const SetupChunk& chunk = d.setups[static_cast<std::size_t>(c)];
       const auto [first, last] = chunk.bin(b);
-      for (std::uint32_t k = first; k < last; ++k) {
-        Pending& p = pending[ahead];
-        p.chunk = &chunk;
-        p.t = &chunk.tris[chunk.band_tris[k]];
-        p.n = traverse(*p.t, y0, y1, p.spans);
-        for (int i = 0; i < p.n; ++i) {
-          const Span& sp = p.spans[i];
-          const Rgba8* cr = fb_.color_row(sp.y);
-          const std::uint32_t* z = fb_.depth_row(sp.y);
-          // One prefetch per 64-byte line (16 pixels) and the last pixel's.
-          for (int x = sp.x0; x < sp.x1; x += 16) {
-            __builtin_prefetch(cr + x, 1);
-            if (depth) __builtin_prefetch(z + x, 1);
-          }
-          __builtin_prefetch(cr + sp.x1 - 1, 1);
-          if (depth) __builtin_prefetch(z + sp.x1 - 1, 1);
-        }
-        if (waiting) shade(pending[ahead ^ 1]);
-        waiting = true;
-        ahead ^= 1;
-      }
+      for (std::uint32_t k = first; k < last; ++k) shader.push(chunk, chunk.tris[chunk.band_tris[k]], y0, y1);
     }
-    if (waiting) shade(pending[ahead ^ 1]);
+    shader.drain();
   }
 }
 

@@ -1,7 +1,10 @@
 // raster/frame.h — a frame of draws and clears, recorded and then executed band by band: the
 // vertex stage and set-up of a draw run when it is recorded; at flush() every band of rows
 // replays the frame's operations in submission order while its colour and depth rows stay in
-// cache, instead of each draw sweeping the whole framebuffer through memory.
+// cache, the bands shared among the threads. On one thread a frame executes each draw and
+// clear as it is made, shading each chunk of 256 triangles right after its set-up: keeping
+// set-ups for later costs one thread more (streaming them through memory) than the bands'
+// locality saves it (bench/LOG.md).
 // In: draws (vertex arrays, indices, DrawState) and clears, in GL order. Out: the framebuffer
 // bytes a sequence of draw() and Framebuffer clears would produce, for any thread count.
 #pragma once
@@ -73,10 +76,13 @@ class Frame {
   };
   void record_chunks(const std::shared_ptr<const DrawPlan>& plan, const VertexArrays& v, std::span<const std::uint32_t> indices,
                      int c0, int c1, std::vector<FragmentTrace>* trace);
+  void draw_now(const DrawPlan& plan, const VertexArrays& v, std::span<const std::uint32_t> indices, int chunks,
+                std::vector<FragmentTrace>* trace);
   void run_band(int band);
 
   Framebuffer& fb_;
   FrameOptions options_;
+  bool serial_;  // one thread: every draw and clear is executed when it is made
   std::vector<Op> ops_;
   std::vector<RecordedDraw> draws_;  // only the first `used_` are part of the frame
   std::size_t used_ = 0;
