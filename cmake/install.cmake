@@ -181,6 +181,7 @@ foreach(def IN LISTS FFRASTER_DEP_DEFINITIONS)
 endforeach()
 # The packages' pkg-config names; OpenMP is a flag, CLI11 is header-only and used inside only.
 set(FFRASTER_PC_NAME_ZLIB zlib)
+set(FFRASTER_PC_NAME_PNG libpng)
 set(FFRASTER_PC_NAME_OpenMP "")
 set(FFRASTER_PC_NAME_CLI11 "")
 foreach(pkg IN LISTS FFRASTER_DEP_PACKAGES)

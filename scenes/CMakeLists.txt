@@ -1,4 +1,5 @@
 # ffraster_scenes (scene files, meshes, textures, tangent space, techniques) and the program.
+find_package(PNG REQUIRED)
 find_package(OpenImageIO REQUIRED)
 # Debian's OpenImageIO 2.4 target lists /usr/include/opencv4 even without OpenCV installed, and
 # CMake then refuses to generate. Keep only the include directories that exist.
@@ -17,8 +18,8 @@ endforeach()
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
-# Optional: with zlib, a PNG's compressed image data is checked before libpng decodes it, so
-# that damage is reported in one message instead of libpng's own line on stderr first.
+# With zlib (which libpng needs anyway), a PNG's compressed image data is checked before libpng
+# decodes it, so that damage is reported with its byte offset.
 find_package(ZLIB)
 
 file(GLOB FFRASTER_SCENES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -27,7 +28,7 @@ if(FFRASTER_SCENES_SOURCES AND TARGET ffraster_raster)
   add_library(ffraster_scenes STATIC ${FFRASTER_SCENES_SOURCES})
   target_include_directories(ffraster_scenes PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(ffraster_scenes PUBLIC ffraster_raster OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
-                        tinyobjloader::tinyobjloader PRIVATE CLI11::CLI11 ffraster_warnings)
+                        tinyobjloader::tinyobjloader PRIVATE PNG::PNG CLI11::CLI11 ffraster_warnings)
   # tinygltf's implementation (Debian's header, scenes/tinygltf.h) is compiled here, not linked
   # from libtinygltf.so, so that the sanitizers and the fuzzers reach it; it is not our code, so
   # without our warning flags.

@@ -1,7 +1,8 @@
 // scenes/image_guards.cpp — the pre-decode guards of scenes/image_io.h: image sizes against
-// ImageLimits, and the structure of PNG, BMP and EXR data checked before OpenImageIO's reader
-// sees it, so that damage and oversized headers are reported in one located message (with the
-// byte offset) instead of a decoder's stderr line, a longjmp or an allocation of the full size.
+// ImageLimits, and the structure of PNG, BMP and EXR data checked before a decoder (libpng,
+// OpenImageIO's readers) sees it, so that damage and oversized headers are reported in one
+// located message (with the byte offset) instead of a decoder's vaguer words, its stderr line or
+// an allocation of the full size.
 // In: a ReadFn over the file or the bytes. Out: nothing, or SceneError(name, "", why).
 #include <algorithm>
 #include <array>
@@ -25,13 +26,13 @@ namespace image_detail {
 namespace {
 
 // ---------------------------------------------------------------------------------------------
-// PNG structure check. libpng reports a truncated or damaged file through its default error
-// handler (a "libpng error: ..." line on stderr) and a longjmp that leaks OIIO's strings; most
-// real damage (a cut-off download, flipped bits) is visible in the chunk layout and CRCs, so it
-// is checked here first and reported with the byte offset: the header (size against the limits,
-// colour type and depth), the chunk order, and (with zlib, FFRASTER_HAVE_ZLIB) the IDAT stream,
-// inflated and counted against the size IHDR implies. What is left for libpng to find (a filter
-// byte out of range) is reported as "cannot decode".
+// PNG structure check. libpng reports a truncated or damaged file in words that name no place
+// ("Read error", "IDAT: CRC error"); most real damage (a cut-off download, flipped bits) is
+// visible in the chunk layout and CRCs, so it is checked here first and reported with the byte
+// offset: the header (size against the limits, colour type and depth), the chunk order, and
+// (with zlib, FFRASTER_HAVE_ZLIB) the IDAT stream, inflated and counted against the size IHDR
+// implies. What is left for libpng to find (a filter byte out of range) is reported as "cannot
+// decode".
 constexpr std::uint8_t kPngSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
 
 std::uint32_t crc32_update(std::uint32_t crc, const std::uint8_t* p, std::size_t n) {
@@ -49,9 +50,9 @@ std::uint32_t crc32_update(std::uint32_t crc, const std::uint8_t* p, std::size_t
   return crc;
 }
 
-// IHDR (PNG 1.2 §11.2.2): libpng refuses bad fields through the same stderr handler, and would
-// refuse sizes over its own user limit (1,000,000) in words that do not name ours; so the size
-// is checked against `limits` here, before libpng sees the file.
+// IHDR (PNG 1.2 §11.2.2): libpng refuses bad fields too, and would refuse sizes over its own
+// user limit (1,000,000) in words that do not name ours; so the size is checked against
+// `limits` here, before libpng sees the file.
 void check_png_header(const std::uint8_t* d, std::uint32_t len, const std::string& name, const ImageLimits& limits) {
   if (len != 13) throw SceneError(name, "", "corrupt PNG: the IHDR chunk has " + std::to_string(len) + " bytes, not 13");
   auto be32 = [](const std::uint8_t* p) {
@@ -96,8 +97,8 @@ std::uint64_t png_image_data_bytes(std::uint32_t w, std::uint32_t h, int depth, 
 
 #if FFRASTER_HAVE_ZLIB
 // Inflates the IDAT stream into a small scratch buffer, counting: the data must be a complete
-// zlib stream of exactly the size IHDR implies. libpng finds the same faults, but reports them
-// first on stderr through its default handler (OIIO's handler returns) as "libpng error: ...".
+// zlib stream of exactly the size IHDR implies. libpng finds the same faults, without the
+// offset, and some only after it has delivered rows.
 class PngDataCheck {
  public:
   explicit PngDataCheck(std::uint64_t expected) : expected_(expected) {
@@ -155,7 +156,7 @@ class PngDataCheck {
 
 void check_png_structure(const ReadFn& read, const std::string& name, const ImageLimits& limits) {
   std::uint8_t sig[8];
-  if (read(sig, 8) != 8 || !std::equal(sig, sig + 8, kPngSignature)) return;  // not a PNG: OIIO decides
+  if (read(sig, 8) != 8 || !std::equal(sig, sig + 8, kPngSignature)) return;  // not a PNG: the decoder says so
   std::uint64_t offset = 8;
   bool first = true;
   std::vector<std::uint8_t> buf(1 << 16);

@@ -1,8 +1,8 @@
-// scenes/image_io.cpp — reading and writing images through OpenImageIO (scenes/image_io.h):
-// the reader chosen by extension and opened only after the pre-decode guards
-// (image_guards.cpp), 8 bits per channel with alpha as stored; PNG encoding and the atomic
-// write (a temporary file, fsync, rename). The row-order conversions are in image_rows.cpp.
-// In: files or bytes; Image. Out: Image, PNG bytes and files.
+// scenes/image_io.cpp — reading images and the atomic write (scenes/image_io.h): the reader
+// chosen by extension and started only after the pre-decode guards (image_guards.cpp); PNG
+// decoded in the process (image_png.cpp), the other formats through OpenImageIO, 8 bits per
+// channel with alpha as stored; the atomic write (a temporary file, fsync, rename). The
+// row-order conversions are in image_rows.cpp. In: files or bytes; Image. Out: Image, PNG files.
 #include "scenes/image_io.h"
 
 #include <fcntl.h>
@@ -52,11 +52,11 @@ OIIO::ImageSpec read_config() {
   return config;
 }
 
-// The image formats read, by file name extension: those whose OIIO reader only reads the header
-// in open(), so that the size is checked against the limits before pixels are allocated (with
-// BMP's header checked here first: its reader decodes RLE images in open()). Left out on
-// purpose: GIF (the canvas is allocated from the header in open), WebP, JPEG 2000, PSD, camera
-// RAW and the rest, which decode in open() or are rarely textures.
+// The image formats read, by file name extension: PNG, and those whose OIIO reader only reads
+// the header in open(), so that the size is checked against the limits before pixels are
+// allocated (with BMP's header checked here first: its reader decodes RLE images in open()).
+// Left out on purpose: GIF (the canvas is allocated from the header in open), WebP, JPEG 2000,
+// PSD, camera RAW and the rest, which decode in open() or are rarely textures.
 constexpr std::string_view kImageExtensions[] = {"png", "jpg", "jpeg", "tif", "tiff", "exr", "tga",
                                                  "bmp", "ppm", "pgm", "pbm", "pnm", "hdr"};
 
@@ -76,9 +76,9 @@ std::string image_extension(const std::string& name) {
 }
 
 // The reader for `ext`, opened on `name` (through `proxy` when given). Only that reader: OIIO's
-// own open() would, when it fails, try every other reader in turn, so that a damaged .png would
+// own open() would, when it fails, try every other reader in turn, so that a damaged .jpg would
 // be handed to LibRaw, the TIFF and the FITS readers (slow -- LibRaw's constructor alone clears
-// megabytes -- a far larger attack surface, and a vaguer message than the PNG reader's own).
+// megabytes -- a far larger attack surface, and a vaguer message than the reader's own).
 std::unique_ptr<OIIO::ImageInput> open_input(const std::string& name, const std::string& ext, OIIO::Filesystem::IOProxy* proxy) {
   const OIIO::ImageSpec config = read_config();
   auto in = OIIO::ImageInput::create(ext, false, &config, proxy);
@@ -152,8 +152,8 @@ Image read_opened(OIIO::ImageInput& in, const std::string& name, const ImageLimi
     ok = in.read_image(0, 0, 0, img.channels, OIIO::TypeDesc::UINT8, img.data.data());
   }
   if (!ok) throw SceneError(name, "", "cannot decode the image (truncated or corrupt?): " + one_line(in.geterror()));
-  // A decoder may leave an error behind after a "successful" partial read (libpng warnings on a
-  // damaged stream); treat that as corruption too.
+  // A decoder may leave an error behind after a "successful" partial read; treat that as
+  // corruption too.
   if (in.has_error()) throw SceneError(name, "", "cannot decode the image (truncated or corrupt?): " + one_line(in.geterror()));
   return img;
 }
@@ -204,7 +204,7 @@ void write_all(int fd, const std::uint8_t* p, std::size_t n, const std::string& 
 }  // namespace
 
 Image read_image(const std::string& path, const ImageLimits& limits) {
-  // Check the file ourselves first: OIIO's messages for these cases are vague.
+  // Check the file first: the decoders' messages for these cases are vague.
   check_input_file(path, "an image file", FileKind::Regular);
   {
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -214,15 +214,20 @@ Image read_image(const std::string& path, const ImageLimits& limits) {
   std::error_code ec;
   if (fs::file_size(path, ec) == 0 && !ec) throw SceneError(path, "", "is empty (0 bytes)");
   const std::string ext = image_extension(path);
+  const auto file_reader = [](std::ifstream& f) {
+    return [&f](std::uint8_t* p, std::size_t n) {
+      f.read(reinterpret_cast<char*>(p), static_cast<std::streamsize>(n));
+      return static_cast<std::size_t>(f.gcount());
+    };
+  };
   {
     const std::uint64_t total = fs::file_size(path, ec);
     std::ifstream f(path, std::ios::binary);
-    check_structure(
-        [&f](std::uint8_t* p, std::size_t n) {
-          f.read(reinterpret_cast<char*>(p), static_cast<std::streamsize>(n));
-          return static_cast<std::size_t>(f.gcount());
-        },
-        total, ext, path, limits);
+    check_structure(file_reader(f), total, ext, path, limits);
+  }
+  if (ext == "png") {
+    std::ifstream f(path, std::ios::binary);
+    return image_detail::decode_png(file_reader(f), path, limits);
   }
 
   auto in = open_input(path, ext, nullptr);
@@ -234,42 +239,25 @@ Image read_image(const std::string& path, const ImageLimits& limits) {
 Image read_image_memory(std::span<const std::uint8_t> bytes, const std::string& name_for_errors, const ImageLimits& limits) {
   if (bytes.empty()) throw SceneError(name_for_errors, "", "is empty (0 bytes)");
   const std::string ext = image_extension(name_for_errors);
+  const auto memory_reader = [bytes](std::size_t& pos) {
+    return [bytes, &pos](std::uint8_t* p, std::size_t n) {
+      const std::size_t k = std::min(n, bytes.size() - pos);
+      std::copy_n(bytes.data() + pos, k, p);
+      pos += k;
+      return k;
+    };
+  };
   std::size_t pos = 0;
-  check_structure(
-      [&](std::uint8_t* p, std::size_t n) {
-        const std::size_t k = std::min(n, bytes.size() - pos);
-        std::copy_n(bytes.data() + pos, k, p);
-        pos += k;
-        return k;
-      },
-      bytes.size(), ext, name_for_errors, limits);
+  check_structure(memory_reader(pos), bytes.size(), ext, name_for_errors, limits);
+  if (ext == "png") {
+    pos = 0;
+    return image_detail::decode_png(memory_reader(pos), name_for_errors, limits);
+  }
   MemoryReader proxy(bytes, name_for_errors);
   auto in = open_input(name_for_errors, ext, &proxy);
   Image img = read_opened(*in, name_for_errors, limits);
   in->close();
   return img;
-}
-
-std::vector<std::uint8_t> encode_png(const Image& img) {
-  if (img.width < 1 || img.height < 1 || img.channels < 1 || img.channels > 4 ||
-      img.data.size() != static_cast<std::size_t>(img.width) * img.height * img.channels)
-    throw SceneError("", "", "cannot encode an empty or inconsistent image (" + std::to_string(img.width) + "x" +
-                                 std::to_string(img.height) + "x" + std::to_string(img.channels) + ", " +
-                                 std::to_string(img.data.size()) + " bytes)");
-  OIIO::ImageSpec spec(img.width, img.height, img.channels, OIIO::TypeDesc::UINT8);
-  static const std::vector<std::string> names[4] = {{"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
-  spec.channelnames = names[img.channels - 1];
-  spec.alpha_channel = (img.channels == 2 || img.channels == 4) ? img.channels - 1 : -1;
-  // Alpha as it is: without this OIIO's PNG writer would un-premultiply the colour.
-  spec.attribute("oiio:UnassociatedAlpha", 1);
-
-  std::vector<std::uint8_t> bytes;
-  OIIO::Filesystem::IOVecOutput proxy(bytes);
-  auto out = OIIO::ImageOutput::create("png", &proxy);
-  if (!out) throw std::runtime_error("OpenImageIO has no PNG writer: " + one_line(OIIO::geterror()));
-  if (!out->open("memory.png", spec) || !out->write_image(OIIO::TypeDesc::UINT8, img.data.data()) || !out->close())
-    throw std::runtime_error("PNG encoding failed: " + one_line(out->geterror()));
-  return bytes;
 }
 
 void write_png(const std::string& path, const Image& img) {

@@ -1,13 +1,15 @@
-// scenes/image_io.h — images as files: reading textures and writing output PNGs through
-// OpenImageIO, and the conversions between file order and GL order.
-// In: image files (PNG, JPEG, TIFF, EXR, anything OIIO reads), raster's Framebuffer/TexImage.
+// scenes/image_io.h — images as files: reading textures and writing output PNGs, and the
+// conversions between file order and GL order.
+// In: image files (PNG, JPEG, TIFF, EXR, ...), raster's Framebuffer/TexImage.
 // Out: Image (8 bits per channel, TOP ROW FIRST as in the file), TexImage (row 0 = t = 0, the
 // bottom: GL 1.5 §3.8.1 unpacks rows bottom-up), and PNG files written atomically.
-// Pixel values pass through unchanged: no colour-space conversion, no gamma, alpha unassociated
-// (OIIO would otherwise premultiply PNG alpha on read and un-premultiply on write).
-// Implemented in three parts, one concern each: image_guards.cpp (sizes against the limits and
-// the pre-decode structure checks), image_io.cpp (OpenImageIO reading and writing, the atomic
-// write) and image_rows.cpp (the conversions between file order and GL order).
+// PNG, the format of every output and nearly every texture, is read and written with libpng in
+// the process; the other formats are read through OpenImageIO.
+// Pixel values pass through unchanged: no colour-space conversion, no gamma, alpha unassociated.
+// Implemented in four parts, one concern each: image_guards.cpp (sizes against the limits and
+// the pre-decode structure checks), image_png.cpp (libpng), image_io.cpp (the reader chosen by
+// extension, OpenImageIO's formats, the atomic write) and image_rows.cpp (the conversions
+// between file order and GL order).
 #pragma once
 
 #include <cstdint>
@@ -59,12 +61,15 @@ Image make_image(int width, int height, int channels, const ImageLimits& limits 
 
 // Reads the first subimage of a file as 8 bits per channel, channels as stored (1..4; more is an
 // error). The file name's extension chooses the reader, and only that reader is tried: a file it
-// refuses is an error, not a guess at another format. Formats: png, jpg/jpeg, tif/tiff, exr, tga,
-// bmp, ppm/pgm/pbm/pnm, hdr (those whose size is known before their reader allocates pixels). Integer data of other depths and float data are converted by OIIO (clamped to [0,1],
-// scaled by 255 and rounded); nothing else changes. Throws SceneError naming the file for a
-// missing, unreadable, truncated or corrupt file, one that is not a regular file (a FIFO or a
-// device: OIIO would block or read forever), a volume image, too many channels, or a size over
-// the limits (checked from the header, before the pixels are allocated).
+// refuses is an error, not a guess at another format. Formats: png (libpng), and through
+// OpenImageIO jpg/jpeg, tif/tiff, exr, tga, bmp, ppm/pgm/pbm/pnm, hdr (those whose size is known
+// before their reader allocates pixels). PNG decodes as OpenImageIO 2.4 decoded it: palette to
+// RGB, grey of 1, 2 or 4 bits to 8, a tRNS chunk to an alpha channel, 16-bit samples v to
+// round(v / 257). Integer data of other depths and float data are converted by OIIO (clamped to
+// [0,1], scaled by 255 and rounded); nothing else changes. Throws SceneError naming the file for
+// a missing, unreadable, truncated or corrupt file, one that is not a regular file (a FIFO or a
+// device: a decoder would block or read forever), a volume image, too many channels, or a size
+// over the limits (checked from the header, before the pixels are allocated).
 Image read_image(const std::string& path, const ImageLimits& limits = {});
 
 // The same from bytes in memory (for fuzzing and tests). The format comes from the extension of
@@ -72,8 +77,9 @@ Image read_image(const std::string& path, const ImageLimits& limits = {});
 Image read_image_memory(std::span<const std::uint8_t> bytes, const std::string& name_for_errors,
                         const ImageLimits& limits = {});
 
-// Encodes img (1..4 channels, written with that channel count) as an 8-bit PNG in memory, alpha
-// unassociated, no gamma chunk. Throws SceneError on an empty or inconsistent image.
+// Encodes img (1..4 channels, written with that channel count) as an 8-bit PNG in memory with
+// libpng, alpha unassociated, no gamma or colour chunk, not interlaced (image_png.cpp says which
+// zlib level and filters). Throws SceneError on an empty or inconsistent image.
 std::vector<std::uint8_t> encode_png(const Image& img);
 
 // Writes img as an 8-bit PNG ATOMICALLY: the bytes go to a new temporary file in the same folder
