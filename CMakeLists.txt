@@ -43,6 +43,12 @@ target_compile_options(ffraster_warnings INTERFACE -Wall -Wextra -Wpedantic -Wco
 
 find_package(OpenMP)
 
+# Install layout shared by the folders and cmake/install.cmake: libffraster-oiio.so, the module
+# scenes/ loads at run time, goes into a folder of its own under the library folder.
+include(GNUInstallDirs)
+set(FFRASTER_INSTALL_MODULEDIR ${CMAKE_INSTALL_LIBDIR}/ffraster CACHE STRING
+    "Where libffraster-oiio.so goes, relative to the prefix")
+
 add_subdirectory(combiners)
 add_subdirectory(raster)
 add_subdirectory(scenes)

@@ -1,8 +1,6 @@
 // bench/draw_frame.cpp — BM_Frame's whole frame (the default scene of scenes/default_scene.h:
 // clear + every pass's draw call) N times on one thread, for profilers, with a checksum of the
-// framebuffer. perf works on it. Under valgrind, libhwy (loaded with OpenImageIO's JPEG XL
-// plug-in, linked through scenes/) executes RDTSCP at start-up, which valgrind cannot run; an
-// empty library with its soname first in LD_LIBRARY_PATH stands in (bench/README.md).
+// framebuffer. perf and valgrind work on it (bench/README.md).
 //   draw_frame [frames=1] [width=1920] [height=1080]
 #include <cstdio>
 #include <cstdlib>

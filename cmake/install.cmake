@@ -76,6 +76,11 @@ set_target_properties(ffraster_warnings PROPERTIES EXPORT_NAME internal_warnings
 if(TARGET ffraster)
   install(TARGETS ffraster RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+# The OpenImageIO module, where scenes/oiio_module.cpp looks for it: not linked by anything, so
+# in no export set.
+if(TARGET ffraster_oiio)
+  install(TARGETS ffraster_oiio LIBRARY DESTINATION ${FFRASTER_INSTALL_MODULEDIR})
+endif()
 install(TARGETS ${FFRASTER_INSTALL_LIBS} ffraster_cxx ffraster_warnings EXPORT ffraster-targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ffraster ${CMAKE_INSTALL_INCLUDEDIR})
@@ -90,7 +95,7 @@ foreach(part combiners raster scenes)
     continue()
   endif()
   file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${part}/*.h)
-  list(FILTER headers EXCLUDE REGEX "/(pipeline_kernels|span_kernels_impl|tinygltf|model_gltf_schema|image_io_internal|scene_loader)\\.h$")
+  list(FILTER headers EXCLUDE REGEX "/(pipeline_kernels|span_kernels_impl|tinygltf|model_gltf_schema|image_io_internal|scene_loader|drawing|oiio_module)\\.h$")
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ffraster/${part})
 endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/include/ffraster/ffraster.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ffraster)
@@ -111,7 +116,7 @@ endif()
 # What the package config has to find again: the packages of the imported targets in the
 # exported targets' link interfaces (Package::Target, by convention found as find_package(Package)),
 # read off the targets themselves because the folders find their dependencies in their own scope
-# (ZLIB, OpenImageIO, ... are not visible here). Their compile definitions go to ffraster.pc too.
+# (ZLIB, PNG, ... are not visible here). Their compile definitions go to ffraster.pc too.
 set(FFRASTER_DEP_PACKAGES "")
 set(FFRASTER_DEP_DEFINITIONS "")
 foreach(t IN LISTS FFRASTER_INSTALL_LIBS ITEMS ffraster_cxx)
@@ -139,9 +144,6 @@ foreach(pkg IN LISTS FFRASTER_DEP_PACKAGES)
     string(APPEND FFRASTER_FIND_DEPENDENCIES "  find_dependency(glm CONFIG)\n")
   else()
     string(APPEND FFRASTER_FIND_DEPENDENCIES "  find_dependency(${pkg})\n")
-  endif()
-  if(pkg STREQUAL "OpenImageIO")
-    string(APPEND FFRASTER_FIND_DEPENDENCIES "  _ffraster_existing_includes_only(OpenImageIO::OpenImageIO)\n")
   endif()
 endforeach()
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ffraster-config.cmake.in
@@ -197,6 +199,9 @@ endforeach()
 if(OpenMP_CXX_FOUND)
   list(APPEND FFRASTER_PC_LIBS ${OpenMP_CXX_FLAGS})
 endif()
+foreach(lib IN LISTS CMAKE_DL_LIBS)
+  list(APPEND FFRASTER_PC_LIBS -l${lib})  # dlopen() of the OpenImageIO module
+endforeach()
 list(JOIN FFRASTER_PC_REQUIRES " " FFRASTER_PC_REQUIRES)
 list(JOIN FFRASTER_PC_LIBS " " FFRASTER_PC_LIBS)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/ffraster.pc.in ${PROJECT_BINARY_DIR}/cmake/ffraster.pc @ONLY)

@@ -27,6 +27,7 @@
 #include "raster/fixed.h"
 
 #include "scenes/default_scene.h"
+#include "scenes/drawing.h"
 #include "scenes/model.h"
 #include "scenes/normalmap.h"
 #include "scenes/quality.h"
@@ -310,7 +311,9 @@ int cmd_quality(const std::string& dir, int size, int threads, std::ostream& out
   if (size < 64 || size > 4096) throw UsageError("--size " + std::to_string(size) + ": expected a side of 64..4096 pixels");
   if (threads < 0) throw UsageError("--threads " + std::to_string(threads) + ": expected 0 (all cores) or more");
   make_output_folder(dir);
-  chart_font();  // a missing font fails now, not after the measurements
+  // A missing font or OpenImageIO module fails now, not after the measurements.
+  chart_font();
+  check_can_draw();
   const auto start = std::chrono::steady_clock::now();
   QualityOptions o;
   o.size = size;
@@ -502,7 +505,7 @@ int run(int argc, char** argv, std::ostream& out, std::ostream& err) {
   std::string nm_in, nm_out, nm_gradient = "central_difference", nm_edges = "wrap";
   double nm_strength = 1.0;
   CLI::App* nm_cmd = app.add_subcommand("normalmap", "Compute a normal map (RGB PNG) from a height map (first channel)");
-  nm_cmd->add_option("height", nm_in, "Height map image (any format OpenImageIO reads)")->required();
+  nm_cmd->add_option("height", nm_in, "Height map image (.png, or .jpg, .tif, .exr, ... through OpenImageIO)")->required();
   nm_cmd->add_option("-o,--output", nm_out, "Output normal map PNG")->required();
   nm_cmd->add_option("--strength", nm_strength, "Slope scale: at 1 a full-range rise over one texel tilts the normal 45 degrees");
   nm_cmd->add_option("--gradient", nm_gradient, "central_difference or sobel");

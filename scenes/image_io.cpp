@@ -1,8 +1,8 @@
 // scenes/image_io.cpp — reading images and the atomic write (scenes/image_io.h): the reader
 // chosen by extension and started only after the pre-decode guards (image_guards.cpp); PNG
-// decoded in the process (image_png.cpp), the other formats through OpenImageIO, 8 bits per
-// channel with alpha as stored; the atomic write (a temporary file, fsync, rename). The
-// row-order conversions are in image_rows.cpp. In: files or bytes; Image. Out: Image, PNG files.
+// decoded in the process (image_png.cpp), the other formats by OpenImageIO in the module
+// (scenes/oiio_module.h), loaded when the first of them is read. The row-order conversions are
+// in image_rows.cpp. In: files or bytes; Image. Out: Image, PNG files.
 #include "scenes/image_io.h"
 
 #include <fcntl.h>
@@ -15,16 +15,12 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <optional>
-#include <stdexcept>
 #include <string_view>
-
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 
 #include "scenes/error.h"
 #include "scenes/image_io_internal.h"
 #include "scenes/input_file.h"
+#include "scenes/oiio_module.h"
 
 namespace ffr {
 
@@ -34,23 +30,7 @@ using image_detail::check_structure;
 
 namespace fs = std::filesystem;
 
-// OIIO messages sometimes end in a newline or repeat the file name; keep them on one line.
-std::string one_line(std::string s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-  for (char& c : s)
-    if (c == '\n') c = ' ';
-  return s.empty() ? std::string("unknown error") : s;
-}
-
 std::string errno_text(int e) { return std::strerror(e); }
-
-// The reader configuration every read uses: alpha as stored (PNG would otherwise be
-// premultiplied on read), and nothing else that changes values.
-OIIO::ImageSpec read_config() {
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  return config;
-}
 
 // The image formats read, by file name extension: PNG, and those whose OIIO reader only reads
 // the header in open(), so that the size is checked against the limits before pixels are
@@ -75,86 +55,28 @@ std::string image_extension(const std::string& name) {
   return ext;
 }
 
-// The reader for `ext`, opened on `name` (through `proxy` when given). Only that reader: OIIO's
-// own open() would, when it fails, try every other reader in turn, so that a damaged .jpg would
-// be handed to LibRaw, the TIFF and the FITS readers (slow -- LibRaw's constructor alone clears
-// megabytes -- a far larger attack surface, and a vaguer message than the reader's own).
-std::unique_ptr<OIIO::ImageInput> open_input(const std::string& name, const std::string& ext, OIIO::Filesystem::IOProxy* proxy) {
-  const OIIO::ImageSpec config = read_config();
-  auto in = OIIO::ImageInput::create(ext, false, &config, proxy);
-  if (!in) {
-    (void)OIIO::geterror();  // OIIO keeps the message per thread; do not let it leak into the next one
-    throw SceneError(name, "", "OpenImageIO has no reader for \"." + ext + "\" images in this build");
-  }
-  if (proxy && (!in->supports("ioproxy") || !in->set_ioproxy(proxy)))
-    throw SceneError(name, "", "the " + std::string(in->format_name()) + " reader cannot read from memory");
-  OIIO::ImageSpec spec;
-  if (!in->open(name, spec, config)) {
-    std::string err = in->geterror();
-    if (err.empty()) err = OIIO::geterror();
-    throw SceneError(name, "", "not a readable image (the " + std::string(in->format_name()) +
-                                   " reader refuses it: truncated, corrupt or another format): " + one_line(err));
-  }
-  return in;
-}
-
-// Bytes in memory as OIIO's readers read files. OIIO 2.4's own IOMemReader::pread does not
-// clamp an offset past the end: the size it copies underflows, and a BMP whose header points
-// the pixel data past the end of the data made it memcpy beyond the buffer (a heap overflow
-// found by fuzz_texture in .ci/sanitize's smoke run). Reads here stop at the end.
-class MemoryReader final : public OIIO::Filesystem::IOProxy {
- public:
-  MemoryReader(std::span<const std::uint8_t> bytes, const std::string& name) : IOProxy(name, Read), bytes_(bytes) {}
-  const char* proxytype() const override { return "ffraster-memory"; }
-  bool seek(int64_t offset) override {
-    if (offset < 0) return false;
-    m_pos = offset;
-    return true;
-  }
-  size_t read(void* buf, size_t size) override {
-    const size_t n = pread(buf, size, m_pos);
-    m_pos += static_cast<int64_t>(n);
-    return n;
-  }
-  size_t pread(void* buf, size_t size, int64_t offset) override {
-    if (offset < 0 || static_cast<std::uint64_t>(offset) >= bytes_.size()) return 0;
-    const size_t n = std::min<size_t>(size, bytes_.size() - static_cast<size_t>(offset));
-    std::memcpy(buf, bytes_.data() + offset, n);
-    return n;
-  }
-  size_t size() const override { return bytes_.size(); }
-
- private:
-  std::span<const std::uint8_t> bytes_;
-};
-
-// Validates the header, then reads the pixels of the first subimage as UINT8.
-Image read_opened(OIIO::ImageInput& in, const std::string& name, const ImageLimits& limits) {
-  const OIIO::ImageSpec& spec = in.spec();
-  if (spec.depth > 1) throw SceneError(name, "", "is a volume image (depth " + std::to_string(spec.depth) + "); only 2D images are supported");
-  check_image_size(spec.width, spec.height, limits, name);
-  if (spec.nchannels < 1 || spec.nchannels > 4)
-    throw SceneError(name, "", "has " + std::to_string(spec.nchannels) + " channels; 1 to 4 are supported");
+// A format other than PNG through the module: open (OIIO reads the header), check the header
+// against the limits, allocate, read.
+Image read_with_module(const std::string& name, const std::string& ext, bool from_memory, std::span<const std::uint8_t> bytes,
+                       const ImageLimits& limits) {
+  std::string why;
+  const oiio::Module* m = oiio::module(&why);
+  if (m == nullptr) throw SceneError(name, "", "." + ext + " images are read with OpenImageIO, and " + why);
+  oiio::ImageHeader h;
+  std::string error;
+  const std::unique_ptr<oiio::Reader, void (*)(oiio::Reader*) noexcept> reader(m->open(name, ext, from_memory, bytes, h, error),
+                                                                                m->close);
+  if (!reader) throw SceneError(name, "", error);
+  if (h.depth > 1) throw SceneError(name, "", "is a volume image (depth " + std::to_string(h.depth) + "); only 2D images are supported");
+  check_image_size(h.width, h.height, limits, name);
+  if (h.channels < 1 || h.channels > 4)
+    throw SceneError(name, "", "has " + std::to_string(h.channels) + " channels; 1 to 4 are supported");
   Image img;
-  img.width = spec.width;
-  img.height = spec.height;
-  img.channels = spec.nchannels;
+  img.width = h.width;
+  img.height = h.height;
+  img.channels = h.channels;
   img.data.resize(static_cast<std::size_t>(img.width) * img.height * img.channels);
-  // Scanline images row by row: ImageInput::read_image() (OIIO 2.4) stages rows through a
-  // buffer of 16 MiB whatever the image size, which costs a fresh mapping per read. Tiled files
-  // (TIFF, EXR) go through read_image().
-  bool ok = true;
-  if (spec.tile_width == 0) {
-    const std::size_t row_bytes = static_cast<std::size_t>(img.width) * img.channels;
-    for (int y = 0; y < img.height && ok; ++y)
-      ok = in.read_scanline(spec.y + y, spec.z, OIIO::TypeDesc::UINT8, img.data.data() + static_cast<std::size_t>(y) * row_bytes);
-  } else {
-    ok = in.read_image(0, 0, 0, img.channels, OIIO::TypeDesc::UINT8, img.data.data());
-  }
-  if (!ok) throw SceneError(name, "", "cannot decode the image (truncated or corrupt?): " + one_line(in.geterror()));
-  // A decoder may leave an error behind after a "successful" partial read; treat that as
-  // corruption too.
-  if (in.has_error()) throw SceneError(name, "", "cannot decode the image (truncated or corrupt?): " + one_line(in.geterror()));
+  if (!m->read(*reader, img.data.data(), error)) throw SceneError(name, "", error);
   return img;
 }
 
@@ -229,11 +151,7 @@ Image read_image(const std::string& path, const ImageLimits& limits) {
     std::ifstream f(path, std::ios::binary);
     return image_detail::decode_png(file_reader(f), path, limits);
   }
-
-  auto in = open_input(path, ext, nullptr);
-  Image img = read_opened(*in, path, limits);
-  in->close();
-  return img;
+  return read_with_module(path, ext, false, {}, limits);
 }
 
 Image read_image_memory(std::span<const std::uint8_t> bytes, const std::string& name_for_errors, const ImageLimits& limits) {
@@ -253,11 +171,7 @@ Image read_image_memory(std::span<const std::uint8_t> bytes, const std::string& 
     pos = 0;
     return image_detail::decode_png(memory_reader(pos), name_for_errors, limits);
   }
-  MemoryReader proxy(bytes, name_for_errors);
-  auto in = open_input(name_for_errors, ext, &proxy);
-  Image img = read_opened(*in, name_for_errors, limits);
-  in->close();
-  return img;
+  return read_with_module(name_for_errors, ext, true, bytes, limits);
 }
 
 void write_png(const std::string& path, const Image& img) {

@@ -4,11 +4,12 @@
 // Out: Image (8 bits per channel, TOP ROW FIRST as in the file), TexImage (row 0 = t = 0, the
 // bottom: GL 1.5 §3.8.1 unpacks rows bottom-up), and PNG files written atomically.
 // PNG, the format of every output and nearly every texture, is read and written with libpng in
-// the process; the other formats are read through OpenImageIO.
+// the process; the other formats are read through OpenImageIO in a module loaded on the first
+// such read (scenes/oiio_module.h), so that a program that only renders never loads OIIO.
 // Pixel values pass through unchanged: no colour-space conversion, no gamma, alpha unassociated.
 // Implemented in four parts, one concern each: image_guards.cpp (sizes against the limits and
 // the pre-decode structure checks), image_png.cpp (libpng), image_io.cpp (the reader chosen by
-// extension, OpenImageIO's formats, the atomic write) and image_rows.cpp (the conversions
+// extension, the module's formats, the atomic write) and image_rows.cpp (the conversions
 // between file order and GL order).
 #pragma once
 
@@ -20,23 +21,9 @@
 #include "combiners/state.h"
 #include "raster/draw.h"
 #include "raster/texture.h"
+#include "scenes/image.h"
 
 namespace ffr {
-
-// An 8-bit image in file order: row 0 is the TOP row; channels interleaved, 1..4 of them.
-// channels: 1 = grey, 2 = grey + alpha, 3 = RGB, 4 = RGBA (the alpha channel, if any, is last).
-struct Image {
-  int width = 0, height = 0, channels = 0;
-  std::vector<std::uint8_t> data;  // width * height * channels bytes
-
-  std::uint8_t& at(int x, int y, int c) {
-    return data[(static_cast<std::size_t>(y) * width + x) * channels + c];
-  }
-  std::uint8_t at(int x, int y, int c) const {
-    return data[(static_cast<std::size_t>(y) * width + x) * channels + c];
-  }
-  friend bool operator==(const Image&, const Image&) = default;
-};
 
 // Size limits checked BEFORE anything is allocated. The default, 16384 x 16384 (the largest
 // texture of mainstream GL hardware; 1 GiB as RGBA8), can be raised per call.
@@ -61,15 +48,16 @@ Image make_image(int width, int height, int channels, const ImageLimits& limits 
 
 // Reads the first subimage of a file as 8 bits per channel, channels as stored (1..4; more is an
 // error). The file name's extension chooses the reader, and only that reader is tried: a file it
-// refuses is an error, not a guess at another format. Formats: png (libpng), and through
-// OpenImageIO jpg/jpeg, tif/tiff, exr, tga, bmp, ppm/pgm/pbm/pnm, hdr (those whose size is known
-// before their reader allocates pixels). PNG decodes as OpenImageIO 2.4 decoded it: palette to
-// RGB, grey of 1, 2 or 4 bits to 8, a tRNS chunk to an alpha channel, 16-bit samples v to
-// round(v / 257). Integer data of other depths and float data are converted by OIIO (clamped to
-// [0,1], scaled by 255 and rounded); nothing else changes. Throws SceneError naming the file for
-// a missing, unreadable, truncated or corrupt file, one that is not a regular file (a FIFO or a
-// device: a decoder would block or read forever), a volume image, too many channels, or a size
-// over the limits (checked from the header, before the pixels are allocated).
+// refuses is an error, not a guess at another format. Formats: png (libpng), and through the
+// OpenImageIO module jpg/jpeg, tif/tiff, exr, tga, bmp, ppm/pgm/pbm/pnm, hdr (those whose size is
+// known before their reader allocates pixels). PNG decodes as OpenImageIO 2.4 decoded it:
+// palette to RGB, grey of 1, 2 or 4 bits to 8, a tRNS chunk to an alpha channel, 16-bit samples
+// v to round(v / 257). Integer data of other depths and float data are converted by OIIO
+// (clamped to [0,1], scaled by 255 and rounded); nothing else changes. Throws SceneError naming
+// the file for a missing, unreadable, truncated or corrupt file, one that is not a regular file
+// (a FIFO or a device: a decoder would block or read forever), a volume image, too many
+// channels, a size over the limits (checked from the header, before the pixels are allocated),
+// or a format other than PNG when the OpenImageIO module cannot be loaded.
 Image read_image(const std::string& path, const ImageLimits& limits = {});
 
 // The same from bytes in memory (for fuzzing and tests). The format comes from the extension of

@@ -1,7 +1,7 @@
-// scenes/quality_charts.cpp — charts and the comparison figure of `ffraster quality`, drawn into
-// OpenImageIO ImageBufs (float RGB, 0..1) with ImageBufAlgo's render_line, render_box and
-// render_text, then converted to 8-bit Images. Lines two pixels wide are two one-pixel
-// render_line calls a pixel apart (render_line has no width).
+// scenes/quality_charts.cpp — charts and the comparison figure of `ffraster quality`, laid out
+// as drawing operations (scenes/drawing.h) that OpenImageIO's ImageBufAlgo draws in the module:
+// lines, boxes and text on a float RGB canvas (0..1), and the renders' tiles. Lines two pixels
+// wide are two one-pixel lines a pixel apart (render_line has no width).
 #include "scenes/quality_charts.h"
 
 #include <algorithm>
@@ -11,60 +11,42 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
+#include "scenes/drawing.h"
 #include "scenes/error.h"
 
 namespace ffr {
 
 namespace {
 
-namespace IBA = OIIO::ImageBufAlgo;
-using Color = std::array<float, 3>;
+using Color = DrawColor;
 
-constexpr Color kBlack{0, 0, 0}, kGrid{0.88f, 0.88f, 0.88f}, kAxis{0.25f, 0.25f, 0.25f}, kWhite{1, 1, 1};
+constexpr Color kBlack{0, 0, 0}, kGrid{0.88f, 0.88f, 0.88f}, kAxis{0.25f, 0.25f, 0.25f};
 
 // One colour per technique, quality_techniques() order (Okabe-Ito, distinguishable in colour
 // blindness): textured grey, emboss orange, emboss_combine vermillion, dot3 blue, dot3_cubemap green.
 constexpr Color kTechniqueColors[] = {{0.45f, 0.45f, 0.45f}, {0.90f, 0.62f, 0.0f}, {0.84f, 0.37f, 0.0f},
                                       {0.0f, 0.45f, 0.70f}, {0.0f, 0.62f, 0.45f}};
 
-OIIO::ImageBuf canvas(int w, int h, Color c = kWhite) {
-  OIIO::ImageBuf b(OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::FLOAT));
-  IBA::fill(b, c);
-  return b;
+// A white canvas in the charts' font.
+Drawing canvas(int w, int h) {
+  Drawing d;
+  d.width = w;
+  d.height = h;
+  d.font = chart_font();
+  return d;
 }
 
-void text(OIIO::ImageBuf& b, int x, int y, const std::string& s, int size, Color c = kBlack,
-          IBA::TextAlignX ax = IBA::TextAlignX::Left, IBA::TextAlignY ay = IBA::TextAlignY::Baseline) {
-  if (!IBA::render_text(b, x, y, s, size, chart_font(), c, ax, ay))
-    throw std::runtime_error("render_text: " + b.geterror());
+void text(Drawing& d, int x, int y, const std::string& s, int size, Color c = kBlack, TextAlignX ax = TextAlignX::Left,
+          TextAlignY ay = TextAlignY::Baseline) {
+  d.ops.push_back(DrawText{x, y, s, size, c, ax, ay});
 }
 
-void line(OIIO::ImageBuf& b, int x1, int y1, int x2, int y2, Color c, int width = 1) {
-  for (int k = 0; k < width; ++k) {
-    // Thicken across the line's dominant direction.
-    const bool steep = std::abs(y2 - y1) > std::abs(x2 - x1);
-    IBA::render_line(b, x1 + (steep ? k : 0), y1 + (steep ? 0 : k), x2 + (steep ? k : 0), y2 + (steep ? 0 : k), c);
-  }
+void line(Drawing& d, int x1, int y1, int x2, int y2, Color c, std::optional<DrawRect> clip = {}) {
+  d.ops.push_back(DrawLine{x1, y1, x2, y2, c, clip});
 }
 
-Image to_image(const OIIO::ImageBuf& b) {
-  const OIIO::ImageSpec& s = b.spec();
-  Image img = make_image(s.width, s.height, 3, ImageLimits{s.width, s.height});
-  if (!b.get_pixels(OIIO::ROI(0, s.width, 0, s.height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, img.data.data()))
-    throw std::runtime_error("get_pixels: " + b.geterror());
-  return img;
-}
-
-OIIO::ImageBuf from_image(const Image& img) {
-  OIIO::ImageBuf b(OIIO::ImageSpec(img.width, img.height, 3, OIIO::TypeDesc::FLOAT));
-  // Only R, G, B: strides step over an alpha channel if there is one.
-  const OIIO::stride_t xs = img.channels;
-  b.set_pixels(OIIO::ROI(0, img.width, 0, img.height, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, img.data.data(), xs,
-               static_cast<OIIO::stride_t>(img.width) * img.channels);
-  return b;
+void box(Drawing& d, int x1, int y1, int x2, int y2, Color c, bool fill = false, std::optional<DrawRect> clip = {}) {
+  d.ops.push_back(DrawBox{x1, y1, x2, y2, c, fill, clip});
 }
 
 std::string fmt(const char* f, double v) {
@@ -85,14 +67,6 @@ Color heat(double d) {
   return c;
 }
 
-// The central half of a render (file order), box-filtered down to `tile` pixels a side.
-OIIO::ImageBuf tile_of(const OIIO::ImageBuf& full, int tile) {
-  const int w = full.spec().width, h = full.spec().height;
-  const OIIO::ImageBuf c = IBA::cut(full, OIIO::ROI(w / 4, w / 4 + w / 2, h / 4, h / 4 + h / 2, 0, 1, 0, 3));
-  const float ratio = static_cast<float>(w / 2) / static_cast<float>(tile);
-  return IBA::resize(c, ratio > 1 ? "box" : "triangle", std::max(1.0f, ratio), OIIO::ROI(0, tile, 0, tile, 0, 1, 0, 3));
-}
-
 // "10 degrees": OIIO 2.4's render_text draws bytes, not UTF-8 code points, so the degree sign
 // (and the superscript two) come out as other glyphs. Text is kept to ASCII.
 std::string degrees(double v) { return fmt("%g", v) + " degrees"; }
@@ -111,7 +85,7 @@ std::string chart_font() {
 }
 
 Image line_chart(const ChartSpec& c) {
-  OIIO::ImageBuf b = canvas(c.width, c.height);
+  Drawing d = canvas(c.width, c.height);
   const int left = 70, right = c.width - 205, top = 62, bottom = c.height - 56;
   auto px = [&](double x) { return left + static_cast<int>(std::lround((x - c.x_min) / (c.x_max - c.x_min) * (right - left))); };
   auto py = [&](double y) { return bottom - static_cast<int>(std::lround((y - c.y_min) / (c.y_max - c.y_min) * (bottom - top))); };
@@ -120,55 +94,55 @@ Image line_chart(const ChartSpec& c) {
   if (xt.empty())
     for (double x = c.x_min; x <= c.x_max + 1e-9; x += c.x_step) xt.push_back(x);
   for (double x : xt) {
-    line(b, px(x), top, px(x), bottom, kGrid);
-    text(b, px(x), bottom + 18, fmt("%g", x), 13, kAxis, IBA::TextAlignX::Center);
+    line(d, px(x), top, px(x), bottom, kGrid);
+    text(d, px(x), bottom + 18, fmt("%g", x), 13, kAxis, TextAlignX::Center);
   }
   for (double y = c.y_min; y <= c.y_max + 1e-9; y += c.y_step) {
-    line(b, left, py(y), right, py(y), kGrid);
-    text(b, left - 8, py(y) + 5, fmt("%g", y), 13, kAxis, IBA::TextAlignX::Right);
+    line(d, left, py(y), right, py(y), kGrid);
+    text(d, left - 8, py(y) + 5, fmt("%g", y), 13, kAxis, TextAlignX::Right);
   }
-  IBA::render_box(b, left, top, right, bottom, kAxis);
-  text(b, 8, 24, c.title, 16);
-  text(b, (left + right) / 2, c.height - 16, c.x_label, 14, kBlack, IBA::TextAlignX::Center);
+  box(d, left, top, right, bottom, kAxis);
+  text(d, 8, 24, c.title, 16);
+  text(d, (left + right) / 2, c.height - 16, c.x_label, 14, kBlack, TextAlignX::Center);
   // The y label above the axis: render_text cannot rotate.
-  text(b, 8, top - 10, c.y_label, 13, kAxis);
+  text(d, 8, top - 10, c.y_label, 13, kAxis);
 
+  const DrawRect plot{left + 1, right, top + 1, bottom};
   for (const ChartSeries& s : c.series) {
-    const OIIO::ROI plot(left + 1, right, top + 1, bottom, 0, 1, 0, 3);
     for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
       const int x1 = px(s.x[i]), y1 = py(s.y[i]), x2 = px(s.x[i + 1]), y2 = py(s.y[i + 1]);
       if (s.dashed) {
         // Dashes of 6 pixels along the segment.
         const double len = std::hypot(x2 - x1, y2 - y1);
-        for (double d = 0; d < len; d += 12) {
-          const double e = std::min(len, d + 6);
+        for (double t0 = 0; t0 < len; t0 += 12) {
+          const double t1 = std::min(len, t0 + 6);
           auto at = [&](double t, int a, int z) { return static_cast<int>(std::lround(a + (z - a) * t / len)); };
-          IBA::render_line(b, at(d, x1, x2), at(d, y1, y2), at(e, x1, x2), at(e, y1, y2), s.color, false, plot);
-          IBA::render_line(b, at(d, x1, x2), at(d, y1, y2) + 1, at(e, x1, x2), at(e, y1, y2) + 1, s.color, false, plot);
+          line(d, at(t0, x1, x2), at(t0, y1, y2), at(t1, x1, x2), at(t1, y1, y2), s.color, plot);
+          line(d, at(t0, x1, x2), at(t0, y1, y2) + 1, at(t1, x1, x2), at(t1, y1, y2) + 1, s.color, plot);
         }
       } else {
-        IBA::render_line(b, x1, y1, x2, y2, s.color, false, plot);
-        IBA::render_line(b, x1, y1 + 1, x2, y2 + 1, s.color, false, plot);
+        line(d, x1, y1, x2, y2, s.color, plot);
+        line(d, x1, y1 + 1, x2, y2 + 1, s.color, plot);
       }
     }
-    for (std::size_t i = 0; i < s.x.size(); ++i) IBA::render_box(b, px(s.x[i]) - 3, py(s.y[i]) - 3, px(s.x[i]) + 3, py(s.y[i]) + 3, s.color, true, plot);
+    for (std::size_t i = 0; i < s.x.size(); ++i) box(d, px(s.x[i]) - 3, py(s.y[i]) - 3, px(s.x[i]) + 3, py(s.y[i]) + 3, s.color, true, plot);
   }
   int ly = top + 14;
   for (const ChartSeries& s : c.series) {
     // A sample of the line, dashed or not, with its marker.
     for (int k = 0; k < 2; ++k) {
       if (s.dashed) {
-        IBA::render_line(b, right + 12, ly - 6 + k, right + 18, ly - 6 + k, s.color);
-        IBA::render_line(b, right + 28, ly - 6 + k, right + 34, ly - 6 + k, s.color);
+        line(d, right + 12, ly - 6 + k, right + 18, ly - 6 + k, s.color);
+        line(d, right + 28, ly - 6 + k, right + 34, ly - 6 + k, s.color);
       } else {
-        IBA::render_line(b, right + 12, ly - 6 + k, right + 34, ly - 6 + k, s.color);
+        line(d, right + 12, ly - 6 + k, right + 34, ly - 6 + k, s.color);
       }
     }
-    IBA::render_box(b, right + 20, ly - 8, right + 26, ly - 2, s.color, true);
-    text(b, right + 42, ly, s.label, 13);
+    box(d, right + 20, ly - 8, right + 26, ly - 2, s.color, true);
+    text(d, right + 42, ly, s.label, 13);
     ly += 22;
   }
-  return to_image(b);
+  return draw(d);
 }
 
 Image psnr_chart(const QualityReport& r) {
@@ -236,45 +210,43 @@ Image comparison_figure(const QualityReport& r, int tile) {
   const int panel_h = header_h + 2 * (label_h + tile) + gap;
   const int w = gap + cols * (tile + gap);
   const int h = static_cast<int>(r.panels.size()) * panel_h + gap;
-  OIIO::ImageBuf b = canvas(w, h);
+  Drawing d = canvas(w, h);
   int y0 = 0;
   for (const FigurePanel& p : r.panels) {
-    text(b, gap, y0 + 21, "light at elevation " + degrees(p.light.elevation_deg) + ", azimuth " + degrees(p.light.azimuth_deg), 15);
+    text(d, gap, y0 + 21, "light at elevation " + degrees(p.light.elevation_deg) + ", azimuth " + degrees(p.light.azimuth_deg), 15);
     const int row1 = y0 + header_h + label_h, row2 = row1 + tile + label_h;
-    auto put = [&](const OIIO::ImageBuf& t, int col, int y) {
-      IBA::paste(b, gap + col * (tile + gap), y, 0, 0, t);
-    };
-    auto caption = [&](int col, int y, const std::string& s) { text(b, gap + col * (tile + gap) + tile / 2, y - 6, s, 12, kBlack, IBA::TextAlignX::Center); };
-    put(tile_of(from_image(p.reference), tile), 0, row1);
+    auto put = [&](FloatImage t, int col, int y) { d.ops.push_back(DrawPaste{gap + col * (tile + gap), y, std::move(t)}); };
+    auto caption = [&](int col, int y, const std::string& s) { text(d, gap + col * (tile + gap) + tile / 2, y - 6, s, 12, kBlack, TextAlignX::Center); };
+    put(central_tile(p.reference, tile), 0, row1);
     caption(0, row1, "reference (double)");
     for (std::size_t i = 0; i < techniques.size(); ++i) {
       const int col = 1 + static_cast<int>(i);
-      put(tile_of(from_image(p.renders[i]), tile), col, row1);
+      put(central_tile(p.renders[i], tile), col, row1);
       caption(col, row1, std::string(technique_name(techniques[i])));
+      // The heat map at full size only while it is tiled: at --size 4096 it is 200 MB.
       const int fw = p.renders[i].width, fh = p.renders[i].height;
-      OIIO::ImageBuf hm(OIIO::ImageSpec(fw, fh, 3, OIIO::TypeDesc::FLOAT));
-      for (int y = 0; y < fh; ++y)
-        for (int x = 0; x < fw; ++x) {
-          const Color c = heat(p.differences[i][static_cast<std::size_t>(y) * fw + x]);
-          hm.setpixel(x, y, c.data(), 3);
-        }
-      put(tile_of(hm, tile), col, row2);
+      FloatImage hm{fw, fh, std::vector<float>(static_cast<std::size_t>(fw) * fh * 3)};
+      for (std::size_t k = 0; k < static_cast<std::size_t>(fw) * fh; ++k) {
+        const Color c = heat(p.differences[i][k]);
+        std::copy(c.begin(), c.end(), hm.rgb.begin() + static_cast<std::ptrdiff_t>(3 * k));
+      }
+      put(central_tile(hm, tile), col, row2);
       caption(col, row2, fmt("%.1f dB", p.errors[i].psnr_db) + fmt(", MAE %.1f", p.errors[i].mae));
     }
     // The heat map's scale, under the reference.
     const int bx = gap, by = row2 + 8, bw = tile, bh = 16;
-    for (int x = 0; x < bw; ++x) IBA::render_line(b, bx + x, by, bx + x, by + bh, heat(32.0 * x / (bw - 1)));
-    IBA::render_box(b, bx, by, bx + bw - 1, by + bh, kAxis);
-    text(b, bx, by + bh + 16, "0", 12);
-    text(b, bx + bw / 2, by + bh + 16, "16", 12, kBlack, IBA::TextAlignX::Center);
-    text(b, bx + bw, by + bh + 16, "32+", 12, kBlack, IBA::TextAlignX::Right);
-    text(b, bx, by + bh + 34, "8-bit units, mean", 12);
-    text(b, bx, by + bh + 50, "of R, G, B; below:", 12);
-    text(b, bx, by + bh + 66, "PSNR, MAE", 12);
+    for (int x = 0; x < bw; ++x) line(d, bx + x, by, bx + x, by + bh, heat(32.0 * x / (bw - 1)));
+    box(d, bx, by, bx + bw - 1, by + bh, kAxis);
+    text(d, bx, by + bh + 16, "0", 12);
+    text(d, bx + bw / 2, by + bh + 16, "16", 12, kBlack, TextAlignX::Center);
+    text(d, bx + bw, by + bh + 16, "32+", 12, kBlack, TextAlignX::Right);
+    text(d, bx, by + bh + 34, "8-bit units, mean", 12);
+    text(d, bx, by + bh + 50, "of R, G, B; below:", 12);
+    text(d, bx, by + bh + 66, "PSNR, MAE", 12);
     caption(0, row2, "|difference|");
     y0 += panel_h;
   }
-  return to_image(b);
+  return draw(d);
 }
 
 }  // namespace ffr

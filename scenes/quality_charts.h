@@ -1,9 +1,10 @@
 // scenes/quality_charts.h — the pictures of `ffraster quality`, drawn with OpenImageIO's
-// ImageBufAlgo (render_line, render_box, render_text) and DejaVu Sans from Debian's
-// fonts-dejavu-core: no font or digits of our own.
+// ImageBufAlgo (render_line, render_box, render_text; in the OpenImageIO module, through
+// scenes/drawing.h) and DejaVu Sans from Debian's fonts-dejavu-core: no font or digits of our own.
 // In: a QualityReport. Out: RGB Images (file order) — the PSNR-against-elevation chart, the
 // emboss-shift chart, and the comparison figure (reference, each technique, difference heat maps
-// at the grazing and the steep light).
+// at the grazing and the steep light). Each throws SceneError when the OpenImageIO module
+// cannot be loaded (scenes/drawing.h).
 #pragma once
 
 #include <array>

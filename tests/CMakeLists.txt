@@ -40,6 +40,11 @@ foreach(src ${FFRASTER_TEST_SOURCES})
       continue()
     endif()
     list(APPEND libs ffraster_scenes)
+    # Tests that make image files with OpenImageIO itself, or compare with its decoder, link it;
+    # nothing else does (scenes_startup_test checks that a PNG needs no OIIO).
+    if(test_name MATCHES "^scenes_(image|png|robust)_test$")
+      list(APPEND libs OpenImageIO::OpenImageIO)
+    endif()
     if(test_name STREQUAL "scenes_png_test")
       find_package(ZLIB REQUIRED)  # it writes PNGs byte by byte
       list(APPEND libs ZLIB::ZLIB)
@@ -60,6 +65,15 @@ foreach(src ${FFRASTER_TEST_SOURCES})
     # Tests that replay captured frames run the program in a separate process.
     target_compile_definitions(${test_name} PRIVATE FFRASTER_PROGRAM="$<TARGET_FILE:ffraster>")
     add_dependencies(${test_name} ffraster)
+  endif()
+  if(test_name STREQUAL "scenes_startup_test")
+    # The files whose dependencies it reads, and the program it runs without the module.
+    target_compile_definitions(${test_name} PRIVATE FFRASTER_PROGRAM="$<TARGET_FILE:ffraster>")
+    add_dependencies(${test_name} ffraster)
+    if(TARGET ffraster_gl)
+      target_compile_definitions(${test_name} PRIVATE FFRASTER_GL_LIBRARY="$<TARGET_FILE:ffraster_gl>")
+      add_dependencies(${test_name} ffraster_gl)
+    endif()
   endif()
   if(test_name STREQUAL "gl_api_test")
     # 438 cases of well under a millisecond each: one CTest entry, not one process per case.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # tests/install_test.sh BUILD_DIR SOURCE_DIR — `cmake --install` into a temporary prefix, check the
-# layout, then build and run two consumers against the prefix, each two ways:
+# layout (and that the installed program reads a JPEG through the installed OpenImageIO module),
+# then build and run two consumers against the prefix, each two ways:
 #   tests/install/cxx (C++: ffr::Framebuffer, a DrawState, draw(), a scene through scenes/)
 #   tests/install/gl  (C: OSMesaCreateContextExt, a triangle, glReadPixels)
 # with find_package (CMake, -DCMAKE_PREFIX_PATH) and with pkg-config. Registered in
@@ -38,7 +39,7 @@ pcdir=$(dirname "$(find "$prefix" -name ffraster.pc -path '*/pkgconfig/*' | head
 [[ -f $pcdir/ffraster.pc ]] || fail "no pkgconfig/ffraster.pc under $prefix"
 libdir=$(dirname "$pcdir")
 inc=$prefix/include/ffraster
-for f in "$prefix/bin/ffraster" "$libdir/libffraster_combiners.a" "$libdir/libffraster_raster.a" \
+for f in "$prefix/bin/ffraster" "$libdir/ffraster/libffraster-oiio.so" "$libdir/libffraster_combiners.a" "$libdir/libffraster_raster.a" \
          "$libdir/libffraster_scenes.a" "$inc/ffraster.h" "$inc/combiners/state.h" "$inc/raster/draw.h" \
          "$inc/scenes/scene.h" "$libdir/cmake/ffraster/ffraster-config.cmake" \
          "$libdir/cmake/ffraster/ffraster-config-version.cmake" "$libdir/cmake/ffraster/ffraster-targets.cmake"; do
@@ -71,7 +72,14 @@ fi
 "$prefix/bin/ffraster" render -o "$work/ffraster.png" --size 32x32 > "$work/ffraster.log" 2>&1 ||
   { cat "$work/ffraster.log"; fail "the installed bin/ffraster does not render"; }
 [[ -s $work/ffraster.png ]] || fail "bin/ffraster wrote no image"
-step "layout checked, installed bin/ffraster renders"
+# OpenImageIO only through the installed module, found from bin/ (not the build tree's).
+if readelf -d "$prefix/bin/ffraster" | grep -q 'NEEDED.*libOpenImageIO'; then fail "bin/ffraster links OpenImageIO"; fi
+tail -c +2 "$source/tests/fuzz/corpus/texture/d3_jpg" > "$work/t.jpg"  # the seed without its selector byte
+LD_DEBUG=files "$prefix/bin/ffraster" normalmap "$work/t.jpg" -o "$work/normals.png" > "$work/ffraster-jpg.log" 2>&1 ||
+  { cat "$work/ffraster-jpg.log"; fail "the installed bin/ffraster does not read a JPEG"; }
+grep -q "file=$libdir/ffraster/libffraster-oiio.so .*generating link map" "$work/ffraster-jpg.log" ||
+  fail "bin/ffraster did not load $libdir/ffraster/libffraster-oiio.so: $(grep 'libffraster-oiio' "$work/ffraster-jpg.log")"
+step "layout checked, installed bin/ffraster renders and reads a JPEG through the installed module"
 
 # Runs a consumer and checks what it printed; a GL consumer must have loaded the installed
 # libffraster-gl, not a system libOSMesa or libGL.

@@ -591,17 +591,22 @@ TEST_F(Robust, TheSceneFileItself) {
 
 // ---------------------------------------------------------------------------------------------
 // Item 2: resource limits, checked before allocating. The child's wall time and peak RSS are
-// measured against a run that renders a tiny scene: a limit check must not cost memory.
+// measured against a run that renders a tiny scene: a limit check must not cost memory. A
+// refusal from the header of an image that OpenImageIO reads is measured against a tiny scene
+// with a PPM texture, which loads the module too: OIIO's libraries are a fixed cost.
 
 class RobustLimits : public Robust {
  protected:
   void SetUp() override {
     Robust::SetUp();
     write("tiny.json", pass_scene(""));
-    const Child c = run_child(dir_, {"render", "tiny.json", "-o", "tiny.png"});
-    ASSERT_EQ(c.exit_status, 0) << c.err;
-    baseline_rss_kb_ = c.peak_rss_kb;
+    baseline_rss_kb_ = peak_rss_of_rendering("tiny.json");
+  }
+  long peak_rss_of_rendering(const std::string& scene) {
+    const Child c = run_child(dir_, {"render", scene, "-o", "tiny.png"});
+    EXPECT_EQ(c.exit_status, 0) << scene << ": " << c.err;
     fs::remove(dir_ / "tiny.png");
+    return c.peak_rss_kb;
   }
   // Runs the program; expects exit 2, a message starting with `prefix` and containing `part`,
   // within 20 s (a sanitized build included) and `rss_allowance_kb` over the baseline.
@@ -617,6 +622,15 @@ class RobustLimits : public Robust {
     EXPECT_LT(c.seconds, 20.0);
     EXPECT_LT(c.peak_rss_kb, baseline_rss_kb_ + rss_allowance_kb) << "baseline " << baseline_rss_kb_ << " KiB";
     EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+  }
+  // expect_fast_refusal for an image read through the OpenImageIO module.
+  void expect_fast_module_refusal(const std::vector<std::string>& args, const std::string& prefix, const std::string& part) {
+    write("tiny.ppm", "P6\n2 2\n255\n" + std::string(12, '\x80'));
+    write("tiny_ppm.json", texture_scene(R"({"file": "tiny.ppm"})"));
+    const long plain = baseline_rss_kb_;
+    baseline_rss_kb_ = peak_rss_of_rendering("tiny_ppm.json");
+    expect_fast_refusal(args, prefix, part);
+    baseline_rss_kb_ = plain;
   }
   long baseline_rss_kb_ = 0;
 };
@@ -680,14 +694,14 @@ TEST_F(RobustLimits, AbsurdTexturesFailAtOnce) {
                       "huge.png: image size 100000000x100000000 exceeds the limit of 8192x8192");
   write("huge.ppm", "P6\n100000000 100000000\n255\n" + std::string(64, '\0'));
   write("ppm.json", texture_scene(R"({"file": "huge.ppm"})"));
-  expect_fast_refusal({"render", "ppm.json", "-o", "x.png"}, "ppm.json: /textures/t/file: ", "exceeds the limit");
+  expect_fast_module_refusal({"render", "ppm.json", "-o", "x.png"}, "ppm.json: /textures/t/file: ", "exceeds the limit");
   std::string tga(18, '\0');
   tga[2] = 2;                               // uncompressed true colour
   tga[12] = tga[13] = tga[14] = tga[15] = '\xff';  // 65535 x 65535
   tga[16] = 32;
   write("huge.tga", tga + std::string(64, '\0'));
   write("tga.json", texture_scene(R"({"file": "huge.tga"})"));
-  expect_fast_refusal({"render", "tga.json", "-o", "x.png"}, "tga.json: /textures/t/file: ", "65535x65535 exceeds the limit");
+  expect_fast_module_refusal({"render", "tga.json", "-o", "x.png"}, "tga.json: /textures/t/file: ", "65535x65535 exceeds the limit");
   // A BMP whose RLE data OIIO would decode inside open() into a buffer sized from the header
   // (134217732 x 4: 2 GiB cleared before any check could run; found by fuzz_texture).
   write("huge.bmp", read_regression("texture-bmp-rle-134217732x4.bin").substr(1));

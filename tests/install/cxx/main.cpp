@@ -1,7 +1,7 @@
 // tests/install/cxx/main.cpp — a C++ program using the installed ffraster (tests/install_test.sh):
 // one triangle through draw() with a DrawState that blends ONE, ONE onto the clear colour, then
 // the built-in default scene rendered through scenes/ and round-tripped through a PNG in memory
-// (OpenImageIO), so every static library and its dependencies are linked and run.
+// (libpng), so every static library and its dependencies are linked and run.
 #include <ffraster/ffraster.h>
 
 #include <cstdint>
