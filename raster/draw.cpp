@@ -37,8 +37,12 @@ constexpr std::int64_t kParallelPixels = 128 * 128;
 // before it is read, so they carry no state from one draw to the next.
 struct DrawStorage {
   std::vector<SetupChunk> setups;  // one per chunk of triangles; only the first `chunks` in use
+  GeometryChunk geo;               // the vertex stage's output for the chunk being set up
 };
-DrawStorage& draw_storage() {
+// Not inlined: the caller then holds a plain pointer. Inlined, GCC recomputed the thread-local
+// address (a __tls_get_addr call in this position-independent code) at uses in the triangle
+// loop, once per triangle.
+[[gnu::noinline]] DrawStorage& draw_storage() {
   thread_local DrawStorage s;
   return s;
 }
@@ -60,11 +64,36 @@ class BandShader {
   // Rows [y0, y1) of t, at most kBandRows (a band, or a window of the triangle's rows).
   void push(const SetupChunk& chunk, const TriangleSetup& t, int y0, int y1) {
     Pending& p = pending_[ahead_];
+    p.n = traverse(t, y0, y1, p.spans);
+    queue(chunk, t, y0, y1);
+  }
+  // The same with the window's spans already traversed (n of them).
+  void push(const SetupChunk& chunk, const TriangleSetup& t, int y0, int y1, const Span* spans, int n) {
+    Pending& p = pending_[ahead_];
+    std::copy_n(spans, n, p.spans);
+    p.n = n;
+    queue(chunk, t, y0, y1);
+  }
+
+  void drain() {
+    if (waiting_) shade(pending_[ahead_ ^ 1]);
+    waiting_ = false;
+  }
+
+ private:
+  struct Pending {
+    const SetupChunk* chunk = nullptr;
+    const TriangleSetup* t = nullptr;
+    int y0 = 0, y1 = 0, n = 0;
+    Span spans[kBandRows];
+  };
+
+  void queue(const SetupChunk& chunk, const TriangleSetup& t, int y0, int y1) {
+    Pending& p = pending_[ahead_];
     p.chunk = &chunk;
     p.t = &t;
     p.y0 = y0;
     p.y1 = y1;
-    p.n = traverse(t, y0, y1, p.spans);
     const bool depth = s_.depth_test;
     for (int i = 0; i < p.n; ++i) {
       const Span& sp = p.spans[i];
@@ -82,19 +111,6 @@ class BandShader {
     waiting_ = true;
     ahead_ ^= 1;
   }
-
-  void drain() {
-    if (waiting_) shade(pending_[ahead_ ^ 1]);
-    waiting_ = false;
-  }
-
- private:
-  struct Pending {
-    const SetupChunk* chunk = nullptr;
-    const TriangleSetup* t = nullptr;
-    int y0 = 0, y1 = 0, n = 0;
-    Span spans[kBandRows];
-  };
 
   void shade(const Pending& p) {
     const TriangleSetup& t = *p.t;
@@ -144,20 +160,19 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
   const int bands = (plan.scissor.y1 - y_first + kBandRows - 1) / kBandRows;
   const bool tracing = options.trace != nullptr && options.trace_pixel.has_value();
   const BandShader::Trace trace{tracing, tracing ? (*options.trace_pixel)[0] : -1, tracing ? (*options.trace_pixel)[1] : -1, options.trace};
-  // The vertex stage and setup of chunk c into `out`.
-  auto set_up = [&](int c, SetupChunk& out) {
+  // The vertex stage of chunk c, its output in `geo` and `out` emptied for its setups.
+  auto vertex_stage = [&](int c, GeometryChunk& geo, SetupChunk& out) {
     const std::size_t first = static_cast<std::size_t>(c) * kTrianglesPerChunk;
     const std::size_t last = std::min(plan.triangles, first + kTrianglesPerChunk);
-    thread_local GeometryChunk geo;  // per worker thread, reused like the setups
     geo.tris.clear();
     geo.attrs.clear();
     process_triangles(plan.geometry, v, indices, first, last, geo);
     out.tris.clear();
     out.planes.clear();
     out.gradients.clear();
+    // Capacity for every triangle: the one-thread loop keeps pointers to earlier setups.
     out.tris.reserve(geo.tris.size());
-    for (const ScreenTriangle& t : geo.tris)
-      setup_triangle(t, geo.attrs.data() + t.attr, plan.geometry.layout, plan.scissor, out);
+    out.planes.reserve(geo.tris.size() * static_cast<std::size_t>(plan.geometry.layout.count));
   };
 
   if (team_size(options.threads) == 1) {
@@ -166,14 +181,33 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
     // band edges fall). A pixel still sees the triangles in submission order, each shaded from
     // its own values, so the bytes are the band loop's; the chunk's setups are still in cache
     // and need no bins.
-    std::vector<SetupChunk>& storage = draw_storage().setups;
-    if (storage.empty()) storage.resize(1);
-    SetupChunk& one = storage.front();
+    // A triangle that fits one window is traversed before its planes are set up: in a draw of
+    // tiny triangles many cover no pixel centre (29 % of BM_Immediate's).
+    DrawStorage& storage = draw_storage();
+    if (storage.setups.empty()) storage.setups.resize(1);
+    SetupChunk& one = storage.setups.front();
+    GeometryChunk& geo = storage.geo;
     BandShader shader(plan.shade, fb, trace);
+    // Out of the loop: both have default member initialisers, and zeroing them per triangle
+    // (a rep stos each) was most of this loop's own time. Setup rewrites every field.
+    TriangleSetup s;
+    Span spans[kBandRows];
     for (int c = 0; c < chunks; ++c) {
-      set_up(c, one);
-      for (const TriangleSetup& t : one.tris)
+      vertex_stage(c, geo, one);
+      for (const ScreenTriangle& st : geo.tris) {
+        if (!setup_coverage(st, plan.scissor, s)) continue;
+        const double* attrs = geo.attrs.data() + st.attr;
+        if (s.y_max - s.y_min < kBandRows) {
+          const int n = traverse(s, s.y_min, s.y_max + 1, spans);
+          if (n == 0) continue;
+          setup_attributes(st, attrs, plan.geometry.layout, s, one);
+          shader.push(one, one.tris.back(), s.y_min, s.y_max + 1, spans, n);
+          continue;
+        }
+        setup_attributes(st, attrs, plan.geometry.layout, s, one);
+        const TriangleSetup& t = one.tris.back();
         for (int y0 = t.y_min; y0 <= t.y_max; y0 += kBandRows) shader.push(one, t, y0, std::min(t.y_max + 1, y0 + kBandRows));
+      }
       shader.drain();  // before the chunk's storage is reused
     }
     return;
@@ -184,7 +218,11 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
   const std::span<SetupChunk> setups(storage.data(), static_cast<std::size_t>(chunks));
   parallel_for(chunks, options.threads, [&](int c) {
     SetupChunk& out = setups[static_cast<std::size_t>(c)];
-    set_up(c, out);
+    GeometryChunk& geo = draw_storage().geo;  // the worker thread's
+    vertex_stage(c, geo, out);
+    TriangleSetup s;  // setup_triangle()'s, constructed once (see the one-thread loop)
+    for (const ScreenTriangle& t : geo.tris)
+      if (setup_coverage(t, plan.scissor, s)) setup_attributes(t, geo.attrs.data() + t.attr, plan.geometry.layout, s, out);
     bin_triangles(out, y_first, kBandRows);
   });
 

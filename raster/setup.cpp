@@ -15,23 +15,21 @@ EdgeSetup make_edge(const ScreenTriangle& t, int i) {
   }
 }
 
-void setup_triangle(const ScreenTriangle& t, const double* attrs, const AttributeLayout& layout, const Scissor& scissor,
-                    SetupChunk& out) {
+bool setup_coverage(const ScreenTriangle& t, const Scissor& scissor, TriangleSetup& s) {
   // Pixel rows and columns whose centres 256·p + 128 lie within the vertices' extent.
   const std::int64_t xlo = std::min({t.x[0], t.x[1], t.x[2]}), xhi = std::max({t.x[0], t.x[1], t.x[2]});
   const std::int64_t ylo = std::min({t.y[0], t.y[1], t.y[2]}), yhi = std::max({t.y[0], t.y[1], t.y[2]});
   const std::int64_t half = kSubpixel / 2;
-  const int x_min = static_cast<int>(std::max<std::int64_t>(scissor.x0, -floor_div(half - xlo, kSubpixel)));
-  const int x_max = static_cast<int>(std::min<std::int64_t>(scissor.x1 - 1, floor_div(xhi - half, kSubpixel)));
-  const int y_min = static_cast<int>(std::max<std::int64_t>(scissor.y0, -floor_div(half - ylo, kSubpixel)));
-  const int y_max = static_cast<int>(std::min<std::int64_t>(scissor.y1 - 1, floor_div(yhi - half, kSubpixel)));
-  if (x_min > x_max || y_min > y_max) return;
-
-  // Built on the stack and copied in: emplace_back() would value-initialise the element in
-  // place with a rep stos, a fifth of this function's time in BM_Immediate.
-  TriangleSetup s;
-  s.x_min = x_min, s.x_max = x_max, s.y_min = y_min, s.y_max = y_max;
+  s.x_min = static_cast<int>(std::max<std::int64_t>(scissor.x0, -floor_div(half - xlo, kSubpixel)));
+  s.x_max = static_cast<int>(std::min<std::int64_t>(scissor.x1 - 1, floor_div(xhi - half, kSubpixel)));
+  s.y_min = static_cast<int>(std::max<std::int64_t>(scissor.y0, -floor_div(half - ylo, kSubpixel)));
+  s.y_max = static_cast<int>(std::min<std::int64_t>(scissor.y1 - 1, floor_div(yhi - half, kSubpixel)));
+  if (s.x_min > s.x_max || s.y_min > s.y_max) return false;
   s.edge = {make_edge_from<0>(t), make_edge_from<1>(t), make_edge_from<2>(t)};
+  return true;
+}
+
+void setup_attributes(const ScreenTriangle& t, const double* attrs, const AttributeLayout& layout, TriangleSetup& s, SetupChunk& out) {
   // 2·area = E0 + E1 + E2 at any point; at pixel (0, 0) the c terms.
   const double area2 = static_cast<double>(s.edge[0].c + s.edge[1].c + s.edge[2].c);
   s.depth = make_depth_plane(t.z, area2);
@@ -74,6 +72,14 @@ void setup_triangle(const ScreenTriangle& t, const double* attrs, const Attribut
     }
   }
   out.tris.push_back(s);
+}
+
+void setup_triangle(const ScreenTriangle& t, const double* attrs, const AttributeLayout& layout, const Scissor& scissor,
+                    SetupChunk& out) {
+  // Built on the stack and copied in: emplace_back() would value-initialise the element in
+  // place with a rep stos, a fifth of this function's time in BM_Immediate.
+  TriangleSetup s;
+  if (setup_coverage(t, scissor, s)) setup_attributes(t, attrs, layout, s, out);
 }
 
 void bin_triangles(SetupChunk& chunk, int y0, int band_rows) {

@@ -85,5 +85,10 @@ EdgeSetup make_edge_from(const ScreenTriangle& t) {
 // to out, unless no pixel centre of the scissor can be covered.
 void setup_triangle(const ScreenTriangle& t, const double* attrs, const AttributeLayout& layout, const Scissor& scissor,
                     SetupChunk& out);
+// setup_triangle() in two halves, for a caller that traverses before it pays for the planes:
+// the box and the edges (what traverse() reads), false when the box holds no pixel centre of
+// the scissor; then everything else, s appended to out.
+bool setup_coverage(const ScreenTriangle& t, const Scissor& scissor, TriangleSetup& s);
+void setup_attributes(const ScreenTriangle& t, const double* attrs, const AttributeLayout& layout, TriangleSetup& s, SetupChunk& out);
 
 }  // namespace ffr
