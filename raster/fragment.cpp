@@ -153,7 +153,7 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     for (int i = 0; i < n; ++i) m.fog[i] = fog_factor(s.fog, eval_at(p, i));
   }
 
-  FragmentSpan span;
+  FragmentSpan& span = m.span;
   auto same_st = [](const Plane* a, const Plane* b) {
     return a && std::memcmp(a, b, sizeof(Plane) * 2) == 0 && std::memcmp(a + 3, b + 3, sizeof(Plane)) == 0;
   };
@@ -276,7 +276,7 @@ void shade_spans(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
   }
   // Chunks of up to kSpanChunk fragments across the rows; a span that does not fit continues in
   // the next chunk. Each span adds at most one piece to a chunk, so a chunk has at most `count`.
-  RowPiece pieces[kBandRows];
+  RowPiece* pieces = scratch.pieces;
   int np = 0, n = 0;
   for (int i = 0; i < count; ++i) {
     for (int x = spans[i].x0; x < spans[i].x1;) {

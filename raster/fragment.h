@@ -62,6 +62,11 @@ struct ShadeState {
 inline constexpr int kSpanChunk = 256;
 static_assert(kSpanChunk <= kMaxKernelSpan && kSpanChunk % 16 == 0);
 
+// Pixels [x, x + n) of row y: a piece of a span.
+struct RowPiece {
+  int y = 0, x = 0, n = 0;
+};
+
 // Per-chunk working storage, owned by the caller (one per band) so that nothing is allocated or
 // zeroed per span. Every array is written before it is read.
 struct SpanScratch {
@@ -77,11 +82,12 @@ struct SpanScratch {
   double e[3][kSpanChunk + 8];  // + 8: SpanKernels::fill_edges() writes whole blocks of 8
   Rgba8 dst[kSpanChunk];
   std::uint32_t zs[kSpanChunk];
-};
-
-// Pixels [x, x + n) of row y: a piece of a span.
-struct RowPiece {
-  int y = 0, x = 0, n = 0;
+  // The row pieces of a gathered chunk, and the span handed to the pipeline: kept here because
+  // both have default member initialisers, and zeroing them per chunk (a rep stos each) cost
+  // more than shading a small triangle's pixels. The span's texel pointers are the same for
+  // every chunk of a draw; the other fields are set per chunk.
+  RowPiece pieces[kBandRows];
+  FragmentSpan span;
 };
 
 // Spans shorter than this on average are shaded in chunks gathered across rows (shade_spans()):
