@@ -69,11 +69,16 @@ glm::dvec4 transform(const glm::dmat4& m, bool identity, const glm::dvec4& v) {
   if (identity && regular(v.x) && regular(v.y) && regular(v.z) && regular(v.w)) return v;
   return m * v;
 }
-// A float that is neither zero, nor subnormal, nor infinite or NaN: its widened double is
-// regular() (a subnormal float is a regular double too, but the test need not be sharp).
-bool regular_float(float f) {
-  const std::uint32_t e = std::bit_cast<std::uint32_t>(f) & 0x7F800000u;
-  return e != 0u && e != 0x7F800000u;
+// None of the four floats is zero, subnormal, infinite or NaN, so each widened double is
+// regular() (a subnormal float is a regular double too; the test need not be sharp). One mask
+// for the four.
+bool regular_float4(const glm::vec4& p) {
+  std::uint32_t ok = 1;
+  for (int k = 0; k < 4; ++k) {
+    const std::uint32_t e = std::bit_cast<std::uint32_t>(p[k]) & 0x7F800000u;
+    ok &= static_cast<std::uint32_t>(e != 0u) & static_cast<std::uint32_t>(e != 0x7F800000u);
+  }
+  return ok != 0;
 }
 
 // fetch() for draw(), with the per-draw decisions taken once: which arrays are empty, which
@@ -100,20 +105,20 @@ struct FastFetch {
     both_identity = g.modelview_identity && g.projection_identity;
   }
 
-  bool operator()(const GeometryState& g, const VertexArrays& v, std::uint32_t i, ClipVertex& out) const {
+  // The clip position into `pos` and the attributes into attr[0 .. layout.count).
+  bool operator()(const GeometryState& g, const VertexArrays& v, std::uint32_t i, glm::dvec4& pos, double* attr) const {
     const glm::vec4 pf = v.positions[i];
     const glm::dvec4 obj(pf);
     glm::dvec4 eye;
-    if (both_identity && regular_float(pf.x) && regular_float(pf.y) && regular_float(pf.z) && regular_float(pf.w)) {
+    if (both_identity && regular_float4(pf)) {
       eye = obj;  // finite
-      out.pos = obj;
+      pos = obj;
     } else {
       eye = transform(g.modelview, g.modelview_identity, obj);
-      out.pos = transform(g.projection, g.projection_identity, eye);
-      if (!finite(out.pos) || !finite(eye)) return false;
+      pos = transform(g.projection, g.projection_identity, eye);
+      if (!finite(pos) || !finite(eye)) return false;
     }
     const AttributeLayout& L = g.layout;
-    double* attr = out.attr.data();
     const glm::dvec4 c = colors ? glm::dvec4(colors[i]) : g.color;
     for (int k = 0; k < 4; ++k) attr[L.primary + k] = colour01(c[k]);
     if (L.secondary >= 0) {
@@ -210,6 +215,22 @@ void emit(const GeometryState& g, const Projected* pv, const ClipVertex* cv, int
   out.tris.push_back(t);
 }
 
+// emit() of a triangle whose vertices are pv[0..2] in order and whose attributes are already at
+// `attr` in the pool.
+void emit_in_place(const Projected* pv, std::uint32_t source, std::uint32_t attr, GeometryChunk& out) {
+  ScreenTriangle t;
+  const double max_iw = std::max(std::max(0.0, pv[0].inv_w), std::max(pv[1].inv_w, pv[2].inv_w));
+  for (int k = 0; k < 3; ++k) {
+    t.x[k] = pv[k].x;
+    t.y[k] = pv[k].y;
+    t.z[k] = pv[k].z;
+    t.inv_w[k] = std::max(pv[k].inv_w / max_iw, 0x1p-960);
+  }
+  t.source = source;
+  t.attr = attr;
+  out.tris.push_back(t);
+}
+
 // Clipping (the planes in `cut`), divide and snap, facing and culling, and the fan triangles of
 // one triangle whose vertices are poly[0..2]; `spare` holds kMaxPolygon vertices.
 void finish_triangle(const GeometryState& g, ClipVertex* poly, ClipVertex* spare, unsigned cut, std::uint32_t source,
@@ -270,6 +291,13 @@ void flat_colours(const AttributeLayout& L, ClipVertex* poly) {
 // (±sx, 0, 0, ·) and (0, ±sy, 0, ·). With c finite each left-out product is a zero, and adding
 // a zero to a sum changes at most the sign of a zero result, which the comparison does not see:
 // the same bits as the six plane_distance() tests.
+// outside_mask() == 0: the same six tests as one condition (positions are finite here, so no
+// distance is NaN and d >= 0 is !(d < 0)).
+[[gnu::always_inline]] inline bool inside_all(const std::array<glm::dvec4, 6>& P, const glm::dvec4& c) {
+  return (P[0].z * c.z + P[0].w * c.w >= 0.0) & (P[1].z * c.z + P[1].w * c.w >= 0.0) & (P[2].x * c.x + P[2].w * c.w >= 0.0) &
+         (P[3].x * c.x + P[3].w * c.w >= 0.0) & (P[4].y * c.y + P[4].w * c.w >= 0.0) & (P[5].y * c.y + P[5].w * c.w >= 0.0);
+}
+
 [[gnu::always_inline]] inline unsigned outside_mask(const std::array<glm::dvec4, 6>& P, const glm::dvec4& c) {
   unsigned m = 0;
   m |= static_cast<unsigned>(P[0].z * c.z + P[0].w * c.w < 0.0) << 0;
@@ -342,18 +370,60 @@ void process_triangles_reference(const GeometryState& g, const VertexArrays& v, 
 void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
                        std::size_t last, GeometryChunk& out) {
   const FastFetch fetch_fast(g, v);
+  const AttributeLayout& L = g.layout;
+  const std::size_t n = static_cast<std::size_t>(L.count);
   out.tris.reserve(out.tris.size() + (last - first));
-  out.attrs.reserve(out.attrs.size() + 3 * static_cast<std::size_t>(g.layout.count) * (last - first));
+  out.attrs.reserve(out.attrs.size() + 3 * n * (last - first));
   ClipVertex buf_a[kMaxPolygon], buf_b[kMaxPolygon];
+  glm::dvec4 pos[3];
   for (std::size_t tri = first; tri < last; ++tri) {
+    // The attributes go straight into the pool, where emit() would append them; a triangle
+    // that is not emitted as it stands (dropped, or clipped: then from copies) is taken back out.
+    const std::size_t at = out.attrs.size();
+    out.attrs.resize(at + 3 * n);
+    double* a = out.attrs.data() + at;
     bool ok = true;
-    for (int k = 0; k < 3 && ok; ++k) ok = fetch_fast(g, v, indices[3 * tri + k], buf_a[k]);
-    if (!ok) continue;
-    if (g.flat) flat_colours(g.layout, buf_a);
-    const unsigned m0 = outside_mask(g.planes, buf_a[0].pos), m1 = outside_mask(g.planes, buf_a[1].pos),
-                   m2 = outside_mask(g.planes, buf_a[2].pos);
-    if (m0 & m1 & m2) continue;  // all three outside one plane
-    finish_triangle(g, buf_a, buf_b, m0 | m1 | m2, static_cast<std::uint32_t>(tri), out);
+    for (int k = 0; k < 3 && ok; ++k) ok = fetch_fast(g, v, indices[3 * tri + k], pos[k], a + k * n);
+    if (!ok) {
+      out.attrs.resize(at);
+      continue;
+    }
+    if (g.flat)
+      for (std::size_t k = 0; k < 2; ++k) {
+        for (int c = 0; c < 4; ++c) a[k * n + L.primary + c] = a[2 * n + L.primary + c];
+        if (L.secondary >= 0)
+          for (int c = 0; c < 4; ++c) a[k * n + L.secondary + c] = a[2 * n + L.secondary + c];
+      }
+    if (!(inside_all(g.planes, pos[0]) & inside_all(g.planes, pos[1]) & inside_all(g.planes, pos[2]))) {
+      const unsigned m0 = outside_mask(g.planes, pos[0]), m1 = outside_mask(g.planes, pos[1]), m2 = outside_mask(g.planes, pos[2]);
+      const bool rejected = (m0 & m1 & m2) != 0;  // all three outside one plane
+      if (!rejected)
+        for (int k = 0; k < 3; ++k) {
+          buf_a[k].pos = pos[k];
+          std::copy_n(a + k * n, n, buf_a[k].attr.data());
+        }
+      out.attrs.resize(at);
+      if (!rejected) finish_triangle(g, buf_a, buf_b, m0 | m1 | m2, static_cast<std::uint32_t>(tri), out);
+      continue;
+    }
+    // Inside every plane: finish_triangle()'s n = 3 case, with the attributes already in place.
+    Projected proj[3];
+    if (!project(g, pos[0], proj[0]) || !project(g, pos[1], proj[1]) || !project(g, pos[2], proj[2])) {
+      out.attrs.resize(at);
+      continue;
+    }
+    const std::int64_t area = cross(proj[0], proj[1], proj[2]);
+    const bool front = (area > 0) == g.front_ccw;
+    if (area == 0 || g.cull == Cull::Both || (g.cull == Cull::Front && front) || (g.cull == Cull::Back && !front)) {
+      out.attrs.resize(at);
+      continue;
+    }
+    if (area < 0) {
+      // emit(0, 2, 1): vertex 2's attributes before vertex 1's.
+      std::swap(proj[1], proj[2]);
+      std::swap_ranges(a + n, a + 2 * n, a + 2 * n);
+    }
+    emit_in_place(proj, static_cast<std::uint32_t>(tri), static_cast<std::uint32_t>(at), out);
   }
 }
 

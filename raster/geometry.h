@@ -9,7 +9,10 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -76,9 +79,32 @@ struct ScreenTriangle {
   std::uint32_t attr = 0;             // offset of 3 · layout.count doubles (vertex-major) in the pool
 };
 
+// std::allocator, except that value-initialisation (resize()) leaves the element
+// default-initialised: the fast vertex stage grows the attribute pool by a triangle and writes
+// every new element itself (geometry.cpp).
+template <class T>
+struct UninitAllocator : std::allocator<T> {
+  using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = UninitAllocator<U>;
+  };
+  UninitAllocator() = default;
+  template <class U>
+  UninitAllocator(const UninitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+
 struct GeometryChunk {
   std::vector<ScreenTriangle> tris;
-  std::vector<double> attrs;
+  std::vector<double, UninitAllocator<double>> attrs;
 };
 
 // Runs the vertex stage on triangles [first, last) of the index list (triangle i uses indices
