@@ -60,10 +60,10 @@ int traverse_direct(const TriangleSetup& t, int y0, int y1, Span* out) {
     std::int64_t v0 = e0.at(t.x_min, y), v1 = e1.at(t.x_min, y), v2 = e2.at(t.x_min, y);
     int lo = t.x_max + 1, hi = t.x_min - 1;
     for (int x = t.x_min; x <= t.x_max; ++x) {
-      if (v0 >= e0.t && v1 >= e1.t && v2 >= e2.t) {
-        lo = std::min(lo, x);
-        hi = x;
-      }
+      // Selects, not branches: whether a pixel is covered is as unpredictable as the triangles.
+      const bool in = (v0 >= e0.t) & (v1 >= e1.t) & (v2 >= e2.t);
+      lo = in & (x < lo) ? x : lo;
+      hi = in ? x : hi;
       v0 += e0.a, v1 += e1.a, v2 += e2.a;
     }
     if (lo <= hi) out[count++] = {y, lo, hi + 1};
