@@ -16,14 +16,25 @@ EdgeSetup make_edge(const ScreenTriangle& t, int i) {
 }
 
 bool setup_coverage(const ScreenTriangle& t, const Scissor& scissor, TriangleSetup& s) {
-  // Pixel rows and columns whose centres 256·p + 128 lie within the vertices' extent.
-  const std::int64_t xlo = std::min({t.x[0], t.x[1], t.x[2]}), xhi = std::max({t.x[0], t.x[1], t.x[2]});
-  const std::int64_t ylo = std::min({t.y[0], t.y[1], t.y[2]}), yhi = std::max({t.y[0], t.y[1], t.y[2]});
+  // Pixel rows and columns whose centres 256·p + 128 lie within the vertices' extent. Written
+  // without branches (min and max as selects, floor(v / 256) as the arithmetic shift v >> 8,
+  // C++20): which vertex is lowest is random, and the branches the compiler made of
+  // std::min({...}) and floor_div() mispredicted on every other small triangle.
+  const auto lo3 = [](std::int64_t a, std::int64_t b, std::int64_t c) {
+    const std::int64_t m = a < b ? a : b;
+    return m < c ? m : c;
+  };
+  const auto hi3 = [](std::int64_t a, std::int64_t b, std::int64_t c) {
+    const std::int64_t m = a < b ? b : a;
+    return m < c ? c : m;
+  };
+  const std::int64_t xlo = lo3(t.x[0], t.x[1], t.x[2]), xhi = hi3(t.x[0], t.x[1], t.x[2]);
+  const std::int64_t ylo = lo3(t.y[0], t.y[1], t.y[2]), yhi = hi3(t.y[0], t.y[1], t.y[2]);
   const std::int64_t half = kSubpixel / 2;
-  s.x_min = static_cast<int>(std::max<std::int64_t>(scissor.x0, -floor_div(half - xlo, kSubpixel)));
-  s.x_max = static_cast<int>(std::min<std::int64_t>(scissor.x1 - 1, floor_div(xhi - half, kSubpixel)));
-  s.y_min = static_cast<int>(std::max<std::int64_t>(scissor.y0, -floor_div(half - ylo, kSubpixel)));
-  s.y_max = static_cast<int>(std::min<std::int64_t>(scissor.y1 - 1, floor_div(yhi - half, kSubpixel)));
+  s.x_min = static_cast<int>(std::max<std::int64_t>(scissor.x0, -((half - xlo) >> kSubpixelBits)));
+  s.x_max = static_cast<int>(std::min<std::int64_t>(scissor.x1 - 1, (xhi - half) >> kSubpixelBits));
+  s.y_min = static_cast<int>(std::max<std::int64_t>(scissor.y0, -((half - ylo) >> kSubpixelBits)));
+  s.y_max = static_cast<int>(std::min<std::int64_t>(scissor.y1 - 1, (yhi - half) >> kSubpixelBits));
   if (s.x_min > s.x_max || s.y_min > s.y_max) return false;
   s.edge = {make_edge_from<0>(t), make_edge_from<1>(t), make_edge_from<2>(t)};
   return true;

@@ -76,8 +76,8 @@ EdgeSetup make_edge_from(const ScreenTriangle& t) {
   e.a = A * kSubpixel;
   e.b = B * kSubpixel;
   e.c = (A + B) * (kSubpixel / 2) + C;
-  const bool owns = A > 0 || (A == 0 && B > 0);
-  e.t = owns ? 0 : 1;
+  const bool owns = (A > 0) | ((A == 0) & (B > 0));  // no branch: edge directions are random
+  e.t = 1 - static_cast<std::int64_t>(owns);
   return e;
 }
 
