@@ -189,6 +189,23 @@ struct Projected {
   return true;
 }
 
+// project() for the fast vertex stage: the same values, without the division when w = 1.
+[[gnu::always_inline]] inline bool project_fast(const GeometryState& g, const glm::dvec4& p, Projected& out) {
+  if (!(p.w > 0.0)) return false;
+  const double iw = p.w == 1.0 ? 1.0 : 1.0 / p.w;  // 1 / 1 is 1 exactly: no division for w = 1
+  if (!std::isfinite(iw)) return false;
+  const double xw = g.ox + g.sx * (p.x * iw), yw = g.oy + g.sy * (p.y * iw), zw = g.oz + g.sz * (p.z * iw);
+  if (!std::isfinite(xw) || !std::isfinite(yw) || !std::isfinite(zw)) return false;
+  // Clipping put the vertex inside the guard band up to rounding; the clamp removes the rounding.
+  const double G = kGuardBand;
+  const double xc = std::clamp(xw, -G, G), yc = std::clamp(yw, -G, G);
+  out.x = static_cast<Fx24_8>(round_even(xc * static_cast<double>(kSubpixel)));
+  out.y = static_cast<Fx24_8>(round_even(yc * static_cast<double>(kSubpixel)));
+  out.z = static_cast<double>(depth_from_unit(zw));
+  out.inv_w = iw;
+  return true;
+}
+
 std::int64_t cross(const Projected& a, const Projected& b, const Projected& c) {
   return std::int64_t{b.x - a.x} * (c.y - a.y) - std::int64_t{b.y - a.y} * (c.x - a.x);
 }
@@ -220,11 +237,13 @@ void emit(const GeometryState& g, const Projected* pv, const ClipVertex* cv, int
 void emit_in_place(const Projected* pv, std::uint32_t source, std::uint32_t attr, GeometryChunk& out) {
   ScreenTriangle t;
   const double max_iw = std::max(std::max(0.0, pv[0].inv_w), std::max(pv[1].inv_w, pv[2].inv_w));
+  // x / 1 is x exactly: an affine triangle (every w = 1) skips three divisions.
+  const bool unit = max_iw == 1.0;
   for (int k = 0; k < 3; ++k) {
     t.x[k] = pv[k].x;
     t.y[k] = pv[k].y;
     t.z[k] = pv[k].z;
-    t.inv_w[k] = std::max(pv[k].inv_w / max_iw, 0x1p-960);
+    t.inv_w[k] = std::max(unit ? pv[k].inv_w : pv[k].inv_w / max_iw, 0x1p-960);
   }
   t.source = source;
   t.attr = attr;
@@ -408,7 +427,7 @@ void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<
     }
     // Inside every plane: finish_triangle()'s n = 3 case, with the attributes already in place.
     Projected proj[3];
-    if (!project(g, pos[0], proj[0]) || !project(g, pos[1], proj[1]) || !project(g, pos[2], proj[2])) {
+    if (!project_fast(g, pos[0], proj[0]) || !project_fast(g, pos[1], proj[1]) || !project_fast(g, pos[2], proj[2])) {
       out.attrs.resize(at);
       continue;
     }
