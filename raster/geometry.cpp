@@ -235,19 +235,13 @@ void emit(const GeometryState& g, const Projected* pv, const ClipVertex* cv, int
 // emit() of a triangle whose vertices are pv[0..2] in order and whose attributes are already at
 // `attr` in the pool.
 void emit_in_place(const Projected* pv, std::uint32_t source, std::uint32_t attr, GeometryChunk& out) {
-  ScreenTriangle t;
   const double max_iw = std::max(std::max(0.0, pv[0].inv_w), std::max(pv[1].inv_w, pv[2].inv_w));
   // x / 1 is x exactly: an affine triangle (every w = 1) skips three divisions.
   const bool unit = max_iw == 1.0;
-  for (int k = 0; k < 3; ++k) {
-    t.x[k] = pv[k].x;
-    t.y[k] = pv[k].y;
-    t.z[k] = pv[k].z;
-    t.inv_w[k] = std::max(unit ? pv[k].inv_w : pv[k].inv_w / max_iw, 0x1p-960);
-  }
-  t.source = source;
-  t.attr = attr;
-  out.tris.push_back(t);
+  std::array<double, 3> iw;
+  for (int k = 0; k < 3; ++k) iw[k] = std::max(unit ? pv[k].inv_w : pv[k].inv_w / max_iw, 0x1p-960);
+  out.tris.emplace_back(std::array<Fx24_8, 3>{pv[0].x, pv[1].x, pv[2].x}, std::array<Fx24_8, 3>{pv[0].y, pv[1].y, pv[2].y},
+                        std::array<double, 3>{pv[0].z, pv[1].z, pv[2].z}, iw, source, attr);
 }
 
 // Clipping (the planes in `cut`), divide and snap, facing and culling, and the fan triangles of

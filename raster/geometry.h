@@ -77,6 +77,12 @@ struct ScreenTriangle {
   std::array<double, 3> inv_w{};      // (1/w_clip) / max over the three, in [2^-960, 1]
   std::uint32_t source = 0;           // index of the triangle in the draw (first index / 3)
   std::uint32_t attr = 0;             // offset of 3 · layout.count doubles (vertex-major) in the pool
+  ScreenTriangle() = default;
+  // Every member, so that emplace_back() builds the triangle in the vector: a copy of one built
+  // beside it was a rep movs per triangle.
+  ScreenTriangle(const std::array<Fx24_8, 3>& x_, const std::array<Fx24_8, 3>& y_, const std::array<double, 3>& z_,
+                 const std::array<double, 3>& inv_w_, std::uint32_t source_, std::uint32_t attr_)
+      : x(x_), y(y_), z(z_), inv_w(inv_w_), source(source_), attr(attr_) {}
 };
 
 // std::allocator, except that value-initialisation (resize()) leaves the element
