@@ -49,10 +49,18 @@ std::size_t setup_bytes(const SetupChunk& c) {
          c.band_tris.size() * sizeof(std::uint32_t);
 }
 
-// The vertex stage and set-up of triangles [first, last) of a draw into `out`.
-void set_up_chunk(const DrawPlan& p, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
-                  std::size_t last, SetupChunk& out) {
-  thread_local GeometryChunk geo;  // per worker thread, reused like the set-ups
+// The vertex stage's output for the chunk being set up, per thread and reused. Not inlined: the
+// caller then holds a plain pointer (inlined, GCC recomputed the thread-local address, a
+// __tls_get_addr call in this position-independent code, at uses inside the triangle loop).
+[[gnu::noinline]] GeometryChunk& geometry_storage() {
+  thread_local GeometryChunk geo;
+  return geo;
+}
+
+// The vertex stage of triangles [first, last) of a draw into `geo`, and `out` emptied for their
+// set-ups, with capacity for all of them (the one-thread loop keeps pointers to earlier ones).
+void vertex_stage(const DrawPlan& p, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
+                  std::size_t last, GeometryChunk& geo, SetupChunk& out) {
   geo.tris.clear();
   geo.attrs.clear();
   process_triangles(p.geometry, v, indices, first, last, geo);
@@ -60,7 +68,17 @@ void set_up_chunk(const DrawPlan& p, const VertexArrays& v, std::span<const std:
   out.planes.clear();
   out.gradients.clear();
   out.tris.reserve(geo.tris.size());
-  for (const ScreenTriangle& t : geo.tris) setup_triangle(t, geo.attrs.data() + t.attr, p.geometry.layout, p.scissor, out);
+  out.planes.reserve(geo.tris.size() * static_cast<std::size_t>(p.geometry.layout.count));
+}
+
+// The vertex stage and set-up of triangles [first, last) of a draw into `out`.
+void set_up_chunk(const DrawPlan& p, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
+                  std::size_t last, SetupChunk& out) {
+  GeometryChunk& geo = geometry_storage();
+  vertex_stage(p, v, indices, first, last, geo, out);
+  TriangleSetup s;  // constructed once: zeroing its default members per triangle was costly
+  for (const ScreenTriangle& t : geo.tris)
+    if (setup_coverage(t, p.scissor, s)) setup_attributes(t, geo.attrs.data() + t.attr, p.geometry.layout, s, out);
 }
 
 // Traversal and shading of one band's share of triangles, in the order they are pushed. One
@@ -80,11 +98,36 @@ class BandShader {
   // Rows [y0, y1) of t, at most kBandRows (a band, or a window of the triangle's rows).
   void push(const SetupChunk& chunk, const TriangleSetup& t, int y0, int y1) {
     Pending& p = pending_[ahead_];
+    p.n = traverse(t, y0, y1, p.spans);
+    queue(chunk, t, y0, y1);
+  }
+  // The same with the window's spans already traversed (n of them).
+  void push(const SetupChunk& chunk, const TriangleSetup& t, int y0, int y1, const Span* spans, int n) {
+    Pending& p = pending_[ahead_];
+    std::copy_n(spans, n, p.spans);
+    p.n = n;
+    queue(chunk, t, y0, y1);
+  }
+
+  void drain() {
+    if (waiting_) shade(pending_[ahead_ ^ 1]);
+    waiting_ = false;
+  }
+
+ private:
+  struct Pending {
+    const SetupChunk* chunk = nullptr;
+    const TriangleSetup* t = nullptr;
+    int y0 = 0, y1 = 0, n = 0;
+    Span spans[kBandRows];
+  };
+
+  void queue(const SetupChunk& chunk, const TriangleSetup& t, int y0, int y1) {
+    Pending& p = pending_[ahead_];
     p.chunk = &chunk;
     p.t = &t;
     p.y0 = y0;
     p.y1 = y1;
-    p.n = traverse(t, y0, y1, p.spans);
     const bool depth = s_.depth_test;
     for (int i = 0; i < p.n; ++i) {
       const Span& sp = p.spans[i];
@@ -102,19 +145,6 @@ class BandShader {
     waiting_ = true;
     ahead_ ^= 1;
   }
-
-  void drain() {
-    if (waiting_) shade(pending_[ahead_ ^ 1]);
-    waiting_ = false;
-  }
-
- private:
-  struct Pending {
-    const SetupChunk* chunk = nullptr;
-    const TriangleSetup* t = nullptr;
-    int y0 = 0, y1 = 0, n = 0;
-    Span spans[kBandRows];
-  };
 
   void shade(const Pending& p) {
     const TriangleSetup& t = *p.t;
@@ -202,19 +232,37 @@ void Frame::draw_now(const DrawPlan& p, const VertexArrays& v, std::span<const s
   // windows of kBandRows rows from its first row (a small triangle is one window wherever the
   // band edges fall). A pixel still sees the triangles in submission order, each shaded from
   // its own values, so the bytes are the band loop's; the chunk's set-ups are still in cache
-  // and need no bins.
+  // and need no bins. A triangle that fits one window is traversed before its planes are set
+  // up: in a draw of tiny triangles many cover no pixel centre.
   if (draws_.empty()) draws_.resize(1);
   if (draws_[0].setups.empty()) draws_[0].setups.resize(1);
   SetupChunk& one = draws_[0].setups[0];
+  GeometryChunk& geo = geometry_storage();
   const bool tracing = trace != nullptr && options_.trace_pixel.has_value();
-  const BandShader::Trace t{tracing, tracing ? (*options_.trace_pixel)[0] : -1, tracing ? (*options_.trace_pixel)[1] : -1, trace};
-  BandShader shader(p.shade, fb_, t);
+  const BandShader::Trace tr{tracing, tracing ? (*options_.trace_pixel)[0] : -1, tracing ? (*options_.trace_pixel)[1] : -1, trace};
+  BandShader shader(p.shade, fb_, tr);
+  // Out of the loop: both have default member initialisers, and zeroing them per triangle was
+  // most of this loop's own time. Set-up rewrites every field.
+  TriangleSetup s;
+  Span spans[kBandRows];
   for (int c = 0; c < chunks; ++c) {
     const std::size_t first = static_cast<std::size_t>(c) * kTrianglesPerChunk;
     const std::size_t last = std::min(p.triangles, first + kTrianglesPerChunk);
-    set_up_chunk(p, v, indices, first, last, one);
-    for (const TriangleSetup& tri : one.tris)
-      for (int y0 = tri.y_min; y0 <= tri.y_max; y0 += kBandRows) shader.push(one, tri, y0, std::min(tri.y_max + 1, y0 + kBandRows));
+    vertex_stage(p, v, indices, first, last, geo, one);
+    for (const ScreenTriangle& st : geo.tris) {
+      if (!setup_coverage(st, p.scissor, s)) continue;
+      const double* attrs = geo.attrs.data() + st.attr;
+      if (s.y_max - s.y_min < kBandRows) {
+        const int n = traverse(s, s.y_min, s.y_max + 1, spans);
+        if (n == 0) continue;
+        setup_attributes(st, attrs, p.geometry.layout, s, one);
+        shader.push(one, one.tris.back(), s.y_min, s.y_max + 1, spans, n);
+        continue;
+      }
+      setup_attributes(st, attrs, p.geometry.layout, s, one);
+      const TriangleSetup& t = one.tris.back();
+      for (int y0 = t.y_min; y0 <= t.y_max; y0 += kBandRows) shader.push(one, t, y0, std::min(t.y_max + 1, y0 + kBandRows));
+    }
     shader.drain();  // before the chunk's storage is reused
   }
 }

@@ -9,7 +9,10 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -74,11 +77,40 @@ struct ScreenTriangle {
   std::array<double, 3> inv_w{};      // (1/w_clip) / max over the three, in [2^-960, 1]
   std::uint32_t source = 0;           // index of the triangle in the draw (first index / 3)
   std::uint32_t attr = 0;             // offset of 3 · layout.count doubles (vertex-major) in the pool
+  ScreenTriangle() = default;
+  // Every member, so that emplace_back() builds the triangle in the vector: a copy of one built
+  // beside it was a rep movs per triangle.
+  ScreenTriangle(const std::array<Fx24_8, 3>& x_, const std::array<Fx24_8, 3>& y_, const std::array<double, 3>& z_,
+                 const std::array<double, 3>& inv_w_, std::uint32_t source_, std::uint32_t attr_)
+      : x(x_), y(y_), z(z_), inv_w(inv_w_), source(source_), attr(attr_) {}
+};
+
+// std::allocator, except that value-initialisation (resize()) leaves the element
+// default-initialised: the fast vertex stage grows the attribute pool by a triangle and writes
+// every new element itself (geometry.cpp).
+template <class T>
+struct UninitAllocator : std::allocator<T> {
+  using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = UninitAllocator<U>;
+  };
+  UninitAllocator() = default;
+  template <class U>
+  UninitAllocator(const UninitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
 };
 
 struct GeometryChunk {
   std::vector<ScreenTriangle> tris;
-  std::vector<double> attrs;
+  std::vector<double, UninitAllocator<double>> attrs;
 };
 
 // Runs the vertex stage on triangles [first, last) of the index list (triangle i uses indices
