@@ -182,7 +182,7 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
     // its own values, so the bytes are the band loop's; the chunk's setups are still in cache
     // and need no bins.
     // A triangle that fits one window is traversed before its planes are set up: in a draw of
-    // tiny triangles many cover no pixel centre (29 % of BM_Immediate's).
+    // tiny triangles many cover no pixel centre (bench/LOG.md, "BM_Immediate").
     DrawStorage& storage = draw_storage();
     if (storage.setups.empty()) storage.setups.resize(1);
     SetupChunk& one = storage.setups.front();

@@ -88,7 +88,7 @@ void setup_attributes(const ScreenTriangle& t, const double* attrs, const Attrib
 void setup_triangle(const ScreenTriangle& t, const double* attrs, const AttributeLayout& layout, const Scissor& scissor,
                     SetupChunk& out) {
   // Built on the stack and copied in: emplace_back() would value-initialise the element in
-  // place with a rep stos, a fifth of this function's time in BM_Immediate.
+  // place with a rep stos, whose start-up costs more than the rest of a small triangle's setup.
   TriangleSetup s;
   if (setup_coverage(t, scissor, s)) setup_attributes(t, attrs, layout, s, out);
 }
