@@ -1,8 +1,11 @@
 // gl/api.h — what every entry point of gl/api_*.cpp starts with: the current context, the call
-// count (pixel traces name the call), the glBegin/glEnd rule, and the error helpers.
+// count (pixel traces name the call), the call's arguments for FFRASTER_GL_DEBUG, the
+// glBegin/glEnd rule, and the error helpers.
 // In: the calling thread's current context. Out: nullptr when there is none (GL then has no
 // defined behaviour; ffraster ignores the call).
 #pragma once
+
+#include <type_traits>
 
 #include "gl/context.h"
 #include "gl/enums.h"
@@ -10,19 +13,36 @@
 
 namespace ffr::gl {
 
-inline Context* enter(const char* entry) {
+// What FFR_ENTER checks at compile time: the arguments given are the entry point's parameters,
+// all of them, in order (the same types as its prototype in gl.h or glext.h). So the arguments
+// FFRASTER_GL_DEBUG prints are the call's, and gen_entry_points.py's parameter kinds, read from
+// the same prototypes, say how to print each.
+template <class R, class... P, class... A>
+constexpr void check_arguments(R (*)(P...), const A&...) {
+  static_assert(sizeof...(P) == sizeof...(A), "FFR_ENTER: pass every parameter of the entry point, in order");
+  static_assert((std::is_same_v<P, A> && ...), "FFR_ENTER: the arguments must have the prototype's types, in order");
+}
+
+// A GL call begins: it is counted and named (pixel traces and messages name the call), and its
+// arguments are kept for FFRASTER_GL_DEBUG's messages, only while that is set: otherwise the
+// cost is one predictable branch.
+template <class... A>
+inline Context* enter(const char* entry, const A&... args) {
   Context* ctx = current();
   if (ctx) {
     ++ctx->call_count;
     ctx->current_entry = entry;
+    if (ctx->debug) [[unlikely]]
+      ctx->arguments.set(args...);
   }
   return ctx;
 }
 
 // For calls GL forbids between glBegin and glEnd (GL 1.5 §2.6.3): GL_INVALID_OPERATION.
-inline Context* enter_outside(const char* entry) {
-  Context* ctx = enter(entry);
-  if (ctx && ctx->in_begin) {
+template <class... A>
+inline Context* enter_outside(const char* entry, const A&... args) {
+  Context* ctx = enter(entry, args...);
+  if (ctx && ctx->in_begin) [[unlikely]] {
     ctx->set_error(GL_INVALID_OPERATION, "not allowed between glBegin and glEnd");
     return nullptr;
   }
@@ -44,9 +64,24 @@ inline double clamp01d(double v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }
 
 }  // namespace ffr::gl
 
-#define FFR_ENTER(name)              \
-  ::ffr::gl::Context* ctx = ::ffr::gl::enter(name); \
+// The first line of an entry point: FFR_ENTER(glTexEnvf, target, pname, param) with the entry
+// point itself and every one of its parameters, in order; then `ctx` is the current context,
+// and without one the entry point returns (GL then has no defined behaviour). The _OUTSIDE
+// forms refuse the call between glBegin and glEnd; the _R forms return `ret` from a function
+// that returns a value.
+#define FFR_ENTER(fn, ...)                                           \
+  ::ffr::gl::check_arguments(&fn __VA_OPT__(, ) __VA_ARGS__);        \
+  ::ffr::gl::Context* ctx = ::ffr::gl::enter(#fn __VA_OPT__(, ) __VA_ARGS__); \
   if (!ctx) return
-#define FFR_ENTER_OUTSIDE(name)      \
-  ::ffr::gl::Context* ctx = ::ffr::gl::enter_outside(name); \
+#define FFR_ENTER_OUTSIDE(fn, ...)                                   \
+  ::ffr::gl::check_arguments(&fn __VA_OPT__(, ) __VA_ARGS__);        \
+  ::ffr::gl::Context* ctx = ::ffr::gl::enter_outside(#fn __VA_OPT__(, ) __VA_ARGS__); \
   if (!ctx) return
+#define FFR_ENTER_R(ret, fn, ...)                                    \
+  ::ffr::gl::check_arguments(&fn __VA_OPT__(, ) __VA_ARGS__);        \
+  ::ffr::gl::Context* ctx = ::ffr::gl::enter(#fn __VA_OPT__(, ) __VA_ARGS__); \
+  if (!ctx) return ret
+#define FFR_ENTER_OUTSIDE_R(ret, fn, ...)                            \
+  ::ffr::gl::check_arguments(&fn __VA_OPT__(, ) __VA_ARGS__);        \
+  ::ffr::gl::Context* ctx = ::ffr::gl::enter_outside(#fn __VA_OPT__(, ) __VA_ARGS__); \
+  if (!ctx) return ret

@@ -236,8 +236,7 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
 }
 
 template <class T>
-void get(const char* entry, GLenum pname, T* params) {
-  FFR_ENTER_OUTSIDE(entry);
+void get(Context* ctx, GLenum pname, T* params) {
   Values v;
   if (!fill(ctx, pname, v)) return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a state ffraster can query");
   for (int i = 0; i < v.n; ++i) {
@@ -262,14 +261,25 @@ void get(const char* entry, GLenum pname, T* params) {
 
 extern "C" {
 
-void glGetBooleanv(GLenum pname, GLboolean* params) { get("glGetBooleanv", pname, params); }
-void glGetIntegerv(GLenum pname, GLint* params) { get("glGetIntegerv", pname, params); }
-void glGetFloatv(GLenum pname, GLfloat* params) { get("glGetFloatv", pname, params); }
-void glGetDoublev(GLenum pname, GLdouble* params) { get("glGetDoublev", pname, params); }
+void glGetBooleanv(GLenum pname, GLboolean* params) {
+  FFR_ENTER_OUTSIDE(glGetBooleanv, pname, params);
+  get(ctx, pname, params);
+}
+void glGetIntegerv(GLenum pname, GLint* params) {
+  FFR_ENTER_OUTSIDE(glGetIntegerv, pname, params);
+  get(ctx, pname, params);
+}
+void glGetFloatv(GLenum pname, GLfloat* params) {
+  FFR_ENTER_OUTSIDE(glGetFloatv, pname, params);
+  get(ctx, pname, params);
+}
+void glGetDoublev(GLenum pname, GLdouble* params) {
+  FFR_ENTER_OUTSIDE(glGetDoublev, pname, params);
+  get(ctx, pname, params);
+}
 
 const GLubyte* glGetString(GLenum name) {
-  Context* ctx = enter_outside("glGetString");
-  if (!ctx) return nullptr;
+  FFR_ENTER_OUTSIDE_R(nullptr, glGetString, name);
   static thread_local std::string renderer;
   switch (name) {
     case GL_VENDOR: return reinterpret_cast<const GLubyte*>("ffraster");
@@ -283,7 +293,7 @@ const GLubyte* glGetString(GLenum name) {
 }
 
 void glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, GLvoid* data) {
-  FFR_ENTER_OUTSIDE("glReadPixels");
+  FFR_ENTER_OUTSIDE(glReadPixels, x, y, w, h, format, type, data);
   if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
   pixels::Type pt;
   if (format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX) {

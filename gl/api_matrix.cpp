@@ -33,16 +33,14 @@ glm::dmat4 from_column_major(const T* m) {
 
 // A float matrix is stored as given (its doubles are exact); a double one is kept in double.
 template <class T>
-void load(const char* entry, const T* m, bool transpose) {
-  FFR_ENTER_OUTSIDE(entry);
+void load(Context* ctx, const T* m, bool transpose) {
   glm::dmat4 r = from_column_major(m);
   if (transpose) r = glm::transpose(r);
   ctx->matrix_stack().back() = r;
 }
 
 template <class T>
-void mult(const char* entry, const T* m, bool transpose) {
-  FFR_ENTER_OUTSIDE(entry);
+void mult(Context* ctx, const T* m, bool transpose) {
   glm::dmat4 r = from_column_major(m);
   if (transpose) r = glm::transpose(r);
   glm::dmat4& top = ctx->matrix_stack().back();
@@ -54,21 +52,18 @@ void mult_by(Context* ctx, const glm::dmat4& m) {
   top = top * m;
 }
 
-void rotate(const char* entry, double angle, double x, double y, double z) {
-  FFR_ENTER_OUTSIDE(entry);
+void rotate(Context* ctx, double angle, double x, double y, double z) {
   const double len = std::sqrt(x * x + y * y + z * z);
   // GL 1.5 §2.11.2: the axis is normalised; a zero axis leaves GL's result undefined: identity.
   if (!(len > 0.0)) return;
   mult_by(ctx, glm::rotate(glm::dmat4(1.0), glm::radians(angle), glm::dvec3(x, y, z) / len));
 }
 
-void translate(const char* entry, double x, double y, double z) {
-  FFR_ENTER_OUTSIDE(entry);
+void translate(Context* ctx, double x, double y, double z) {
   mult_by(ctx, glm::translate(glm::dmat4(1.0), glm::dvec3(x, y, z)));
 }
 
-void scale(const char* entry, double x, double y, double z) {
-  FFR_ENTER_OUTSIDE(entry);
+void scale(Context* ctx, double x, double y, double z) {
   mult_by(ctx, glm::scale(glm::dmat4(1.0), glm::dvec3(x, y, z)));
 }
 
@@ -77,55 +72,97 @@ void scale(const char* entry, double x, double y, double z) {
 extern "C" {
 
 void glMatrixMode(GLenum mode) {
-  FFR_ENTER_OUTSIDE("glMatrixMode");
+  FFR_ENTER_OUTSIDE(glMatrixMode, mode);
   if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE)
     return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a matrix mode");
   ctx->matrix_mode = mode;
 }
 
 void glLoadIdentity() {
-  FFR_ENTER_OUTSIDE("glLoadIdentity");
+  FFR_ENTER_OUTSIDE(glLoadIdentity);
   ctx->matrix_stack().back() = glm::dmat4(1.0);
 }
 
-void glLoadMatrixf(const GLfloat* m) { load("glLoadMatrixf", m, false); }
-void glLoadMatrixd(const GLdouble* m) { load("glLoadMatrixd", m, false); }
-void glMultMatrixf(const GLfloat* m) { mult("glMultMatrixf", m, false); }
-void glMultMatrixd(const GLdouble* m) { mult("glMultMatrixd", m, false); }
-void glLoadTransposeMatrixf(const GLfloat m[16]) { load("glLoadTransposeMatrixf", m, true); }
-void glLoadTransposeMatrixd(const GLdouble m[16]) { load("glLoadTransposeMatrixd", m, true); }
-void glMultTransposeMatrixf(const GLfloat m[16]) { mult("glMultTransposeMatrixf", m, true); }
-void glMultTransposeMatrixd(const GLdouble m[16]) { mult("glMultTransposeMatrixd", m, true); }
+void glLoadMatrixf(const GLfloat* m) {
+  FFR_ENTER_OUTSIDE(glLoadMatrixf, m);
+  load(ctx, m, false);
+}
+void glLoadMatrixd(const GLdouble* m) {
+  FFR_ENTER_OUTSIDE(glLoadMatrixd, m);
+  load(ctx, m, false);
+}
+void glMultMatrixf(const GLfloat* m) {
+  FFR_ENTER_OUTSIDE(glMultMatrixf, m);
+  mult(ctx, m, false);
+}
+void glMultMatrixd(const GLdouble* m) {
+  FFR_ENTER_OUTSIDE(glMultMatrixd, m);
+  mult(ctx, m, false);
+}
+void glLoadTransposeMatrixf(const GLfloat m[16]) {
+  FFR_ENTER_OUTSIDE(glLoadTransposeMatrixf, m);
+  load(ctx, m, true);
+}
+void glLoadTransposeMatrixd(const GLdouble m[16]) {
+  FFR_ENTER_OUTSIDE(glLoadTransposeMatrixd, m);
+  load(ctx, m, true);
+}
+void glMultTransposeMatrixf(const GLfloat m[16]) {
+  FFR_ENTER_OUTSIDE(glMultTransposeMatrixf, m);
+  mult(ctx, m, true);
+}
+void glMultTransposeMatrixd(const GLdouble m[16]) {
+  FFR_ENTER_OUTSIDE(glMultTransposeMatrixd, m);
+  mult(ctx, m, true);
+}
 
 void glPushMatrix() {
-  FFR_ENTER_OUTSIDE("glPushMatrix");
+  FFR_ENTER_OUTSIDE(glPushMatrix);
   auto& st = ctx->matrix_stack();
   if (st.size() >= depth_limit(ctx->matrix_mode)) return ctx->set_error(GL_STACK_OVERFLOW, "the matrix stack is full");
   st.push_back(st.back());
 }
 
 void glPopMatrix() {
-  FFR_ENTER_OUTSIDE("glPopMatrix");
+  FFR_ENTER_OUTSIDE(glPopMatrix);
   auto& st = ctx->matrix_stack();
   if (st.size() <= 1) return ctx->set_error(GL_STACK_UNDERFLOW, "the matrix stack has one matrix");
   st.pop_back();
 }
 
-void glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { rotate("glRotatef", a, x, y, z); }
-void glRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) { rotate("glRotated", a, x, y, z); }
-void glTranslatef(GLfloat x, GLfloat y, GLfloat z) { translate("glTranslatef", x, y, z); }
-void glTranslated(GLdouble x, GLdouble y, GLdouble z) { translate("glTranslated", x, y, z); }
-void glScalef(GLfloat x, GLfloat y, GLfloat z) { scale("glScalef", x, y, z); }
-void glScaled(GLdouble x, GLdouble y, GLdouble z) { scale("glScaled", x, y, z); }
+void glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) {
+  FFR_ENTER_OUTSIDE(glRotatef, a, x, y, z);
+  rotate(ctx, a, x, y, z);
+}
+void glRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
+  FFR_ENTER_OUTSIDE(glRotated, a, x, y, z);
+  rotate(ctx, a, x, y, z);
+}
+void glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
+  FFR_ENTER_OUTSIDE(glTranslatef, x, y, z);
+  translate(ctx, x, y, z);
+}
+void glTranslated(GLdouble x, GLdouble y, GLdouble z) {
+  FFR_ENTER_OUTSIDE(glTranslated, x, y, z);
+  translate(ctx, x, y, z);
+}
+void glScalef(GLfloat x, GLfloat y, GLfloat z) {
+  FFR_ENTER_OUTSIDE(glScalef, x, y, z);
+  scale(ctx, x, y, z);
+}
+void glScaled(GLdouble x, GLdouble y, GLdouble z) {
+  FFR_ENTER_OUTSIDE(glScaled, x, y, z);
+  scale(ctx, x, y, z);
+}
 
 void glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
-  FFR_ENTER_OUTSIDE("glOrtho");
+  FFR_ENTER_OUTSIDE(glOrtho, l, r, b, t, n, f);
   if (l == r || b == t || n == f) return ctx->set_error(GL_INVALID_VALUE, "glOrtho with l = r, b = t or n = f");
   mult_by(ctx, glm::ortho(l, r, b, t, n, f));
 }
 
 void glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
-  FFR_ENTER_OUTSIDE("glFrustum");
+  FFR_ENTER_OUTSIDE(glFrustum, l, r, b, t, n, f);
   if (n <= 0 || f <= 0 || l == r || b == t || n == f)
     return ctx->set_error(GL_INVALID_VALUE, "glFrustum needs near, far > 0, l != r, b != t, n != f");
   mult_by(ctx, glm::frustum(l, r, b, t, n, f));
@@ -139,8 +176,7 @@ namespace {
 
 glm::vec4 clamp01v(const glm::vec4& c) { return {clamp01f(c.r), clamp01f(c.g), clamp01f(c.b), clamp01f(c.a)}; }
 
-void raster_pos(const char* entry, double x, double y, double z, double w) {
-  FFR_ENTER_OUTSIDE(entry);
+void raster_pos(Context* ctx, double x, double y, double z, double w) {
   std::vector<std::shared_ptr<const Texture>> unused;
   const DrawState st = ctx->draw_state(unused);
   const RasterPosition r = raster_position(st, ctx->width, ctx->height,
@@ -156,8 +192,7 @@ void raster_pos(const char* entry, double x, double y, double z, double w) {
   rp.index = ctx->current_index;
 }
 
-void window_pos(const char* entry, double x, double y, double z) {
-  FFR_ENTER_OUTSIDE(entry);
+void window_pos(Context* ctx, double x, double y, double z) {
   Context::RasterPos& rp = ctx->raster_pos;
   // GL 1.4 §2.13: x and y as given, z mapped into the depth range, valid, no transformation.
   const double n = ctx->s.depth_near, f = ctx->s.depth_far, zc = clamp01d(z);
@@ -172,17 +207,47 @@ void window_pos(const char* entry, double x, double y, double z) {
 
 }  // namespace
 
-#define FFR_RASTER_POS_FORMS(T, s)                                                                       \
-  void glRasterPos2##s(T x, T y) { raster_pos("glRasterPos2" #s, x, y, 0, 1); }                          \
-  void glRasterPos3##s(T x, T y, T z) { raster_pos("glRasterPos3" #s, x, y, z, 1); }                     \
-  void glRasterPos4##s(T x, T y, T z, T w) { raster_pos("glRasterPos4" #s, x, y, z, w); }                \
-  void glRasterPos2##s##v(const T* v) { raster_pos("glRasterPos2" #s "v", v[0], v[1], 0, 1); }           \
-  void glRasterPos3##s##v(const T* v) { raster_pos("glRasterPos3" #s "v", v[0], v[1], v[2], 1); }        \
-  void glRasterPos4##s##v(const T* v) { raster_pos("glRasterPos4" #s "v", v[0], v[1], v[2], v[3]); }     \
-  void glWindowPos2##s(T x, T y) { window_pos("glWindowPos2" #s, x, y, 0); }                             \
-  void glWindowPos3##s(T x, T y, T z) { window_pos("glWindowPos3" #s, x, y, z); }                        \
-  void glWindowPos2##s##v(const T* v) { window_pos("glWindowPos2" #s "v", v[0], v[1], 0); }              \
-  void glWindowPos3##s##v(const T* v) { window_pos("glWindowPos3" #s "v", v[0], v[1], v[2]); }
+#define FFR_RASTER_POS_FORMS(T, s)                                                                        \
+  void glRasterPos2##s(T x, T y) {                                                                          \
+    FFR_ENTER_OUTSIDE(glRasterPos2##s, x, y);                                                               \
+    raster_pos(ctx, x, y, 0, 1);                                                                            \
+  }                                                                                                         \
+  void glRasterPos3##s(T x, T y, T z) {                                                                     \
+    FFR_ENTER_OUTSIDE(glRasterPos3##s, x, y, z);                                                            \
+    raster_pos(ctx, x, y, z, 1);                                                                            \
+  }                                                                                                         \
+  void glRasterPos4##s(T x, T y, T z, T w) {                                                                \
+    FFR_ENTER_OUTSIDE(glRasterPos4##s, x, y, z, w);                                                         \
+    raster_pos(ctx, x, y, z, w);                                                                            \
+  }                                                                                                         \
+  void glRasterPos2##s##v(const T* v) {                                                                     \
+    FFR_ENTER_OUTSIDE(glRasterPos2##s##v, v);                                                               \
+    raster_pos(ctx, v[0], v[1], 0, 1);                                                                      \
+  }                                                                                                         \
+  void glRasterPos3##s##v(const T* v) {                                                                     \
+    FFR_ENTER_OUTSIDE(glRasterPos3##s##v, v);                                                               \
+    raster_pos(ctx, v[0], v[1], v[2], 1);                                                                   \
+  }                                                                                                         \
+  void glRasterPos4##s##v(const T* v) {                                                                     \
+    FFR_ENTER_OUTSIDE(glRasterPos4##s##v, v);                                                               \
+    raster_pos(ctx, v[0], v[1], v[2], v[3]);                                                                \
+  }                                                                                                         \
+  void glWindowPos2##s(T x, T y) {                                                                          \
+    FFR_ENTER_OUTSIDE(glWindowPos2##s, x, y);                                                               \
+    window_pos(ctx, x, y, 0);                                                                               \
+  }                                                                                                         \
+  void glWindowPos3##s(T x, T y, T z) {                                                                     \
+    FFR_ENTER_OUTSIDE(glWindowPos3##s, x, y, z);                                                            \
+    window_pos(ctx, x, y, z);                                                                               \
+  }                                                                                                         \
+  void glWindowPos2##s##v(const T* v) {                                                                     \
+    FFR_ENTER_OUTSIDE(glWindowPos2##s##v, v);                                                               \
+    window_pos(ctx, v[0], v[1], 0);                                                                         \
+  }                                                                                                         \
+  void glWindowPos3##s##v(const T* v) {                                                                     \
+    FFR_ENTER_OUTSIDE(glWindowPos3##s##v, v);                                                               \
+    window_pos(ctx, v[0], v[1], v[2]);                                                                      \
+  }
 
 extern "C" {
 FFR_RASTER_POS_FORMS(GLshort, s)

@@ -8,6 +8,7 @@
 #include <GL/osmesa.h>
 
 #include "gl/api.h"
+#include "gl/debug.h"
 #include "raster/convert.h"
 #include "raster/fixed.h"
 
@@ -56,16 +57,15 @@ bool unimplemented_effect(GLenum cap) {
   }
 }
 
-void set_capability(const char* entry, GLenum cap, bool on) {
-  FFR_ENTER_OUTSIDE(entry);
+void set_capability(Context* ctx, GLenum cap, bool on) {
   bool* flag = capability(*ctx, cap);
   if (!flag) {
     ctx->set_error(GL_INVALID_ENUM, token_name(cap) + " is not a capability ffraster implements");
     return;
   }
   if (on && unimplemented_effect(cap) && ctx->debug)
-    std::fprintf(stderr, "ffraster-gl: call %llu %s(%s): recorded; the feature is not implemented yet and has no effect\n",
-                 static_cast<unsigned long long>(ctx->call_count), entry, token_name(cap).c_str());
+    std::fprintf(stderr, "ffraster-gl: call %llu %s: recorded; the feature is not implemented yet and has no effect\n",
+                 static_cast<unsigned long long>(ctx->call_count), call_text(ctx->current_entry, ctx->arguments).c_str());
   *flag = on;
 }
 
@@ -74,8 +74,7 @@ bool blend_factor_ok(GLenum f, bool dst) {
   return !(dst && f == GL_SRC_ALPHA_SATURATE);  // GL 1.5 table 4.2: a source factor only
 }
 
-void blend_func_separate(const char* entry, GLenum sr, GLenum dr, GLenum sa, GLenum da) {
-  FFR_ENTER_OUTSIDE(entry);
+void blend_func_separate(Context* ctx, GLenum sr, GLenum dr, GLenum sa, GLenum da) {
   if (!blend_factor_ok(sr, false) || !blend_factor_ok(dr, true) || !blend_factor_ok(sa, false) || !blend_factor_ok(da, true)) {
     ctx->set_error(GL_INVALID_ENUM, "not a blend factor (SRC_ALPHA_SATURATE is a source factor only)");
     return;
@@ -83,8 +82,7 @@ void blend_func_separate(const char* entry, GLenum sr, GLenum dr, GLenum sa, GLe
   ctx->s.blend_src_rgb = sr, ctx->s.blend_dst_rgb = dr, ctx->s.blend_src_alpha = sa, ctx->s.blend_dst_alpha = da;
 }
 
-void blend_equation_separate(const char* entry, GLenum rgb, GLenum alpha) {
-  FFR_ENTER_OUTSIDE(entry);
+void blend_equation_separate(Context* ctx, GLenum rgb, GLenum alpha) {
   if (!is_token(kBlendEquations, rgb) || !is_token(kBlendEquations, alpha)) {
     ctx->set_error(GL_INVALID_ENUM, "not a blend equation");
     return;
@@ -92,8 +90,7 @@ void blend_equation_separate(const char* entry, GLenum rgb, GLenum alpha) {
   ctx->s.blend_eq_rgb = rgb, ctx->s.blend_eq_alpha = alpha;
 }
 
-void fog_value(const char* entry, GLenum pname, const float* v, bool vector) {
-  FFR_ENTER_OUTSIDE(entry);
+void fog_value(Context* ctx, GLenum pname, const float* v, bool vector) {
   ServerState& s = ctx->s;
   switch (pname) {
     case GL_FOG_MODE: {
@@ -126,15 +123,14 @@ void fog_value(const char* entry, GLenum pname, const float* v, bool vector) {
 }
 
 // The fog parameters that are enums or integers, converted from integer forms without rounding.
-void fog_int(const char* entry, GLenum pname, const GLint* v, bool vector) {
+void fog_int(Context* ctx, GLenum pname, const GLint* v, bool vector) {
   float f[4] = {static_cast<float>(v[0]), 0, 0, 0};
   if (pname == GL_FOG_COLOR && vector)
     for (int i = 0; i < 4; ++i) f[i] = convert::color_from_signed(v[i], 32);
-  fog_value(entry, pname, f, vector);
+  fog_value(ctx, pname, f, vector);
 }
 
-void clear_color(const char* entry, float r, float g, float b, float a) {
-  FFR_ENTER_OUTSIDE(entry);
+void clear_color(Context* ctx, float r, float g, float b, float a) {
   ctx->s.clear_color = {clamp01f(r), clamp01f(g), clamp01f(b), clamp01f(a)};
 }
 
@@ -142,12 +138,17 @@ void clear_color(const char* entry, float r, float g, float b, float a) {
 
 extern "C" {
 
-void glEnable(GLenum cap) { set_capability("glEnable", cap, true); }
-void glDisable(GLenum cap) { set_capability("glDisable", cap, false); }
+void glEnable(GLenum cap) {
+  FFR_ENTER_OUTSIDE(glEnable, cap);
+  set_capability(ctx, cap, true);
+}
+void glDisable(GLenum cap) {
+  FFR_ENTER_OUTSIDE(glDisable, cap);
+  set_capability(ctx, cap, false);
+}
 
 GLboolean glIsEnabled(GLenum cap) {
-  Context* ctx = enter_outside("glIsEnabled");
-  if (!ctx) return GL_FALSE;
+  FFR_ENTER_OUTSIDE_R(GL_FALSE, glIsEnabled, cap);
   switch (cap) {
     case GL_VERTEX_ARRAY: return ctx->c.vertex.enabled;
     case GL_COLOR_ARRAY: return ctx->c.color.enabled;
@@ -168,7 +169,7 @@ GLboolean glIsEnabled(GLenum cap) {
 }
 
 void glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {
-  FFR_ENTER_OUTSIDE("glViewport");
+  FFR_ENTER_OUTSIDE(glViewport, x, y, w, h);
   if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative viewport size");
   // GL_MAX_VIEWPORT_DIMS: sizes are clamped to it (§2.11.1).
   ctx->s.viewport[0] = x, ctx->s.viewport[1] = y;
@@ -177,57 +178,57 @@ void glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {
 }
 
 void glDepthRange(GLclampd n, GLclampd f) {
-  FFR_ENTER_OUTSIDE("glDepthRange");
+  FFR_ENTER_OUTSIDE(glDepthRange, n, f);
   ctx->s.depth_near = clamp01d(n), ctx->s.depth_far = clamp01d(f);
 }
 
 void glScissor(GLint x, GLint y, GLsizei w, GLsizei h) {
-  FFR_ENTER_OUTSIDE("glScissor");
+  FFR_ENTER_OUTSIDE(glScissor, x, y, w, h);
   if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative scissor size");
   ctx->s.scissor[0] = x, ctx->s.scissor[1] = y, ctx->s.scissor[2] = w, ctx->s.scissor[3] = h;
 }
 
 void glShadeModel(GLenum mode) {
-  FFR_ENTER_OUTSIDE("glShadeModel");
+  FFR_ENTER_OUTSIDE(glShadeModel, mode);
   if (mode != GL_FLAT && mode != GL_SMOOTH) return ctx->set_error(GL_INVALID_ENUM, "shade model must be FLAT or SMOOTH");
   ctx->s.shade_model = mode;
 }
 
 void glCullFace(GLenum mode) {
-  FFR_ENTER_OUTSIDE("glCullFace");
+  FFR_ENTER_OUTSIDE(glCullFace, mode);
   if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK)
     return ctx->set_error(GL_INVALID_ENUM, "cull face must be FRONT, BACK or FRONT_AND_BACK");
   ctx->s.cull_face = mode;
 }
 
 void glFrontFace(GLenum mode) {
-  FFR_ENTER_OUTSIDE("glFrontFace");
+  FFR_ENTER_OUTSIDE(glFrontFace, mode);
   if (mode != GL_CW && mode != GL_CCW) return ctx->set_error(GL_INVALID_ENUM, "front face must be CW or CCW");
   ctx->s.front_face = mode;
 }
 
 void glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
-  FFR_ENTER_OUTSIDE("glColorMask");
+  FFR_ENTER_OUTSIDE(glColorMask, r, g, b, a);
   ctx->s.color_mask = {r != 0, g != 0, b != 0, a != 0};
 }
 
 void glDepthMask(GLboolean flag) {
-  FFR_ENTER_OUTSIDE("glDepthMask");
+  FFR_ENTER_OUTSIDE(glDepthMask, flag);
   ctx->s.depth_mask = flag != 0;
 }
 
 void glStencilMask(GLuint mask) {
-  FFR_ENTER_OUTSIDE("glStencilMask");
+  FFR_ENTER_OUTSIDE(glStencilMask, mask);
   ctx->s.stencil_writemask = mask;
 }
 
 void glIndexMask(GLuint mask) {
-  FFR_ENTER_OUTSIDE("glIndexMask");
+  FFR_ENTER_OUTSIDE(glIndexMask, mask);
   ctx->s.index_mask = mask;
 }
 
 void glHint(GLenum target, GLenum mode) {
-  FFR_ENTER_OUTSIDE("glHint");
+  FFR_ENTER_OUTSIDE(glHint, target, mode);
   if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE)
     return ctx->set_error(GL_INVALID_ENUM, "hint mode must be FASTEST, NICEST or DONT_CARE");
   ServerState& s = ctx->s;
@@ -244,7 +245,7 @@ void glHint(GLenum target, GLenum mode) {
 }
 
 void glDrawBuffer(GLenum mode) {
-  FFR_ENTER_OUTSIDE("glDrawBuffer");
+  FFR_ENTER_OUTSIDE(glDrawBuffer, mode);
   // A single-buffered context without stereo or aux buffers (as OSMesa's): the front buffers.
   switch (mode) {
     case GL_FRONT: case GL_FRONT_LEFT: case GL_LEFT: case GL_FRONT_AND_BACK: case GL_NONE: ctx->s.draw_buffer = mode; return;
@@ -256,7 +257,7 @@ void glDrawBuffer(GLenum mode) {
 }
 
 void glReadBuffer(GLenum mode) {
-  FFR_ENTER_OUTSIDE("glReadBuffer");
+  FFR_ENTER_OUTSIDE(glReadBuffer, mode);
   switch (mode) {
     case GL_FRONT: case GL_FRONT_LEFT: case GL_LEFT: ctx->s.read_buffer = mode; return;
     case GL_BACK: case GL_BACK_LEFT: case GL_BACK_RIGHT: case GL_FRONT_RIGHT: case GL_RIGHT: case GL_AUX0: case GL_AUX1:
@@ -266,30 +267,33 @@ void glReadBuffer(GLenum mode) {
   }
 }
 
-void glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) { clear_color("glClearColor", r, g, b, a); }
+void glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  FFR_ENTER_OUTSIDE(glClearColor, r, g, b, a);
+  clear_color(ctx, r, g, b, a);
+}
 
 void glClearDepth(GLclampd d) {
-  FFR_ENTER_OUTSIDE("glClearDepth");
+  FFR_ENTER_OUTSIDE(glClearDepth, d);
   ctx->s.clear_depth = clamp01d(d);
 }
 
 void glClearStencil(GLint s) {
-  FFR_ENTER_OUTSIDE("glClearStencil");
+  FFR_ENTER_OUTSIDE(glClearStencil, s);
   ctx->s.clear_stencil = s;
 }
 
 void glClearIndex(GLfloat c) {
-  FFR_ENTER_OUTSIDE("glClearIndex");
+  FFR_ENTER_OUTSIDE(glClearIndex, c);
   ctx->s.clear_index = c;
 }
 
-void glClearAccum(GLfloat, GLfloat, GLfloat, GLfloat) {
-  FFR_ENTER_OUTSIDE("glClearAccum");
+void glClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  FFR_ENTER_OUTSIDE(glClearAccum, r, g, b, a);
   ctx->set_error(GL_INVALID_OPERATION, "the context has no accumulation buffer");
 }
 
 void glClear(GLbitfield mask) {
-  FFR_ENTER_OUTSIDE("glClear");
+  FFR_ENTER_OUTSIDE(glClear, mask);
   if (mask & ~static_cast<GLbitfield>(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT))
     return ctx->set_error(GL_INVALID_VALUE, "glClear mask has bits other than the four buffer bits");
   if (!ctx->buffer) return;
@@ -323,54 +327,80 @@ void glClear(GLbitfield mask) {
 }
 
 void glFinish() {
-  FFR_ENTER_OUTSIDE("glFinish");
+  FFR_ENTER_OUTSIDE(glFinish);
   ctx->finish();
   ctx->end_frame();
 }
 
 void glFlush() {
-  FFR_ENTER_OUTSIDE("glFlush");
+  FFR_ENTER_OUTSIDE(glFlush);
   ctx->finish();
 }
 
 void glAlphaFunc(GLenum func, GLclampf ref) {
-  FFR_ENTER_OUTSIDE("glAlphaFunc");
+  FFR_ENTER_OUTSIDE(glAlphaFunc, func, ref);
   if (!is_token(kCompareFuncs, func)) return ctx->set_error(GL_INVALID_ENUM, token_name(func) + " is not a comparison function");
   ctx->s.alpha_func = func;
   ctx->s.alpha_ref = clamp01f(ref);
 }
 
 void glDepthFunc(GLenum func) {
-  FFR_ENTER_OUTSIDE("glDepthFunc");
+  FFR_ENTER_OUTSIDE(glDepthFunc, func);
   if (!is_token(kCompareFuncs, func)) return ctx->set_error(GL_INVALID_ENUM, token_name(func) + " is not a comparison function");
   ctx->s.depth_func = func;
 }
 
-void glBlendFunc(GLenum src, GLenum dst) { blend_func_separate("glBlendFunc", src, dst, src, dst); }
-void glBlendFuncSeparate(GLenum sr, GLenum dr, GLenum sa, GLenum da) { blend_func_separate("glBlendFuncSeparate", sr, dr, sa, da); }
-void glBlendEquation(GLenum mode) { blend_equation_separate("glBlendEquation", mode, mode); }
-void glBlendEquationSeparate(GLenum rgb, GLenum alpha) { blend_equation_separate("glBlendEquationSeparate", rgb, alpha); }
-void glBlendEquationSeparateATI(GLenum rgb, GLenum alpha) { blend_equation_separate("glBlendEquationSeparateATI", rgb, alpha); }
+void glBlendFunc(GLenum src, GLenum dst) {
+  FFR_ENTER_OUTSIDE(glBlendFunc, src, dst);
+  blend_func_separate(ctx, src, dst, src, dst);
+}
+void glBlendFuncSeparate(GLenum sr, GLenum dr, GLenum sa, GLenum da) {
+  FFR_ENTER_OUTSIDE(glBlendFuncSeparate, sr, dr, sa, da);
+  blend_func_separate(ctx, sr, dr, sa, da);
+}
+void glBlendEquation(GLenum mode) {
+  FFR_ENTER_OUTSIDE(glBlendEquation, mode);
+  blend_equation_separate(ctx, mode, mode);
+}
+void glBlendEquationSeparate(GLenum rgb, GLenum alpha) {
+  FFR_ENTER_OUTSIDE(glBlendEquationSeparate, rgb, alpha);
+  blend_equation_separate(ctx, rgb, alpha);
+}
+void glBlendEquationSeparateATI(GLenum rgb, GLenum alpha) {
+  FFR_ENTER_OUTSIDE(glBlendEquationSeparateATI, rgb, alpha);
+  blend_equation_separate(ctx, rgb, alpha);
+}
 
 void glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
-  FFR_ENTER_OUTSIDE("glBlendColor");
+  FFR_ENTER_OUTSIDE(glBlendColor, r, g, b, a);
   ctx->s.blend_color = {clamp01f(r), clamp01f(g), clamp01f(b), clamp01f(a)};
 }
 
-void glFogf(GLenum pname, GLfloat param) { fog_value("glFogf", pname, &param, false); }
-void glFogfv(GLenum pname, const GLfloat* params) { fog_value("glFogfv", pname, params, true); }
-void glFogi(GLenum pname, GLint param) { fog_int("glFogi", pname, &param, false); }
-void glFogiv(GLenum pname, const GLint* params) { fog_int("glFogiv", pname, params, true); }
+void glFogf(GLenum pname, GLfloat param) {
+  FFR_ENTER_OUTSIDE(glFogf, pname, param);
+  fog_value(ctx, pname, &param, false);
+}
+void glFogfv(GLenum pname, const GLfloat* params) {
+  FFR_ENTER_OUTSIDE(glFogfv, pname, params);
+  fog_value(ctx, pname, params, true);
+}
+void glFogi(GLenum pname, GLint param) {
+  FFR_ENTER_OUTSIDE(glFogi, pname, param);
+  fog_int(ctx, pname, &param, false);
+}
+void glFogiv(GLenum pname, const GLint* params) {
+  FFR_ENTER_OUTSIDE(glFogiv, pname, params);
+  fog_int(ctx, pname, params, true);
+}
 
 void glSampleCoverage(GLclampf value, GLboolean invert) {
-  FFR_ENTER_OUTSIDE("glSampleCoverage");
+  FFR_ENTER_OUTSIDE(glSampleCoverage, value, invert);
   ctx->s.sample_coverage = clamp01f(value);
   ctx->s.sample_coverage_invert = invert != 0;
 }
 
 GLenum glGetError() {
-  Context* ctx = enter_outside("glGetError");
-  if (!ctx) return GL_NO_ERROR;
+  FFR_ENTER_OUTSIDE_R(GL_NO_ERROR, glGetError);
   const GLenum e = ctx->error;
   ctx->error = GL_NO_ERROR;
   return e;
@@ -379,14 +409,14 @@ GLenum glGetError() {
 // ---- attribute stacks (§6.1.14): the groups this layer implements, saved whole ---------------
 
 void glPushAttrib(GLbitfield mask) {
-  FFR_ENTER_OUTSIDE("glPushAttrib");
+  FFR_ENTER_OUTSIDE(glPushAttrib, mask);
   if (ctx->attrib_stack.size() >= static_cast<std::size_t>(kAttribStackDepth))
     return ctx->set_error(GL_STACK_OVERFLOW, "the attribute stack is full");
   ctx->attrib_stack.push_back({mask, ctx->s});
 }
 
 void glPopAttrib() {
-  FFR_ENTER_OUTSIDE("glPopAttrib");
+  FFR_ENTER_OUTSIDE(glPopAttrib);
   if (ctx->attrib_stack.empty()) return ctx->set_error(GL_STACK_UNDERFLOW, "the attribute stack is empty");
   const AttribFrame f = std::move(ctx->attrib_stack.back());
   ctx->attrib_stack.pop_back();
@@ -450,14 +480,14 @@ void glPopAttrib() {
 }
 
 void glPushClientAttrib(GLbitfield mask) {
-  FFR_ENTER_OUTSIDE("glPushClientAttrib");
+  FFR_ENTER_OUTSIDE(glPushClientAttrib, mask);
   if (ctx->client_attrib_stack.size() >= static_cast<std::size_t>(kAttribStackDepth))
     return ctx->set_error(GL_STACK_OVERFLOW, "the client attribute stack is full");
   ctx->client_attrib_stack.push_back({mask, ctx->c});
 }
 
 void glPopClientAttrib() {
-  FFR_ENTER_OUTSIDE("glPopClientAttrib");
+  FFR_ENTER_OUTSIDE(glPopClientAttrib);
   if (ctx->client_attrib_stack.empty()) return ctx->set_error(GL_STACK_UNDERFLOW, "the client attribute stack is empty");
   const ClientAttribFrame f = ctx->client_attrib_stack.back();
   ctx->client_attrib_stack.pop_back();

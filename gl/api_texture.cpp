@@ -135,9 +135,8 @@ void maybe_generate(TextureObject& t, int face, int level) {
     t.faces[face][level + l] = Level{tex.level(l), base.format, base.internal_format};
 }
 
-void tex_image(const char* entry, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLint border,
+void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLint border,
                GLenum format, GLenum type, const GLvoid* data) {
-  FFR_ENTER_OUTSIDE(entry);
   const bool proxy = target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP;
   bool cube = target == GL_PROXY_TEXTURE_CUBE_MAP;
   const int face = proxy ? 0 : face_of(target, cube);
@@ -185,9 +184,8 @@ void tex_image(const char* entry, GLenum target, GLint level, GLint internal_for
   invalidate(*obj);
 }
 
-void tex_sub_image(const char* entry, GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format,
+void tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format,
                    GLenum type, const GLvoid* data) {
-  FFR_ENTER_OUTSIDE(entry);
   bool cube = false;
   const int face = face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
@@ -228,8 +226,7 @@ std::vector<Rgba8> read_rect(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei 
 
 // ---- parameters --------------------------------------------------------------------------------
 
-void tex_parameter(const char* entry, GLenum target, GLenum pname, const double* v, int n_given, bool int_form) {
-  FFR_ENTER_OUTSIDE(entry);
+void tex_parameter(Context* ctx, GLenum target, GLenum pname, const double* v, int n_given, bool int_form) {
   if (target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP)
     return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture target");
   TextureObject* obj = ctx->bound_texture(target);
@@ -280,8 +277,7 @@ void tex_parameter(const char* entry, GLenum target, GLenum pname, const double*
 
 // ---- texture environment -----------------------------------------------------------------------
 
-void tex_env(const char* entry, GLenum target, GLenum pname, const double* v, int n_given, bool int_form) {
-  FFR_ENTER_OUTSIDE(entry);
+void tex_env(Context* ctx, GLenum target, GLenum pname, const double* v, int n_given, bool int_form) {
   UnitState& u = ctx->active();
   if (target == GL_TEXTURE_FILTER_CONTROL) {
     if (pname != GL_TEXTURE_LOD_BIAS) return ctx->set_error(GL_INVALID_ENUM, "TEXTURE_FILTER_CONTROL takes TEXTURE_LOD_BIAS only");
@@ -390,8 +386,7 @@ GLint env_int(const UnitState& u, GLenum pname, bool& ok) {
 }
 
 template <class T>
-void get_tex_env(const char* entry, GLenum target, GLenum pname, T* out) {
-  FFR_ENTER_OUTSIDE(entry);
+void get_tex_env(Context* ctx, GLenum target, GLenum pname, T* out) {
   const UnitState& u = ctx->active();
   if (target == GL_TEXTURE_FILTER_CONTROL && pname == GL_TEXTURE_LOD_BIAS) {
     *out = out_value<T>(u.lod_bias);
@@ -413,8 +408,7 @@ void get_tex_env(const char* entry, GLenum target, GLenum pname, T* out) {
 }
 
 template <class T>
-void get_tex_parameter(const char* entry, GLenum target, GLenum pname, T* out) {
-  FFR_ENTER_OUTSIDE(entry);
+void get_tex_parameter(Context* ctx, GLenum target, GLenum pname, T* out) {
   if (target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP)
     return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture target");
   const TextureObject* obj = ctx->bound_texture(target);
@@ -444,8 +438,7 @@ void get_tex_parameter(const char* entry, GLenum target, GLenum pname, T* out) {
 }
 
 template <class T>
-void get_tex_level_parameter(const char* entry, GLenum target, GLint level, GLenum pname, T* out) {
-  FFR_ENTER_OUTSIDE(entry);
+void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pname, T* out) {
   const bool proxy = target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP;
   bool cube = target == GL_PROXY_TEXTURE_CUBE_MAP;
   const int face = proxy ? 0 : face_of(target, cube);
@@ -485,8 +478,7 @@ void get_tex_level_parameter(const char* entry, GLenum target, GLint level, GLen
   }
 }
 
-void pixel_store(const char* entry, GLenum pname, double v) {
-  FFR_ENTER_OUTSIDE(entry);
+void pixel_store(Context* ctx, GLenum pname, double v) {
   PixelStore* p = nullptr;
   GLenum base = pname;
   switch (pname) {
@@ -524,7 +516,7 @@ void pixel_store(const char* entry, GLenum pname, double v) {
 extern "C" {
 
 void glGenTextures(GLsizei n, GLuint* names) {
-  FFR_ENTER_OUTSIDE("glGenTextures");
+  FFR_ENTER_OUTSIDE(glGenTextures, n, names);
   if (n < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
   for (GLsizei i = 0; i < n; ++i) {
     while (ctx->textures.count(ctx->next_texture_name) || ctx->next_texture_name == 0) ++ctx->next_texture_name;
@@ -534,7 +526,7 @@ void glGenTextures(GLsizei n, GLuint* names) {
 }
 
 void glDeleteTextures(GLsizei n, const GLuint* names) {
-  FFR_ENTER_OUTSIDE("glDeleteTextures");
+  FFR_ENTER_OUTSIDE(glDeleteTextures, n, names);
   if (n < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
   for (GLsizei i = 0; i < n; ++i) {
     const GLuint t = names[i];
@@ -549,7 +541,7 @@ void glDeleteTextures(GLsizei n, const GLuint* names) {
 }
 
 void glBindTexture(GLenum target, GLuint name) {
-  FFR_ENTER_OUTSIDE("glBindTexture");
+  FFR_ENTER_OUTSIDE(glBindTexture, target, name);
   if (target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP) {
     if (target == GL_TEXTURE_1D || target == GL_TEXTURE_3D)
       return ctx->set_error(GL_INVALID_ENUM, token_name(target) + ": 1D and 3D textures are not implemented yet");
@@ -568,15 +560,14 @@ void glBindTexture(GLenum target, GLuint name) {
 }
 
 GLboolean glIsTexture(GLuint name) {
-  Context* ctx = enter_outside("glIsTexture");
-  if (!ctx || name == 0) return GL_FALSE;
+  FFR_ENTER_OUTSIDE_R(GL_FALSE, glIsTexture, name);
+  if (name == 0) return GL_FALSE;
   auto it = ctx->textures.find(name);
   return it != ctx->textures.end() && it->second.target != 0 ? GL_TRUE : GL_FALSE;
 }
 
 GLboolean glAreTexturesResident(GLsizei n, const GLuint* names, GLboolean* residences) {
-  Context* ctx = enter_outside("glAreTexturesResident");
-  if (!ctx) return GL_FALSE;
+  FFR_ENTER_OUTSIDE_R(GL_FALSE, glAreTexturesResident, n, names, residences);
   if (n < 0) {
     ctx->set_error(GL_INVALID_VALUE, "negative count");
     return GL_FALSE;
@@ -591,7 +582,7 @@ GLboolean glAreTexturesResident(GLsizei n, const GLuint* names, GLboolean* resid
 }
 
 void glPrioritizeTextures(GLsizei n, const GLuint* names, const GLclampf* priorities) {
-  FFR_ENTER_OUTSIDE("glPrioritizeTextures");
+  FFR_ENTER_OUTSIDE(glPrioritizeTextures, n, names, priorities);
   if (n < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
   for (GLsizei i = 0; i < n; ++i) {
     auto it = ctx->textures.find(names[i]);
@@ -601,16 +592,18 @@ void glPrioritizeTextures(GLsizei n, const GLuint* names, const GLclampf* priori
 
 void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLint border, GLenum format, GLenum type,
                   const GLvoid* data) {
-  tex_image("glTexImage2D", target, level, internal_format, w, h, border, format, type, data);
+  FFR_ENTER_OUTSIDE(glTexImage2D, target, level, internal_format, w, h, border, format, type, data);
+  tex_image(ctx, target, level, internal_format, w, h, border, format, type, data);
 }
 
 void glTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format, GLenum type,
                      const GLvoid* data) {
-  tex_sub_image("glTexSubImage2D", target, level, xo, yo, w, h, format, type, data);
+  FFR_ENTER_OUTSIDE(glTexSubImage2D, target, level, xo, yo, w, h, format, type, data);
+  tex_sub_image(ctx, target, level, xo, yo, w, h, format, type, data);
 }
 
 void glCopyTexImage2D(GLenum target, GLint level, GLenum internal_format, GLint x, GLint y, GLsizei w, GLsizei h, GLint border) {
-  FFR_ENTER_OUTSIDE("glCopyTexImage2D");
+  FFR_ENTER_OUTSIDE(glCopyTexImage2D, target, level, internal_format, x, y, w, h, border);
   bool cube = false;
   if (face_of(target, cube) < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   BaseFormat bf;
@@ -624,28 +617,24 @@ void glCopyTexImage2D(GLenum target, GLint level, GLenum internal_format, GLint 
   PixelStore saved = ctx->c.unpack;
   ctx->c.unpack = PixelStore{};
   ctx->c.unpack.alignment = 1;
-  const std::uint64_t calls = ctx->call_count;
-  tex_image("glCopyTexImage2D", target, level, static_cast<GLint>(internal_format), w, h, border, GL_RGBA, GL_UNSIGNED_BYTE,
+  tex_image(ctx, target, level, static_cast<GLint>(internal_format), w, h, border, GL_RGBA, GL_UNSIGNED_BYTE,
             px.empty() ? nullptr : px.data());
-  ctx->call_count = calls;
   ctx->c.unpack = saved;
 }
 
 void glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x, GLint y, GLsizei w, GLsizei h) {
-  FFR_ENTER_OUTSIDE("glCopyTexSubImage2D");
+  FFR_ENTER_OUTSIDE(glCopyTexSubImage2D, target, level, xo, yo, x, y, w, h);
   if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, h);
   PixelStore saved = ctx->c.unpack;
   ctx->c.unpack = PixelStore{};
   ctx->c.unpack.alignment = 1;
-  const std::uint64_t calls = ctx->call_count;
-  tex_sub_image("glCopyTexSubImage2D", target, level, xo, yo, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.empty() ? nullptr : px.data());
-  ctx->call_count = calls;
+  tex_sub_image(ctx, target, level, xo, yo, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.empty() ? nullptr : px.data());
   ctx->c.unpack = saved;
 }
 
 void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* out) {
-  FFR_ENTER_OUTSIDE("glGetTexImage");
+  FFR_ENTER_OUTSIDE(glGetTexImage, target, level, format, type, out);
   bool cube = false;
   const int face = face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture image target");
@@ -672,78 +661,126 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   pixels::pack(pf, pt, lv.image.width, lv.image.height, px.data(), store_of(ctx->c.pack), out);
 }
 
-void glTexParameterf(GLenum t, GLenum p, GLfloat v) { const double d[4] = {v, 0, 0, 0}; tex_parameter("glTexParameterf", t, p, d, 1, false); }
-void glTexParameteri(GLenum t, GLenum p, GLint v) { const double d[4] = {static_cast<double>(v), 0, 0, 0}; tex_parameter("glTexParameteri", t, p, d, 1, true); }
+void glTexParameterf(GLenum t, GLenum p, GLfloat v) {
+  FFR_ENTER_OUTSIDE(glTexParameterf, t, p, v);
+  const double d[4] = {v, 0, 0, 0};
+  tex_parameter(ctx, t, p, d, 1, false);
+}
+void glTexParameteri(GLenum t, GLenum p, GLint v) {
+  FFR_ENTER_OUTSIDE(glTexParameteri, t, p, v);
+  const double d[4] = {static_cast<double>(v), 0, 0, 0};
+  tex_parameter(ctx, t, p, d, 1, true);
+}
 void glTexParameterfv(GLenum t, GLenum p, const GLfloat* v) {
+  FFR_ENTER_OUTSIDE(glTexParameterfv, t, p, v);
   const int n = p == GL_TEXTURE_BORDER_COLOR ? 4 : 1;
   double d[4] = {};
   for (int i = 0; i < n; ++i) d[i] = v[i];
-  tex_parameter("glTexParameterfv", t, p, d, n, false);
+  tex_parameter(ctx, t, p, d, n, false);
 }
 void glTexParameteriv(GLenum t, GLenum p, const GLint* v) {
+  FFR_ENTER_OUTSIDE(glTexParameteriv, t, p, v);
   const int n = p == GL_TEXTURE_BORDER_COLOR ? 4 : 1;
   double d[4] = {};
   for (int i = 0; i < n; ++i) d[i] = v[i];
-  tex_parameter("glTexParameteriv", t, p, d, n, true);
+  tex_parameter(ctx, t, p, d, n, true);
 }
-void glGetTexParameterfv(GLenum t, GLenum p, GLfloat* v) { get_tex_parameter("glGetTexParameterfv", t, p, v); }
-void glGetTexParameteriv(GLenum t, GLenum p, GLint* v) { get_tex_parameter("glGetTexParameteriv", t, p, v); }
-void glGetTexLevelParameterfv(GLenum t, GLint l, GLenum p, GLfloat* v) { get_tex_level_parameter("glGetTexLevelParameterfv", t, l, p, v); }
-void glGetTexLevelParameteriv(GLenum t, GLint l, GLenum p, GLint* v) { get_tex_level_parameter("glGetTexLevelParameteriv", t, l, p, v); }
+void glGetTexParameterfv(GLenum t, GLenum p, GLfloat* v) {
+  FFR_ENTER_OUTSIDE(glGetTexParameterfv, t, p, v);
+  get_tex_parameter(ctx, t, p, v);
+}
+void glGetTexParameteriv(GLenum t, GLenum p, GLint* v) {
+  FFR_ENTER_OUTSIDE(glGetTexParameteriv, t, p, v);
+  get_tex_parameter(ctx, t, p, v);
+}
+void glGetTexLevelParameterfv(GLenum t, GLint l, GLenum p, GLfloat* v) {
+  FFR_ENTER_OUTSIDE(glGetTexLevelParameterfv, t, l, p, v);
+  get_tex_level_parameter(ctx, t, l, p, v);
+}
+void glGetTexLevelParameteriv(GLenum t, GLint l, GLenum p, GLint* v) {
+  FFR_ENTER_OUTSIDE(glGetTexLevelParameteriv, t, l, p, v);
+  get_tex_level_parameter(ctx, t, l, p, v);
+}
 
-void glTexEnvf(GLenum t, GLenum p, GLfloat v) { const double d[4] = {v, 0, 0, 0}; tex_env("glTexEnvf", t, p, d, 1, false); }
-void glTexEnvi(GLenum t, GLenum p, GLint v) { const double d[4] = {static_cast<double>(v), 0, 0, 0}; tex_env("glTexEnvi", t, p, d, 1, true); }
+void glTexEnvf(GLenum t, GLenum p, GLfloat v) {
+  FFR_ENTER_OUTSIDE(glTexEnvf, t, p, v);
+  const double d[4] = {v, 0, 0, 0};
+  tex_env(ctx, t, p, d, 1, false);
+}
+void glTexEnvi(GLenum t, GLenum p, GLint v) {
+  FFR_ENTER_OUTSIDE(glTexEnvi, t, p, v);
+  const double d[4] = {static_cast<double>(v), 0, 0, 0};
+  tex_env(ctx, t, p, d, 1, true);
+}
 void glTexEnvfv(GLenum t, GLenum p, const GLfloat* v) {
+  FFR_ENTER_OUTSIDE(glTexEnvfv, t, p, v);
   const int n = p == GL_TEXTURE_ENV_COLOR ? 4 : 1;
   double d[4] = {};
   for (int i = 0; i < n; ++i) d[i] = v[i];
-  tex_env("glTexEnvfv", t, p, d, n, false);
+  tex_env(ctx, t, p, d, n, false);
 }
 void glTexEnviv(GLenum t, GLenum p, const GLint* v) {
+  FFR_ENTER_OUTSIDE(glTexEnviv, t, p, v);
   const int n = p == GL_TEXTURE_ENV_COLOR ? 4 : 1;
   double d[4] = {};
   for (int i = 0; i < n; ++i) d[i] = v[i];
-  tex_env("glTexEnviv", t, p, d, n, true);
+  tex_env(ctx, t, p, d, n, true);
 }
-void glGetTexEnvfv(GLenum t, GLenum p, GLfloat* v) { get_tex_env("glGetTexEnvfv", t, p, v); }
-void glGetTexEnviv(GLenum t, GLenum p, GLint* v) { get_tex_env("glGetTexEnviv", t, p, v); }
+void glGetTexEnvfv(GLenum t, GLenum p, GLfloat* v) {
+  FFR_ENTER_OUTSIDE(glGetTexEnvfv, t, p, v);
+  get_tex_env(ctx, t, p, v);
+}
+void glGetTexEnviv(GLenum t, GLenum p, GLint* v) {
+  FFR_ENTER_OUTSIDE(glGetTexEnviv, t, p, v);
+  get_tex_env(ctx, t, p, v);
+}
 
 void glActiveTexture(GLenum texture) {
-  FFR_ENTER_OUTSIDE("glActiveTexture");
+  FFR_ENTER_OUTSIDE(glActiveTexture, texture);
   if (texture < GL_TEXTURE0 || texture >= GL_TEXTURE0 + kUnits)
     return ctx->set_error(GL_INVALID_ENUM, token_name(texture) + " is not GL_TEXTUREi for i < 8");
   ctx->s.active_unit = static_cast<GLint>(texture - GL_TEXTURE0);
 }
 
-void glPixelStorei(GLenum p, GLint v) { pixel_store("glPixelStorei", p, v); }
-void glPixelStoref(GLenum p, GLfloat v) { pixel_store("glPixelStoref", p, v); }
+void glPixelStorei(GLenum p, GLint v) {
+  FFR_ENTER_OUTSIDE(glPixelStorei, p, v);
+  pixel_store(ctx, p, v);
+}
+void glPixelStoref(GLenum p, GLfloat v) {
+  FFR_ENTER_OUTSIDE(glPixelStoref, p, v);
+  pixel_store(ctx, p, v);
+}
 
-void glCompressedTexImage2D(GLenum, GLint, GLenum internal_format, GLsizei, GLsizei, GLint, GLsizei, const GLvoid*) {
-  FFR_ENTER_OUTSIDE("glCompressedTexImage2D");
+void glCompressedTexImage2D(GLenum target, GLint level, GLenum internal_format, GLsizei w, GLsizei h, GLint border, GLsizei size,
+                            const GLvoid* data) {
+  FFR_ENTER_OUTSIDE(glCompressedTexImage2D, target, level, internal_format, w, h, border, size, data);
   ctx->set_error(GL_INVALID_ENUM, token_name(internal_format) + ": ffraster has no specific compressed formats (GL_NUM_COMPRESSED_TEXTURE_FORMATS is 0)");
 }
-void glCompressedTexImage1D(GLenum, GLint, GLenum internal_format, GLsizei, GLint, GLsizei, const GLvoid*) {
-  FFR_ENTER_OUTSIDE("glCompressedTexImage1D");
+void glCompressedTexImage1D(GLenum target, GLint level, GLenum internal_format, GLsizei w, GLint border, GLsizei size, const GLvoid* data) {
+  FFR_ENTER_OUTSIDE(glCompressedTexImage1D, target, level, internal_format, w, border, size, data);
   ctx->set_error(GL_INVALID_ENUM, token_name(internal_format) + ": ffraster has no specific compressed formats");
 }
-void glCompressedTexImage3D(GLenum, GLint, GLenum internal_format, GLsizei, GLsizei, GLsizei, GLint, GLsizei, const GLvoid*) {
-  FFR_ENTER_OUTSIDE("glCompressedTexImage3D");
+void glCompressedTexImage3D(GLenum target, GLint level, GLenum internal_format, GLsizei w, GLsizei h, GLsizei d, GLint border, GLsizei size,
+                            const GLvoid* data) {
+  FFR_ENTER_OUTSIDE(glCompressedTexImage3D, target, level, internal_format, w, h, d, border, size, data);
   ctx->set_error(GL_INVALID_ENUM, token_name(internal_format) + ": ffraster has no specific compressed formats");
 }
-void glCompressedTexSubImage2D(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum format, GLsizei, const GLvoid*) {
-  FFR_ENTER_OUTSIDE("glCompressedTexSubImage2D");
+void glCompressedTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format, GLsizei size,
+                               const GLvoid* data) {
+  FFR_ENTER_OUTSIDE(glCompressedTexSubImage2D, target, level, xo, yo, w, h, format, size, data);
   ctx->set_error(GL_INVALID_ENUM, token_name(format) + ": ffraster has no specific compressed formats");
 }
-void glCompressedTexSubImage1D(GLenum, GLint, GLint, GLsizei, GLenum format, GLsizei, const GLvoid*) {
-  FFR_ENTER_OUTSIDE("glCompressedTexSubImage1D");
+void glCompressedTexSubImage1D(GLenum target, GLint level, GLint xo, GLsizei w, GLenum format, GLsizei size, const GLvoid* data) {
+  FFR_ENTER_OUTSIDE(glCompressedTexSubImage1D, target, level, xo, w, format, size, data);
   ctx->set_error(GL_INVALID_ENUM, token_name(format) + ": ffraster has no specific compressed formats");
 }
-void glCompressedTexSubImage3D(GLenum, GLint, GLint, GLint, GLint, GLsizei, GLsizei, GLsizei, GLenum format, GLsizei, const GLvoid*) {
-  FFR_ENTER_OUTSIDE("glCompressedTexSubImage3D");
+void glCompressedTexSubImage3D(GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w, GLsizei h, GLsizei d, GLenum format,
+                               GLsizei size, const GLvoid* data) {
+  FFR_ENTER_OUTSIDE(glCompressedTexSubImage3D, target, level, xo, yo, zo, w, h, d, format, size, data);
   ctx->set_error(GL_INVALID_ENUM, token_name(format) + ": ffraster has no specific compressed formats");
 }
-void glGetCompressedTexImage(GLenum, GLint, GLvoid*) {
-  FFR_ENTER_OUTSIDE("glGetCompressedTexImage");
+void glGetCompressedTexImage(GLenum target, GLint level, GLvoid* data) {
+  FFR_ENTER_OUTSIDE(glGetCompressedTexImage, target, level, data);
   ctx->set_error(GL_INVALID_OPERATION, "the texture image is not compressed");
 }
 

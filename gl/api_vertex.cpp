@@ -9,6 +9,7 @@
 #include <new>
 
 #include "gl/api.h"
+#include "gl/debug.h"
 #include "raster/convert.h"
 
 using namespace ffr;
@@ -24,6 +25,18 @@ bool is_triangle_mode(GLenum m) {
   return m == GL_TRIANGLES || m == GL_TRIANGLE_STRIP || m == GL_TRIANGLE_FAN || m == GL_QUADS || m == GL_QUAD_STRIP || m == GL_POLYGON;
 }
 bool is_mode(GLenum m) { return is_triangle_mode(m) || m == GL_POINTS || m == GL_LINES || m == GL_LINE_STRIP || m == GL_LINE_LOOP; }
+
+// A primitive mode's name: token_name() reads 0 and 1, which many tokens share, as GL_NONE and
+// GL_ONE, but here they are GL_POINTS and GL_LINES.
+const char* primitive_name(GLenum m) {
+  switch (m) {
+    case GL_POINTS: return "GL_POINTS";
+    case GL_LINES: return "GL_LINES";
+    case GL_LINE_LOOP: return "GL_LINE_LOOP";
+    case GL_LINE_STRIP: return "GL_LINE_STRIP";
+    default: return "a primitive";
+  }
+}
 
 void assemble(GLenum mode, std::uint32_t n, std::vector<std::uint32_t>& out) {
   auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
@@ -82,7 +95,8 @@ void draw_vertices_unguarded(Context* ctx, GLenum mode, VertexArrays v, const ch
   if (!is_triangle_mode(mode)) {
     if (ctx->debug && n > 0)
       std::fprintf(stderr, "ffraster-gl: call %llu %s: %s are not drawn yet (points and lines come with GL 1.5's rest)\n",
-                   static_cast<unsigned long long>(ctx->call_count), entry, token_name(mode).c_str());
+                   static_cast<unsigned long long>(ctx->call_count), call_text(ctx->current_entry, ctx->arguments).c_str(),
+                   primitive_name(mode));
     return;
   }
   // The index list of an earlier executed draw, emptied: its memory is reused.
@@ -127,22 +141,18 @@ void emit_vertex(Context* ctx, glm::vec4 p) {
   }
 }
 
-void vertex(const char* entry, float x, float y, float z, float w) {
-  FFR_ENTER(entry);
+void vertex(Context* ctx, float x, float y, float z, float w) {
   if (ctx->in_begin) emit_vertex(ctx, {x, y, z, w});
   // Outside glBegin/glEnd GL leaves glVertex undefined; ffraster ignores it.
 }
 
-void color(const char* entry, float r, float g, float b, float a) {
-  FFR_ENTER(entry);
+void color(Context* ctx, float r, float g, float b, float a) {
   ctx->current_color = {r, g, b, a};
 }
-void secondary(const char* entry, float r, float g, float b) {
-  FFR_ENTER(entry);
+void secondary(Context* ctx, float r, float g, float b) {
   ctx->current_secondary = {r, g, b, 1.0f};  // EXT_secondary_color: alpha is 1 (GL 1.5 §2.7)
 }
-void texcoord(const char* entry, GLenum target, float s, float t, float r, float q) {
-  FFR_ENTER(entry);
+void texcoord(Context* ctx, GLenum target, float s, float t, float r, float q) {
   int unit = ctx->s.active_unit;
   if (target != 0) {
     if (target < GL_TEXTURE0 || target >= GL_TEXTURE0 + kUnits)
@@ -153,16 +163,13 @@ void texcoord(const char* entry, GLenum target, float s, float t, float r, float
   }
   ctx->s.units[unit].current_texcoord = {s, t, r, q};
 }
-void normal(const char* entry, float x, float y, float z) {
-  FFR_ENTER(entry);
+void normal(Context* ctx, float x, float y, float z) {
   ctx->current_normal = {x, y, z};
 }
-void fog_coord(const char* entry, float f) {
-  FFR_ENTER(entry);
+void fog_coord(Context* ctx, float f) {
   ctx->current_fog_coord = f;
 }
-void index_value(const char* entry, float i) {
-  FFR_ENTER(entry);
+void index_value(Context* ctx, float i) {
   ctx->current_index = i;
 }
 
@@ -374,9 +381,8 @@ void draw_elements(Context* ctx, GLenum mode, GLsizei count, GLenum type, const 
   draw_elements_list(ctx, mode, e, entry);
 }
 
-void set_array(const char* entry, ClientArray& (*pick)(Context&), GLint size, GLenum type, GLsizei stride, const void* ptr,
+void set_array(Context* ctx, ClientArray& (*pick)(Context&), GLint size, GLenum type, GLsizei stride, const void* ptr,
                std::initializer_list<GLint> sizes, std::initializer_list<GLenum> types) {
-  FFR_ENTER_OUTSIDE(entry);
   if (std::find(sizes.begin(), sizes.end(), size) == sizes.end()) return ctx->set_error(GL_INVALID_VALUE, "array size not allowed");
   if (stride < 0) return ctx->set_error(GL_INVALID_VALUE, "negative stride");
   if (std::find(types.begin(), types.end(), type) == types.end())
@@ -399,8 +405,7 @@ ClientArray* client_array(Context& c, GLenum cap) {
   }
 }
 
-void client_state(const char* entry, GLenum cap, bool on) {
-  FFR_ENTER_OUTSIDE(entry);
+void client_state(Context* ctx, GLenum cap, bool on) {
   ClientArray* a = client_array(*ctx, cap);
   if (!a) return ctx->set_error(GL_INVALID_ENUM, token_name(cap) + " is not a client array");
   a->enabled = on;
@@ -433,79 +438,135 @@ BufferObject* bound_buffer(Context* ctx, GLenum target, const char* what) {
 
 // ---- entry points --------------------------------------------------------------------------------
 
-#define FFR_VERTEX_FORMS(T, suffix)                                                                                        \
-  void glVertex2##suffix(T x, T y) { vertex("glVertex2" #suffix, static_cast<float>(x), static_cast<float>(y), 0.f, 1.f); } \
-  void glVertex3##suffix(T x, T y, T z) {                                                                                   \
-    vertex("glVertex3" #suffix, static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), 1.f);                  \
-  }                                                                                                                         \
-  void glVertex4##suffix(T x, T y, T z, T w) {                                                                              \
-    vertex("glVertex4" #suffix, static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), static_cast<float>(w)); \
-  }                                                                                                                         \
-  void glVertex2##suffix##v(const T* v) { vertex("glVertex2" #suffix "v", static_cast<float>(v[0]), static_cast<float>(v[1]), 0.f, 1.f); } \
-  void glVertex3##suffix##v(const T* v) {                                                                                   \
-    vertex("glVertex3" #suffix "v", static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 1.f);     \
-  }                                                                                                                         \
-  void glVertex4##suffix##v(const T* v) {                                                                                   \
-    vertex("glVertex4" #suffix "v", static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]),           \
-           static_cast<float>(v[3]));                                                                                       \
+// The attribute calls' forms, each entering as itself (FFR_ENTER with its own parameters) and
+// then storing through the helpers above.
+#define FFR_VERTEX_FORMS(T, suffix)                                                                \
+  void glVertex2##suffix(T x, T y) {                                                               \
+    FFR_ENTER(glVertex2##suffix, x, y);                                                            \
+    vertex(ctx, static_cast<float>(x), static_cast<float>(y), 0.f, 1.f);                           \
+  }                                                                                                \
+  void glVertex3##suffix(T x, T y, T z) {                                                          \
+    FFR_ENTER(glVertex3##suffix, x, y, z);                                                         \
+    vertex(ctx, static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), 1.f);         \
+  }                                                                                                \
+  void glVertex4##suffix(T x, T y, T z, T w) {                                                     \
+    FFR_ENTER(glVertex4##suffix, x, y, z, w);                                                      \
+    vertex(ctx, static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), static_cast<float>(w)); \
+  }                                                                                                \
+  void glVertex2##suffix##v(const T* v) {                                                          \
+    FFR_ENTER(glVertex2##suffix##v, v);                                                            \
+    vertex(ctx, static_cast<float>(v[0]), static_cast<float>(v[1]), 0.f, 1.f);                     \
+  }                                                                                                \
+  void glVertex3##suffix##v(const T* v) {                                                          \
+    FFR_ENTER(glVertex3##suffix##v, v);                                                            \
+    vertex(ctx, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 1.f); \
+  }                                                                                                \
+  void glVertex4##suffix##v(const T* v) {                                                          \
+    FFR_ENTER(glVertex4##suffix##v, v);                                                            \
+    vertex(ctx, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), static_cast<float>(v[3])); \
   }
 
-#define FFR_TEXCOORD_FORMS(T, suffix)                                                                                      \
-  void glTexCoord1##suffix(T s) { texcoord("glTexCoord1" #suffix, 0, static_cast<float>(s), 0.f, 0.f, 1.f); }              \
-  void glTexCoord2##suffix(T s, T t) { texcoord("glTexCoord2" #suffix, 0, static_cast<float>(s), static_cast<float>(t), 0.f, 1.f); } \
-  void glTexCoord3##suffix(T s, T t, T r) {                                                                                 \
-    texcoord("glTexCoord3" #suffix, 0, static_cast<float>(s), static_cast<float>(t), static_cast<float>(r), 1.f);          \
-  }                                                                                                                         \
-  void glTexCoord4##suffix(T s, T t, T r, T q) {                                                                            \
-    texcoord("glTexCoord4" #suffix, 0, static_cast<float>(s), static_cast<float>(t), static_cast<float>(r), static_cast<float>(q)); \
-  }                                                                                                                         \
-  void glTexCoord1##suffix##v(const T* v) { texcoord("glTexCoord1" #suffix "v", 0, static_cast<float>(v[0]), 0.f, 0.f, 1.f); } \
-  void glTexCoord2##suffix##v(const T* v) {                                                                                 \
-    texcoord("glTexCoord2" #suffix "v", 0, static_cast<float>(v[0]), static_cast<float>(v[1]), 0.f, 1.f);                  \
-  }                                                                                                                         \
-  void glTexCoord3##suffix##v(const T* v) {                                                                                 \
-    texcoord("glTexCoord3" #suffix "v", 0, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 1.f); \
-  }                                                                                                                         \
-  void glTexCoord4##suffix##v(const T* v) {                                                                                 \
-    texcoord("glTexCoord4" #suffix "v", 0, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]),   \
-             static_cast<float>(v[3]));                                                                                     \
-  }                                                                                                                         \
-  void glMultiTexCoord1##suffix(GLenum u, T s) { texcoord("glMultiTexCoord1" #suffix, u, static_cast<float>(s), 0.f, 0.f, 1.f); } \
-  void glMultiTexCoord2##suffix(GLenum u, T s, T t) {                                                                       \
-    texcoord("glMultiTexCoord2" #suffix, u, static_cast<float>(s), static_cast<float>(t), 0.f, 1.f);                        \
-  }                                                                                                                         \
-  void glMultiTexCoord3##suffix(GLenum u, T s, T t, T r) {                                                                  \
-    texcoord("glMultiTexCoord3" #suffix, u, static_cast<float>(s), static_cast<float>(t), static_cast<float>(r), 1.f);     \
-  }                                                                                                                         \
-  void glMultiTexCoord4##suffix(GLenum u, T s, T t, T r, T q) {                                                             \
-    texcoord("glMultiTexCoord4" #suffix, u, static_cast<float>(s), static_cast<float>(t), static_cast<float>(r),           \
-             static_cast<float>(q));                                                                                        \
-  }                                                                                                                         \
-  void glMultiTexCoord1##suffix##v(GLenum u, const T* v) {                                                                  \
-    texcoord("glMultiTexCoord1" #suffix "v", u, static_cast<float>(v[0]), 0.f, 0.f, 1.f);                                   \
-  }                                                                                                                         \
-  void glMultiTexCoord2##suffix##v(GLenum u, const T* v) {                                                                  \
-    texcoord("glMultiTexCoord2" #suffix "v", u, static_cast<float>(v[0]), static_cast<float>(v[1]), 0.f, 1.f);              \
-  }                                                                                                                         \
-  void glMultiTexCoord3##suffix##v(GLenum u, const T* v) {                                                                  \
-    texcoord("glMultiTexCoord3" #suffix "v", u, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 1.f); \
-  }                                                                                                                         \
-  void glMultiTexCoord4##suffix##v(GLenum u, const T* v) {                                                                  \
-    texcoord("glMultiTexCoord4" #suffix "v", u, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), \
-             static_cast<float>(v[3]));                                                                                     \
+#define FFR_TEXCOORD_FORMS(T, suffix)                                                              \
+  void glTexCoord1##suffix(T s) {                                                                  \
+    FFR_ENTER(glTexCoord1##suffix, s);                                                             \
+    texcoord(ctx, 0, static_cast<float>(s), 0.f, 0.f, 1.f);                                       \
+  }                                                                                                \
+  void glTexCoord2##suffix(T s, T t) {                                                             \
+    FFR_ENTER(glTexCoord2##suffix, s, t);                                                          \
+    texcoord(ctx, 0, static_cast<float>(s), static_cast<float>(t), 0.f, 1.f);                      \
+  }                                                                                                \
+  void glTexCoord3##suffix(T s, T t, T r) {                                                        \
+    FFR_ENTER(glTexCoord3##suffix, s, t, r);                                                       \
+    texcoord(ctx, 0, static_cast<float>(s), static_cast<float>(t), static_cast<float>(r), 1.f);    \
+  }                                                                                                \
+  void glTexCoord4##suffix(T s, T t, T r, T q) {                                                   \
+    FFR_ENTER(glTexCoord4##suffix, s, t, r, q);                                                    \
+    texcoord(ctx, 0, static_cast<float>(s), static_cast<float>(t), static_cast<float>(r), static_cast<float>(q)); \
+  }                                                                                                \
+  void glTexCoord1##suffix##v(const T* v) {                                                        \
+    FFR_ENTER(glTexCoord1##suffix##v, v);                                                          \
+    texcoord(ctx, 0, static_cast<float>(v[0]), 0.f, 0.f, 1.f);                                     \
+  }                                                                                                \
+  void glTexCoord2##suffix##v(const T* v) {                                                        \
+    FFR_ENTER(glTexCoord2##suffix##v, v);                                                          \
+    texcoord(ctx, 0, static_cast<float>(v[0]), static_cast<float>(v[1]), 0.f, 1.f);               \
+  }                                                                                                \
+  void glTexCoord3##suffix##v(const T* v) {                                                        \
+    FFR_ENTER(glTexCoord3##suffix##v, v);                                                          \
+    texcoord(ctx, 0, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 1.f); \
+  }                                                                                                \
+  void glTexCoord4##suffix##v(const T* v) {                                                        \
+    FFR_ENTER(glTexCoord4##suffix##v, v);                                                          \
+    texcoord(ctx, 0, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), static_cast<float>(v[3])); \
+  }                                                                                                \
+  void glMultiTexCoord1##suffix(GLenum u, T s) {                                                   \
+    FFR_ENTER(glMultiTexCoord1##suffix, u, s);                                                     \
+    texcoord(ctx, u, static_cast<float>(s), 0.f, 0.f, 1.f);                                        \
+  }                                                                                                \
+  void glMultiTexCoord2##suffix(GLenum u, T s, T t) {                                              \
+    FFR_ENTER(glMultiTexCoord2##suffix, u, s, t);                                                  \
+    texcoord(ctx, u, static_cast<float>(s), static_cast<float>(t), 0.f, 1.f);                      \
+  }                                                                                                \
+  void glMultiTexCoord3##suffix(GLenum u, T s, T t, T r) {                                         \
+    FFR_ENTER(glMultiTexCoord3##suffix, u, s, t, r);                                               \
+    texcoord(ctx, u, static_cast<float>(s), static_cast<float>(t), static_cast<float>(r), 1.f);    \
+  }                                                                                                \
+  void glMultiTexCoord4##suffix(GLenum u, T s, T t, T r, T q) {                                    \
+    FFR_ENTER(glMultiTexCoord4##suffix, u, s, t, r, q);                                            \
+    texcoord(ctx, u, static_cast<float>(s), static_cast<float>(t), static_cast<float>(r), static_cast<float>(q)); \
+  }                                                                                                \
+  void glMultiTexCoord1##suffix##v(GLenum u, const T* v) {                                         \
+    FFR_ENTER(glMultiTexCoord1##suffix##v, u, v);                                                  \
+    texcoord(ctx, u, static_cast<float>(v[0]), 0.f, 0.f, 1.f);                                     \
+  }                                                                                                \
+  void glMultiTexCoord2##suffix##v(GLenum u, const T* v) {                                         \
+    FFR_ENTER(glMultiTexCoord2##suffix##v, u, v);                                                  \
+    texcoord(ctx, u, static_cast<float>(v[0]), static_cast<float>(v[1]), 0.f, 1.f);               \
+  }                                                                                                \
+  void glMultiTexCoord3##suffix##v(GLenum u, const T* v) {                                         \
+    FFR_ENTER(glMultiTexCoord3##suffix##v, u, v);                                                  \
+    texcoord(ctx, u, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 1.f); \
+  }                                                                                                \
+  void glMultiTexCoord4##suffix##v(GLenum u, const T* v) {                                         \
+    FFR_ENTER(glMultiTexCoord4##suffix##v, u, v);                                                  \
+    texcoord(ctx, u, static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), static_cast<float>(v[3])); \
   }
 
-#define FFR_COLOR_FORMS(T, suffix)                                                                                         \
-  void glColor3##suffix(T r, T g, T b) { color("glColor3" #suffix, ncolor(r), ncolor(g), ncolor(b), 1.f); }                \
-  void glColor4##suffix(T r, T g, T b, T a) { color("glColor4" #suffix, ncolor(r), ncolor(g), ncolor(b), ncolor(a)); }     \
-  void glColor3##suffix##v(const T* v) { color("glColor3" #suffix "v", ncolor(v[0]), ncolor(v[1]), ncolor(v[2]), 1.f); }   \
-  void glColor4##suffix##v(const T* v) { color("glColor4" #suffix "v", ncolor(v[0]), ncolor(v[1]), ncolor(v[2]), ncolor(v[3])); } \
-  void glSecondaryColor3##suffix(T r, T g, T b) { secondary("glSecondaryColor3" #suffix, ncolor(r), ncolor(g), ncolor(b)); } \
-  void glSecondaryColor3##suffix##v(const T* v) { secondary("glSecondaryColor3" #suffix "v", ncolor(v[0]), ncolor(v[1]), ncolor(v[2])); }
+#define FFR_COLOR_FORMS(T, suffix)                                                                 \
+  void glColor3##suffix(T r, T g, T b) {                                                           \
+    FFR_ENTER(glColor3##suffix, r, g, b);                                                          \
+    color(ctx, ncolor(r), ncolor(g), ncolor(b), 1.f);                                              \
+  }                                                                                                \
+  void glColor4##suffix(T r, T g, T b, T a) {                                                      \
+    FFR_ENTER(glColor4##suffix, r, g, b, a);                                                       \
+    color(ctx, ncolor(r), ncolor(g), ncolor(b), ncolor(a));                                        \
+  }                                                                                                \
+  void glColor3##suffix##v(const T* v) {                                                           \
+    FFR_ENTER(glColor3##suffix##v, v);                                                             \
+    color(ctx, ncolor(v[0]), ncolor(v[1]), ncolor(v[2]), 1.f);                                     \
+  }                                                                                                \
+  void glColor4##suffix##v(const T* v) {                                                           \
+    FFR_ENTER(glColor4##suffix##v, v);                                                             \
+    color(ctx, ncolor(v[0]), ncolor(v[1]), ncolor(v[2]), ncolor(v[3]));                            \
+  }                                                                                                \
+  void glSecondaryColor3##suffix(T r, T g, T b) {                                                  \
+    FFR_ENTER(glSecondaryColor3##suffix, r, g, b);                                                 \
+    secondary(ctx, ncolor(r), ncolor(g), ncolor(b));                                               \
+  }                                                                                                \
+  void glSecondaryColor3##suffix##v(const T* v) {                                                  \
+    FFR_ENTER(glSecondaryColor3##suffix##v, v);                                                    \
+    secondary(ctx, ncolor(v[0]), ncolor(v[1]), ncolor(v[2]));                                      \
+  }
 
-#define FFR_NORMAL_FORMS(T, suffix)                                                                                        \
-  void glNormal3##suffix(T x, T y, T z) { normal("glNormal3" #suffix, nnormal(x), nnormal(y), nnormal(z)); }               \
-  void glNormal3##suffix##v(const T* v) { normal("glNormal3" #suffix "v", nnormal(v[0]), nnormal(v[1]), nnormal(v[2])); }
+#define FFR_NORMAL_FORMS(T, suffix)                                                                \
+  void glNormal3##suffix(T x, T y, T z) {                                                          \
+    FFR_ENTER(glNormal3##suffix, x, y, z);                                                         \
+    normal(ctx, nnormal(x), nnormal(y), nnormal(z));                                               \
+  }                                                                                                \
+  void glNormal3##suffix##v(const T* v) {                                                          \
+    FFR_ENTER(glNormal3##suffix##v, v);                                                            \
+    normal(ctx, nnormal(v[0]), nnormal(v[1]), nnormal(v[2]));                                      \
+  }
 
 namespace {
 template <class T>
@@ -539,33 +600,75 @@ FFR_NORMAL_FORMS(GLint, i)
 FFR_NORMAL_FORMS(GLfloat, f)
 FFR_NORMAL_FORMS(GLdouble, d)
 
-void glFogCoordf(GLfloat f) { fog_coord("glFogCoordf", f); }
-void glFogCoordd(GLdouble f) { fog_coord("glFogCoordd", static_cast<float>(f)); }
-void glFogCoordfv(const GLfloat* f) { fog_coord("glFogCoordfv", f[0]); }
-void glFogCoorddv(const GLdouble* f) { fog_coord("glFogCoorddv", static_cast<float>(f[0])); }
-void glIndexs(GLshort c) { index_value("glIndexs", c); }
-void glIndexi(GLint c) { index_value("glIndexi", static_cast<float>(c)); }
-void glIndexf(GLfloat c) { index_value("glIndexf", c); }
-void glIndexd(GLdouble c) { index_value("glIndexd", static_cast<float>(c)); }
-void glIndexub(GLubyte c) { index_value("glIndexub", c); }
-void glIndexsv(const GLshort* c) { index_value("glIndexsv", c[0]); }
-void glIndexiv(const GLint* c) { index_value("glIndexiv", static_cast<float>(c[0])); }
-void glIndexfv(const GLfloat* c) { index_value("glIndexfv", c[0]); }
-void glIndexdv(const GLdouble* c) { index_value("glIndexdv", static_cast<float>(c[0])); }
-void glIndexubv(const GLubyte* c) { index_value("glIndexubv", c[0]); }
+void glFogCoordf(GLfloat f) {
+  FFR_ENTER(glFogCoordf, f);
+  fog_coord(ctx, f);
+}
+void glFogCoordd(GLdouble f) {
+  FFR_ENTER(glFogCoordd, f);
+  fog_coord(ctx, static_cast<float>(f));
+}
+void glFogCoordfv(const GLfloat* f) {
+  FFR_ENTER(glFogCoordfv, f);
+  fog_coord(ctx, f[0]);
+}
+void glFogCoorddv(const GLdouble* f) {
+  FFR_ENTER(glFogCoorddv, f);
+  fog_coord(ctx, static_cast<float>(f[0]));
+}
+void glIndexs(GLshort c) {
+  FFR_ENTER(glIndexs, c);
+  index_value(ctx, c);
+}
+void glIndexi(GLint c) {
+  FFR_ENTER(glIndexi, c);
+  index_value(ctx, static_cast<float>(c));
+}
+void glIndexf(GLfloat c) {
+  FFR_ENTER(glIndexf, c);
+  index_value(ctx, c);
+}
+void glIndexd(GLdouble c) {
+  FFR_ENTER(glIndexd, c);
+  index_value(ctx, static_cast<float>(c));
+}
+void glIndexub(GLubyte c) {
+  FFR_ENTER(glIndexub, c);
+  index_value(ctx, c);
+}
+void glIndexsv(const GLshort* c) {
+  FFR_ENTER(glIndexsv, c);
+  index_value(ctx, c[0]);
+}
+void glIndexiv(const GLint* c) {
+  FFR_ENTER(glIndexiv, c);
+  index_value(ctx, static_cast<float>(c[0]));
+}
+void glIndexfv(const GLfloat* c) {
+  FFR_ENTER(glIndexfv, c);
+  index_value(ctx, c[0]);
+}
+void glIndexdv(const GLdouble* c) {
+  FFR_ENTER(glIndexdv, c);
+  index_value(ctx, static_cast<float>(c[0]));
+}
+void glIndexubv(const GLubyte* c) {
+  FFR_ENTER(glIndexubv, c);
+  index_value(ctx, c[0]);
+}
 void glEdgeFlag(GLboolean f) {
-  FFR_ENTER("glEdgeFlag");
+  FFR_ENTER(glEdgeFlag, f);
   ctx->current_edge_flag = f != 0;
 }
 void glEdgeFlagv(const GLboolean* f) {
-  FFR_ENTER("glEdgeFlagv");
+  FFR_ENTER(glEdgeFlagv, f);
   ctx->current_edge_flag = f[0] != 0;
 }
 
 void glRectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) {
   // GL 1.5 §2.10: glBegin(POLYGON) with (x1,y1), (x2,y1), (x2,y2), (x1,y2); not inside glBegin.
-  if (ffr::gl::Context* ctx = current(); ctx && ctx->in_begin) {
-    enter("glRectf");
+  if (ffr::gl::Context* c = current(); c && c->in_begin) {
+    FFR_ENTER(glRectf, x1, y1, x2, y2);
     return ctx->set_error(GL_INVALID_OPERATION, "glRect between glBegin and glEnd");
   }
   glBegin(GL_POLYGON);
@@ -588,7 +691,7 @@ void glRectiv(const GLint* a, const GLint* b) { glRecti(a[0], a[1], b[0], b[1]);
 void glRectsv(const GLshort* a, const GLshort* b) { glRects(a[0], a[1], b[0], b[1]); }
 
 void glBegin(GLenum mode) {
-  FFR_ENTER("glBegin");
+  FFR_ENTER(glBegin, mode);
   if (ctx->in_begin) return ctx->set_error(GL_INVALID_OPERATION, "glBegin inside glBegin/glEnd");
   if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
   ctx->in_begin = true;
@@ -606,7 +709,7 @@ void glBegin(GLenum mode) {
 }
 
 void glEnd() {
-  FFR_ENTER("glEnd");
+  FFR_ENTER(glEnd);
   if (!ctx->in_begin) return ctx->set_error(GL_INVALID_OPERATION, "glEnd without glBegin");
   ctx->in_begin = false;
   draw_vertices(ctx, ctx->begin_mode, std::move(ctx->immediate), "glBegin/glEnd", ctx->begin_call);
@@ -614,50 +717,64 @@ void glEnd() {
 }
 
 void glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
-  set_array("glVertexPointer", [](Context& c) -> ClientArray& { return c.c.vertex; }, size, type, stride, ptr, {2, 3, 4},
+  FFR_ENTER_OUTSIDE(glVertexPointer, size, type, stride, ptr);
+  set_array(ctx, [](Context& c) -> ClientArray& { return c.c.vertex; }, size, type, stride, ptr, {2, 3, 4},
             {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE});
 }
 void glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
-  set_array("glColorPointer", [](Context& c) -> ClientArray& { return c.c.color; }, size, type, stride, ptr, {3, 4},
+  FFR_ENTER_OUTSIDE(glColorPointer, size, type, stride, ptr);
+  set_array(ctx, [](Context& c) -> ClientArray& { return c.c.color; }, size, type, stride, ptr, {3, 4},
             {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE});
 }
 void glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
-  set_array("glSecondaryColorPointer", [](Context& c) -> ClientArray& { return c.c.secondary_color; }, size, type, stride, ptr, {3},
+  FFR_ENTER_OUTSIDE(glSecondaryColorPointer, size, type, stride, ptr);
+  set_array(ctx, [](Context& c) -> ClientArray& { return c.c.secondary_color; }, size, type, stride, ptr, {3},
             {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE});
 }
 void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
-  set_array("glTexCoordPointer", [](Context& c) -> ClientArray& { return c.c.texcoord[c.c.client_active_unit]; }, size, type, stride,
+  FFR_ENTER_OUTSIDE(glTexCoordPointer, size, type, stride, ptr);
+  set_array(ctx, [](Context& c) -> ClientArray& { return c.c.texcoord[c.c.client_active_unit]; }, size, type, stride,
             ptr, {1, 2, 3, 4}, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE});
 }
 void glNormalPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
-  set_array("glNormalPointer", [](Context& c) -> ClientArray& { return c.c.normal; }, 3, type, stride, ptr, {3},
+  FFR_ENTER_OUTSIDE(glNormalPointer, type, stride, ptr);
+  set_array(ctx, [](Context& c) -> ClientArray& { return c.c.normal; }, 3, type, stride, ptr, {3},
             {GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE});
 }
 void glFogCoordPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
-  set_array("glFogCoordPointer", [](Context& c) -> ClientArray& { return c.c.fog_coord; }, 1, type, stride, ptr, {1},
+  FFR_ENTER_OUTSIDE(glFogCoordPointer, type, stride, ptr);
+  set_array(ctx, [](Context& c) -> ClientArray& { return c.c.fog_coord; }, 1, type, stride, ptr, {1},
             {GL_FLOAT, GL_DOUBLE});
 }
 void glIndexPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
-  set_array("glIndexPointer", [](Context& c) -> ClientArray& { return c.c.index; }, 1, type, stride, ptr, {1},
+  FFR_ENTER_OUTSIDE(glIndexPointer, type, stride, ptr);
+  set_array(ctx, [](Context& c) -> ClientArray& { return c.c.index; }, 1, type, stride, ptr, {1},
             {GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE});
 }
 void glEdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
-  set_array("glEdgeFlagPointer", [](Context& c) -> ClientArray& { return c.c.edge_flag; }, 1, GL_UNSIGNED_BYTE, stride, ptr, {1},
+  FFR_ENTER_OUTSIDE(glEdgeFlagPointer, stride, ptr);
+  set_array(ctx, [](Context& c) -> ClientArray& { return c.c.edge_flag; }, 1, GL_UNSIGNED_BYTE, stride, ptr, {1},
             {GL_UNSIGNED_BYTE});
 }
 
-void glEnableClientState(GLenum cap) { client_state("glEnableClientState", cap, true); }
-void glDisableClientState(GLenum cap) { client_state("glDisableClientState", cap, false); }
+void glEnableClientState(GLenum cap) {
+  FFR_ENTER_OUTSIDE(glEnableClientState, cap);
+  client_state(ctx, cap, true);
+}
+void glDisableClientState(GLenum cap) {
+  FFR_ENTER_OUTSIDE(glDisableClientState, cap);
+  client_state(ctx, cap, false);
+}
 
 void glClientActiveTexture(GLenum texture) {
-  FFR_ENTER_OUTSIDE("glClientActiveTexture");
+  FFR_ENTER_OUTSIDE(glClientActiveTexture, texture);
   if (texture < GL_TEXTURE0 || texture >= GL_TEXTURE0 + kUnits)
     return ctx->set_error(GL_INVALID_ENUM, token_name(texture) + " is not GL_TEXTUREi for i < 8");
   ctx->c.client_active_unit = static_cast<GLint>(texture - GL_TEXTURE0);
 }
 
 void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
-  FFR_ENTER_OUTSIDE("glInterleavedArrays");
+  FFR_ENTER_OUTSIDE(glInterleavedArrays, format, stride, pointer);
   // GL 1.5 table 2.5: (texcoord size, colour size and type, normal, vertex size) per format.
   struct Fmt { GLenum f; int t, c; GLenum ct; bool n; int v; };
   static constexpr Fmt kFormats[] = {
@@ -689,7 +806,7 @@ void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
 }
 
 void glArrayElement(GLint i) {
-  FFR_ENTER("glArrayElement");
+  FFR_ENTER(glArrayElement, i);
   if (i < 0) return;
   if (!ctx->in_begin) {
     // Outside glBegin/glEnd only the current values change (GL leaves the vertex undefined).
@@ -706,7 +823,7 @@ void glArrayElement(GLint i) {
 }
 
 void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
-  FFR_ENTER_OUTSIDE("glDrawArrays");
+  FFR_ENTER_OUTSIDE(glDrawArrays, mode, first, count);
   if (!is_mode(mode)) return ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not a primitive mode");
   if (count < 0 || first < 0) return ctx->set_error(GL_INVALID_VALUE, "negative first or count");
   if (!ctx->c.vertex.enabled) return;  // nothing can be drawn: no element list is built
@@ -721,30 +838,30 @@ void glDrawArrays(GLenum mode, GLint first, GLsizei count) {
 }
 
 void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
-  FFR_ENTER_OUTSIDE("glDrawElements");
+  FFR_ENTER_OUTSIDE(glDrawElements, mode, count, type, indices);
   draw_elements(ctx, mode, count, type, indices, "glDrawElements");
 }
 
 void glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const GLvoid* indices) {
-  FFR_ENTER_OUTSIDE("glDrawRangeElements");
+  FFR_ENTER_OUTSIDE(glDrawRangeElements, mode, start, end, count, type, indices);
   if (end < start) return ctx->set_error(GL_INVALID_VALUE, "end < start");
   draw_elements(ctx, mode, count, type, indices, "glDrawRangeElements");
 }
 
 void glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei primcount) {
-  FFR_ENTER_OUTSIDE("glMultiDrawArrays");
+  FFR_ENTER_OUTSIDE(glMultiDrawArrays, mode, first, count, primcount);
   if (primcount < 0) return ctx->set_error(GL_INVALID_VALUE, "negative primcount");
   for (GLsizei i = 0; i < primcount; ++i) glDrawArrays(mode, first[i], count[i]);
 }
 
 void glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const GLvoid* const* indices, GLsizei primcount) {
-  FFR_ENTER_OUTSIDE("glMultiDrawElements");
+  FFR_ENTER_OUTSIDE(glMultiDrawElements, mode, count, type, indices, primcount);
   if (primcount < 0) return ctx->set_error(GL_INVALID_VALUE, "negative primcount");
   for (GLsizei i = 0; i < primcount; ++i) glDrawElements(mode, count[i], type, indices[i]);
 }
 
 void glGenBuffers(GLsizei n, GLuint* out) {
-  FFR_ENTER_OUTSIDE("glGenBuffers");
+  FFR_ENTER_OUTSIDE(glGenBuffers, n, out);
   if (n < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
   for (GLsizei i = 0; i < n; ++i) {
     while (ctx->buffers.count(ctx->next_buffer_name) || ctx->next_buffer_name == 0) ++ctx->next_buffer_name;
@@ -754,7 +871,7 @@ void glGenBuffers(GLsizei n, GLuint* out) {
 }
 
 void glDeleteBuffers(GLsizei n, const GLuint* names) {
-  FFR_ENTER_OUTSIDE("glDeleteBuffers");
+  FFR_ENTER_OUTSIDE(glDeleteBuffers, n, names);
   if (n < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
   for (GLsizei i = 0; i < n; ++i) {
     const GLuint b = names[i];
@@ -769,12 +886,12 @@ void glDeleteBuffers(GLsizei n, const GLuint* names) {
 }
 
 GLboolean glIsBuffer(GLuint b) {
-  Context* ctx = enter_outside("glIsBuffer");
-  return ctx && b != 0 && ctx->buffers.count(b) ? GL_TRUE : GL_FALSE;
+  FFR_ENTER_OUTSIDE_R(GL_FALSE, glIsBuffer, b);
+  return b != 0 && ctx->buffers.count(b) ? GL_TRUE : GL_FALSE;
 }
 
 void glBindBuffer(GLenum target, GLuint b) {
-  FFR_ENTER_OUTSIDE("glBindBuffer");
+  FFR_ENTER_OUTSIDE(glBindBuffer, target, b);
   GLuint* binding = buffer_binding(*ctx, target);
   if (!binding) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a buffer target");
   if (b) ctx->buffers[b];
@@ -782,7 +899,7 @@ void glBindBuffer(GLenum target, GLuint b) {
 }
 
 void glBufferData(GLenum target, GLsizeiptr size, const GLvoid* data, GLenum usage) {
-  FFR_ENTER_OUTSIDE("glBufferData");
+  FFR_ENTER_OUTSIDE(glBufferData, target, size, data, usage);
   if (!buffer_binding(*ctx, target)) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a buffer target");
   if (size < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
   switch (usage) {
@@ -806,7 +923,7 @@ void glBufferData(GLenum target, GLsizeiptr size, const GLvoid* data, GLenum usa
 }
 
 void glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const GLvoid* data) {
-  FFR_ENTER_OUTSIDE("glBufferSubData");
+  FFR_ENTER_OUTSIDE(glBufferSubData, target, offset, size, data);
   BufferObject* b = bound_buffer(ctx, target, "glBufferSubData");
   if (!b) return;
   if (offset < 0 || size < 0 || static_cast<std::size_t>(offset) + static_cast<std::size_t>(size) > b->data.size())
@@ -816,7 +933,7 @@ void glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const GLvo
 }
 
 void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, GLvoid* data) {
-  FFR_ENTER_OUTSIDE("glGetBufferSubData");
+  FFR_ENTER_OUTSIDE(glGetBufferSubData, target, offset, size, data);
   BufferObject* b = bound_buffer(ctx, target, "glGetBufferSubData");
   if (!b) return;
   if (offset < 0 || size < 0 || static_cast<std::size_t>(offset) + static_cast<std::size_t>(size) > b->data.size())
@@ -826,8 +943,7 @@ void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, GLvoid*
 }
 
 GLvoid* glMapBuffer(GLenum target, GLenum access) {
-  Context* ctx = enter_outside("glMapBuffer");
-  if (!ctx) return nullptr;
+  FFR_ENTER_OUTSIDE_R(nullptr, glMapBuffer, target, access);
   if (access != GL_READ_ONLY && access != GL_WRITE_ONLY && access != GL_READ_WRITE) {
     ctx->set_error(GL_INVALID_ENUM, token_name(access) + " is not a buffer access");
     return nullptr;
@@ -844,8 +960,7 @@ GLvoid* glMapBuffer(GLenum target, GLenum access) {
 }
 
 GLboolean glUnmapBuffer(GLenum target) {
-  Context* ctx = enter_outside("glUnmapBuffer");
-  if (!ctx) return GL_FALSE;
+  FFR_ENTER_OUTSIDE_R(GL_FALSE, glUnmapBuffer, target);
   BufferObject* b = bound_buffer(ctx, target, "glUnmapBuffer");
   if (!b) return GL_FALSE;
   if (!b->mapped) {
@@ -857,7 +972,7 @@ GLboolean glUnmapBuffer(GLenum target) {
 }
 
 void glGetBufferParameteriv(GLenum target, GLenum pname, GLint* params) {
-  FFR_ENTER_OUTSIDE("glGetBufferParameteriv");
+  FFR_ENTER_OUTSIDE(glGetBufferParameteriv, target, pname, params);
   BufferObject* b = bound_buffer(ctx, target, "glGetBufferParameteriv");
   if (!b) return;
   switch (pname) {
@@ -870,7 +985,7 @@ void glGetBufferParameteriv(GLenum target, GLenum pname, GLint* params) {
 }
 
 void glGetBufferPointerv(GLenum target, GLenum pname, GLvoid** params) {
-  FFR_ENTER_OUTSIDE("glGetBufferPointerv");
+  FFR_ENTER_OUTSIDE(glGetBufferPointerv, target, pname, params);
   if (pname != GL_BUFFER_MAP_POINTER) return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not GL_BUFFER_MAP_POINTER");
   BufferObject* b = bound_buffer(ctx, target, "glGetBufferPointerv");
   if (!b) return;
@@ -878,7 +993,7 @@ void glGetBufferPointerv(GLenum target, GLenum pname, GLvoid** params) {
 }
 
 void glGetPointerv(GLenum pname, GLvoid** params) {
-  FFR_ENTER_OUTSIDE("glGetPointerv");
+  FFR_ENTER_OUTSIDE(glGetPointerv, pname, params);
   const ClientState& c = ctx->c;
   switch (pname) {
     case GL_VERTEX_ARRAY_POINTER: *params = const_cast<void*>(c.vertex.pointer); return;

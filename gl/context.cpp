@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "gl/capture.h"
+#include "gl/debug.h"
 #include "gl/enums.h"
 #include "raster/fixed.h"
 
@@ -69,8 +70,8 @@ void Context::end_frame() {
 
 void Context::set_error(GLenum e, const std::string& why) {
   if (debug)
-    std::fprintf(stderr, "ffraster-gl: call %llu %s: %s: %s\n", static_cast<unsigned long long>(call_count), current_entry,
-                 token_name(e).c_str(), why.c_str());
+    std::fprintf(stderr, "ffraster-gl: call %llu %s: %s: %s\n", static_cast<unsigned long long>(call_count),
+                 call_text(current_entry, arguments).c_str(), token_name(e).c_str(), why.c_str());
   if (error == GL_NO_ERROR) error = e;
 }
 

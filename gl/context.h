@@ -17,10 +17,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "gl/entry_points.h"
 #include "raster/draw.h"
 
 namespace ffr::gl {
@@ -157,6 +159,39 @@ struct PendingDraw {
 
 class Capture;
 
+// The arguments of the GL call being made, as api.h enter() keeps them while FFRASTER_GL_DEBUG
+// is set (entry_points.h ffr_gl_arg: the value and whether it is a signed or unsigned integer,
+// a float, a double or a pointer). gl/debug.h prints them.
+struct CallArguments {
+  static constexpr int kMax = 16;  // more than any GL 1.5 entry point has (glTexSubImage3D: 11)
+  int count = 0;
+  std::array<ffr_gl_arg, kMax> values{};
+
+  template <class... A>
+  void set(const A&... a) {
+    count = 0;
+    (add(a), ...);
+  }
+  template <class T>
+  void add(const T& a) {
+    if (count >= kMax) return;
+    ffr_gl_arg& v = values[static_cast<std::size_t>(count++)];
+    if constexpr (std::is_pointer_v<T>) {
+      v.kind = 'p';
+      v.v.p = static_cast<const void*>(a);
+    } else if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+      v.kind = std::is_same_v<T, float> ? 'f' : 'd';
+      v.v.d = a;  // a float widens exactly
+    } else if constexpr (std::is_signed_v<T>) {
+      v.kind = 'i';
+      v.v.i = a;
+    } else {
+      v.kind = 'u';
+      v.v.u = a;
+    }
+  }
+};
+
 // One glClear of colour and/or depth, as raster's Framebuffer clears take it.
 struct ClearOp {
   bool color = false, depth = false;
@@ -231,6 +266,7 @@ class Context {
   // ---- tools ---------------------------------------------------------------------------------
   std::uint64_t call_count = 0;  // GL calls made (for traces)
   const char* current_entry = "";
+  CallArguments arguments;  // the current call's, kept only while `debug` is set
   std::optional<std::array<int, 2>> trace_pixel;  // FFRASTER_TRACE_PIXEL
   bool debug = false;                             // FFRASTER_GL_DEBUG
   std::unique_ptr<Capture> capture;               // FFRASTER_CAPTURE

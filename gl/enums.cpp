@@ -1,4 +1,5 @@
-// gl/enums.cpp — internal formats to base formats, token names for error messages.
+// gl/enums.cpp — internal formats to base formats, token names for messages (from the table
+// gen_entry_points.py generates from the system headers).
 #include "gl/enums.h"
 
 #include <cstdio>
@@ -29,20 +30,14 @@ bool base_format_of(GLint f, BaseFormat& out) {
 }
 
 std::string token_name(GLenum e) {
-  struct Name { GLenum e; const char* n; };
-  static constexpr Name kNames[] = {
-      {GL_NO_ERROR, "GL_NO_ERROR"}, {GL_INVALID_ENUM, "GL_INVALID_ENUM"}, {GL_INVALID_VALUE, "GL_INVALID_VALUE"},
-      {GL_INVALID_OPERATION, "GL_INVALID_OPERATION"}, {GL_STACK_OVERFLOW, "GL_STACK_OVERFLOW"},
-      {GL_STACK_UNDERFLOW, "GL_STACK_UNDERFLOW"}, {GL_OUT_OF_MEMORY, "GL_OUT_OF_MEMORY"},
-      {GL_TEXTURE_2D, "GL_TEXTURE_2D"}, {GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP"}, {GL_TEXTURE_ENV, "GL_TEXTURE_ENV"},
-      {GL_TEXTURE_ENV_MODE, "GL_TEXTURE_ENV_MODE"}, {GL_COMBINE_RGB, "GL_COMBINE_RGB"}, {GL_COMBINE_ALPHA, "GL_COMBINE_ALPHA"},
-      {GL_DOT3_RGB, "GL_DOT3_RGB"}, {GL_DOT3_RGBA, "GL_DOT3_RGBA"}, {GL_RGBA, "GL_RGBA"}, {GL_RGB, "GL_RGB"},
-      {GL_UNSIGNED_BYTE, "GL_UNSIGNED_BYTE"}, {GL_FLOAT, "GL_FLOAT"}, {GL_TRIANGLES, "GL_TRIANGLES"},
-      {GL_QUADS, "GL_QUADS"}, {GL_POINTS, "GL_POINTS"}, {GL_LINES, "GL_LINES"}, {GL_MODELVIEW, "GL_MODELVIEW"},
-      {GL_PROJECTION, "GL_PROJECTION"}, {GL_TEXTURE, "GL_TEXTURE"}, {GL_LIGHTING, "GL_LIGHTING"},
-  };
-  for (const auto& n : kNames)
-    if (n.e == e) return n.n;
+  // The generated table (gen_entry_points.py: every GLenum value of gl.h and glext.h, sorted).
+  int lo = 0, hi = ffr_gl_enum_name_count;
+  while (lo < hi) {
+    const int mid = lo + (hi - lo) / 2;
+    if (ffr_gl_enum_names[mid].value < e) lo = mid + 1;
+    else hi = mid;
+  }
+  if (lo < ffr_gl_enum_name_count && ffr_gl_enum_names[lo].value == e) return ffr_gl_enum_names[lo].name;
   char buf[16];
   std::snprintf(buf, sizeof buf, "0x%04X", e);
   return buf;

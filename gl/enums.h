@@ -131,7 +131,8 @@ bool is_token(const Token<E> (&table)[N], GLenum token) {
 // names, the sized names, the generic compressed names); false for anything else.
 bool base_format_of(GLint internal_format, BaseFormat& out);
 
-// A readable name of a token for error messages ("GL_TEXTURE_2D", or "0x1234").
+// The name of a token for messages ("GL_TEXTURE_2D"; a value with several names by its core one,
+// 0 and 1 as GL_NONE and GL_ONE; "0x1234" for a value the headers do not name).
 std::string token_name(GLenum e);
 
 }  // namespace ffr::gl

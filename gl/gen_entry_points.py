@@ -5,11 +5,14 @@ headers at build time so that every prototype is exactly the header's.
 In: <GL/gl.h> and <GL/glext.h>. Out: one C file with
   * a weak definition of every GL 1.0-1.5 entry point and of the ARB/EXT names that are aliases
     of one (or that programs written for OSMesa link against). An unimplemented one records
-    GL_INVALID_OPERATION through ffr_gl_unimplemented(); ffraster's own strong definitions in
-    gl/*.cpp replace the weak ones at link time;
+    GL_INVALID_OPERATION through ffr_gl_unimplemented(), with its arguments for
+    FFRASTER_GL_DEBUG; ffraster's own strong definitions in gl/*.cpp replace the weak ones at
+    link time;
   * alias names whose parameters equal their core function's forward to it;
   * the table OSMesaGetProcAddress() searches, with the stub's address beside the symbol's so that
-    the library can tell at run time which names are implemented.
+    the library can tell at run time which names are implemented, and each entry point's
+    parameter kinds (PARAM_KINDS below) for FFRASTER_GL_DEBUG's messages;
+  * the name of every GLenum value the headers define (ENUM_NAMES below), sorted by value.
 """
 import re
 import sys
@@ -73,6 +76,73 @@ def param_types(params):
     return out
 
 
+# How FFRASTER_GL_DEBUG prints a parameter, by the prototype's type: one letter per parameter.
+#   e GLenum (by name)   b GLboolean (GL_TRUE / GL_FALSE)   i signed integer   u unsigned integer
+#   f float (%.9g)   d double (%.17g)   p any pointer (%p)
+#   C A K x  GLbitfield: buffer bits (glClear), attribute bits (glPushAttrib), client attribute bits
+#            (glPushClientAttrib), or any other mask (hex)
+# A type not listed stops the build: how an argument is printed is never guessed.
+SCALAR_KINDS = {
+    "GLenum": "e", "GLboolean": "b", "GLbitfield": "x",
+    "GLbyte": "i", "GLshort": "i", "GLint": "i", "GLsizei": "i", "GLfixed": "i", "GLint64": "i", "GLint64EXT": "i",
+    "GLintptr": "i", "GLintptrARB": "i", "GLsizeiptr": "i", "GLsizeiptrARB": "i", "GLvdpauSurfaceNV": "i",
+    "GLubyte": "u", "GLushort": "u", "GLuint": "u", "GLuint64": "u", "GLuint64EXT": "u", "GLhalfNV": "u",
+    "GLhandleARB": "u",
+    "GLfloat": "f", "GLclampf": "f", "GLdouble": "d", "GLclampd": "d",
+    "GLsync": "p", "GLeglImageOES": "p", "GLeglClientBufferEXT": "p",
+    "GLDEBUGPROC": "p", "GLDEBUGPROCARB": "p", "GLDEBUGPROCAMD": "p",
+}
+# The masks whose bits have names, by entry point.
+BITFIELD_KINDS = {"glClear": "C", "glBlitFramebuffer": "C", "glBlitFramebufferEXT": "C", "glPushAttrib": "A",
+                  "glPushClientAttrib": "K"}
+# How each kind is passed to ffr_gl_unimplemented() (entry_points.h's FFR_GL_ARG_* macros).
+ARG_MACRO = {"e": "U", "b": "U", "x": "U", "C": "U", "A": "U", "K": "U", "i": "I", "u": "U", "f": "F", "d": "D", "p": "P"}
+
+
+def param_kinds(name, params):
+    if params.strip() in ("", "void"):
+        return ""
+    kinds = ""
+    for p in params.split(","):
+        pointer = "[" in p or "*" in p
+        p = re.sub(r"\[[^\]]*\]", "", p).strip()
+        p = re.sub(r"\w+\s*$", "", p).strip()  # the name
+        words = [w for w in re.findall(r"\w+", p) if w not in ("const", "struct")]
+        if pointer:
+            kinds += "p"
+            continue
+        if len(words) != 1 or words[0] not in SCALAR_KINDS:
+            raise SystemExit("%s: no parameter kind for '%s' (gen_entry_points.py SCALAR_KINDS)" % (name, p))
+        k = SCALAR_KINDS[words[0]]
+        kinds += BITFIELD_KINDS.get(name, "x") if k == "x" else k
+    return kinds
+
+
+# Enum names: every '#define GL_NAME 0x...' of gl.h, then glext.h, except the bitfield values
+# (names ending in _BIT and the ALL_ATTRIB_BITS masks, which share values with enums: GL_COLOR_BUFFER_BIT
+# is GL_LIGHT0). A value with several names is printed by the first core (unsuffixed) one in header
+# order, else the first one; 0 and 1, which have dozens, as GL_NONE and GL_ONE.
+VENDOR_SUFFIXES = ("ARB", "EXT", "NV", "NVX", "ATI", "AMD", "SGI", "SGIS", "SGIX", "IBM", "MESA", "MESAX", "APPLE", "OES", "KHR",
+                   "INTEL", "3DFX", "HP", "PGI", "SUN", "SUNX", "OML", "INGR", "REND", "WIN", "S3", "GREMEDY", "OVR", "QCOM", "IMG",
+                   "ANGLE", "ARM", "VIV", "DMP", "FJ", "NVIDIA")
+DEFINE = re.compile(r"^#define\s+(GL_\w+)\s+(0x[0-9A-Fa-f]+)\s*$", re.M)
+
+
+def enum_names(texts):
+    names = {}
+    for text in texts:
+        for m in DEFINE.finditer(text):
+            name, value = m.group(1), int(m.group(2), 16)
+            if name.endswith("_BIT") or name.endswith("ALL_ATTRIB_BITS") or value > 0xFFFFFFFF:
+                continue
+            core = name.rsplit("_", 1)[-1] not in VENDOR_SUFFIXES
+            if value not in names or (core and not names[value][1]):
+                names[value] = (name, core)
+    names[0] = ("GL_NONE", True)
+    names[1] = ("GL_ONE", True)
+    return sorted((v, n) for v, (n, core) in names.items())
+
+
 def main():
     gl_h, glext_h, out_path = sys.argv[1:4]
     gl = open(gl_h).read()
@@ -122,7 +192,17 @@ def main():
             call = "%s(%s);" % (base, args)
             body = ("return " + call) if ret != "void" else call
         else:
-            body = "ffr_gl_unimplemented(\"%s\");" % name
+            kinds = param_kinds(name, params)
+            names = param_names(params)
+            if kinds:
+                macros = [ARG_MACRO[k] for k in kinds]
+                for i, p in enumerate(params.split(",")):
+                    if re.search(r"\bGLDEBUGPROC\w*\b", p):
+                        macros[i] = "FP"  # a function pointer, converted through uintptr_t
+                args = ", ".join("FFR_GL_ARG_%s(%s)" % (m, n) for m, n in zip(macros, names))
+                body = "const struct ffr_gl_arg ffr_args_[] = {%s}; ffr_gl_unimplemented(\"%s\", %d, ffr_args_);" % (args, name, len(kinds))
+            else:
+                body = "ffr_gl_unimplemented(\"%s\", 0, NULL);" % name
             if ret != "void":
                 body += " return (%s)0;" % ret
         w.append("static %s ffr_stub_%s(%s) { %s }" % (ret, name, decl_params, body))
@@ -130,9 +210,17 @@ def main():
     w.append("")
     w.append("const struct ffr_gl_entry ffr_gl_entries[] = {")
     for (name, ret, params), base in zip(entries, bases):
-        w.append("  {\"%s\", (OSMESAproc)%s, (OSMESAproc)ffr_stub_%s, %d}," % (name, name, name, index[base] if base else -1))
+        w.append("  {\"%s\", (OSMESAproc)%s, (OSMESAproc)ffr_stub_%s, %d, \"%s\"}," %
+                 (name, name, name, index[base] if base else -1, param_kinds(name, params)))
     w.append("};")
     w.append("const int ffr_gl_entry_count = %d;" % len(entries))
+    w.append("")
+    names = enum_names([gl, ext])
+    w.append("const struct ffr_gl_enum_name ffr_gl_enum_names[] = {")
+    for value, name in names:
+        w.append("  {0x%04X, \"%s\"}," % (value, name))
+    w.append("};")
+    w.append("const int ffr_gl_enum_name_count = %d;" % len(names))
     open(out_path, "w").write("\n".join(w) + "\n")
 
 

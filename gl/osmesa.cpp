@@ -4,6 +4,7 @@
 // glFinish, glFlush, glReadPixels, OSMesaMakeCurrent, OSMesaGetColorBuffer and destruction).
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <cstring>
 #include <new>
 
@@ -42,9 +43,14 @@ OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
 
 extern "C" {
 
-void ffr_gl_unimplemented(const char* name) {
+void ffr_gl_unimplemented(const char* name, int n, const ffr_gl_arg* args) {
   Context* ctx = enter(name);
-  if (ctx) ctx->set_error(GL_INVALID_OPERATION, std::string(name) + " is not implemented by ffraster yet");
+  if (!ctx) return;
+  if (ctx->debug) {
+    ctx->arguments.count = std::min(n, CallArguments::kMax);
+    for (int i = 0; i < ctx->arguments.count; ++i) ctx->arguments.values[static_cast<std::size_t>(i)] = args[i];
+  }
+  ctx->set_error(GL_INVALID_OPERATION, std::string(name) + " is not implemented by ffraster yet");
 }
 
 OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext) { return create(format, 24, 8, 0); }

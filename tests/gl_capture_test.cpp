@@ -13,6 +13,7 @@
 #include <GL/osmesa.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -323,6 +324,8 @@ TEST(GlTools, TracePixelNamesEachFragmentsCall) {
   EXPECT_NE(out.find("(10,20,30,255)"), std::string::npos) << out;
 }
 
+// FFRASTER_GL_DEBUG's line for an error: the call number, the call as written with its
+// arguments (each printed by its parameter's type in the prototype), the error, why.
 TEST(GlTools, DebugPrintsEachErrorWithTheCall) {
   setenv("FFRASTER_GL_DEBUG", "1", 1);
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
@@ -338,9 +341,73 @@ TEST(GlTools, DebugPrintsEachErrorWithTheCall) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));  // the first error is kept
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   OSMesaDestroyContext(ctx);
-  EXPECT_NE(err.find("call 1 glTexEnvi: GL_INVALID_ENUM:"), std::string::npos) << err;
-  EXPECT_NE(err.find("no DOT3 for alpha"), std::string::npos) << err;
-  EXPECT_NE(err.find("call 3 glViewport: GL_INVALID_OPERATION: not allowed between glBegin and glEnd"), std::string::npos) << err;
+  // glTexEnvi's param is a GLint in its prototype: printed as a number (the reason names it).
+  EXPECT_EQ(err,
+            "ffraster-gl: call 1 glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, 34478): GL_INVALID_ENUM: GL_DOT3_RGB is not a "
+            "COMBINE_ALPHA function (no DOT3 for alpha)\n"
+            "ffraster-gl: call 3 glViewport(0, 0, 1, 1): GL_INVALID_OPERATION: not allowed between glBegin and glEnd\n");
+}
+
+// Every kind of argument, line for line: enums by name (an unknown one in hex), GLboolean,
+// masks by their bits, signed and unsigned integers, floats and doubles that read back exactly,
+// pointers and NULL; a call forwarded from its ARB name; an entry point ffraster does not
+// implement yet; and a context without FFRASTER_GL_DEBUG, which prints nothing.
+TEST(GlTools, DebugPrintsTheArgumentsByTheirTypes) {
+  setenv("FFRASTER_GL_DEBUG", "1", 1);
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  unsetenv("FFRASTER_GL_DEBUG");
+  std::vector<std::uint8_t> buf(4 * 4 * 4);
+  ASSERT_TRUE(OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, 4, 4));
+  static const GLfloat vertices[] = {0, 0, 0};
+  char pointer[32];
+  std::snprintf(pointer, sizeof pointer, "%p", static_cast<const void*>(vertices));
+  testing::internal::CaptureStderr();
+  glEnable(0x1234);                                                         // 1: an enum no header names
+  glTexEnvf(GL_TEXTURE_ENV, GL_COMBINE_RGB, 0.1f);                          // 2: a float
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | 0x8);                 // 3: a mask, one bit unnamed
+  glVertexPointer(5, GL_FLOAT, 0, vertices);                                // 4: a pointer
+  glVertexPointer(3, GL_FLOAT, -1, nullptr);                                // 5: NULL
+  glOrtho(0, 0, -1, 1, 0.1, 100);                                           // 6: doubles
+  glActiveTextureARB(GL_TEXTURE9);                                          // 7: the alias forwards
+  glBindBuffer(0x1234, 4000000000u);                                        // 8: an unsigned integer
+  glAccum(GL_ACCUM, 0.5f);                                                  // 9: not implemented yet
+  for (int i = 0; i < 17; ++i) glPushAttrib(GL_ALL_ATTRIB_BITS);            // 10-26: the 17th overflows
+  glBegin(GL_TRIANGLES);                                                    // 27
+  glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);                        // 28: GLboolean
+  glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT | GL_CLIENT_VERTEX_ARRAY_BIT);  // 29
+  glEnd();                                                                  // 30
+  glEnd();                                                                  // 31: no arguments
+  const std::string err = testing::internal::GetCapturedStderr();
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(ctx);
+  const std::string want = std::string() +
+      "ffraster-gl: call 1 glEnable(0x1234): GL_INVALID_ENUM: 0x1234 is not a capability ffraster implements\n"
+      "ffraster-gl: call 2 glTexEnvf(GL_TEXTURE_ENV, GL_COMBINE_RGB, 0.100000001): GL_INVALID_ENUM: GL_NONE is not a COMBINE_RGB function\n"
+      "ffraster-gl: call 3 glClear(GL_COLOR_BUFFER_BIT|GL_DEPTH_BUFFER_BIT|0x8): GL_INVALID_VALUE: glClear mask has bits other than the four "
+      "buffer bits\n"
+      "ffraster-gl: call 4 glVertexPointer(5, GL_FLOAT, 0, " + pointer + "): GL_INVALID_VALUE: array size not allowed\n"
+      "ffraster-gl: call 5 glVertexPointer(3, GL_FLOAT, -1, NULL): GL_INVALID_VALUE: negative stride\n"
+      "ffraster-gl: call 6 glOrtho(0, 0, -1, 1, 0.10000000000000001, 100): GL_INVALID_VALUE: glOrtho with l = r, b = t or n = f\n"
+      "ffraster-gl: call 7 glActiveTexture(GL_TEXTURE9): GL_INVALID_ENUM: GL_TEXTURE9 is not GL_TEXTUREi for i < 8\n"
+      "ffraster-gl: call 8 glBindBuffer(0x1234, 4000000000): GL_INVALID_ENUM: 0x1234 is not a buffer target\n"
+      "ffraster-gl: call 9 glAccum(GL_ACCUM, 0.5): GL_INVALID_OPERATION: glAccum is not implemented by ffraster yet\n"
+      "ffraster-gl: call 26 glPushAttrib(GL_ALL_ATTRIB_BITS): GL_STACK_OVERFLOW: the attribute stack is full\n"
+      "ffraster-gl: call 28 glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE): GL_INVALID_OPERATION: not allowed between glBegin and glEnd\n"
+      "ffraster-gl: call 29 glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT|GL_CLIENT_VERTEX_ARRAY_BIT): GL_INVALID_OPERATION: not allowed "
+      "between glBegin and glEnd\n"
+      "ffraster-gl: call 31 glEnd(): GL_INVALID_OPERATION: glEnd without glBegin\n";
+  EXPECT_EQ(err, want);
+
+  // Without the variable: the same calls print nothing.
+  OSMesaContext quiet = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  ASSERT_TRUE(OSMesaMakeCurrent(quiet, buf.data(), GL_UNSIGNED_BYTE, 4, 4));
+  testing::internal::CaptureStderr();
+  glEnable(0x1234);
+  glAccum(GL_ACCUM, 0.5f);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(quiet);
 }
 
 }  // namespace
