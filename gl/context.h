@@ -264,11 +264,12 @@ class Context {
   std::optional<PendingDraw> pending;
 
   // ---- tools ---------------------------------------------------------------------------------
+  // The first three are read or written by every call (api.h enter()): side by side, in one line.
   std::uint64_t call_count = 0;  // GL calls made (for traces)
   const char* current_entry = "";
+  bool debug = false;       // FFRASTER_GL_DEBUG
   CallArguments arguments;  // the current call's, kept only while `debug` is set
   std::optional<std::array<int, 2>> trace_pixel;  // FFRASTER_TRACE_PIXEL
-  bool debug = false;                             // FFRASTER_GL_DEBUG
   std::unique_ptr<Capture> capture;               // FFRASTER_CAPTURE
 
   // Records `e` unless an error is already pending (GL keeps the first until glGetError).
