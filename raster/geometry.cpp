@@ -171,11 +171,8 @@ struct Projected {
   double z, inv_w;
 };
 
-// Divide, viewport, depth range, snap. False for a vertex that cannot be projected (w <= 0 or
-// a non-finite result: only a degenerate polygon through the eye point has one).
-[[gnu::always_inline]] inline bool project(const GeometryState& g, const glm::dvec4& p, Projected& out) {
-  if (!(p.w > 0.0)) return false;
-  const double iw = 1.0 / p.w;
+// Viewport, depth range, snap of p divided by w (iw = 1 / w). False for a non-finite result.
+[[gnu::always_inline]] inline bool project_with(const GeometryState& g, const glm::dvec4& p, double iw, Projected& out) {
   if (!std::isfinite(iw)) return false;
   const double xw = g.ox + g.sx * (p.x * iw), yw = g.oy + g.sy * (p.y * iw), zw = g.oz + g.sz * (p.z * iw);
   if (!std::isfinite(xw) || !std::isfinite(yw) || !std::isfinite(zw)) return false;
@@ -189,21 +186,17 @@ struct Projected {
   return true;
 }
 
+// Divide, viewport, depth range, snap. False for a vertex that cannot be projected (w <= 0 or
+// a non-finite result: only a degenerate polygon through the eye point has one).
+[[gnu::always_inline]] inline bool project(const GeometryState& g, const glm::dvec4& p, Projected& out) {
+  if (!(p.w > 0.0)) return false;
+  return project_with(g, p, 1.0 / p.w, out);
+}
+
 // project() for the fast vertex stage: the same values, without the division when w = 1.
 [[gnu::always_inline]] inline bool project_fast(const GeometryState& g, const glm::dvec4& p, Projected& out) {
   if (!(p.w > 0.0)) return false;
-  const double iw = p.w == 1.0 ? 1.0 : 1.0 / p.w;  // 1 / 1 is 1 exactly: no division for w = 1
-  if (!std::isfinite(iw)) return false;
-  const double xw = g.ox + g.sx * (p.x * iw), yw = g.oy + g.sy * (p.y * iw), zw = g.oz + g.sz * (p.z * iw);
-  if (!std::isfinite(xw) || !std::isfinite(yw) || !std::isfinite(zw)) return false;
-  // Clipping put the vertex inside the guard band up to rounding; the clamp removes the rounding.
-  const double G = kGuardBand;
-  const double xc = std::clamp(xw, -G, G), yc = std::clamp(yw, -G, G);
-  out.x = static_cast<Fx24_8>(round_even(xc * static_cast<double>(kSubpixel)));
-  out.y = static_cast<Fx24_8>(round_even(yc * static_cast<double>(kSubpixel)));
-  out.z = static_cast<double>(depth_from_unit(zw));
-  out.inv_w = iw;
-  return true;
+  return project_with(g, p, p.w == 1.0 ? 1.0 : 1.0 / p.w, out);  // 1 / 1 is 1 exactly
 }
 
 std::int64_t cross(const Projected& a, const Projected& b, const Projected& c) {
