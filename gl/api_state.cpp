@@ -2,8 +2,10 @@
 // hints, glFinish/glFlush and the attribute stacks (GL 1.5 §2.11.1, §2.14.1, §3.10, §4.1, §4.2,
 // §5.6, §6.1.14). Each call validates its arguments first and changes nothing on an error.
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 #include <GL/osmesa.h>
 
@@ -11,6 +13,7 @@
 #include "gl/debug.h"
 #include "raster/convert.h"
 #include "raster/fixed.h"
+#include "raster/framebuffer.h"
 
 using namespace ffr;
 using namespace ffr::gl;
@@ -299,12 +302,10 @@ void glClear(GLbitfield mask) {
   if (!ctx->buffer) return;
   ServerState& s = ctx->s;
   // The clear honours the scissor box (§4.2.3) and the colour and depth masks.
-  int x0 = 0, y0 = 0, x1 = ctx->width, y1 = ctx->height;
-  if (s.scissor_test) {
-    x0 = std::max(x0, s.scissor[0]), y0 = std::max(y0, s.scissor[1]);
-    x1 = static_cast<int>(std::min<long long>(x1, static_cast<long long>(s.scissor[0]) + s.scissor[2]));
-    y1 = static_cast<int>(std::min<long long>(y1, static_cast<long long>(s.scissor[1]) + s.scissor[3]));
-  }
+  const PixelRect r = clear_rect(ctx->width, ctx->height,
+                                 s.scissor_test ? std::optional<std::array<int, 4>>({s.scissor[0], s.scissor[1], s.scissor[2], s.scissor[3]})
+                                                : std::nullopt);
+  const int x0 = r.x0, y0 = r.y0, x1 = r.x1, y1 = r.y1;
   ClearOp op;
   op.color = (mask & GL_COLOR_BUFFER_BIT) && s.draw_buffer != GL_NONE;
   op.depth = (mask & GL_DEPTH_BUFFER_BIT) && ctx->depth_bits > 0 && s.depth_mask;
