@@ -1,7 +1,8 @@
 // raster/fragment.h — per-fragment work on one span: depth, interpolation, texture sampling,
 // then the combiners' FragmentPipeline (texture units, colour sum, fog, alpha test, blending,
 // colour mask), then the depth write (GL 1.5 §3.5-§3.10, §4.1).
-// In: the per-draw ShadeState, a set-up triangle, a span. Out: the framebuffer row, updated.
+// In: the draw's span program (ShadeState), a set-up triangle, a span. Out: the framebuffer
+// row, updated. The work itself is the chunk shader's (span_kernels.h, shade_chunk_impl.h).
 // Order: the depth test (§4.1.6) is evaluated first without side effects and marks failing
 // fragments not live; the pipeline runs the alpha test; depth is written only for fragments
 // that passed both (FragmentSpan::passed) — the same result as GL's alpha-then-depth order.
@@ -22,7 +23,31 @@
 
 namespace ffr {
 
-// Everything the fragment stage needs, decided once per draw.
+// How a texture unit's texels are fetched, decided once per draw (plan.cpp). Linear and
+// Nearest: MIN = MAG (no λ), a 2D texture, REPEAT on s and t, a base level with power-of-two
+// sides (ShadeState::tex_level); Trilinear: LINEAR_MIPMAP_LINEAR / LINEAR on a packed POT chain
+// (tex_chain); General: sample_span(), everything else. The first three fall back to General
+// for a chunk whose coordinates leave their exact range (raster/README.md, "The span program
+// and the chunk shader").
+enum class TexFetch : std::uint8_t { General, Linear, Nearest, Trilinear };
+
+// One step of a draw's span program: the fetch of one enabled unit's texels.
+struct TexStep {
+  std::int8_t unit = 0;
+  TexFetch fetch = TexFetch::General;
+  // The next step's unit when both are sampled by one pair kernel: the same fetch, the same
+  // level size (Linear, Nearest) or chain layout (Trilinear, texture.h same_layout()), and the
+  // same coordinates; else -1. A pair that cannot take a chunk leaves each to its own step.
+  std::int8_t pair = -1;
+  // Linear or Nearest: this unit's coordinates are those of the previous Linear or Nearest
+  // step, whose s/q, t/q the scratch still holds (a normal map and a base texture on one set of
+  // UVs, as in DOT3 bump mapping).
+  bool st_held = false;
+};
+
+// The span program of a draw: everything the fragment stage needs, decided once per draw
+// (plan.cpp prepare()). The chunk shader (span_kernels.h) runs it; only what depends on the
+// triangle (affine or perspective, constant planes) is decided per chunk.
 struct ShadeState {
   FragmentState fragment{};   // effective: units enabled only with a complete texture
   FragmentPipeline pipeline;  // compiled from `fragment`
@@ -31,24 +56,19 @@ struct ShadeState {
   std::array<SamplerState, kMaxTextureUnits> samplers{};
   // Whether a unit's texel can depend on λ (not: MIN = MAG, both NEAREST or both LINEAR).
   std::array<bool, kMaxTextureUnits> derivatives{};
-  // The texel-fetch kernel per unit, decided once per draw (raster/span_kernels.h): General
-  // calls sample_span(); the others need no λ, a 2D texture, REPEAT on s and t and a base level
-  // with power-of-two sides (tex_level).
-  // TrilinearRepeatPot: LINEAR_MIPMAP_LINEAR / LINEAR on a packed POT chain (tex_chain).
-  enum class TexKernel : std::uint8_t { General, LinearRepeatPot, NearestRepeatPot, TrilinearRepeatPot };
-  std::array<TexKernel, kMaxTextureUnits> tex_kernel{};
   std::array<RepeatPotLevel, kMaxTextureUnits> tex_level{};
   std::array<RepeatPotChain, kMaxTextureUnits> tex_chain{};
-  // For a LinearRepeatPot or NearestRepeatPot unit: the next textured unit with the same kernel
-  // and level size; for a TrilinearRepeatPot unit: the next one with a chain of the same layout
-  // (texture.h same_layout()); or -1. Where the two read the same coordinates (planes and, for
-  // trilinear, gradients compared per chunk) both are sampled by one pair kernel.
-  std::array<std::int8_t, kMaxTextureUnits> tex_pair{-1, -1, -1, -1, -1, -1, -1, -1};
-  // The first textured unit when it takes a LinearRepeatPot or NearestRepeatPot kernel, else -1:
-  // its s/q, t/q can be evaluated in the colour loop of an affine triangle.
-  int first_fast_unit = -1;
-  const SpanKernels* kernels = nullptr;  // the instruction set's kernels (DrawOptions::isa)
-  bool needs_inv_p = false;  // some unit takes derivatives (TexKernel::General reads 1/P)
+  // The enabled units' fetches in unit order.
+  std::array<TexStep, kMaxTextureUnits> steps{};
+  int step_count = 0;
+  // The first step is Linear or Nearest: an affine triangle with a constant q evaluates its s/q,
+  // t/q in the primary colour's loop.
+  bool st_in_colour_loop = false;
+  bool needs_inv_p = false;  // some step reads 1/P (General takes derivatives, Trilinear)
+  // No depth test and a pipeline that writes the primary colour unchanged (Gouraud fill): the
+  // colours are written in place and the pipeline is not run.
+  bool writes_primary = false;
+  ChunkShader shade_chunk = nullptr;  // the instruction set's chunk shader (DrawOptions::isa)
   FogParams fog{};
   bool depth_test = false;
   CompareFunc depth_func = CompareFunc::Less;
@@ -79,7 +99,7 @@ struct SpanScratch {
   float s[kSpanChunk], t[kSpanChunk];  // s/q, t/q for the span kernels
   // A chunk gathered from several rows (shade_spans()): edge values per fragment, and the
   // pixels' colours and stored depths, copied in and back.
-  double e[3][kSpanChunk + 8];  // + 8: SpanKernels::fill_edges() writes whole blocks of 8
+  double e[3][kSpanChunk + 8];  // + 8: fill_edges() writes whole blocks of 8
   Rgba8 dst[kSpanChunk];
   std::uint32_t zs[kSpanChunk];
   // The row pieces of a gathered chunk, and the span handed to the pipeline: kept here because

@@ -211,8 +211,8 @@ Frame::~Frame() {
 void Frame::draw(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
                  std::vector<FragmentTrace>* trace) {
   auto plan = std::make_shared<DrawPlan>(prepare(fb_, v, indices, state));
-  plan->shade.kernels = span_kernels(options_.isa);
-  if (!plan->shade.kernels || !plan->shade.pipeline.select_isa(options_.isa)) {
+  plan->shade.shade_chunk = chunk_shader(options_.isa);
+  if (!plan->shade.shade_chunk || !plan->shade.pipeline.select_isa(options_.isa)) {
     std::string why = "draw: this CPU cannot run the span kernels for ";
     why += name(options_.isa);
     throw std::invalid_argument(why);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +11,20 @@ namespace ffr {
 namespace {
 
 [[noreturn]] void reject(const std::string& what) { throw std::invalid_argument("draw: " + what); }
+
+// Whether units a and b get the same (s, t, r, q) at every vertex: the same texture matrix and
+// the same coordinates (arrays or current values), bit for bit. The vertex stage computes each
+// unit's coordinates by the same operations, so the two then have the same planes and gradients
+// in every triangle, and one evaluation of s/q, t/q (and one pair kernel) serves both.
+bool same_coords(const VertexArrays& v, const DrawState& state, int a, int b) {
+  if (std::memcmp(&state.texture_matrix[a], &state.texture_matrix[b], sizeof(glm::mat4)) != 0) return false;
+  const std::vector<glm::vec4>& A = v.texcoords[a];
+  const std::vector<glm::vec4>& B = v.texcoords[b];
+  if (A.empty() || B.empty())
+    return A.empty() && B.empty() && std::memcmp(&state.current_texcoord[a], &state.current_texcoord[b], sizeof(glm::vec4)) == 0;
+  // Both hold at least one entry per position (checked above).
+  return A.data() == B.data() || std::memcmp(A.data(), B.data(), v.positions.size() * sizeof(glm::vec4)) == 0;
+}
 
 void check_size(std::size_t have, std::size_t need, const char* what) {
   if (have != 0 && have < need)
@@ -72,45 +87,49 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
     sh.derivatives[u] = !(smp.min_filter == smp.mag_filter && (smp.min_filter == Filter::Nearest || smp.min_filter == Filter::Linear));
     const TexImage& base = tex->level(smp.base_level);
     const bool pot = std::has_single_bit(static_cast<unsigned>(base.width)) && std::has_single_bit(static_cast<unsigned>(base.height));
+    TexStep& step = sh.steps[static_cast<std::size_t>(sh.step_count++)];
+    step.unit = static_cast<std::int8_t>(u);
     if (!sh.derivatives[u] && tex->target() == TextureTarget::Texture2D && smp.wrap_s == Wrap::Repeat && smp.wrap_t == Wrap::Repeat && pot &&
         tex->packed()) {
-      sh.tex_kernel[u] = smp.min_filter == Filter::Linear ? ShadeState::TexKernel::LinearRepeatPot : ShadeState::TexKernel::NearestRepeatPot;
+      step.fetch = smp.min_filter == Filter::Linear ? TexFetch::Linear : TexFetch::Nearest;
       sh.tex_level[u] = {tex->packed() + tex->packed_offset(smp.base_level), std::countr_zero(static_cast<unsigned>(base.width)),
                          std::countr_zero(static_cast<unsigned>(base.height))};
     } else if (repeat_pot_chain(*tex, smp, sh.tex_chain[u])) {
-      sh.tex_kernel[u] = ShadeState::TexKernel::TrilinearRepeatPot;
+      step.fetch = TexFetch::Trilinear;
     }
     L.texcoord[u] = L.count;
     L.count += 4;
     L.gradient[u] = L.textured++;
   }
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
-    const auto k = sh.tex_kernel[u];
-    if (L.texcoord[u] < 0 || k == ShadeState::TexKernel::General) continue;
-    for (int v = u + 1; v < kMaxTextureUnits; ++v) {
-      if (L.texcoord[v] < 0) continue;
-      const bool same = k == ShadeState::TexKernel::TrilinearRepeatPot
-                            ? same_layout(sh.tex_chain[u], sh.tex_chain[v])
-                            : sh.tex_level[v].w_log2 == sh.tex_level[u].w_log2 && sh.tex_level[v].h_log2 == sh.tex_level[u].h_log2;
-      if (sh.tex_kernel[v] == k && same) sh.tex_pair[u] = static_cast<std::int8_t>(v);
-      break;  // only the next textured unit: its coordinates are then still in the scratch
+  // The span program's sharing and pairing (fragment.h TexStep), decided here for the draw.
+  const auto st_fetch = [](TexFetch f) { return f == TexFetch::Linear || f == TexFetch::Nearest; };
+  int last_st = -1;  // the unit of the last Linear or Nearest step
+  for (int i = 0; i < sh.step_count; ++i) {
+    TexStep& k = sh.steps[static_cast<std::size_t>(i)];
+    const int u = k.unit;
+    if (st_fetch(k.fetch)) {
+      k.st_held = last_st >= 0 && same_coords(v, state, last_st, u);
+      last_st = u;
     }
+    if (i + 1 == sh.step_count || k.fetch == TexFetch::General) continue;
+    const TexStep& next = sh.steps[static_cast<std::size_t>(i + 1)];
+    const int w = next.unit;
+    const bool same = k.fetch == TexFetch::Trilinear
+                          ? same_layout(sh.tex_chain[u], sh.tex_chain[w])
+                          : sh.tex_level[w].w_log2 == sh.tex_level[u].w_log2 && sh.tex_level[w].h_log2 == sh.tex_level[u].h_log2;
+    if (next.fetch == k.fetch && same && same_coords(v, state, u, w)) k.pair = static_cast<std::int8_t>(w);
   }
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
-    if (L.texcoord[u] < 0) continue;
-    if (sh.tex_kernel[u] == ShadeState::TexKernel::LinearRepeatPot || sh.tex_kernel[u] == ShadeState::TexKernel::NearestRepeatPot)
-      sh.first_fast_unit = u;
-    break;
-  }
-  for (int u = 0; u < kMaxTextureUnits; ++u)
-    if (L.texcoord[u] >= 0 && (sh.tex_kernel[u] == ShadeState::TexKernel::General || sh.tex_kernel[u] == ShadeState::TexKernel::TrilinearRepeatPot))
+  sh.st_in_colour_loop = sh.step_count > 0 && st_fetch(sh.steps[0].fetch);
+  for (int i = 0; i < sh.step_count; ++i)
+    if (sh.steps[static_cast<std::size_t>(i)].fetch == TexFetch::General || sh.steps[static_cast<std::size_t>(i)].fetch == TexFetch::Trilinear)
       sh.needs_inv_p = true;
   sh.pipeline = FragmentPipeline::compile(sh.fragment);
-  sh.kernels = span_kernels(Isa::Auto);
+  sh.shade_chunk = chunk_shader(Isa::Auto);
   sh.fog = {static_cast<int>(state.fog.mode), state.fog.density, state.fog.start, state.fog.end};
   sh.depth_test = state.depth.test;
   sh.depth_func = state.depth.func;
   sh.depth_write = state.depth.test && state.depth.mask;
+  sh.writes_primary = !sh.depth_test && sh.pipeline.writes_primary();
 
   GeometryState& g = plan.geometry;
   g.modelview = glm::dmat4(state.modelview);

@@ -1,7 +1,9 @@
-// raster/span_kernels_avx2.cpp — the span kernels (span_kernels_impl.h) compiled for AVX2
-// (flags in raster/CMakeLists.txt); chosen at run time by span_kernels() when the CPU has it.
+// raster/span_kernels_avx2.cpp — the chunk shader (shade_chunk_impl.h, over the kernels of
+// span_kernels_impl.h) compiled for AVX2 (flags in raster/CMakeLists.txt); chosen at run time by
+// chunk_shader() when the CPU has it.
 #if !defined(__AVX2__)
 #error "span_kernels_avx2.cpp needs its ISA flags (see raster/CMakeLists.txt)"
 #endif
 #define FFR_ISA_NS isa_avx2
 #include "raster/span_kernels_impl.h"
+#include "raster/shade_chunk_impl.h"

@@ -1,6 +1,6 @@
-// raster/span_kernels_impl.h — the bodies of the specialised span kernels (span_kernels.h),
-// compiled once per instruction set by span_kernels_<isa>.cpp into namespace ffr::FFR_ISA_NS
-// (per-file flags in raster/CMakeLists.txt). Scalar loops written so the compiler vectorises
+// raster/span_kernels_impl.h — the kernels of the chunk shader (span_kernels.h), compiled once
+// per instruction set by span_kernels_<isa>.cpp into namespace ffr::FFR_ISA_NS (per-file flags
+// in raster/CMakeLists.txt), where shade_chunk_impl.h calls them directly. Scalar loops written so the compiler vectorises
 // them: structure of arrays in, no branch per fragment but the range check, which is
 // accumulated and tested once per chunk. Only integer arithmetic and exact float products and
 // one correctly rounded float addition: the same bytes on every ISA. No product is fused with
@@ -23,7 +23,9 @@
 #include <cstring>
 
 #include "raster/fixed.h"
+#include "raster/interpolate.h"
 #include "raster/span_kernels.h"
+#include "raster/texture.h"
 #include "raster/texture_fixed.h"
 
 #ifndef FFR_ISA_NS
@@ -147,6 +149,12 @@ template <int K>
 
 }  // namespace
 
+// Texel fetch for a level under REPEAT/REPEAT with MIN = MAG (no λ), as texture.cpp's sample()
+// computes it: LINEAR u_fx = round_even(256·N·s) mod 256·N, NEAREST ⌊N·s⌋ mod N. Each returns
+// false, writing nothing, when some coordinate is outside the exact range (|256·N·s| or
+// |256·M·t| >= 2^22, or not finite): the caller then takes the general path. The ...2 forms
+// read two levels of one size at the same coordinates (two units on one set of texture
+// coordinates): the same bytes as two calls.
 inline bool sample_linear_repeat_pot(const RepeatPotLevel& lvl, const float* s, const float* t, int n, Rgba8* out) {
   return linear_repeat_pot<1>(lvl, lvl.texels, nullptr, s, t, n, out, nullptr);
 }
@@ -165,8 +173,9 @@ inline bool sample_nearest_repeat_pot2(const RepeatPotLevel& a, const RepeatPotL
   return nearest_repeat_pot<2>(a, a.texels, b.texels, s, t, n, out_a, out_b);
 }
 
-// The edge values of fragment i of a chunk: along one row E[j] + i·a[j] (exact, see
-// span_kernels.h), or given per fragment (a chunk gathered from several rows of a triangle).
+// The edge values of fragment i of a chunk: along one row E[j] + i·a[j] (exact: integers below
+// 2^51 at every covered pixel), or given per fragment (a chunk gathered from several rows of a
+// triangle, fragment.h shade_spans()).
 struct RowEdges {
   double E0, E1, E2, a0, a1, a2;
   RowEdges(const double* E, const double* a) : E0(E[0]), E1(E[1]), E2(E[2]), a0(a[0]), a1(a[1]), a2(a[2]) {}
@@ -183,9 +192,13 @@ struct GivenEdges {
   double e2(int i) const { return p2[i]; }
 };
 
-// The weights exactly as interpolate.h.
+// The weights exactly as interpolate.h: affine l_j = e_j · inv_area2 (inv_p, which only
+// derivatives read, is then inv_area2), perspective through 1/P.
+// Like the loops below, not inlined into the chunk shader: GCC honours __restrict on the
+// parameters of a function it compiles on its own, and these loops vectorise only when it knows
+// that their arrays (all in one SpanScratch) do not overlap.
 template <class Edges>
-void affine_weights_loop(const Edges& e, double inv_area2, int n, double* __restrict l1, double* __restrict l2) {
+[[gnu::noinline]] void affine_weights_loop(const Edges& e, double inv_area2, int n, double* __restrict l1, double* __restrict l2) {
   for (int i = 0; i < n; ++i) {
     l1[i] = e.e1(i) * inv_area2;
     l2[i] = e.e2(i) * inv_area2;
@@ -193,7 +206,7 @@ void affine_weights_loop(const Edges& e, double inv_area2, int n, double* __rest
 }
 
 template <class Edges>
-void perspective_weights_loop(const Edges& e, const double* iw, int n, double* __restrict l1, double* __restrict l2, double* __restrict inv_p) {
+[[gnu::noinline]] void perspective_weights_loop(const Edges& e, const double* iw, int n, double* __restrict l1, double* __restrict l2, double* __restrict inv_p) {
   const double w0 = iw[0], w1 = iw[1], w2 = iw[2];
   for (int i = 0; i < n; ++i) {
     const double p0 = e.e0(i) * w0, p1 = e.e1(i) * w1, p2 = e.e2(i) * w2;
@@ -202,22 +215,6 @@ void perspective_weights_loop(const Edges& e, const double* iw, int n, double* _
     l2[i] = p2 * ip;
     inv_p[i] = ip;
   }
-}
-
-inline void affine_weights(const double* E, const double* a, double inv_area2, int n, double* l1, double* l2) {
-  affine_weights_loop(RowEdges(E, a), inv_area2, n, l1, l2);
-}
-
-inline void perspective_weights(const double* E, const double* a, const double* iw, int n, double* l1, double* l2, double* inv_p) {
-  perspective_weights_loop(RowEdges(E, a), iw, n, l1, l2, inv_p);
-}
-
-inline void affine_weights_given(const double* const* e, double inv_area2, int n, double* l1, double* l2) {
-  affine_weights_loop(GivenEdges{e[0], e[1], e[2]}, inv_area2, n, l1, l2);
-}
-
-inline void perspective_weights_given(const double* const* e, const double* iw, int n, double* l1, double* l2, double* inv_p) {
-  perspective_weights_loop(GivenEdges{e[0], e[1], e[2]}, iw, n, l1, l2, inv_p);
 }
 
 // The nearest int in the current rounding mode (cvtsd2si/cvtpd2dq): GCC vectorises its
@@ -246,9 +243,18 @@ inline float clamp_tex(double v) {
   return std::min(f, kLimit);
 }
 
+// The four colour planes (r, g, b, a: interpolate.h Plane) by value: read through the planes'
+// pointer inside a loop they could alias the outputs, which keeps it scalar.
+struct ColourTerms {
+  double a0[4], d1[4], d2[4];
+  explicit ColourTerms(const Plane* p) {
+    for (int c = 0; c < 4; ++c) a0[c] = p[c].a0, d1[c] = p[c].d1, d2[c] = p[c].d2;
+  }
+};
+
 // The four colour planes at weights (w1, w2) as one RGBA word (interpolate.h eval() and fixed.h
 // to_unorm8_interpolated(); the rounding as described at eval_colours()).
-inline std::uint32_t colour_word(const ColourPlanes& p, double w1, double w2) {
+inline std::uint32_t colour_word(const ColourTerms& p, double w1, double w2) {
   std::uint32_t word = 0;
   for (int c = 0; c < 4; ++c) {
     const double v = (p.a0[c] + w1 * p.d1[c]) + w2 * p.d2[c];
@@ -263,24 +269,24 @@ inline std::uint32_t colour_word(const ColourPlanes& p, double w1, double w2) {
 // in the default rounding mode (nearest, ties to even; cvtpd2dq with -fno-math-errno), equal
 // to fixed.h's round_even() wherever |255·v| < 2^31: vertex colours are clamped to [0, 1] and
 // the weights of a covered pixel are convex, so v stays within rounding of [0, 1].
-inline void eval_colours(const ColourPlanes& p, const double* __restrict l1, const double* __restrict l2, int n, Rgba8* __restrict out) {
+[[gnu::noinline]] inline void eval_colours(const Plane* p, const double* __restrict l1, const double* __restrict l2, int n, Rgba8* __restrict out) {
+  const ColourTerms c(p);
   std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
-  for (int i = 0; i < n; ++i) dst[i] = colour_word(p, l1[i], l2[i]);
+  for (int i = 0; i < n; ++i) dst[i] = colour_word(c, l1[i], l2[i]);
 }
 
-// The s and t planes with a constant 1/q, by value: plane terms in locals, since read through
-// a StPlanes reference inside a loop they could alias the outputs. S(w1, w2) = eval(s)·iq as
-// interpolate.h eval() and project_texcoord() compute it.
+// The s and t planes (p[0], p[1]) with a constant 1/q, by value, as ColourTerms. S(w1, w2) =
+// eval(s)·iq as interpolate.h eval() and project_texcoord() compute it.
 struct StTerms {
   double sa, s1, s2, ta, t1, t2, iq;
-  StTerms(const StPlanes& p, double iq_) : sa(p.a0[0]), s1(p.d1[0]), s2(p.d2[0]), ta(p.a0[1]), t1(p.d1[1]), t2(p.d2[1]), iq(iq_) {}
+  StTerms(const Plane* p, double iq_) : sa(p[0].a0), s1(p[0].d1), s2(p[0].d2), ta(p[1].a0), t1(p[1].d1), t2(p[1].d2), iq(iq_) {}
   double S(double w1, double w2) const { return ((sa + w1 * s1) + w2 * s2) * iq; }
   double T(double w1, double w2) const { return ((ta + w1 * t1) + w2 * t2) * iq; }
 };
 
 // s/q and t/q for a 2D lookup without λ, q constant (interpolate.h project_texcoord() and
 // tex_value()): S = eval(s)·iq, NaN -> 0, clamped to ±2^24, narrowed to float.
-inline void eval_st(const StPlanes& p, double iq, const double* __restrict l1, const double* __restrict l2, int n, float* __restrict s,
+[[gnu::noinline]] inline void eval_st(const Plane* p, double iq, const double* __restrict l1, const double* __restrict l2, int n, float* __restrict s,
                     float* __restrict t) {
   const StTerms st(p, iq);
   for (int i = 0; i < n; ++i) {
@@ -407,21 +413,22 @@ inline void filter_levels(const ChainTables& ct, const TrilinearScratch& m, bool
 // chain's packed texels, out_b its results; nullptr for one): λ, levels and weights are then
 // computed once and only the texel reads repeat. Internal linkage, like the scratch type its
 // lambdas capture.
-static inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, const TexPlanes& p, const double* __restrict l1, const double* __restrict l2,
-                      const double* __restrict inv_p, int n, Rgba8* __restrict out, Rgba8* __restrict out_b) {
+// p: the unit's planes s, t, r, q; g: their gradient terms (interpolate.h).
+static inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, const Plane* p, const TexGradient& g, const double* __restrict l1,
+                             const double* __restrict l2, const double* __restrict inv_p, int n, Rgba8* __restrict out, Rgba8* __restrict out_b) {
   TrilinearScratch m;
   // Every loop but the range check and the output runs over whole vectors of 16 lanes: spans of
   // small triangles are short, and scalar tails dominated. The lanes past n read the callers'
-  // padding (span_kernels.h) and are never written out.
+  // padding (shade_chunk_impl.h) and are never written out.
   const int nv = (n + 15) & ~15;
   // (1) project_texcoord() with derivatives: s/q, t/q and d(s/q)/dx ... in double, to float.
   // First S = s/q, T = t/q and k = (1/P)·(1/q) (kept in double), then — unless the chunk is
   // proven to magnify throughout, below — the derivatives (gx_s − S·gx_q)·k etc.
-  const double gxs = p.gx[0], gxt = p.gx[1], gxq = p.gx[2], gys = p.gy[0], gyt = p.gy[1], gyq = p.gy[2];
+  const double gxs = g.gx[0], gxt = g.gx[1], gxq = g.gx[3], gys = g.gy[0], gyt = g.gy[1], gyq = g.gy[3];
   {
-    const double sa = p.a0[0], s1 = p.d1[0], s2 = p.d2[0], ta = p.a0[1], t1 = p.d1[1], t2 = p.d2[1];
-    const double qa = p.a0[2], q1 = p.d1[2], q2 = p.d2[2];
-    if (p.q_constant) {
+    const double sa = p[0].a0, s1 = p[0].d1, s2 = p[0].d2, ta = p[1].a0, t1 = p[1].d1, t2 = p[1].d2;
+    const double qa = p[3].a0, q1 = p[3].d1, q2 = p[3].d2;
+    if (p[3].constant()) {  // then 1/q is one division for the chunk, as in the general path
       const double iq = 1.0 / qa;
       for (int i = 0; i < nv; ++i) {
         const double S = ((sa + l1[i] * s1) + l2[i] * s2) * iq, T = ((ta + l1[i] * t1) + l2[i] * t2) * iq;
@@ -551,26 +558,37 @@ static inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, con
   return true;
 }
 
-inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const TexPlanes& p, const double* l1, const double* l2, const double* inv_p, int n,
-                                        Rgba8* out) {
-  return trilinear(c, nullptr, p, l1, l2, inv_p, n, out, nullptr);
+// LINEAR_MIPMAP_LINEAR / LINEAR under REPEAT/REPEAT on a packed POT chain: interpolate.h's
+// project_texcoord() with derivatives, then texture.cpp's sample() (λ from ρ², bias and clamps,
+// level selection, two bilinear levels and one rounding). False, writing nothing, when some
+// coordinate is outside the exact range (|256·W_base·s| or |256·H_base·t| >= 2^22): the caller
+// then takes the general path for the chunk. l1, l2 and inv_p hold round_up(n, 16) finite-or-not
+// values: the kernel computes whole vectors and writes n results.
+inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const Plane* p, const TexGradient& g, const double* l1, const double* l2,
+                                        const double* inv_p, int n, Rgba8* out) {
+  return trilinear(c, nullptr, p, g, l1, l2, inv_p, n, out, nullptr);
 }
 
-inline bool sample_trilinear_repeat_pot2(const RepeatPotChain& a, const Rgba8* texels_b, const TexPlanes& p, const double* l1, const double* l2,
-                                         const double* inv_p, int n, Rgba8* out_a, Rgba8* out_b) {
-  return trilinear(a, texels_b, p, l1, l2, inv_p, n, out_a, out_b);
+// The same for two chains of one layout (same_layout(): sizes, levels, LOD parameters) read at
+// the same coordinates: `a`'s and texels_b (the second chain's packed texels). The same bytes as
+// two calls; λ, levels and weights are computed once.
+inline bool sample_trilinear_repeat_pot2(const RepeatPotChain& a, const Rgba8* texels_b, const Plane* p, const TexGradient& g, const double* l1,
+                                         const double* l2, const double* inv_p, int n, Rgba8* out_a, Rgba8* out_b) {
+  return trilinear(a, texels_b, p, g, l1, l2, inv_p, n, out_a, out_b);
 }
 
-// The affine kernels form the weights as affine_weights() does: RowEdges' e_j(i) · inv_area2.
-inline void eval_colours_affine(const ColourPlanes& p, const double* E, const double* a, double inv_area2, int n, Rgba8* __restrict out) {
-  const RowEdges e(E, a);
+// eval_colours() and eval_st() of an affine triangle with the weights formed inline,
+// l_j = e_j(i) · inv_area2 as affine_weights_loop() forms them: the same bits without storing
+// and reloading the weight arrays.
+template <class Edges>
+[[gnu::noinline]] void eval_colours_affine(const Plane* p, const Edges& e, double inv_area2, int n, Rgba8* __restrict out) {
+  const ColourTerms c(p);
   std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
-  for (int i = 0; i < n; ++i) dst[i] = colour_word(p, e.e1(i) * inv_area2, e.e2(i) * inv_area2);
+  for (int i = 0; i < n; ++i) dst[i] = colour_word(c, e.e1(i) * inv_area2, e.e2(i) * inv_area2);
 }
 
-inline void eval_st_affine(const StPlanes& p, double iq, const double* E, const double* a, double inv_area2, int n, float* __restrict s,
-                           float* __restrict t) {
-  const RowEdges e(E, a);
+template <class Edges>
+[[gnu::noinline]] void eval_st_affine(const Plane* p, double iq, const Edges& e, double inv_area2, int n, float* __restrict s, float* __restrict t) {
   const StTerms st(p, iq);
   for (int i = 0; i < n; ++i) {
     const double w1 = e.e1(i) * inv_area2, w2 = e.e2(i) * inv_area2;
@@ -583,11 +601,9 @@ namespace {
 
 // The loop of eval_colours_st_affine(); Clamp = false where the caller proved |S|, |T| < 2^24
 // and finite, so interpolate.h tex_value()'s NaN and range selects are the identity.
-template <bool Clamp>
-[[gnu::noinline]] void colours_st_affine_loop(const ColourPlanes& c, const StPlanes& p, double iq, const double* E, const double* a,
-                                              double inv_area2, int n, std::uint32_t* __restrict dst, float* __restrict s,
-                                              float* __restrict t) {
-  const RowEdges e(E, a);
+template <bool Clamp, class Edges>
+[[gnu::noinline]] void colours_st_affine_loop(const ColourTerms& c, const Plane* p, double iq, const Edges& e, double inv_area2, int n,
+                                              std::uint32_t* __restrict dst, float* __restrict s, float* __restrict t) {
   const StTerms st(p, iq);
   for (int i = 0; i < n; ++i) {
     const double w1 = e.e1(i) * inv_area2, w2 = e.e2(i) * inv_area2;
@@ -602,20 +618,22 @@ template <bool Clamp>
 // covered pixel. There the weights are w_j = fl(e_j · inv_area2) with 0 <= e_j <= 2·area, so
 // w_j <= (1 + 2^-53)^2, and each of the five roundings grows the bound |a0| + |d1| + |d2| times
 // |iq| by at most a factor 1 + 2^-53: 1 + 2^-40 covers them all.
-inline bool st_in_range(const StPlanes& p, int k, double iq) {
-  const double b = (std::fabs(p.a0[k]) + std::fabs(p.d1[k]) + std::fabs(p.d2[k])) * std::fabs(iq);
+inline bool st_in_range(const Plane& p, double iq) {
+  const double b = (std::fabs(p.a0) + std::fabs(p.d1) + std::fabs(p.d2)) * std::fabs(iq);
   return b < 16777216.0 / (1.0 + 0x1p-40);  // false for NaN and infinities too
 }
 
 }  // namespace
 
-inline void eval_colours_st_affine(const ColourPlanes& c, const StPlanes& p, double iq, const double* E, const double* a, double inv_area2, int n,
-                                   Rgba8* out, float* s, float* t) {
+// Both in one loop: the colour planes c and one texture unit's s, t planes p, the same bits.
+template <class Edges>
+void eval_colours_st_affine(const Plane* c, const Plane* p, double iq, const Edges& e, double inv_area2, int n, Rgba8* out, float* s, float* t) {
+  const ColourTerms ct(c);
   std::uint32_t* dst = reinterpret_cast<std::uint32_t*>(out);
-  if (st_in_range(p, 0, iq) && st_in_range(p, 1, iq))
-    colours_st_affine_loop<false>(c, p, iq, E, a, inv_area2, n, dst, s, t);
+  if (st_in_range(p[0], iq) && st_in_range(p[1], iq))
+    colours_st_affine_loop<false>(ct, p, iq, e, inv_area2, n, dst, s, t);
   else
-    colours_st_affine_loop<true>(c, p, iq, E, a, inv_area2, n, dst, s, t);
+    colours_st_affine_loop<true>(ct, p, iq, e, inv_area2, n, dst, s, t);
 }
 
 namespace {
@@ -641,8 +659,13 @@ bool depth_loop(const double* dp, const Edges& e, int n, const std::uint32_t* __
   return any != 0;
 }
 
+}  // namespace
+
+// interpolate.h's eval_depth() at edge values e1, e2 and the depth test against `stored`
+// (combiners/state.h compare()): z and live (0/1) per fragment; returns whether any fragment
+// passed. dp = {z0, g1, g2} of interpolate.h's DepthPlane.
 template <class Edges>
-bool depth_dispatch(const double* dp, const Edges& e, int n, CompareFunc f, const std::uint32_t* stored, std::uint32_t* z, std::uint8_t* live) {
+bool depth_test(const double* dp, const Edges& e, int n, CompareFunc f, const std::uint32_t* stored, std::uint32_t* z, std::uint8_t* live) {
   switch (f) {
     case CompareFunc::Never: return depth_loop<CompareFunc::Never>(dp, e, n, stored, z, live);
     case CompareFunc::Less: return depth_loop<CompareFunc::Less>(dp, e, n, stored, z, live);
@@ -654,18 +677,6 @@ bool depth_dispatch(const double* dp, const Edges& e, int n, CompareFunc f, cons
     case CompareFunc::Always: return depth_loop<CompareFunc::Always>(dp, e, n, stored, z, live);
   }
   return true;
-}
-
-}  // namespace
-
-inline bool depth_test(const double* dp, const double* E, const double* a, int n, CompareFunc f, const std::uint32_t* stored, std::uint32_t* z,
-                       std::uint8_t* live) {
-  return depth_dispatch(dp, RowEdges(E, a), n, f, stored, z, live);
-}
-
-inline bool depth_test_given(const double* dp, const double* const* e, int n, CompareFunc f, const std::uint32_t* stored, std::uint32_t* z,
-                             std::uint8_t* live) {
-  return depth_dispatch(dp, GivenEdges{e[0], e[1], e[2]}, n, f, stored, z, live);
 }
 
 namespace {
@@ -687,7 +698,11 @@ inline void fill_row(double E, double a, int n, double* __restrict out) {
     for (int k = k0; k < k0 + 8; ++k) out[k] = E + kSteps[static_cast<std::size_t>(k)] * a;
 }
 
-inline void fill_edges(const double* E, const int* len, int count, const double* a, double* const* e) {
+// The edge values of a chunk gathered from `count` row pieces: piece p has len[p] fragments and
+// edge values E[3p + j] at its first; fragment k of it gets E[3p + j] + k·a[j] (exact, as
+// above) in e[j], the pieces one after another. Whole blocks of 8 per piece: up to 7 values
+// past the chunk's end are written (e[j] holds kMaxKernelSpan + 8).
+[[gnu::noinline]] inline void fill_edges(const double* E, const int* len, int count, const double* a, double* const* e) {
   int o = 0;
   for (int p = 0; p < count; ++p) {
     // Whole blocks of 8, so the loop has no scalar tail: the values past the piece land where
@@ -698,29 +713,9 @@ inline void fill_edges(const double* E, const int* len, int count, const double*
   }
 }
 
-inline void write_passed(const std::uint8_t* __restrict passed, const std::uint32_t* __restrict z, int n, std::uint32_t* __restrict d) {
+// d[k] = z[k] where passed[k] (0 or 1), else unchanged, for k < n: the depth write.
+[[gnu::noinline]] inline void write_passed(const std::uint8_t* __restrict passed, const std::uint32_t* __restrict z, int n, std::uint32_t* __restrict d) {
   for (int i = 0; i < n; ++i) d[i] ^= (d[i] ^ z[i]) & (0u - static_cast<std::uint32_t>(passed[i]));
 }
-
-extern const SpanKernels kKernels;
-const SpanKernels kKernels{.sample_linear_repeat_pot = sample_linear_repeat_pot,
-                           .sample_nearest_repeat_pot = sample_nearest_repeat_pot,
-                           .sample_linear_repeat_pot2 = sample_linear_repeat_pot2,
-                           .sample_nearest_repeat_pot2 = sample_nearest_repeat_pot2,
-                           .affine_weights = affine_weights,
-                           .perspective_weights = perspective_weights,
-                           .sample_trilinear_repeat_pot = sample_trilinear_repeat_pot,
-                           .sample_trilinear_repeat_pot2 = sample_trilinear_repeat_pot2,
-                           .eval_colours_affine = eval_colours_affine,
-                           .eval_st_affine = eval_st_affine,
-                           .eval_colours_st_affine = eval_colours_st_affine,
-                           .depth_test = depth_test,
-                           .affine_weights_given = affine_weights_given,
-                           .perspective_weights_given = perspective_weights_given,
-                           .depth_test_given = depth_test_given,
-                           .fill_edges = fill_edges,
-                           .write_passed = write_passed,
-                           .eval_colours = eval_colours,
-                           .eval_st = eval_st};
 
 }  // namespace ffr::FFR_ISA_NS

@@ -54,6 +54,13 @@ foreach(src ${FFRASTER_TEST_SOURCES})
     list(APPEND libs ffraster_mesa_peer)
   endif()
   add_executable(${test_name} ${src})
+  if(test_name STREQUAL "raster_isa_test")
+    # The kernels once more per instruction set, with the library's flags (raster_isa_probe.h).
+    foreach(isa sse2 avx2 avx512)
+      target_sources(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/raster_isa_probe_${isa}.cpp)
+      set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/raster_isa_probe_${isa}.cpp PROPERTIES COMPILE_OPTIONS "${FFRASTER_SPAN_FLAGS_${isa}}")
+    endforeach()
+  endif()
   target_link_libraries(${test_name} PRIVATE ${libs} GTest::gtest GTest::gtest_main ffraster_warnings)
   target_compile_definitions(${test_name} PRIVATE FFRASTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              FFRASTER_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -1,9 +1,10 @@
-// tests/raster_isa_test.cpp — every compiled instruction-set path of the span kernels
-// (raster/span_kernels.h: SSE2, AVX2, AVX-512, each the CPU supports) against the general code
-// and the reference path. Requirement: identical bytes, no tolerance.
+// tests/raster_isa_test.cpp — every compiled instruction-set path of the chunk shader and its
+// kernels (raster/span_kernels.h: SSE2, AVX2, AVX-512, each the CPU supports) against the
+// general code and the reference path. Requirement: identical bytes, no tolerance.
 //   1. The texel-fetch kernels (single and pair) against sample() on seeded random power-of-two
 //      levels and coordinates (texel centres and edges, negative, large, near the kernels' range
 //      limit); the trilinear kernel (single and pair) against project_texcoord() + sample().
+//      The kernels are compiled into this test once more per ISA (raster_isa_probe.h).
 //   2. draw() with DrawOptions::isa forced against draw_reference() on seeded random corpora
 //      (tests/random_case.h) whose samplers are turned into the kernels' cases (REPEAT,
 //      MIN = MAG), and on the canonical benchmark states (bench/canonical.h) at 240x135.
@@ -20,7 +21,26 @@
 #include "bench/canonical.h"
 #include "random_case.h"
 #include "raster/interpolate.h"
+#include "raster/plan.h"
 #include "raster/span_kernels.h"
+#include "raster_isa_probe.h"
+
+namespace ffr {
+namespace probe_sse2 { extern const IsaProbe kProbe; }
+namespace probe_avx2 { extern const IsaProbe kProbe; }
+namespace probe_avx512 { extern const IsaProbe kProbe; }
+
+const IsaProbe* isa_probe(Isa isa) {
+  if (isa == Isa::Auto) isa = auto_isa();
+  if (!isa_supported(isa)) return nullptr;
+  switch (isa) {
+    case Isa::Avx512: return &probe_avx512::kProbe;
+    case Isa::Avx2: return &probe_avx2::kProbe;
+    default: return &probe_sse2::kProbe;
+  }
+}
+
+}  // namespace ffr
 
 namespace {
 
@@ -29,13 +49,14 @@ using namespace ffr;
 std::vector<Isa> supported_isas() {
   std::vector<Isa> v;
   for (Isa isa : kIsas)
-    if (span_kernels(isa)) v.push_back(isa);
+    if (chunk_shader(isa)) v.push_back(isa);
   return v;
 }
 
 TEST(RasterIsa, BaselineAlwaysRuns) {
-  ASSERT_NE(span_kernels(Isa::Sse2), nullptr);
-  ASSERT_NE(span_kernels(Isa::Auto), nullptr);
+  ASSERT_NE(chunk_shader(Isa::Sse2), nullptr);
+  ASSERT_NE(chunk_shader(Isa::Auto), nullptr);
+  for (Isa isa : kIsas) EXPECT_EQ(chunk_shader(isa) != nullptr, isa_probe(isa) != nullptr) << name(isa);
   std::printf("span kernels on this CPU:");
   for (Isa isa : supported_isas()) std::printf(" %s", name(isa));
   std::printf(" (auto: %s)\n", name(auto_isa()));
@@ -79,10 +100,10 @@ TEST(RasterIsa, ClampMatchesTexValue) {
     v.push_back(rng() % 4 == 0 ? std::bit_cast<double>(bits)
                                : std::ldexp(std::uniform_real_distribution<double>(-2.0, 2.0)(rng), std::uniform_int_distribution<int>(-30, 30)(rng)));
   }
-  const StPlanes p{{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}};  // s = (0 + l1·1) + l2·0, t = (0 + l1·0) + l2·1
+  const Plane p[2] = {{0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};  // s = (0 + l1·1) + l2·0, t = (0 + l1·0) + l2·1
   const double zero[kMaxKernelSpan] = {};
   for (Isa isa : supported_isas()) {
-    const SpanKernels& k = *span_kernels(isa);
+    const IsaProbe& k = *isa_probe(isa);
     std::size_t bad = 0;
     for (std::size_t at = 0; at < v.size(); at += kMaxKernelSpan) {
       const int n = static_cast<int>(std::min<std::size_t>(kMaxKernelSpan, v.size() - at));
@@ -137,16 +158,15 @@ TEST(RasterIsa, TexelFetchKernelsEqualSample) {
           expect2[i] = sample(tex2, smp, tc);
         }
         for (Isa isa : supported_isas()) {
-          const SpanKernels& kern = *span_kernels(isa);
+          const IsaProbe& kern = *isa_probe(isa);
           Rgba8 got[64];
-          const bool done = linear ? kern.sample_linear_repeat_pot(lvl, s, t, n, got) : kern.sample_nearest_repeat_pot(lvl, s, t, n, got);
+          const bool done = linear ? kern.sample_linear(lvl, s, t, n, got) : kern.sample_nearest(lvl, s, t, n, got);
           if (!done) {
             ++fallbacks;
             continue;
           }
           Rgba8 pair_a[64], pair_b[64];
-          ASSERT_TRUE(linear ? kern.sample_linear_repeat_pot2(lvl, lvl2, s, t, n, pair_a, pair_b)
-                             : kern.sample_nearest_repeat_pot2(lvl, lvl2, s, t, n, pair_a, pair_b));
+          ASSERT_TRUE(linear ? kern.sample_linear2(lvl, lvl2, s, t, n, pair_a, pair_b) : kern.sample_nearest2(lvl, lvl2, s, t, n, pair_a, pair_b));
           for (int i = 0; i < n; ++i) {
             ASSERT_EQ(pair_a[i], expect[i]) << name(isa) << " pair kernel, first texture, fragment " << i;
             ASSERT_EQ(pair_b[i], expect2[i]) << name(isa) << " pair kernel, second texture, fragment " << i;
@@ -215,39 +235,37 @@ TEST(RasterIsa, TrilinearKernelEqualsSample) {
     for (int chunk = 0; chunk < 30; ++chunk) {
       const int n = std::uniform_int_distribution<int>(1, 64)(rng);
       const double scale = std::ldexp(1.0, std::uniform_int_distribution<int>(-14, 4)(rng));
-      TexPlanes tp;
+      // The planes s, t, r, q and their gradients.
+      Plane planes[4];
+      TexGradient g;
       for (int c = 0; c < 2; ++c) {
-        tp.a0[c] = ru(-6, 6), tp.d1[c] = ru(-3, 3), tp.d2[c] = ru(-3, 3);
-        tp.gx[c] = ru(-1, 1) * scale, tp.gy[c] = ru(-1, 1) * scale;
+        planes[c] = {ru(-6, 6), ru(-3, 3), ru(-3, 3)};
+        g.gx[c] = ru(-1, 1) * scale, g.gy[c] = ru(-1, 1) * scale;
       }
-      tp.q_constant = chunk % 2 == 0;
-      tp.a0[2] = ru(0.25, 4);
-      tp.d1[2] = tp.q_constant ? 0.0 : ru(-0.2, 2);
-      tp.d2[2] = tp.q_constant ? 0.0 : ru(-0.2, 2);
-      tp.gx[2] = ru(-1, 1) * scale * 0.1, tp.gy[2] = ru(-1, 1) * scale * 0.1;
+      const bool q_constant = chunk % 2 == 0;
+      planes[3].a0 = ru(0.25, 4);
+      planes[3].d1 = q_constant ? 0.0 : ru(-0.2, 2);
+      planes[3].d2 = q_constant ? 0.0 : ru(-0.2, 2);
+      g.gx[3] = ru(-1, 1) * scale * 0.1, g.gy[3] = ru(-1, 1) * scale * 0.1;
       double l1[64], l2[64], ip[64];
       for (int i = 0; i < 64; ++i) {  // the kernel reads whole vectors of 16 past n
         l1[i] = u01(rng);
         l2[i] = (1.0 - l1[i]) * u01(rng);
         ip[i] = ru(0.5, 2.0);
       }
-      Plane planes[4] = {{tp.a0[0], tp.d1[0], tp.d2[0]}, {tp.a0[1], tp.d1[1], tp.d2[1]}, {}, {tp.a0[2], tp.d1[2], tp.d2[2]}};
-      TexGradient g;
-      g.gx = {tp.gx[0], tp.gx[1], 0.0, tp.gx[2]};
-      g.gy = {tp.gy[0], tp.gy[1], 0.0, tp.gy[2]};
       Rgba8 expect[64], expect_b[64];
       for (int i = 0; i < n; ++i) {
         const Weights w{l1[i], l2[i], ip[i]};
-        const double iq = tp.q_constant ? 1.0 / planes[3].a0 : 1.0 / eval(planes[3], w);
+        const double iq = q_constant ? 1.0 / planes[3].a0 : 1.0 / eval(planes[3], w);
         const TexCoord tc = project_texcoord(eval(planes[0], w), eval(planes[1], w), eval(planes[2], w), iq, ip[i], g, true);
         expect[i] = sample(tex, smp, tc);
         expect_b[i] = sample(tex_b, smp, tc);
       }
       for (Isa isa : supported_isas()) {
-        const SpanKernels& kern = *span_kernels(isa);
+        const IsaProbe& kern = *isa_probe(isa);
         Rgba8 got[64], got_a[64], got_b[64];
-        const bool one = kern.sample_trilinear_repeat_pot(chain, tp, l1, l2, ip, n, got);
-        const bool two = kern.sample_trilinear_repeat_pot2(chain, chain_b.texels, tp, l1, l2, ip, n, got_a, got_b);
+        const bool one = kern.sample_trilinear(chain, planes, g, l1, l2, ip, n, got);
+        const bool two = kern.sample_trilinear2(chain, chain_b.texels, planes, g, l1, l2, ip, n, got_a, got_b);
         ASSERT_EQ(one, two) << name(isa);
         if (!one) {
           ++fallbacks;
@@ -260,12 +278,88 @@ TEST(RasterIsa, TrilinearKernelEqualsSample) {
           ASSERT_EQ(got_b[i], expect_b[i]) << name(isa) << " pair, second, fragment " << i << " of chunk " << chunk;
         }
       }
-      if (std::abs(tp.gx[0]) * (1 << wl) > 1.5) ++two_level;
+      if (std::abs(g.gx[0]) * (1 << wl) > 1.5) ++two_level;
     }
   }
   std::printf("%zu trilinear kernel samples equal sample(), %zu chunks out of range, %zu minified chunks\n", samples, fallbacks, two_level);
   EXPECT_GT(samples, 100000u);
   EXPECT_GT(two_level, 100u);
+}
+
+// prepare()'s span program: which units share coordinates and which pairs one kernel samples,
+// decided from the draw's arrays and texture matrices (the chunk shader trusts it: a wrong
+// "same coordinates" would sample one unit at the other's coordinates, which the corpus tests
+// above would see; this one sees a sharing that silently stopped).
+TEST(RasterIsa, SpanProgramSharesEqualCoordinates) {
+  TexImage img;
+  img.width = 16, img.height = 8;
+  img.texels.assign(16 * 8, Rgba8{10, 20, 30, 40});
+  const Texture a = Texture::make_2d(BaseFormat::Rgba, {img}), b = Texture::make_2d(BaseFormat::Rgba, {img});
+  img.width = 8;
+  img.texels.resize(8 * 8);
+  const Texture narrow = Texture::make_2d(BaseFormat::Rgba, {img});
+  const Framebuffer fb(8, 8);
+  VertexArrays v;
+  v.positions = {{0, 0, 0, 1}, {1, 0, 0, 1}, {0, 1, 0, 1}};
+  const std::vector<glm::vec4> uv = {{0, 0, 0, 1}, {1, 0, 0, 1}, {0, 1, 0, 1}};
+  const std::vector<std::uint32_t> idx = {0, 1, 2};
+  auto program = [&](const DrawState& s, const VertexArrays& va) { return prepare(fb, va, idx, s).shade; };
+  DrawState s;
+  for (int u = 0; u < 3; ++u) {
+    s.fragment.units[u].enabled = true;
+    s.samplers[u].min_filter = s.samplers[u].mag_filter = Filter::Linear;
+    s.samplers[u].wrap_s = s.samplers[u].wrap_t = Wrap::Repeat;
+  }
+  s.textures = {&a, &b, &narrow};
+  v.texcoords[0] = v.texcoords[1] = v.texcoords[2] = uv;  // equal arrays, not one array
+  ShadeState p = program(s, v);
+  ASSERT_EQ(p.step_count, 3);
+  EXPECT_TRUE(p.st_in_colour_loop);
+  EXPECT_EQ(p.steps[0].fetch, TexFetch::Linear);
+  EXPECT_EQ(p.steps[0].pair, 1);  // same size, same coordinates
+  EXPECT_FALSE(p.steps[0].st_held);
+  EXPECT_TRUE(p.steps[1].st_held);
+  EXPECT_EQ(p.steps[1].pair, -1);  // unit 2's level is narrower
+  EXPECT_TRUE(p.steps[2].st_held);
+
+  v.texcoords[1][2].x = 0.5f;  // one vertex differs
+  p = program(s, v);
+  EXPECT_EQ(p.steps[0].pair, -1);
+  EXPECT_FALSE(p.steps[1].st_held);
+  EXPECT_FALSE(p.steps[2].st_held);  // it follows unit 1, whose coordinates differ
+  v.texcoords[1] = uv;
+  s.texture_matrix[1] = glm::scale(glm::mat4(1.0f), glm::vec3(2.0f));
+  p = program(s, v);
+  EXPECT_EQ(p.steps[0].pair, -1);
+  EXPECT_FALSE(p.steps[1].st_held);
+  s.texture_matrix[1] = glm::mat4(1.0f);
+
+  // Current texture coordinates (no arrays): equal values share.
+  for (auto& t : v.texcoords) t.clear();
+  s.current_texcoord[0] = s.current_texcoord[1] = {0.25f, 0.5f, 0.0f, 1.0f};
+  s.current_texcoord[2] = {0.25f, 0.75f, 0.0f, 1.0f};
+  p = program(s, v);
+  EXPECT_EQ(p.steps[0].pair, 1);
+  EXPECT_TRUE(p.steps[1].st_held);
+  EXPECT_FALSE(p.steps[2].st_held);
+  // An array and current values are not compared.
+  v.texcoords[1] = {{0.25f, 0.5f, 0.0f, 1.0f}, {0.25f, 0.5f, 0.0f, 1.0f}, {0.25f, 0.5f, 0.0f, 1.0f}};
+  p = program(s, v);
+  EXPECT_EQ(p.steps[0].pair, -1);
+  v.texcoords[1].clear();
+
+  // Different fetches neither pair nor share; the General step reads 1/P.
+  s.samplers[1].min_filter = Filter::Nearest;
+  p = program(s, v);
+  EXPECT_EQ(p.steps[1].fetch, TexFetch::General);
+  EXPECT_EQ(p.steps[0].pair, -1);
+  EXPECT_TRUE(p.needs_inv_p);
+  s.samplers[1].mag_filter = Filter::Nearest;
+  p = program(s, v);
+  EXPECT_EQ(p.steps[1].fetch, TexFetch::Nearest);
+  EXPECT_EQ(p.steps[0].pair, -1);
+  EXPECT_TRUE(p.steps[1].st_held);  // the coordinates are still those in the scratch
+  EXPECT_FALSE(p.needs_inv_p);
 }
 
 bool same(const Framebuffer& a, const Framebuffer& b) {

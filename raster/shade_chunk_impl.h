@@ -1,0 +1,221 @@
+// raster/shade_chunk_impl.h — the chunk shader (span_kernels.h): one chunk of a triangle's
+// fragments under a draw's span program (fragment.h ShadeState), compiled once per instruction
+// set after span_kernels_impl.h, whose kernels it calls directly. Each stage is a loop over the
+// chunk with its decision taken before the loop: edge values, depth and the depth test, weights,
+// colours (a constant colour is a fill), the fog factor, each program step's texel fetch, the
+// FragmentPipeline, the depth write. Per-fragment arithmetic is interpolate.h's, shared with the
+// reference; the kernels compute the same bits (span_kernels_impl.h says why).
+#include "raster/fragment.h"
+
+#ifndef FFR_ISA_NS
+#error "shade_chunk_impl.h is included by span_kernels_<isa>.cpp, which define FFR_ISA_NS"
+#endif
+
+namespace ffr::FFR_ISA_NS {
+namespace {
+
+// Texture coordinates with derivatives for sample_span() (the general texel fetch).
+void project_chunk(const Plane* p, const TexGradient& g, bool d, SpanScratch& m, int n) {
+  auto eval_at = [&](const Plane& q, int i) { return eval(q, Weights{m.l1[i], m.l2[i], m.ip[i]}); };
+  if (p[3].constant()) {
+    // q = a0 at every fragment, so 1/q is one division for the chunk (the same bits).
+    const double iq = 1.0 / p[3].a0;
+    for (int i = 0; i < n; ++i) m.tc[i] = project_texcoord(eval_at(p[0], i), eval_at(p[1], i), eval_at(p[2], i), iq, m.ip[i], g, d);
+  } else {
+    for (int i = 0; i < n; ++i)
+      m.tc[i] = project_texcoord(eval_at(p[0], i), eval_at(p[1], i), eval_at(p[2], i), 1.0 / eval_at(p[3], i), m.ip[i], g, d);
+  }
+}
+
+// The general fetch of a Linear or Nearest unit from the s/q, t/q in m.s, m.t (a chunk outside
+// the kernels' range): a 2D lookup without λ reads neither r nor the derivatives.
+void sample_st_general(const ShadeState& s, int u, SpanScratch& m, int n) {
+  for (int i = 0; i < n; ++i) {
+    m.tc[i] = TexCoord{};
+    m.tc[i].s = m.s[i];
+    m.tc[i].t = m.t[i];
+  }
+  sample_span(*s.textures[u], s.samplers[u], m.tc, static_cast<std::size_t>(n), m.texel[u]);
+}
+
+// The n fragments of a chunk whose edge values `e` gives (RowEdges along one row, GivenEdges
+// gathered from several), their colours and stored depths at crow and drow. Returns false when
+// it wrote nothing (every fragment failed the depth test).
+template <class Edges>
+bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Edges& e, int n, Rgba8* crow, std::uint32_t* drow,
+           SpanScratch& m) {
+  const AttributeLayout& L = s.layout;
+  const Plane* planes = chunk.planes.data() + t.planes;
+  if (s.depth_test) {
+    const double dp[3] = {t.depth.z0, t.depth.g1, t.depth.g2};
+    if (!depth_test(dp, e, n, s.depth_func, drow, m.z, m.live)) return false;
+  }
+
+  // Weights, structure of arrays so the attribute loops below vectorise: filled only once
+  // something needs them, since affine triangles form them inline in the colour and s/t loops
+  // (the same bits). Whole vectors of 16: the trilinear kernel reads that padding.
+  bool weights = false;
+  auto need_weights = [&] {
+    if (weights) return;
+    weights = true;
+    const int nw = std::min(kSpanChunk, (n + 15) & ~15);
+    if (t.affine) {
+      affine_weights_loop(e, t.inv_area2, nw, m.l1, m.l2);
+      if (s.needs_inv_p) std::fill_n(m.ip, nw, t.inv_area2);
+    } else {
+      perspective_weights_loop(e, t.inv_w.data(), nw, m.l1, m.l2, m.ip);
+    }
+  };
+  if (!t.affine) need_weights();
+  auto eval_at = [&](const Plane& p, int i) { return eval(p, Weights{m.l1[i], m.l2[i], m.ip[i]}); };
+  // Four colour planes to 8-bit colours. A constant colour is a fill: eval() of a constant plane
+  // is exactly a0.
+  auto colours = [&](const Plane* p, bool constant, Rgba8* out) {
+    if (constant) {
+      std::fill(out, out + n, Rgba8{to_unorm8_unit(p[0].a0), to_unorm8_unit(p[1].a0), to_unorm8_unit(p[2].a0), to_unorm8_unit(p[3].a0)});
+    } else if (weights) {
+      eval_colours(p, m.l1, m.l2, n, out);
+    } else {
+      eval_colours_affine(p, e, t.inv_area2, n, out);
+    }
+  };
+
+  if (s.writes_primary) {
+    colours(planes + L.primary, t.primary_constant, crow);
+    return true;
+  }
+  // m.s, m.t hold the first step's s/q, t/q when they were evaluated with the primary colour.
+  bool st_ready = false;
+  if (s.st_in_colour_loop && !weights && !t.primary_constant && planes[L.texcoord[s.steps[0].unit] + 3].constant()) {
+    const Plane* p = planes + L.texcoord[s.steps[0].unit];
+    eval_colours_st_affine(planes + L.primary, p, 1.0 / p[3].a0, e, t.inv_area2, n, m.primary, m.s, m.t);
+    st_ready = true;
+  } else {
+    colours(planes + L.primary, t.primary_constant, m.primary);
+  }
+  if (L.secondary >= 0) colours(planes + L.secondary, t.secondary_constant, m.secondary);
+  if (L.fog >= 0) {
+    need_weights();
+    const Plane& p = planes[L.fog];
+    for (int i = 0; i < n; ++i) m.fog[i] = fog_factor(s.fog, eval_at(p, i));
+  }
+
+  FragmentSpan& span = m.span;
+  for (int i = 0; i < s.step_count; ++i) {
+    const TexStep& k = s.steps[static_cast<std::size_t>(i)];
+    const int u = k.unit, v = k.pair;
+    const Plane* p = planes + L.texcoord[u];
+    span.texel[u] = m.texel[u];
+    switch (k.fetch) {
+      case TexFetch::Linear:
+      case TexFetch::Nearest: {
+        // s/q and t/q exactly as project_texcoord() computes them.
+        if (k.st_held || (i == 0 && st_ready)) {
+          // m.s, m.t already hold this unit's coordinates.
+        } else if (p[3].constant()) {
+          if (weights) eval_st(p, 1.0 / p[3].a0, m.l1, m.l2, n, m.s, m.t);
+          else eval_st_affine(p, 1.0 / p[3].a0, e, t.inv_area2, n, m.s, m.t);
+        } else {
+          need_weights();
+          for (int j = 0; j < n; ++j) {
+            const double iq = 1.0 / eval_at(p[3], j);
+            m.s[j] = tex_value(eval_at(p[0], j) * iq);
+            m.t[j] = tex_value(eval_at(p[1], j) * iq);
+          }
+        }
+        const bool linear = k.fetch == TexFetch::Linear;
+        if (v >= 0 && (linear ? sample_linear_repeat_pot2(s.tex_level[u], s.tex_level[v], m.s, m.t, n, m.texel[u], m.texel[v])
+                              : sample_nearest_repeat_pot2(s.tex_level[u], s.tex_level[v], m.s, m.t, n, m.texel[u], m.texel[v]))) {
+          span.texel[v] = m.texel[v];
+          ++i;  // the next step, v's, is done
+          break;
+        }
+        if (!(linear ? sample_linear_repeat_pot(s.tex_level[u], m.s, m.t, n, m.texel[u])
+                     : sample_nearest_repeat_pot(s.tex_level[u], m.s, m.t, n, m.texel[u])))
+          sample_st_general(s, u, m, n);
+        break;
+      }
+      case TexFetch::Trilinear: {
+        need_weights();
+        const TexGradient& g = chunk.gradients[t.gradients + L.gradient[u]];
+        if (v >= 0 && sample_trilinear_repeat_pot2(s.tex_chain[u], s.tex_chain[v].texels, p, g, m.l1, m.l2, m.ip, n, m.texel[u], m.texel[v])) {
+          span.texel[v] = m.texel[v];
+          ++i;
+          break;
+        }
+        if (!sample_trilinear_repeat_pot(s.tex_chain[u], p, g, m.l1, m.l2, m.ip, n, m.texel[u])) {
+          project_chunk(p, g, true, m, n);
+          sample_span(*s.textures[u], s.samplers[u], m.tc, static_cast<std::size_t>(n), m.texel[u]);
+        }
+        break;
+      }
+      case TexFetch::General: {
+        need_weights();
+        project_chunk(p, chunk.gradients[t.gradients + L.gradient[u]], s.derivatives[u], m, n);
+        sample_span(*s.textures[u], s.samplers[u], m.tc, static_cast<std::size_t>(n), m.texel[u]);
+        break;
+      }
+    }
+  }
+
+  span.count = static_cast<std::size_t>(n);
+  span.primary = m.primary;
+  span.secondary = L.secondary >= 0 ? m.secondary : nullptr;
+  span.fog = L.fog >= 0 ? m.fog : nullptr;
+  span.live = s.depth_test ? m.live : nullptr;
+  span.color = crow;
+  span.passed = s.depth_write ? m.passed : nullptr;
+  s.pipeline.run(span);
+  if (s.depth_write) write_passed(m.passed, m.z, n, drow);
+  return true;
+}
+
+// One chunk: a single piece is read and written in place in the framebuffer, with edge values
+// E + k·a along the row; several pieces (short spans of a small triangle, fragment.h
+// shade_spans()) are gathered into m.dst and m.zs, with their edge values per fragment in m.e,
+// and scattered back after the pipeline. Every per-fragment formula is the same either way, so
+// the bytes are too.
+void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const RowPiece* pieces, int count, int n,
+                 Framebuffer& fb, SpanScratch& m) {
+  // Edge values: exact integers below 2^51 at every covered pixel, so E(x) + i·a is exact in
+  // double as well and needs no integer-to-double conversion per pixel.
+  const double a[3] = {static_cast<double>(t.edge[0].a), static_cast<double>(t.edge[1].a), static_cast<double>(t.edge[2].a)};
+  if (count == 1) {
+    const int y = pieces[0].y, x = pieces[0].x;
+    const double E[3] = {static_cast<double>(t.edge[0].at(x, y)), static_cast<double>(t.edge[1].at(x, y)),
+                         static_cast<double>(t.edge[2].at(x, y))};
+    shade(s, t, chunk, RowEdges(E, a), n, fb.color_row(y) + x, fb.depth_row(y) + x, m);
+    return;
+  }
+  double Ep[3 * kBandRows];
+  int len[kBandRows];
+  int o = 0;
+  for (int p = 0; p < count; ++p) {
+    const RowPiece& r = pieces[p];
+    for (int j = 0; j < 3; ++j) Ep[3 * p + j] = static_cast<double>(t.edge[j].at(r.x, r.y));
+    len[p] = r.n;
+    std::memcpy(m.dst + o, fb.color_row(r.y) + r.x, sizeof(Rgba8) * static_cast<std::size_t>(r.n));
+    if (s.depth_test) std::memcpy(m.zs + o, fb.depth_row(r.y) + r.x, sizeof(std::uint32_t) * static_cast<std::size_t>(r.n));
+    o += r.n;
+  }
+  double* const e[3] = {m.e[0], m.e[1], m.e[2]};
+  fill_edges(Ep, len, count, a, e);
+  // The padding the weight loops compute: finite values, read by no result.
+  for (int j = 0; j < 3; ++j) std::fill(m.e[j] + n, m.e[j] + std::min(kSpanChunk, (n + 15) & ~15), 1.0);
+  if (!shade(s, t, chunk, GivenEdges{m.e[0], m.e[1], m.e[2]}, n, m.dst, m.zs, m)) return;
+  // The colours and depths of the pieces back into their rows.
+  o = 0;
+  for (int p = 0; p < count; ++p) {
+    const RowPiece& r = pieces[p];
+    std::memcpy(fb.color_row(r.y) + r.x, m.dst + o, sizeof(Rgba8) * static_cast<std::size_t>(r.n));
+    if (s.depth_write) std::memcpy(fb.depth_row(r.y) + r.x, m.zs + o, sizeof(std::uint32_t) * static_cast<std::size_t>(r.n));
+    o += r.n;
+  }
+}
+
+}  // namespace
+
+extern const ChunkShader kChunkShader;
+const ChunkShader kChunkShader = shade_chunk;
+
+}  // namespace ffr::FFR_ISA_NS
