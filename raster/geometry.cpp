@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <iterator>
+#include <vector>
 
 #include "raster/draw.h"
 
@@ -373,11 +375,55 @@ void process_triangles_reference(const GeometryState& g, const VertexArrays& v, 
   }
 }
 
+namespace {
+
+// The post-transform vertex cache of the fast stage: an indexed mesh names most vertices several
+// times (a vertex inside a closed grid, six), and a vertex's clip position and attributes depend
+// on its index only, so fetch_fast() runs once per vertex while it stays cached. Direct-mapped on
+// the index's low bits, which keeps the vertices of the last rows of a mesh stored in rows
+// (kEntries covers two rows of up to 128 vertices). Its values are the ones fetch_fast()
+// computed: the same bits.
+struct VertexCache {
+  static constexpr std::size_t kEntries = 256;
+  std::uint64_t tag[kEntries];  // index + 1; 0 is an empty entry
+  bool ok[kEntries];
+  glm::dvec4 pos[kEntries];
+  std::vector<double> attrs;  // kEntries × the layout's attribute count
+
+  void reset(std::size_t n) {
+    std::fill(std::begin(tag), std::end(tag), std::uint64_t{0});
+    if (attrs.size() < kEntries * n) attrs.resize(kEntries * n);
+  }
+};
+
+}  // namespace
+
 void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
                        std::size_t last, GeometryChunk& out) {
-  const FastFetch fetch_fast(g, v);
+  const FastFetch fetch_stage(g, v);
   const AttributeLayout& L = g.layout;
   const std::size_t n = static_cast<std::size_t>(L.count);
+  // Only a draw that names some vertex twice has anything to reuse: with a vertex per corner
+  // (immediate mode, triangle soups) the cache would cost its stores for nothing.
+  const bool cached = indices.size() > v.positions.size();
+  thread_local VertexCache cache;
+  if (cached) cache.reset(n);
+  const auto fetch_fast = [&](const GeometryState& gs, const VertexArrays& va, std::uint32_t i, glm::dvec4& p, double* attr) {
+    if (!cached) return fetch_stage(gs, va, i, p, attr);
+    const std::size_t e = i & (VertexCache::kEntries - 1);
+    double* const c = cache.attrs.data() + e * n;
+    if (cache.tag[e] == std::uint64_t{i} + 1) {
+      p = cache.pos[e];
+      std::copy_n(c, n, attr);
+      return cache.ok[e];
+    }
+    const bool ok = fetch_stage(gs, va, i, p, attr);
+    cache.tag[e] = std::uint64_t{i} + 1;
+    cache.ok[e] = ok;
+    cache.pos[e] = p;
+    std::copy_n(attr, n, c);
+    return ok;
+  };
   out.tris.reserve(out.tris.size() + (last - first));
   out.attrs.reserve(out.attrs.size() + 3 * n * (last - first));
   ClipVertex buf_a[kMaxPolygon], buf_b[kMaxPolygon];

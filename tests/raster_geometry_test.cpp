@@ -6,7 +6,8 @@
 // attribute doubles, compared as bits (so a zero of the other sign is a difference), on the
 // raster corpus's random draws and on inputs built to hit each shortcut's edge: zero and
 // negative-zero components, non-finite and enormous values, vertices exactly on the near, far
-// and guard-band planes, identity matrices holding negative zeros.
+// and guard-band planes, identity matrices holding negative zeros; and with indices that name
+// vertices again (the fast stage's post-transform vertex cache).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -71,6 +72,35 @@ TEST(RasterGeometry, FastStageEqualsReferenceOnTheCorpus) {
   EXPECT_GT(triangles, 50000u);
 }
 
+// Meshes of more vertices than the vertex cache has entries, their triangles in mesh order and
+// shuffled, so that entries are replaced and indices that share their low bits meet.
+TEST(RasterGeometry, FastStageEqualsReferenceOnLargeMeshes) {
+  std::size_t triangles = 0;
+  for (const std::uint64_t seed : gen::corpus_seeds(1, 60)) {
+    const gen::RandomCase c = gen::random_case(seed);
+    gen::Rng r(seed * 7919 + 1);
+    const Framebuffer fb(c.width, c.height);
+    for (const gen::Pass& p : c.passes) {
+      gen::Pass q;
+      q.state = p.state;
+      gen::random_mesh(r, q, r.range(17, 70), 0.6, r.f(-0.9, 0.9));
+      gen::random_attributes(r, q);
+      for (int shuffled = 0; shuffled < 2; ++shuffled) {
+        if (shuffled)
+          for (std::size_t t = q.indices.size() / 3; t > 1; --t) {
+            const std::size_t k = static_cast<std::size_t>(r.below(static_cast<int>(t)));
+            std::swap_ranges(q.indices.begin() + 3 * static_cast<std::ptrdiff_t>(t - 1), q.indices.begin() + 3 * static_cast<std::ptrdiff_t>(t),
+                             q.indices.begin() + 3 * static_cast<std::ptrdiff_t>(k));
+          }
+        const std::string d = compare(fb, q.vertices, q.indices, q.state, &triangles, 256);
+        ASSERT_EQ(d, "") << "seed " << seed << (shuffled ? ", shuffled" : "") << " (" << q.vertices.positions.size() << " vertices)";
+      }
+    }
+  }
+  std::printf("%zu triangles compared\n", triangles);
+  EXPECT_GT(triangles, 200000u);
+}
+
 // Every pairing of special values in the components of the three vertices, with identity
 // matrices (one holding negative zeros), a perspective projection and flat shading: zeros of
 // both signs (the identity shortcut must fall back to the product for them), non-finite values,
@@ -129,7 +159,13 @@ TEST(RasterGeometry, FastStageEqualsReferenceOnSpecialValues) {
             const Framebuffer fb(40, 30);
             const std::string d = compare(fb, v, idx, s, &triangles, 5);
             ASSERT_EQ(d, "") << "special values " << a << ", " << b << ", flat " << flat;
-            ++draws;
+            // The same vertices named again and again (the fast stage's vertex cache, which
+            // also keeps the vertices it could not transform): 36 random indices into 36.
+            std::vector<std::uint32_t> reused;
+            for (int k = 0; k < 37; ++k) reused.push_back(static_cast<std::uint32_t>(r.below(static_cast<int>(v.positions.size()))));
+            const std::string d2 = compare(fb, v, reused, s, &triangles, 5);
+            ASSERT_EQ(d2, "") << "special values " << a << ", " << b << ", flat " << flat << ", indices reused";
+            draws += 2;
           }
   std::printf("%zu draws, %zu triangles compared\n", draws, triangles);
   EXPECT_GT(triangles, 10000u);
