@@ -199,9 +199,11 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     o += r.n;
   }
   double* const e[3] = {m.e[0], m.e[1], m.e[2]};
-  fill_edges(Ep, len, count, a, e);
+  // e0 only for the perspective weights.
+  const int j0 = t.affine ? 1 : 0;
+  fill_edges(Ep, len, count, a, j0, e);
   // The padding the weight loops compute: finite values, read by no result.
-  for (int j = 0; j < 3; ++j) std::fill(m.e[j] + n, m.e[j] + std::min(kSpanChunk, (n + 15) & ~15), 1.0);
+  for (int j = j0; j < 3; ++j) std::fill(m.e[j] + n, m.e[j] + std::min(kSpanChunk, (n + 15) & ~15), 1.0);
   if (!shade(s, t, chunk, GivenEdges{m.e[0], m.e[1], m.e[2]}, n, m.dst, m.zs, m)) return;
   // The colours and depths of the pieces back into their rows.
   o = 0;

@@ -701,14 +701,15 @@ inline void fill_row(double E, double a, int n, double* __restrict out) {
 // The edge values of a chunk gathered from `count` row pieces: piece p has len[p] fragments and
 // edge values E[3p + j] at its first; fragment k of it gets E[3p + j] + k·a[j] (exact, as
 // above) in e[j], the pieces one after another. Whole blocks of 8 per piece: up to 7 values
-// past the chunk's end are written (e[j] holds kMaxKernelSpan + 8).
-[[gnu::noinline]] inline void fill_edges(const double* E, const int* len, int count, const double* a, double* const* e) {
+// past the chunk's end are written (e[j] holds kMaxKernelSpan + 8). Edges j0..2 only: an affine
+// triangle's weights, depth and planes read e1 and e2.
+[[gnu::noinline]] inline void fill_edges(const double* E, const int* len, int count, const double* a, int j0, double* const* e) {
   int o = 0;
   for (int p = 0; p < count; ++p) {
     // Whole blocks of 8, so the loop has no scalar tail: the values past the piece land where
     // the next piece (or the caller's padding) is written next.
     const int n8 = (len[p] + 7) & ~7;
-    for (int j = 0; j < 3; ++j) fill_row(E[3 * p + j], a[j], n8, e[j] + o);
+    for (int j = j0; j < 3; ++j) fill_row(E[3 * p + j], a[j], n8, e[j] + o);
     o += len[p];
   }
 }
