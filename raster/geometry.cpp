@@ -400,7 +400,7 @@ struct VertexCache {
 
 void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
                        std::size_t last, GeometryChunk& out) {
-  const FastFetch fetch_stage(g, v);
+  const FastFetch fetch_fast(g, v);
   const AttributeLayout& L = g.layout;
   const std::size_t n = static_cast<std::size_t>(L.count);
   // Only a draw that names some vertex twice has anything to reuse: with a vertex per corner
@@ -408,8 +408,8 @@ void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<
   const bool cached = indices.size() > v.positions.size();
   thread_local VertexCache cache;
   if (cached) cache.reset(n);
-  const auto fetch_fast = [&](const GeometryState& gs, const VertexArrays& va, std::uint32_t i, glm::dvec4& p, double* attr) {
-    if (!cached) return fetch_stage(gs, va, i, p, attr);
+  const auto fetch_cached = [&](std::uint32_t i, glm::dvec4& p, double* attr) {
+    if (!cached) return fetch_fast(g, v, i, p, attr);
     const std::size_t e = i & (VertexCache::kEntries - 1);
     double* const c = cache.attrs.data() + e * n;
     if (cache.tag[e] == std::uint64_t{i} + 1) {
@@ -417,7 +417,7 @@ void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<
       std::copy_n(c, n, attr);
       return cache.ok[e];
     }
-    const bool ok = fetch_stage(gs, va, i, p, attr);
+    const bool ok = fetch_fast(g, v, i, p, attr);
     cache.tag[e] = std::uint64_t{i} + 1;
     cache.ok[e] = ok;
     cache.pos[e] = p;
@@ -435,7 +435,7 @@ void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<
     out.attrs.resize(at + 3 * n);
     double* a = out.attrs.data() + at;
     bool ok = true;
-    for (int k = 0; k < 3 && ok; ++k) ok = fetch_fast(g, v, indices[3 * tri + k], pos[k], a + k * n);
+    for (int k = 0; k < 3 && ok; ++k) ok = fetch_cached(indices[3 * tri + k], pos[k], a + k * n);
     if (!ok) {
       out.attrs.resize(at);
       continue;

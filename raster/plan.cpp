@@ -111,6 +111,7 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
       k.st_held = last_st >= 0 && same_coords(v, state, last_st, u);
       last_st = u;
     }
+    if (k.fetch == TexFetch::General || k.fetch == TexFetch::Trilinear) sh.needs_inv_p = true;
     if (i + 1 == sh.step_count || k.fetch == TexFetch::General) continue;
     const TexStep& next = sh.steps[static_cast<std::size_t>(i + 1)];
     const int w = next.unit;
@@ -120,9 +121,6 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
     if (next.fetch == k.fetch && same && same_coords(v, state, u, w)) k.pair = static_cast<std::int8_t>(w);
   }
   sh.st_in_colour_loop = sh.step_count > 0 && st_fetch(sh.steps[0].fetch);
-  for (int i = 0; i < sh.step_count; ++i)
-    if (sh.steps[static_cast<std::size_t>(i)].fetch == TexFetch::General || sh.steps[static_cast<std::size_t>(i)].fetch == TexFetch::Trilinear)
-      sh.needs_inv_p = true;
   sh.pipeline = FragmentPipeline::compile(sh.fragment);
   sh.shade_chunk = chunk_shader(Isa::Auto);
   sh.fog = {static_cast<int>(state.fog.mode), state.fog.density, state.fog.start, state.fog.end};
