@@ -78,6 +78,12 @@ inline double round_even(double x) {
   return (x + kMagic) - kMagic;
 }
 
+// The same for a float, valid for |x| < 2^22 (the magic 1.5·2^23).
+inline float round_even_f(float x) {
+  constexpr float kMagic = 12582912.0f;
+  return (x + kMagic) - kMagic;
+}
+
 // Floor division of integers, d > 0 (C++ division truncates toward zero).
 constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) {
   const std::int64_t q = n / d;

@@ -1,5 +1,6 @@
-// raster/fragment.cpp — spans into chunks. A span is cut into chunks of kSpanChunk fragments;
-// the short spans of a small triangle are gathered into chunks across its rows. Each chunk is
+// raster/fragment.cpp — spans into chunks. A span is cut into chunks at the edges of the anchor
+// blocks (interpolate.h kAnchorCols, = kSpanChunk); the short spans of a small triangle are
+// gathered into chunks across its rows, each piece within one block. Each chunk is
 // shaded by the draw's chunk shader (span_kernels.h), which runs the draw's span program
 // (ShadeState) with the instruction set's kernels.
 #include "raster/fragment.h"
@@ -10,9 +11,10 @@ namespace ffr {
 
 void shade_span(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span& span, Framebuffer& fb,
                 SpanScratch& scratch) {
-  for (int x = span.x0; x < span.x1; x += kSpanChunk) {
-    const RowPiece p{span.y, x, std::min(kSpanChunk, span.x1 - x)};
+  for (int x = span.x0; x < span.x1;) {
+    const RowPiece p{span.y, x, std::min(anchor_col(x) + kAnchorCols, span.x1) - x};
     s.shade_chunk(s, t, chunk, &p, 1, p.n, fb, scratch);
+    x += p.n;
   }
 }
 
@@ -25,12 +27,13 @@ void shade_spans(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     return;
   }
   // Chunks of up to kSpanChunk fragments across the rows; a span that does not fit continues in
-  // the next chunk. Each span adds at most one piece to a chunk, so a chunk has at most `count`.
+  // the next chunk. Each span adds at most two pieces to a chunk (cut at a block's edge), so a
+  // chunk has at most 2·count <= kMaxPieces.
   RowPiece* pieces = scratch.pieces;
   int np = 0, n = 0;
   for (int i = 0; i < count; ++i) {
     for (int x = spans[i].x0; x < spans[i].x1;) {
-      const int take = std::min(spans[i].x1 - x, kSpanChunk - n);
+      const int take = std::min({spans[i].x1 - x, kSpanChunk - n, anchor_col(x) + kAnchorCols - x});
       pieces[np++] = {spans[i].y, x, take};
       n += take;
       x += take;

@@ -61,9 +61,6 @@ struct ShadeState {
   // The enabled units' fetches in unit order.
   std::array<TexStep, kMaxTextureUnits> steps{};
   int step_count = 0;
-  // The first step is Linear or Nearest: an affine triangle with a constant q evaluates its s/q,
-  // t/q in the primary colour's loop.
-  bool st_in_colour_loop = false;
   bool needs_inv_p = false;  // some step reads 1/P (General takes derivatives, Trilinear)
   // No depth test and a pipeline that writes the primary colour unchanged (Gouraud fill): the
   // colours are written in place and the pipeline is not run.
@@ -82,10 +79,15 @@ struct ShadeState {
 inline constexpr int kSpanChunk = 256;
 static_assert(kSpanChunk <= kMaxKernelSpan && kSpanChunk % 16 == 0);
 
-// Pixels [x, x + n) of row y: a piece of a span.
+// Pixels [x, x + n) of row y: a piece of a span, within one anchor block of columns
+// (interpolate.h kAnchorCols).
 struct RowPiece {
   int y = 0, x = 0, n = 0;
 };
+
+// The pieces of a chunk: up to two per span of a band (one may cross a block's edge).
+inline constexpr int kMaxPieces = 2 * kBandRows;
+static_assert(kSpanChunk == kAnchorCols, "a row chunk lies in one anchor block");
 
 // Per-chunk working storage, owned by the caller (one per band) so that nothing is allocated or
 // zeroed per span. Every array is written before it is read.
@@ -97,6 +99,8 @@ struct SpanScratch {
   Rgba8 texel[kMaxTextureUnits][kSpanChunk];
   TexCoord tc[kSpanChunk];
   float s[kSpanChunk], t[kSpanChunk];  // s/q, t/q for the span kernels
+  // An affine triangle's gathered chunk: the colour row values and column offsets per fragment.
+  float rowc[4][kSpanChunk], col[kSpanChunk];
   // A chunk gathered from several rows (shade_spans()): edge values per fragment, and the
   // pixels' colours and stored depths, copied in and back.
   double e[3][kSpanChunk + 8];  // + 8: fill_edges() writes whole blocks of 8
@@ -106,7 +110,7 @@ struct SpanScratch {
   // both have default member initialisers, and zeroing them per chunk (a rep stos each) cost
   // more than shading a small triangle's pixels. The span's texel pointers are the same for
   // every chunk of a draw; the other fields are set per chunk.
-  RowPiece pieces[kBandRows];
+  RowPiece pieces[kMaxPieces];
   FragmentSpan span;
 };
 

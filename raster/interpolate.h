@@ -69,6 +69,49 @@ inline Plane make_plane(double v0, double v1, double v2) { return {v0, v1 - v0, 
 inline double eval(const Plane& p, const Weights& w) { return (p.a0 + w.l1 * p.d1) + w.l2 * p.d2; }
 
 // ---------------------------------------------------------------------------------------------
+// Colours of an affine triangle (its three 1/w equal, as in every 2D or orthographic draw) are
+// linear in window space, and are evaluated as float planes anchored on a grid of blocks of
+// kAnchorCols x kAnchorRows pixels, in units of 1/255. For pixel (x, y), with the anchor pixel
+// (xb, yb) = (x rounded down to a multiple of 256, y rounded down to a multiple of 16), j = x - xb,
+// r = y - yb, the exact edge values E1, E2 at the anchor's centre, the edges' exact per-pixel
+// steps ax_i (in x) and ay_i (in y), and 1/(2·area):
+//   A  = fl(255 · eval(plane, weights E1/(2·area), E2/(2·area)))      the value at the anchor
+//   Dx = fl(255 · ((d1·ax1 + d2·ax2) / (2·area))),  Dy likewise with ay_i   the plane's slopes
+//   V  = fl(fl(A + fl(r·Dy)) + fl(j·Dx))                                 float arithmetic
+//   k  = round_even(clamp(V, 0, 255))
+// (A, Dx, Dy in double, then narrowed once; fl() a float operation, rounded to nearest). The
+// anchors lie on a grid of the window, not of the triangle's spans or chunks, so a pixel's colour
+// is the same whatever scissor, band or chunk it is shaded in. A constant plane gives V = A =
+// round_even(255·a0) (below), as on a perspective triangle. V differs from 255 times the exact
+// value by a few float roundings of numbers no larger than |A| + 255·|Dx| + 15·|Dy|, which for a
+// triangle whose colours change by at most 255 over a pixel is below 2^-6 of an 8-bit step
+// (tests/raster_interpolation_test, docs/datapath.md §7). Perspective triangles keep eval().
+// ---------------------------------------------------------------------------------------------
+inline constexpr int kAnchorCols = 256, kAnchorRows = 16;
+
+inline int anchor_col(int x) { return x & ~(kAnchorCols - 1); }
+inline int anchor_row(int y) { return y & ~(kAnchorRows - 1); }
+
+// A (e1, e2: the edge values at the anchor's centre). A constant plane's A is its 8-bit value
+// to_unorm8_unit(a0), rounded in double: fl(255·a0) would turn 255·0.3f = 76.500003 into the
+// tie 76.5.
+inline float colour_anchor(const Plane& p, double e1, double e2, double inv_area2) {
+  if (p.constant()) return static_cast<float>(to_unorm8_unit(p.a0));
+  return static_cast<float>(255.0 * ((p.a0 + (e1 * inv_area2) * p.d1) + (e2 * inv_area2) * p.d2));
+}
+// Dx (s1, s2: the x steps of edges 1 and 2) or Dy (their y steps).
+inline float colour_slope(const Plane& p, double s1, double s2, double inv_area2) {
+  return static_cast<float>(255.0 * ((p.d1 * s1 + p.d2 * s2) * inv_area2));
+}
+// fl(A + fl(r·Dy)): the value at the row's column xb.
+inline float colour_row(float anchor, float dy, int r) { return anchor + static_cast<float>(r) * dy; }
+// k from the row value and Dx at column offset j. round_even_f() is exact for [0, 255].
+inline std::uint8_t colour_at(float row, float dx, int j) {
+  const float v = row + static_cast<float>(j) * dx;
+  return static_cast<std::uint8_t>(round_even_f(v > 0.0f ? (v < 255.0f ? v : 255.0f) : 0.0f));
+}
+
+// ---------------------------------------------------------------------------------------------
 // Depth, linear in window space (GL eq. 3.6 is required for depth): with vertex depths Z_i in
 // 32-bit units (integers, rounded once at the vertex) and 2·area = E0 + E1 + E2,
 //   Z = round_even(Z0 + E1·g1 + E2·g2),  g_i = (Z_i - Z0) / (2·area),  clamped to [0, 2^32 - 1].

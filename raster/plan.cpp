@@ -120,7 +120,6 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
                           : sh.tex_level[w].w_log2 == sh.tex_level[u].w_log2 && sh.tex_level[w].h_log2 == sh.tex_level[u].h_log2;
     if (next.fetch == k.fetch && same && same_coords(v, state, u, w)) k.pair = static_cast<std::int8_t>(w);
   }
-  sh.st_in_colour_loop = sh.step_count > 0 && st_fetch(sh.steps[0].fetch);
   sh.pipeline = FragmentPipeline::compile(sh.fragment);
   sh.shade_chunk = chunk_shader(Isa::Auto);
   sh.fog = {static_cast<int>(state.fog.mode), state.fog.density, state.fog.start, state.fog.end};

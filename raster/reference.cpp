@@ -45,6 +45,18 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
     const std::int64_t area2 = (std::int64_t{t.x[1]} - t.x[0]) * (std::int64_t{t.y[2]} - t.y[0]) -
                                (std::int64_t{t.y[1]} - t.y[0]) * (std::int64_t{t.x[2]} - t.x[0]);
     const DepthPlane depth = make_depth_plane(t.z, static_cast<double>(area2));
+    // Affine: every 1/w equal (normalised to 1). Then colours are anchored float planes.
+    const bool affine = t.inv_w[0] == 1.0 && t.inv_w[1] == 1.0 && t.inv_w[2] == 1.0;
+    const double inv_area2 = 1.0 / static_cast<double>(area2);
+    double step_x[3], step_y[3];  // E_i per pixel in x and in y
+    for (int i = 0; i < 3; ++i) {
+      step_x[i] = static_cast<double>(-dy[i] * S);
+      step_y[i] = static_cast<double>(dx[i] * S);
+    }
+    auto edge_at = [&](int i, int px, int py) {
+      const std::int64_t X = px * S + S / 2, Y = py * S + S / 2;
+      return static_cast<double>(dx[i] * (Y - ya[i]) - dy[i] * (X - xa[i]));
+    };
     Plane planes[kMaxAttributes];
     for (int k = 0; k < n; ++k) planes[k] = make_plane(attr[k], attr[n + k], attr[2 * n + k]);
     TexGradient grad[kMaxTextureUnits];
@@ -79,8 +91,19 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
         const Weights w = perspective_weights(e0, e1, e2, t.inv_w);
         ref::Fragment f;
         auto colour = [&](int first) {
-          return Rgba8{to_unorm8_unit(eval(planes[first], w)), to_unorm8_unit(eval(planes[first + 1], w)),
-                       to_unorm8_unit(eval(planes[first + 2], w)), to_unorm8_unit(eval(planes[first + 3], w))};
+          if (!affine)
+            return Rgba8{to_unorm8_unit(eval(planes[first], w)), to_unorm8_unit(eval(planes[first + 1], w)),
+                         to_unorm8_unit(eval(planes[first + 2], w)), to_unorm8_unit(eval(planes[first + 3], w))};
+          // Float planes from the anchor of the pixel's block (interpolate.h colour_anchor()).
+          const int xb = anchor_col(px), yb = anchor_row(py);
+          const double a1 = edge_at(1, xb, yb), a2 = edge_at(2, xb, yb);
+          std::uint8_t k[4];
+          for (int c = 0; c < 4; ++c) {
+            const Plane& p = planes[first + c];
+            const float dx = colour_slope(p, step_x[1], step_x[2], inv_area2), dy = colour_slope(p, step_y[1], step_y[2], inv_area2);
+            k[c] = colour_at(colour_row(colour_anchor(p, a1, a2, inv_area2), dy, py - yb), dx, px - xb);
+          }
+          return Rgba8{k[0], k[1], k[2], k[3]};
         };
         f.primary = colour(L.primary);
         if (L.secondary >= 0) f.secondary = colour(L.secondary);

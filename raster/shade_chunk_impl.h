@@ -38,12 +38,50 @@ void sample_st_general(const ShadeState& s, int u, SpanScratch& m, int n) {
   sample_span(*s.textures[u], s.samplers[u], m.tc, static_cast<std::size_t>(n), m.texel[u]);
 }
 
+// The colours of an affine triangle's chunk from its four colour planes p (interpolate.h
+// colour_anchor() ... colour_at()): per piece the row values of its anchor block and, for a
+// gathered chunk, per fragment.
+void affine_colours(const Plane* p, const TriangleSetup& t, const RowPiece* pieces, int count, int n, Rgba8* out,
+                    SpanScratch& m) {
+  const double inv = t.inv_area2;
+  const double ax1 = static_cast<double>(t.edge[1].a), ax2 = static_cast<double>(t.edge[2].a);
+  const double ay1 = static_cast<double>(t.edge[1].b), ay2 = static_cast<double>(t.edge[2].b);
+  ColourSlopes slopes;
+  float dy[4];
+  for (int ch = 0; ch < 4; ++ch) {
+    slopes.dx[ch] = colour_slope(p[ch], ax1, ax2, inv);
+    dy[ch] = colour_slope(p[ch], ay1, ay2, inv);
+  }
+  // The row values of piece r (which lies in one anchor block: fragment.cpp cuts them so).
+  auto rows_of = [&](const RowPiece& r, float* row) {
+    const int xb = anchor_col(r.x), yb = anchor_row(r.y);
+    const double e1 = static_cast<double>(t.edge[1].at(xb, yb)), e2 = static_cast<double>(t.edge[2].at(xb, yb));
+    for (int ch = 0; ch < 4; ++ch) row[ch] = colour_row(colour_anchor(p[ch], e1, e2, inv), dy[ch], r.y - yb);
+  };
+  float row[4];
+  if (count == 1) {
+    rows_of(pieces[0], row);
+    anchored_colours_row(row, slopes, static_cast<float>(pieces[0].x - anchor_col(pieces[0].x)), n, out);
+    return;
+  }
+  int o = 0;
+  for (int q = 0; q < count; ++q) {
+    const RowPiece& r = pieces[q];
+    rows_of(r, row);
+    const float j0 = static_cast<float>(r.x - anchor_col(r.x));
+    for (int ch = 0; ch < 4; ++ch) std::fill_n(m.rowc[ch] + o, r.n, row[ch]);
+    for (int k = 0; k < r.n; ++k) m.col[o + k] = j0 + static_cast<float>(k);
+    o += r.n;
+  }
+  anchored_colours_given(m.rowc[0], m.rowc[1], m.rowc[2], m.rowc[3], slopes, m.col, n, out);
+}
+
 // The n fragments of a chunk whose edge values `e` gives (RowEdges along one row, GivenEdges
-// gathered from several), their colours and stored depths at crow and drow. Returns false when
-// it wrote nothing (every fragment failed the depth test).
+// gathered from several), at the `count` row pieces `pieces`, their colours and stored depths at
+// crow and drow. Returns false when it wrote nothing (every fragment failed the depth test).
 template <class Edges>
-bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Edges& e, int n, Rgba8* crow, std::uint32_t* drow,
-           SpanScratch& m) {
+bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Edges& e, const RowPiece* pieces, int count, int n,
+           Rgba8* crow, std::uint32_t* drow, SpanScratch& m) {
   const AttributeLayout& L = s.layout;
   const Plane* planes = chunk.planes.data() + t.planes;
   if (s.depth_test) {
@@ -52,8 +90,8 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
   }
 
   // Weights, structure of arrays so the attribute loops below vectorise: filled only once
-  // something needs them, since affine triangles form them inline in the colour and s/t loops
-  // (the same bits). Whole vectors of 16: the trilinear kernel reads that padding.
+  // something needs them, since affine triangles form them inline in their s/t loops (the same
+  // bits). Whole vectors of 16: the trilinear kernel reads that padding.
   bool weights = false;
   auto need_weights = [&] {
     if (weights) return;
@@ -68,15 +106,16 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
   };
   if (!t.affine) need_weights();
   auto eval_at = [&](const Plane& p, int i) { return eval(p, Weights{m.l1[i], m.l2[i], m.ip[i]}); };
-  // Four colour planes to 8-bit colours. A constant colour is a fill: eval() of a constant plane
-  // is exactly a0.
+  // Four colour planes to 8-bit colours: a constant colour is a fill (eval() of a constant plane
+  // is exactly a0, and colour_anchor() of one is to_unorm8_unit(a0)); else anchored float
+  // planes on an affine triangle, eval() on the weights on a perspective one.
   auto colours = [&](const Plane* p, bool constant, Rgba8* out) {
     if (constant) {
       std::fill(out, out + n, Rgba8{to_unorm8_unit(p[0].a0), to_unorm8_unit(p[1].a0), to_unorm8_unit(p[2].a0), to_unorm8_unit(p[3].a0)});
-    } else if (weights) {
-      eval_colours(p, m.l1, m.l2, n, out);
+    } else if (t.affine) {
+      affine_colours(p, t, pieces, count, n, out, m);
     } else {
-      eval_colours_affine(p, e, t.inv_area2, n, out);
+      eval_colours(p, m.l1, m.l2, n, out);
     }
   };
 
@@ -84,15 +123,7 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
     colours(planes + L.primary, t.primary_constant, crow);
     return true;
   }
-  // m.s, m.t hold the first step's s/q, t/q when they were evaluated with the primary colour.
-  bool st_ready = false;
-  if (s.st_in_colour_loop && !weights && !t.primary_constant && planes[L.texcoord[s.steps[0].unit] + 3].constant()) {
-    const Plane* p = planes + L.texcoord[s.steps[0].unit];
-    eval_colours_st_affine(planes + L.primary, p, 1.0 / p[3].a0, e, t.inv_area2, n, m.primary, m.s, m.t);
-    st_ready = true;
-  } else {
-    colours(planes + L.primary, t.primary_constant, m.primary);
-  }
+  colours(planes + L.primary, t.primary_constant, m.primary);
   if (L.secondary >= 0) colours(planes + L.secondary, t.secondary_constant, m.secondary);
   if (L.fog >= 0) {
     need_weights();
@@ -110,7 +141,7 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
       case TexFetch::Linear:
       case TexFetch::Nearest: {
         // s/q and t/q exactly as project_texcoord() computes them.
-        if (k.st_held || (i == 0 && st_ready)) {
+        if (k.st_held) {
           // m.s, m.t already hold this unit's coordinates.
         } else if (p[3].constant()) {
           if (weights) eval_st(p, 1.0 / p[3].a0, m.l1, m.l2, n, m.s, m.t);
@@ -184,11 +215,11 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     const int y = pieces[0].y, x = pieces[0].x;
     const double E[3] = {static_cast<double>(t.edge[0].at(x, y)), static_cast<double>(t.edge[1].at(x, y)),
                          static_cast<double>(t.edge[2].at(x, y))};
-    shade(s, t, chunk, RowEdges(E, a), n, fb.color_row(y) + x, fb.depth_row(y) + x, m);
+    shade(s, t, chunk, RowEdges(E, a), pieces, 1, n, fb.color_row(y) + x, fb.depth_row(y) + x, m);
     return;
   }
-  double Ep[3 * kBandRows];
-  int len[kBandRows];
+  double Ep[3 * kMaxPieces];
+  int len[kMaxPieces];
   int o = 0;
   for (int p = 0; p < count; ++p) {
     const RowPiece& r = pieces[p];
@@ -204,7 +235,7 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
   fill_edges(Ep, len, count, a, j0, e);
   // The padding the weight loops compute: finite values, read by no result.
   for (int j = j0; j < 3; ++j) std::fill(m.e[j] + n, m.e[j] + std::min(kSpanChunk, (n + 15) & ~15), 1.0);
-  if (!shade(s, t, chunk, GivenEdges{m.e[0], m.e[1], m.e[2]}, n, m.dst, m.zs, m)) return;
+  if (!shade(s, t, chunk, GivenEdges{m.e[0], m.e[1], m.e[2]}, pieces, count, n, m.dst, m.zs, m)) return;
   // The colours and depths of the pieces back into their rows.
   o = 0;
   for (int p = 0; p < count; ++p) {

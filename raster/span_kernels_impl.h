@@ -577,37 +577,83 @@ inline bool sample_trilinear_repeat_pot2(const RepeatPotChain& a, const Rgba8* t
   return trilinear(a, texels_b, p, g, l1, l2, inv_p, n, out_a, out_b);
 }
 
-// eval_colours() and eval_st() of an affine triangle with the weights formed inline,
-// l_j = e_j(i) · inv_area2 as affine_weights_loop() forms them: the same bits without storing
-// and reloading the weight arrays.
-template <class Edges>
-[[gnu::noinline]] void eval_colours_affine(const Plane* p, const Edges& e, double inv_area2, int n, Rgba8* __restrict out) {
-  const ColourTerms c(p);
-  std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
-  for (int i = 0; i < n; ++i) dst[i] = colour_word(c, e.e1(i) * inv_area2, e.e2(i) * inv_area2);
+// The colours of an affine triangle (interpolate.h colour_row(), colour_at()): per channel the
+// row value fl(A + fl(r·Dy)) and Dx; a chunk of one row has one row value per channel, a chunk
+// gathered from several rows one per fragment (AnchoredGiven).
+struct ColourSlopes {
+  float dx[4];
+};
+
+namespace {
+
+// 0, 1, 2, ... as floats (exact): column offsets along a row piece.
+constexpr std::array<float, kMaxKernelSpan> make_steps_f() {
+  std::array<float, kMaxKernelSpan> k{};
+  for (int i = 0; i < kMaxKernelSpan; ++i) k[static_cast<std::size_t>(i)] = static_cast<float>(i);
+  return k;
+}
+alignas(64) constexpr std::array<float, kMaxKernelSpan> kStepsF = make_steps_f();
+
+// The nearest int of a float in the current rounding mode (cvtps2dq), as irint() for doubles.
+inline int irintf(float x) {
+#if defined(__clang__)
+  return static_cast<int>(std::lrintf(x));
+#else
+  return __builtin_irintf(x);
+#endif
 }
 
-template <class Edges>
-[[gnu::noinline]] void eval_st_affine(const Plane* p, double iq, const Edges& e, double inv_area2, int n, float* __restrict s, float* __restrict t) {
-  const StTerms st(p, iq);
+// colour_at() of four channels as one RGBA word: the clamp to [0, 255] first, so the
+// conversion rounds to nearest, ties to even, exactly as round_even_f() (|v| < 2^22). The clamp
+// is taken on the bit patterns as int32 (two integer min/max, where GCC turns the float selects
+// into five mask operations): a float >= +0 orders like its bits, a negative one has negative
+// bits. That is colour_at()'s clamp for every finite v, and v is finite: vertex colours lie in
+// [0, 1] and the weights at an anchor in [-2^51, 2^51], so |A| < 2^60, |Dx|, |Dy| < 2^42 and
+// |V| < 2^61, far below float's range.
+inline std::uint32_t anchored_word(const float* row, const float* dx, float j) {
+  constexpr std::int32_t k255 = 0x437F0000;  // 255.0f
+  std::uint32_t word = 0;
+  for (int c = 0; c < 4; ++c) {
+    const float v = row[c] + j * dx[c];
+    std::int32_t b = std::bit_cast<std::int32_t>(v);
+    b = b > 0 ? b : 0;
+    b = b < k255 ? b : k255;
+    word |= static_cast<std::uint32_t>(irintf(std::bit_cast<float>(b))) << (8 * c);
+  }
+  return word;
+}
+
+}  // namespace
+
+// A chunk of one row: row values `row`, column offset j0 + i of fragment i.
+[[gnu::noinline]] inline void anchored_colours_row(const float* row_, const ColourSlopes& s, float j0, int n, Rgba8* __restrict out) {
+  const float row[4] = {row_[0], row_[1], row_[2], row_[3]};
+  const float dx[4] = {s.dx[0], s.dx[1], s.dx[2], s.dx[3]};
+  std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
+  for (int i = 0; i < n; ++i) dst[i] = anchored_word(row, dx, j0 + kStepsF[static_cast<std::size_t>(i)]);
+}
+
+// A gathered chunk: row values r0..r3 and column offsets j per fragment.
+[[gnu::noinline]] inline void anchored_colours_given(const float* __restrict r0, const float* __restrict r1, const float* __restrict r2,
+                                                     const float* __restrict r3, const ColourSlopes& s, const float* __restrict j, int n,
+                                                     Rgba8* __restrict out) {
+  const float dx[4] = {s.dx[0], s.dx[1], s.dx[2], s.dx[3]};
+  std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
   for (int i = 0; i < n; ++i) {
-    const double w1 = e.e1(i) * inv_area2, w2 = e.e2(i) * inv_area2;
-    s[i] = clamp_tex(st.S(w1, w2));
-    t[i] = clamp_tex(st.T(w1, w2));
+    const float row[4] = {r0[i], r1[i], r2[i], r3[i]};
+    dst[i] = anchored_word(row, dx, j[i]);
   }
 }
 
 namespace {
 
-// The loop of eval_colours_st_affine(); Clamp = false where the caller proved |S|, |T| < 2^24
-// and finite, so interpolate.h tex_value()'s NaN and range selects are the identity.
+// The loop of eval_st_affine(); Clamp = false where the caller proved |S|, |T| < 2^24 and
+// finite, so interpolate.h tex_value()'s NaN and range selects are the identity.
 template <bool Clamp, class Edges>
-[[gnu::noinline]] void colours_st_affine_loop(const ColourTerms& c, const Plane* p, double iq, const Edges& e, double inv_area2, int n,
-                                              std::uint32_t* __restrict dst, float* __restrict s, float* __restrict t) {
+[[gnu::noinline]] void st_affine_loop(const Plane* p, double iq, const Edges& e, double inv_area2, int n, float* __restrict s, float* __restrict t) {
   const StTerms st(p, iq);
   for (int i = 0; i < n; ++i) {
     const double w1 = e.e1(i) * inv_area2, w2 = e.e2(i) * inv_area2;
-    dst[i] = colour_word(c, w1, w2);
     const double S = st.S(w1, w2), T = st.T(w1, w2);
     s[i] = Clamp ? clamp_tex(S) : static_cast<float>(S);
     t[i] = Clamp ? clamp_tex(T) : static_cast<float>(T);
@@ -625,15 +671,14 @@ inline bool st_in_range(const Plane& p, double iq) {
 
 }  // namespace
 
-// Both in one loop: the colour planes c and one texture unit's s, t planes p, the same bits.
+// eval_st() of an affine triangle with the weights formed inline, l_j = e_j(i) · inv_area2 as
+// affine_weights_loop() forms them: the same bits without storing and reloading the weights.
 template <class Edges>
-void eval_colours_st_affine(const Plane* c, const Plane* p, double iq, const Edges& e, double inv_area2, int n, Rgba8* out, float* s, float* t) {
-  const ColourTerms ct(c);
-  std::uint32_t* dst = reinterpret_cast<std::uint32_t*>(out);
+void eval_st_affine(const Plane* p, double iq, const Edges& e, double inv_area2, int n, float* s, float* t) {
   if (st_in_range(p[0], iq) && st_in_range(p[1], iq))
-    colours_st_affine_loop<false>(ct, p, iq, e, inv_area2, n, dst, s, t);
+    st_affine_loop<false>(p, iq, e, inv_area2, n, s, t);
   else
-    colours_st_affine_loop<true>(ct, p, iq, e, inv_area2, n, dst, s, t);
+    st_affine_loop<true>(p, iq, e, inv_area2, n, s, t);
 }
 
 namespace {

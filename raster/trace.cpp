@@ -67,8 +67,21 @@ void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk&
   tr.weight = {1.0 - w.l1 - w.l2, w.l1, w.l2};
   ref::Fragment f;
   auto colour = [&](int first) {
-    return Rgba8{to_unorm8_unit(eval(planes[first], w)), to_unorm8_unit(eval(planes[first + 1], w)),
-                 to_unorm8_unit(eval(planes[first + 2], w)), to_unorm8_unit(eval(planes[first + 3], w))};
+    if (!t.affine)
+      return Rgba8{to_unorm8_unit(eval(planes[first], w)), to_unorm8_unit(eval(planes[first + 1], w)),
+                   to_unorm8_unit(eval(planes[first + 2], w)), to_unorm8_unit(eval(planes[first + 3], w))};
+    // Anchored float planes (interpolate.h colour_anchor()).
+    const int xb = anchor_col(x), yb = anchor_row(y);
+    const double a1 = static_cast<double>(t.edge[1].at(xb, yb)), a2 = static_cast<double>(t.edge[2].at(xb, yb));
+    const double sx1 = static_cast<double>(t.edge[1].a), sx2 = static_cast<double>(t.edge[2].a);
+    const double sy1 = static_cast<double>(t.edge[1].b), sy2 = static_cast<double>(t.edge[2].b);
+    std::uint8_t k[4];
+    for (int c = 0; c < 4; ++c) {
+      const Plane& p = planes[first + c];
+      const float dx = colour_slope(p, sx1, sx2, t.inv_area2), dy = colour_slope(p, sy1, sy2, t.inv_area2);
+      k[c] = colour_at(colour_row(colour_anchor(p, a1, a2, t.inv_area2), dy, y - yb), dx, x - xb);
+    }
+    return Rgba8{k[0], k[1], k[2], k[3]};
   };
   f.primary = tr.primary = colour(L.primary);
   if (L.secondary >= 0) f.secondary = tr.secondary = colour(L.secondary);

@@ -5,7 +5,9 @@
 // the pixel trace); the analytic derivatives of s and t match the exact projective map.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "raster/draw.h"
 #include "random_case.h"
@@ -76,6 +78,72 @@ TEST(RasterInterpolation, GouraudRampRoundsOnceToNearest) {
       ASSERT_EQ(fb.pixel(x, y).g, g) << x << "," << y;
       ASSERT_EQ(fb.pixel(x, y).a, 255);
     }
+}
+
+// Affine colours are float planes anchored on 256 x 16 pixel blocks (raster/interpolate.h
+// colour_anchor()). On a window wider than a block, random triangles from a few pixels to the
+// whole width with arbitrary colours in [0, 1]: every covered pixel's byte is within
+// 0.5 + 2^-6 of 255 times GL's exact value (eq. 3.7 with w = 1, in long double), almost always
+// the correctly rounded one; the reference renderer gives the same bytes; and a scissor changes
+// no pixel it keeps.
+TEST(RasterInterpolation, AffineColoursWithinTheDeclaredBound) {
+  gen::Rng r(11);
+  const int W = 1024, H = 64;
+  std::size_t pixels = 0, not_nearest = 0;
+  long double worst = 0;
+  for (int n = 0; n < 120; ++n) {
+    const int size = n % 3 == 0 ? 8 : (n % 3 == 1 ? 64 : W);
+    const int cx = r.range(0, W * 256), cy = r.range(0, H * 256);
+    long double wx[3], wy[3], col[3][3];
+    VertexArrays v;
+    for (int k = 0; k < 3; ++k) {
+      const int X = std::clamp(cx + r.range(-size * 128, size * 128), 0, W * 256), Y = std::clamp(cy + r.range(-size * 128, size * 128), 0, H * 256);
+      wx[k] = X / 256.0L;
+      wy[k] = Y / 256.0L;
+      for (int c = 0; c < 3; ++c) col[k][c] = static_cast<long double>(r.chance(50) ? static_cast<float>(r.byte()) / 255.0f : r.f(0, 1));
+      v.positions.push_back({static_cast<float>(2 * wx[k] / W - 1), static_cast<float>(2 * wy[k] / H - 1), 0, 1});
+      v.colors.push_back({static_cast<float>(col[k][0]), static_cast<float>(col[k][1]), static_cast<float>(col[k][2]), 1});
+    }
+    const long double area = (wx[1] - wx[0]) * (wy[2] - wy[0]) - (wy[1] - wy[0]) * (wx[2] - wx[0]);
+    if (std::fabs(static_cast<double>(area)) < 1) continue;
+    DrawState st;  // culling off: either winding
+    Framebuffer fb(W, H), ref(W, H), cut(W, H);
+    fb.clear_color({0, 0, 0, 0});
+    ref.clear_color({0, 0, 0, 0});
+    cut.clear_color({0, 0, 0, 0});
+    const std::vector<std::uint32_t> idx{0, 1, 2};
+    draw(fb, v, idx, st);
+    draw_reference(ref, v, idx, st);
+    ASSERT_TRUE(std::equal(fb.color().begin(), fb.color().end(), ref.color().begin())) << n;
+    DrawState sc = st;
+    sc.scissor = {true, r.range(0, W / 2), r.range(0, H / 2), r.range(1, W), r.range(1, H)};
+    draw(cut, v, idx, sc);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const Rgba8 p = fb.pixel(x, y);
+        const bool inside = x >= sc.scissor.x && x < sc.scissor.x + sc.scissor.width && y >= sc.scissor.y && y < sc.scissor.y + sc.scissor.height;
+        if (inside) ASSERT_EQ(cut.pixel(x, y), p) << n << " at " << x << "," << y;
+        if (p.a != 255) continue;
+        const long double X = x + 0.5L, Y = y + 0.5L;
+        long double b[3];
+        for (int k = 0; k < 3; ++k) {
+          const int i = (k + 1) % 3, j = (k + 2) % 3;
+          b[k] = ((wx[j] - wx[i]) * (Y - wy[i]) - (wy[j] - wy[i]) * (X - wx[i])) / area;
+        }
+        const std::uint8_t got[3] = {p.r, p.g, p.b};
+        for (int c = 0; c < 3; ++c) {
+          const long double exact = 255 * (b[0] * col[0][c] + b[1] * col[1][c] + b[2] * col[2][c]);
+          const long double e = std::fabs(got[c] - exact);
+          worst = std::max(worst, e);
+          ASSERT_LE(e, 0.5L + 1.0L / 64) << n << " at " << x << "," << y << " channel " << c << ": " << int(got[c]) << " for " << static_cast<double>(exact);
+          not_nearest += got[c] != std::nearbyint(exact);
+          ++pixels;
+        }
+      }
+  }
+  std::printf("%zu channel values, %zu not the nearest byte, worst distance %.6f\n", pixels, not_nearest, static_cast<double>(worst));
+  EXPECT_GT(pixels, 200000u);
+  EXPECT_LT(not_nearest, pixels / 10000 + 1);
 }
 
 // One triangle with vertices on the 1/256 grid of a 64x64 window (identity matrices, w_i

@@ -314,7 +314,6 @@ TEST(RasterIsa, SpanProgramSharesEqualCoordinates) {
   v.texcoords[0] = v.texcoords[1] = v.texcoords[2] = uv;  // equal arrays, not one array
   ShadeState p = program(s, v);
   ASSERT_EQ(p.step_count, 3);
-  EXPECT_TRUE(p.st_in_colour_loop);
   EXPECT_EQ(p.steps[0].fetch, TexFetch::Linear);
   EXPECT_EQ(p.steps[0].pair, 1);  // same size, same coordinates
   EXPECT_FALSE(p.steps[0].st_held);
