@@ -12,6 +12,7 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
   FrameOptions fo;
   fo.threads = options.threads;
   fo.isa = options.isa;
+  fo.schedule = options.schedule;
   const bool tracing = options.trace != nullptr && options.trace_pixel.has_value();
   if (tracing) fo.trace_pixel = options.trace_pixel;
   Frame frame(fb, fo);

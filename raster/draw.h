@@ -104,6 +104,15 @@ struct DrawState {
 };
 
 // How to run a draw; none of it changes the output bytes.
+// How more than one thread shares a draw: Bands records the set-ups and shades them band by
+// band with the frame's other draws (a band's rows stay in cache across the passes of a frame);
+// Owners executes the draw at once, each thread running the vertex stage itself and setting
+// up and shading the triangles in its own stripes of rows (nothing crosses between the cores:
+// for many small triangles that is cheaper than the set-ups' trip through memory); Auto takes
+// Owners for a draw of at least 256 triangles whose first 256 average a bounding box of at
+// most 1536 pixels, else Bands. One thread runs every draw at once. The bytes are the same.
+enum class Schedule : std::uint8_t { Auto, Bands, Owners };
+
 struct DrawOptions {
   // Threads for the bands of rows: 0 = OpenMP's default (OMP_NUM_THREADS or the core count),
   // 1 = serial. Ignored without OpenMP. The output is byte-identical for every value.
@@ -116,6 +125,7 @@ struct DrawOptions {
   // runs (or FFRASTER_ISA). Every one gives the same bytes; one the CPU lacks throws
   // std::invalid_argument.
   Isa isa = Isa::Auto;
+  Schedule schedule = Schedule::Auto;
 };
 
 // Draws independent triangles (indices taken three at a time; a trailing incomplete triangle

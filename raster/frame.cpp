@@ -1,6 +1,7 @@
 // raster/frame.cpp — Frame: draws recorded with their vertex stage and set-up done, executed at
 // flush() band by band across all draws and clears (GL 1.5 chapters 2-4); on one thread, each
-// draw and clear executed when it is made, chunk by chunk while its set-ups are in cache.
+// draw and clear executed when it is made, chunk by chunk while its set-ups are in cache; a
+// draw of many small triangles executed when it is made by the owners of stripes of rows.
 // Determinism: a chunk's output depends only on its triangles; a band is owned by one thread,
 // which replays the frame's operations in order, each draw's chunks in order and each chunk's
 // triangles binned to the band in order — submission order — and only writes its own rows. So
@@ -42,6 +43,14 @@ constexpr int kChunksPerGroup = 4;
 // slices still share each band's rows across the draws inside them.
 constexpr std::size_t kSetupBudget = std::size_t{512} << 10;
 
+// Schedule::Auto runs a draw of at least a chunk of triangles by the rows' owners when its first
+// chunk's bounding boxes average at most this many pixels (bench/LOG.md, "Owners").
+constexpr std::int64_t kOwnedBoxPixels = 1536;
+
+// The rows of an owner's stripe in draw_owned(): two bands, so a small triangle seldom straddles
+// owners, and stripes enough on any framebuffer to share the work.
+constexpr int kOwnerRows = 2 * kBandRows;
+
 int band_count(const Framebuffer& fb) { return (fb.height() + kBandRows - 1) / kBandRows; }
 
 std::size_t setup_bytes(const SetupChunk& c) {
@@ -55,6 +64,12 @@ std::size_t setup_bytes(const SetupChunk& c) {
 [[gnu::noinline]] GeometryChunk& geometry_storage() {
   thread_local GeometryChunk geo;
   return geo;
+}
+
+// An owner's set-ups in draw_owned(), per thread and reused.
+[[gnu::noinline]] SetupChunk& owned_setups() {
+  thread_local SetupChunk one;
+  return one;
 }
 
 // The vertex stage of triangles [first, last) of a draw into `geo`, and `out` emptied for their
@@ -71,14 +86,22 @@ void vertex_stage(const DrawPlan& p, const VertexArrays& v, std::span<const std:
   out.planes.reserve(geo.tris.size() * static_cast<std::size_t>(p.geometry.layout.count));
 }
 
-// The vertex stage and set-up of triangles [first, last) of a draw into `out`.
-void set_up_chunk(const DrawPlan& p, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
-                  std::size_t last, SetupChunk& out) {
-  GeometryChunk& geo = geometry_storage();
-  vertex_stage(p, v, indices, first, last, geo, out);
+// The set-up of a chunk's triangles (the vertex stage's output `geo`) into `out`.
+void set_up_chunk(const DrawPlan& p, const GeometryChunk& geo, SetupChunk& out) {
   TriangleSetup s;  // constructed once: zeroing its default members per triangle was costly
   for (const ScreenTriangle& t : geo.tris)
     if (setup_coverage(t, p.scissor, s)) setup_attributes(t, geo.attrs.data() + t.attr, p.geometry.layout, s, out);
+}
+
+// The bounding-box area of a chunk's triangles in pixels (their snapped extents).
+std::int64_t box_pixels(const GeometryChunk& geo) {
+  std::int64_t sum = 0;
+  for (const ScreenTriangle& t : geo.tris) {
+    const std::int64_t w = std::max({t.x[0], t.x[1], t.x[2]}) - std::min({t.x[0], t.x[1], t.x[2]});
+    const std::int64_t h = std::max({t.y[0], t.y[1], t.y[2]}) - std::min({t.y[0], t.y[1], t.y[2]});
+    sum += ((w >> kSubpixelBits) + 1) * ((h >> kSubpixelBits) + 1);
+  }
+  return sum;
 }
 
 // Traversal and shading of one band's share of triangles, in the order they are pushed. One
@@ -220,10 +243,74 @@ void Frame::draw(const VertexArrays& v, std::span<const std::uint32_t> indices, 
   if (plan->empty) return;
   const int chunks = static_cast<int>((plan->triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
   if (serial_) return draw_now(*plan, v, indices, chunks, trace);
+  const bool owned = options_.schedule == Schedule::Owners ||
+                     (options_.schedule == Schedule::Auto && plan->triangles >= kTrianglesPerChunk && small_triangles(*plan, v, indices));
+  if (owned) {
+    // Many small triangles: executed now by the rows' owners, set-up next to shading.
+    flush();
+    return draw_owned(*plan, v, indices, chunks, trace);
+  }
   for (int c0 = 0; c0 < chunks; c0 += kChunksPerGroup) {
     record_chunks(plan, v, indices, c0, std::min(chunks, c0 + kChunksPerGroup), trace);
     if (setup_bytes_ > kSetupBudget) flush();
   }
+}
+
+bool Frame::small_triangles(const DrawPlan& p, const VertexArrays& v, std::span<const std::uint32_t> indices) {
+  // The draw's first chunk stands for it: the vertex stage of its triangles, on this thread.
+  GeometryChunk& geo = geometry_storage();
+  geo.tris.clear();
+  geo.attrs.clear();
+  process_triangles(p.geometry, v, indices, 0, std::min(p.triangles, kTrianglesPerChunk), geo);
+  return !geo.tris.empty() && box_pixels(geo) <= kOwnedBoxPixels * static_cast<std::int64_t>(geo.tris.size());
+}
+
+void Frame::draw_owned(const DrawPlan& p, const VertexArrays& v, std::span<const std::uint32_t> indices, int chunks,
+                       std::vector<FragmentTrace>* trace) {
+  // Rows belong to owners in stripes of kOwnerRows: owner o of `owners` shades the rows of the
+  // stripes k with k % owners == o. Each owner runs the vertex stage of the whole draw itself
+  // and sets up the triangles touching its rows (a small triangle mostly touches one stripe):
+  // no vertex or set-up leaves the thread that made it, which costs less than the second
+  // vertex stage (written by one core and read by the other, every line crossed between the
+  // cores twice). Each pixel is written by one owner, in submission order, so the bytes are the
+  // serial loop's.
+  const int owners = team_size(options_.threads);
+  const bool tracing = trace != nullptr && options_.trace_pixel.has_value();
+  const BandShader::Trace tr{tracing, tracing ? (*options_.trace_pixel)[0] : -1, tracing ? (*options_.trace_pixel)[1] : -1, trace};
+  parallel_for(owners, options_.threads, [&](int o) {
+    SetupChunk& one = owned_setups();
+    GeometryChunk& geo = geometry_storage();
+    BandShader shader(p.shade, fb_, tr);
+    TriangleSetup s;
+    Span spans[kBandRows];
+    for (int c = 0; c < chunks; ++c) {
+      const std::size_t first = static_cast<std::size_t>(c) * kTrianglesPerChunk;
+      vertex_stage(p, v, indices, first, std::min(p.triangles, first + kTrianglesPerChunk), geo, one);
+      for (const ScreenTriangle& st : geo.tris) {
+        if (!setup_coverage(st, p.scissor, s)) continue;
+        const TriangleSetup* t = nullptr;
+        const double* attrs = geo.attrs.data() + st.attr;
+        for (int y = s.y_min; y <= s.y_max;) {
+          const int stripe = y / kOwnerRows, stripe_end = std::min(s.y_max + 1, (stripe + 1) * kOwnerRows);
+          if (stripe % owners != o) {
+            y = stripe_end;
+            continue;
+          }
+          for (; y < stripe_end; y += kBandRows) {
+            const int y1 = std::min(stripe_end, y + kBandRows);
+            const int n = traverse(s, y, y1, spans);
+            if (n == 0) continue;
+            if (!t) {
+              setup_attributes(st, attrs, p.geometry.layout, s, one);
+              t = &one.tris.back();
+            }
+            shader.push(one, *t, y, y1, spans, n);
+          }
+        }
+      }
+      shader.drain();  // before the chunk's storage is reused
+    }
+  });
 }
 
 void Frame::draw_now(const DrawPlan& p, const VertexArrays& v, std::span<const std::uint32_t> indices, int chunks,
@@ -279,8 +366,10 @@ void Frame::record_chunks(const std::shared_ptr<const DrawPlan>& plan, const Ver
   parallel_for(d.chunks, options_.threads, [&](int k) {
     const std::size_t first = static_cast<std::size_t>(c0 + k) * kTrianglesPerChunk;
     const std::size_t last = std::min(p.triangles, first + kTrianglesPerChunk);
+    GeometryChunk& geo = geometry_storage();
     SetupChunk& out = d.setups[static_cast<std::size_t>(k)];
-    set_up_chunk(p, v, indices, first, last, out);
+    vertex_stage(p, v, indices, first, last, geo, out);
+    set_up_chunk(p, geo, out);
     bin_triangles(out, 0, kBandRows);
   });
 

@@ -4,7 +4,8 @@
 // cache, the bands shared among the threads. On one thread a frame executes each draw and
 // clear as it is made, shading each chunk of 256 triangles right after its set-up: keeping
 // set-ups for later costs one thread more (streaming them through memory) than the bands'
-// locality saves it (bench/LOG.md).
+// locality saves it (bench/LOG.md). On several, a draw of many small triangles is executed as
+// it is made too, by owners of stripes of rows (draw.h Schedule).
 // In: draws (vertex arrays, indices, DrawState) and clears, in GL order. Out: the framebuffer
 // bytes a sequence of draw() and Framebuffer clears would produce, for any thread count.
 #pragma once
@@ -28,6 +29,7 @@ struct DrawPlan;  // raster/plan.h
 struct FrameOptions {
   int threads = 0;      // as DrawOptions::threads: 0 = OpenMP's default, 1 = serial
   Isa isa = Isa::Auto;  // as DrawOptions::isa
+  Schedule schedule = Schedule::Auto;  // as DrawOptions::schedule
   // The pixel trace: a draw recorded with a trace vector appends one record per fragment that
   // reaches this pixel (window x, y), in submission order, when the frame is flushed.
   std::optional<std::array<int, 2>> trace_pixel;
@@ -76,6 +78,9 @@ class Frame {
   };
   void record_chunks(const std::shared_ptr<const DrawPlan>& plan, const VertexArrays& v, std::span<const std::uint32_t> indices,
                      int c0, int c1, std::vector<FragmentTrace>* trace);
+  bool small_triangles(const DrawPlan& plan, const VertexArrays& v, std::span<const std::uint32_t> indices);
+  void draw_owned(const DrawPlan& plan, const VertexArrays& v, std::span<const std::uint32_t> indices, int chunks,
+                  std::vector<FragmentTrace>* trace);
   void draw_now(const DrawPlan& plan, const VertexArrays& v, std::span<const std::uint32_t> indices, int chunks,
                 std::vector<FragmentTrace>* trace);
   void run_band(int band);

@@ -105,12 +105,13 @@ struct Scene {
     passes.push_back(glass);
   }
 
-  Framebuffer render(int threads, bool reference = false) const {
+  Framebuffer render(int threads, bool reference = false, Schedule schedule = Schedule::Auto) const {
     Framebuffer fb(200, 150);
     fb.clear_color({10, 20, 30, 128});
     fb.clear_depth(1.0);
     DrawOptions o;
     o.threads = threads;
+    o.schedule = schedule;
     for (const gen::Pass& p : passes) {
       if (reference) draw_reference(fb, p.vertices, p.indices, p.state);
       else draw(fb, p.vertices, p.indices, p.state, o);
@@ -131,7 +132,9 @@ TEST(RasterThreads, BusySceneIsByteIdenticalForAnyThreadCount) {
   int drawn = 0;
   for (Rgba8 p : one.color()) drawn += !(p == Rgba8{10, 20, 30, 128});
   EXPECT_GT(drawn, 20000);
-  for (int t : {2, 3, 7}) EXPECT_TRUE(same(one, scene.render(t))) << t << " threads";
+  for (int t : {2, 3, 7})
+    for (const Schedule sc : {Schedule::Auto, Schedule::Bands, Schedule::Owners})
+      EXPECT_TRUE(same(one, scene.render(t, false, sc))) << t << " threads, schedule " << int(sc);
 #ifdef _OPENMP
   for (int t : {1, 2, 3, 7}) {
     omp_set_num_threads(t);
@@ -149,16 +152,19 @@ TEST(RasterThreads, LargeRandomDrawsAreByteIdenticalForAnyThreadCount) {
     const gen::RandomCase c = gen::random_case(seed, o);
     gen::print_replayed(seed, c);
     Framebuffer base(c.width, c.height);
-    for (int t : {1, 2, 3, 7}) {
-      Framebuffer fb(c.width, c.height);
-      fb.clear_color(c.clear_color);
-      fb.clear_depth(c.clear_depth);
-      DrawOptions d;
-      d.threads = t;
-      for (const gen::Pass& p : c.passes) draw(fb, p.vertices, p.indices, p.state, d);
-      if (t == 1) base = fb;
-      else EXPECT_TRUE(same(base, fb)) << "seed " << seed << ", " << t << " threads (replay it: FFRASTER_SEED=" << seed << ")";
-    }
+    for (int t : {1, 2, 3, 7})
+      for (const Schedule sc : {Schedule::Bands, Schedule::Owners}) {
+        if (t == 1 && sc == Schedule::Owners) continue;
+        Framebuffer fb(c.width, c.height);
+        fb.clear_color(c.clear_color);
+        fb.clear_depth(c.clear_depth);
+        DrawOptions d;
+        d.threads = t;
+        d.schedule = sc;
+        for (const gen::Pass& p : c.passes) draw(fb, p.vertices, p.indices, p.state, d);
+        if (t == 1) base = fb;
+        else EXPECT_TRUE(same(base, fb)) << "seed " << seed << ", " << t << " threads, schedule " << int(sc) << " (replay it: FFRASTER_SEED=" << seed << ")";
+      }
   }
 }
 
@@ -166,7 +172,8 @@ TEST(RasterThreads, LargeRandomDrawsAreByteIdenticalForAnyThreadCount) {
 // a few pixels piled on a small framebuffer, so every pixel is written by many triangles of
 // many chunks (256 triangles each) and the order of the writes decides the bytes: blended,
 // depth-tested with LEQUAL, textured, in chunks and bands of different triangles. The fused
-// one-thread loop and the band loop must give the same colours, depths and pixel traces.
+// one-thread loop, the band loop and the owners' stripes must give the same colours, depths and
+// pixel traces.
 TEST(RasterThreads, SmallTrianglesFusedLoopEqualsBandLoop) {
   gen::Rng r(2024);
   const int w = 64, h = 48;
@@ -190,7 +197,7 @@ TEST(RasterThreads, SmallTrianglesFusedLoopEqualsBandLoop) {
   s.fragment.blend.dst_rgb = s.fragment.blend.dst_alpha = BlendFactor::OneMinusSrcAlpha;
   s.depth.test = true;
   s.depth.func = CompareFunc::Lequal;
-  auto render = [&](int threads, std::string& trace_text, bool depth) {
+  auto render = [&](int threads, std::string& trace_text, bool depth, Schedule schedule = Schedule::Auto) {
     Framebuffer fb(w, h);
     fb.clear_color({10, 20, 30, 255});
     fb.clear_depth(1.0);
@@ -199,6 +206,7 @@ TEST(RasterThreads, SmallTrianglesFusedLoopEqualsBandLoop) {
     std::vector<FragmentTrace> trace;
     DrawOptions o;
     o.threads = threads;
+    o.schedule = schedule;
     o.trace_pixel = std::array<int, 2>{21, 30};
     o.trace = &trace;
     draw(fb, p.vertices, p.indices, st, o);
@@ -210,10 +218,11 @@ TEST(RasterThreads, SmallTrianglesFusedLoopEqualsBandLoop) {
     std::string one_trace, trace;
     const Framebuffer one = render(1, one_trace, depth);
     EXPECT_GT(std::count(one_trace.begin(), one_trace.end(), '\n'), 20) << "the traced pixel is drawn many times";
-    for (int t : {2, 3}) {
-      EXPECT_TRUE(same(one, render(t, trace, depth))) << t << " threads, depth test " << depth;
-      EXPECT_EQ(one_trace, trace) << t << " threads, depth test " << depth;
-    }
+    for (int t : {2, 3})
+      for (const Schedule sc : {Schedule::Auto, Schedule::Bands, Schedule::Owners}) {
+        EXPECT_TRUE(same(one, render(t, trace, depth, sc))) << t << " threads, schedule " << int(sc) << ", depth test " << depth;
+        EXPECT_EQ(one_trace, trace) << t << " threads, schedule " << int(sc) << ", depth test " << depth;
+      }
     Framebuffer ref(w, h);
     ref.clear_color({10, 20, 30, 255});
     ref.clear_depth(1.0);
