@@ -88,6 +88,7 @@ struct RowPiece {
 // The pieces of a chunk: up to two per span of a band (one may cross a block's edge).
 inline constexpr int kMaxPieces = 2 * kBandRows;
 static_assert(kSpanChunk == kAnchorCols, "a row chunk lies in one anchor block");
+static_assert(kSpanChunk == kMaxKernelSpan, "the trilinear kernel reads t/q a kMaxKernelSpan after s/q");
 
 // Per-chunk working storage, owned by the caller (one per band) so that nothing is allocated or
 // zeroed per span. Every array is written before it is read.
@@ -99,8 +100,10 @@ struct SpanScratch {
   Rgba8 texel[kMaxTextureUnits][kSpanChunk];
   TexCoord tc[kSpanChunk];
   float s[kSpanChunk], t[kSpanChunk];  // s/q, t/q for the span kernels
-  // An affine triangle's gathered chunk: the colour row values and column offsets per fragment.
-  float rowc[4][kSpanChunk], col[kSpanChunk];
+  // An affine triangle's gathered chunk: per fragment its column and row offsets in its anchor
+  // block, and (pieces in several blocks) the planes' row values; rowc[2], rowc[3] also hold
+  // the anchored s/q, t/q of a Trilinear step.
+  float rowc[4][kSpanChunk], col[kSpanChunk + 16], rowr[kSpanChunk + 16];  // + 16: filled in blocks of 16
   // A chunk gathered from several rows (shade_spans()): edge values per fragment, and the
   // pixels' colours and stored depths, copied in and back.
   double e[3][kSpanChunk + 8];  // + 8: fill_edges() writes whole blocks of 8

@@ -72,7 +72,7 @@ inline double eval(const Plane& p, const Weights& w) { return (p.a0 + w.l1 * p.d
 // Colours of an affine triangle (its three 1/w equal, as in every 2D or orthographic draw) are
 // linear in window space, and are evaluated as float planes anchored on a grid of blocks of
 // kAnchorCols x kAnchorRows pixels, in units of 1/255. For pixel (x, y), with the anchor pixel
-// (xb, yb) = (x rounded down to a multiple of 256, y rounded down to a multiple of 16), j = x - xb,
+// (xb, yb) = (x and y rounded down to multiples of 256), j = x - xb,
 // r = y - yb, the exact edge values E1, E2 at the anchor's centre, the edges' exact per-pixel
 // steps ax_i (in x) and ay_i (in y), and 1/(2·area):
 //   A  = fl(255 · eval(plane, weights E1/(2·area), E2/(2·area)))      the value at the anchor
@@ -83,14 +83,15 @@ inline double eval(const Plane& p, const Weights& w) { return (p.a0 + w.l1 * p.d
 // anchors lie on a grid of the window, not of the triangle's spans or chunks, so a pixel's colour
 // is the same whatever scissor, band or chunk it is shaded in. A constant plane gives V = A =
 // round_even(255·a0) (below), as on a perspective triangle. V differs from 255 times the exact
-// value by a few float roundings of numbers no larger than |A| + 255·|Dx| + 15·|Dy|, which for a
-// triangle whose colours change by at most 255 over a pixel is below 2^-6 of an 8-bit step
+// value by a few float roundings of numbers no larger than |A| + 255·|Dx| + 255·|Dy|, which for
+// a triangle whose colours change by at most 255 over a pixel is below 2^-5 of an 8-bit step
 // (tests/raster_interpolation_test, docs/datapath.md §7). Perspective triangles keep eval().
 // ---------------------------------------------------------------------------------------------
-inline constexpr int kAnchorCols = 256, kAnchorRows = 16;
+inline constexpr int kAnchorCols = 256, kAnchorRows = 256;
 
 inline int anchor_col(int x) { return x & ~(kAnchorCols - 1); }
 inline int anchor_row(int y) { return y & ~(kAnchorRows - 1); }
+static_assert((kAnchorCols & (kAnchorCols - 1)) == 0 && (kAnchorRows & (kAnchorRows - 1)) == 0, "anchor blocks are powers of two");
 
 // A (e1, e2: the edge values at the anchor's centre). A constant plane's A is its 8-bit value
 // to_unorm8_unit(a0), rounded in double: fl(255·a0) would turn 255·0.3f = 76.500003 into the
@@ -103,8 +104,8 @@ inline float colour_anchor(const Plane& p, double e1, double e2, double inv_area
 inline float colour_slope(const Plane& p, double s1, double s2, double inv_area2) {
   return static_cast<float>(255.0 * ((p.d1 * s1 + p.d2 * s2) * inv_area2));
 }
-// fl(A + fl(r·Dy)): the value at the row's column xb.
-inline float colour_row(float anchor, float dy, int r) { return anchor + static_cast<float>(r) * dy; }
+// fl(A + fl(r·Dy)): the value at the row's column xb (colours and texture coordinates).
+inline float anchored_row(float anchor, float dy, int r) { return anchor + static_cast<float>(r) * dy; }
 // k from the row value and Dx at column offset j. round_even_f() is exact for [0, 255].
 inline std::uint8_t colour_at(float row, float dx, int j) {
   const float v = row + static_cast<float>(j) * dx;
@@ -181,6 +182,38 @@ inline TexCoord project_texcoord(double s, double t, double r, double iq, double
   tc.dtdy = tex_value((g.gy[1] - T * g.gy[3]) * k);
   tc.drdy = tex_value((g.gy[2] - R * g.gy[3]) * k);
   return tc;
+}
+
+// Texture coordinates of an affine triangle whose q is constant: s/q, t/q and r/q are linear in
+// window space like its colours, and are anchored float planes on the same grid (kAnchorCols x
+// kAnchorRows), in texture-coordinate units, with iq = 1/q:
+//   A  = tex_value(eval(plane, weights at the anchor) · iq)
+//   Dx = tex_value(((d1·ax1 + d2·ax2) / (2·area)) · iq),  Dy likewise with ay_i
+//   S  = clamp(fl(fl(A + fl(r·Dy)) + fl(j·Dx)), ±2^24)
+// (no NaN can arise: |A|, |Dx|, |Dy| <= 2^24, so |V| < 2^33). A constant plane gives tex_value(a0·iq), as
+// project_texcoord() does. The derivatives for λ stay project_texcoord()'s, from the weights.
+inline float coord_anchor(const Plane& p, double iq, double e1, double e2, double inv_area2) {
+  return tex_value(((p.a0 + (e1 * inv_area2) * p.d1) + (e2 * inv_area2) * p.d2) * iq);
+}
+inline float coord_slope(const Plane& p, double iq, double s1, double s2, double inv_area2) {
+  return tex_value(((p.d1 * s1 + p.d2 * s2) * inv_area2) * iq);
+}
+inline float clamp_coord(float v) {
+  constexpr float kLimit = 16777216.0f;  // kTexCoordLimit
+  return v < -kLimit ? -kLimit : (v > kLimit ? kLimit : v);
+}
+inline float coord_at(float row, float dx, int j) { return clamp_coord(row + static_cast<float>(j) * dx); }
+
+// The anchored s/q, t/q, r/q of the affine, constant-q triangle at pixel (x, y) in tc (the
+// derivatives untouched): e1, e2 the edge values at the anchor's centre, s1, s2 and u1, u2 the
+// x and y steps of edges 1 and 2.
+inline void anchored_texcoord(const Plane* p, double e1, double e2, double s1, double s2, double u1, double u2, double inv_area2, int j, int r,
+                              TexCoord& tc) {
+  const double iq = 1.0 / p[3].a0;
+  float* out[3] = {&tc.s, &tc.t, &tc.r};
+  for (int k = 0; k < 3; ++k)
+    *out[k] = coord_at(anchored_row(coord_anchor(p[k], iq, e1, e2, inv_area2), coord_slope(p[k], iq, u1, u2, inv_area2), r),
+                       coord_slope(p[k], iq, s1, s2, inv_area2), j);
 }
 
 // p points at the four planes s, t, r, q. Also returns q (for traces) through q_out if given.

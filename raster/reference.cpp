@@ -90,26 +90,33 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
         const double e0 = static_cast<double>(E[0]), e1 = static_cast<double>(E[1]), e2 = static_cast<double>(E[2]);
         const Weights w = perspective_weights(e0, e1, e2, t.inv_w);
         ref::Fragment f;
+        // An affine triangle's colours (and coordinates, for a constant q) are float planes from
+        // the anchor of the pixel's block (interpolate.h colour_anchor(), coord_anchor()).
+        const int xb = anchor_col(px), yb = anchor_row(py);
+        const double a1 = affine ? edge_at(1, xb, yb) : 0.0, a2 = affine ? edge_at(2, xb, yb) : 0.0;
         auto colour = [&](int first) {
           if (!affine)
             return Rgba8{to_unorm8_unit(eval(planes[first], w)), to_unorm8_unit(eval(planes[first + 1], w)),
                          to_unorm8_unit(eval(planes[first + 2], w)), to_unorm8_unit(eval(planes[first + 3], w))};
-          // Float planes from the anchor of the pixel's block (interpolate.h colour_anchor()).
-          const int xb = anchor_col(px), yb = anchor_row(py);
-          const double a1 = edge_at(1, xb, yb), a2 = edge_at(2, xb, yb);
           std::uint8_t k[4];
           for (int c = 0; c < 4; ++c) {
             const Plane& p = planes[first + c];
             const float dx = colour_slope(p, step_x[1], step_x[2], inv_area2), dy = colour_slope(p, step_y[1], step_y[2], inv_area2);
-            k[c] = colour_at(colour_row(colour_anchor(p, a1, a2, inv_area2), dy, py - yb), dx, px - xb);
+            k[c] = colour_at(anchored_row(colour_anchor(p, a1, a2, inv_area2), dy, py - yb), dx, px - xb);
           }
           return Rgba8{k[0], k[1], k[2], k[3]};
         };
         f.primary = colour(L.primary);
         if (L.secondary >= 0) f.secondary = colour(L.secondary);
         if (L.fog >= 0) f.fog = fog_factor(sh.fog, eval(planes[L.fog], w));
-        for (int u = 0; u < kMaxTextureUnits; ++u)
-          if (L.texcoord[u] >= 0) f.texel[u] = sample(*sh.textures[u], sh.samplers[u], eval_texcoord(planes + L.texcoord[u], grad[u], w));
+        for (int u = 0; u < kMaxTextureUnits; ++u) {
+          if (L.texcoord[u] < 0) continue;
+          const Plane* tp = planes + L.texcoord[u];
+          TexCoord tc = eval_texcoord(tp, grad[u], w);
+          if (affine && tp[3].constant())
+            anchored_texcoord(tp, a1, a2, step_x[1], step_x[2], step_y[1], step_y[2], inv_area2, px - xb, py - yb, tc);
+          f.texel[u] = sample(*sh.textures[u], sh.samplers[u], tc);
+        }
 
         const std::uint32_t z = eval_depth(depth, e1, e2);
         std::uint32_t& stored = fb.depth()[static_cast<std::size_t>(py) * fb.width() + px];

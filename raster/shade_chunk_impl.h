@@ -38,10 +38,74 @@ void sample_st_general(const ShadeState& s, int u, SpanScratch& m, int n) {
   sample_span(*s.textures[u], s.samplers[u], m.tc, static_cast<std::size_t>(n), m.texel[u]);
 }
 
+// Where a chunk's fragments lie on the anchor grid (interpolate.h kAnchorCols x kAnchorRows),
+// found once per chunk of an affine triangle and shared by its colour and coordinate planes. A
+// gathered chunk gets each fragment's column and row offsets in its own block (m.col, m.rowr).
+struct ChunkAnchors {
+  bool single = true;  // every piece in the block of (xb, yb)
+  int xb = 0, yb = 0;
+  double e1 = 0, e2 = 0;  // edge values 1 and 2 at the centre of the anchor pixel (xb, yb)
+};
+
+ChunkAnchors find_anchors(const TriangleSetup& t, const RowPiece* pieces, int count, SpanScratch& m) {
+  ChunkAnchors a;
+  a.xb = anchor_col(pieces[0].x);
+  a.yb = anchor_row(pieces[0].y);
+  a.e1 = static_cast<double>(t.edge[1].at(a.xb, a.yb));
+  a.e2 = static_cast<double>(t.edge[2].at(a.xb, a.yb));
+  if (count == 1) return a;
+  int o = 0;
+  for (int q = 0; q < count; ++q) {
+    const RowPiece& r = pieces[q];
+    const int xb = anchor_col(r.x), yb = anchor_row(r.y);
+    a.single = a.single && xb == a.xb && yb == a.yb;
+    const float j0 = static_cast<float>(r.x - xb), rr = static_cast<float>(r.y - yb);
+    // Whole blocks of 16 (the arrays have the room): no scalar tail per piece; what lands past
+    // the piece is rewritten by the next.
+    const int n16 = (r.n + 15) & ~15;
+    for (int k = 0; k < n16; ++k) {
+      m.col[o + k] = j0 + kStepsF[static_cast<std::size_t>(k)];
+      m.rowr[o + k] = rr;
+    }
+    o += r.n;
+  }
+  return a;
+}
+
+// The anchored planes `planes` (K of them: anchor value A and slopes Dx, Dy each) evaluated at
+// the chunk's fragments, each plane's values through `out(k)`: a chunk of one row or of one
+// block by the block kernels; pieces in several blocks get their row values per fragment.
+// anchor(k, e1, e2) is plane k's A at an anchor with those edge values.
+template <int K, class Anchor, class RowKernel, class BlockKernel, class GivenKernel>
+void eval_anchored(const TriangleSetup& t, const RowPiece* pieces, int count, const ChunkAnchors& a, const float* dy, Anchor anchor,
+                   RowKernel row_kernel, BlockKernel block_kernel, GivenKernel given_kernel, SpanScratch& m) {
+  float A[K], row[K];
+  for (int k = 0; k < K; ++k) A[k] = anchor(k, a.e1, a.e2);
+  if (count == 1) {
+    for (int k = 0; k < K; ++k) row[k] = anchored_row(A[k], dy[k], pieces[0].y - a.yb);
+    row_kernel(row, static_cast<float>(pieces[0].x - a.xb));
+    return;
+  }
+  if (a.single) return block_kernel(A);
+  // Pieces in several blocks: the anchor values of each block once (pieces come row by row).
+  int o = 0, bx = a.xb, by = a.yb;
+  for (int q = 0; q < count; ++q) {
+    const RowPiece& r = pieces[q];
+    const int xb = anchor_col(r.x), yb = anchor_row(r.y);
+    if (xb != bx || yb != by) {
+      bx = xb, by = yb;
+      const double e1 = static_cast<double>(t.edge[1].at(xb, yb)), e2 = static_cast<double>(t.edge[2].at(xb, yb));
+      for (int k = 0; k < K; ++k) A[k] = anchor(k, e1, e2);
+    }
+    for (int k = 0; k < K; ++k) std::fill_n(m.rowc[k] + o, r.n, anchored_row(A[k], dy[k], r.y - yb));
+    o += r.n;
+  }
+  given_kernel();
+}
+
 // The colours of an affine triangle's chunk from its four colour planes p (interpolate.h
-// colour_anchor() ... colour_at()): per piece the row values of its anchor block and, for a
-// gathered chunk, per fragment.
-void affine_colours(const Plane* p, const TriangleSetup& t, const RowPiece* pieces, int count, int n, Rgba8* out,
+// colour_anchor() ... colour_at()).
+void affine_colours(const Plane* p, const TriangleSetup& t, const RowPiece* pieces, int count, const ChunkAnchors& a, int n, Rgba8* out,
                     SpanScratch& m) {
   const double inv = t.inv_area2;
   const double ax1 = static_cast<double>(t.edge[1].a), ax2 = static_cast<double>(t.edge[2].a);
@@ -52,50 +116,68 @@ void affine_colours(const Plane* p, const TriangleSetup& t, const RowPiece* piec
     slopes.dx[ch] = colour_slope(p[ch], ax1, ax2, inv);
     dy[ch] = colour_slope(p[ch], ay1, ay2, inv);
   }
-  // The row values of piece r (which lies in one anchor block: fragment.cpp cuts them so).
-  auto rows_of = [&](const RowPiece& r, float* row) {
-    const int xb = anchor_col(r.x), yb = anchor_row(r.y);
-    const double e1 = static_cast<double>(t.edge[1].at(xb, yb)), e2 = static_cast<double>(t.edge[2].at(xb, yb));
-    for (int ch = 0; ch < 4; ++ch) row[ch] = colour_row(colour_anchor(p[ch], e1, e2, inv), dy[ch], r.y - yb);
-  };
-  float row[4];
-  if (count == 1) {
-    rows_of(pieces[0], row);
-    anchored_colours_row(row, slopes, static_cast<float>(pieces[0].x - anchor_col(pieces[0].x)), n, out);
-    return;
-  }
+  eval_anchored<4>(
+      t, pieces, count, a, dy, [&](int k, double e1, double e2) { return colour_anchor(p[k], e1, e2, inv); },
+      [&](const float* row, float j0) { anchored_colours_row(row, slopes, j0, n, out); },
+      [&](const float* A) { anchored_colours_block(A, dy, slopes, m.col, m.rowr, n, out); },
+      [&] { anchored_colours_given(m.rowc[0], m.rowc[1], m.rowc[2], m.rowc[3], slopes, m.col, n, out); }, m);
+}
+
+// The anchored s/q, t/q of an affine triangle whose q is constant (p: its planes s, t, r, q;
+// interpolate.h coord_anchor()) into s_out, t_out (m.rowc[0..1] serve as scratch).
+void anchored_st(const Plane* p, const TriangleSetup& t, const RowPiece* pieces, int count, const ChunkAnchors& a, int n, SpanScratch& m,
+                 float* s_out, float* t_out) {
+  const double iq = 1.0 / p[3].a0, inv = t.inv_area2;
+  const double ax1 = static_cast<double>(t.edge[1].a), ax2 = static_cast<double>(t.edge[2].a);
+  const double ay1 = static_cast<double>(t.edge[1].b), ay2 = static_cast<double>(t.edge[2].b);
+  const float dx[2] = {coord_slope(p[0], iq, ax1, ax2, inv), coord_slope(p[1], iq, ax1, ax2, inv)};
+  const float dy[2] = {coord_slope(p[0], iq, ay1, ay2, inv), coord_slope(p[1], iq, ay1, ay2, inv)};
+  eval_anchored<2>(
+      t, pieces, count, a, dy, [&](int k, double e1, double e2) { return coord_anchor(p[k], iq, e1, e2, inv); },
+      [&](const float* row, float j0) { anchored_st_row(row[0], row[1], dx[0], dx[1], j0, n, s_out, t_out); },
+      [&](const float* A) { anchored_st_block(A[0], A[1], dy[0], dy[1], dx[0], dx[1], m.col, m.rowr, n, s_out, t_out); },
+      [&] { anchored_st_given(m.rowc[0], m.rowc[1], dx[0], dx[1], m.col, n, s_out, t_out); }, m);
+}
+
+// project_chunk()'s coordinates replaced by the anchored s/q, t/q, r/q of an affine triangle
+// whose q is constant (the general path: one fragment at a time, as sample() takes them).
+void anchor_projected(const Plane* p, const TriangleSetup& t, const RowPiece* pieces, int count, SpanScratch& m) {
+  const double sx1 = static_cast<double>(t.edge[1].a), sx2 = static_cast<double>(t.edge[2].a);
+  const double sy1 = static_cast<double>(t.edge[1].b), sy2 = static_cast<double>(t.edge[2].b);
   int o = 0;
   for (int q = 0; q < count; ++q) {
     const RowPiece& r = pieces[q];
-    rows_of(r, row);
-    const float j0 = static_cast<float>(r.x - anchor_col(r.x));
-    for (int ch = 0; ch < 4; ++ch) std::fill_n(m.rowc[ch] + o, r.n, row[ch]);
-    for (int k = 0; k < r.n; ++k) m.col[o + k] = j0 + static_cast<float>(k);
+    const int xb = anchor_col(r.x), yb = anchor_row(r.y);
+    const double e1 = static_cast<double>(t.edge[1].at(xb, yb)), e2 = static_cast<double>(t.edge[2].at(xb, yb));
+    for (int k = 0; k < r.n; ++k) anchored_texcoord(p, e1, e2, sx1, sx2, sy1, sy2, t.inv_area2, r.x + k - xb, r.y - yb, m.tc[o + k]);
     o += r.n;
   }
-  anchored_colours_given(m.rowc[0], m.rowc[1], m.rowc[2], m.rowc[3], slopes, m.col, n, out);
 }
 
 // The n fragments of a chunk whose edge values `e` gives (RowEdges along one row, GivenEdges
 // gathered from several), at the `count` row pieces `pieces`, their colours and stored depths at
 // crow and drow. Returns false when it wrote nothing (every fragment failed the depth test).
-template <class Edges>
-bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Edges& e, const RowPiece* pieces, int count, int n,
-           Rgba8* crow, std::uint32_t* drow, SpanScratch& m) {
+// edges_ready() makes e's values available: a gathered chunk's are formed only when the depth
+// test or the weights read them (an affine triangle's anchored planes do not).
+template <class Edges, class EdgesReady>
+bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Edges& e, const EdgesReady& edges_ready,
+           const RowPiece* pieces, int count, int n, Rgba8* crow, std::uint32_t* drow, SpanScratch& m) {
   const AttributeLayout& L = s.layout;
   const Plane* planes = chunk.planes.data() + t.planes;
   if (s.depth_test) {
+    edges_ready();
     const double dp[3] = {t.depth.z0, t.depth.g1, t.depth.g2};
     if (!depth_test(dp, e, n, s.depth_func, drow, m.z, m.live)) return false;
   }
 
   // Weights, structure of arrays so the attribute loops below vectorise: filled only once
-  // something needs them, since affine triangles form them inline in their s/t loops (the same
-  // bits). Whole vectors of 16: the trilinear kernel reads that padding.
+  // something needs them (an affine triangle's colours and constant-q coordinates are anchored
+  // planes and need none). Whole vectors of 16: the trilinear kernel reads that padding.
   bool weights = false;
   auto need_weights = [&] {
     if (weights) return;
     weights = true;
+    edges_ready();
     const int nw = std::min(kSpanChunk, (n + 15) & ~15);
     if (t.affine) {
       affine_weights_loop(e, t.inv_area2, nw, m.l1, m.l2);
@@ -106,6 +188,12 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
   };
   if (!t.affine) need_weights();
   auto eval_at = [&](const Plane& p, int i) { return eval(p, Weights{m.l1[i], m.l2[i], m.ip[i]}); };
+  bool anchored = false;
+  ChunkAnchors anchors;
+  auto anchors_found = [&]() -> const ChunkAnchors& {
+    if (!anchored) anchors = find_anchors(t, pieces, count, m), anchored = true;
+    return anchors;
+  };
   // Four colour planes to 8-bit colours: a constant colour is a fill (eval() of a constant plane
   // is exactly a0, and colour_anchor() of one is to_unorm8_unit(a0)); else anchored float
   // planes on an affine triangle, eval() on the weights on a perspective one.
@@ -113,7 +201,7 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
     if (constant) {
       std::fill(out, out + n, Rgba8{to_unorm8_unit(p[0].a0), to_unorm8_unit(p[1].a0), to_unorm8_unit(p[2].a0), to_unorm8_unit(p[3].a0)});
     } else if (t.affine) {
-      affine_colours(p, t, pieces, count, n, out, m);
+      affine_colours(p, t, pieces, count, anchors_found(), n, out, m);
     } else {
       eval_colours(p, m.l1, m.l2, n, out);
     }
@@ -144,8 +232,8 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
         if (k.st_held) {
           // m.s, m.t already hold this unit's coordinates.
         } else if (p[3].constant()) {
-          if (weights) eval_st(p, 1.0 / p[3].a0, m.l1, m.l2, n, m.s, m.t);
-          else eval_st_affine(p, 1.0 / p[3].a0, e, t.inv_area2, n, m.s, m.t);
+          if (t.affine) anchored_st(p, t, pieces, count, anchors_found(), n, m, m.s, m.t);
+          else eval_st(p, 1.0 / p[3].a0, m.l1, m.l2, n, m.s, m.t);
         } else {
           need_weights();
           for (int j = 0; j < n; ++j) {
@@ -169,13 +257,18 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
       case TexFetch::Trilinear: {
         need_weights();
         const TexGradient& g = chunk.gradients[t.gradients + L.gradient[u]];
-        if (v >= 0 && sample_trilinear_repeat_pot2(s.tex_chain[u], s.tex_chain[v].texels, p, g, m.l1, m.l2, m.ip, n, m.texel[u], m.texel[v])) {
+        // Anchored s/q, t/q into m.rowc[2..3], leaving m.s, m.t to the Linear and Nearest steps.
+        const bool given = t.affine && p[3].constant();
+        if (given) anchored_st(p, t, pieces, count, anchors_found(), n, m, m.rowc[2], m.rowc[3]);
+        const float* st = given ? m.rowc[2] : nullptr;
+        if (v >= 0 && sample_trilinear_repeat_pot2(s.tex_chain[u], s.tex_chain[v].texels, p, g, m.l1, m.l2, m.ip, st, n, m.texel[u], m.texel[v])) {
           span.texel[v] = m.texel[v];
           ++i;
           break;
         }
-        if (!sample_trilinear_repeat_pot(s.tex_chain[u], p, g, m.l1, m.l2, m.ip, n, m.texel[u])) {
+        if (!sample_trilinear_repeat_pot(s.tex_chain[u], p, g, m.l1, m.l2, m.ip, st, n, m.texel[u])) {
           project_chunk(p, g, true, m, n);
+          if (given) anchor_projected(p, t, pieces, count, m);
           sample_span(*s.textures[u], s.samplers[u], m.tc, static_cast<std::size_t>(n), m.texel[u]);
         }
         break;
@@ -183,6 +276,7 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
       case TexFetch::General: {
         need_weights();
         project_chunk(p, chunk.gradients[t.gradients + L.gradient[u]], s.derivatives[u], m, n);
+        if (t.affine && p[3].constant()) anchor_projected(p, t, pieces, count, m);
         sample_span(*s.textures[u], s.samplers[u], m.tc, static_cast<std::size_t>(n), m.texel[u]);
         break;
       }
@@ -215,7 +309,7 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     const int y = pieces[0].y, x = pieces[0].x;
     const double E[3] = {static_cast<double>(t.edge[0].at(x, y)), static_cast<double>(t.edge[1].at(x, y)),
                          static_cast<double>(t.edge[2].at(x, y))};
-    shade(s, t, chunk, RowEdges(E, a), pieces, 1, n, fb.color_row(y) + x, fb.depth_row(y) + x, m);
+    shade(s, t, chunk, RowEdges(E, a), [] {}, pieces, 1, n, fb.color_row(y) + x, fb.depth_row(y) + x, m);
     return;
   }
   double Ep[3 * kMaxPieces];
@@ -229,13 +323,18 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     if (s.depth_test) std::memcpy(m.zs + o, fb.depth_row(r.y) + r.x, sizeof(std::uint32_t) * static_cast<std::size_t>(r.n));
     o += r.n;
   }
-  double* const e[3] = {m.e[0], m.e[1], m.e[2]};
-  // e0 only for the perspective weights.
-  const int j0 = t.affine ? 1 : 0;
-  fill_edges(Ep, len, count, a, j0, e);
-  // The padding the weight loops compute: finite values, read by no result.
-  for (int j = j0; j < 3; ++j) std::fill(m.e[j] + n, m.e[j] + std::min(kSpanChunk, (n + 15) & ~15), 1.0);
-  if (!shade(s, t, chunk, GivenEdges{m.e[0], m.e[1], m.e[2]}, pieces, count, n, m.dst, m.zs, m)) return;
+  bool filled = false;
+  auto edges_ready = [&] {
+    if (filled) return;
+    filled = true;
+    double* const e[3] = {m.e[0], m.e[1], m.e[2]};
+    // e0 only for the perspective weights.
+    const int j0 = t.affine ? 1 : 0;
+    fill_edges(Ep, len, count, a, j0, e);
+    // The padding the weight loops compute: finite values, read by no result.
+    for (int j = j0; j < 3; ++j) std::fill(m.e[j] + n, m.e[j] + std::min(kSpanChunk, (n + 15) & ~15), 1.0);
+  };
+  if (!shade(s, t, chunk, GivenEdges{m.e[0], m.e[1], m.e[2]}, edges_ready, pieces, count, n, m.dst, m.zs, m)) return;
   // The colours and depths of the pieces back into their rows.
   o = 0;
   for (int p = 0; p < count; ++p) {

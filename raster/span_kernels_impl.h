@@ -415,7 +415,8 @@ inline void filter_levels(const ChainTables& ct, const TrilinearScratch& m, bool
 // lambdas capture.
 // p: the unit's planes s, t, r, q; g: their gradient terms (interpolate.h).
 static inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, const Plane* p, const TexGradient& g, const double* __restrict l1,
-                             const double* __restrict l2, const double* __restrict inv_p, int n, Rgba8* __restrict out, Rgba8* __restrict out_b) {
+                             const double* __restrict l2, const double* __restrict inv_p, const float* st_given, int n, Rgba8* __restrict out,
+                             Rgba8* __restrict out_b) {
   TrilinearScratch m;
   // Every loop but the range check and the output runs over whole vectors of 16 lanes: spans of
   // small triangles are short, and scalar tails dominated. The lanes past n read the callers'
@@ -445,6 +446,13 @@ static inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, con
         m.t[i] = clamp_tex(T);
       }
     }
+  }
+  // An affine triangle with a constant q samples at its anchored s/q, t/q (interpolate.h
+  // coord_anchor(); st_given: n of each, s then t at st_given + kSpanChunk), the derivatives
+  // above still from the weights.
+  if (st_given) {
+    std::copy_n(st_given, n, m.s);
+    std::copy_n(st_given + kMaxKernelSpan, n, m.t);
   }
   // The exact range of the fixed-point texel coordinates, at the base level (the largest).
   {
@@ -565,19 +573,19 @@ static inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, con
 // then takes the general path for the chunk. l1, l2 and inv_p hold round_up(n, 16) finite-or-not
 // values: the kernel computes whole vectors and writes n results.
 inline bool sample_trilinear_repeat_pot(const RepeatPotChain& c, const Plane* p, const TexGradient& g, const double* l1, const double* l2,
-                                        const double* inv_p, int n, Rgba8* out) {
-  return trilinear(c, nullptr, p, g, l1, l2, inv_p, n, out, nullptr);
+                                        const double* inv_p, const float* st_given, int n, Rgba8* out) {
+  return trilinear(c, nullptr, p, g, l1, l2, inv_p, st_given, n, out, nullptr);
 }
 
 // The same for two chains of one layout (same_layout(): sizes, levels, LOD parameters) read at
 // the same coordinates: `a`'s and texels_b (the second chain's packed texels). The same bytes as
 // two calls; λ, levels and weights are computed once.
 inline bool sample_trilinear_repeat_pot2(const RepeatPotChain& a, const Rgba8* texels_b, const Plane* p, const TexGradient& g, const double* l1,
-                                         const double* l2, const double* inv_p, int n, Rgba8* out_a, Rgba8* out_b) {
-  return trilinear(a, texels_b, p, g, l1, l2, inv_p, n, out_a, out_b);
+                                         const double* l2, const double* inv_p, const float* st_given, int n, Rgba8* out_a, Rgba8* out_b) {
+  return trilinear(a, texels_b, p, g, l1, l2, inv_p, st_given, n, out_a, out_b);
 }
 
-// The colours of an affine triangle (interpolate.h colour_row(), colour_at()): per channel the
+// The colours of an affine triangle (interpolate.h anchored_row(), colour_at()): per channel the
 // row value fl(A + fl(r·Dy)) and Dx; a chunk of one row has one row value per channel, a chunk
 // gathered from several rows one per fragment (AnchoredGiven).
 struct ColourSlopes {
@@ -633,6 +641,20 @@ inline std::uint32_t anchored_word(const float* row, const float* dx, float j) {
   for (int i = 0; i < n; ++i) dst[i] = anchored_word(row, dx, j0 + kStepsF[static_cast<std::size_t>(i)]);
 }
 
+// A gathered chunk in one anchor block: anchor values A, column and row offsets j, r per
+// fragment, the row value fl(A + fl(r·Dy)) formed per fragment.
+[[gnu::noinline]] inline void anchored_colours_block(const float* A_, const float* dy_, const ColourSlopes& s, const float* __restrict j,
+                                                     const float* __restrict r, int n, Rgba8* __restrict out) {
+  const float A[4] = {A_[0], A_[1], A_[2], A_[3]};
+  const float dy[4] = {dy_[0], dy_[1], dy_[2], dy_[3]};
+  const float dx[4] = {s.dx[0], s.dx[1], s.dx[2], s.dx[3]};
+  std::uint32_t* __restrict dst = reinterpret_cast<std::uint32_t*>(out);
+  for (int i = 0; i < n; ++i) {
+    const float row[4] = {A[0] + r[i] * dy[0], A[1] + r[i] * dy[1], A[2] + r[i] * dy[2], A[3] + r[i] * dy[3]};
+    dst[i] = anchored_word(row, dx, j[i]);
+  }
+}
+
 // A gathered chunk: row values r0..r3 and column offsets j per fragment.
 [[gnu::noinline]] inline void anchored_colours_given(const float* __restrict r0, const float* __restrict r1, const float* __restrict r2,
                                                      const float* __restrict r3, const ColourSlopes& s, const float* __restrict j, int n,
@@ -645,40 +667,32 @@ inline std::uint32_t anchored_word(const float* row, const float* dx, float j) {
   }
 }
 
-namespace {
-
-// The loop of eval_st_affine(); Clamp = false where the caller proved |S|, |T| < 2^24 and
-// finite, so interpolate.h tex_value()'s NaN and range selects are the identity.
-template <bool Clamp, class Edges>
-[[gnu::noinline]] void st_affine_loop(const Plane* p, double iq, const Edges& e, double inv_area2, int n, float* __restrict s, float* __restrict t) {
-  const StTerms st(p, iq);
+// s/q and t/q of an affine triangle with a constant q (interpolate.h coord_at()): the row values
+// rs, rt and slopes dxs, dxt, column offset j0 + i of fragment i (a chunk of one row) ...
+[[gnu::noinline]] inline void anchored_st_row(float rs, float rt, float dxs, float dxt, float j0, int n, float* __restrict s, float* __restrict t) {
   for (int i = 0; i < n; ++i) {
-    const double w1 = e.e1(i) * inv_area2, w2 = e.e2(i) * inv_area2;
-    const double S = st.S(w1, w2), T = st.T(w1, w2);
-    s[i] = Clamp ? clamp_tex(S) : static_cast<float>(S);
-    t[i] = Clamp ? clamp_tex(T) : static_cast<float>(T);
+    const float j = j0 + kStepsF[static_cast<std::size_t>(i)];
+    s[i] = clamp_coord(rs + j * dxs);
+    t[i] = clamp_coord(rt + j * dxt);
   }
 }
 
-// Whether (a0 + w1·d1) + w2·d2, times iq, stays finite and below 2^24 in magnitude for every
-// covered pixel. There the weights are w_j = fl(e_j · inv_area2) with 0 <= e_j <= 2·area, so
-// w_j <= (1 + 2^-53)^2, and each of the five roundings grows the bound |a0| + |d1| + |d2| times
-// |iq| by at most a factor 1 + 2^-53: 1 + 2^-40 covers them all.
-inline bool st_in_range(const Plane& p, double iq) {
-  const double b = (std::fabs(p.a0) + std::fabs(p.d1) + std::fabs(p.d2)) * std::fabs(iq);
-  return b < 16777216.0 / (1.0 + 0x1p-40);  // false for NaN and infinities too
+// ... or, a gathered chunk in one anchor block, from the anchor values and per fragment offsets ...
+[[gnu::noinline]] inline void anchored_st_block(float as, float at, float dys, float dyt, float dxs, float dxt, const float* __restrict j,
+                                                const float* __restrict r, int n, float* __restrict s, float* __restrict t) {
+  for (int i = 0; i < n; ++i) {
+    s[i] = clamp_coord((as + r[i] * dys) + j[i] * dxs);
+    t[i] = clamp_coord((at + r[i] * dyt) + j[i] * dxt);
+  }
 }
 
-}  // namespace
-
-// eval_st() of an affine triangle with the weights formed inline, l_j = e_j(i) · inv_area2 as
-// affine_weights_loop() forms them: the same bits without storing and reloading the weights.
-template <class Edges>
-void eval_st_affine(const Plane* p, double iq, const Edges& e, double inv_area2, int n, float* s, float* t) {
-  if (st_in_range(p[0], iq) && st_in_range(p[1], iq))
-    st_affine_loop<false>(p, iq, e, inv_area2, n, s, t);
-  else
-    st_affine_loop<true>(p, iq, e, inv_area2, n, s, t);
+// ... or row values and column offsets per fragment (a gathered chunk in several blocks).
+[[gnu::noinline]] inline void anchored_st_given(const float* __restrict rs, const float* __restrict rt, float dxs, float dxt, const float* __restrict j,
+                                                int n, float* __restrict s, float* __restrict t) {
+  for (int i = 0; i < n; ++i) {
+    s[i] = clamp_coord(rs[i] + j[i] * dxs);
+    t[i] = clamp_coord(rt[i] + j[i] * dxt);
+  }
 }
 
 namespace {

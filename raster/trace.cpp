@@ -66,20 +66,21 @@ void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk&
   const Weights w = perspective_weights(e0, e1, e2, t.inv_w);
   tr.weight = {1.0 - w.l1 - w.l2, w.l1, w.l2};
   ref::Fragment f;
+  // An affine triangle's colours (and coordinates, for a constant q) are anchored float planes
+  // (interpolate.h colour_anchor(), coord_anchor()).
+  const int xb = anchor_col(x), yb = anchor_row(y);
+  const double a1 = static_cast<double>(t.edge[1].at(xb, yb)), a2 = static_cast<double>(t.edge[2].at(xb, yb));
+  const double sx1 = static_cast<double>(t.edge[1].a), sx2 = static_cast<double>(t.edge[2].a);
+  const double sy1 = static_cast<double>(t.edge[1].b), sy2 = static_cast<double>(t.edge[2].b);
   auto colour = [&](int first) {
     if (!t.affine)
       return Rgba8{to_unorm8_unit(eval(planes[first], w)), to_unorm8_unit(eval(planes[first + 1], w)),
                    to_unorm8_unit(eval(planes[first + 2], w)), to_unorm8_unit(eval(planes[first + 3], w))};
-    // Anchored float planes (interpolate.h colour_anchor()).
-    const int xb = anchor_col(x), yb = anchor_row(y);
-    const double a1 = static_cast<double>(t.edge[1].at(xb, yb)), a2 = static_cast<double>(t.edge[2].at(xb, yb));
-    const double sx1 = static_cast<double>(t.edge[1].a), sx2 = static_cast<double>(t.edge[2].a);
-    const double sy1 = static_cast<double>(t.edge[1].b), sy2 = static_cast<double>(t.edge[2].b);
     std::uint8_t k[4];
     for (int c = 0; c < 4; ++c) {
       const Plane& p = planes[first + c];
       const float dx = colour_slope(p, sx1, sx2, t.inv_area2), dy = colour_slope(p, sy1, sy2, t.inv_area2);
-      k[c] = colour_at(colour_row(colour_anchor(p, a1, a2, t.inv_area2), dy, y - yb), dx, x - xb);
+      k[c] = colour_at(anchored_row(colour_anchor(p, a1, a2, t.inv_area2), dy, y - yb), dx, x - xb);
     }
     return Rgba8{k[0], k[1], k[2], k[3]};
   };
@@ -94,7 +95,9 @@ void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk&
     UnitTrace& ut = tr.units[u];
     ut.enabled = true;
     ut.format = s.fragment.units[u].format;
-    ut.coord = eval_texcoord(planes + L.texcoord[u], chunk.gradients[t.gradients + L.gradient[u]], w, &ut.q);
+    const Plane* tp = planes + L.texcoord[u];
+    ut.coord = eval_texcoord(tp, chunk.gradients[t.gradients + L.gradient[u]], w, &ut.q);
+    if (t.affine && tp[3].constant()) anchored_texcoord(tp, a1, a2, sx1, sx2, sy1, sy2, t.inv_area2, x - xb, y - yb, ut.coord);
     f.texel[u] = ut.texel = sample(*s.textures[u], s.samplers[u], ut.coord);
   }
 

@@ -80,18 +80,21 @@ TEST(RasterInterpolation, GouraudRampRoundsOnceToNearest) {
     }
 }
 
-// Affine colours are float planes anchored on 256 x 16 pixel blocks (raster/interpolate.h
-// colour_anchor()). On a window wider than a block, random triangles from a few pixels to the
+// Affine colours are float planes anchored on 256 x 256 pixel blocks (raster/interpolate.h
+// colour_anchor()). On a window wider and taller than a block, random triangles from a few pixels to the
 // whole width with arbitrary colours in [0, 1]: every covered pixel's byte is within
-// 0.5 + 2^-6 of 255 times GL's exact value (eq. 3.7 with w = 1, in long double), almost always
+// 0.5 + 2^-5 of 255 times GL's exact value (eq. 3.7 with w = 1, in long double), almost always
 // the correctly rounded one; the reference renderer gives the same bytes; and a scissor changes
-// no pixel it keeps.
+// no pixel it keeps — colours alone, and textured through each fetch path.
 TEST(RasterInterpolation, AffineColoursWithinTheDeclaredBound) {
   gen::Rng r(11);
-  const int W = 1024, H = 64;
+  const int W = 640, H = 320;
+  Texture mipmapped = random_texture(64, 64, 5);
+  mipmapped.generate_mipmaps();
+  int textured = 0;
   std::size_t pixels = 0, not_nearest = 0;
   long double worst = 0;
-  for (int n = 0; n < 120; ++n) {
+  for (int n = 0; n < 60; ++n) {
     const int size = n % 3 == 0 ? 8 : (n % 3 == 1 ? 64 : W);
     const int cx = r.range(0, W * 256), cy = r.range(0, H * 256);
     long double wx[3], wy[3], col[3][3];
@@ -118,6 +121,24 @@ TEST(RasterInterpolation, AffineColoursWithinTheDeclaredBound) {
     DrawState sc = st;
     sc.scissor = {true, r.range(0, W / 2), r.range(0, H / 2), r.range(1, W), r.range(1, H)};
     draw(cut, v, idx, sc);
+    // The same triangle textured (anchored s/q, t/q: interpolate.h coord_anchor()) through the
+    // LINEAR, NEAREST and trilinear fetches: fast == reference, and the scissor changes nothing.
+    for (int k = 0; k < 3; ++k) v.texcoords[0].push_back({r.f(-4, 4), r.f(-4, 4), 0, 1});
+    for (const Filter f : {Filter::Linear, Filter::Nearest, Filter::LinearMipmapLinear}) {
+      DrawState tx = replace_state(mipmapped, f);
+      tx.samplers[0].mag_filter = f == Filter::Nearest ? Filter::Nearest : Filter::Linear;
+      tx.fragment.units[0].env.mode = TexEnvMode::Modulate;
+      Framebuffer a(W, H), b(W, H), c(W, H);
+      draw(a, v, idx, tx);
+      draw_reference(b, v, idx, tx);
+      ASSERT_TRUE(std::equal(a.color().begin(), a.color().end(), b.color().begin())) << n << " filter " << int(f);
+      tx.scissor = sc.scissor;
+      draw(c, v, idx, tx);
+      for (int y = sc.scissor.y; y < std::min(H, sc.scissor.y + sc.scissor.height); ++y)
+        for (int x = sc.scissor.x; x < std::min(W, sc.scissor.x + sc.scissor.width); ++x) ASSERT_EQ(c.pixel(x, y), a.pixel(x, y)) << n;
+      ++textured;
+    }
+    v.texcoords[0].clear();
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
         const Rgba8 p = fb.pixel(x, y);
@@ -135,7 +156,7 @@ TEST(RasterInterpolation, AffineColoursWithinTheDeclaredBound) {
           const long double exact = 255 * (b[0] * col[0][c] + b[1] * col[1][c] + b[2] * col[2][c]);
           const long double e = std::fabs(got[c] - exact);
           worst = std::max(worst, e);
-          ASSERT_LE(e, 0.5L + 1.0L / 64) << n << " at " << x << "," << y << " channel " << c << ": " << int(got[c]) << " for " << static_cast<double>(exact);
+          ASSERT_LE(e, 0.5L + 1.0L / 32) << n << " at " << x << "," << y << " channel " << c << ": " << int(got[c]) << " for " << static_cast<double>(exact);
           not_nearest += got[c] != std::nearbyint(exact);
           ++pixels;
         }
@@ -143,6 +164,7 @@ TEST(RasterInterpolation, AffineColoursWithinTheDeclaredBound) {
   }
   std::printf("%zu channel values, %zu not the nearest byte, worst distance %.6f\n", pixels, not_nearest, static_cast<double>(worst));
   EXPECT_GT(pixels, 200000u);
+  EXPECT_GT(textured, 150);
   EXPECT_LT(not_nearest, pixels / 10000 + 1);
 }
 

@@ -17,9 +17,9 @@ struct IsaProbe {
   bool (*sample_linear2)(const RepeatPotLevel& a, const RepeatPotLevel& b, const float* s, const float* t, int n, Rgba8* out_a, Rgba8* out_b);
   bool (*sample_nearest2)(const RepeatPotLevel& a, const RepeatPotLevel& b, const float* s, const float* t, int n, Rgba8* out_a, Rgba8* out_b);
   bool (*sample_trilinear)(const RepeatPotChain& c, const Plane* p, const TexGradient& g, const double* l1, const double* l2, const double* inv_p,
-                           int n, Rgba8* out);
+                           const float* st_given, int n, Rgba8* out);
   bool (*sample_trilinear2)(const RepeatPotChain& a, const Rgba8* texels_b, const Plane* p, const TexGradient& g, const double* l1,
-                            const double* l2, const double* inv_p, int n, Rgba8* out_a, Rgba8* out_b);
+                            const double* l2, const double* inv_p, const float* st_given, int n, Rgba8* out_a, Rgba8* out_b);
   void (*eval_st)(const Plane* p, double iq, const double* l1, const double* l2, int n, float* s, float* t);
 };
 

@@ -264,8 +264,8 @@ TEST(RasterIsa, TrilinearKernelEqualsSample) {
       for (Isa isa : supported_isas()) {
         const IsaProbe& kern = *isa_probe(isa);
         Rgba8 got[64], got_a[64], got_b[64];
-        const bool one = kern.sample_trilinear(chain, planes, g, l1, l2, ip, n, got);
-        const bool two = kern.sample_trilinear2(chain, chain_b.texels, planes, g, l1, l2, ip, n, got_a, got_b);
+        const bool one = kern.sample_trilinear(chain, planes, g, l1, l2, ip, nullptr, n, got);
+        const bool two = kern.sample_trilinear2(chain, chain_b.texels, planes, g, l1, l2, ip, nullptr, n, got_a, got_b);
         ASSERT_EQ(one, two) << name(isa);
         if (!one) {
           ++fallbacks;
