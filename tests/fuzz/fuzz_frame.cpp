@@ -2,8 +2,8 @@
 // case generator of the differential tests (tests/random_case.h: textured multi-unit states
 // with every environment and sampler, blending, alpha test, fog, depth functions and masks,
 // triangles of every kind including NaN, infinite and 1e30 coordinates, multi-pass draws over
-// the same geometry) and adds scissored, masked colour and depth clears between the passes. The
-// frame records every draw and clear and executes them band by band; the contract: never
+// the same geometry) and adds scissored, masked colour and depth clears between the passes, on
+// one thread or two, with either schedule (draw.h Schedule); the contract: never
 // undefined behaviour, never a hang, and the frame's bytes equal the per-pixel reference's
 // (draw_reference() and the Framebuffer clears one after another) byte for byte.
 #include <cstdint>
@@ -54,8 +54,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fb->clear_color(c.clear_color);
     fb->clear_depth(c.clear_depth);
   }
+  // One thread (each draw at once), or two with either schedule: the bands (draws recorded,
+  // executed at flush()) or the owners (each draw at once, in stripes of rows per thread).
   FrameOptions fo;
-  fo.threads = 1;  // no OpenMP team to start per execution; the bytes do not depend on it
+  const int mode = r.range(0, 2);
+  fo.threads = mode == 0 ? 1 : 2;
+  fo.schedule = mode == 2 ? Schedule::Owners : Schedule::Bands;
   Frame frame(frame_fb, fo);
   for (std::size_t i = 0; i <= c.passes.size(); ++i) {
     for (const Clear& k : clears[i]) {
