@@ -84,6 +84,59 @@ inline std::uint32_t bilinear(std::uint32_t t00, std::uint32_t t10, std::uint32_
 // texture on one set of UVs): the texel addresses and weights are computed once.
 // Not inlined: GCC honours __restrict on parameters, and the loop vectorises only when it knows
 // that the texels, the coordinates and the outputs do not overlap.
+// Loops kept scalar: GCC through the function's optimize attribute, clang through a loop pragma.
+#if defined(__clang__)
+#define FFR_SCALAR_FUNCTION [[gnu::noinline]]
+#define FFR_SCALAR_LOOP _Pragma("clang loop vectorize(disable)")
+#else
+#define FFR_SCALAR_FUNCTION [[gnu::noinline, gnu::optimize("no-tree-vectorize")]]
+#define FFR_SCALAR_LOOP
+#endif
+
+// The texel pairs of rows j0 and j0 + 1 at indices k[i] and k[i] + stride, one pixel at a time:
+// the vectorised loops around it read and write them contiguously, where a vector gather (or
+// GCC's emulation of one: two inserts per element) costs more than the scalar loads.
+FFR_SCALAR_FUNCTION void gather_pairs(const std::uint32_t* __restrict tex, const std::uint32_t* __restrict k, std::uint32_t stride, int n,
+                                      std::uint64_t* __restrict r0, std::uint64_t* __restrict r1) {
+  FFR_SCALAR_LOOP
+  for (int i = 0; i < n; ++i) {
+    r0[i] = load64(tex + k[i]);
+    r1[i] = load64(tex + k[i] + stride);
+  }
+}
+
+// The weights and texel pairs of a chunk, in the kernel's frame.
+struct LinearScratch {
+  std::uint32_t k[kMaxKernelSpan], us[kMaxKernelSpan], ut[kMaxKernelSpan];
+  std::uint64_t r0[kMaxKernelSpan], r1[kMaxKernelSpan];
+};
+
+[[gnu::noinline]] void linear_indices(const float* __restrict s, const float* __restrict t, float ps, float pt, std::uint32_t mask_s,
+                                      std::uint32_t mask_t, std::uint32_t wm, std::uint32_t hm, int wl, int n, std::uint32_t* __restrict k,
+                                      std::uint32_t* __restrict us_out, std::uint32_t* __restrict ut_out) {
+  for (int i = 0; i < n; ++i) {
+    const std::uint32_t us = ((float_bits(s[i] * ps + kRoundMagic) & mask_s) - 128u);
+    const std::uint32_t ut = ((float_bits(t[i] * pt + kRoundMagic) & mask_t) - 128u);
+    const std::uint32_t i0 = (us >> 8) & wm, j0 = (ut >> 8) & hm;
+    k[i] = (j0 << wl) + j0 + i0;  // rows of W + 1
+    us_out[i] = us;
+    ut_out[i] = ut;
+  }
+}
+
+[[gnu::noinline]] void linear_filter(const std::uint32_t* __restrict us_in, const std::uint32_t* __restrict ut_in, const std::uint64_t* __restrict r0,
+                                     const std::uint64_t* __restrict r1, int n, std::uint32_t* __restrict dst) {
+  for (int i = 0; i < n; ++i) {
+    const std::uint32_t us = us_in[i], ut = ut_in[i];
+    const std::uint32_t a1 = us & 255u, a0 = 256u - a1, b1 = ut & 255u, b0 = 256u - b1;
+    dst[i] = bilinear(lo32(r0[i]), hi32(r0[i]), lo32(r1[i]), hi32(r1[i]), a0, a1, b0, b1);
+  }
+}
+
+// LINEAR on K levels of equal size read at the same coordinates (K = 2: a normal map and a base
+// texture on one set of UVs): the texel addresses and weights are computed once. Three passes:
+// the addresses and weights (vectorised), the texel pairs (scalar loads), the filter
+// (vectorised).
 template <int K>
 [[gnu::noinline]] bool linear_repeat_pot(const RepeatPotLevel& lvl0, const Rgba8* __restrict texels0, const Rgba8* __restrict texels1,
                                          const float* __restrict s, const float* __restrict t, int n, Rgba8* __restrict out0,
@@ -97,28 +150,34 @@ template <int K>
   const std::uint32_t wm = (1u << lvl[0].w_log2) - 1, hm = (1u << lvl[0].h_log2) - 1;
   const int wl = lvl[0].w_log2;
   const std::uint32_t stride = (1u << wl) + 1;
-  const u32_alias* tex0 = reinterpret_cast<const u32_alias*>(texels0);
-  const u32_alias* tex1 = reinterpret_cast<const u32_alias*>(texels1);
-  u32_alias* dst0 = reinterpret_cast<u32_alias*>(out0);
-  u32_alias* dst1 = reinterpret_cast<u32_alias*>(out1);
-  for (int i = 0; i < n; ++i) {
-    // u_fx mod 256·N, then x = u_fx - 128: i0 = ⌊x/256⌋ mod N, i1 = i0 + 1 mod N, α = x mod 256.
-    const std::uint32_t us = ((float_bits(s[i] * ps + kRoundMagic) & mask_s) - 128u);
-    const std::uint32_t ut = ((float_bits(t[i] * pt + kRoundMagic) & mask_t) - 128u);
-    // i1 = i0 + 1 and j1 = j0 + 1 wrap to 0 through the repeated column and row.
-    const std::uint32_t i0 = (us >> 8) & wm, j0 = (ut >> 8) & hm;
-    const std::uint32_t a1 = us & 255u, a0 = 256u - a1, b1 = ut & 255u, b0 = 256u - b1;
-    const std::uint32_t k0 = (j0 << wl) + j0 + i0, k1 = k0 + stride;  // rows of W + 1
-    {
-      const std::uint64_t r0 = load64(tex0 + k0), r1 = load64(tex0 + k1);
-      dst0[i] = bilinear(lo32(r0), hi32(r0), lo32(r1), hi32(r1), a0, a1, b0, b1);
-    }
-    if constexpr (K == 2) {
-      const std::uint64_t r0 = load64(tex1 + k0), r1 = load64(tex1 + k1);
-      dst1[i] = bilinear(lo32(r0), hi32(r0), lo32(r1), hi32(r1), a0, a1, b0, b1);
-    }
+  LinearScratch m;
+  // u_fx mod 256·N, then x = u_fx - 128: i0 = ⌊x/256⌋ mod N, i1 = i0 + 1 mod N, α = x mod 256;
+  // i1 = i0 + 1 and j1 = j0 + 1 wrap to 0 through the repeated column and row.
+  linear_indices(s, t, ps, pt, mask_s, mask_t, wm, hm, wl, n, m.k, m.us, m.ut);
+  gather_pairs(reinterpret_cast<const u32_alias*>(texels0), m.k, stride, n, m.r0, m.r1);
+  linear_filter(m.us, m.ut, m.r0, m.r1, n, reinterpret_cast<u32_alias*>(out0));
+  if constexpr (K == 2) {
+    gather_pairs(reinterpret_cast<const u32_alias*>(texels1), m.k, stride, n, m.r0, m.r1);
+    linear_filter(m.us, m.ut, m.r0, m.r1, n, reinterpret_cast<u32_alias*>(out1));
   }
   return true;
+}
+
+// The texels at indices k[i], one pixel at a time (as gather_pairs()).
+FFR_SCALAR_FUNCTION void gather_texels(const std::uint32_t* __restrict tex, const std::uint32_t* __restrict k, int n,
+                                       std::uint32_t* __restrict out) {
+  FFR_SCALAR_LOOP
+  for (int i = 0; i < n; ++i) out[i] = tex[k[i]];
+}
+
+[[gnu::noinline]] void nearest_indices(const float* __restrict s, const float* __restrict t, float ws, float ht, std::uint32_t wm, std::uint32_t hm,
+                                       int wl, int n, std::uint32_t* __restrict k) {
+  for (int i = 0; i < n; ++i) {
+    // ⌊x⌋ exactly (|x| < 2^22): roundps/vrndscaleps toward -inf where the ISA has it.
+    const std::int32_t is = static_cast<std::int32_t>(std::floor(s[i] * ws)), it = static_cast<std::int32_t>(std::floor(t[i] * ht));
+    const std::uint32_t j = static_cast<std::uint32_t>(it) & hm;
+    k[i] = (j << wl) + j + (static_cast<std::uint32_t>(is) & wm);  // rows of W + 1
+  }
 }
 
 template <int K>
@@ -131,19 +190,10 @@ template <int K>
   for (int i = 0; i < n; ++i) ok &= in_range(s[i] * ws) & in_range(t[i] * ht);
   if (!ok) return false;
   const std::uint32_t wm = (1u << lvl[0].w_log2) - 1, hm = (1u << lvl[0].h_log2) - 1;
-  const int wl = lvl[0].w_log2;
-  const u32_alias* tex0 = reinterpret_cast<const u32_alias*>(texels0);
-  const u32_alias* tex1 = reinterpret_cast<const u32_alias*>(texels1);
-  u32_alias* dst0 = reinterpret_cast<u32_alias*>(out0);
-  u32_alias* dst1 = reinterpret_cast<u32_alias*>(out1);
-  for (int i = 0; i < n; ++i) {
-    // ⌊x⌋ exactly (|x| < 2^22): roundps/vrndscaleps toward -inf where the ISA has it.
-    const std::int32_t is = static_cast<std::int32_t>(std::floor(s[i] * ws)), it = static_cast<std::int32_t>(std::floor(t[i] * ht));
-    const std::uint32_t j = static_cast<std::uint32_t>(it) & hm;
-    const std::uint32_t k = (j << wl) + j + (static_cast<std::uint32_t>(is) & wm);  // rows of W + 1
-    dst0[i] = tex0[k];
-    if constexpr (K == 2) dst1[i] = tex1[k];
-  }
+  std::uint32_t k[kMaxKernelSpan];
+  nearest_indices(s, t, ws, ht, wm, hm, lvl[0].w_log2, n, k);
+  gather_texels(reinterpret_cast<const u32_alias*>(texels0), k, n, reinterpret_cast<u32_alias*>(out0));
+  if constexpr (K == 2) gather_texels(reinterpret_cast<const u32_alias*>(texels1), k, n, reinterpret_cast<u32_alias*>(out1));
   return true;
 }
 
