@@ -80,9 +80,15 @@ template <int K, class Anchor, class RowKernel, class BlockKernel, class GivenKe
 void eval_anchored(const TriangleSetup& t, const RowPiece* pieces, int count, const ChunkAnchors& a, const float* dy, Anchor anchor,
                    RowKernel row_kernel, BlockKernel block_kernel, GivenKernel given_kernel, SpanScratch& m) {
   float A[K], row[K];
-  for (int k = 0; k < K; ++k) A[k] = anchor(k, a.e1, a.e2);
+  // Each row value from its anchor in a register: a vector load of A just written as scalars
+  // would wait for the stores (no store forwarding from four narrow stores to a wide load).
+  const int r0 = pieces[0].y - a.yb;
+  for (int k = 0; k < K; ++k) {
+    const float v = anchor(k, a.e1, a.e2);
+    A[k] = v;
+    row[k] = anchored_row(v, dy[k], r0);
+  }
   if (count == 1) {
-    for (int k = 0; k < K; ++k) row[k] = anchored_row(A[k], dy[k], pieces[0].y - a.yb);
     row_kernel(row, static_cast<float>(pieces[0].x - a.xb));
     return;
   }
