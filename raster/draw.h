@@ -103,7 +103,6 @@ struct DrawState {
   friend bool operator==(const DrawState&, const DrawState&) = default;
 };
 
-// How to run a draw; none of it changes the output bytes.
 // How more than one thread shares a draw: Bands records the set-ups and shades them band by
 // band with the frame's other draws (a band's rows stay in cache across the passes of a frame);
 // Owners executes the draw at once, each thread running the vertex stage itself and setting
@@ -113,6 +112,7 @@ struct DrawState {
 // most 1536 pixels, else Bands. One thread runs every draw at once. The bytes are the same.
 enum class Schedule : std::uint8_t { Auto, Bands, Owners };
 
+// How to run a draw; none of it changes the output bytes.
 struct DrawOptions {
   // Threads for the bands of rows: 0 = OpenMP's default (OMP_NUM_THREADS or the core count),
   // 1 = serial. Ignored without OpenMP. The output is byte-identical for every value.

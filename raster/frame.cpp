@@ -269,11 +269,10 @@ void Frame::draw_owned(const DrawPlan& p, const VertexArrays& v, std::span<const
                        std::vector<FragmentTrace>* trace) {
   // Rows belong to owners in stripes of kOwnerRows: owner o of `owners` shades the rows of the
   // stripes k with k % owners == o. Each owner runs the vertex stage of the whole draw itself
-  // and sets up the triangles touching its rows (a small triangle mostly touches one stripe):
-  // no vertex or set-up leaves the thread that made it, which costs less than the second
-  // vertex stage (written by one core and read by the other, every line crossed between the
-  // cores twice). Each pixel is written by one owner, in submission order, so the bytes are the
-  // serial loop's.
+  // and sets up the triangles touching its rows (a small triangle mostly touches one stripe),
+  // so no vertex or set-up crosses between the cores: for small triangles that crossing (each
+  // line written by one core and read by the other) costs more than the second vertex stage.
+  // Each pixel is written by one owner, in submission order, so the bytes are the serial loop's.
   const int owners = team_size(options_.threads);
   const bool tracing = trace != nullptr && options_.trace_pixel.has_value();
   const BandShader::Trace tr{tracing, tracing ? (*options_.trace_pixel)[0] : -1, tracing ? (*options_.trace_pixel)[1] : -1, trace};

@@ -83,9 +83,10 @@ inline double eval(const Plane& p, const Weights& w) { return (p.a0 + w.l1 * p.d
 // anchors lie on a grid of the window, not of the triangle's spans or chunks, so a pixel's colour
 // is the same whatever scissor, band or chunk it is shaded in. A constant plane gives V = A =
 // round_even(255·a0) (below), as on a perspective triangle. V differs from 255 times the exact
-// value by a few float roundings of numbers no larger than |A| + 255·|Dx| + 255·|Dy|, which for
-// a triangle whose colours change by at most 255 over a pixel is below 2^-5 of an 8-bit step
-// (tests/raster_interpolation_test, docs/datapath.md §7). Perspective triangles keep eval().
+// value by a few float roundings of numbers no larger than |A| + 255·|Dx| + 255·|Dy|; only planes
+// within colours_anchored()'s slope limit are evaluated so, which keeps that below 2^-6 of an
+// 8-bit step (tests/raster_interpolation_test, docs/datapath.md §7). Perspective triangles, and
+// the slivers beyond the limit, keep eval().
 // ---------------------------------------------------------------------------------------------
 inline constexpr int kAnchorCols = 256, kAnchorRows = 256;
 
@@ -104,6 +105,20 @@ inline float colour_anchor(const Plane& p, double e1, double e2, double inv_area
 inline float colour_slope(const Plane& p, double s1, double s2, double inv_area2) {
   return static_cast<float>(255.0 * ((p.d1 * s1 + p.d2 * s2) * inv_area2));
 }
+// Which colour planes are anchored: every channel's slopes, in 8-bit steps per pixel, within
+// |Dx| + |Dy| <= kColourSlopeLimit (computed in double, NaN fails), i.e. a colour changing by at
+// most a full range per pixel: every triangle but a sliver narrower than a pixel, whose slopes
+// can be huge and whose anchors then lie far outside [0, 255]. Within the limit |A| <= 255 ·
+// 257, which bounds V's error below 2^-6 of a step; beyond it the set keeps eval() in double.
+inline constexpr double kColourSlopeLimit = 256.0;
+inline bool colours_anchored(const Plane* p, double sx1, double sx2, double sy1, double sy2, double inv_area2) {
+  for (int c = 0; c < 4; ++c) {
+    const double dx = 255.0 * ((p[c].d1 * sx1 + p[c].d2 * sx2) * inv_area2), dy = 255.0 * ((p[c].d1 * sy1 + p[c].d2 * sy2) * inv_area2);
+    if (!(std::fabs(dx) + std::fabs(dy) <= kColourSlopeLimit)) return false;
+  }
+  return true;
+}
+
 // fl(A + fl(r·Dy)): the value at the row's column xb (colours and texture coordinates).
 inline float anchored_row(float anchor, float dy, int r) { return anchor + static_cast<float>(r) * dy; }
 // k from the row value and Dx at column offset j. round_even_f() is exact for [0, 255].
@@ -184,7 +199,8 @@ inline TexCoord project_texcoord(double s, double t, double r, double iq, double
   return tc;
 }
 
-// Texture coordinates of an affine triangle whose q is constant: s/q, t/q and r/q are linear in
+// Texture coordinates of an affine triangle whose q is constant and whose coordinate planes are
+// within coords_anchored()'s slope limit: s/q, t/q and r/q are linear in
 // window space like its colours, and are anchored float planes on the same grid (kAnchorCols x
 // kAnchorRows), in texture-coordinate units, with iq = 1/q:
 //   A  = tex_value(eval(plane, weights at the anchor) · iq)
@@ -198,6 +214,21 @@ inline float coord_anchor(const Plane& p, double iq, double e1, double e2, doubl
 inline float coord_slope(const Plane& p, double iq, double s1, double s2, double inv_area2) {
   return tex_value(((p.d1 * s1 + p.d2 * s2) * inv_area2) * iq);
 }
+// Which coordinate planes are anchored: q constant, and s/q, t/q, r/q each within |Dx| + |Dy| <=
+// kCoordSlopeLimit per pixel (in double, NaN fails): a texture repeated at most once every 16
+// pixels. Then an anchor lies within 32 of the block's covered values, and S's error stays
+// below 2^-22 · (|S| + 32); steeper planes keep project_texcoord() in double.
+inline constexpr double kCoordSlopeLimit = 1.0 / 16.0;
+inline bool coords_anchored(const Plane* p, double sx1, double sx2, double sy1, double sy2, double inv_area2) {
+  if (!p[3].constant()) return false;
+  const double iq = 1.0 / p[3].a0;
+  for (int k = 0; k < 3; ++k) {
+    const double dx = ((p[k].d1 * sx1 + p[k].d2 * sx2) * inv_area2) * iq, dy = ((p[k].d1 * sy1 + p[k].d2 * sy2) * inv_area2) * iq;
+    if (!(std::fabs(dx) + std::fabs(dy) <= kCoordSlopeLimit)) return false;
+  }
+  return true;
+}
+
 inline float clamp_coord(float v) {
   constexpr float kLimit = 16777216.0f;  // kTexCoordLimit
   return v < -kLimit ? -kLimit : (v > kLimit ? kLimit : v);

@@ -90,12 +90,13 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
         const double e0 = static_cast<double>(E[0]), e1 = static_cast<double>(E[1]), e2 = static_cast<double>(E[2]);
         const Weights w = perspective_weights(e0, e1, e2, t.inv_w);
         ref::Fragment f;
-        // An affine triangle's colours (and coordinates, for a constant q) are float planes from
-        // the anchor of the pixel's block (interpolate.h colour_anchor(), coord_anchor()).
+        // An affine triangle's colours (and coordinates, for a constant q) within the slope limits
+        // are float planes from the anchor of the pixel's block (interpolate.h colour_anchor(),
+        // coord_anchor(), colours_anchored(), coords_anchored()).
         const int xb = anchor_col(px), yb = anchor_row(py);
         const double a1 = affine ? edge_at(1, xb, yb) : 0.0, a2 = affine ? edge_at(2, xb, yb) : 0.0;
         auto colour = [&](int first) {
-          if (!affine)
+          if (!affine || !colours_anchored(planes + first, step_x[1], step_x[2], step_y[1], step_y[2], inv_area2))
             return Rgba8{to_unorm8_unit(eval(planes[first], w)), to_unorm8_unit(eval(planes[first + 1], w)),
                          to_unorm8_unit(eval(planes[first + 2], w)), to_unorm8_unit(eval(planes[first + 3], w))};
           std::uint8_t k[4];
@@ -113,7 +114,7 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
           if (L.texcoord[u] < 0) continue;
           const Plane* tp = planes + L.texcoord[u];
           TexCoord tc = eval_texcoord(tp, grad[u], w);
-          if (affine && tp[3].constant())
+          if (affine && coords_anchored(tp, step_x[1], step_x[2], step_y[1], step_y[2], inv_area2))
             anchored_texcoord(tp, a1, a2, step_x[1], step_x[2], step_y[1], step_y[2], inv_area2, px - xb, py - yb, tc);
           f.texel[u] = sample(*sh.textures[u], sh.samplers[u], tc);
         }

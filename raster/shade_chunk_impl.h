@@ -194,6 +194,12 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
   };
   if (!t.affine) need_weights();
   auto eval_at = [&](const Plane& p, int i) { return eval(p, Weights{m.l1[i], m.l2[i], m.ip[i]}); };
+  // Whether a colour set or a unit's coordinates take the anchored float planes
+  // (interpolate.h colours_anchored(), coords_anchored()): affine, and within the slope limits.
+  const double sx1 = static_cast<double>(t.edge[1].a), sx2 = static_cast<double>(t.edge[2].a);
+  const double sy1 = static_cast<double>(t.edge[1].b), sy2 = static_cast<double>(t.edge[2].b);
+  auto colours_float = [&](const Plane* p) { return t.affine && colours_anchored(p, sx1, sx2, sy1, sy2, t.inv_area2); };
+  auto coords_float = [&](const Plane* p) { return t.affine && coords_anchored(p, sx1, sx2, sy1, sy2, t.inv_area2); };
   bool anchored = false;
   ChunkAnchors anchors;
   auto anchors_found = [&]() -> const ChunkAnchors& {
@@ -202,13 +208,14 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
   };
   // Four colour planes to 8-bit colours: a constant colour is a fill (eval() of a constant plane
   // is exactly a0, and colour_anchor() of one is to_unorm8_unit(a0)); else anchored float
-  // planes on an affine triangle, eval() on the weights on a perspective one.
+  // planes on an affine triangle within the slope limit, eval() on the weights otherwise.
   auto colours = [&](const Plane* p, bool constant, Rgba8* out) {
     if (constant) {
       std::fill(out, out + n, Rgba8{to_unorm8_unit(p[0].a0), to_unorm8_unit(p[1].a0), to_unorm8_unit(p[2].a0), to_unorm8_unit(p[3].a0)});
-    } else if (t.affine) {
+    } else if (colours_float(p)) {
       affine_colours(p, t, pieces, count, anchors_found(), n, out, m);
     } else {
+      need_weights();
       eval_colours(p, m.l1, m.l2, n, out);
     }
   };
@@ -238,8 +245,12 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
         if (k.st_held) {
           // m.s, m.t already hold this unit's coordinates.
         } else if (p[3].constant()) {
-          if (t.affine) anchored_st(p, t, pieces, count, anchors_found(), n, m, m.s, m.t);
-          else eval_st(p, 1.0 / p[3].a0, m.l1, m.l2, n, m.s, m.t);
+          if (coords_float(p)) {
+            anchored_st(p, t, pieces, count, anchors_found(), n, m, m.s, m.t);
+          } else {
+            need_weights();
+            eval_st(p, 1.0 / p[3].a0, m.l1, m.l2, n, m.s, m.t);
+          }
         } else {
           need_weights();
           for (int j = 0; j < n; ++j) {
@@ -264,7 +275,7 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
         need_weights();
         const TexGradient& g = chunk.gradients[t.gradients + L.gradient[u]];
         // Anchored s/q, t/q into m.rowc[2..3], leaving m.s, m.t to the Linear and Nearest steps.
-        const bool given = t.affine && p[3].constant();
+        const bool given = coords_float(p);
         if (given) anchored_st(p, t, pieces, count, anchors_found(), n, m, m.rowc[2], m.rowc[3]);
         const float* st = given ? m.rowc[2] : nullptr;
         if (v >= 0 && sample_trilinear_repeat_pot2(s.tex_chain[u], s.tex_chain[v].texels, p, g, m.l1, m.l2, m.ip, st, n, m.texel[u], m.texel[v])) {
@@ -282,7 +293,7 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
       case TexFetch::General: {
         need_weights();
         project_chunk(p, chunk.gradients[t.gradients + L.gradient[u]], s.derivatives[u], m, n);
-        if (t.affine && p[3].constant()) anchor_projected(p, t, pieces, count, m);
+        if (coords_float(p)) anchor_projected(p, t, pieces, count, m);
         sample_span(*s.textures[u], s.samplers[u], m.tc, static_cast<std::size_t>(n), m.texel[u]);
         break;
       }

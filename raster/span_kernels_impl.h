@@ -80,10 +80,6 @@ inline std::uint32_t bilinear(std::uint32_t t00, std::uint32_t t10, std::uint32_
   return r | (g << 8) | (b << 16) | (a << 24);
 }
 
-// LINEAR on K levels of equal size read at the same coordinates (K = 2: a normal map and a base
-// texture on one set of UVs): the texel addresses and weights are computed once.
-// Not inlined: GCC honours __restrict on parameters, and the loop vectorises only when it knows
-// that the texels, the coordinates and the outputs do not overlap.
 // Loops kept scalar: GCC through the function's optimize attribute, clang through a loop pragma.
 #if defined(__clang__)
 #define FFR_SCALAR_FUNCTION [[gnu::noinline]]
@@ -498,7 +494,7 @@ static inline bool trilinear(const RepeatPotChain& c, const Rgba8* texels_b, con
     }
   }
   // An affine triangle with a constant q samples at its anchored s/q, t/q (interpolate.h
-  // coord_anchor(); st_given: n of each, s then t at st_given + kSpanChunk), the derivatives
+  // coord_anchor(); st_given: n of each, s then t at st_given + kMaxKernelSpan), the derivatives
   // above still from the weights.
   if (st_given) {
     std::copy_n(st_given, n, m.s);
@@ -829,3 +825,6 @@ inline void fill_row(double E, double a, int n, double* __restrict out) {
 }
 
 }  // namespace ffr::FFR_ISA_NS
+
+#undef FFR_SCALAR_FUNCTION
+#undef FFR_SCALAR_LOOP

@@ -73,7 +73,7 @@ void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk&
   const double sx1 = static_cast<double>(t.edge[1].a), sx2 = static_cast<double>(t.edge[2].a);
   const double sy1 = static_cast<double>(t.edge[1].b), sy2 = static_cast<double>(t.edge[2].b);
   auto colour = [&](int first) {
-    if (!t.affine)
+    if (!t.affine || !colours_anchored(planes + first, sx1, sx2, sy1, sy2, t.inv_area2))
       return Rgba8{to_unorm8_unit(eval(planes[first], w)), to_unorm8_unit(eval(planes[first + 1], w)),
                    to_unorm8_unit(eval(planes[first + 2], w)), to_unorm8_unit(eval(planes[first + 3], w))};
     std::uint8_t k[4];
@@ -97,7 +97,7 @@ void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk&
     ut.format = s.fragment.units[u].format;
     const Plane* tp = planes + L.texcoord[u];
     ut.coord = eval_texcoord(tp, chunk.gradients[t.gradients + L.gradient[u]], w, &ut.q);
-    if (t.affine && tp[3].constant()) anchored_texcoord(tp, a1, a2, sx1, sx2, sy1, sy2, t.inv_area2, x - xb, y - yb, ut.coord);
+    if (t.affine && coords_anchored(tp, sx1, sx2, sy1, sy2, t.inv_area2)) anchored_texcoord(tp, a1, a2, sx1, sx2, sy1, sy2, t.inv_area2, x - xb, y - yb, ut.coord);
     f.texel[u] = ut.texel = sample(*s.textures[u], s.samplers[u], ut.coord);
   }
 

@@ -82,8 +82,8 @@ TEST(RasterInterpolation, GouraudRampRoundsOnceToNearest) {
 
 // Affine colours are float planes anchored on 256 x 256 pixel blocks (raster/interpolate.h
 // colour_anchor()). On a window wider and taller than a block, random triangles from a few pixels to the
-// whole width with arbitrary colours in [0, 1]: every covered pixel's byte is within
-// 0.5 + 2^-5 of 255 times GL's exact value (eq. 3.7 with w = 1, in long double), almost always
+// whole width, and slivers (kept in double by the slope limit), with arbitrary colours in
+// [0, 1]: every covered pixel's byte is within 0.5 + 2^-6 of 255 times GL's exact value (eq. 3.7 with w = 1, in long double), almost always
 // the correctly rounded one; the reference renderer gives the same bytes; and a scissor changes
 // no pixel it keeps — colours alone, and textured through each fetch path.
 TEST(RasterInterpolation, AffineColoursWithinTheDeclaredBound) {
@@ -95,12 +95,29 @@ TEST(RasterInterpolation, AffineColoursWithinTheDeclaredBound) {
   std::size_t pixels = 0, not_nearest = 0;
   long double worst = 0;
   for (int n = 0; n < 60; ++n) {
+    // Every fourth triangle a sliver: a long edge through g + 1 pixel centres with the third
+    // vertex 1..8 subpixels off its middle, whose colour slopes are far beyond the anchored
+    // planes' limit (where anchored floats would be off by several steps).
     const int size = n % 3 == 0 ? 8 : (n % 3 == 1 ? 64 : W);
-    const int cx = r.range(0, W * 256), cy = r.range(0, H * 256);
+    const bool sliver = n % 4 == 3;
+    int cx = r.range(0, W * 256), cy = r.range(0, H * 256), ex = 0, ey = 0;
+    if (sliver) {
+      const int g = r.range(4, 40);
+      do {
+        ex = g * r.range(-4, 4), ey = g * r.range(-2, 2);
+      } while ((ex == 0 && ey == 0) || std::abs(ex) >= W || std::abs(ey) >= H);
+      cx = 256 * r.range(std::max(0, -ex), W - 1 - std::max(0, ex)) + 128;
+      cy = 256 * r.range(std::max(0, -ey), H - 1 - std::max(0, ey)) + 128;
+    }
+    const int ox = r.range(-8, 8), oy = r.range(-8, 8);
     long double wx[3], wy[3], col[3][3];
     VertexArrays v;
     for (int k = 0; k < 3; ++k) {
-      const int X = std::clamp(cx + r.range(-size * 128, size * 128), 0, W * 256), Y = std::clamp(cy + r.range(-size * 128, size * 128), 0, H * 256);
+      int X = std::clamp(cx + r.range(-size * 128, size * 128), 0, W * 256), Y = std::clamp(cy + r.range(-size * 128, size * 128), 0, H * 256);
+      if (sliver) {
+        X = k == 0 ? cx : k == 1 ? cx + 256 * ex : std::clamp(cx + 128 * ex + ox, 0, W * 256);
+        Y = k == 0 ? cy : k == 1 ? cy + 256 * ey : std::clamp(cy + 128 * ey + oy, 0, H * 256);
+      }
       wx[k] = X / 256.0L;
       wy[k] = Y / 256.0L;
       for (int c = 0; c < 3; ++c) col[k][c] = static_cast<long double>(r.chance(50) ? static_cast<float>(r.byte()) / 255.0f : r.f(0, 1));
@@ -108,7 +125,7 @@ TEST(RasterInterpolation, AffineColoursWithinTheDeclaredBound) {
       v.colors.push_back({static_cast<float>(col[k][0]), static_cast<float>(col[k][1]), static_cast<float>(col[k][2]), 1});
     }
     const long double area = (wx[1] - wx[0]) * (wy[2] - wy[0]) - (wy[1] - wy[0]) * (wx[2] - wx[0]);
-    if (std::fabs(static_cast<double>(area)) < 1) continue;
+    if (std::fabs(static_cast<double>(area)) < 1e-9) continue;
     DrawState st;  // culling off: either winding
     Framebuffer fb(W, H), ref(W, H), cut(W, H);
     fb.clear_color({0, 0, 0, 0});
@@ -156,7 +173,7 @@ TEST(RasterInterpolation, AffineColoursWithinTheDeclaredBound) {
           const long double exact = 255 * (b[0] * col[0][c] + b[1] * col[1][c] + b[2] * col[2][c]);
           const long double e = std::fabs(got[c] - exact);
           worst = std::max(worst, e);
-          ASSERT_LE(e, 0.5L + 1.0L / 32) << n << " at " << x << "," << y << " channel " << c << ": " << int(got[c]) << " for " << static_cast<double>(exact);
+          ASSERT_LE(e, 0.5L + 1.0L / 64) << n << " at " << x << "," << y << " channel " << c << ": " << int(got[c]) << " for " << static_cast<double>(exact);
           not_nearest += got[c] != std::nearbyint(exact);
           ++pixels;
         }
