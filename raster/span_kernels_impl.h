@@ -640,13 +640,16 @@ struct ColourSlopes {
 
 namespace {
 
-// 0, 1, 2, ... as floats (exact): column offsets along a row piece.
-constexpr std::array<float, kMaxKernelSpan> make_steps_f() {
-  std::array<float, kMaxKernelSpan> k{};
-  for (int i = 0; i < kMaxKernelSpan; ++i) k[static_cast<std::size_t>(i)] = static_cast<float>(i);
+// 0, 1, 2, ... as T (exact): the step counts or column offsets along a row piece, without an
+// integer conversion in the loops.
+template <class T>
+constexpr std::array<T, kMaxKernelSpan> make_steps() {
+  std::array<T, kMaxKernelSpan> k{};
+  for (int i = 0; i < kMaxKernelSpan; ++i) k[static_cast<std::size_t>(i)] = static_cast<T>(i);
   return k;
 }
-alignas(64) constexpr std::array<float, kMaxKernelSpan> kStepsF = make_steps_f();
+alignas(64) constexpr std::array<float, kMaxKernelSpan> kStepsF = make_steps<float>();
+alignas(64) constexpr std::array<double, kMaxKernelSpan> kSteps = make_steps<double>();
 
 // The nearest int of a float in the current rounding mode (cvtps2dq), as irint() for doubles.
 inline int irintf(float x) {
@@ -783,18 +786,6 @@ bool depth_test(const double* dp, const Edges& e, int n, CompareFunc f, const st
   }
   return true;
 }
-
-namespace {
-
-// 0, 1, 2, ... as doubles: the step counts of a row piece (no integer conversion in the loop).
-constexpr std::array<double, kMaxKernelSpan> make_steps() {
-  std::array<double, kMaxKernelSpan> k{};
-  for (int i = 0; i < kMaxKernelSpan; ++i) k[static_cast<std::size_t>(i)] = i;
-  return k;
-}
-alignas(64) constexpr std::array<double, kMaxKernelSpan> kSteps = make_steps();
-
-}  // namespace
 
 // out[k] = E + k·a for k < n (a multiple of 8).
 inline void fill_row(double E, double a, int n, double* __restrict out) {
