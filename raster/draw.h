@@ -15,6 +15,7 @@
 
 #include "combiners/state.h"
 #include "raster/framebuffer.h"
+#include "raster/lighting.h"
 #include "raster/texture.h"
 #include "raster/span_kernels.h"
 #include "raster/trace.h"
@@ -28,7 +29,7 @@ struct VertexArrays {
   std::vector<glm::vec4> colors;                              // primary colour, floats in [0,1]
   std::vector<glm::vec4> secondary_colors;                    // for colour sum
   std::array<std::vector<glm::vec4>, kMaxTextureUnits> texcoords{};  // (s, t, r, q) per unit
-  std::vector<glm::vec3> normals;                             // carried for scenes; unused by fixed raster
+  std::vector<glm::vec3> normals;                             // object space, for lighting
   std::vector<float> fog_coords;                              // FOG_COORD, when fog uses it
 };
 
@@ -88,6 +89,11 @@ struct DrawState {
   glm::vec4 current_secondary_color{0, 0, 0, 1};
   std::array<glm::vec4, kMaxTextureUnits> current_texcoord{};  // default (0,0,0,1) each
   float current_fog_coord = 0.0f;                 // used when VertexArrays::fog_coords is empty
+  glm::vec3 current_normal{0, 0, 1};              // used when VertexArrays::normals is empty
+  // Vertex lighting (GL 1.5 §2.14.1). While enabled, colour sum is applied exactly when the
+  // light model's colour control is SEPARATE_SPECULAR_COLOR (fragment.color_sum is not read),
+  // and the vertex colour reaches only colour material.
+  LightingState lighting{};
   // Texture per unit (non-owning) and its sampler. A unit is enabled when
   // fragment.units[u].enabled is set and its texture is bound and complete for its sampler;
   // the unit's base format is taken from the texture (fragment.units[u].format is ignored).

@@ -21,9 +21,12 @@ namespace {
 // Up to 3 + 6 vertices after six planes; room for more.
 constexpr int kMaxPolygon = 16;
 
+// Room for the back colours of two-sided lighting past the layout's attributes.
+constexpr int kMaxClipAttributes = kMaxAttributes + 8;
+
 struct ClipVertex {
   glm::dvec4 pos;
-  std::array<double, kMaxAttributes> attr;
+  std::array<double, kMaxClipAttributes> attr;
 };
 
 bool finite(const glm::dvec4& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w); }
@@ -31,6 +34,23 @@ double clean(double v) { return std::isfinite(v) ? v : 0.0; }
 double colour01(double v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }  // NaN -> 0
 
 double plane_distance(const glm::dvec4& p, const glm::dvec4& v) { return ((p.x * v.x + p.y * v.y) + p.z * v.z) + p.w * v.w; }
+
+// The lit colours of a vertex into attr (its primary and, with a secondary slot, secondary
+// colour; with two-sided lighting the back ones too). `colour` is the vertex colour unclamped,
+// as colour material reads it; `normal` the object-space normal.
+void light_vertex(const GeometryState& g, const glm::dvec4& eye, const glm::dvec3& normal, const glm::dvec4& colour, double* attr) {
+  const AttributeLayout& L = g.layout;
+  const glm::dvec3 n = g.lighting.eye_normal(normal);
+  const LitColours f = g.lighting.light(eye, n, colour, 0);
+  for (int k = 0; k < 4; ++k) attr[L.primary + k] = f.primary[k];
+  if (L.secondary >= 0)
+    for (int k = 0; k < 4; ++k) attr[L.secondary + k] = f.secondary[k];
+  if (g.back_primary < 0) return;
+  const LitColours b = g.lighting.light(eye, n, colour, 1);
+  for (int k = 0; k < 4; ++k) attr[g.back_primary + k] = b.primary[k];
+  if (g.back_secondary >= 0)
+    for (int k = 0; k < 4; ++k) attr[g.back_secondary + k] = b.secondary[k];
+}
 
 // Fetches vertex `i` and transforms it; false when its clip coordinates are not finite.
 bool fetch(const GeometryState& g, const VertexArrays& v, std::uint32_t i, ClipVertex& out) {
@@ -41,8 +61,12 @@ bool fetch(const GeometryState& g, const VertexArrays& v, std::uint32_t i, ClipV
   if (!finite(out.pos) || !finite(eye)) return false;
   const AttributeLayout& L = g.layout;
   const glm::dvec4 c = v.colors.empty() ? g.color : glm::dvec4(v.colors[i]);
-  for (int k = 0; k < 4; ++k) out.attr[L.primary + k] = colour01(c[k]);
-  if (L.secondary >= 0) {
+  if (g.lit) {
+    light_vertex(g, eye, v.normals.empty() ? g.normal : glm::dvec3(v.normals[i]), c, out.attr.data());
+  } else {
+    for (int k = 0; k < 4; ++k) out.attr[L.primary + k] = colour01(c[k]);
+  }
+  if (L.secondary >= 0 && !g.lit) {
     const glm::dvec4 s = v.secondary_colors.empty() ? g.secondary : glm::dvec4(v.secondary_colors[i]);
     for (int k = 0; k < 4; ++k) out.attr[L.secondary + k] = colour01(s[k]);
   }
@@ -90,6 +114,7 @@ struct FastFetch {
   const glm::vec4* colors = nullptr;
   const glm::vec4* secondary = nullptr;
   const float* fog = nullptr;
+  const glm::vec3* normals = nullptr;
   struct Unit {
     int u, slot;
     const glm::vec4* texcoords;  // nullptr: the current texture coordinate
@@ -102,6 +127,7 @@ struct FastFetch {
     if (!v.colors.empty()) colors = v.colors.data();
     if (!v.secondary_colors.empty()) secondary = v.secondary_colors.data();
     if (!v.fog_coords.empty()) fog = v.fog_coords.data();
+    if (!v.normals.empty()) normals = v.normals.data();
     for (int u = 0; u < kMaxTextureUnits; ++u)
       if (g.layout.texcoord[u] >= 0) units[n_units++] = {u, g.layout.texcoord[u], v.texcoords[u].empty() ? nullptr : v.texcoords[u].data()};
     both_identity = g.modelview_identity && g.projection_identity;
@@ -122,8 +148,12 @@ struct FastFetch {
     }
     const AttributeLayout& L = g.layout;
     const glm::dvec4 c = colors ? glm::dvec4(colors[i]) : g.color;
-    for (int k = 0; k < 4; ++k) attr[L.primary + k] = colour01(c[k]);
-    if (L.secondary >= 0) {
+    if (g.lit) {
+      light_vertex(g, eye, normals ? glm::dvec3(normals[i]) : g.normal, c, attr);
+    } else {
+      for (int k = 0; k < 4; ++k) attr[L.primary + k] = colour01(c[k]);
+    }
+    if (L.secondary >= 0 && !g.lit) {
       const glm::dvec4 s = secondary ? glm::dvec4(secondary[i]) : g.secondary;
       for (int k = 0; k < 4; ++k) attr[L.secondary + k] = colour01(s[k]);
     }
@@ -239,6 +269,17 @@ void emit_in_place(const Projected* pv, std::uint32_t source, std::uint32_t attr
                         std::array<double, 3>{pv[0].z, pv[1].z, pv[2].z}, iw, source, attr);
 }
 
+// Two-sided lighting: a polygon facing back takes its vertices' back colours (GL 1.5 §2.14.1).
+void face_colours(const GeometryState& g, bool front, ClipVertex* poly, int n) {
+  if (front || g.back_primary < 0) return;
+  const AttributeLayout& L = g.layout;
+  for (int k = 0; k < n; ++k) {
+    double* a = poly[k].attr.data();
+    std::copy_n(a + g.back_primary, 4, a + L.primary);
+    if (g.back_secondary >= 0) std::copy_n(a + g.back_secondary, 4, a + L.secondary);
+  }
+}
+
 // Clipping (the planes in `cut`), divide and snap, facing and culling, and the fan triangles of
 // one triangle whose vertices are poly[0..2]; `spare` holds kMaxPolygon vertices.
 void finish_triangle(const GeometryState& g, ClipVertex* poly, ClipVertex* spare, unsigned cut, std::uint32_t source,
@@ -251,11 +292,12 @@ void finish_triangle(const GeometryState& g, ClipVertex* poly, ClipVertex* spare
     if (area == 0) return;
     const bool front = (area > 0) == g.front_ccw;
     if (g.cull == Cull::Both || (g.cull == Cull::Front && front) || (g.cull == Cull::Back && !front)) return;
+    face_colours(g, front, poly, 3);
     if (area > 0) emit(g, proj, poly, 0, 1, 2, source, out);
     else emit(g, proj, poly, 0, 2, 1, source, out);
     return;
   }
-  const int n_attr = g.layout.count;
+  const int n_attr = g.clip_count;
   int n = 3;
   for (int p = 0; p < 6 && n >= 3; ++p) {
     if (!(cut & (1u << p))) continue;
@@ -273,6 +315,7 @@ void finish_triangle(const GeometryState& g, ClipVertex* poly, ClipVertex* spare
   if (area == 0) return;
   const bool front = (area > 0) == g.front_ccw;
   if (g.cull == Cull::Both || (g.cull == Cull::Front && front) || (g.cull == Cull::Back && !front)) return;
+  face_colours(g, front, poly, n);
   // Fan triangles, each made counter-clockwise. A piece whose snapped orientation disagrees
   // with the polygon's (a sliver that snapping turned over) or has no area is dropped.
   for (int k = 1; k + 1 < n; ++k) {
@@ -286,12 +329,11 @@ void finish_triangle(const GeometryState& g, ClipVertex* poly, ClipVertex* spare
 // Flat shading: the provoking vertex of independent triangle i is vertex 3i (1-based), its last
 // (GL 1.5 table 2.12); its colours apply to the whole triangle and every piece clipping makes
 // of it.
-void flat_colours(const AttributeLayout& L, ClipVertex* poly) {
-  for (int k = 0; k < 2; ++k) {
-    for (int c = 0; c < 4; ++c) poly[k].attr[L.primary + c] = poly[2].attr[L.primary + c];
-    if (L.secondary >= 0)
-      for (int c = 0; c < 4; ++c) poly[k].attr[L.secondary + c] = poly[2].attr[L.secondary + c];
-  }
+void flat_colours(const GeometryState& g, ClipVertex* poly) {
+  const AttributeLayout& L = g.layout;
+  for (int k = 0; k < 2; ++k)
+    for (const int slot : {L.primary, L.secondary, g.back_primary, g.back_secondary})
+      if (slot >= 0) std::copy_n(poly[2].attr.data() + slot, 4, poly[k].attr.data() + slot);
 }
 
 // Bit p set when plane p of set_viewport() has clip position c outside, plane_distance() < 0,
@@ -360,7 +402,7 @@ void process_triangles_reference(const GeometryState& g, const VertexArrays& v, 
     bool ok = true;
     for (int k = 0; k < 3 && ok; ++k) ok = fetch(g, v, indices[3 * tri + k], poly[k]);
     if (!ok) continue;  // NaN or infinite position: the triangle is dropped
-    if (g.flat) flat_colours(g.layout, poly);
+    if (g.flat) flat_colours(g, poly);
     // Trivial accept and reject, then Sutherland-Hodgman over the planes that cut.
     bool rejected = false;
     unsigned cut = 0;
@@ -400,6 +442,8 @@ struct VertexCache {
 
 void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
                        std::size_t last, GeometryChunk& out) {
+  // Two-sided lighting carries attributes past the pool's stride: the plain statement does it.
+  if (g.back_primary >= 0) return process_triangles_reference(g, v, indices, first, last, out);
   const FastFetch fetch_fast(g, v);
   const AttributeLayout& L = g.layout;
   const std::size_t n = static_cast<std::size_t>(L.count);

@@ -19,6 +19,7 @@
 
 #include "raster/fixed.h"
 #include "raster/interpolate.h"
+#include "raster/lighting.h"
 
 namespace ffr {
 
@@ -52,6 +53,15 @@ struct GeometryState {
   bool modelview_identity = true, projection_identity = true;  // the float matrices equal the identity
   std::array<glm::dmat4, kMaxTextureUnits> texture_matrix{};
   std::array<bool, kMaxTextureUnits> texture_identity{true, true, true, true, true, true, true, true};
+  // Lighting (raster/lighting.h): lit colours replace the primary (and secondary) colour of
+  // every vertex. With two-sided lighting the back colours ride along as attributes at
+  // back_primary (and back_secondary) past layout.count through clipping, and replace the
+  // front ones of a polygon that faces back.
+  bool lit = false;
+  LightingPlan lighting;
+  glm::dvec3 normal{0, 0, 1};  // the current normal, for an empty normal array
+  int back_primary = -1, back_secondary = -1;
+  int clip_count = 4;  // attributes carried through clipping: layout.count, plus the back colours
 };
 
 // The current raster position (GL 1.5 §2.13) of an object-space point under the state's

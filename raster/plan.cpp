@@ -45,6 +45,7 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   check_size(v.colors.size(), nv, "colors");
   check_size(v.secondary_colors.size(), nv, "secondary_colors");
   check_size(v.fog_coords.size(), nv, "fog_coords");
+  check_size(v.normals.size(), nv, "normals");
   for (int u = 0; u < kMaxTextureUnits; ++u) check_size(v.texcoords[u].size(), nv, "texcoords");
   plan.triangles = indices.size() / 3;
   for (std::size_t i = 0; i < plan.triangles * 3; ++i)
@@ -71,9 +72,13 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   // Effective texture units: flagged, bound and complete (§3.8.10); the format is the texture's.
   ShadeState& sh = plan.shade;
   sh.fragment = state.fragment;
+  // Lit, colour sum adds the specular colour (GL 1.5 §3.9); SINGLE_COLOR's secondary colour is 0,
+  // and adding 0 changes nothing.
+  const LightingState& lights = state.lighting;
+  if (lights.enabled) sh.fragment.color_sum = lights.separate_specular;
   AttributeLayout& L = sh.layout;
   L.count = 4;
-  if (state.fragment.color_sum) L.secondary = L.count, L.count += 4;
+  if (sh.fragment.color_sum) L.secondary = L.count, L.count += 4;
   if (state.fragment.fog) L.fog = L.count, L.count += 1;
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     TextureUnit& unit = sh.fragment.units[u];
@@ -151,6 +156,16 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
     g.texture_identity[u] = state.texture_matrix[u] == glm::mat4(1.0f);
   }
   g.fog_coord = state.current_fog_coord;
+  g.clip_count = L.count;
+  if (lights.enabled) {
+    g.lit = true;
+    g.lighting = LightingPlan(lights, g.modelview);
+    g.normal = glm::dvec3(state.current_normal);
+    if (lights.two_side) {
+      g.back_primary = g.clip_count, g.clip_count += 4;
+      if (L.secondary >= 0) g.back_secondary = g.clip_count, g.clip_count += 4;
+    }
+  }
   return plan;
 }
 

@@ -1,0 +1,116 @@
+// raster/lighting.h — vertex lighting (GL 1.5 §2.14.1, §2.14.3 colour material) and the
+// transformation of normals (§2.11.3), in double, per vertex in eye coordinates.
+// In: LightingState (part of DrawState: lights and their eye-space positions, the light model,
+// the front and back materials, colour material), a vertex's eye position, its normal in object
+// coordinates and its colour. Out: the vertex's lit primary and secondary colours, each channel
+// clamped to [0, 1], for the front face and (two-sided lighting) the back face; interpolation
+// and the single rounding to 8 bits happen later, as for unlit colours (docs/datapath.md, "Matrices and the vertex stage").
+// One statement of the arithmetic serves draw() and draw_reference(); tests/raster_lighting_test
+// checks it against the spec's formula evaluated in long double.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+namespace ffr {
+
+inline constexpr int kMaxLights = 8;
+
+// Which material property follows the vertex colour (glColorMaterial's mode).
+enum class ColorMaterialMode : std::uint8_t { Emission, Ambient, Diffuse, Specular, AmbientAndDiffuse };
+// Which faces' material (glMaterial's and glColorMaterial's face).
+enum class MaterialFace : std::uint8_t { Front, Back, FrontAndBack };
+
+// One light, as glLight leaves it: the position and the spot direction already in eye
+// coordinates (eye_position(), eye_direction() of the modelview current at the glLight call).
+struct LightSource {
+  bool enabled = false;
+  glm::vec4 ambient{0, 0, 0, 1}, diffuse{0, 0, 0, 1}, specular{0, 0, 0, 1};
+  glm::vec4 position{0, 0, 1, 0};
+  glm::vec3 spot_direction{0, 0, -1};
+  float spot_exponent = 0, spot_cutoff = 180;  // cutoff in degrees: [0, 90] or 180
+  float constant_attenuation = 1, linear_attenuation = 0, quadratic_attenuation = 0;
+  friend bool operator==(const LightSource&, const LightSource&) = default;
+};
+
+struct Material {
+  glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1}, diffuse{0.8f, 0.8f, 0.8f, 1}, specular{0, 0, 0, 1}, emission{0, 0, 0, 1};
+  float shininess = 0;  // [0, 128]
+  friend bool operator==(const Material&, const Material&) = default;
+};
+
+struct LightingState {
+  bool enabled = false;  // GL_LIGHTING
+  std::array<LightSource, kMaxLights> lights{};
+  glm::vec4 model_ambient{0.2f, 0.2f, 0.2f, 1};
+  bool local_viewer = false, two_side = false;
+  bool separate_specular = false;  // GL_LIGHT_MODEL_COLOR_CONTROL = SEPARATE_SPECULAR_COLOR
+  std::array<Material, 2> material{};  // front, back
+  bool color_material = false;
+  MaterialFace color_material_face = MaterialFace::FrontAndBack;
+  ColorMaterialMode color_material_mode = ColorMaterialMode::AmbientAndDiffuse;
+  // Normals (they matter only to lighting here): GL_NORMALIZE, GL_RESCALE_NORMAL.
+  bool normalize = false, rescale_normal = false;
+  LightingState() {
+    // GL's defaults: light 0 is white, the others black.
+    lights[0].diffuse = {1, 1, 1, 1};
+    lights[0].specular = {1, 1, 1, 1};
+  }
+  friend bool operator==(const LightingState&, const LightingState&) = default;
+};
+
+// glLight's POSITION and SPOT_DIRECTION: p times the modelview (a direction by its upper-left
+// 3×3), in double, rounded to float once.
+glm::vec4 eye_position(const glm::mat4& modelview, const glm::vec4& p);
+glm::vec3 eye_direction(const glm::mat4& modelview, const glm::vec3& d);
+
+// The lit colours of one vertex. Alpha of the primary colour is the diffuse material's alpha;
+// the secondary colour is the specular sum with SEPARATE_SPECULAR_COLOR, else 0 (alpha 0).
+struct LitColours {
+  glm::dvec4 primary{0.0}, secondary{0.0};
+};
+
+// The per-draw constants of lighting: which lights are on, their positions as 3-vectors, the
+// normalised spot directions and the cosines of the cutoffs, the normal matrix and the rescale
+// factor. Built once by prepare() from a LightingState and the modelview.
+class LightingPlan {
+ public:
+  LightingPlan() = default;
+  LightingPlan(const LightingState& s, const glm::dmat4& modelview);
+
+  bool two_side() const { return two_side_; }
+  bool separate_specular() const { return separate_; }
+
+  // The eye-space normal of object normal n (§2.11.3): n·M⁻¹ (M the modelview's upper-left
+  // 3×3), times GL_RESCALE_NORMAL's factor, then normalised with GL_NORMALIZE.
+  glm::dvec3 eye_normal(const glm::dvec3& n) const;
+
+  // The colours of a vertex at eye position `eye` with eye-space normal `n` and vertex colour
+  // `colour` (the colour colour material reads; already clamped to [0, 1]). face 0: front, n as
+  // given; face 1: back, the back material and −n.
+  LitColours light(const glm::dvec4& eye, const glm::dvec3& n, const glm::dvec4& colour, int face) const;
+
+ private:
+  struct LightTerms {
+    glm::dvec3 position;  // the point (x/w, y/w, z/w), or for a directional light the unit vector towards it
+    bool positional = false;
+    glm::dvec3 spot;  // unit spot direction
+    bool spot_on = false;  // cutoff != 180
+    double cos_cutoff = -1, spot_exponent = 0;
+    double k0 = 1, k1 = 0, k2 = 0;
+    glm::dvec3 ambient{0.0}, diffuse{0.0}, specular{0.0};  // the light's colours, rgb
+  };
+  std::array<LightTerms, kMaxLights> lights_{};
+  int count_ = 0;
+  std::array<Material, 2> material_{};
+  glm::dvec3 model_ambient_{0.0};
+  glm::dmat3 normal_matrix_{1.0};
+  double rescale_ = 1.0;
+  bool normalize_ = false, rescale_on_ = false;
+  bool local_viewer_ = false, two_side_ = false, separate_ = false;
+  bool tracks_[2][4] = {};  // [face][emission, ambient, diffuse, specular] from the vertex colour
+};
+
+}  // namespace ffr
