@@ -112,6 +112,23 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_DEPTH_RANGE: out.kind = Kind::Color; out.add(s.depth_near); out.add(s.depth_far); return true;
     case GL_SCISSOR_BOX: for (int i = 0; i < 4; ++i) out.add(s.scissor[i]); return true;
     case GL_SHADE_MODEL: out.add(s.shade_model); return true;
+    // lighting
+    case GL_COLOR_MATERIAL: b(s.light.color_material); return true;
+    case GL_COLOR_MATERIAL_FACE: {
+      const MaterialFace f = s.light.color_material_face;
+      out.add(f == MaterialFace::Front ? GL_FRONT : f == MaterialFace::Back ? GL_BACK : GL_FRONT_AND_BACK);
+      return true;
+    }
+    case GL_COLOR_MATERIAL_PARAMETER: {
+      static constexpr GLenum kModes[] = {GL_EMISSION, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_AMBIENT_AND_DIFFUSE};
+      out.add(kModes[static_cast<int>(s.light.color_material_mode)]);
+      return true;
+    }
+    case GL_LIGHT_MODEL_AMBIENT: color4(s.light.model_ambient); return true;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: b(s.light.local_viewer); return true;
+    case GL_LIGHT_MODEL_TWO_SIDE: b(s.light.two_side); return true;
+    case GL_LIGHT_MODEL_COLOR_CONTROL: out.add(s.light.separate_specular ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR); return true;
+    case GL_MAX_LIGHTS: out.add(kMaxLights); return true;
     case GL_CULL_FACE_MODE: out.add(s.cull_face); return true;
     case GL_FRONT_FACE: out.add(s.front_face); return true;
     // framebuffer control
@@ -231,14 +248,18 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_RGBA_MODE: b(true); return true;
     case GL_INDEX_MODE: case GL_DOUBLEBUFFER: case GL_STEREO: b(false); return true;
     case GL_AUX_BUFFERS: out.add(0); return true;
-    default: return false;
+    default:
+      if (pname >= GL_LIGHT0 && pname < GL_LIGHT0 + kMaxLights) {
+        b(s.light.lights[pname - GL_LIGHT0].enabled);
+        return true;
+      }
+      return false;
   }
 }
 
+// The values as T, with §6.1.2's conversions.
 template <class T>
-void get(Context* ctx, GLenum pname, T* params) {
-  Values v;
-  if (!fill(ctx, pname, v)) return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a state ffraster can query");
+void store(const Values& v, T* params) {
   for (int i = 0; i < v.n; ++i) {
     const double x = v.v[i];
     if constexpr (std::is_same_v<T, GLboolean>) {
@@ -255,6 +276,56 @@ void get(Context* ctx, GLenum pname, T* params) {
       params[i] = static_cast<T>(x);
     }
   }
+}
+
+template <class T>
+void get(Context* ctx, GLenum pname, T* params) {
+  Values v;
+  if (!fill(ctx, pname, v)) return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a state ffraster can query");
+  store(v, params);
+}
+
+// glGetLight (GL 1.5 §6.1.3): the position and spot direction in eye coordinates, as stored.
+template <class T>
+void get_light(Context* ctx, GLenum light, GLenum pname, T* params) {
+  if (light < GL_LIGHT0 || light >= GL_LIGHT0 + kMaxLights) return ctx->set_error(GL_INVALID_ENUM, token_name(light) + " is not a light");
+  const LightSource& l = ctx->s.light.lights[light - GL_LIGHT0];
+  Values v;
+  auto vec = [&](const auto& x, int n, Kind k) { v.kind = k; for (int i = 0; i < n; ++i) v.add(x[i]); };
+  switch (pname) {
+    case GL_AMBIENT: vec(l.ambient, 4, Kind::Color); break;
+    case GL_DIFFUSE: vec(l.diffuse, 4, Kind::Color); break;
+    case GL_SPECULAR: vec(l.specular, 4, Kind::Color); break;
+    case GL_POSITION: vec(l.position, 4, Kind::Number); break;
+    case GL_SPOT_DIRECTION: vec(l.spot_direction, 3, Kind::Number); break;
+    case GL_SPOT_EXPONENT: v.add(l.spot_exponent); break;
+    case GL_SPOT_CUTOFF: v.add(l.spot_cutoff); break;
+    case GL_CONSTANT_ATTENUATION: v.add(l.constant_attenuation); break;
+    case GL_LINEAR_ATTENUATION: v.add(l.linear_attenuation); break;
+    case GL_QUADRATIC_ATTENUATION: v.add(l.quadratic_attenuation); break;
+    default: return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a light parameter");
+  }
+  store(v, params);
+}
+
+// glGetMaterial: FRONT or BACK (one face's values).
+template <class T>
+void get_material(Context* ctx, GLenum face, GLenum pname, T* params) {
+  if (face != GL_FRONT && face != GL_BACK) return ctx->set_error(GL_INVALID_ENUM, token_name(face) + " is not FRONT or BACK");
+  const int f = face == GL_FRONT ? 0 : 1;
+  const Material& m = ctx->s.light.material[static_cast<std::size_t>(f)];
+  Values v;
+  auto vec = [&](const glm::vec4& x) { v.kind = Kind::Color; for (int i = 0; i < 4; ++i) v.add(x[i]); };
+  switch (pname) {
+    case GL_AMBIENT: vec(m.ambient); break;
+    case GL_DIFFUSE: vec(m.diffuse); break;
+    case GL_SPECULAR: vec(m.specular); break;
+    case GL_EMISSION: vec(m.emission); break;
+    case GL_SHININESS: v.add(m.shininess); break;
+    case GL_COLOR_INDEXES: for (GLint i : ctx->s.material_indexes[f]) v.add(i); break;
+    default: return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a material parameter");
+  }
+  store(v, params);
 }
 
 }  // namespace
@@ -276,6 +347,23 @@ void glGetFloatv(GLenum pname, GLfloat* params) {
 void glGetDoublev(GLenum pname, GLdouble* params) {
   FFR_ENTER_OUTSIDE(glGetDoublev, pname, params);
   get(ctx, pname, params);
+}
+
+void glGetLightfv(GLenum light, GLenum pname, GLfloat* params) {
+  FFR_ENTER_OUTSIDE(glGetLightfv, light, pname, params);
+  get_light(ctx, light, pname, params);
+}
+void glGetLightiv(GLenum light, GLenum pname, GLint* params) {
+  FFR_ENTER_OUTSIDE(glGetLightiv, light, pname, params);
+  get_light(ctx, light, pname, params);
+}
+void glGetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
+  FFR_ENTER_OUTSIDE(glGetMaterialfv, face, pname, params);
+  get_material(ctx, face, pname, params);
+}
+void glGetMaterialiv(GLenum face, GLenum pname, GLint* params) {
+  FFR_ENTER_OUTSIDE(glGetMaterialiv, face, pname, params);
+  get_material(ctx, face, pname, params);
 }
 
 const GLubyte* glGetString(GLenum name) {

@@ -44,7 +44,10 @@ bool* capability(Context& c, GLenum cap) {
     case GL_POLYGON_OFFSET_FILL: return &s.polygon_offset_fill;
     case GL_TEXTURE_2D: return &c.active().enable_2d;
     case GL_TEXTURE_CUBE_MAP: return &c.active().enable_cube;
-    default: return nullptr;
+    case GL_COLOR_MATERIAL: return &s.light.color_material;
+    default:
+      if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return &s.light.lights[cap - GL_LIGHT0].enabled;
+      return nullptr;
   }
 }
 
@@ -52,7 +55,7 @@ bool* capability(Context& c, GLenum cap) {
 // (glIsEnabled reports it) and, enabled, they have no effect; FFRASTER_GL_DEBUG says so.
 bool unimplemented_effect(GLenum cap) {
   switch (cap) {
-    case GL_LIGHTING: case GL_COLOR_LOGIC_OP: case GL_STENCIL_TEST: case GL_POLYGON_OFFSET_FILL:
+    case GL_COLOR_LOGIC_OP: case GL_STENCIL_TEST: case GL_POLYGON_OFFSET_FILL:
     case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
       return true;
     default:
@@ -70,6 +73,8 @@ void set_capability(Context* ctx, GLenum cap, bool on) {
     std::fprintf(stderr, "ffraster-gl: call %llu %s: recorded; the feature is not implemented yet and has no effect\n",
                  static_cast<unsigned long long>(ctx->call_count), call_text(ctx->current_entry, ctx->arguments).c_str());
   *flag = on;
+  // The tracked material colours take the current colour from the moment tracking starts.
+  if (cap == GL_COLOR_MATERIAL && on) ctx->track_color_material();
 }
 
 bool blend_factor_ok(GLenum f, bool dst) {
@@ -442,6 +447,8 @@ void glPopAttrib() {
     s.sample_alpha_to_coverage = o.sample_alpha_to_coverage, s.sample_alpha_to_one = o.sample_alpha_to_one;
     s.sample_coverage_enable = o.sample_coverage_enable;
     for (int u = 0; u < kUnits; ++u) s.units[u].enable_2d = o.units[u].enable_2d, s.units[u].enable_cube = o.units[u].enable_cube;
+    s.light.color_material = o.light.color_material;
+    for (int i = 0; i < kMaxLights; ++i) s.light.lights[i].enabled = o.light.lights[i].enabled;
   }
   if (m & GL_FOG_BIT) {
     s.fog = o.fog, s.fog_mode = o.fog_mode, s.fog_coord_src = o.fog_coord_src, s.fog_density = o.fog_density;
@@ -452,7 +459,10 @@ void glPopAttrib() {
     s.hint_polygon = o.hint_polygon, s.hint_fog = o.hint_fog, s.hint_mipmap = o.hint_mipmap;
     s.hint_compression = o.hint_compression;
   }
-  if (m & GL_LIGHTING_BIT) s.shade_model = o.shade_model, s.lighting = o.lighting;
+  if (m & GL_LIGHTING_BIT) {
+    s.shade_model = o.shade_model, s.lighting = o.lighting, s.light = o.light;
+    s.material_indexes[0] = o.material_indexes[0], s.material_indexes[1] = o.material_indexes[1];
+  }
   if (m & GL_POLYGON_BIT) s.cull = o.cull, s.cull_face = o.cull_face, s.front_face = o.front_face, s.polygon_offset_fill = o.polygon_offset_fill;
   if (m & GL_SCISSOR_BIT) {
     s.scissor_test = o.scissor_test;

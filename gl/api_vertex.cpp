@@ -81,12 +81,14 @@ void assemble(GLenum mode, std::uint32_t n, std::vector<std::uint32_t>& out) {
 struct Layout {
   std::array<bool, kUnits> units{};
   bool secondary = false, fog = false;
+  bool normal = false;  // lighting reads a normal per vertex
 };
 Layout layout_now(const Context& c) {
   Layout l;
   for (int u = 0; u < kUnits; ++u) l.units[u] = c.s.units[u].enable_2d || c.s.units[u].enable_cube;
   l.secondary = c.s.color_sum;
   l.fog = c.s.fog && c.s.fog_coord_src == GL_FOG_COORD;
+  l.normal = c.s.lighting;
   return l;
 }
 
@@ -127,6 +129,7 @@ void emit_vertex_unguarded(Context* ctx, glm::vec4 p) {
   v.colors.push_back(ctx->current_color);
   if (ctx->immediate_secondary) v.secondary_colors.push_back(ctx->current_secondary);
   if (ctx->immediate_fog) v.fog_coords.push_back(ctx->current_fog_coord);
+  if (ctx->immediate_normal) v.normals.push_back(ctx->current_normal);
   for (int j = 0; j < ctx->immediate_unit_count; ++j) {
     const int u = ctx->immediate_unit_list[j];
     v.texcoords[u].push_back(ctx->s.units[u].current_texcoord);
@@ -148,6 +151,7 @@ void vertex(Context* ctx, float x, float y, float z, float w) {
 
 void color(Context* ctx, float r, float g, float b, float a) {
   ctx->current_color = {r, g, b, a};
+  if (ctx->s.light.color_material) ctx->track_color_material();
 }
 void secondary(Context* ctx, float r, float g, float b) {
   ctx->current_secondary = {r, g, b, 1.0f};  // EXT_secondary_color: alpha is 1 (GL 1.5 §2.7)
@@ -286,6 +290,13 @@ bool fetch_element(Context* ctx, std::size_t i, const Layout& l, VertexArrays& o
     if (!av.ok(i)) return false;
     fogc = static_cast<float>(read_raw(av.at(i), c.fog_coord.type));
   }
+  glm::vec3 nrm = ctx->current_normal;
+  if (l.normal && c.normal.enabled) {
+    const ArrayView av = view(ctx, c.normal);
+    if (!av.ok(i)) return false;
+    const int ts = type_size(c.normal.type);
+    for (int k = 0; k < 3; ++k) nrm[k] = read_color(av.at(i) + k * ts, c.normal.type);  // signed normalised (table 2.9)
+  }
   std::array<glm::vec4, kUnits> tcs{};
   for (int u = 0; u < kUnits; ++u) {
     if (!l.units[u]) continue;
@@ -296,6 +307,8 @@ bool fetch_element(Context* ctx, std::size_t i, const Layout& l, VertexArrays& o
   if (c.color.enabled) ctx->current_color = col;
   if (l.secondary && c.secondary_color.enabled) ctx->current_secondary = sec;
   if (l.fog && c.fog_coord.enabled) ctx->current_fog_coord = fogc;
+  if (l.normal && c.normal.enabled) ctx->current_normal = nrm;
+  if (c.color.enabled && ctx->s.light.color_material) ctx->track_color_material();
   for (int u = 0; u < kUnits; ++u)
     if (l.units[u] && c.texcoord[u].enabled) ctx->s.units[u].current_texcoord = tcs[u];
   if (!c.vertex.enabled) return true;
@@ -305,6 +318,7 @@ bool fetch_element(Context* ctx, std::size_t i, const Layout& l, VertexArrays& o
   out.colors.push_back(col);
   if (l.secondary) out.secondary_colors.push_back(sec);
   if (l.fog) out.fog_coords.push_back(fogc);
+  if (l.normal) out.normals.push_back(nrm);
   for (int u = 0; u < kUnits; ++u)
     if (l.units[u]) out.texcoords[u].push_back(tcs[u]);
   return true;
@@ -342,7 +356,7 @@ bool buffer_mapped(Context* ctx) {
   };
   const ClientState& c = ctx->c;
   if (mapped(c.element_array_buffer) || mapped(c.vertex.buffer) || mapped(c.color.buffer) || mapped(c.secondary_color.buffer) ||
-      mapped(c.fog_coord.buffer))
+      mapped(c.fog_coord.buffer) || mapped(c.normal.buffer))
     return true;
   for (const auto& t : c.texcoord)
     if (mapped(t.buffer)) return true;
@@ -704,6 +718,7 @@ void glBegin(GLenum mode) {
     if (l.units[u]) ctx->immediate_unit_list[ctx->immediate_unit_count++] = static_cast<std::uint8_t>(u);
   ctx->immediate_secondary = l.secondary;
   ctx->immediate_fog = l.fog;
+  ctx->immediate_normal = l.normal;
   ctx->immediate = std::move(ctx->spare);  // empty vectors with the capacity of an earlier draw
   ctx->spare = VertexArrays{};
 }
@@ -818,6 +833,7 @@ void glArrayElement(GLint i) {
   l.units = ctx->immediate_units;
   l.secondary = ctx->immediate_secondary;
   l.fog = ctx->immediate_fog;
+  l.normal = ctx->immediate_normal;
   if (!fetch_element(ctx, static_cast<std::size_t>(i), l, ctx->immediate))
     ctx->set_error(GL_INVALID_OPERATION, "an array element lies outside its buffer object");
 }

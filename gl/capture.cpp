@@ -122,6 +122,27 @@ struct Writer {
     };
     if (!v.colors.empty()) m["colors"] = colours(v.colors);
     if (!v.secondary_colors.empty()) m["secondary_colors"] = colours(v.secondary_colors);
+    if (!v.normals.empty()) {
+      ordered_json a = ordered_json::array();
+      bool beyond = false;
+      for (const glm::vec3& n : v.normals) {
+        ordered_json c = ordered_json::array();
+        for (int k = 0; k < 3; ++k) {
+          float x = n[k];
+          if (!(std::fabs(x) <= 1e6f)) beyond = true, x = 0.0f;
+          c.push_back(num(x));
+        }
+        a.push_back(c);
+      }
+      if (beyond) note("a normal component that is not finite (or beyond 1e6) is written as 0; the replay may differ there");
+      m["normals"] = a;
+    }
+    if (d.state.lighting.enabled && d.state.lighting.color_material) {
+      bool outside = false;
+      for (const glm::vec4& c : v.colors)
+        for (int k = 0; k < 4; ++k) outside |= !(c[k] >= 0.0f && c[k] <= 1.0f);
+      if (outside) note("colour material reads a vertex colour outside [0, 1], which scene files clamp; the replay may differ there");
+    }
     ordered_json sets = ordered_json::array();
     set_of_unit.fill(-1);
     for (int u = 0; u < kMaxTextureUnits; ++u) {
@@ -213,8 +234,69 @@ struct Writer {
       sampler_keys(s.samplers[u], un);
       units.push_back(un);
     }
+    if (s.lighting.enabled) p["lighting"] = lighting(s.lighting);
     if (!units.empty()) p["units"] = units;
     return p;
+  }
+
+  ordered_json light_colour(const glm::vec4& c) {
+    ordered_json a = ordered_json::array();
+    for (int k = 0; k < 4; ++k) {
+      float x = c[k];
+      if (!(std::fabs(x) <= 1e6f)) note("a lighting colour beyond 1e6 is written as 0; the replay may differ"), x = 0.0f;
+      a.push_back(num(x));
+    }
+    return a;
+  }
+
+  ordered_json lighting(const LightingState& l) {
+    ordered_json o;
+    ordered_json lights = ordered_json::array();
+    for (const LightSource& s : l.lights) {
+      if (!s.enabled) continue;
+      ordered_json j;
+      j["ambient"] = light_colour(s.ambient);
+      j["diffuse"] = light_colour(s.diffuse);
+      j["specular"] = light_colour(s.specular);
+      ordered_json pos = ordered_json::array(), dir = ordered_json::array();
+      bool beyond = false;
+      for (int k = 0; k < 4; ++k) {
+        float x = s.position[k];
+        if (!(std::fabs(x) <= 1e30f)) beyond = true, x = 0.0f;
+        pos.push_back(num(x));
+      }
+      for (int k = 0; k < 3; ++k) {
+        float x = s.spot_direction[k];
+        if (!(std::fabs(x) <= 1e30f)) beyond = true, x = 0.0f;
+        dir.push_back(num(x));
+      }
+      if (beyond) note("a light position or spot direction beyond 1e30 is written as 0; the replay may differ");
+      j["position"] = pos;
+      j["spot_direction"] = dir;
+      j["spot_exponent"] = num(s.spot_exponent);
+      j["spot_cutoff"] = num(s.spot_cutoff);
+      const bool finite = std::fabs(s.constant_attenuation) <= 1e30f && std::fabs(s.linear_attenuation) <= 1e30f && std::fabs(s.quadratic_attenuation) <= 1e30f;
+      if (!finite) note("an attenuation beyond 1e30 cannot be written; the light is written with (1, 0, 0)");
+      j["attenuation"] = finite ? ordered_json{num(s.constant_attenuation), num(s.linear_attenuation), num(s.quadratic_attenuation)}
+                                : ordered_json{1.0, 0.0, 0.0};
+      lights.push_back(j);
+    }
+    o["lights"] = lights;
+    o["model_ambient"] = light_colour(l.model_ambient);
+    o["local_viewer"] = l.local_viewer;
+    o["two_side"] = l.two_side;
+    o["color_control"] = l.separate_specular ? "separate_specular_color" : "single_color";
+    auto material = [&](const Material& m) {
+      return ordered_json{{"ambient", light_colour(m.ambient)}, {"diffuse", light_colour(m.diffuse)}, {"specular", light_colour(m.specular)},
+                          {"emission", light_colour(m.emission)}, {"shininess", num(m.shininess)}};
+    };
+    o["front_material"] = material(l.material[0]);
+    o["back_material"] = material(l.material[1]);
+    if (l.color_material)
+      o["color_material"] = {{"face", std::string(names::of(l.color_material_face))}, {"mode", std::string(names::of(l.color_material_mode))}};
+    o["normalize"] = l.normalize;
+    o["rescale_normal"] = l.rescale_normal;
+    return o;
   }
 };
 

@@ -129,6 +129,27 @@ const std::shared_ptr<const Texture>& Context::built(TextureObject& t) {
   return t.built;
 }
 
+namespace {
+
+// The material colours colour material tracks (face and mode of l) set to `colour`.
+void apply_color_material(LightingState& l, const glm::vec4& current_color) {
+  for (int face = 0; face < 2; ++face) {
+    if (!(l.color_material_face == MaterialFace::FrontAndBack || static_cast<int>(l.color_material_face) == face)) continue;
+    Material& m = l.material[static_cast<std::size_t>(face)];
+    switch (l.color_material_mode) {
+      case ColorMaterialMode::Emission: m.emission = current_color; break;
+      case ColorMaterialMode::Ambient: m.ambient = current_color; break;
+      case ColorMaterialMode::Diffuse: m.diffuse = current_color; break;
+      case ColorMaterialMode::Specular: m.specular = current_color; break;
+      case ColorMaterialMode::AmbientAndDiffuse: m.ambient = m.diffuse = current_color; break;
+    }
+  }
+}
+
+}  // namespace
+
+void Context::track_color_material() { apply_color_material(s.light, current_color); }
+
 DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used) {
   DrawState d;
   d.modelview = to_float(modelview.back());
@@ -142,6 +163,17 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
   d.current_color = current_color;
   d.current_secondary_color = current_secondary;
   d.current_fog_coord = current_fog_coord;
+  // Unlit, the lighting state is left at its default, so that it never keeps equal draws apart.
+  // Lit, every vertex carries its normal (gl/api_vertex.cpp), so current_normal stays default.
+  if (s.lighting) {
+    d.lighting = s.light;
+    d.lighting.enabled = true;
+    d.lighting.normalize = s.normalize;
+    d.lighting.rescale_normal = s.rescale_normal;
+    // Raster replaces the colours colour material tracks by each vertex's colour: blanked here,
+    // so that the glColor calls between draws (which update them) do not keep the draws apart.
+    if (d.lighting.color_material) apply_color_material(d.lighting, glm::vec4(0.0f));
+  }
   FragmentState& f = d.fragment;
   for (int u = 0; u < kUnits; ++u) {
     UnitState& us = s.units[u];
@@ -206,13 +238,14 @@ void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>
     // Attributes an earlier draw had and this one has not (or the reverse) cannot be merged.
     bool same_layout = p.vertices.colors.empty() == v.colors.empty() &&
                        p.vertices.secondary_colors.empty() == v.secondary_colors.empty() &&
-                       p.vertices.fog_coords.empty() == v.fog_coords.empty();
+                       p.vertices.fog_coords.empty() == v.fog_coords.empty() && p.vertices.normals.empty() == v.normals.empty();
     for (int u = 0; u < kUnits; ++u) same_layout = same_layout && p.vertices.texcoords[u].empty() == v.texcoords[u].empty();
     if (same_layout) {
       append(p.vertices.positions, v.positions);
       append(p.vertices.colors, v.colors);
       append(p.vertices.secondary_colors, v.secondary_colors);
       append(p.vertices.fog_coords, v.fog_coords);
+      append(p.vertices.normals, v.normals);
       for (int u = 0; u < kUnits; ++u) append(p.vertices.texcoords[u], v.texcoords[u]);
       for (auto i : indices) p.indices.push_back(i + base);
       return;

@@ -123,6 +123,11 @@ struct ServerState {
   // texture units
   GLint active_unit = 0;
   std::array<UnitState, kUnits> units{};
+  // lighting (GL_LIGHTING_BIT): lights in eye coordinates, light model, materials, colour
+  // material and its enable, each light's enable. `lighting`, `normalize` and `rescale_normal`
+  // above are the enables a draw copies into it.
+  LightingState light{};
+  std::array<GLint, 3> material_indexes[2] = {{0, 1, 1}, {0, 1, 1}};  // COLOR_INDEXES, front and back
 };
 
 struct PixelStore {
@@ -257,7 +262,7 @@ class Context {
   std::array<bool, kUnits> immediate_units{};
   std::array<std::uint8_t, kUnits> immediate_unit_list{};  // the units set in immediate_units
   int immediate_unit_count = 0;
-  bool immediate_secondary = false, immediate_fog = false;
+  bool immediate_secondary = false, immediate_fog = false, immediate_normal = false;
 
   // ---- the framebuffer -------------------------------------------------------------------------
   Framebuffer fb;
@@ -290,6 +295,8 @@ class Context {
   // Records (or appends to the recorded) draw; executes the recorded one when the state differs.
   void submit(DrawState state, std::vector<std::shared_ptr<const Texture>> textures, VertexArrays v,
               std::vector<std::uint32_t> indices, std::uint64_t call, const char* entry);
+  // COLOR_MATERIAL (GL 1.5 §2.14.3): the material colours it tracks take the current colour.
+  void track_color_material();
   // Moves the merged draw, if any, into the frame (its vertex stage and set-up run now).
   void record_pending();
   // Executes everything recorded.

@@ -19,9 +19,9 @@ double clamp01(double v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }  // NaN
 
 }  // namespace
 
-glm::vec4 eye_position(const glm::mat4& modelview, const glm::vec4& p) { return glm::vec4(glm::dmat4(modelview) * glm::dvec4(p)); }
+glm::vec4 eye_position(const glm::dmat4& modelview, const glm::vec4& p) { return glm::vec4(modelview * glm::dvec4(p)); }
 
-glm::vec3 eye_direction(const glm::mat4& modelview, const glm::vec3& d) { return glm::vec3(glm::dmat3(glm::dmat4(modelview)) * glm::dvec3(d)); }
+glm::vec3 eye_direction(const glm::dmat4& modelview, const glm::vec3& d) { return glm::vec3(glm::dmat3(modelview) * glm::dvec3(d)); }
 
 LightingPlan::LightingPlan(const LightingState& s, const glm::dmat4& modelview) {
   for (const LightSource& l : s.lights) {

@@ -63,8 +63,8 @@ struct LightingState {
 
 // glLight's POSITION and SPOT_DIRECTION: p times the modelview (a direction by its upper-left
 // 3×3), in double, rounded to float once.
-glm::vec4 eye_position(const glm::mat4& modelview, const glm::vec4& p);
-glm::vec3 eye_direction(const glm::mat4& modelview, const glm::vec3& d);
+glm::vec4 eye_position(const glm::dmat4& modelview, const glm::vec4& p);
+glm::vec3 eye_direction(const glm::dmat4& modelview, const glm::vec3& d);
 
 // The lit colours of one vertex. Alpha of the primary colour is the diffuse material's alpha;
 // the secondary colour is the specular sum with SEPARATE_SPECULAR_COLOR, else 0 (alpha 0).

@@ -181,6 +181,7 @@ class Loader {
   BlendState blend(const Node& n);
 
   DepthState depth(const Node& n);
+  LightingState lighting(const Node& n);
 
   Pass pass(const Node& n);
 

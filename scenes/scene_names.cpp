@@ -93,6 +93,23 @@ std::span<const sj::Named<FrontFace>> table<FrontFace>() {
 }
 
 template <>
+std::span<const sj::Named<MaterialFace>> table<MaterialFace>() {
+  static const sj::Named<MaterialFace> t[] = {
+      {"front_and_back", MaterialFace::FrontAndBack}, {"front", MaterialFace::Front}, {"back", MaterialFace::Back}};
+  return t;
+}
+
+template <>
+std::span<const sj::Named<ColorMaterialMode>> table<ColorMaterialMode>() {
+  static const sj::Named<ColorMaterialMode> t[] = {{"ambient_and_diffuse", ColorMaterialMode::AmbientAndDiffuse},
+                                                   {"emission", ColorMaterialMode::Emission},
+                                                   {"ambient", ColorMaterialMode::Ambient},
+                                                   {"diffuse", ColorMaterialMode::Diffuse},
+                                                   {"specular", ColorMaterialMode::Specular}};
+  return t;
+}
+
+template <>
 std::span<const sj::Named<FogMode>> table<FogMode>() {
   static const sj::Named<FogMode> t[] = {{"linear", FogMode::Linear}, {"exp", FogMode::Exp}, {"exp2", FogMode::Exp2}};
   return t;

@@ -53,6 +53,10 @@ std::span<const sj::Named<FogMode>> table<FogMode>();
 template <>
 std::span<const sj::Named<FogSource>> table<FogSource>();
 template <>
+std::span<const sj::Named<MaterialFace>> table<MaterialFace>();
+template <>
+std::span<const sj::Named<ColorMaterialMode>> table<ColorMaterialMode>();
+template <>
 std::span<const sj::Named<Technique>> table<Technique>();
 template <>
 std::span<const sj::Named<EmbossStage>> table<EmbossStage>();

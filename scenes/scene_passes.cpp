@@ -133,9 +133,95 @@ DepthState Loader::depth(const Node& n) {
   return d;
 }
 
+namespace {
+
+// Lighting colours are not clamped (GL keeps material and light colours as given).
+glm::vec4 light_color(const Node& n) {
+  const auto v = n.numbers_between(3, 4, -1e6, 1e6);
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), v.size() == 4 ? static_cast<float>(v[3]) : 1.0f};
+}
+
+Material material(const Node& n) {
+  n.expect_object({"ambient", "diffuse", "specular", "emission", "shininess"}, "a material");
+  Material m;
+  if (auto v = n.find("ambient")) m.ambient = light_color(*v);
+  if (auto v = n.find("diffuse")) m.diffuse = light_color(*v);
+  if (auto v = n.find("specular")) m.specular = light_color(*v);
+  if (auto v = n.find("emission")) m.emission = light_color(*v);
+  if (auto v = n.find("shininess")) m.shininess = v->number_f(0.0, 128.0);
+  return m;
+}
+
+LightSource light_source(const Node& n) {
+  n.expect_object({"ambient", "diffuse", "specular", "position", "spot_direction", "spot_exponent", "spot_cutoff", "attenuation"},
+                  "a light (position and spot direction in eye coordinates)");
+  LightSource l;
+  l.enabled = true;
+  l.diffuse = l.specular = {0, 0, 0, 1};  // every light starts black here: no GL_LIGHT0 special case
+  if (auto v = n.find("ambient")) l.ambient = light_color(*v);
+  if (auto v = n.find("diffuse")) l.diffuse = light_color(*v);
+  if (auto v = n.find("specular")) l.specular = light_color(*v);
+  if (auto v = n.find("position")) {
+    const auto p = v->numbers_between(4, 4, -1e30, 1e30);
+    l.position = {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]), static_cast<float>(p[3])};
+  }
+  if (auto v = n.find("spot_direction")) l.spot_direction = read_vec3(*v, -1e30, 1e30);
+  if (auto v = n.find("spot_exponent")) l.spot_exponent = v->number_f(0.0, 128.0);
+  if (auto v = n.find("spot_cutoff")) {
+    l.spot_cutoff = v->number_f(0.0, 180.0);
+    if (l.spot_cutoff > 90.0f && l.spot_cutoff != 180.0f) v->fail("spot_cutoff must lie in [0, 90] or be 180");
+  }
+  if (auto v = n.find("attenuation")) {
+    const auto k = v->numbers_between(3, 3, 0.0, 1e30);
+    l.constant_attenuation = static_cast<float>(k[0]), l.linear_attenuation = static_cast<float>(k[1]);
+    l.quadratic_attenuation = static_cast<float>(k[2]);
+  }
+  return l;
+}
+
+}  // namespace
+
+// "lighting": GL's lighting state, enabled (GL 1.5 §2.14.1). Lights in the order they are summed
+// (GL's: by light number), at most 8; both materials from "material", or each face its own.
+LightingState Loader::lighting(const Node& n) {
+  n.expect_object({"lights", "model_ambient", "local_viewer", "two_side", "color_control", "material", "front_material", "back_material",
+                   "color_material", "normalize", "rescale_normal"},
+                  "lighting state");
+  LightingState s;
+  s.enabled = true;
+  s.lights[0] = LightSource{};
+  if (auto v = n.find("lights")) {
+    const std::size_t nl = v->expect_array(0, kMaxLights, "an array of at most 8 lights");
+    for (std::size_t i = 0; i < nl; ++i) s.lights[i] = light_source((*v)[i]);
+  }
+  if (auto v = n.find("model_ambient")) s.model_ambient = light_color(*v);
+  if (auto v = n.find("local_viewer")) s.local_viewer = v->boolean();
+  if (auto v = n.find("two_side")) s.two_side = v->boolean();
+  if (auto v = n.find("color_control")) {
+    const std::string c = v->string();
+    if (c != "single_color" && c != "separate_specular_color") v->fail("color_control is \"single_color\" or \"separate_specular_color\"");
+    s.separate_specular = c == "separate_specular_color";
+  }
+  if (auto v = n.find("material")) {
+    if (n.find("front_material") || n.find("back_material")) v->fail("give \"material\" or \"front_material\"/\"back_material\", not both");
+    s.material[0] = s.material[1] = material(*v);
+  }
+  if (auto v = n.find("front_material")) s.material[0] = material(*v);
+  if (auto v = n.find("back_material")) s.material[1] = material(*v);
+  if (auto v = n.find("color_material")) {
+    v->expect_object({"face", "mode"}, "colour material (its presence enables it)");
+    s.color_material = true;
+    if (auto f = v->find("face")) s.color_material_face = read_name<MaterialFace>(*f, "color_material face");
+    if (auto f = v->find("mode")) s.color_material_mode = read_name<ColorMaterialMode>(*f, "color_material mode");
+  }
+  if (auto v = n.find("normalize")) s.normalize = v->boolean();
+  if (auto v = n.find("rescale_normal")) s.rescale_normal = v->boolean();
+  return s;
+}
+
 Pass Loader::pass(const Node& n) {
-  n.expect_object({"name", "description", "mesh", "color", "secondary_color", "color_sum", "shade_model", "modelview", "projection",
-                   "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "units"},
+  n.expect_object({"name", "description", "mesh", "color", "secondary_color", "normal", "color_sum", "shade_model", "modelview", "projection",
+                   "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "lighting", "units"},
                   "a pass");
   Pass p;
   p.label = n.pointer();
@@ -152,6 +238,7 @@ Pass Loader::pass(const Node& n) {
     drop_colors = !md.geometry->arrays.colors.empty();
   }
   if (auto v = n.find("secondary_color")) s.current_secondary_color = read_color(*v);
+  if (auto v = n.find("normal")) s.current_normal = read_vec3(*v, -1e6, 1e6);
   if (auto v = n.find("color_sum")) s.fragment.color_sum = v->boolean();
   if (auto v = n.find("shade_model")) s.shade_model = read_name<ShadeModel>(*v, "shade_model");
   if (auto v = n.find("modelview")) s.modelview = read_matrix(*v);
@@ -204,6 +291,7 @@ Pass Loader::pass(const Node& n) {
   }
   if (auto v = n.find("depth")) s.depth = depth(*v);
   if (auto v = n.find("blend")) s.fragment.blend = blend(*v);
+  if (auto v = n.find("lighting")) s.lighting = lighting(*v);
 
   std::array<int, kMaxTextureUnits> set_for_unit{};
   for (int u = 0; u < kMaxTextureUnits; ++u) set_for_unit[u] = u;

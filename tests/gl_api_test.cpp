@@ -89,7 +89,13 @@ constexpr GLenum kStatePnames[] = {
     GL_NORMAL_ARRAY_TYPE, GL_NORMAL_ARRAY_STRIDE, GL_FOG_COORD_ARRAY_TYPE, GL_FOG_COORD_ARRAY_STRIDE,
     GL_INDEX_ARRAY_TYPE, GL_INDEX_ARRAY_STRIDE, GL_EDGE_FLAG_ARRAY_STRIDE, GL_ARRAY_BUFFER_BINDING,
     GL_ELEMENT_ARRAY_BUFFER_BINDING, GL_ATTRIB_STACK_DEPTH, GL_CLIENT_ATTRIB_STACK_DEPTH,
+    GL_COLOR_MATERIAL, GL_COLOR_MATERIAL_FACE, GL_COLOR_MATERIAL_PARAMETER, GL_LIGHT_MODEL_AMBIENT,
+    GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT0, GL_LIGHT1, GL_LIGHT2,
+    GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7,
 };
+constexpr GLenum kLightPnames[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT,
+                                   GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION};
+constexpr GLenum kMaterialPnames[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS, GL_COLOR_INDEXES};
 
 constexpr GLenum kEnvPnames[] = {
     GL_TEXTURE_ENV_MODE, GL_COMBINE_RGB,    GL_COMBINE_ALPHA,  GL_SOURCE0_RGB,    GL_SOURCE1_RGB,    GL_SOURCE2_RGB,
@@ -123,6 +129,20 @@ Snapshot snapshot() {
     add(prefix + "glGet " + hex(pname), v, 16);
   };
   for (GLenum p : kStatePnames) getd("", p);
+  for (int l = 0; l < 8; ++l)
+    for (GLenum p : kLightPnames) {
+      float v[4] = {-7, -7, -7, -7};
+      glGetLightfv(static_cast<GLenum>(GL_LIGHT0 + l), p, v);
+      const double d[4] = {v[0], v[1], v[2], v[3]};
+      add("light " + std::to_string(l) + " " + hex(p), d, 4);
+    }
+  for (GLenum face : {GL_FRONT, GL_BACK})
+    for (GLenum p : kMaterialPnames) {
+      float v[4] = {-7, -7, -7, -7};
+      glGetMaterialfv(face, p, v);
+      const double d[4] = {v[0], v[1], v[2], v[3]};
+      add("material " + hex(face) + " " + hex(p), d, 4);
+    }
   GLint active = 0, client_active = 0;
   glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
   glGetIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &client_active);
@@ -232,6 +252,9 @@ std::ostream& operator<<(std::ostream& o, const ErrorCase& c) { return o << c.na
 
 std::uint8_t g_bytes[4096];  // client memory for the cases' pointers
 GLuint g_name = 0;
+const GLfloat g_floats[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+GLfloat g_floats_out[16];
+GLint g_ints_out[16];
 
 void bind_texture_2x2() {
   glGenTextures(1, &g_name);
@@ -253,6 +276,30 @@ const ErrorCase kErrorCases[] = {
     {"DisableBadCap", nullptr, [] { glDisable(kBad); }, GL_INVALID_ENUM},
     {"IsEnabledBadCap", nullptr, [] { (void)glIsEnabled(kBad); }, GL_INVALID_ENUM},
     {"ShadeModelBad", nullptr, [] { glShadeModel(GL_LINE); }, GL_INVALID_ENUM},
+    // lighting
+    {"EnableLight8", nullptr, [] { glEnable(GL_LIGHT0 + 8); }, GL_INVALID_ENUM},
+    {"LightBadLight", nullptr, [] { glLightf(GL_LIGHT0 + 8, GL_SPOT_EXPONENT, 1.0f); }, GL_INVALID_ENUM},
+    {"LightBadPname", nullptr, [] { glLightf(GL_LIGHT0, kBad, 1.0f); }, GL_INVALID_ENUM},
+    {"LightfAmbientIsAVector", nullptr, [] { glLightf(GL_LIGHT0, GL_AMBIENT, 1.0f); }, GL_INVALID_ENUM},
+    {"LightiPositionIsAVector", nullptr, [] { glLighti(GL_LIGHT1, GL_POSITION, 1); }, GL_INVALID_ENUM},
+    {"LightSpotExponentAbove128", nullptr, [] { glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 128.5f); }, GL_INVALID_VALUE},
+    {"LightSpotExponentNegative", nullptr, [] { glLighti(GL_LIGHT0, GL_SPOT_EXPONENT, -1); }, GL_INVALID_VALUE},
+    {"LightSpotCutoff91", nullptr, [] { glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 91.0f); }, GL_INVALID_VALUE},
+    {"LightSpotCutoffNaN", nullptr, [] { glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, std::nanf("")); }, GL_INVALID_VALUE},
+    {"LightNegativeAttenuation", nullptr, [] { glLightf(GL_LIGHT2, GL_QUADRATIC_ATTENUATION, -0.5f); }, GL_INVALID_VALUE},
+    {"LightModelBadPname", nullptr, [] { glLightModelf(kBad, 1.0f); }, GL_INVALID_ENUM},
+    {"LightModelfAmbientIsAVector", nullptr, [] { glLightModelf(GL_LIGHT_MODEL_AMBIENT, 1.0f); }, GL_INVALID_ENUM},
+    {"LightModelBadColorControl", nullptr, [] { glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SPECULAR); }, GL_INVALID_ENUM},
+    {"MaterialBadFace", nullptr, [] { glMaterialf(GL_FRONT_LEFT, GL_SHININESS, 1.0f); }, GL_INVALID_ENUM},
+    {"MaterialBadPname", nullptr, [] { glMaterialfv(GL_FRONT, GL_POSITION, g_floats); }, GL_INVALID_ENUM},
+    {"MaterialfAmbientIsAVector", nullptr, [] { glMaterialf(GL_FRONT, GL_AMBIENT, 1.0f); }, GL_INVALID_ENUM},
+    {"MaterialShininessAbove128", nullptr, [] { glMateriali(GL_BACK, GL_SHININESS, 129); }, GL_INVALID_VALUE},
+    {"ColorMaterialBadFace", nullptr, [] { glColorMaterial(GL_LEFT, GL_DIFFUSE); }, GL_INVALID_ENUM},
+    {"ColorMaterialBadMode", nullptr, [] { glColorMaterial(GL_FRONT, GL_SHININESS); }, GL_INVALID_ENUM},
+    {"GetLightBadLight", nullptr, [] { glGetLightfv(GL_LIGHT0 + 8, GL_AMBIENT, g_floats_out); }, GL_INVALID_ENUM},
+    {"GetLightBadPname", nullptr, [] { glGetLightiv(GL_LIGHT0, GL_SHININESS, g_ints_out); }, GL_INVALID_ENUM},
+    {"GetMaterialFrontAndBack", nullptr, [] { glGetMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, g_floats_out); }, GL_INVALID_ENUM},
+    {"GetMaterialBadPname", nullptr, [] { glGetMaterialiv(GL_FRONT, GL_SPOT_CUTOFF, g_ints_out); }, GL_INVALID_ENUM},
     {"CullFaceBad", nullptr, [] { glCullFace(GL_CW); }, GL_INVALID_ENUM},
     {"FrontFaceBad", nullptr, [] { glFrontFace(GL_FRONT); }, GL_INVALID_ENUM},
     {"DepthFuncBad", nullptr, [] { glDepthFunc(GL_ADD); }, GL_INVALID_ENUM},
@@ -701,6 +748,11 @@ std::ostream& operator<<(std::ostream& o, const BeginEndCase& c) { return o << c
 
 const BeginEndCase kOutsideOnly[] = {
     {"Enable", [] { glEnable(GL_BLEND); }},
+    {"Light", [] { glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 2.0f); }},
+    {"LightModel", [] { glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1); }},
+    {"ColorMaterial", [] { glColorMaterial(GL_FRONT, GL_DIFFUSE); }},
+    {"GetLight", [] { glGetLightfv(GL_LIGHT0, GL_AMBIENT, g_floats_out); }},
+    {"GetMaterial", [] { glGetMaterialfv(GL_FRONT, GL_AMBIENT, g_floats_out); }},
     {"Disable", [] { glDisable(GL_DITHER); }},
     {"IsEnabled", [] { (void)glIsEnabled(GL_BLEND); }},
     {"MatrixMode", [] { glMatrixMode(GL_PROJECTION); }},
@@ -918,8 +970,7 @@ TEST_F(Gl, ErrorsAreKeptPerContext) {
 }
 
 TEST_F(Gl, UnimplementedEntryPointRecordsInvalidOperation) {
-  const GLfloat pos[4] = {0, 0, 1, 0};
-  glLightfv(GL_LIGHT0, GL_POSITION, pos);
+  glStencilFunc(GL_LESS, 1, 0xFF);
   EXPECT_EQ(hex(glGetError()), hex(GL_INVALID_OPERATION));
 }
 
@@ -933,6 +984,95 @@ TEST(GlNoContext, CallsWithoutACurrentContextAreIgnored) {
 }
 
 // ---- stacks restore what they saved ----------------------------------------------------------
+
+// glLight's position and spot direction are stored in eye coordinates (GL 1.5 §2.14.2), and the
+// integer forms map colours from [-2^31 + 1, 2^31 - 1] to [-1, 1].
+TEST_F(Gl, LightStateInEyeCoordinatesAndIntegerForms) {
+  glMatrixMode(GL_MODELVIEW);
+  glTranslatef(1.0f, 2.0f, 3.0f);
+  glScalef(2.0f, 2.0f, 2.0f);
+  const GLfloat pos[4] = {1, 1, 1, 1}, dir[3] = {0, 0, -1};
+  glLightfv(GL_LIGHT3, GL_POSITION, pos);
+  glLightfv(GL_LIGHT3, GL_SPOT_DIRECTION, dir);
+  GLfloat v[4] = {};
+  glGetLightfv(GL_LIGHT3, GL_POSITION, v);
+  EXPECT_EQ(v[0], 3.0f);
+  EXPECT_EQ(v[1], 4.0f);
+  EXPECT_EQ(v[2], 5.0f);
+  EXPECT_EQ(v[3], 1.0f);
+  glGetLightfv(GL_LIGHT3, GL_SPOT_DIRECTION, v);
+  EXPECT_EQ(v[2], -2.0f);  // the upper-left 3x3 scales it too
+  const GLint half[4] = {1073741823, 0, -2147483647, 2147483647};
+  glLightiv(GL_LIGHT3, GL_DIFFUSE, half);
+  glGetLightfv(GL_LIGHT3, GL_DIFFUSE, v);
+  EXPECT_NEAR(v[0], 0.5f, 1e-6f);
+  EXPECT_EQ(v[2], -1.0f);
+  EXPECT_EQ(v[3], 1.0f);
+  GLint iv[4] = {};
+  glGetLightiv(GL_LIGHT0, GL_DIFFUSE, iv);  // light 0's default white
+  EXPECT_EQ(iv[0], 2147483647);
+  glGetLightiv(GL_LIGHT1, GL_DIFFUSE, iv);  // the others black
+  EXPECT_EQ(iv[0], 0);
+  glGetMaterialfv(GL_BACK, GL_DIFFUSE, v);
+  EXPECT_EQ(v[0], 0.8f);
+  GLint n = 0;
+  glGetIntegerv(GL_MAX_LIGHTS, &n);
+  EXPECT_EQ(n, 8);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// While COLOR_MATERIAL is enabled the tracked material colours follow the current colour, also
+// when tracking starts and after it stops (GL 1.5 §2.14.3).
+TEST_F(Gl, ColorMaterialTracksTheCurrentColour) {
+  glColor4f(0.25f, 0.5f, 0.75f, 1.0f);
+  glColorMaterial(GL_BACK, GL_SPECULAR);
+  glEnable(GL_COLOR_MATERIAL);
+  GLfloat v[4] = {};
+  glGetMaterialfv(GL_BACK, GL_SPECULAR, v);
+  EXPECT_EQ(v[1], 0.5f);
+  glGetMaterialfv(GL_FRONT, GL_SPECULAR, v);
+  EXPECT_EQ(v[1], 0.0f);  // the front face is not tracked
+  glBegin(GL_TRIANGLES);
+  glColor3f(1.0f, 0.0f, 0.125f);
+  glEnd();
+  glDisable(GL_COLOR_MATERIAL);
+  glColor3f(0.0f, 1.0f, 0.0f);
+  glGetMaterialfv(GL_BACK, GL_SPECULAR, v);
+  EXPECT_EQ(v[0], 1.0f);
+  EXPECT_EQ(v[2], 0.125f);
+  GLint face = 0, mode = 0;
+  glGetIntegerv(GL_COLOR_MATERIAL_FACE, &face);
+  glGetIntegerv(GL_COLOR_MATERIAL_PARAMETER, &mode);
+  EXPECT_EQ(face, GL_BACK);
+  EXPECT_EQ(mode, GL_SPECULAR);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// GL_LIGHTING_BIT saves lights, light model, materials and colour material; GL_ENABLE_BIT the
+// light and colour material enables.
+TEST_F(Gl, PushPopAttribRestoresLighting) {
+  const Snapshot before = snapshot();
+  glPushAttrib(GL_LIGHTING_BIT);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT5);
+  glLightf(GL_LIGHT5, GL_SPOT_CUTOFF, 45.0f);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 12.0f);
+  glColorMaterial(GL_FRONT, GL_EMISSION);
+  glPopAttrib();
+  expect_same(before, snapshot());
+  glPushAttrib(GL_ENABLE_BIT);
+  glEnable(GL_LIGHT2);
+  glPopAttrib();
+  expect_same(before, snapshot());
+  // Enabling colour material copies the current colour into the material (not restored by the
+  // enable group); the enable itself is.
+  glPushAttrib(GL_ENABLE_BIT);
+  glEnable(GL_COLOR_MATERIAL);
+  glPopAttrib();
+  EXPECT_FALSE(glIsEnabled(GL_COLOR_MATERIAL));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
 
 TEST_F(Gl, PushPopAttribRestoresTheGroups) {
   glPushAttrib(GL_COLOR_BUFFER_BIT | GL_VIEWPORT_BIT);
@@ -1250,7 +1390,8 @@ TEST(OSMesa, GetProcAddress) {
                            "glReadPixels", "glDrawElements", "glDrawRangeElements", "glBindBuffer", "glMapBuffer", "glBlendFuncSeparate",
                            "glBlendEquationSeparate", "glLoadTransposeMatrixf", "glMultiTexCoord2f", "glActiveTexture",
                            "glClientActiveTexture", "glFogCoordf", "glSecondaryColor3f", "glGetError", "glGetString",
-                           "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D",
+                           "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D", "glLightfv", "glMaterialfv",
+                           "glColorMaterial", "glGetLightiv",
                            // aliases
                            "glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord2fARB", "glBindBufferARB",
                            "glGenBuffersARB", "glMapBufferARB", "glUnmapBufferARB", "glSecondaryColor3fEXT", "glFogCoordfEXT",
@@ -1258,7 +1399,7 @@ TEST(OSMesa, GetProcAddress) {
                            // the OSMesa API itself
                            "OSMesaMakeCurrent", "OSMesaGetProcAddress", "OSMesaCreateContextAttribs"})
     EXPECT_NE(OSMesaGetProcAddress(name), nullptr) << name;
-  for (const char* name : {"glLightfv", "glMaterialfv", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
+  for (const char* name : {"glStencilFunc", "glTexGenfv", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
     EXPECT_EQ(OSMesaGetProcAddress(name), nullptr) << name;
   EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);
   EXPECT_EQ(reinterpret_cast<void*>(OSMesaGetProcAddress("glClear")), reinterpret_cast<void*>(&glClear));

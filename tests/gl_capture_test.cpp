@@ -135,6 +135,85 @@ void frame_emboss() {
   glDisable(GL_TEXTURE_2D);
 }
 
+void lit_sphere(float r, int seg, int rings) {
+  for (int i = 0; i < rings; ++i) {
+    glBegin(GL_QUAD_STRIP);
+    for (int j = 0; j <= seg; ++j)
+      for (int k = 1; k >= 0; --k) {
+        const float th = 3.14159265f * static_cast<float>(i + k) / rings, ph = 6.2831853f * static_cast<float>(j) / seg;
+        const float x = std::sin(th) * std::cos(ph), y = std::cos(th), z = std::sin(th) * std::sin(ph);
+        glColor3f(0.5f + 0.5f * x, 0.6f, 0.5f + 0.5f * z);
+        glNormal3f(x, y, z);
+        glVertex3f(r * x, r * y, r * z);
+      }
+    glEnd();
+  }
+}
+
+// Lighting: a directional and a positional spot light, separate specular colour, colour
+// material, a local viewer; then two-sided lighting on an open, scaled mesh drawn from arrays
+// with SHORT normals and RESCALE_NORMAL, flat shaded.
+void frame_lit() {
+  glClearColor(0.05f, 0.05f, 0.1f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  const GLfloat dir[4] = {0.4f, 0.7f, 1.0f, 0.0f}, spot_pos[4] = {1.5f, 1.0f, 0.0f, 1.0f}, spot_dir[3] = {-1.0f, -0.5f, -2.0f};
+  const GLfloat white[4] = {1, 1, 1, 1}, warm[4] = {1.0f, 0.8f, 0.5f, 1.0f}, dim[4] = {0.1f, 0.1f, 0.1f, 1.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, dir);
+  glLightfv(GL_LIGHT1, GL_POSITION, spot_pos);
+  glLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, spot_dir);
+  glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 40.0f);
+  glLightf(GL_LIGHT1, GL_SPOT_EXPONENT, 8.0f);
+  glLightf(GL_LIGHT1, GL_LINEAR_ATTENUATION, 0.2f);
+  glLightfv(GL_LIGHT1, GL_DIFFUSE, warm);
+  glLightfv(GL_LIGHT1, GL_SPECULAR, warm);
+  glLightfv(GL_LIGHT1, GL_AMBIENT, dim);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_LIGHT1);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+  glMaterialfv(GL_FRONT, GL_SPECULAR, white);
+  glMaterialf(GL_FRONT, GL_SHININESS, 30.0f);
+  glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
+  glEnable(GL_COLOR_MATERIAL);
+  perspective();
+  glEnable(GL_NORMALIZE);
+  lit_sphere(0.8f, 24, 12);
+  glDisable(GL_NORMALIZE);
+  glDisable(GL_COLOR_MATERIAL);
+  // An open strip, seen from both sides: two-sided lighting, flat shading.
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  const GLfloat back[4] = {0.2f, 0.9f, 0.3f, 1.0f};
+  glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, back);
+  glShadeModel(GL_FLAT);
+  glEnable(GL_RESCALE_NORMAL);
+  glTranslatef(0.0f, -0.9f, 0.5f);
+  glScalef(1.5f, 1.5f, 1.5f);
+  std::vector<GLfloat> pos;
+  std::vector<GLshort> nrm;
+  for (int j = 0; j <= 16; ++j) {
+    const float a = -1.2f + 2.4f * static_cast<float>(j) / 16, y = 0.25f * std::sin(3.0f * a);
+    for (int k = 0; k < 2; ++k) {
+      pos.insert(pos.end(), {a, y + 0.3f * static_cast<float>(k), 0.4f * a * a - 0.3f});
+      const float nx = -0.8f * a, nz = 1.0f, len = std::sqrt(nx * nx + nz * nz);
+      nrm.insert(nrm.end(), {static_cast<GLshort>(32767.0f * nx / len), 0, static_cast<GLshort>(32767.0f * nz / len)});
+    }
+  }
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, pos.data());
+  glNormalPointer(GL_SHORT, 0, nrm.data());
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, static_cast<GLsizei>(pos.size() / 3));
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisable(GL_RESCALE_NORMAL);
+  glShadeModel(GL_SMOOTH);
+  glDisable(GL_LIGHTING);
+}
+
 // Arrays and buffer objects, fog, alpha test, colour sum, scissored clear and draw, a cube map,
 // flat shading, quads, quad strips, fans and polygons, crossbar combine.
 void frame_misc() {
@@ -291,6 +370,7 @@ void expect_replay_equal(const std::function<void()>& draw, const char* name) {
 TEST(GlCapture, Dot3FrameReplaysByteForByte) { expect_replay_equal(frame_dot3, "dot3"); }
 TEST(GlCapture, EmbossFrameReplaysByteForByte) { expect_replay_equal(frame_emboss, "emboss"); }
 TEST(GlCapture, ArraysFogScissorCubeFrameReplaysByteForByte) { expect_replay_equal(frame_misc, "misc"); }
+TEST(GlCapture, LitFrameReplaysByteForByte) { expect_replay_equal(frame_lit, "lit"); }
 
 // FFRASTER_TRACE_PIXEL prints raster's trace of each fragment at the pixel with the GL call that
 // drew it; FFRASTER_GL_DEBUG prints each error with the call and why.

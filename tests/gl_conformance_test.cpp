@@ -94,6 +94,13 @@ TEST(GlConformance, RandomMultiTextureStatesEqualRaster) {
   run(0x62000000, 4000, o);
 }
 
+TEST(GlConformance, RandomLitStatesEqualRaster) {
+  gen::CaseOptions o;
+  o.max_size = 32;
+  o.lighting = true;
+  run(0x63000000, 3000, o);
+}
+
 // ---- focused features against the declared model ----------------------------------------------
 
 // A full-viewport quad with constant colour `primary` through one unit with a constant 1x1

@@ -221,6 +221,59 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
   glMatrixMode(GL_MODELVIEW);
   glLoadMatrixf(glm::value_ptr(s.modelview));
   glShadeModel(s.shade_model == ShadeModel::Flat ? GL_FLAT : GL_SMOOTH);
+  const LightingState& L = s.lighting;
+  if (L.enabled) {
+    // Positions and spot directions are already in eye coordinates: given under the identity.
+    glLoadIdentity();
+    for (int i = 0; i < kMaxLights; ++i) {
+      const LightSource& l = L.lights[static_cast<std::size_t>(i)];
+      const GLenum id = GL_LIGHT0 + static_cast<GLenum>(i);
+      if (!l.enabled) {
+        glDisable(id);
+        continue;
+      }
+      glEnable(id);
+      glLightfv(id, GL_AMBIENT, glm::value_ptr(l.ambient));
+      glLightfv(id, GL_DIFFUSE, glm::value_ptr(l.diffuse));
+      glLightfv(id, GL_SPECULAR, glm::value_ptr(l.specular));
+      glLightfv(id, GL_POSITION, glm::value_ptr(l.position));
+      glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(l.spot_direction));
+      glLightf(id, GL_SPOT_EXPONENT, l.spot_exponent);
+      glLightf(id, GL_SPOT_CUTOFF, l.spot_cutoff);
+      glLightf(id, GL_CONSTANT_ATTENUATION, l.constant_attenuation);
+      glLightf(id, GL_LINEAR_ATTENUATION, l.linear_attenuation);
+      glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadratic_attenuation);
+    }
+    glLoadMatrixf(glm::value_ptr(s.modelview));
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(L.model_ambient));
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, L.local_viewer);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, L.two_side);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, L.separate_specular ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR);
+    glDisable(GL_COLOR_MATERIAL);  // the materials first: enabling it copies the current colour
+    for (int face = 0; face < 2; ++face) {
+      const Material& m = L.material[static_cast<std::size_t>(face)];
+      const GLenum f = face == 0 ? GL_FRONT : GL_BACK;
+      glMaterialfv(f, GL_AMBIENT, glm::value_ptr(m.ambient));
+      glMaterialfv(f, GL_DIFFUSE, glm::value_ptr(m.diffuse));
+      glMaterialfv(f, GL_SPECULAR, glm::value_ptr(m.specular));
+      glMaterialfv(f, GL_EMISSION, glm::value_ptr(m.emission));
+      glMaterialf(f, GL_SHININESS, m.shininess);
+    }
+    if (L.color_material) {
+      static constexpr GLenum kFace[] = {GL_FRONT, GL_BACK, GL_FRONT_AND_BACK};
+      static constexpr GLenum kMode[] = {GL_EMISSION, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_AMBIENT_AND_DIFFUSE};
+      glColorMaterial(kFace[static_cast<int>(L.color_material_face)], kMode[static_cast<int>(L.color_material_mode)]);
+      glEnable(GL_COLOR_MATERIAL);
+    }
+    if (L.normalize) glEnable(GL_NORMALIZE);
+    else glDisable(GL_NORMALIZE);
+    if (L.rescale_normal) glEnable(GL_RESCALE_NORMAL);
+    else glDisable(GL_RESCALE_NORMAL);
+    glEnable(GL_LIGHTING);
+  } else {
+    glDisable(GL_LIGHTING);
+    glDisable(GL_COLOR_MATERIAL);
+  }
   glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
   if (s.cull.enabled) glEnable(GL_CULL_FACE);
   else glDisable(GL_CULL_FACE);
@@ -346,6 +399,13 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
   } else {
     glSecondaryColor3fv(glm::value_ptr(glm::vec3(s.current_secondary_color)));
   }
+  if (!v.normals.empty()) {
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glNormalPointer(GL_FLOAT, 0, v.normals.data());
+  } else {
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glNormal3fv(glm::value_ptr(s.current_normal));
+  }
   glFogCoordf(s.current_fog_coord);
   if (!v.fog_coords.empty()) {
     glEnableClientState(GL_FOG_COORD_ARRAY);
@@ -354,6 +414,7 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, indices.data());
   glDisableClientState(GL_SECONDARY_COLOR_ARRAY);
   glDisableClientState(GL_FOG_COORD_ARRAY);
+  glDisableClientState(GL_NORMAL_ARRAY);
 }
 
 std::span<const Rgba8> Context::pixels() {

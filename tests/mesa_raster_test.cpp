@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <random>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "mesa_peer.h"
 #include "raster/draw.h"
 
@@ -263,6 +265,79 @@ TEST(MesaRaster, GouraudWithinOne) {
   }
   std::printf("gouraud: %ld covered pixels, %.3f%% differ from llvmpipe, worst %ld\n", total, percent(differ, total), worst);
   EXPECT_LE(worst, 1) << mesa::environment();
+}
+
+// A lit UV sphere (positions and normals) under random lights, materials and light models.
+TEST(MesaRaster, LightingWithinTwo) {
+  // llvmpipe lights in float (Mesa's fixed-function vertex program), we in double: per-vertex
+  // colours differ by float roundings, and pow() of the specular and spot terms by llvmpipe's
+  // approximation; after interpolation and the 8-bit rounding that should stay within ±2.
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f), u11(-1.0f, 1.0f);
+  auto colour = [&](float k) { return glm::vec4(k * u01(rng), k * u01(rng), k * u01(rng), 1.0f); };
+  VertexArrays v;
+  std::vector<std::uint32_t> idx;
+  const int seg = 40, rings = 20;
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j <= seg; ++j) {
+      const float th = 3.14159265f * static_cast<float>(i) / rings, ph = 6.2831853f * static_cast<float>(j) / seg;
+      const glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
+      v.positions.push_back(glm::vec4(n, 1.0f));
+      v.normals.push_back(n);
+      v.colors.push_back({0.5f + 0.5f * n.x, 0.5f + 0.5f * n.y, 0.5f + 0.5f * n.z, 1.0f});
+    }
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < seg; ++j) {
+      const std::uint32_t a = static_cast<std::uint32_t>(i * (seg + 1) + j), b = a + 1, c = a + seg + 1, d = c + 1;
+      idx.insert(idx.end(), {a, c, b, b, c, d});
+    }
+  long differ = 0, any = 0, total = 0, worst = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    DrawState s;
+    s.projection = glm::frustum(-0.5f, 0.5f, -0.5f, 0.5f, 1.0f, 10.0f);
+    s.modelview = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3)), 0.4f * static_cast<float>(trial), glm::vec3(0.3f, 1, 0.1f));
+    s.depth.test = true;
+    LightingState& L = s.lighting;
+    L.enabled = true;
+    for (LightSource& l : L.lights) {
+      l.enabled = u01(rng) < 0.35f;
+      l.ambient = colour(0.2f), l.diffuse = colour(1.0f), l.specular = colour(1.0f);
+      l.position = {3 * u11(rng), 3 * u11(rng), 2 * u01(rng), u01(rng) < 0.5f ? 0.0f : 1.0f};
+      l.spot_direction = {-l.position.x, -l.position.y, -3.0f - l.position.z};
+      if (u01(rng) < 0.3f) l.spot_cutoff = 30.0f + 50.0f * u01(rng), l.spot_exponent = 10.0f * u01(rng);
+      if (l.position.w != 0.0f) l.linear_attenuation = 0.2f * u01(rng);
+    }
+    L.lights[static_cast<std::size_t>(trial % kMaxLights)].enabled = true;
+    L.model_ambient = colour(0.3f);
+    L.local_viewer = trial % 2 == 0;
+    L.separate_specular = trial % 3 == 0;
+    L.material[0].ambient = colour(1.0f), L.material[0].diffuse = colour(1.0f), L.material[0].specular = colour(1.0f);
+    L.material[0].shininess = 60.0f * u01(rng);
+    L.color_material = trial % 4 == 1;
+    L.normalize = trial % 5 == 2;
+    s.fragment.color_sum = L.separate_specular;
+    Framebuffer fb(kSize, kSize);
+    fb.clear_color({0, 0, 0, 0});
+    fb.clear_depth(1.0);
+    draw(fb, v, idx, s);
+    mesa::Context& ctx = context();
+    ctx.clear({0, 0, 0, 0});
+    ctx.draw(v, idx, s);
+    const auto px = ctx.pixels();
+    for (int i = 0; i < kSize * kSize; ++i) {
+      const Rgba8 a = fb.color()[static_cast<std::size_t>(i)], b = px[static_cast<std::size_t>(i)];
+      if (a == Rgba8{} && b == Rgba8{}) continue;
+      const long e = std::max({std::labs(a.r - b.r), std::labs(a.g - b.g), std::labs(a.b - b.b), std::labs(a.a - b.a)});
+      ++total;
+      if (e > 2) ++differ;
+      if (e > 0) ++any;
+      worst = std::max(worst, e);
+    }
+  }
+  std::printf("lighting: %ld pixels, %.3f%% differ from llvmpipe, %.4f%% by more than 2, worst %ld\n", total, percent(any, total),
+              percent(differ, total), worst);
+  EXPECT_GT(total, 24L * 20000);
+  EXPECT_LE(percent(differ, total), 0.1) << mesa::environment();
 }
 
 TEST(MesaRaster, NearestSamplingIdenticalTexelAligned) {

@@ -88,6 +88,7 @@ struct CaseOptions {
   bool textures = true;
   bool non_finite = true;     // NaN, infinity, 1e30 coordinates in some triangles
   bool fragment_ops = true;   // blending, alpha test, fog, colour sum, masks; off: plain colour
+  bool lighting = false;      // some passes lit (lights, light model, materials, normals)
 };
 
 inline Rgba8 random_rgba(Rng& r) { return {r.byte(), r.byte(), r.byte(), r.byte()}; }
@@ -294,6 +295,38 @@ inline void random_attributes(Rng& r, Pass& p) {
   }
 }
 
+// Lighting for a pass whose geometry is made: random lights (directional, positional, spots,
+// attenuation), light model, both materials, colour material, normal handling, and normals.
+inline void random_lighting(Rng& r, Pass& p) {
+  LightingState& L = p.state.lighting;
+  L.enabled = true;
+  auto col = [&](double k) { return glm::vec4(r.f(0, k), r.f(0, k), r.f(0, k), r.f(0, 1)); };
+  for (LightSource& l : L.lights) {
+    l.enabled = r.chance(30);
+    l.ambient = col(0.3), l.diffuse = col(1), l.specular = col(1);
+    l.position = {r.f(-4, 4), r.f(-4, 4), r.f(-3, 4), r.chance(50) ? 0.0f : (r.chance(80) ? 1.0f : r.f(0.5, 2))};
+    l.spot_direction = {r.f(-1, 1), r.f(-1, 1), r.f(-1, 1)};
+    if (r.chance(30)) l.spot_cutoff = r.f(0, 90), l.spot_exponent = r.f(0, 128);
+    if (r.chance(40)) l.constant_attenuation = r.f(0.2, 2), l.linear_attenuation = r.f(0, 1), l.quadratic_attenuation = r.f(0, 0.5);
+  }
+  L.lights[static_cast<std::size_t>(r.range(0, kMaxLights - 1))].enabled = true;
+  L.model_ambient = col(0.4);
+  L.local_viewer = r.chance(50), L.two_side = r.chance(40), L.separate_specular = r.chance(50);
+  for (Material& m : L.material) {
+    m.ambient = col(1), m.diffuse = col(1), m.specular = col(1), m.emission = col(0.3);
+    m.shininess = r.chance(20) ? 0.0f : r.f(0, 128);
+  }
+  L.color_material = r.chance(40);
+  L.color_material_face = r.pick<MaterialFace>(3);
+  L.color_material_mode = r.pick<ColorMaterialMode>(5);
+  L.normalize = r.chance(40), L.rescale_normal = r.chance(30);
+  VertexArrays& v = p.vertices;
+  if (r.chance(85))
+    for (std::size_t i = 0; i < v.positions.size(); ++i) v.normals.push_back({r.f(-1, 1), r.f(-1, 1), r.f(-1, 1)});
+  else
+    p.state.current_normal = {r.f(-1, 1), r.f(-1, 1), r.f(-1, 1)};
+}
+
 inline DrawState random_state(Rng& r, RandomCase& c, const CaseOptions& o) {
   DrawState s;
   s.projection = random_projection(r, s.modelview);
@@ -376,6 +409,7 @@ inline RandomCase random_case(Rng& r, const CaseOptions& o = {}) {
       random_triangles(r, p, r.range(1, o.max_triangles), c.width, c.height, o.non_finite);
     }
     random_attributes(r, p);
+    if (o.lighting && r.chance(60)) random_lighting(r, p);
     c.passes.push_back(std::move(p));
   }
   return c;

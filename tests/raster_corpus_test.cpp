@@ -87,6 +87,12 @@ TEST(RasterCorpus, FastEqualsReferenceFullStates) {
   run_corpus(1, 8000, {}, 100000);
 }
 
+TEST(RasterCorpus, FastEqualsReferenceLitStates) {
+  gen::CaseOptions o;
+  o.lighting = true;
+  run_corpus(0x4C000000, 3000, o, 30000);
+}
+
 TEST(RasterCorpus, FastEqualsReferenceCoverageAndDepthOnly) {
   gen::CaseOptions o;
   o.textures = false;
