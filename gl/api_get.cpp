@@ -72,6 +72,10 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_SAMPLE_ALPHA_TO_ONE: b(s.sample_alpha_to_one); return true;
     case GL_SAMPLE_COVERAGE: b(s.sample_coverage_enable); return true;
     case GL_TEXTURE_2D: b(u.enable_2d); return true;
+    case GL_TEXTURE_GEN_S: b(u.texgen_enable[0]); return true;
+    case GL_TEXTURE_GEN_T: b(u.texgen_enable[1]); return true;
+    case GL_TEXTURE_GEN_R: b(u.texgen_enable[2]); return true;
+    case GL_TEXTURE_GEN_Q: b(u.texgen_enable[3]); return true;
     case GL_TEXTURE_CUBE_MAP: b(u.enable_cube); return true;
     case GL_VERTEX_ARRAY: b(c.vertex.enabled); return true;
     case GL_COLOR_ARRAY: b(c.color.enabled); return true;
@@ -308,6 +312,23 @@ void get_light(Context* ctx, GLenum light, GLenum pname, T* params) {
   store(v, params);
 }
 
+// glGetTexGen of the active unit.
+template <class T>
+void get_tex_gen(Context* ctx, GLenum coord, GLenum pname, T* params) {
+  const int k = coord == GL_S ? 0 : coord == GL_T ? 1 : coord == GL_R ? 2 : coord == GL_Q ? 3 : -1;
+  if (k < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(coord) + " is not a texture coordinate");
+  const UnitState& u = ctx->active();
+  const std::size_t i = static_cast<std::size_t>(k);
+  Values v;
+  switch (pname) {
+    case GL_TEXTURE_GEN_MODE: v.add(u.texgen_mode[i]); break;
+    case GL_OBJECT_PLANE: for (int c = 0; c < 4; ++c) v.add(u.texgen_planes.object_plane[i][c]); break;
+    case GL_EYE_PLANE: for (int c = 0; c < 4; ++c) v.add(u.texgen_planes.eye_plane[i][c]); break;
+    default: return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture generation parameter");
+  }
+  store(v, params);
+}
+
 // glGetMaterial: FRONT or BACK (one face's values).
 template <class T>
 void get_material(Context* ctx, GLenum face, GLenum pname, T* params) {
@@ -347,6 +368,19 @@ void glGetFloatv(GLenum pname, GLfloat* params) {
 void glGetDoublev(GLenum pname, GLdouble* params) {
   FFR_ENTER_OUTSIDE(glGetDoublev, pname, params);
   get(ctx, pname, params);
+}
+
+void glGetTexGendv(GLenum coord, GLenum pname, GLdouble* params) {
+  FFR_ENTER_OUTSIDE(glGetTexGendv, coord, pname, params);
+  get_tex_gen(ctx, coord, pname, params);
+}
+void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat* params) {
+  FFR_ENTER_OUTSIDE(glGetTexGenfv, coord, pname, params);
+  get_tex_gen(ctx, coord, pname, params);
+}
+void glGetTexGeniv(GLenum coord, GLenum pname, GLint* params) {
+  FFR_ENTER_OUTSIDE(glGetTexGeniv, coord, pname, params);
+  get_tex_gen(ctx, coord, pname, params);
 }
 
 void glGetLightfv(GLenum light, GLenum pname, GLfloat* params) {

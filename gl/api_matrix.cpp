@@ -178,7 +178,8 @@ glm::vec4 clamp01v(const glm::vec4& c) { return {clamp01f(c.r), clamp01f(c.g), c
 
 void raster_pos(Context* ctx, double x, double y, double z, double w) {
   std::vector<std::shared_ptr<const Texture>> unused;
-  const DrawState st = ctx->draw_state(unused);
+  DrawState st = ctx->draw_state(unused);
+  st.current_normal = ctx->current_normal;
   const RasterPosition r = raster_position(st, ctx->width, ctx->height,
                                            glm::vec4(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), static_cast<float>(w)));
   Context::RasterPos& rp = ctx->raster_pos;
@@ -186,8 +187,8 @@ void raster_pos(Context* ctx, double x, double y, double z, double w) {
   if (!r.valid) return;  // the other raster state is left as it was (§2.13)
   rp.window = r.window;
   rp.distance = r.distance;
-  rp.color = clamp01v(ctx->current_color);
-  rp.secondary = clamp01v(ctx->current_secondary);
+  rp.color = r.lit ? r.color : clamp01v(ctx->current_color);
+  rp.secondary = r.lit ? r.secondary : clamp01v(ctx->current_secondary);
   rp.texcoord = r.texcoord;
   rp.index = ctx->current_index;
 }

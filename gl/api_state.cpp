@@ -45,6 +45,10 @@ bool* capability(Context& c, GLenum cap) {
     case GL_TEXTURE_2D: return &c.active().enable_2d;
     case GL_TEXTURE_CUBE_MAP: return &c.active().enable_cube;
     case GL_COLOR_MATERIAL: return &s.light.color_material;
+    case GL_TEXTURE_GEN_S: return &c.active().texgen_enable[0];
+    case GL_TEXTURE_GEN_T: return &c.active().texgen_enable[1];
+    case GL_TEXTURE_GEN_R: return &c.active().texgen_enable[2];
+    case GL_TEXTURE_GEN_Q: return &c.active().texgen_enable[3];
     default:
       if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return &s.light.lights[cap - GL_LIGHT0].enabled;
       return nullptr;
@@ -446,7 +450,10 @@ void glPopAttrib() {
     s.stencil_test = o.stencil_test, s.multisample = o.multisample, s.polygon_offset_fill = o.polygon_offset_fill;
     s.sample_alpha_to_coverage = o.sample_alpha_to_coverage, s.sample_alpha_to_one = o.sample_alpha_to_one;
     s.sample_coverage_enable = o.sample_coverage_enable;
-    for (int u = 0; u < kUnits; ++u) s.units[u].enable_2d = o.units[u].enable_2d, s.units[u].enable_cube = o.units[u].enable_cube;
+    for (int u = 0; u < kUnits; ++u) {
+      s.units[u].enable_2d = o.units[u].enable_2d, s.units[u].enable_cube = o.units[u].enable_cube;
+      s.units[u].texgen_enable = o.units[u].texgen_enable;
+    }
     s.light.color_material = o.light.color_material;
     for (int i = 0; i < kMaxLights; ++i) s.light.lights[i].enabled = o.light.lights[i].enabled;
   }
@@ -476,6 +483,7 @@ void glPopAttrib() {
       const UnitState& src = o.units[u];
       d.enable_2d = src.enable_2d, d.enable_cube = src.enable_cube, d.binding_2d = src.binding_2d, d.binding_cube = src.binding_cube;
       d.env = src.env, d.env_color = src.env_color, d.lod_bias = src.lod_bias;
+      d.texgen_enable = src.texgen_enable, d.texgen_mode = src.texgen_mode, d.texgen_planes = src.texgen_planes;
     }
   }
   if (m & GL_TRANSFORM_BIT) s.normalize = o.normalize, s.rescale_normal = o.rescale_normal;

@@ -88,7 +88,9 @@ Layout layout_now(const Context& c) {
   for (int u = 0; u < kUnits; ++u) l.units[u] = c.s.units[u].enable_2d || c.s.units[u].enable_cube;
   l.secondary = c.s.color_sum;
   l.fog = c.s.fog && c.s.fog_coord_src == GL_FOG_COORD;
+  // Lighting and texgen read normals: every vertex carries one.
   l.normal = c.s.lighting;
+  for (int u = 0; u < kUnits; ++u) l.normal = l.normal || (l.units[u] && c.s.units[u].texgen_any());
   return l;
 }
 

@@ -231,10 +231,34 @@ struct Writer {
       const glm::vec4 tc = s.current_texcoord[u];
       un["texcoord"] = {num(tc[0]), num(tc[1]), num(tc[2]), num(tc[3])};
       if (s.texture_matrix[u] != glm::mat4(1.0f)) un["texture_matrix"] = matrix(s.texture_matrix[u]);
+      if (s.texgen[u].any()) {
+        ordered_json g;
+        static constexpr const char* kCoord[] = {"s", "t", "r", "q"};
+        for (int k = 0; k < 4; ++k) {
+          const TexGenMode m = s.texgen[u].mode[static_cast<std::size_t>(k)];
+          if (m == TexGenMode::Off) continue;
+          ordered_json c;
+          c["mode"] = std::string(names::of(m));
+          if (m == TexGenMode::ObjectLinear || m == TexGenMode::EyeLinear) {
+            const glm::vec4 pl = (m == TexGenMode::ObjectLinear ? s.texgen[u].object_plane : s.texgen[u].eye_plane)[static_cast<std::size_t>(k)];
+            ordered_json a = ordered_json::array();
+            for (int i = 0; i < 4; ++i) {
+              float x = pl[i];
+              if (!(std::fabs(x) <= 1e30f)) note("a texgen plane coefficient beyond 1e30 is written as 0; the replay may differ"), x = 0.0f;
+              a.push_back(num(x));
+            }
+            c["plane"] = a;
+          }
+          g[kCoord[k]] = c;
+        }
+        un["texgen"] = g;
+      }
       sampler_keys(s.samplers[u], un);
       units.push_back(un);
     }
     if (s.lighting.enabled) p["lighting"] = lighting(s.lighting);
+    if (s.lighting.normalize) p["normalize"] = true;
+    if (s.lighting.rescale_normal) p["rescale_normal"] = true;
     if (!units.empty()) p["units"] = units;
     return p;
   }
@@ -294,8 +318,6 @@ struct Writer {
     o["back_material"] = material(l.material[1]);
     if (l.color_material)
       o["color_material"] = {{"face", std::string(names::of(l.color_material_face))}, {"mode", std::string(names::of(l.color_material_mode))}};
-    o["normalize"] = l.normalize;
-    o["rescale_normal"] = l.rescale_normal;
     return o;
   }
 };

@@ -165,6 +165,28 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
   d.current_fog_coord = current_fog_coord;
   // Unlit, the lighting state is left at its default, so that it never keeps equal draws apart.
   // Lit, every vertex carries its normal (gl/api_vertex.cpp), so current_normal stays default.
+  bool texgen = false;
+  for (int u = 0; u < kUnits; ++u) {
+    const UnitState& us = s.units[u];
+    if (!us.texgen_any()) continue;
+    texgen = true;
+    TexGenState& g = d.texgen[u];
+    for (int k = 0; k < 4; ++k) {
+      if (!us.texgen_enable[k]) continue;
+      const GLenum m = us.texgen_mode[k];
+      g.mode[k] = m == GL_OBJECT_LINEAR   ? TexGenMode::ObjectLinear
+                  : m == GL_EYE_LINEAR    ? TexGenMode::EyeLinear
+                  : m == GL_SPHERE_MAP    ? TexGenMode::SphereMap
+                  : m == GL_REFLECTION_MAP ? TexGenMode::ReflectionMap
+                                          : TexGenMode::NormalMap;
+      if (m == GL_OBJECT_LINEAR) g.object_plane[k] = us.texgen_planes.object_plane[k];
+      if (m == GL_EYE_LINEAR) g.eye_plane[k] = us.texgen_planes.eye_plane[k];
+    }
+  }
+  if (texgen) {
+    d.lighting.normalize = s.normalize;
+    d.lighting.rescale_normal = s.rescale_normal;
+  }
   if (s.lighting) {
     d.lighting = s.light;
     d.lighting.enabled = true;

@@ -80,6 +80,13 @@ struct UnitState {
   float lod_bias = 0.0f;  // TEXTURE_FILTER_CONTROL's TEXTURE_LOD_BIAS
   std::vector<glm::dmat4> matrix{glm::dmat4(1.0)};
   glm::vec4 current_texcoord{0, 0, 0, 1};
+  // Texture coordinate generation (table 6.17): per coordinate s, t, r, q the enable, the mode
+  // and the planes (the eye plane in eye coordinates).
+  std::array<bool, 4> texgen_enable{};
+  std::array<GLenum, 4> texgen_mode{GL_EYE_LINEAR, GL_EYE_LINEAR, GL_EYE_LINEAR, GL_EYE_LINEAR};
+  TexGenState texgen_planes{};
+  // Whether some coordinate is generated.
+  bool texgen_any() const { return texgen_enable[0] || texgen_enable[1] || texgen_enable[2] || texgen_enable[3]; }
 };
 
 // Everything glPushAttrib can save that this layer implements, as one value.

@@ -83,6 +83,10 @@ struct DrawState {
   // The texture matrix of each unit (GL 1.5 §2.10.2), applied to (s, t, r, q) in double in the
   // vertex stage; an identity matrix is skipped, so it changes no byte.
   std::array<glm::mat4, kMaxTextureUnits> texture_matrix{};
+  // Texture coordinate generation per unit (GL 1.5 §2.11.4), before the texture matrix. Its
+  // normals (sphere, reflection and normal maps) are transformed as lighting's are, with
+  // lighting.normalize and lighting.rescale_normal.
+  std::array<TexGenState, kMaxTextureUnits> texgen{};
   ShadeModel shade_model = ShadeModel::Smooth;
   CullState cull{};
   glm::vec4 current_color{1, 1, 1, 1};            // used when VertexArrays::colors is empty

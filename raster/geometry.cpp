@@ -37,10 +37,9 @@ double plane_distance(const glm::dvec4& p, const glm::dvec4& v) { return ((p.x *
 
 // The lit colours of a vertex into attr (its primary and, with a secondary slot, secondary
 // colour; with two-sided lighting the back ones too). `colour` is the vertex colour unclamped,
-// as colour material reads it; `normal` the object-space normal.
-void light_vertex(const GeometryState& g, const glm::dvec4& eye, const glm::dvec3& normal, const glm::dvec4& colour, double* attr) {
+// as colour material reads it; `n` the eye-space normal.
+void light_vertex(const GeometryState& g, const glm::dvec4& eye, const glm::dvec3& n, const glm::dvec4& colour, double* attr) {
   const AttributeLayout& L = g.layout;
-  const glm::dvec3 n = g.lighting.eye_normal(normal);
   const LitColours f = g.lighting.light(eye, n, colour, 0);
   for (int k = 0; k < 4; ++k) attr[L.primary + k] = f.primary[k];
   if (L.secondary >= 0)
@@ -61,8 +60,10 @@ bool fetch(const GeometryState& g, const VertexArrays& v, std::uint32_t i, ClipV
   if (!finite(out.pos) || !finite(eye)) return false;
   const AttributeLayout& L = g.layout;
   const glm::dvec4 c = v.colors.empty() ? g.color : glm::dvec4(v.colors[i]);
+  glm::dvec3 n(0.0);
+  if (g.needs_normal) n = g.lighting.eye_normal(v.normals.empty() ? g.normal : glm::dvec3(v.normals[i]));
   if (g.lit) {
-    light_vertex(g, eye, v.normals.empty() ? g.normal : glm::dvec3(v.normals[i]), c, out.attr.data());
+    light_vertex(g, eye, n, c, out.attr.data());
   } else {
     for (int k = 0; k < 4; ++k) out.attr[L.primary + k] = colour01(c[k]);
   }
@@ -79,6 +80,7 @@ bool fetch(const GeometryState& g, const VertexArrays& v, std::uint32_t i, ClipV
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     if (L.texcoord[u] < 0) continue;
     glm::dvec4 t = v.texcoords[u].empty() ? g.texcoord[u] : glm::dvec4(v.texcoords[u][i]);
+    if (g.texgen_on[u]) generate_texcoords(g.texgen[u], obj, eye, n, t);
     if (!g.texture_identity[u]) t = g.texture_matrix[u] * t;
     for (int k = 0; k < 4; ++k) out.attr[L.texcoord[u] + k] = clean(t[k]);
   }
@@ -148,8 +150,10 @@ struct FastFetch {
     }
     const AttributeLayout& L = g.layout;
     const glm::dvec4 c = colors ? glm::dvec4(colors[i]) : g.color;
+    glm::dvec3 n(0.0);
+    if (g.needs_normal) n = g.lighting.eye_normal(normals ? glm::dvec3(normals[i]) : g.normal);
     if (g.lit) {
-      light_vertex(g, eye, normals ? glm::dvec3(normals[i]) : g.normal, c, attr);
+      light_vertex(g, eye, n, c, attr);
     } else {
       for (int k = 0; k < 4; ++k) attr[L.primary + k] = colour01(c[k]);
     }
@@ -166,6 +170,7 @@ struct FastFetch {
     for (int j = 0; j < n_units; ++j) {
       const Unit& un = units[j];
       glm::dvec4 t = un.texcoords ? glm::dvec4(un.texcoords[i]) : g.texcoord[un.u];
+      if (g.texgen_on[un.u]) generate_texcoords(g.texgen[un.u], obj, eye, n, t);
       if (!g.texture_identity[un.u]) t = g.texture_matrix[un.u] * t;
       double* a = attr + un.slot;
       for (int k = 0; k < 4; ++k) a[k] = clean(t[k]);
@@ -379,9 +384,20 @@ RasterPosition raster_position(const DrawState& s, int fb_width, int fb_height, 
   const glm::dvec4 eye = glm::dmat4(s.modelview) * glm::dvec4(object);
   const glm::dvec4 clip = glm::dmat4(s.projection) * eye;
   r.distance = std::sqrt((eye.x * eye.x + eye.y * eye.y) + eye.z * eye.z);
+  const LightingPlan lights(s.lighting, glm::dmat4(s.modelview));
+  const glm::dvec3 n = lights.eye_normal(glm::dvec3(s.current_normal));
   for (int u = 0; u < kMaxTextureUnits; ++u) {
-    const glm::dvec4 t(s.current_texcoord[u]);
-    r.texcoord[u] = s.texture_matrix[u] == glm::mat4(1.0f) ? s.current_texcoord[u] : glm::vec4(glm::dmat4(s.texture_matrix[u]) * t);
+    glm::dvec4 t(s.current_texcoord[u]);
+    const bool gen = s.texgen[u].any();
+    if (gen) generate_texcoords(s.texgen[u], glm::dvec4(object), eye, n, t);
+    const bool identity = s.texture_matrix[u] == glm::mat4(1.0f);
+    r.texcoord[u] = identity && !gen ? s.current_texcoord[u] : glm::vec4(identity ? t : glm::dmat4(s.texture_matrix[u]) * t);
+  }
+  if (s.lighting.enabled) {
+    const LitColours c = lights.light(eye, n, glm::dvec4(s.current_color), 0);
+    r.lit = true;
+    r.color = glm::vec4(c.primary);
+    r.secondary = glm::vec4(c.secondary);
   }
   r.valid = finite(clip) && clip.w > 0.0 && std::abs(clip.x) <= clip.w && std::abs(clip.y) <= clip.w && std::abs(clip.z) <= clip.w;
   if (!r.valid) return r;

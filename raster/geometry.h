@@ -58,7 +58,10 @@ struct GeometryState {
   // back_primary (and back_secondary) past layout.count through clipping, and replace the
   // front ones of a polygon that faces back.
   bool lit = false;
-  LightingPlan lighting;
+  bool needs_normal = false;  // lighting, or a unit's texgen reads the eye normal
+  LightingPlan lighting;      // also the normal transform of texgen
+  std::array<TexGenState, kMaxTextureUnits> texgen{};
+  std::array<bool, kMaxTextureUnits> texgen_on{};
   glm::dvec3 normal{0, 0, 1};  // the current normal, for an empty normal array
   int back_primary = -1, back_secondary = -1;
   int clip_count = 4;  // attributes carried through clipping: layout.count, plus the back colours
@@ -68,12 +71,16 @@ struct GeometryState {
 // matrices, viewport and depth range, by the vertex stage's own arithmetic: valid when its clip
 // coordinates lie in the view volume (−w ≤ x, y, z ≤ w, w > 0); window x, y, z as the viewport
 // transform gives them and w the clip w; distance the eye-space distance to the eye; each unit's
-// texture coordinate its current one times its texture matrix (in double, rounded to float).
+// texture coordinate its current one (or generated, texgen) times its texture matrix (in double,
+// rounded to float); with lighting enabled, the lit front colours of the current colour and
+// normal (lit = true; otherwise the caller's current colours apply).
 struct RasterPosition {
   bool valid = false;
   glm::dvec4 window{0, 0, 0, 1};
   double distance = 0;
   std::array<glm::vec4, kMaxTextureUnits> texcoord{};
+  bool lit = false;
+  glm::vec4 color{1.0f}, secondary{0.0f};
 };
 RasterPosition raster_position(const DrawState& state, int fb_width, int fb_height, const glm::vec4& object);
 

@@ -23,6 +23,40 @@ glm::vec4 eye_position(const glm::dmat4& modelview, const glm::vec4& p) { return
 
 glm::vec3 eye_direction(const glm::dmat4& modelview, const glm::vec3& d) { return glm::vec3(glm::dmat3(modelview) * glm::dvec3(d)); }
 
+glm::vec4 eye_plane(const glm::dmat4& modelview, const glm::vec4& p) {
+  // A row vector times M⁻¹ is M⁻ᵀ times the column vector.
+  return glm::vec4(glm::transpose(glm::inverse(modelview)) * glm::dvec4(p));
+}
+
+void generate_texcoords(const TexGenState& g, const glm::dvec4& obj, const glm::dvec4& eye, const glm::dvec3& n, glm::dvec4& t) {
+  auto dot4 = [](const glm::vec4& p, const glm::dvec4& v) {
+    return ((static_cast<double>(p.x) * v.x + static_cast<double>(p.y) * v.y) + static_cast<double>(p.z) * v.z) + static_cast<double>(p.w) * v.w;
+  };
+  glm::dvec3 r(0.0);
+  double m = 0.0;
+  bool reflected = false;
+  for (int k = 0; k < 4; ++k) {
+    const TexGenMode mode = g.mode[static_cast<std::size_t>(k)];
+    if (mode == TexGenMode::Off) continue;
+    if (mode == TexGenMode::ObjectLinear) {
+      t[k] = dot4(g.object_plane[static_cast<std::size_t>(k)], obj);
+    } else if (mode == TexGenMode::EyeLinear) {
+      t[k] = dot4(g.eye_plane[static_cast<std::size_t>(k)], eye);
+    } else if (mode == TexGenMode::NormalMap) {
+      t[k] = n[k];
+    } else {
+      if (!reflected) {
+        reflected = true;
+        const glm::dvec3 u = unit(glm::dvec3(eye));
+        const double nu = 2.0 * dot3(n, u);
+        r = {u.x - nu * n.x, u.y - nu * n.y, u.z - nu * n.z};
+        m = 2.0 * std::sqrt((r.x * r.x + r.y * r.y) + (r.z + 1.0) * (r.z + 1.0));
+      }
+      t[k] = mode == TexGenMode::ReflectionMap ? r[k] : r[k] / m + 0.5;
+    }
+  }
+}
+
 LightingPlan::LightingPlan(const LightingState& s, const glm::dmat4& modelview) {
   for (const LightSource& l : s.lights) {
     if (!l.enabled) continue;

@@ -18,6 +18,26 @@ namespace ffr {
 
 inline constexpr int kMaxLights = 8;
 
+// Texture coordinate generation (GL 1.5 §2.11.4), per unit and coordinate s, t, r, q: off (the
+// vertex's own coordinate), or one of GL's five functions.
+enum class TexGenMode : std::uint8_t { Off, ObjectLinear, EyeLinear, SphereMap, ReflectionMap, NormalMap };
+
+struct TexGenState {
+  std::array<TexGenMode, 4> mode{TexGenMode::Off, TexGenMode::Off, TexGenMode::Off, TexGenMode::Off};
+  // OBJECT_PLANE per coordinate, and EYE_PLANE already in eye coordinates (eye_plane() of the
+  // modelview current at the glTexGen call). GL's defaults: s (1, 0, 0, 0), t (0, 1, 0, 0).
+  std::array<glm::vec4, 4> object_plane{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0), glm::vec4(0)};
+  std::array<glm::vec4, 4> eye_plane{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0), glm::vec4(0)};
+  bool any() const { return mode[0] != TexGenMode::Off || mode[1] != TexGenMode::Off || mode[2] != TexGenMode::Off || mode[3] != TexGenMode::Off; }
+  // Whether some coordinate reads the eye-space normal (SPHERE_MAP, REFLECTION_MAP, NORMAL_MAP).
+  bool needs_normal() const {
+    for (TexGenMode m : mode)
+      if (m == TexGenMode::SphereMap || m == TexGenMode::ReflectionMap || m == TexGenMode::NormalMap) return true;
+    return false;
+  }
+  friend bool operator==(const TexGenState&, const TexGenState&) = default;
+};
+
 // Which material property follows the vertex colour (glColorMaterial's mode).
 enum class ColorMaterialMode : std::uint8_t { Emission, Ambient, Diffuse, Specular, AmbientAndDiffuse };
 // Which faces' material (glMaterial's and glColorMaterial's face).
@@ -65,6 +85,15 @@ struct LightingState {
 // 3×3), in double, rounded to float once.
 glm::vec4 eye_position(const glm::dmat4& modelview, const glm::vec4& p);
 glm::vec3 eye_direction(const glm::dmat4& modelview, const glm::vec3& d);
+// glTexGen's EYE_PLANE: p·M⁻¹ (the modelview inverted in double), rounded to float once.
+glm::vec4 eye_plane(const glm::dmat4& modelview, const glm::vec4& p);
+
+// The generated coordinates of a vertex (GL 1.5 §2.11.4) into t, where g's mode is not Off:
+// OBJECT_LINEAR p·obj, EYE_LINEAR p·eye, and from the unit vector u towards the eye-space
+// vertex and the eye normal n: REFLECTION_MAP r = u − 2n(n·u), SPHERE_MAP (r_x/m + 1/2, r_y/m +
+// 1/2) with m = 2·sqrt(r_x² + r_y² + (r_z + 1)²), NORMAL_MAP n. In double; the texture matrix
+// is applied afterwards.
+void generate_texcoords(const TexGenState& g, const glm::dvec4& obj, const glm::dvec4& eye, const glm::dvec3& n, glm::dvec4& t);
 
 // The lit colours of one vertex. Alpha of the primary colour is the diffuse material's alpha;
 // the secondary colour is the specular sum with SEPARATE_SPECULAR_COLOR, else 0 (alpha 0).

@@ -18,6 +18,7 @@ namespace {
 // in every triangle, and one evaluation of s/q, t/q (and one pair kernel) serves both.
 bool same_coords(const VertexArrays& v, const DrawState& state, int a, int b) {
   if (std::memcmp(&state.texture_matrix[a], &state.texture_matrix[b], sizeof(glm::mat4)) != 0) return false;
+  if (!(state.texgen[a] == state.texgen[b])) return false;
   const std::vector<glm::vec4>& A = v.texcoords[a];
   const std::vector<glm::vec4>& B = v.texcoords[b];
   if (A.empty() || B.empty())
@@ -157,10 +158,19 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   }
   g.fog_coord = state.current_fog_coord;
   g.clip_count = L.count;
-  if (lights.enabled) {
-    g.lit = true;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (L.texcoord[u] < 0 || !state.texgen[u].any()) continue;
+    g.texgen[u] = state.texgen[u];
+    g.texgen_on[u] = true;
+    g.needs_normal |= state.texgen[u].needs_normal();
+  }
+  g.needs_normal |= lights.enabled;
+  if (g.needs_normal) {
     g.lighting = LightingPlan(lights, g.modelview);
     g.normal = glm::dvec3(state.current_normal);
+  }
+  if (lights.enabled) {
+    g.lit = true;
     if (lights.two_side) {
       g.back_primary = g.clip_count, g.clip_count += 4;
       if (L.secondary >= 0) g.back_secondary = g.clip_count, g.clip_count += 4;

@@ -93,6 +93,16 @@ std::span<const sj::Named<FrontFace>> table<FrontFace>() {
 }
 
 template <>
+std::span<const sj::Named<TexGenMode>> table<TexGenMode>() {
+  static const sj::Named<TexGenMode> t[] = {{"object_linear", TexGenMode::ObjectLinear},
+                                            {"eye_linear", TexGenMode::EyeLinear},
+                                            {"sphere_map", TexGenMode::SphereMap},
+                                            {"reflection_map", TexGenMode::ReflectionMap},
+                                            {"normal_map", TexGenMode::NormalMap}};
+  return t;
+}
+
+template <>
 std::span<const sj::Named<MaterialFace>> table<MaterialFace>() {
   static const sj::Named<MaterialFace> t[] = {
       {"front_and_back", MaterialFace::FrontAndBack}, {"front", MaterialFace::Front}, {"back", MaterialFace::Back}};

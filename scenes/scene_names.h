@@ -55,6 +55,8 @@ std::span<const sj::Named<FogSource>> table<FogSource>();
 template <>
 std::span<const sj::Named<MaterialFace>> table<MaterialFace>();
 template <>
+std::span<const sj::Named<TexGenMode>> table<TexGenMode>();
+template <>
 std::span<const sj::Named<ColorMaterialMode>> table<ColorMaterialMode>();
 template <>
 std::span<const sj::Named<Technique>> table<Technique>();

@@ -185,7 +185,7 @@ LightSource light_source(const Node& n) {
 // (GL's: by light number), at most 8; both materials from "material", or each face its own.
 LightingState Loader::lighting(const Node& n) {
   n.expect_object({"lights", "model_ambient", "local_viewer", "two_side", "color_control", "material", "front_material", "back_material",
-                   "color_material", "normalize", "rescale_normal"},
+                   "color_material"},
                   "lighting state");
   LightingState s;
   s.enabled = true;
@@ -214,14 +214,13 @@ LightingState Loader::lighting(const Node& n) {
     if (auto f = v->find("face")) s.color_material_face = read_name<MaterialFace>(*f, "color_material face");
     if (auto f = v->find("mode")) s.color_material_mode = read_name<ColorMaterialMode>(*f, "color_material mode");
   }
-  if (auto v = n.find("normalize")) s.normalize = v->boolean();
-  if (auto v = n.find("rescale_normal")) s.rescale_normal = v->boolean();
   return s;
 }
 
 Pass Loader::pass(const Node& n) {
   n.expect_object({"name", "description", "mesh", "color", "secondary_color", "normal", "color_sum", "shade_model", "modelview", "projection",
-                   "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "lighting", "units"},
+                   "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "lighting", "normalize",
+                   "rescale_normal", "units"},
                   "a pass");
   Pass p;
   p.label = n.pointer();
@@ -292,6 +291,8 @@ Pass Loader::pass(const Node& n) {
   if (auto v = n.find("depth")) s.depth = depth(*v);
   if (auto v = n.find("blend")) s.fragment.blend = blend(*v);
   if (auto v = n.find("lighting")) s.lighting = lighting(*v);
+  if (auto v = n.find("normalize")) s.lighting.normalize = v->boolean();
+  if (auto v = n.find("rescale_normal")) s.lighting.rescale_normal = v->boolean();
 
   std::array<int, kMaxTextureUnits> set_for_unit{};
   for (int u = 0; u < kMaxTextureUnits; ++u) set_for_unit[u] = u;
@@ -318,7 +319,7 @@ Pass Loader::pass(const Node& n) {
 
 void Loader::unit(const Node& n, int u, Pass& p, const MeshDef& md, int& set) {
   if (n.is_null()) return;  // null: a disabled unit, like {}
-  std::vector<std::string_view> keys = {"texture", "env", "texcoord_set", "texcoord", "texture_matrix"};
+  std::vector<std::string_view> keys = {"texture", "env", "texcoord_set", "texcoord", "texture_matrix", "texgen"};
   keys.insert(keys.end(), std::begin(kSamplerKeys), std::end(kSamplerKeys));
   n.expect_object(keys, "a texture unit");
   TextureUnit& tu = p.state.fragment.units[u];
@@ -341,6 +342,26 @@ void Loader::unit(const Node& n, int u, Pass& p, const MeshDef& md, int& set) {
       v->fail("mesh has no texture coordinate set " + std::to_string(set));
   }
   if (auto v = n.find("texture_matrix")) p.state.texture_matrix[u] = read_matrix(*v);
+  if (auto v = n.find("texgen")) {
+    v->expect_object({"s", "t", "r", "q"}, "texture coordinate generation: {\"s\": {\"mode\": ..., \"plane\": [a, b, c, d]}, ...}");
+    static constexpr const char* kCoord[] = {"s", "t", "r", "q"};
+    TexGenState& g = p.state.texgen[u];
+    for (int k = 0; k < 4; ++k) {
+      const auto c = v->find(kCoord[k]);
+      if (!c) continue;
+      c->expect_object({"mode", "plane"}, "one coordinate's generation");
+      const TexGenMode m = read_name<TexGenMode>(c->at("mode"), "texgen mode");
+      if ((m == TexGenMode::SphereMap && k > 1) || ((m == TexGenMode::ReflectionMap || m == TexGenMode::NormalMap) && k > 2))
+        c->fail(std::string(names::of(m)) + " cannot generate " + kCoord[k]);
+      g.mode[static_cast<std::size_t>(k)] = m;
+      if (auto pl = c->find("plane")) {
+        if (m != TexGenMode::ObjectLinear && m != TexGenMode::EyeLinear) pl->fail("only object_linear and eye_linear take a plane");
+        const auto q = pl->numbers_between(4, 4, -1e30, 1e30);
+        const glm::vec4 plane(static_cast<float>(q[0]), static_cast<float>(q[1]), static_cast<float>(q[2]), static_cast<float>(q[3]));
+        (m == TexGenMode::ObjectLinear ? g.object_plane : g.eye_plane)[static_cast<std::size_t>(k)] = plane;
+      }
+    }
+  }
   if (auto v = n.find("texcoord")) {
     const auto c = v->numbers_between(2, 4, -1e30, 1e30);
     p.state.current_texcoord[u] = glm::vec4(static_cast<float>(c[0]), static_cast<float>(c[1]), c.size() > 2 ? static_cast<float>(c[2]) : 0.0f,

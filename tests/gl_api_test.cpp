@@ -150,8 +150,15 @@ Snapshot snapshot() {
     const std::string unit = "unit " + std::to_string(u) + " ";
     glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + u));
     for (GLenum p : {GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MATRIX, GL_TEXTURE_STACK_DEPTH, GL_TEXTURE_BINDING_2D,
-                     GL_TEXTURE_BINDING_CUBE_MAP, GL_CURRENT_TEXTURE_COORDS})
+                     GL_TEXTURE_BINDING_CUBE_MAP, GL_CURRENT_TEXTURE_COORDS, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R,
+                     GL_TEXTURE_GEN_Q})
       getd(unit, p);
+    for (GLenum coord : {GL_S, GL_T, GL_R, GL_Q})
+      for (GLenum p : {GL_TEXTURE_GEN_MODE, GL_OBJECT_PLANE, GL_EYE_PLANE}) {
+        double v[4] = {-7, -7, -7, -7};
+        glGetTexGendv(coord, p, v);
+        add(unit + "texgen " + hex(coord) + " " + hex(p), v, 4);
+      }
     for (GLenum p : kEnvPnames) {
       float v[4] = {-7, -7, -7, -7};
       glGetTexEnvfv(GL_TEXTURE_ENV, p, v);
@@ -299,6 +306,15 @@ const ErrorCase kErrorCases[] = {
     {"GetLightBadLight", nullptr, [] { glGetLightfv(GL_LIGHT0 + 8, GL_AMBIENT, g_floats_out); }, GL_INVALID_ENUM},
     {"GetLightBadPname", nullptr, [] { glGetLightiv(GL_LIGHT0, GL_SHININESS, g_ints_out); }, GL_INVALID_ENUM},
     {"GetMaterialFrontAndBack", nullptr, [] { glGetMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, g_floats_out); }, GL_INVALID_ENUM},
+    {"TexGenBadCoord", nullptr, [] { glTexGeni(GL_TEXTURE_2D, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR); }, GL_INVALID_ENUM},
+    {"TexGenBadPname", nullptr, [] { glTexGeni(GL_S, kBad, GL_OBJECT_LINEAR); }, GL_INVALID_ENUM},
+    {"TexGenBadMode", nullptr, [] { glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_LINEAR); }, GL_INVALID_ENUM},
+    {"TexGenSphereMapForR", nullptr, [] { glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP); }, GL_INVALID_ENUM},
+    {"TexGenReflectionMapForQ", nullptr, [] { glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP); }, GL_INVALID_ENUM},
+    {"TexGenNormalMapForQ", nullptr, [] { glTexGenf(GL_Q, GL_TEXTURE_GEN_MODE, static_cast<GLfloat>(GL_NORMAL_MAP)); }, GL_INVALID_ENUM},
+    {"TexGenfPlaneIsAVector", nullptr, [] { glTexGenf(GL_T, GL_OBJECT_PLANE, 1.0f); }, GL_INVALID_ENUM},
+    {"GetTexGenBadCoord", nullptr, [] { glGetTexGenfv(kBad, GL_TEXTURE_GEN_MODE, g_floats_out); }, GL_INVALID_ENUM},
+    {"GetTexGenBadPname", nullptr, [] { glGetTexGeniv(GL_S, GL_TEXTURE_ENV_MODE, g_ints_out); }, GL_INVALID_ENUM},
     {"GetMaterialBadPname", nullptr, [] { glGetMaterialiv(GL_FRONT, GL_SPOT_CUTOFF, g_ints_out); }, GL_INVALID_ENUM},
     {"CullFaceBad", nullptr, [] { glCullFace(GL_CW); }, GL_INVALID_ENUM},
     {"FrontFaceBad", nullptr, [] { glFrontFace(GL_FRONT); }, GL_INVALID_ENUM},
@@ -753,6 +769,8 @@ const BeginEndCase kOutsideOnly[] = {
     {"ColorMaterial", [] { glColorMaterial(GL_FRONT, GL_DIFFUSE); }},
     {"GetLight", [] { glGetLightfv(GL_LIGHT0, GL_AMBIENT, g_floats_out); }},
     {"GetMaterial", [] { glGetMaterialfv(GL_FRONT, GL_AMBIENT, g_floats_out); }},
+    {"TexGen", [] { glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP); }},
+    {"GetTexGen", [] { glGetTexGenfv(GL_S, GL_EYE_PLANE, g_floats_out); }},
     {"Disable", [] { glDisable(GL_DITHER); }},
     {"IsEnabled", [] { (void)glIsEnabled(GL_BLEND); }},
     {"MatrixMode", [] { glMatrixMode(GL_PROJECTION); }},
@@ -1045,6 +1063,33 @@ TEST_F(Gl, ColorMaterialTracksTheCurrentColour) {
   glGetIntegerv(GL_COLOR_MATERIAL_PARAMETER, &mode);
   EXPECT_EQ(face, GL_BACK);
   EXPECT_EQ(mode, GL_SPECULAR);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// EYE_PLANE is stored times the inverse modelview; GL_TEXTURE_BIT saves every unit's texgen.
+TEST_F(Gl, TexGenStateEyePlaneAndAttribStack) {
+  GLint mode = 0;
+  glGetTexGeniv(GL_R, GL_TEXTURE_GEN_MODE, &mode);
+  EXPECT_EQ(mode, GL_EYE_LINEAR);  // GL's default
+  GLfloat p[4] = {};
+  glGetTexGenfv(GL_T, GL_OBJECT_PLANE, p);
+  EXPECT_EQ(p[1], 1.0f);
+  glMatrixMode(GL_MODELVIEW);
+  glTranslatef(0.0f, 0.0f, -5.0f);
+  const GLfloat plane[4] = {0, 0, 1, 0};
+  glTexGenfv(GL_S, GL_EYE_PLANE, plane);
+  glGetTexGenfv(GL_S, GL_EYE_PLANE, p);
+  EXPECT_EQ(p[2], 1.0f);
+  EXPECT_EQ(p[3], 5.0f);
+  glLoadIdentity();
+  const Snapshot before = snapshot();
+  glPushAttrib(GL_TEXTURE_BIT);
+  glActiveTexture(GL_TEXTURE3);
+  glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+  glTexGenfv(GL_Q, GL_OBJECT_PLANE, plane);
+  glEnable(GL_TEXTURE_GEN_S);
+  glPopAttrib();
+  expect_same(before, snapshot());
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
@@ -1391,7 +1436,7 @@ TEST(OSMesa, GetProcAddress) {
                            "glBlendEquationSeparate", "glLoadTransposeMatrixf", "glMultiTexCoord2f", "glActiveTexture",
                            "glClientActiveTexture", "glFogCoordf", "glSecondaryColor3f", "glGetError", "glGetString",
                            "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D", "glLightfv", "glMaterialfv",
-                           "glColorMaterial", "glGetLightiv",
+                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv",
                            // aliases
                            "glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord2fARB", "glBindBufferARB",
                            "glGenBuffersARB", "glMapBufferARB", "glUnmapBufferARB", "glSecondaryColor3fEXT", "glFogCoordfEXT",
@@ -1399,7 +1444,7 @@ TEST(OSMesa, GetProcAddress) {
                            // the OSMesa API itself
                            "OSMesaMakeCurrent", "OSMesaGetProcAddress", "OSMesaCreateContextAttribs"})
     EXPECT_NE(OSMesaGetProcAddress(name), nullptr) << name;
-  for (const char* name : {"glStencilFunc", "glTexGenfv", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
+  for (const char* name : {"glStencilFunc", "glClipPlane", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
     EXPECT_EQ(OSMesaGetProcAddress(name), nullptr) << name;
   EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);
   EXPECT_EQ(reinterpret_cast<void*>(OSMesaGetProcAddress("glClear")), reinterpret_cast<void*>(&glClear));

@@ -214,6 +214,50 @@ void frame_lit() {
   glDisable(GL_LIGHTING);
 }
 
+// Texture coordinate generation: a sphere-mapped sphere on unit 0, eye-linear s and object-linear
+// t on unit 1 (the eye plane given under a translated modelview), a texture matrix after both.
+void frame_texgen() {
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  perspective();
+  glActiveTexture(GL_TEXTURE0);
+  glEnable(GL_TEXTURE_2D);
+  texture_2d(64, 64, 7, GL_RGB, GL_RGB, 3, false);
+  glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+  glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+  glEnable(GL_TEXTURE_GEN_S);
+  glEnable(GL_TEXTURE_GEN_T);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glActiveTexture(GL_TEXTURE1);
+  glEnable(GL_TEXTURE_2D);
+  texture_2d(32, 32, 8, GL_RGBA, GL_RGBA, 4, true);
+  const GLfloat eye_s[4] = {0.5f, 0.1f, 0.2f, 0.5f}, obj_t[4] = {0.1f, 0.7f, 0.3f, 0.0f};
+  glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+  glTexGenfv(GL_S, GL_EYE_PLANE, eye_s);
+  glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+  glTexGenfv(GL_T, GL_OBJECT_PLANE, obj_t);
+  glEnable(GL_TEXTURE_GEN_S);
+  glEnable(GL_TEXTURE_GEN_T);
+  glMatrixMode(GL_TEXTURE);
+  glScalef(2.0f, 2.0f, 1.0f);
+  glMatrixMode(GL_MODELVIEW);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glEnable(GL_NORMALIZE);
+  lit_sphere(1.0f, 24, 12);
+  glDisable(GL_NORMALIZE);
+  glMatrixMode(GL_TEXTURE);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glDisable(GL_TEXTURE_GEN_S);
+  glDisable(GL_TEXTURE_GEN_T);
+  glDisable(GL_TEXTURE_2D);
+  glActiveTexture(GL_TEXTURE0);
+  glDisable(GL_TEXTURE_GEN_S);
+  glDisable(GL_TEXTURE_GEN_T);
+  glDisable(GL_TEXTURE_2D);
+}
+
 // Arrays and buffer objects, fog, alpha test, colour sum, scissored clear and draw, a cube map,
 // flat shading, quads, quad strips, fans and polygons, crossbar combine.
 void frame_misc() {
@@ -371,6 +415,7 @@ TEST(GlCapture, Dot3FrameReplaysByteForByte) { expect_replay_equal(frame_dot3, "
 TEST(GlCapture, EmbossFrameReplaysByteForByte) { expect_replay_equal(frame_emboss, "emboss"); }
 TEST(GlCapture, ArraysFogScissorCubeFrameReplaysByteForByte) { expect_replay_equal(frame_misc, "misc"); }
 TEST(GlCapture, LitFrameReplaysByteForByte) { expect_replay_equal(frame_lit, "lit"); }
+TEST(GlCapture, TexGenFrameReplaysByteForByte) { expect_replay_equal(frame_texgen, "texgen"); }
 
 // FFRASTER_TRACE_PIXEL prints raster's trace of each fragment at the pixel with the GL call that
 // drew it; FFRASTER_GL_DEBUG prints each error with the call and why.

@@ -94,10 +94,11 @@ TEST(GlConformance, RandomMultiTextureStatesEqualRaster) {
   run(0x62000000, 4000, o);
 }
 
-TEST(GlConformance, RandomLitStatesEqualRaster) {
+TEST(GlConformance, RandomLitAndTexgenStatesEqualRaster) {
   gen::CaseOptions o;
   o.max_size = 32;
   o.lighting = true;
+  o.texgen = true;
   run(0x63000000, 3000, o);
 }
 

@@ -347,8 +347,35 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
       glMultiTexCoord4fv(GL_TEXTURE0 + u, glm::value_ptr(s.current_texcoord[u]));
     }
   }
+  // Texture coordinate generation, the eye planes (already in eye coordinates) under the identity.
+  glLoadIdentity();
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    glActiveTexture(GL_TEXTURE0 + u);
+    const TexGenState& g = s.texgen[u];
+    static constexpr GLenum kCoord[] = {GL_S, GL_T, GL_R, GL_Q};
+    static constexpr GLenum kEnable[] = {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q};
+    static constexpr GLenum kMode[] = {0, GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_SPHERE_MAP, GL_REFLECTION_MAP, GL_NORMAL_MAP};
+    for (int k = 0; k < 4; ++k) {
+      const TexGenMode m = g.mode[static_cast<std::size_t>(k)];
+      if (m == TexGenMode::Off || !f.units[u].enabled) {
+        glDisable(kEnable[k]);
+        continue;
+      }
+      glTexGeni(kCoord[k], GL_TEXTURE_GEN_MODE, static_cast<GLint>(kMode[static_cast<int>(m)]));
+      glTexGenfv(kCoord[k], GL_OBJECT_PLANE, glm::value_ptr(g.object_plane[static_cast<std::size_t>(k)]));
+      glTexGenfv(kCoord[k], GL_EYE_PLANE, glm::value_ptr(g.eye_plane[static_cast<std::size_t>(k)]));
+      glEnable(kEnable[k]);
+    }
+  }
+  glLoadMatrixf(glm::value_ptr(s.modelview));
   glActiveTexture(GL_TEXTURE0);
   glClientActiveTexture(GL_TEXTURE0);
+  if (!L.enabled) {  // texgen's normals are transformed with the same enables
+    if (L.normalize) glEnable(GL_NORMALIZE);
+    else glDisable(GL_NORMALIZE);
+    if (L.rescale_normal) glEnable(GL_RESCALE_NORMAL);
+    else glDisable(GL_RESCALE_NORMAL);
+  }
 
   if (f.color_sum) glEnable(GL_COLOR_SUM);
   else glDisable(GL_COLOR_SUM);

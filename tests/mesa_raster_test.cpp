@@ -340,6 +340,73 @@ TEST(MesaRaster, LightingWithinTwo) {
   EXPECT_LE(percent(differ, total), 0.1) << mesa::environment();
 }
 
+// Texture coordinate generation on a sphere: sphere, reflection and normal maps and the linear
+// modes, through a smooth texture (so that a coordinate differing by float rounding moves the
+// colour by little), LINEAR.
+TEST(MesaRaster, TexGenWithinTwo) {
+  std::vector<TexImage> level(1);
+  level[0].width = level[0].height = 64;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+      level[0].texels.push_back({static_cast<std::uint8_t>(x * 4), static_cast<std::uint8_t>(y * 4), static_cast<std::uint8_t>(128 + (x - y)), 255});
+  const Texture tex = Texture::make_2d(BaseFormat::Rgba, std::move(level));
+  VertexArrays v;
+  std::vector<std::uint32_t> idx;
+  const int seg = 40, rings = 20;
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j <= seg; ++j) {
+      const float th = 3.14159265f * static_cast<float>(i) / rings, ph = 6.2831853f * static_cast<float>(j) / seg;
+      const glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
+      v.positions.push_back(glm::vec4(n, 1.0f));
+      v.normals.push_back(n);
+    }
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < seg; ++j) {
+      const std::uint32_t a = static_cast<std::uint32_t>(i * (seg + 1) + j), b = a + 1, c = a + seg + 1, d = c + 1;
+      idx.insert(idx.end(), {a, c, b, b, c, d});
+    }
+  const TexGenMode kModes[][2] = {{TexGenMode::SphereMap, TexGenMode::SphereMap},
+                                  {TexGenMode::ReflectionMap, TexGenMode::ReflectionMap},
+                                  {TexGenMode::NormalMap, TexGenMode::NormalMap},
+                                  {TexGenMode::ObjectLinear, TexGenMode::EyeLinear}};
+  long differ = 0, any = 0, total = 0, worst = 0;
+  for (int trial = 0; trial < 16; ++trial) {
+    DrawState s;
+    s.projection = glm::frustum(-0.5f, 0.5f, -0.5f, 0.5f, 1.0f, 10.0f);
+    s.modelview = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3)), 0.5f * static_cast<float>(trial), glm::vec3(0.3f, 1, 0.1f));
+    s.depth.test = true;
+    s.textures[0] = &tex;
+    s.fragment.units[0].enabled = true;
+    s.fragment.units[0].env.mode = TexEnvMode::Replace;
+    s.samplers[0].min_filter = s.samplers[0].mag_filter = Filter::Linear;
+    TexGenState& g = s.texgen[0];
+    g.mode[0] = kModes[trial % 4][0], g.mode[1] = kModes[trial % 4][1];
+    g.object_plane[0] = {0.3f, 0.2f, 0.1f, 0.5f}, g.eye_plane[1] = {0.1f, 0.35f, 0.05f, 1.2f};
+    s.lighting.normalize = trial % 3 == 0;
+    Framebuffer fb(kSize, kSize);
+    fb.clear_color({0, 0, 0, 0});
+    fb.clear_depth(1.0);
+    draw(fb, v, idx, s);
+    mesa::Context& ctx = context();
+    ctx.clear({0, 0, 0, 0});
+    ctx.draw(v, idx, s);
+    const auto px = ctx.pixels();
+    for (int i = 0; i < kSize * kSize; ++i) {
+      const Rgba8 a = fb.color()[static_cast<std::size_t>(i)], b = px[static_cast<std::size_t>(i)];
+      if (a == Rgba8{} && b == Rgba8{}) continue;
+      const long e = std::max({std::labs(a.r - b.r), std::labs(a.g - b.g), std::labs(a.b - b.b), std::labs(a.a - b.a)});
+      ++total;
+      if (e > 2) ++differ;
+      if (e > 0) ++any;
+      worst = std::max(worst, e);
+    }
+  }
+  std::printf("texgen: %ld pixels, %.3f%% differ from llvmpipe, %.4f%% by more than 2, worst %ld\n", total, percent(any, total),
+              percent(differ, total), worst);
+  EXPECT_GT(total, 16L * 20000);
+  EXPECT_LE(percent(differ, total), 0.1) << mesa::environment();
+}
+
 TEST(MesaRaster, NearestSamplingIdenticalTexelAligned) {
   // Magnification by 1, 2 and 4 with pixel centres strictly inside texels: the texel choice is
   // not on a boundary, so any correct implementation picks the same texel.

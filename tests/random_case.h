@@ -89,6 +89,7 @@ struct CaseOptions {
   bool non_finite = true;     // NaN, infinity, 1e30 coordinates in some triangles
   bool fragment_ops = true;   // blending, alpha test, fog, colour sum, masks; off: plain colour
   bool lighting = false;      // some passes lit (lights, light model, materials, normals)
+  bool texgen = false;        // some units' coordinates generated (every mode, planes, normals)
 };
 
 inline Rgba8 random_rgba(Rng& r) { return {r.byte(), r.byte(), r.byte(), r.byte()}; }
@@ -327,6 +328,33 @@ inline void random_lighting(Rng& r, Pass& p) {
     p.state.current_normal = {r.f(-1, 1), r.f(-1, 1), r.f(-1, 1)};
 }
 
+// Texture coordinate generation on some enabled units: every mode a coordinate allows, random
+// planes, normals per vertex (or the current normal), sometimes NORMALIZE or RESCALE_NORMAL.
+inline void random_texgen(Rng& r, Pass& p) {
+  bool any = false;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (!p.state.fragment.units[u].enabled || r.chance(40)) continue;
+    TexGenState& g = p.state.texgen[u];
+    for (int k = 0; k < 4; ++k) {
+      if (r.chance(40)) continue;
+      const int modes = k < 2 ? 5 : (k < 3 ? 4 : 2);  // q: the linear modes only; r: no sphere map
+      int m = r.range(1, modes);
+      if (k == 2 && m >= 3) m += 1;
+      g.mode[static_cast<std::size_t>(k)] = static_cast<TexGenMode>(m);
+      g.object_plane[static_cast<std::size_t>(k)] = {r.f(-2, 2), r.f(-2, 2), r.f(-2, 2), r.f(-1, 1)};
+      g.eye_plane[static_cast<std::size_t>(k)] = {r.f(-2, 2), r.f(-2, 2), r.f(-2, 2), r.f(-1, 1)};
+      any = true;
+    }
+  }
+  if (!any) return;
+  if (!p.state.lighting.enabled) p.state.lighting.normalize = r.chance(40), p.state.lighting.rescale_normal = r.chance(30);
+  VertexArrays& v = p.vertices;
+  if (v.normals.empty() && r.chance(85))
+    for (std::size_t i = 0; i < v.positions.size(); ++i) v.normals.push_back({r.f(-1, 1), r.f(-1, 1), r.f(-1, 1)});
+  else if (v.normals.empty())
+    p.state.current_normal = {r.f(-1, 1), r.f(-1, 1), r.f(-1, 1)};
+}
+
 inline DrawState random_state(Rng& r, RandomCase& c, const CaseOptions& o) {
   DrawState s;
   s.projection = random_projection(r, s.modelview);
@@ -410,6 +438,7 @@ inline RandomCase random_case(Rng& r, const CaseOptions& o = {}) {
     }
     random_attributes(r, p);
     if (o.lighting && r.chance(60)) random_lighting(r, p);
+    if (o.texgen && r.chance(50)) random_texgen(r, p);
     c.passes.push_back(std::move(p));
   }
   return c;

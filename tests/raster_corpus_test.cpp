@@ -87,9 +87,10 @@ TEST(RasterCorpus, FastEqualsReferenceFullStates) {
   run_corpus(1, 8000, {}, 100000);
 }
 
-TEST(RasterCorpus, FastEqualsReferenceLitStates) {
+TEST(RasterCorpus, FastEqualsReferenceLitAndTexgenStates) {
   gen::CaseOptions o;
   o.lighting = true;
+  o.texgen = true;
   run_corpus(0x4C000000, 3000, o, 30000);
 }
 

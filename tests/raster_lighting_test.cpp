@@ -14,6 +14,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "raster/draw.h"
+#include "raster/geometry.h"
 #include "raster/lighting.h"
 
 namespace {
@@ -176,6 +177,70 @@ TEST(RasterLighting, NormalsByTheInverseTransposeRescaledAndNormalised) {
   s.normalize = true;
   const glm::dvec3 u = LightingPlan(s, mv).eye_normal({3, 0, 4});
   EXPECT_NEAR(glm::length(u), 1.0, 1e-15);
+}
+
+// Texture coordinate generation as the spec writes it, in long double.
+std::array<LD, 4> spec_texgen(const TexGenState& g, const glm::vec4& obj, V3 eye, LD eye_w, V3 n, std::array<LD, 4> t) {
+  auto dot4 = [](const glm::vec4& p, V3 v, LD w) { return p.x * v.x + p.y * v.y + p.z * v.z + p.w * w; };
+  const V3 u = unit(eye);
+  const V3 r = u - (2 * dot(n, u)) * n;
+  const LD m = 2 * std::sqrt(r.x * r.x + r.y * r.y + (r.z + 1) * (r.z + 1));
+  const LD rv[3] = {r.x, r.y, r.z}, nv[3] = {n.x, n.y, n.z};
+  for (int k = 0; k < 4; ++k) {
+    switch (g.mode[static_cast<std::size_t>(k)]) {
+      case TexGenMode::Off: break;
+      case TexGenMode::ObjectLinear: t[static_cast<std::size_t>(k)] = dot4(g.object_plane[static_cast<std::size_t>(k)], {obj.x, obj.y, obj.z}, obj.w); break;
+      case TexGenMode::EyeLinear: t[static_cast<std::size_t>(k)] = dot4(g.eye_plane[static_cast<std::size_t>(k)], eye, eye_w); break;
+      case TexGenMode::SphereMap: t[static_cast<std::size_t>(k)] = rv[k] / m + 0.5L; break;
+      case TexGenMode::ReflectionMap: t[static_cast<std::size_t>(k)] = rv[k]; break;
+      case TexGenMode::NormalMap: t[static_cast<std::size_t>(k)] = nv[k]; break;
+    }
+  }
+  return t;
+}
+
+TEST(RasterTexGen, WithinOneInATrillionOfTheSpecFormulas) {
+  std::mt19937 rng(77);
+  LD worst = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    TexGenState g;
+    for (int k = 0; k < 4; ++k) {
+      const int modes = k < 2 ? 5 : (k < 3 ? 4 : 2);
+      int m = static_cast<int>(rng() % static_cast<unsigned>(modes + 1));  // 0: off
+      if (k == 2 && m >= 3) m += 1;
+      g.mode[static_cast<std::size_t>(k)] = static_cast<TexGenMode>(m);
+      g.object_plane[static_cast<std::size_t>(k)] = {uni(rng, -2, 2), uni(rng, -2, 2), uni(rng, -2, 2), uni(rng, -1, 1)};
+      g.eye_plane[static_cast<std::size_t>(k)] = {uni(rng, -2, 2), uni(rng, -2, 2), uni(rng, -2, 2), uni(rng, -1, 1)};
+    }
+    const glm::vec4 obj(uni(rng, -3, 3), uni(rng, -3, 3), uni(rng, -3, 3), 1.0f);
+    const glm::dvec4 eye(uni(rng, -3, 3), uni(rng, -3, 3), uni(rng, -6, -0.5f), 1.0);
+    const glm::dvec3 n = glm::normalize(glm::dvec3(uni(rng, -1, 1), uni(rng, -1, 1), uni(rng, -1, 1)));
+    const glm::vec4 given(uni(rng, -1, 1), uni(rng, -1, 1), uni(rng, -1, 1), 1.0f);
+    glm::dvec4 t(given);
+    generate_texcoords(g, glm::dvec4(obj), eye, n, t);
+    const std::array<LD, 4> want = spec_texgen(g, obj, {eye.x, eye.y, eye.z}, eye.w, {n.x, n.y, n.z}, {given.x, given.y, given.z, given.w});
+    for (int k = 0; k < 4; ++k) {
+      if (g.mode[static_cast<std::size_t>(k)] == TexGenMode::Off) EXPECT_EQ(t[k], static_cast<double>(given[k]));
+      worst = std::max(worst, std::fabs(static_cast<LD>(t[k]) - want[static_cast<std::size_t>(k)]));
+    }
+  }
+  EXPECT_LT(worst, 1e-12L);
+}
+
+TEST(RasterTexGen, EyePlanesAndRasterPosition) {
+  // EYE_PLANE is p·M⁻¹: a translation by (0, 0, -5) turns the plane z = 0 into z = -5 in eye space.
+  const glm::dmat4 mv = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, -5));
+  EXPECT_EQ(eye_plane(mv, {0, 0, 1, 0}), glm::vec4(0, 0, 1, 5));
+  // The raster position's texture coordinate is generated too: object-linear s = x.
+  DrawState s;
+  s.texgen[0].mode[0] = TexGenMode::ObjectLinear;
+  const RasterPosition r = raster_position(s, 8, 8, {0.25f, 0.5f, 0, 1});
+  EXPECT_EQ(r.texcoord[0].s, 0.25f);
+  EXPECT_EQ(r.texcoord[0].t, 0.0f);  // t is not generated: the current coordinate
+  // With lighting, the raster colour is the lit current colour.
+  s.lighting.enabled = true;
+  s.lighting.lights[0].enabled = true;
+  EXPECT_EQ(raster_position(s, 8, 8, {0, 0, 0, 1}).color.r, static_cast<float>(static_cast<double>(0.2f) * static_cast<double>(0.2f) + static_cast<double>(0.8f)));
 }
 
 bool same(const Framebuffer& a, const Framebuffer& b) {
