@@ -35,7 +35,8 @@ const char* kExtensions =
     "GL_EXT_fog_coord GL_EXT_texture_object GL_EXT_bgra GL_EXT_packed_pixels GL_EXT_draw_range_elements "
     "GL_EXT_multi_draw_arrays GL_EXT_texture_lod_bias GL_EXT_texture_edge_clamp GL_SGIS_texture_edge_clamp "
     "GL_SGIS_texture_lod GL_SGIS_generate_mipmap GL_EXT_rescale_normal GL_EXT_separate_specular_color "
-    "GL_EXT_copy_texture GL_EXT_subtexture GL_EXT_abgr GL_IBM_texture_mirrored_repeat GL_NV_blend_square";
+    "GL_EXT_copy_texture GL_EXT_subtexture GL_EXT_abgr GL_IBM_texture_mirrored_repeat GL_NV_blend_square "
+    "GL_EXT_provoking_vertex";
 
 bool fill(Context* ctx, GLenum pname, Values& out) {
   const ServerState& s = ctx->s;
@@ -133,6 +134,8 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_LIGHT_MODEL_TWO_SIDE: b(s.light.two_side); return true;
     case GL_LIGHT_MODEL_COLOR_CONTROL: out.add(s.light.separate_specular ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR); return true;
     case GL_MAX_LIGHTS: out.add(kMaxLights); return true;
+    case GL_PROVOKING_VERTEX: out.add(s.provoking_first ? GL_FIRST_VERTEX_CONVENTION : GL_LAST_VERTEX_CONVENTION); return true;
+    case GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION: b(true); return true;
     case GL_CULL_FACE_MODE: out.add(s.cull_face); return true;
     case GL_FRONT_FACE: out.add(s.front_face); return true;
     // framebuffer control

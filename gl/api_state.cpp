@@ -206,6 +206,14 @@ void glShadeModel(GLenum mode) {
   ctx->s.shade_model = mode;
 }
 
+// GL_EXT_provoking_vertex (core in GL 3.2; the EXT name forwards here).
+void glProvokingVertex(GLenum mode) {
+  FFR_ENTER_OUTSIDE(glProvokingVertex, mode);
+  if (mode != GL_FIRST_VERTEX_CONVENTION && mode != GL_LAST_VERTEX_CONVENTION)
+    return ctx->set_error(GL_INVALID_ENUM, "the provoking vertex is FIRST_VERTEX_CONVENTION or LAST_VERTEX_CONVENTION");
+  ctx->s.provoking_first = mode == GL_FIRST_VERTEX_CONVENTION;
+}
+
 void glCullFace(GLenum mode) {
   FFR_ENTER_OUTSIDE(glCullFace, mode);
   if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK)
@@ -467,7 +475,7 @@ void glPopAttrib() {
     s.hint_compression = o.hint_compression;
   }
   if (m & GL_LIGHTING_BIT) {
-    s.shade_model = o.shade_model, s.lighting = o.lighting, s.light = o.light;
+    s.shade_model = o.shade_model, s.lighting = o.lighting, s.light = o.light, s.provoking_first = o.provoking_first;
     s.material_indexes[0] = o.material_indexes[0], s.material_indexes[1] = o.material_indexes[1];
   }
   if (m & GL_POLYGON_BIT) s.cull = o.cull, s.cull_face = o.cull_face, s.front_face = o.front_face, s.polygon_offset_fill = o.polygon_offset_fill;

@@ -38,12 +38,38 @@ const char* primitive_name(GLenum m) {
   }
 }
 
-void assemble(GLenum mode, std::uint32_t n, std::vector<std::uint32_t>& out) {
+void assemble(GLenum mode, std::uint32_t n, bool first_vertex, std::vector<std::uint32_t>& out) {
   auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     out.push_back(a);
     out.push_back(b);
     out.push_back(c);
   };
+  if (first_vertex && mode != GL_POLYGON) {
+    // GL_EXT_provoking_vertex's FIRST_VERTEX_CONVENTION: each triangle rotated (the winding
+    // kept) so that its provoking vertex is last: a triangle's, strip triangle i's vertex i, a
+    // fan triangle's second, a quad's and a strip quad's first (quads follow the convention).
+    out.reserve(out.size() + 3 * static_cast<std::size_t>(n));
+    switch (mode) {
+      case GL_TRIANGLES:
+        for (std::uint32_t i = 0; i + 2 < n; i += 3) tri(i + 1, i + 2, i);
+        break;
+      case GL_TRIANGLE_STRIP:
+        for (std::uint32_t i = 0; i + 2 < n; ++i) (i % 2 == 0) ? tri(i + 1, i + 2, i) : tri(i + 2, i + 1, i);
+        break;
+      case GL_TRIANGLE_FAN:
+        for (std::uint32_t i = 1; i + 1 < n; ++i) tri(i + 1, 0, i);
+        break;
+      case GL_QUADS:
+        for (std::uint32_t i = 0; i + 3 < n; i += 4) tri(i + 1, i + 2, i), tri(i + 2, i + 3, i);
+        break;
+      case GL_QUAD_STRIP:
+        for (std::uint32_t i = 0; i + 3 < n; i += 2) tri(i + 1, i + 3, i), tri(i + 3, i + 2, i);
+        break;
+      default:
+        break;
+    }
+    return;
+  }
   const std::size_t m = n;
   std::size_t count = 0;  // the indices the loops below append
   switch (mode) {
@@ -107,7 +133,7 @@ void draw_vertices_unguarded(Context* ctx, GLenum mode, VertexArrays v, const ch
   std::vector<std::uint32_t> indices = std::move(ctx->spare_indices);
   ctx->spare_indices = {};
   indices.clear();
-  assemble(mode, n, indices);
+  assemble(mode, n, ctx->s.provoking_first, indices);
   if (indices.empty()) return;
   std::vector<std::shared_ptr<const Texture>> used;
   DrawState state = ctx->draw_state(used);

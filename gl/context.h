@@ -119,6 +119,7 @@ struct ServerState {
   GLint viewport[4] = {0, 0, 0, 0};
   GLint scissor[4] = {0, 0, 0, 0};
   GLenum shade_model = GL_SMOOTH, cull_face = GL_BACK, front_face = GL_CCW;
+  bool provoking_first = false;  // GL_EXT_provoking_vertex: FIRST_VERTEX_CONVENTION
   GLenum draw_buffer = GL_FRONT, read_buffer = GL_FRONT;
   // hints
   GLenum hint_perspective = GL_DONT_CARE, hint_point = GL_DONT_CARE, hint_line = GL_DONT_CARE,

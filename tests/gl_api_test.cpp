@@ -91,7 +91,7 @@ constexpr GLenum kStatePnames[] = {
     GL_ELEMENT_ARRAY_BUFFER_BINDING, GL_ATTRIB_STACK_DEPTH, GL_CLIENT_ATTRIB_STACK_DEPTH,
     GL_COLOR_MATERIAL, GL_COLOR_MATERIAL_FACE, GL_COLOR_MATERIAL_PARAMETER, GL_LIGHT_MODEL_AMBIENT,
     GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT0, GL_LIGHT1, GL_LIGHT2,
-    GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7,
+    GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7, GL_PROVOKING_VERTEX,
 };
 constexpr GLenum kLightPnames[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT,
                                    GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION};
@@ -306,6 +306,7 @@ const ErrorCase kErrorCases[] = {
     {"GetLightBadLight", nullptr, [] { glGetLightfv(GL_LIGHT0 + 8, GL_AMBIENT, g_floats_out); }, GL_INVALID_ENUM},
     {"GetLightBadPname", nullptr, [] { glGetLightiv(GL_LIGHT0, GL_SHININESS, g_ints_out); }, GL_INVALID_ENUM},
     {"GetMaterialFrontAndBack", nullptr, [] { glGetMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, g_floats_out); }, GL_INVALID_ENUM},
+    {"ProvokingVertexBad", nullptr, [] { glProvokingVertexEXT(GL_FIRST_VERTEX_CONVENTION + 7); }, GL_INVALID_ENUM},
     {"TexGenBadCoord", nullptr, [] { glTexGeni(GL_TEXTURE_2D, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR); }, GL_INVALID_ENUM},
     {"TexGenBadPname", nullptr, [] { glTexGeni(GL_S, kBad, GL_OBJECT_LINEAR); }, GL_INVALID_ENUM},
     {"TexGenBadMode", nullptr, [] { glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_LINEAR); }, GL_INVALID_ENUM},
@@ -770,6 +771,7 @@ const BeginEndCase kOutsideOnly[] = {
     {"GetLight", [] { glGetLightfv(GL_LIGHT0, GL_AMBIENT, g_floats_out); }},
     {"GetMaterial", [] { glGetMaterialfv(GL_FRONT, GL_AMBIENT, g_floats_out); }},
     {"TexGen", [] { glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP); }},
+    {"ProvokingVertex", [] { glProvokingVertexEXT(GL_FIRST_VERTEX_CONVENTION); }},
     {"GetTexGen", [] { glGetTexGenfv(GL_S, GL_EYE_PLANE, g_floats_out); }},
     {"Disable", [] { glDisable(GL_DITHER); }},
     {"IsEnabled", [] { (void)glIsEnabled(GL_BLEND); }},
@@ -1063,6 +1065,49 @@ TEST_F(Gl, ColorMaterialTracksTheCurrentColour) {
   glGetIntegerv(GL_COLOR_MATERIAL_PARAMETER, &mode);
   EXPECT_EQ(face, GL_BACK);
   EXPECT_EQ(mode, GL_SPECULAR);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// GL_EXT_provoking_vertex: flat shading takes the colour of each primitive's provoking vertex,
+// the last (GL's) or the first (FIRST_VERTEX_CONVENTION), for every primitive type.
+TEST_F(Gl, ProvokingVertexConventions) {
+  glShadeModel(GL_FLAT);
+  glDisable(GL_DITHER);
+  using Pos = std::vector<std::array<GLfloat, 2>>;
+  // Each primitive's first triangle or quad covers the whole 8 x 8 viewport; vertex k has red
+  // k·16 + 15, so the pixel names the vertex whose colour flat shading took.
+  auto draw = [&](GLenum mode, const Pos& pos) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(mode);
+    for (std::size_t k = 0; k < pos.size(); ++k) {
+      glColor4ub(static_cast<GLubyte>(k * 16 + 15), 0, 0, 255);
+      glVertex2f(pos[k][0], pos[k][1]);
+    }
+    glEnd();
+    std::uint8_t px[4];
+    glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    return (px[0] - 15) / 16;
+  };
+  const Pos tri = {{-1, -1}, {3, -1}, {-1, 3}}, quad = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}, strip = {{-1, -1}, {-1, 1}, {1, -1}, {1, 1}};
+  struct Case {
+    GLenum mode;
+    Pos pos;
+    int last, first;  // the provoking vertex under each convention
+  };
+  const Case cases[] = {{GL_TRIANGLES, tri, 2, 0},    {GL_TRIANGLE_STRIP, tri, 2, 0}, {GL_TRIANGLE_FAN, tri, 2, 1},
+                        {GL_POLYGON, tri, 0, 0},      {GL_QUADS, quad, 3, 0},         {GL_QUAD_STRIP, strip, 3, 0}};
+  for (const Case& c : cases) {
+    glProvokingVertexEXT(GL_LAST_VERTEX_CONVENTION);
+    EXPECT_EQ(draw(c.mode, c.pos), c.last) << hex(c.mode);
+    glProvokingVertexEXT(GL_FIRST_VERTEX_CONVENTION);
+    EXPECT_EQ(draw(c.mode, c.pos), c.first) << hex(c.mode);
+  }
+  GLint v = 0;
+  glGetIntegerv(GL_PROVOKING_VERTEX, &v);
+  EXPECT_EQ(v, GL_FIRST_VERTEX_CONVENTION);
+  GLboolean quads = GL_FALSE;
+  glGetBooleanv(GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION, &quads);
+  EXPECT_EQ(quads, GL_TRUE);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
@@ -1514,6 +1559,7 @@ TEST_F(Gl, AdvertisedExtensionsHaveTheirEntryPoints) {
       {"GL_EXT_blend_minmax", {"glBlendEquationEXT"}},
       {"GL_EXT_blend_func_separate", {"glBlendFuncSeparateEXT"}},
       {"GL_EXT_copy_texture", {"glCopyTexImage2DEXT", "glCopyTexSubImage2DEXT"}},
+      {"GL_EXT_provoking_vertex", {"glProvokingVertexEXT"}},
   };
   for (const auto& [ext, fns] : needs) {
     if ((" " + all + " ").find(std::string(" ") + ext + " ") == std::string::npos) continue;
