@@ -134,6 +134,10 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_LIGHT_MODEL_TWO_SIDE: b(s.light.two_side); return true;
     case GL_LIGHT_MODEL_COLOR_CONTROL: out.add(s.light.separate_specular ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR); return true;
     case GL_MAX_LIGHTS: out.add(kMaxLights); return true;
+    case GL_MAX_CLIP_PLANES: out.add(kMaxClipPlanes); return true;
+    case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
+      b(s.clip_planes[pname - GL_CLIP_PLANE0].enabled);
+      return true;
     case GL_PROVOKING_VERTEX: out.add(s.provoking_first ? GL_FIRST_VERTEX_CONVENTION : GL_LAST_VERTEX_CONVENTION); return true;
     case GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION: b(true); return true;
     case GL_CULL_FACE_MODE: out.add(s.cull_face); return true;
@@ -371,6 +375,13 @@ void glGetFloatv(GLenum pname, GLfloat* params) {
 void glGetDoublev(GLenum pname, GLdouble* params) {
   FFR_ENTER_OUTSIDE(glGetDoublev, pname, params);
   get(ctx, pname, params);
+}
+
+void glGetClipPlane(GLenum plane, GLdouble* equation) {
+  FFR_ENTER_OUTSIDE(glGetClipPlane, plane, equation);
+  if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) return ctx->set_error(GL_INVALID_ENUM, token_name(plane) + " is not a clip plane");
+  const glm::dvec4& p = ctx->s.clip_planes[plane - GL_CLIP_PLANE0].plane;
+  for (int i = 0; i < 4; ++i) equation[i] = p[i];
 }
 
 void glGetTexGendv(GLenum coord, GLenum pname, GLdouble* params) {

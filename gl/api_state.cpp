@@ -45,6 +45,8 @@ bool* capability(Context& c, GLenum cap) {
     case GL_TEXTURE_2D: return &c.active().enable_2d;
     case GL_TEXTURE_CUBE_MAP: return &c.active().enable_cube;
     case GL_COLOR_MATERIAL: return &s.light.color_material;
+    case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
+      return &s.clip_planes[cap - GL_CLIP_PLANE0].enabled;
     case GL_TEXTURE_GEN_S: return &c.active().texgen_enable[0];
     case GL_TEXTURE_GEN_T: return &c.active().texgen_enable[1];
     case GL_TEXTURE_GEN_R: return &c.active().texgen_enable[2];
@@ -204,6 +206,16 @@ void glShadeModel(GLenum mode) {
   FFR_ENTER_OUTSIDE(glShadeModel, mode);
   if (mode != GL_FLAT && mode != GL_SMOOTH) return ctx->set_error(GL_INVALID_ENUM, "shade model must be FLAT or SMOOTH");
   ctx->s.shade_model = mode;
+}
+
+// A user clip plane (GL 1.5 §2.12), stored in eye coordinates.
+void glClipPlane(GLenum plane, const GLdouble* equation) {
+  FFR_ENTER_OUTSIDE(glClipPlane, plane, equation);
+  if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes)
+    return ctx->set_error(GL_INVALID_ENUM, token_name(plane) + " is not a clip plane (GL_CLIP_PLANE0 .. 5)");
+  if (!equation) return ctx->set_error(GL_INVALID_VALUE, "equation is NULL");
+  const glm::dvec4 p(equation[0], equation[1], equation[2], equation[3]);
+  ctx->s.clip_planes[plane - GL_CLIP_PLANE0].plane = eye_clip_plane(ctx->modelview.back(), p);
 }
 
 // GL_EXT_provoking_vertex (core in GL 3.2; the EXT name forwards here).
@@ -463,6 +475,7 @@ void glPopAttrib() {
       s.units[u].texgen_enable = o.units[u].texgen_enable;
     }
     s.light.color_material = o.light.color_material;
+    for (int i = 0; i < kMaxClipPlanes; ++i) s.clip_planes[i].enabled = o.clip_planes[i].enabled;
     for (int i = 0; i < kMaxLights; ++i) s.light.lights[i].enabled = o.light.lights[i].enabled;
   }
   if (m & GL_FOG_BIT) {
@@ -494,7 +507,7 @@ void glPopAttrib() {
       d.texgen_enable = src.texgen_enable, d.texgen_mode = src.texgen_mode, d.texgen_planes = src.texgen_planes;
     }
   }
-  if (m & GL_TRANSFORM_BIT) s.normalize = o.normalize, s.rescale_normal = o.rescale_normal;
+  if (m & GL_TRANSFORM_BIT) s.normalize = o.normalize, s.rescale_normal = o.rescale_normal, s.clip_planes = o.clip_planes;
   if (m & GL_VIEWPORT_BIT) {
     std::memcpy(s.viewport, o.viewport, sizeof s.viewport);
     s.depth_near = o.depth_near, s.depth_far = o.depth_far;

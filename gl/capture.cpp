@@ -257,6 +257,26 @@ struct Writer {
       units.push_back(un);
     }
     if (s.lighting.enabled) p["lighting"] = lighting(s.lighting);
+    int last_plane = -1;
+    for (int i = 0; i < kMaxClipPlanes; ++i)
+      if (s.clip_planes[i].enabled) last_plane = i;
+    if (last_plane >= 0) {
+      ordered_json planes = ordered_json::array();
+      for (int i = 0; i <= last_plane; ++i) {
+        if (!s.clip_planes[i].enabled) {
+          planes.push_back(nullptr);
+          continue;
+        }
+        ordered_json q = ordered_json::array();
+        for (int k = 0; k < 4; ++k) {
+          double x = s.clip_planes[i].plane[k];
+          if (!(std::fabs(x) <= 1e300)) note("a clip plane coefficient that is not finite is written as 0; the replay may differ"), x = 0.0;
+          q.push_back(x);
+        }
+        planes.push_back(q);
+      }
+      p["clip_planes"] = planes;
+    }
     if (s.lighting.normalize) p["normalize"] = true;
     if (s.lighting.rescale_normal) p["rescale_normal"] = true;
     if (!units.empty()) p["units"] = units;

@@ -165,6 +165,8 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
   d.current_fog_coord = current_fog_coord;
   // Unlit, the lighting state is left at its default, so that it never keeps equal draws apart.
   // Lit, every vertex carries its normal (gl/api_vertex.cpp), so current_normal stays default.
+  for (int i = 0; i < kMaxClipPlanes; ++i)
+    if (s.clip_planes[i].enabled) d.clip_planes[i] = s.clip_planes[i];
   bool texgen = false;
   for (int u = 0; u < kUnits; ++u) {
     const UnitState& us = s.units[u];

@@ -135,6 +135,8 @@ struct ServerState {
   // material and its enable, each light's enable. `lighting`, `normalize` and `rescale_normal`
   // above are the enables a draw copies into it.
   LightingState light{};
+  // user clip planes (GL_TRANSFORM_BIT), in eye coordinates, and their enables
+  std::array<ClipPlaneState, kMaxClipPlanes> clip_planes{};
   std::array<GLint, 3> material_indexes[2] = {{0, 1, 1}, {0, 1, 1}};  // COLOR_INDEXES, front and back
 };
 

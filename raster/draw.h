@@ -15,6 +15,7 @@
 
 #include "combiners/state.h"
 #include "raster/framebuffer.h"
+#include "raster/geometry.h"
 #include "raster/lighting.h"
 #include "raster/texture.h"
 #include "raster/span_kernels.h"
@@ -34,6 +35,7 @@ struct VertexArrays {
 };
 
 enum class ShadeModel : std::uint8_t { Smooth, Flat };
+
 enum class FrontFace : std::uint8_t { Ccw, Cw };
 enum class CullFace : std::uint8_t { Front, Back, FrontAndBack };
 enum class FogMode : std::uint8_t { Linear, Exp, Exp2 };
@@ -94,6 +96,8 @@ struct DrawState {
   std::array<glm::vec4, kMaxTextureUnits> current_texcoord{};  // default (0,0,0,1) each
   float current_fog_coord = 0.0f;                 // used when VertexArrays::fog_coords is empty
   glm::vec3 current_normal{0, 0, 1};              // used when VertexArrays::normals is empty
+  // User clip planes, applied after the near and far planes, in plane order.
+  std::array<ClipPlaneState, kMaxClipPlanes> clip_planes{};
   // Vertex lighting (GL 1.5 §2.14.1). While enabled, colour sum is applied exactly when the
   // light model's colour control is SEPARATE_SPECULAR_COLOR (fragment.color_sum is not read),
   // and the vertex colour reaches only colour material.

@@ -18,11 +18,12 @@
 namespace ffr {
 namespace {
 
-// Up to 3 + 6 vertices after six planes; room for more.
+// Up to 3 + 12 vertices after the six planes and six user planes.
 constexpr int kMaxPolygon = 16;
 
-// Room for the back colours of two-sided lighting past the layout's attributes.
-constexpr int kMaxClipAttributes = kMaxAttributes + 8;
+// Room past the layout's attributes for two-sided lighting's back colours and the eye position
+// the user clip planes read.
+constexpr int kMaxClipAttributes = kMaxAttributes + 8 + 4;
 
 struct ClipVertex {
   glm::dvec4 pos;
@@ -67,6 +68,8 @@ bool fetch(const GeometryState& g, const VertexArrays& v, std::uint32_t i, ClipV
   } else {
     for (int k = 0; k < 4; ++k) out.attr[L.primary + k] = colour01(c[k]);
   }
+  if (g.eye_slot >= 0)
+    for (int k = 0; k < 4; ++k) out.attr[g.eye_slot + k] = eye[k];
   if (L.secondary >= 0 && !g.lit) {
     const glm::dvec4 s = v.secondary_colors.empty() ? g.secondary : glm::dvec4(v.secondary_colors[i]);
     for (int k = 0; k < 4; ++k) out.attr[L.secondary + k] = colour01(s[k]);
@@ -185,13 +188,21 @@ void intersect(const ClipVertex& in, const ClipVertex& out, double t, int n_attr
   for (int k = 0; k < n_attr; ++k) r.attr[k] = in.attr[k] + t * (out.attr[k] - in.attr[k]);
 }
 
-// Clips polygon `in` (n vertices) against one plane into `out`; returns the new count.
-int clip_plane(const glm::dvec4& plane, const ClipVertex* in, int n, ClipVertex* out, int n_attr) {
+// Plane p's distance of a vertex: p < 6 the clip-space planes of set_viewport(), then the user
+// planes, whose distance is taken from the eye position carried at g.eye_slot.
+double distance(const GeometryState& g, int p, const ClipVertex& v) {
+  if (p < 6) return plane_distance(g.planes[static_cast<std::size_t>(p)], v.pos);
+  const double* e = v.attr.data() + g.eye_slot;
+  return plane_distance(g.user_plane[static_cast<std::size_t>(p - 6)], glm::dvec4(e[0], e[1], e[2], e[3]));
+}
+
+// Clips polygon `in` (n vertices) against plane p into `out`; returns the new count.
+int clip_plane(const GeometryState& g, int p, const ClipVertex* in, int n, ClipVertex* out, int n_attr) {
   int m = 0;
   for (int i = 0; i < n; ++i) {
     const ClipVertex& a = in[i];
     const ClipVertex& b = in[(i + 1) % n];
-    const double da = plane_distance(plane, a.pos), db = plane_distance(plane, b.pos);
+    const double da = distance(g, p, a), db = distance(g, p, b);
     const bool ia = da >= 0.0, ib = db >= 0.0;
     if (ia) out[m++] = a;
     if (ia != ib && m < kMaxPolygon) {
@@ -304,9 +315,9 @@ void finish_triangle(const GeometryState& g, ClipVertex* poly, ClipVertex* spare
   }
   const int n_attr = g.clip_count;
   int n = 3;
-  for (int p = 0; p < 6 && n >= 3; ++p) {
+  for (int p = 0; p < 6 + g.user_planes && n >= 3; ++p) {
     if (!(cut & (1u << p))) continue;
-    n = clip_plane(g.planes[p], poly, n, spare, n_attr);
+    n = clip_plane(g, p, poly, n, spare, n_attr);
     std::swap(poly, spare);
   }
   if (n < 3) return;
@@ -366,6 +377,8 @@ void flat_colours(const GeometryState& g, ClipVertex* poly) {
 
 }  // namespace
 
+glm::dvec4 eye_clip_plane(const glm::dmat4& modelview, const glm::dvec4& p) { return glm::transpose(glm::inverse(modelview)) * p; }
+
 void set_viewport(GeometryState& g, int vx, int vy, int vw, int vh, double near, double far) {
   g.sx = vw / 2.0;
   g.sy = vh / 2.0;
@@ -400,6 +413,8 @@ RasterPosition raster_position(const DrawState& s, int fb_width, int fb_height, 
     r.secondary = glm::vec4(c.secondary);
   }
   r.valid = finite(clip) && clip.w > 0.0 && std::abs(clip.x) <= clip.w && std::abs(clip.y) <= clip.w && std::abs(clip.z) <= clip.w;
+  for (const ClipPlaneState& p : s.clip_planes)
+    if (p.enabled && plane_distance(p.plane, eye) < 0.0) r.valid = false;
   if (!r.valid) return r;
   int vx = s.viewport.x, vy = s.viewport.y, vw = s.viewport.width, vh = s.viewport.height;
   if (vw == 0 && vh == 0) vx = 0, vy = 0, vw = fb_width, vh = fb_height;
@@ -422,9 +437,9 @@ void process_triangles_reference(const GeometryState& g, const VertexArrays& v, 
     // Trivial accept and reject, then Sutherland-Hodgman over the planes that cut.
     bool rejected = false;
     unsigned cut = 0;
-    for (int p = 0; p < 6; ++p) {
+    for (int p = 0; p < 6 + g.user_planes; ++p) {
       int outside = 0;
-      for (int k = 0; k < 3; ++k) outside += plane_distance(g.planes[p], poly[k].pos) < 0.0;
+      for (int k = 0; k < 3; ++k) outside += distance(g, p, poly[k]) < 0.0;
       if (outside == 3) rejected = true;
       if (outside > 0) cut |= 1u << p;
     }
@@ -458,8 +473,9 @@ struct VertexCache {
 
 void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
                        std::size_t last, GeometryChunk& out) {
-  // Two-sided lighting carries attributes past the pool's stride: the plain statement does it.
-  if (g.back_primary >= 0) return process_triangles_reference(g, v, indices, first, last, out);
+  // Two-sided lighting and user clip planes carry attributes past the pool's stride: the plain
+  // statement does those draws.
+  if (g.back_primary >= 0 || g.eye_slot >= 0) return process_triangles_reference(g, v, indices, first, last, out);
   const FastFetch fetch_fast(g, v);
   const AttributeLayout& L = g.layout;
   const std::size_t n = static_cast<std::size_t>(L.count);

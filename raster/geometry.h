@@ -34,6 +34,15 @@ struct Scissor {
 
 enum class Cull : std::uint8_t { None, Front, Back, Both };
 
+// A user clip plane (GL 1.5 §2.12): inside where plane·(x_e, y_e, z_e, w_e) >= 0, the plane
+// already in eye coordinates (eye_clip_plane() of the modelview at the glClipPlane call).
+inline constexpr int kMaxClipPlanes = 6;
+struct ClipPlaneState {
+  bool enabled = false;
+  glm::dvec4 plane{0.0};
+  friend bool operator==(const ClipPlaneState&, const ClipPlaneState&) = default;
+};
+
 struct GeometryState {
   glm::dmat4 modelview{1.0}, projection{1.0};
   // Viewport transform x_w = ox + sx·x_ndc, y_w = oy + sy·y_ndc, z_w = oz + sz·z_ndc.
@@ -65,7 +74,15 @@ struct GeometryState {
   glm::dvec3 normal{0, 0, 1};  // the current normal, for an empty normal array
   int back_primary = -1, back_secondary = -1;
   int clip_count = 4;  // attributes carried through clipping: layout.count, plus the back colours
+  // The enabled user clip planes (eye coordinates), and where the eye position rides along
+  // through clipping as four attributes when there is one (their distances are taken from it).
+  int user_planes = 0;
+  std::array<glm::dvec4, kMaxClipPlanes> user_plane{};
+  int eye_slot = -1;
 };
+
+// glClipPlane's equation p·M⁻¹ (M the modelview, inverted in double), kept in double as GL does.
+glm::dvec4 eye_clip_plane(const glm::dmat4& modelview, const glm::dvec4& p);
 
 // The current raster position (GL 1.5 §2.13) of an object-space point under the state's
 // matrices, viewport and depth range, by the vertex stage's own arithmetic: valid when its clip

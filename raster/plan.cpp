@@ -165,6 +165,8 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
     g.needs_normal |= state.texgen[u].needs_normal();
   }
   g.needs_normal |= lights.enabled;
+  for (const ClipPlaneState& p : state.clip_planes)
+    if (p.enabled) g.user_plane[static_cast<std::size_t>(g.user_planes++)] = p.plane;
   if (g.needs_normal) {
     g.lighting = LightingPlan(lights, g.modelview);
     g.normal = glm::dvec3(state.current_normal);
@@ -176,6 +178,7 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
       if (L.secondary >= 0) g.back_secondary = g.clip_count, g.clip_count += 4;
     }
   }
+  if (g.user_planes > 0) g.eye_slot = g.clip_count, g.clip_count += 4;
   return plan;
 }
 

@@ -220,7 +220,7 @@ LightingState Loader::lighting(const Node& n) {
 Pass Loader::pass(const Node& n) {
   n.expect_object({"name", "description", "mesh", "color", "secondary_color", "normal", "color_sum", "shade_model", "modelview", "projection",
                    "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "lighting", "normalize",
-                   "rescale_normal", "units"},
+                   "rescale_normal", "clip_planes", "units"},
                   "a pass");
   Pass p;
   p.label = n.pointer();
@@ -291,6 +291,15 @@ Pass Loader::pass(const Node& n) {
   if (auto v = n.find("depth")) s.depth = depth(*v);
   if (auto v = n.find("blend")) s.fragment.blend = blend(*v);
   if (auto v = n.find("lighting")) s.lighting = lighting(*v);
+  if (auto v = n.find("clip_planes")) {
+    const std::size_t np = v->expect_array(0, kMaxClipPlanes, "an array of at most 6 clip planes, each [a, b, c, d] (eye coordinates) or null");
+    for (std::size_t i = 0; i < np; ++i) {
+      const Node pl = (*v)[i];
+      if (pl.is_null()) continue;
+      const auto q = pl.numbers_between(4, 4, -1e300, 1e300);
+      s.clip_planes[i] = {true, glm::dvec4(q[0], q[1], q[2], q[3])};
+    }
+  }
   if (auto v = n.find("normalize")) s.lighting.normalize = v->boolean();
   if (auto v = n.find("rescale_normal")) s.lighting.rescale_normal = v->boolean();
 

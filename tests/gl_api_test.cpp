@@ -91,7 +91,8 @@ constexpr GLenum kStatePnames[] = {
     GL_ELEMENT_ARRAY_BUFFER_BINDING, GL_ATTRIB_STACK_DEPTH, GL_CLIENT_ATTRIB_STACK_DEPTH,
     GL_COLOR_MATERIAL, GL_COLOR_MATERIAL_FACE, GL_COLOR_MATERIAL_PARAMETER, GL_LIGHT_MODEL_AMBIENT,
     GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT0, GL_LIGHT1, GL_LIGHT2,
-    GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7, GL_PROVOKING_VERTEX,
+    GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7, GL_PROVOKING_VERTEX, GL_CLIP_PLANE0, GL_CLIP_PLANE1,
+    GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5,
 };
 constexpr GLenum kLightPnames[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT,
                                    GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION};
@@ -129,6 +130,11 @@ Snapshot snapshot() {
     add(prefix + "glGet " + hex(pname), v, 16);
   };
   for (GLenum p : kStatePnames) getd("", p);
+  for (int i = 0; i < 6; ++i) {
+    double eq[4] = {-7, -7, -7, -7};
+    glGetClipPlane(static_cast<GLenum>(GL_CLIP_PLANE0 + i), eq);
+    add("clip plane " + std::to_string(i), eq, 4);
+  }
   for (int l = 0; l < 8; ++l)
     for (GLenum p : kLightPnames) {
       float v[4] = {-7, -7, -7, -7};
@@ -306,6 +312,19 @@ const ErrorCase kErrorCases[] = {
     {"GetLightBadLight", nullptr, [] { glGetLightfv(GL_LIGHT0 + 8, GL_AMBIENT, g_floats_out); }, GL_INVALID_ENUM},
     {"GetLightBadPname", nullptr, [] { glGetLightiv(GL_LIGHT0, GL_SHININESS, g_ints_out); }, GL_INVALID_ENUM},
     {"GetMaterialFrontAndBack", nullptr, [] { glGetMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, g_floats_out); }, GL_INVALID_ENUM},
+    {"ClipPlaneBadPlane", nullptr,
+     [] {
+       const GLdouble eq[4] = {1, 0, 0, 0};
+       glClipPlane(GL_CLIP_PLANE0 + 6, eq);
+     },
+     GL_INVALID_ENUM},
+    {"EnableClipPlane6", nullptr, [] { glEnable(GL_CLIP_PLANE0 + 6); }, GL_INVALID_ENUM},
+    {"GetClipPlaneBadPlane", nullptr,
+     [] {
+       GLdouble eq[4];
+       glGetClipPlane(GL_LIGHT0, eq);
+     },
+     GL_INVALID_ENUM},
     {"ProvokingVertexBad", nullptr, [] { glProvokingVertexEXT(GL_FIRST_VERTEX_CONVENTION + 7); }, GL_INVALID_ENUM},
     {"TexGenBadCoord", nullptr, [] { glTexGeni(GL_TEXTURE_2D, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR); }, GL_INVALID_ENUM},
     {"TexGenBadPname", nullptr, [] { glTexGeni(GL_S, kBad, GL_OBJECT_LINEAR); }, GL_INVALID_ENUM},
@@ -772,6 +791,16 @@ const BeginEndCase kOutsideOnly[] = {
     {"GetMaterial", [] { glGetMaterialfv(GL_FRONT, GL_AMBIENT, g_floats_out); }},
     {"TexGen", [] { glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP); }},
     {"ProvokingVertex", [] { glProvokingVertexEXT(GL_FIRST_VERTEX_CONVENTION); }},
+    {"ClipPlane",
+     [] {
+       const GLdouble eq[4] = {1, 0, 0, 0};
+       glClipPlane(GL_CLIP_PLANE2, eq);
+     }},
+    {"GetClipPlane",
+     [] {
+       GLdouble eq[4];
+       glGetClipPlane(GL_CLIP_PLANE2, eq);
+     }},
     {"GetTexGen", [] { glGetTexGenfv(GL_S, GL_EYE_PLANE, g_floats_out); }},
     {"Disable", [] { glDisable(GL_DITHER); }},
     {"IsEnabled", [] { (void)glIsEnabled(GL_BLEND); }},
@@ -1065,6 +1094,43 @@ TEST_F(Gl, ColorMaterialTracksTheCurrentColour) {
   glGetIntegerv(GL_COLOR_MATERIAL_PARAMETER, &mode);
   EXPECT_EQ(face, GL_BACK);
   EXPECT_EQ(mode, GL_SPECULAR);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// glClipPlane stores p·M⁻¹ (eye coordinates, double); an enabled plane cuts what a draw covers;
+// GL_TRANSFORM_BIT restores planes and enables.
+TEST_F(Gl, ClipPlanesInEyeCoordinatesCutTheDraw) {
+  glMatrixMode(GL_MODELVIEW);
+  glTranslated(0.25, 0.0, 0.0);
+  const GLdouble eq[4] = {1, 0, 0, 0};  // x_object >= 0, i.e. x_eye >= 0.25
+  glClipPlane(GL_CLIP_PLANE3, eq);
+  GLdouble got[4] = {};
+  glGetClipPlane(GL_CLIP_PLANE3, got);
+  EXPECT_EQ(got[0], 1.0);
+  EXPECT_EQ(got[3], -0.25);
+  GLint n = 0;
+  glGetIntegerv(GL_MAX_CLIP_PLANES, &n);
+  EXPECT_EQ(n, 6);
+  glLoadIdentity();
+  glEnable(GL_CLIP_PLANE3);
+  glDisable(GL_DITHER);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glColor4ub(255, 255, 255, 255);
+  glRectf(-1, -1, 1, 1);
+  std::uint8_t px[kW * kH * 4];
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  for (int x = 0; x < kW; ++x) {
+    const double xe = (x + 0.5) / kW * 2 - 1;  // identity matrices: eye x at the pixel centre
+    EXPECT_EQ(px[x * 4], xe >= 0.25 ? 255 : 0) << x;
+  }
+  const Snapshot before = snapshot();
+  glPushAttrib(GL_TRANSFORM_BIT);
+  glClipPlane(GL_CLIP_PLANE0, eq);
+  glDisable(GL_CLIP_PLANE3);
+  glEnable(GL_CLIP_PLANE1);
+  glPopAttrib();
+  expect_same(before, snapshot());
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
@@ -1481,7 +1547,7 @@ TEST(OSMesa, GetProcAddress) {
                            "glBlendEquationSeparate", "glLoadTransposeMatrixf", "glMultiTexCoord2f", "glActiveTexture",
                            "glClientActiveTexture", "glFogCoordf", "glSecondaryColor3f", "glGetError", "glGetString",
                            "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D", "glLightfv", "glMaterialfv",
-                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv",
+                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT",
                            // aliases
                            "glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord2fARB", "glBindBufferARB",
                            "glGenBuffersARB", "glMapBufferARB", "glUnmapBufferARB", "glSecondaryColor3fEXT", "glFogCoordfEXT",
@@ -1489,7 +1555,7 @@ TEST(OSMesa, GetProcAddress) {
                            // the OSMesa API itself
                            "OSMesaMakeCurrent", "OSMesaGetProcAddress", "OSMesaCreateContextAttribs"})
     EXPECT_NE(OSMesaGetProcAddress(name), nullptr) << name;
-  for (const char* name : {"glStencilFunc", "glClipPlane", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
+  for (const char* name : {"glStencilFunc", "glPolygonOffset", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
     EXPECT_EQ(OSMesaGetProcAddress(name), nullptr) << name;
   EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);
   EXPECT_EQ(reinterpret_cast<void*>(OSMesaGetProcAddress("glClear")), reinterpret_cast<void*>(&glClear));

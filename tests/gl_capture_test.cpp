@@ -244,7 +244,14 @@ void frame_texgen() {
   glMatrixMode(GL_MODELVIEW);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   glEnable(GL_NORMALIZE);
+  const GLdouble cut[4] = {0.3, -1.0, 0.2, 0.35}, cut2[4] = {-1.0, 0.1, 0.0, 0.8};
+  glClipPlane(GL_CLIP_PLANE0, cut);
+  glClipPlane(GL_CLIP_PLANE4, cut2);
+  glEnable(GL_CLIP_PLANE0);
+  glEnable(GL_CLIP_PLANE4);
   lit_sphere(1.0f, 24, 12);
+  glDisable(GL_CLIP_PLANE0);
+  glDisable(GL_CLIP_PLANE4);
   glDisable(GL_NORMALIZE);
   glMatrixMode(GL_TEXTURE);
   glLoadIdentity();

@@ -94,11 +94,12 @@ TEST(GlConformance, RandomMultiTextureStatesEqualRaster) {
   run(0x62000000, 4000, o);
 }
 
-TEST(GlConformance, RandomLitAndTexgenStatesEqualRaster) {
+TEST(GlConformance, RandomVertexStageStatesEqualRaster) {
   gen::CaseOptions o;
   o.max_size = 32;
   o.lighting = true;
   o.texgen = true;
+  o.clip_planes = true;
   run(0x63000000, 3000, o);
 }
 

@@ -367,6 +367,17 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
       glEnable(kEnable[k]);
     }
   }
+  for (int i = 0; i < kMaxClipPlanes; ++i) {  // in eye coordinates, under the identity too
+    const ClipPlaneState& p = s.clip_planes[static_cast<std::size_t>(i)];
+    const GLenum id = GL_CLIP_PLANE0 + static_cast<GLenum>(i);
+    if (!p.enabled) {
+      glDisable(id);
+      continue;
+    }
+    const GLdouble eq[4] = {p.plane.x, p.plane.y, p.plane.z, p.plane.w};
+    glClipPlane(id, eq);
+    glEnable(id);
+  }
   glLoadMatrixf(glm::value_ptr(s.modelview));
   glActiveTexture(GL_TEXTURE0);
   glClientActiveTexture(GL_TEXTURE0);

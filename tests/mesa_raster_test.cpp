@@ -407,6 +407,55 @@ TEST(MesaRaster, TexGenWithinTwo) {
   EXPECT_LE(percent(differ, total), 0.1) << mesa::environment();
 }
 
+// User clip planes on a sphere: llvmpipe clips in clip space in float against the planes times
+// the inverse projection, we in eye space in double, so coverage may differ only where a plane
+// passes within rounding of a pixel centre.
+TEST(MesaRaster, UserClipPlanesCoverTheSamePixels) {
+  VertexArrays v;
+  std::vector<std::uint32_t> idx;
+  const int seg = 40, rings = 20;
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j <= seg; ++j) {
+      const float th = 3.14159265f * static_cast<float>(i) / rings, ph = 6.2831853f * static_cast<float>(j) / seg;
+      v.positions.push_back({std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph), 1.0f});
+    }
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < seg; ++j) {
+      const std::uint32_t a = static_cast<std::uint32_t>(i * (seg + 1) + j), b = a + 1, c = a + seg + 1, d = c + 1;
+      idx.insert(idx.end(), {a, c, b, b, c, d});
+    }
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u11(-1.0, 1.0);
+  long differ = 0, covered = 0, removed = 0;
+  for (int trial = 0; trial < 16; ++trial) {
+    DrawState s = counting_state();
+    s.projection = glm::frustum(-0.5f, 0.5f, -0.5f, 0.5f, 1.0f, 10.0f);
+    s.modelview = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3)), 0.3f * static_cast<float>(trial), glm::vec3(0.3f, 1, 0.1f));
+    for (int i = 0; i < 1 + trial % 3; ++i) {
+      // Through a point near the sphere's centre (0, 0, -3) in eye space.
+      const glm::dvec3 n(u11(rng), u11(rng), u11(rng)), c(0.5 * u11(rng), 0.5 * u11(rng), -3.0 + 0.5 * u11(rng));
+      s.clip_planes[static_cast<std::size_t>((trial + 2 * i) % kMaxClipPlanes)] = {true, glm::dvec4(n, -glm::dot(n, c))};
+    }
+    const Both both = draw_both(v, idx, s);
+    DrawState whole = s;
+    whole.clip_planes = {};
+    Framebuffer unclipped(kSize, kSize);
+    unclipped.clear_color({0, 0, 0, 0});
+    draw(unclipped, v, idx, whole);
+    for (int i = 0; i < kSize * kSize; ++i) {
+      const bool a = both.ours.color()[static_cast<std::size_t>(i)].r != 0, b = both.theirs[static_cast<std::size_t>(i)].r != 0;
+      covered += a || b;
+      differ += a != b;
+      removed += !a && unclipped.color()[static_cast<std::size_t>(i)].r != 0;
+    }
+  }
+  std::printf("clip planes: %ld pixels covered by either, %ld (%.4f%%) by one only, %ld removed by the planes\n", covered, differ,
+              percent(differ, covered), removed);
+  EXPECT_GT(covered, 16L * 5000);
+  EXPECT_GT(removed, 16L * 2000);
+  EXPECT_LE(percent(differ, covered), 0.1) << mesa::environment();
+}
+
 TEST(MesaRaster, NearestSamplingIdenticalTexelAligned) {
   // Magnification by 1, 2 and 4 with pixel centres strictly inside texels: the texel choice is
   // not on a boundary, so any correct implementation picks the same texel.

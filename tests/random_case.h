@@ -90,6 +90,7 @@ struct CaseOptions {
   bool fragment_ops = true;   // blending, alpha test, fog, colour sum, masks; off: plain colour
   bool lighting = false;      // some passes lit (lights, light model, materials, normals)
   bool texgen = false;        // some units' coordinates generated (every mode, planes, normals)
+  bool clip_planes = false;   // some passes with user clip planes
 };
 
 inline Rgba8 random_rgba(Rng& r) { return {r.byte(), r.byte(), r.byte(), r.byte()}; }
@@ -439,6 +440,9 @@ inline RandomCase random_case(Rng& r, const CaseOptions& o = {}) {
     random_attributes(r, p);
     if (o.lighting && r.chance(60)) random_lighting(r, p);
     if (o.texgen && r.chance(50)) random_texgen(r, p);
+    if (o.clip_planes && r.chance(40))
+      for (ClipPlaneState& cp : p.state.clip_planes)
+        if (r.chance(35)) cp = {true, glm::dvec4(r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-0.5, 0.5))};
     c.passes.push_back(std::move(p));
   }
   return c;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <span>
 
 #include "raster/draw.h"
 #include "random_case.h"
@@ -86,7 +87,7 @@ TEST(RasterClip, EverythingBehindTheEyeDrawsNothing) {
 // so β is proportional to the cross product of those two 3-vectors; the centre is covered when
 // β can be normalised to a convex combination (all one sign) whose point has w > 0 and
 // |z| <= w (the near and far planes; x and y are inside by construction).
-int analytic(const std::array<glm::dvec4, 3>& c, long double X, long double Y, int W, int H) {
+int analytic(const std::array<glm::dvec4, 3>& c, long double X, long double Y, int W, int H, std::span<const glm::dvec4> planes = {}) {
   const long double xn = 2 * X / W - 1, yn = 2 * Y / H - 1;
   long double u[3], v[3];
   for (int i = 0; i < 3; ++i) {
@@ -100,6 +101,13 @@ int analytic(const std::array<glm::dvec4, 3>& c, long double X, long double Y, i
   if (b[0] < 0 || b[1] < 0 || b[2] < 0) return 0;
   long double w = 0, z = 0;
   for (int i = 0; i < 3; ++i) w += b[i] * c[i].w, z += b[i] * c[i].z;
+  // User clip planes, in eye coordinates, which the callers make the clip coordinates (identity
+  // matrices): the homogeneous point Σ b_i c_i on the inside of each.
+  for (const glm::dvec4& p : planes) {
+    long double d = 0;
+    for (int i = 0; i < 3; ++i) d += b[i] * (p.x * c[i].x + p.y * c[i].y + p.z * c[i].z + p.w * c[i].w);
+    if (d < 0) return 0;
+  }
   return w > 0 && z >= -w && z <= w ? 1 : 0;
 }
 
@@ -148,6 +156,54 @@ TEST(RasterClip, ClippedCoverageMatchesTheClipVolume) {
   }
   std::printf("%ld pixels checked (%ld covered), %ld ambiguous skipped\n", checked, covered, ambiguous);
   EXPECT_GT(covered, 100000);
+}
+
+// User clip planes (GL 1.5 §2.12): with identity matrices eye coordinates are clip coordinates,
+// and coverage equals the analytic test of the clip volume and every enabled plane, also for
+// triangles crossing the near plane and reaching behind the eye.
+TEST(RasterClip, UserClipPlanesCutExactlyWhereTheirEquationSays) {
+  gen::Rng r(17);
+  const int W = 48, H = 40;
+  long checked = 0, covered = 0, cut = 0;
+  for (int n = 0; n < 1200; ++n) {
+    std::array<glm::dvec4, 3> c;
+    for (auto& p : c) {
+      const double w = n % 2 ? r.uniform(-0.5, 3) : 1.0;
+      p = {r.uniform(-2, 2) * std::abs(w), r.uniform(-2, 2) * std::abs(w), r.uniform(-1, 1) * std::abs(w), w};
+    }
+    VertexArrays v;
+    for (const auto& p : c) v.positions.push_back(glm::vec4(p));
+    for (auto& p : c) p = glm::dvec4(glm::vec4(p));
+    DrawState s;
+    s.fragment.blend.enabled = true;
+    s.fragment.blend.src_rgb = s.fragment.blend.dst_rgb = s.fragment.blend.src_alpha = s.fragment.blend.dst_alpha = BlendFactor::One;
+    s.current_color = {1.0f / 255, 0, 0, 0};
+    std::vector<glm::dvec4> planes;
+    for (ClipPlaneState& p : s.clip_planes)
+      if (r.chance(30)) {
+        p = {true, glm::dvec4(r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-0.5, 0.5))};
+        planes.push_back(p.plane);
+      }
+    Framebuffer fb(W, H), ref(W, H);
+    draw(fb, v, std::vector<std::uint32_t>{0, 1, 2}, s);
+    draw_reference(ref, v, std::vector<std::uint32_t>{0, 1, 2}, s);
+    ASSERT_TRUE(same(fb, ref)) << "triangle " << n;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const long double X = x + 0.5L, Y = y + 0.5L, d = 0.01L;
+        const int a = analytic(c, X, Y, W, H, planes);
+        if (a != analytic(c, X + d, Y, W, H, planes) || a != analytic(c, X - d, Y, W, H, planes) || a != analytic(c, X, Y + d, W, H, planes) ||
+            a != analytic(c, X, Y - d, W, H, planes))
+          continue;
+        ++checked;
+        covered += a;
+        cut += a == 0 && analytic(c, X, Y, W, H) == 1;
+        ASSERT_EQ(fb.pixel(x, y).r, a) << "triangle " << n << " pixel " << x << "," << y;
+      }
+  }
+  std::printf("%ld pixels checked, %ld covered, %ld removed by user planes\n", checked, covered, cut);
+  EXPECT_GT(covered, 50000);
+  EXPECT_GT(cut, 50000);
 }
 
 }  // namespace

@@ -87,10 +87,11 @@ TEST(RasterCorpus, FastEqualsReferenceFullStates) {
   run_corpus(1, 8000, {}, 100000);
 }
 
-TEST(RasterCorpus, FastEqualsReferenceLitAndTexgenStates) {
+TEST(RasterCorpus, FastEqualsReferenceVertexStageStates) {
   gen::CaseOptions o;
   o.lighting = true;
   o.texgen = true;
+  o.clip_planes = true;
   run_corpus(0x4C000000, 3000, o, 30000);
 }
 
