@@ -125,7 +125,7 @@ void material_value(Context* ctx, GLenum face, GLenum pname, const float* v, boo
       case GL_AMBIENT_AND_DIFFUSE: m.ambient = m.diffuse = c; break;
       case GL_SHININESS: m.shininess = v[0]; break;
       case GL_COLOR_INDEXES:
-        for (int i = 0; i < 3; ++i) ctx->s.material_indexes[f][static_cast<std::size_t>(i)] = static_cast<GLint>(v[i]);
+        for (int i = 0; i < 3; ++i) ctx->s.material_indexes[f][static_cast<std::size_t>(i)] = as_int_clamped(v[i], -2147483647 - 1, 2147483647);
         break;
       default: break;
     }

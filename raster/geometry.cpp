@@ -138,8 +138,11 @@ struct FastFetch {
     both_identity = g.modelview_identity && g.projection_identity;
   }
 
-  // The clip position into `pos` and the attributes into attr[0 .. layout.count).
-  bool operator()(const GeometryState& g, const VertexArrays& v, std::uint32_t i, glm::dvec4& pos, double* attr) const {
+  // The clip position into `pos` and the attributes into attr[0 .. layout.count). Lit: the
+  // draw lights its vertices or generates texture coordinates (GeometryState::needs_normal or a
+  // unit's texgen); without, none of that code is in the loop.
+  template <bool Lit>
+  bool fetch(const GeometryState& g, const VertexArrays& v, std::uint32_t i, glm::dvec4& pos, double* attr) const {
     const glm::vec4 pf = v.positions[i];
     const glm::dvec4 obj(pf);
     glm::dvec4 eye;
@@ -154,13 +157,13 @@ struct FastFetch {
     const AttributeLayout& L = g.layout;
     const glm::dvec4 c = colors ? glm::dvec4(colors[i]) : g.color;
     glm::dvec3 n(0.0);
-    if (g.needs_normal) n = g.lighting.eye_normal(normals ? glm::dvec3(normals[i]) : g.normal);
-    if (g.lit) {
+    if (Lit && g.needs_normal) n = g.lighting.eye_normal(normals ? glm::dvec3(normals[i]) : g.normal);
+    if (Lit && g.lit) {
       light_vertex(g, eye, n, c, attr);
     } else {
       for (int k = 0; k < 4; ++k) attr[L.primary + k] = colour01(c[k]);
     }
-    if (L.secondary >= 0 && !g.lit) {
+    if (L.secondary >= 0 && !(Lit && g.lit)) {
       const glm::dvec4 s = secondary ? glm::dvec4(secondary[i]) : g.secondary;
       for (int k = 0; k < 4; ++k) attr[L.secondary + k] = colour01(s[k]);
     }
@@ -173,7 +176,7 @@ struct FastFetch {
     for (int j = 0; j < n_units; ++j) {
       const Unit& un = units[j];
       glm::dvec4 t = un.texcoords ? glm::dvec4(un.texcoords[i]) : g.texcoord[un.u];
-      if (g.texgen_on[un.u]) generate_texcoords(g.texgen[un.u], obj, eye, n, t);
+      if (Lit && g.texgen_on[un.u]) generate_texcoords(g.texgen[un.u], obj, eye, n, t);
       if (!g.texture_identity[un.u]) t = g.texture_matrix[un.u] * t;
       double* a = attr + un.slot;
       for (int k = 0; k < 4; ++k) a[k] = clean(t[k]);
@@ -471,12 +474,15 @@ struct VertexCache {
 
 }  // namespace
 
-void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
-                       std::size_t last, GeometryChunk& out) {
-  // Two-sided lighting and user clip planes carry attributes past the pool's stride: the plain
-  // statement does those draws.
-  if (g.back_primary >= 0 || g.eye_slot >= 0) return process_triangles_reference(g, v, indices, first, last, out);
-  const FastFetch fetch_fast(g, v);
+namespace {
+
+template <bool Lit>
+void process_triangles_fast(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
+                            std::size_t last, GeometryChunk& out) {
+  const FastFetch fetcher(g, v);
+  const auto fetch_fast = [&](const GeometryState& gs, const VertexArrays& vs, std::uint32_t i, glm::dvec4& p, double* attr) {
+    return fetcher.fetch<Lit>(gs, vs, i, p, attr);
+  };
   const AttributeLayout& L = g.layout;
   const std::size_t n = static_cast<std::size_t>(L.count);
   // Only a draw that names some vertex twice has anything to reuse: with a vertex per corner
@@ -553,6 +559,19 @@ void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<
     }
     emit_in_place(proj, static_cast<std::uint32_t>(tri), static_cast<std::uint32_t>(at), out);
   }
+}
+
+}  // namespace
+
+void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
+                       std::size_t last, GeometryChunk& out) {
+  // Two-sided lighting and user clip planes carry attributes past the pool's stride: the plain
+  // statement does those draws.
+  if (g.back_primary >= 0 || g.eye_slot >= 0) return process_triangles_reference(g, v, indices, first, last, out);
+  bool lit = g.needs_normal;
+  for (bool t : g.texgen_on) lit = lit || t;
+  if (lit) return process_triangles_fast<true>(g, v, indices, first, last, out);
+  process_triangles_fast<false>(g, v, indices, first, last, out);
 }
 
 }  // namespace ffr

@@ -132,6 +132,19 @@ const GLenum kInterleaved[] = {GL_V2F, GL_V3F, GL_C4UB_V2F, GL_C4UB_V3F, GL_C3F_
                                GL_T4F_V4F, GL_T2F_C4UB_V3F, GL_T2F_C3F_V3F, GL_T2F_N3F_V3F, GL_T2F_C4F_N3F_V3F,
                                GL_T4F_C4F_N3F_V4F, kBad};
 const GLenum kMatrixModes[] = {GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE, kBad};
+const GLenum kLights[] = {GL_LIGHT0, GL_LIGHT1, GL_LIGHT2, GL_LIGHT7, GL_LIGHT0 + 8, kBad};
+const GLenum kLightPnames[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT, GL_SPOT_CUTOFF,
+                               GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION, GL_SHININESS, kBad};
+const GLenum kModelPnames[] = {GL_LIGHT_MODEL_AMBIENT, GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHT_MODEL_COLOR_CONTROL, kBad};
+const GLint kModelValues[] = {GL_SINGLE_COLOR, GL_SEPARATE_SPECULAR_COLOR, 0, 1, static_cast<GLint>(kBad)};
+const GLenum kFaces[] = {GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, GL_LEFT};
+const GLenum kMaterialPnames[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS, GL_AMBIENT_AND_DIFFUSE, GL_COLOR_INDEXES, kBad};
+const GLenum kCoords[] = {GL_S, GL_T, GL_R, GL_Q, kBad};
+const GLenum kTexGenPnames[] = {GL_TEXTURE_GEN_MODE, GL_OBJECT_PLANE, GL_EYE_PLANE, kBad};
+const GLint kTexGenModes[] = {GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_SPHERE_MAP, GL_REFLECTION_MAP, GL_NORMAL_MAP, static_cast<GLint>(kBad)};
+const GLenum kVertexCaps[] = {GL_LIGHTING, GL_LIGHT0, GL_LIGHT3, GL_LIGHT0 + 8, GL_COLOR_MATERIAL, GL_NORMALIZE, GL_RESCALE_NORMAL,
+                              GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q, GL_CLIP_PLANE0, GL_CLIP_PLANE5,
+                              GL_CLIP_PLANE0 + 6};
 const GLenum kFogPnames[] = {GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, GL_FOG_COLOR, GL_FOG_COORD_SRC, GL_FOG_INDEX, kBad};
 const GLint kFogValues[] = {GL_LINEAR, GL_EXP, GL_EXP2, GL_FOG_COORD, GL_FRAGMENT_DEPTH, 0, 1, 3};  // no negative: see the loop
 const GLenum kHints[] = {GL_PERSPECTIVE_CORRECTION_HINT, GL_FOG_HINT, GL_GENERATE_MIPMAP_HINT, kBad};
@@ -264,7 +277,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // float state to GLint unchecked, undefined beyond 2^31.
   while (!in.empty()) {
     const std::uint8_t op = in.byte();
-    switch (op % 40) {
+    switch (op % 44) {
       case 0: {
         const bool was_inside = inside_begin();
         if (!was_inside) begin_arrays_safe = arrays_safe(kMaxArrayIndex, false);
@@ -657,6 +670,63 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           if (OSMesaGetColorBuffer(ctx, &w, &h, &f, &p) && p != color_buffer) fail("OSMesaGetColorBuffer: another buffer");
           if (OSMesaGetDepthBuffer(ctx, &w, &h, &f, &p) && (w != width || h != height)) fail("OSMesaGetDepthBuffer: another size");
           OSMesaGetIntegerv(OSMESA_WIDTH + (k >> 1) % 8, &w);
+        }
+        break;
+      }
+      case 40: {  // lights: every form, any values (the library checks ranges; NaN and inf included)
+        const std::uint8_t k = in.byte();
+        const GLenum light = in.pick(kLights), pname = in.pick(kLightPnames);
+        GLfloat v[4] = {in.f(), in.f(), in.f(), in.f()};
+        if (k % 5 == 4) v[0] = static_cast<float>(in.byte() % 200) - 10.0f;  // often within the valid ranges
+        const GLint iv[4] = {static_cast<GLint>(in.u32()), static_cast<GLint>(in.u32()), static_cast<GLint>(in.byte()) - 8, 1};
+        switch (k % 4) {
+          case 0: glLightf(light, pname, v[0]); break;
+          case 1: glLightfv(light, pname, v); break;
+          case 2: glLighti(light, pname, iv[2]); break;
+          default: glLightiv(light, pname, iv); break;
+        }
+        break;
+      }
+      case 41: {  // light model, materials, colour material, normals
+        const std::uint8_t k = in.byte();
+        const GLfloat v[4] = {in.f(), in.f(), in.f(), in.f()};
+        const GLint iv[4] = {in.pick(kModelValues), static_cast<GLint>(in.u32()), static_cast<GLint>(in.byte()), 0};
+        switch (k % 8) {
+          case 0: glLightModelfv(in.pick(kModelPnames), v); break;
+          case 1: glLightModeli(in.pick(kModelPnames), iv[0]); break;
+          case 2: glLightModeliv(in.pick(kModelPnames), iv); break;
+          case 3: glMaterialfv(in.pick(kFaces), in.pick(kMaterialPnames), v); break;
+          case 4: glMateriali(in.pick(kFaces), in.pick(kMaterialPnames), iv[2]); break;
+          case 5: glColorMaterial(in.pick(kFaces), in.pick(kMaterialPnames)); break;
+          case 6: glNormal3f(v[0], v[1], v[2]); break;
+          default: glNormal3b(static_cast<GLbyte>(in.byte()), static_cast<GLbyte>(in.byte()), static_cast<GLbyte>(in.byte())); break;
+        }
+        break;
+      }
+      case 42: {  // texture coordinate generation, user clip planes, the provoking vertex
+        const std::uint8_t k = in.byte();
+        const GLenum coord = in.pick(kCoords), pname = in.pick(kTexGenPnames);
+        const GLdouble d[4] = {in.f(), in.f(), in.f(), in.f()};
+        const GLfloat f[4] = {static_cast<GLfloat>(d[0]), static_cast<GLfloat>(d[1]), static_cast<GLfloat>(d[2]), static_cast<GLfloat>(d[3])};
+        switch (k % 6) {
+          case 0: glTexGeni(coord, GL_TEXTURE_GEN_MODE, in.pick(kTexGenModes)); break;
+          case 1: glTexGenfv(coord, pname, f); break;
+          case 2: glTexGendv(coord, pname, d); break;
+          case 3: glClipPlane(static_cast<GLenum>(GL_CLIP_PLANE0 + in.byte() % 7), d); break;
+          case 4: glGetClipPlane(static_cast<GLenum>(GL_CLIP_PLANE0 + in.byte() % 7), reinterpret_cast<GLdouble*>(out)); break;
+          default: glProvokingVertexEXT(in.byte() & 1 ? GL_FIRST_VERTEX_CONVENTION : GL_LAST_VERTEX_CONVENTION); break;
+        }
+        break;
+      }
+      case 43: {  // the vertex stage's enables and queries
+        const std::uint8_t k = in.byte();
+        switch (k % 6) {
+          case 0: glEnable(in.pick(kVertexCaps)); break;
+          case 1: glDisable(in.pick(kVertexCaps)); break;
+          case 2: glGetLightiv(in.pick(kLights), in.pick(kLightPnames), reinterpret_cast<GLint*>(out)); break;
+          case 3: glGetMaterialfv(in.pick(kFaces), in.pick(kMaterialPnames), reinterpret_cast<GLfloat*>(out)); break;
+          case 4: glGetTexGeniv(in.pick(kCoords), in.pick(kTexGenPnames), reinterpret_cast<GLint*>(out)); break;
+          default: glGetMaterialiv(in.pick(kFaces), in.pick(kMaterialPnames), reinterpret_cast<GLint*>(out)); break;
         }
         break;
       }
