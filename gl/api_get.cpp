@@ -69,6 +69,10 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_STENCIL_TEST: b(s.stencil_test); return true;
     case GL_MULTISAMPLE: b(s.multisample); return true;
     case GL_POLYGON_OFFSET_FILL: b(s.polygon_offset_fill); return true;
+    case GL_POLYGON_OFFSET_LINE: b(s.polygon_offset_line); return true;
+    case GL_POLYGON_OFFSET_POINT: b(s.polygon_offset_point); return true;
+    case GL_POLYGON_OFFSET_FACTOR: out.add(s.polygon_offset_factor); return true;
+    case GL_POLYGON_OFFSET_UNITS: out.add(s.polygon_offset_units); return true;
     case GL_SAMPLE_ALPHA_TO_COVERAGE: b(s.sample_alpha_to_coverage); return true;
     case GL_SAMPLE_ALPHA_TO_ONE: b(s.sample_alpha_to_one); return true;
     case GL_SAMPLE_COVERAGE: b(s.sample_coverage_enable); return true;

@@ -42,6 +42,8 @@ bool* capability(Context& c, GLenum cap) {
     case GL_SAMPLE_ALPHA_TO_ONE: return &s.sample_alpha_to_one;
     case GL_SAMPLE_COVERAGE: return &s.sample_coverage_enable;
     case GL_POLYGON_OFFSET_FILL: return &s.polygon_offset_fill;
+    case GL_POLYGON_OFFSET_LINE: return &s.polygon_offset_line;
+    case GL_POLYGON_OFFSET_POINT: return &s.polygon_offset_point;
     case GL_TEXTURE_2D: return &c.active().enable_2d;
     case GL_TEXTURE_CUBE_MAP: return &c.active().enable_cube;
     case GL_COLOR_MATERIAL: return &s.light.color_material;
@@ -61,7 +63,7 @@ bool* capability(Context& c, GLenum cap) {
 // (glIsEnabled reports it) and, enabled, they have no effect; FFRASTER_GL_DEBUG says so.
 bool unimplemented_effect(GLenum cap) {
   switch (cap) {
-    case GL_COLOR_LOGIC_OP: case GL_STENCIL_TEST: case GL_POLYGON_OFFSET_FILL:
+    case GL_COLOR_LOGIC_OP: case GL_STENCIL_TEST: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
     case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
       return true;
     default:
@@ -206,6 +208,14 @@ void glShadeModel(GLenum mode) {
   FFR_ENTER_OUTSIDE(glShadeModel, mode);
   if (mode != GL_FLAT && mode != GL_SMOOTH) return ctx->set_error(GL_INVALID_ENUM, "shade model must be FLAT or SMOOTH");
   ctx->s.shade_model = mode;
+}
+
+// Polygon offset (GL 1.5 §3.5.5): raster adds factor·m + units to each fragment's depth in units
+// of the 32-bit depth buffer (interpolate.h DepthOffset).
+void glPolygonOffset(GLfloat factor, GLfloat units) {
+  FFR_ENTER_OUTSIDE(glPolygonOffset, factor, units);
+  ctx->s.polygon_offset_factor = factor;
+  ctx->s.polygon_offset_units = units;
 }
 
 // A user clip plane (GL 1.5 §2.12), stored in eye coordinates.
@@ -468,6 +478,7 @@ void glPopAttrib() {
     s.scissor_test = o.scissor_test, s.color_sum = o.color_sum, s.dither = o.dither, s.normalize = o.normalize;
     s.rescale_normal = o.rescale_normal, s.lighting = o.lighting, s.color_logic_op = o.color_logic_op;
     s.stencil_test = o.stencil_test, s.multisample = o.multisample, s.polygon_offset_fill = o.polygon_offset_fill;
+    s.polygon_offset_line = o.polygon_offset_line, s.polygon_offset_point = o.polygon_offset_point;
     s.sample_alpha_to_coverage = o.sample_alpha_to_coverage, s.sample_alpha_to_one = o.sample_alpha_to_one;
     s.sample_coverage_enable = o.sample_coverage_enable;
     for (int u = 0; u < kUnits; ++u) {
@@ -491,7 +502,11 @@ void glPopAttrib() {
     s.shade_model = o.shade_model, s.lighting = o.lighting, s.light = o.light, s.provoking_first = o.provoking_first;
     s.material_indexes[0] = o.material_indexes[0], s.material_indexes[1] = o.material_indexes[1];
   }
-  if (m & GL_POLYGON_BIT) s.cull = o.cull, s.cull_face = o.cull_face, s.front_face = o.front_face, s.polygon_offset_fill = o.polygon_offset_fill;
+  if (m & GL_POLYGON_BIT) {
+    s.cull = o.cull, s.cull_face = o.cull_face, s.front_face = o.front_face, s.polygon_offset_fill = o.polygon_offset_fill;
+    s.polygon_offset_line = o.polygon_offset_line, s.polygon_offset_point = o.polygon_offset_point;
+    s.polygon_offset_factor = o.polygon_offset_factor, s.polygon_offset_units = o.polygon_offset_units;
+  }
   if (m & GL_SCISSOR_BIT) {
     s.scissor_test = o.scissor_test;
     std::memcpy(s.scissor, o.scissor, sizeof s.scissor);

@@ -257,6 +257,11 @@ struct Writer {
       units.push_back(un);
     }
     if (s.lighting.enabled) p["lighting"] = lighting(s.lighting);
+    if (s.polygon_offset_fill) {
+      const bool ok = std::fabs(s.polygon_offset_factor) <= 1e30f && std::fabs(s.polygon_offset_units) <= 1e30f;
+      if (!ok) note("a polygon offset beyond 1e30 cannot be written; the offset is dropped");
+      else p["polygon_offset"] = {{"factor", num(s.polygon_offset_factor)}, {"units", num(s.polygon_offset_units)}};
+    }
     int last_plane = -1;
     for (int i = 0; i < kMaxClipPlanes; ++i)
       if (s.clip_planes[i].enabled) last_plane = i;

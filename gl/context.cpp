@@ -247,6 +247,13 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
   d.depth.mask = s.depth_mask;
   d.depth.range_near = s.depth_near;
   d.depth.range_far = s.depth_far;
+  // Without the depth test the offset changes nothing (nothing reads or writes depth); left at
+  // its default then, it keeps no draws apart.
+  if (s.polygon_offset_fill && d.depth.test) {
+    d.polygon_offset_fill = true;
+    d.polygon_offset_factor = s.polygon_offset_factor;
+    d.polygon_offset_units = s.polygon_offset_units;
+  }
   return d;
 }
 

@@ -95,6 +95,8 @@ struct ServerState {
   bool alpha_test = false, blend = false, cull = false, depth_test = false, fog = false, scissor_test = false;
   bool color_sum = false, dither = true, normalize = false, rescale_normal = false, lighting = false;
   bool color_logic_op = false, stencil_test = false, multisample = true, polygon_offset_fill = false;
+  bool polygon_offset_line = false, polygon_offset_point = false;  // no effect until polygon modes
+  float polygon_offset_factor = 0.0f, polygon_offset_units = 0.0f;
   // fragment
   GLenum alpha_func = GL_ALWAYS;
   float alpha_ref = 0.0f;

@@ -90,7 +90,7 @@ void vertex_stage(const DrawPlan& p, const VertexArrays& v, std::span<const std:
 void set_up_chunk(const DrawPlan& p, const GeometryChunk& geo, SetupChunk& out) {
   TriangleSetup s;  // constructed once: zeroing its default members per triangle was costly
   for (const ScreenTriangle& t : geo.tris)
-    if (setup_coverage(t, p.scissor, s)) setup_attributes(t, geo.attrs.data() + t.attr, p.geometry.layout, s, out);
+    if (setup_coverage(t, p.scissor, s)) setup_attributes(t, geo.attrs.data() + t.attr, p.geometry.layout, s, out, p.geometry.depth_offset);
 }
 
 // The bounding-box area of a chunk's triangles in pixels (their snapped extents).
@@ -300,7 +300,7 @@ void Frame::draw_owned(const DrawPlan& p, const VertexArrays& v, std::span<const
             const int n = traverse(s, y, y1, spans);
             if (n == 0) continue;
             if (!t) {
-              setup_attributes(st, attrs, p.geometry.layout, s, one);
+              setup_attributes(st, attrs, p.geometry.layout, s, one, p.geometry.depth_offset);
               t = &one.tris.back();
             }
             shader.push(one, *t, y, y1, spans, n);
@@ -341,11 +341,11 @@ void Frame::draw_now(const DrawPlan& p, const VertexArrays& v, std::span<const s
       if (s.y_max - s.y_min < kBandRows) {
         const int n = traverse(s, s.y_min, s.y_max + 1, spans);
         if (n == 0) continue;
-        setup_attributes(st, attrs, p.geometry.layout, s, one);
+        setup_attributes(st, attrs, p.geometry.layout, s, one, p.geometry.depth_offset);
         shader.push(one, one.tris.back(), s.y_min, s.y_max + 1, spans, n);
         continue;
       }
-      setup_attributes(st, attrs, p.geometry.layout, s, one);
+      setup_attributes(st, attrs, p.geometry.layout, s, one, p.geometry.depth_offset);
       const TriangleSetup& t = one.tris.back();
       for (int y0 = t.y_min; y0 <= t.y_max; y0 += kBandRows) shader.push(one, t, y0, std::min(t.y_max + 1, y0 + kBandRows));
     }

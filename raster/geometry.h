@@ -76,6 +76,7 @@ struct GeometryState {
   int clip_count = 4;  // attributes carried through clipping: layout.count, plus the back colours
   // The enabled user clip planes (eye coordinates), and where the eye position rides along
   // through clipping as four attributes when there is one (their distances are taken from it).
+  DepthOffset depth_offset{};  // polygon offset, applied by the set-up
   int user_planes = 0;
   std::array<glm::dvec4, kMaxClipPlanes> user_plane{};
   int eye_slot = -1;

@@ -142,6 +142,25 @@ inline DepthPlane make_depth_plane(const std::array<double, 3>& z, double area2)
   return {z[0], (z[1] - z[0]) / area2, (z[2] - z[0]) / area2};
 }
 
+// Polygon offset (GL 1.5 §3.5.5), with GL_POLYGON_OFFSET_FILL: o = m·factor + r·units added to
+// every fragment's depth before the depth test, m = max(|∂Z/∂x|, |∂Z/∂y|) of the triangle's
+// depth plane in window space (the approximation GL allows for the maximum slope), r = 1 (the
+// 32-bit buffer's resolvable difference, in its units). With the per-pixel steps s_x, s_y of
+// E1 and E2: ∂Z/∂x = g1·sx1 + g2·sx2, likewise in y; z0 becomes z0 + o, so the sum is still
+// rounded once and clamped by eval_depth().
+struct DepthOffset {
+  bool enabled = false;
+  double factor = 0, units = 0;
+};
+
+inline DepthPlane offset_depth_plane(DepthPlane p, const DepthOffset& o, double sx1, double sx2, double sy1, double sy2) {
+  if (!o.enabled) return p;
+  const double dx = std::fabs(p.g1 * sx1 + p.g2 * sx2), dy = std::fabs(p.g1 * sy1 + p.g2 * sy2);
+  const double m = dx < dy ? dy : dx;
+  p.z0 = p.z0 + (m * o.factor + o.units);
+  return p;
+}
+
 inline std::uint32_t eval_depth(const DepthPlane& p, double e1, double e2) {
   const double v = round_even((p.z0 + e1 * p.g1) + e2 * p.g2);
   return static_cast<std::uint32_t>(v > 0.0 ? (v < kDepthMax ? v : kDepthMax) : 0.0);

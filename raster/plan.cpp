@@ -158,6 +158,7 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   }
   g.fog_coord = state.current_fog_coord;
   g.clip_count = L.count;
+  if (state.polygon_offset_fill) g.depth_offset = {true, state.polygon_offset_factor, state.polygon_offset_units};
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     if (L.texcoord[u] < 0 || !state.texgen[u].any()) continue;
     g.texgen[u] = state.texgen[u];

@@ -44,7 +44,7 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
     }
     const std::int64_t area2 = (std::int64_t{t.x[1]} - t.x[0]) * (std::int64_t{t.y[2]} - t.y[0]) -
                                (std::int64_t{t.y[1]} - t.y[0]) * (std::int64_t{t.x[2]} - t.x[0]);
-    const DepthPlane depth = make_depth_plane(t.z, static_cast<double>(area2));
+    DepthPlane depth = make_depth_plane(t.z, static_cast<double>(area2));
     // Affine: every 1/w equal (normalised to 1). Then colours are anchored float planes.
     const bool affine = t.inv_w[0] == 1.0 && t.inv_w[1] == 1.0 && t.inv_w[2] == 1.0;
     const double inv_area2 = 1.0 / static_cast<double>(area2);
@@ -53,6 +53,7 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
       step_x[i] = static_cast<double>(-dy[i] * S);
       step_y[i] = static_cast<double>(dx[i] * S);
     }
+    depth = offset_depth_plane(depth, plan.geometry.depth_offset, step_x[1], step_x[2], step_y[1], step_y[2]);
     auto edge_at = [&](int i, int px, int py) {
       const std::int64_t X = px * S + S / 2, Y = py * S + S / 2;
       return static_cast<double>(dx[i] * (Y - ya[i]) - dy[i] * (X - xa[i]));

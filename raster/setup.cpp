@@ -40,10 +40,12 @@ bool setup_coverage(const ScreenTriangle& t, const Scissor& scissor, TriangleSet
   return true;
 }
 
-void setup_attributes(const ScreenTriangle& t, const double* attrs, const AttributeLayout& layout, TriangleSetup& s, SetupChunk& out) {
+void setup_attributes(const ScreenTriangle& t, const double* attrs, const AttributeLayout& layout, TriangleSetup& s, SetupChunk& out,
+                      const DepthOffset& offset) {
   // 2·area = E0 + E1 + E2 at any point; at pixel (0, 0) the c terms.
   const double area2 = static_cast<double>(s.edge[0].c + s.edge[1].c + s.edge[2].c);
-  s.depth = make_depth_plane(t.z, area2);
+  s.depth = offset_depth_plane(make_depth_plane(t.z, area2), offset, static_cast<double>(s.edge[1].a), static_cast<double>(s.edge[2].a),
+                               static_cast<double>(s.edge[1].b), static_cast<double>(s.edge[2].b));
   s.inv_w = t.inv_w;
   s.affine = t.inv_w[0] == 1.0 && t.inv_w[1] == 1.0 && t.inv_w[2] == 1.0;
   s.inv_area2 = 1.0 / area2;
@@ -86,11 +88,11 @@ void setup_attributes(const ScreenTriangle& t, const double* attrs, const Attrib
 }
 
 void setup_triangle(const ScreenTriangle& t, const double* attrs, const AttributeLayout& layout, const Scissor& scissor,
-                    SetupChunk& out) {
+                    SetupChunk& out, const DepthOffset& offset) {
   // Built on the stack and copied in: emplace_back() would value-initialise the element in
   // place with a rep stos, whose start-up costs more than the rest of a small triangle's setup.
   TriangleSetup s;
-  if (setup_coverage(t, scissor, s)) setup_attributes(t, attrs, layout, s, out);
+  if (setup_coverage(t, scissor, s)) setup_attributes(t, attrs, layout, s, out, offset);
 }
 
 void bin_triangles(SetupChunk& chunk, int y0, int band_rows) {

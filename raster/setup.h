@@ -84,11 +84,12 @@ EdgeSetup make_edge_from(const ScreenTriangle& t) {
 // Sets up t (its attributes at `attrs`: 3 · layout.count doubles, vertex-major) and appends it
 // to out, unless no pixel centre of the scissor can be covered.
 void setup_triangle(const ScreenTriangle& t, const double* attrs, const AttributeLayout& layout, const Scissor& scissor,
-                    SetupChunk& out);
+                    SetupChunk& out, const DepthOffset& offset = {});
 // setup_triangle() in two halves, for a caller that traverses before it pays for the planes:
 // the box and the edges (what traverse() reads), false when the box holds no pixel centre of
 // the scissor; then everything else, s appended to out.
 bool setup_coverage(const ScreenTriangle& t, const Scissor& scissor, TriangleSetup& s);
-void setup_attributes(const ScreenTriangle& t, const double* attrs, const AttributeLayout& layout, TriangleSetup& s, SetupChunk& out);
+void setup_attributes(const ScreenTriangle& t, const double* attrs, const AttributeLayout& layout, TriangleSetup& s, SetupChunk& out,
+                      const DepthOffset& offset = {});
 
 }  // namespace ffr

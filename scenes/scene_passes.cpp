@@ -220,7 +220,7 @@ LightingState Loader::lighting(const Node& n) {
 Pass Loader::pass(const Node& n) {
   n.expect_object({"name", "description", "mesh", "color", "secondary_color", "normal", "color_sum", "shade_model", "modelview", "projection",
                    "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "lighting", "normalize",
-                   "rescale_normal", "clip_planes", "units"},
+                   "rescale_normal", "clip_planes", "polygon_offset", "units"},
                   "a pass");
   Pass p;
   p.label = n.pointer();
@@ -291,6 +291,12 @@ Pass Loader::pass(const Node& n) {
   if (auto v = n.find("depth")) s.depth = depth(*v);
   if (auto v = n.find("blend")) s.fragment.blend = blend(*v);
   if (auto v = n.find("lighting")) s.lighting = lighting(*v);
+  if (auto v = n.find("polygon_offset")) {
+    v->expect_object({"factor", "units"}, "polygon offset (its presence enables GL_POLYGON_OFFSET_FILL)");
+    s.polygon_offset_fill = true;
+    if (auto f = v->find("factor")) s.polygon_offset_factor = f->number_f(-1e30, 1e30);
+    if (auto f = v->find("units")) s.polygon_offset_units = f->number_f(-1e30, 1e30);
+  }
   if (auto v = n.find("clip_planes")) {
     const std::size_t np = v->expect_array(0, kMaxClipPlanes, "an array of at most 6 clip planes, each [a, b, c, d] (eye coordinates) or null");
     for (std::size_t i = 0; i < np; ++i) {

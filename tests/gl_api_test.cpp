@@ -92,7 +92,8 @@ constexpr GLenum kStatePnames[] = {
     GL_COLOR_MATERIAL, GL_COLOR_MATERIAL_FACE, GL_COLOR_MATERIAL_PARAMETER, GL_LIGHT_MODEL_AMBIENT,
     GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT0, GL_LIGHT1, GL_LIGHT2,
     GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7, GL_PROVOKING_VERTEX, GL_CLIP_PLANE0, GL_CLIP_PLANE1,
-    GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5,
+    GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5, GL_POLYGON_OFFSET_FACTOR, GL_POLYGON_OFFSET_UNITS,
+    GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT,
 };
 constexpr GLenum kLightPnames[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT,
                                    GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION};
@@ -791,6 +792,7 @@ const BeginEndCase kOutsideOnly[] = {
     {"GetMaterial", [] { glGetMaterialfv(GL_FRONT, GL_AMBIENT, g_floats_out); }},
     {"TexGen", [] { glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP); }},
     {"ProvokingVertex", [] { glProvokingVertexEXT(GL_FIRST_VERTEX_CONVENTION); }},
+    {"PolygonOffset", [] { glPolygonOffset(1.0f, 2.0f); }},
     {"ClipPlane",
      [] {
        const GLdouble eq[4] = {1, 0, 0, 0};
@@ -1129,6 +1131,23 @@ TEST_F(Gl, ClipPlanesInEyeCoordinatesCutTheDraw) {
   glClipPlane(GL_CLIP_PLANE0, eq);
   glDisable(GL_CLIP_PLANE3);
   glEnable(GL_CLIP_PLANE1);
+  glPopAttrib();
+  expect_same(before, snapshot());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// GL_POLYGON_BIT saves the polygon offset and its enables (ENABLE_BIT the enables).
+TEST_F(Gl, PolygonOffsetStateAndAttribStack) {
+  const Snapshot before = snapshot();
+  glPushAttrib(GL_POLYGON_BIT);
+  glPolygonOffset(-1.5f, 4.0f);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glEnable(GL_POLYGON_OFFSET_LINE);
+  GLfloat f = 0;
+  glGetFloatv(GL_POLYGON_OFFSET_FACTOR, &f);
+  EXPECT_EQ(f, -1.5f);
+  glGetFloatv(GL_POLYGON_OFFSET_UNITS, &f);
+  EXPECT_EQ(f, 4.0f);
   glPopAttrib();
   expect_same(before, snapshot());
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
@@ -1547,7 +1566,7 @@ TEST(OSMesa, GetProcAddress) {
                            "glBlendEquationSeparate", "glLoadTransposeMatrixf", "glMultiTexCoord2f", "glActiveTexture",
                            "glClientActiveTexture", "glFogCoordf", "glSecondaryColor3f", "glGetError", "glGetString",
                            "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D", "glLightfv", "glMaterialfv",
-                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT",
+                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset",
                            // aliases
                            "glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord2fARB", "glBindBufferARB",
                            "glGenBuffersARB", "glMapBufferARB", "glUnmapBufferARB", "glSecondaryColor3fEXT", "glFogCoordfEXT",
@@ -1555,7 +1574,7 @@ TEST(OSMesa, GetProcAddress) {
                            // the OSMesa API itself
                            "OSMesaMakeCurrent", "OSMesaGetProcAddress", "OSMesaCreateContextAttribs"})
     EXPECT_NE(OSMesaGetProcAddress(name), nullptr) << name;
-  for (const char* name : {"glStencilFunc", "glPolygonOffset", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
+  for (const char* name : {"glStencilFunc", "glLineWidth", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
     EXPECT_EQ(OSMesaGetProcAddress(name), nullptr) << name;
   EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);
   EXPECT_EQ(reinterpret_cast<void*>(OSMesaGetProcAddress("glClear")), reinterpret_cast<void*>(&glClear));

@@ -212,6 +212,19 @@ void frame_lit() {
   glDisable(GL_RESCALE_NORMAL);
   glShadeModel(GL_SMOOTH);
   glDisable(GL_LIGHTING);
+  // A decal on the sphere's front: coplanar again, pulled forward by polygon offset.
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(-1.0f, -2.0f);
+  glLoadIdentity();
+  perspective();
+  glColor4f(1.0f, 0.9f, 0.1f, 1.0f);
+  glBegin(GL_TRIANGLES);
+  for (int k = 0; k < 3; ++k) {
+    const float th = 1.2f + 0.25f * static_cast<float>(k), ph = 1.3f + 0.3f * static_cast<float>(k % 2);
+    glVertex3f(0.8f * std::sin(th) * std::cos(ph), 0.8f * std::cos(th), 0.8f * std::sin(th) * std::sin(ph));
+  }
+  glEnd();
+  glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
 // Texture coordinate generation: a sphere-mapped sphere on unit 0, eye-linear s and object-linear

@@ -411,6 +411,9 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
   else glDisable(GL_DEPTH_TEST);
   glDepthFunc(gl(s.depth.func));
   glDepthMask(s.depth.mask ? GL_TRUE : GL_FALSE);
+  if (s.polygon_offset_fill) glEnable(GL_POLYGON_OFFSET_FILL);
+  else glDisable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(s.polygon_offset_factor, s.polygon_offset_units);
   const BlendState& b = f.blend;
   if (b.enabled) glEnable(GL_BLEND);
   else glDisable(GL_BLEND);

@@ -440,6 +440,11 @@ inline RandomCase random_case(Rng& r, const CaseOptions& o = {}) {
     random_attributes(r, p);
     if (o.lighting && r.chance(60)) random_lighting(r, p);
     if (o.texgen && r.chance(50)) random_texgen(r, p);
+    if (o.clip_planes && r.chance(25)) {  // polygon offset, with the clip-plane family of vertex-stage options
+      p.state.polygon_offset_fill = true;
+      p.state.polygon_offset_factor = r.f(-4, 4);
+      p.state.polygon_offset_units = r.chance(50) ? static_cast<float>(r.range(-3, 3)) : r.f(-1e6, 1e6);
+    }
     if (o.clip_planes && r.chance(40))
       for (ClipPlaneState& cp : p.state.clip_planes)
         if (r.chance(35)) cp = {true, glm::dvec4(r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-0.5, 0.5))};

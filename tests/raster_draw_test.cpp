@@ -177,3 +177,59 @@ TEST(RasterDraw, RejectsBadInput) {
 }
 
 }  // namespace
+
+namespace {
+
+// Polygon offset (GL 1.5 §3.5.5): o = m·factor + units (32-bit depth steps) on every fragment's
+// depth, m the larger of the depth plane's slopes in x and y; clamped like any depth.
+TEST(RasterDraw, PolygonOffsetAddsFactorTimesSlopePlusUnits) {
+  const int W = 64, H = 32;
+  VertexArrays v;
+  // z_ndc = x_ndc / 2: window depth grows by (2^32 - 1) · 0.25 · 2 / W per pixel in x, not in y.
+  v.positions = {{-1, -1, -0.5f, 1}, {1, -1, 0.5f, 1}, {1, 1, 0.5f, 1}, {-1, 1, -0.5f, 1}};
+  DrawState s;
+  s.depth.test = true;
+  s.depth.func = CompareFunc::Always;
+  Framebuffer plain(W, H), offset(W, H), ref(W, H);
+  draw(plain, v, kQuad, s);
+  s.polygon_offset_fill = true;
+  s.polygon_offset_factor = 2.0f;
+  s.polygon_offset_units = 3.0f;
+  draw(offset, v, kQuad, s);
+  draw_reference(ref, v, kQuad, s);
+  EXPECT_TRUE(same(offset, ref));
+  const double m = 4294967295.0 * 0.25 * 2.0 / W, o = 2.0 * m + 3.0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const double d = static_cast<double>(offset.depth()[static_cast<std::size_t>(y * W + x)]) - plain.depth()[static_cast<std::size_t>(y * W + x)];
+      ASSERT_LE(std::abs(d - o), 1.0) << x << "," << y;  // each side rounded once
+    }
+  // A constant depth gets exactly units more; beyond the range the depth clamps.
+  VertexArrays flat = quad(0.25f);
+  s.polygon_offset_factor = 0.0f;
+  s.polygon_offset_units = -7.0f;
+  Framebuffer a(W, H), b(W, H);
+  s.polygon_offset_fill = false;
+  draw(a, flat, kQuad, s);
+  s.polygon_offset_fill = true;
+  draw(b, flat, kQuad, s);
+  EXPECT_EQ(static_cast<std::int64_t>(b.depth()[100]), static_cast<std::int64_t>(a.depth()[100]) - 7);
+  s.polygon_offset_units = 1e30f;
+  draw(b, flat, kQuad, s);
+  EXPECT_EQ(b.depth()[100], 4294967295u);
+  s.polygon_offset_units = -1e30f;
+  draw(b, flat, kQuad, s);
+  EXPECT_EQ(b.depth()[100], 0u);
+  // A coplanar decal drawn with units -1 passes LESS against its own base.
+  s.depth.func = CompareFunc::Less;
+  s.polygon_offset_fill = false;
+  Framebuffer d(W, H);
+  draw(d, flat, kQuad, s);
+  s.polygon_offset_fill = true;
+  s.polygon_offset_units = -1.0f;
+  s.current_color = {1, 0, 0, 1};
+  draw(d, flat, kQuad, s);
+  EXPECT_EQ(d.color()[100], (Rgba8{255, 0, 0, 255}));
+}
+
+}  // namespace
