@@ -71,6 +71,14 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_POLYGON_OFFSET_FILL: b(s.polygon_offset_fill); return true;
     case GL_POLYGON_OFFSET_LINE: b(s.polygon_offset_line); return true;
     case GL_POLYGON_OFFSET_POINT: b(s.polygon_offset_point); return true;
+    case GL_POINT_SMOOTH: b(s.point.smooth); return true;
+    case GL_POINT_SIZE: out.add(s.point.size); return true;
+    case GL_POINT_SIZE_MIN: out.add(s.point.min_size); return true;
+    case GL_POINT_SIZE_MAX: out.add(s.point.max_size); return true;
+    case GL_POINT_FADE_THRESHOLD_SIZE: out.add(s.point.fade_threshold); return true;
+    case GL_POINT_DISTANCE_ATTENUATION: for (float a : s.point.attenuation) out.add(a); return true;
+    case GL_ALIASED_POINT_SIZE_RANGE: case GL_SMOOTH_POINT_SIZE_RANGE: out.add(1.0); out.add(kMaxPointSize); return true;
+    case GL_SMOOTH_POINT_SIZE_GRANULARITY: out.add(1.0); return true;
     case GL_POLYGON_OFFSET_FACTOR: out.add(s.polygon_offset_factor); return true;
     case GL_POLYGON_OFFSET_UNITS: out.add(s.polygon_offset_units); return true;
     case GL_SAMPLE_ALPHA_TO_COVERAGE: b(s.sample_alpha_to_coverage); return true;

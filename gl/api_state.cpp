@@ -44,6 +44,7 @@ bool* capability(Context& c, GLenum cap) {
     case GL_POLYGON_OFFSET_FILL: return &s.polygon_offset_fill;
     case GL_POLYGON_OFFSET_LINE: return &s.polygon_offset_line;
     case GL_POLYGON_OFFSET_POINT: return &s.polygon_offset_point;
+    case GL_POINT_SMOOTH: return &s.point.smooth;
     case GL_TEXTURE_2D: return &c.active().enable_2d;
     case GL_TEXTURE_CUBE_MAP: return &c.active().enable_cube;
     case GL_COLOR_MATERIAL: return &s.light.color_material;
@@ -63,7 +64,7 @@ bool* capability(Context& c, GLenum cap) {
 // (glIsEnabled reports it) and, enabled, they have no effect; FFRASTER_GL_DEBUG says so.
 bool unimplemented_effect(GLenum cap) {
   switch (cap) {
-    case GL_COLOR_LOGIC_OP: case GL_STENCIL_TEST: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
+    case GL_COLOR_LOGIC_OP: case GL_STENCIL_TEST: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT: case GL_POINT_SMOOTH:
     case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
       return true;
     default:
@@ -208,6 +209,63 @@ void glShadeModel(GLenum mode) {
   FFR_ENTER_OUTSIDE(glShadeModel, mode);
   if (mode != GL_FLAT && mode != GL_SMOOTH) return ctx->set_error(GL_INVALID_ENUM, "shade model must be FLAT or SMOOTH");
   ctx->s.shade_model = mode;
+}
+
+// Points (GL 1.5 §3.3, GL 1.4's point parameters), rasterized by raster (geometry.h PointState).
+void glPointSize(GLfloat size) {
+  FFR_ENTER_OUTSIDE(glPointSize, size);
+  if (!(size > 0.0f)) return ctx->set_error(GL_INVALID_VALUE, "the point size must be positive");
+  ctx->s.point.size = size;
+}
+
+}  // extern "C"
+
+namespace {
+void point_parameter(Context* ctx, GLenum pname, const float* v, bool vector) {
+  PointState& p = ctx->s.point;
+  switch (pname) {
+    case GL_POINT_SIZE_MIN:
+    case GL_POINT_SIZE_MAX:
+    case GL_POINT_FADE_THRESHOLD_SIZE:
+      if (!(v[0] >= 0.0f)) return ctx->set_error(GL_INVALID_VALUE, token_name(pname) + " is negative");
+      (pname == GL_POINT_SIZE_MIN ? p.min_size : pname == GL_POINT_SIZE_MAX ? p.max_size : p.fade_threshold) = v[0];
+      return;
+    case GL_POINT_DISTANCE_ATTENUATION:
+      if (!vector) return ctx->set_error(GL_INVALID_ENUM, "GL_POINT_DISTANCE_ATTENUATION needs the v form");
+      p.attenuation = {v[0], v[1], v[2]};
+      return;
+    default:
+      ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a point parameter");
+  }
+}
+template <class T>
+void point_parameter_v(Context* ctx, GLenum pname, const T* params) {
+  if (!params) return ctx->set_error(GL_INVALID_VALUE, "params is NULL");
+  float v[3] = {static_cast<float>(params[0]), 0, 0};
+  if (pname == GL_POINT_DISTANCE_ATTENUATION)
+    for (int i = 1; i < 3; ++i) v[i] = static_cast<float>(params[i]);
+  point_parameter(ctx, pname, v, true);
+}
+}  // namespace
+
+extern "C" {
+
+void glPointParameterf(GLenum pname, GLfloat param) {
+  FFR_ENTER_OUTSIDE(glPointParameterf, pname, param);
+  point_parameter(ctx, pname, &param, false);
+}
+void glPointParameterfv(GLenum pname, const GLfloat* params) {
+  FFR_ENTER_OUTSIDE(glPointParameterfv, pname, params);
+  point_parameter_v(ctx, pname, params);
+}
+void glPointParameteri(GLenum pname, GLint param) {
+  FFR_ENTER_OUTSIDE(glPointParameteri, pname, param);
+  const float v = static_cast<float>(param);
+  point_parameter(ctx, pname, &v, false);
+}
+void glPointParameteriv(GLenum pname, const GLint* params) {
+  FFR_ENTER_OUTSIDE(glPointParameteriv, pname, params);
+  point_parameter_v(ctx, pname, params);
 }
 
 // Polygon offset (GL 1.5 §3.5.5): raster adds factor·m + units to each fragment's depth in units
@@ -479,6 +537,7 @@ void glPopAttrib() {
     s.rescale_normal = o.rescale_normal, s.lighting = o.lighting, s.color_logic_op = o.color_logic_op;
     s.stencil_test = o.stencil_test, s.multisample = o.multisample, s.polygon_offset_fill = o.polygon_offset_fill;
     s.polygon_offset_line = o.polygon_offset_line, s.polygon_offset_point = o.polygon_offset_point;
+    s.point.smooth = o.point.smooth;
     s.sample_alpha_to_coverage = o.sample_alpha_to_coverage, s.sample_alpha_to_one = o.sample_alpha_to_one;
     s.sample_coverage_enable = o.sample_coverage_enable;
     for (int u = 0; u < kUnits; ++u) {
@@ -502,6 +561,7 @@ void glPopAttrib() {
     s.shade_model = o.shade_model, s.lighting = o.lighting, s.light = o.light, s.provoking_first = o.provoking_first;
     s.material_indexes[0] = o.material_indexes[0], s.material_indexes[1] = o.material_indexes[1];
   }
+  if (m & GL_POINT_BIT) s.point = o.point;
   if (m & GL_POLYGON_BIT) {
     s.cull = o.cull, s.cull_face = o.cull_face, s.front_face = o.front_face, s.polygon_offset_fill = o.polygon_offset_fill;
     s.polygon_offset_line = o.polygon_offset_line, s.polygon_offset_point = o.polygon_offset_point;

@@ -122,9 +122,22 @@ Layout layout_now(const Context& c) {
 
 void draw_vertices_unguarded(Context* ctx, GLenum mode, VertexArrays v, const char* entry, std::uint64_t call) {
   const auto n = static_cast<std::uint32_t>(v.positions.size());
+  if (mode == GL_POINTS) {
+    if (n == 0) return;
+    std::vector<std::uint32_t> indices(n);
+    for (std::uint32_t i = 0; i < n; ++i) indices[i] = i;
+    std::vector<std::shared_ptr<const Texture>> used;
+    DrawState state = ctx->draw_state(used);
+    state.primitive = Primitive::Points;
+    state.point = ctx->s.point;
+    state.point.smooth = false;  // points are rasterized aliased
+    state.polygon_offset_fill = false, state.polygon_offset_factor = 0, state.polygon_offset_units = 0;  // polygons only
+    ctx->submit(std::move(state), std::move(used), std::move(v), std::move(indices), call, entry);
+    return;
+  }
   if (!is_triangle_mode(mode)) {
     if (ctx->debug && n > 0)
-      std::fprintf(stderr, "ffraster-gl: call %llu %s: %s are not drawn yet (points and lines come with GL 1.5's rest)\n",
+      std::fprintf(stderr, "ffraster-gl: call %llu %s: %s are not drawn yet (lines come with GL 1.5's rest)\n",
                    static_cast<unsigned long long>(ctx->call_count), call_text(ctx->current_entry, ctx->arguments).c_str(),
                    primitive_name(mode));
     return;

@@ -257,6 +257,19 @@ struct Writer {
       units.push_back(un);
     }
     if (s.lighting.enabled) p["lighting"] = lighting(s.lighting);
+    if (s.primitive == Primitive::Points) {
+      p["primitive"] = "points";
+      const PointState& pt = s.point;
+      const bool ok = pt.size <= 1e30f && pt.min_size <= 1e30f && pt.max_size <= 1e30f && pt.fade_threshold <= 1e30f &&
+                      std::fabs(pt.attenuation[0]) <= 1e30f && std::fabs(pt.attenuation[1]) <= 1e30f && std::fabs(pt.attenuation[2]) <= 1e30f;
+      if (!ok) note("a point parameter beyond 1e30 cannot be written; the points are written with GL's defaults");
+      else
+        p["point"] = {{"size", num(pt.size)},
+                      {"min_size", num(pt.min_size)},
+                      {"max_size", num(pt.max_size)},
+                      {"distance_attenuation", {num(pt.attenuation[0]), num(pt.attenuation[1]), num(pt.attenuation[2])}},
+                      {"fade_threshold", num(pt.fade_threshold)}};
+    }
     if (s.polygon_offset_fill) {
       const bool ok = std::fabs(s.polygon_offset_factor) <= 1e30f && std::fabs(s.polygon_offset_units) <= 1e30f;
       if (!ok) note("a polygon offset beyond 1e30 cannot be written; the offset is dropped");

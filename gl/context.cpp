@@ -259,7 +259,7 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
 
 void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>> used, VertexArrays v,
                      std::vector<std::uint32_t> indices, std::uint64_t call, const char* entry) {
-  if (indices.size() < 3 || width == 0) return;
+  if (indices.empty() || (state.primitive == Primitive::Triangles && indices.size() < 3) || width == 0) return;
   if (s.viewport[2] == 0 || s.viewport[3] == 0) return;  // an empty viewport draws nothing
   // A traced pixel names the GL call of each fragment: then every call is its own draw.
   if (!trace_pixel && pending && pending->state == state && pending->vertices.positions.size() + v.positions.size() <= kMaxPendingVertices) {

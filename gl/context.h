@@ -97,6 +97,8 @@ struct ServerState {
   bool color_logic_op = false, stencil_test = false, multisample = true, polygon_offset_fill = false;
   bool polygon_offset_line = false, polygon_offset_point = false;  // no effect until polygon modes
   float polygon_offset_factor = 0.0f, polygon_offset_units = 0.0f;
+  // points (GL_POINT_BIT): raster's PointState, its `smooth` the GL_POINT_SMOOTH enable
+  PointState point{};
   // fragment
   GLenum alpha_func = GL_ALWAYS;
   float alpha_ref = 0.0f;

@@ -428,8 +428,74 @@ RasterPosition raster_position(const DrawState& s, int fb_width, int fb_height, 
   return r;
 }
 
+namespace {
+
+// The pixel range [lo, hi] of an aliased point of width w at window coordinate c (GL 1.5 §3.3).
+void point_pixels(double c, int w, std::int64_t& lo, std::int64_t& hi) {
+  if (w % 2 == 1) {
+    const std::int64_t f = static_cast<std::int64_t>(std::floor(c));
+    lo = f - (w - 1) / 2, hi = f + (w - 1) / 2;
+  } else {
+    const std::int64_t m = static_cast<std::int64_t>(std::floor(c + 0.5));
+    lo = m - w / 2, hi = m + w / 2 - 1;
+  }
+}
+
+// The point stage: each point kept whole when its vertex lies in the clip volume (and inside
+// every user plane), else discarded (§2.12); its square as two counter-clockwise triangles
+// whose edges lie on pixel boundaries, every corner with the point's attributes, depth and 1/w.
+void process_points(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
+                    std::size_t last, GeometryChunk& out) {
+  const int n_attr = g.layout.count;
+  ClipVertex cv;
+  for (std::size_t i = first; i < last; ++i) {
+    if (!fetch(g, v, indices[i], cv)) continue;
+    const glm::dvec4& c = cv.pos;
+    if (!(c.w > 0.0) || !(std::abs(c.x) <= c.w) || !(std::abs(c.y) <= c.w) || !(std::abs(c.z) <= c.w)) continue;
+    bool inside = true;
+    for (int p = 6; p < 6 + g.user_planes; ++p) inside = inside && distance(g, p, cv) >= 0.0;
+    if (!inside) continue;
+    const double iw = 1.0 / c.w;
+    const double xw = g.ox + g.sx * (c.x * iw), yw = g.oy + g.sy * (c.y * iw), zw = g.oz + g.sz * (c.z * iw);
+    if (!std::isfinite(xw) || !std::isfinite(yw) || !std::isfinite(zw)) continue;
+    const PointState& ps = g.point;
+    double size = ps.size;
+    if (ps.attenuation != std::array<float, 3>{1.0f, 0.0f, 0.0f}) {
+      const double* e = cv.attr.data() + g.eye_slot;
+      const glm::dvec4 eye = g.eye_slot >= 0 ? glm::dvec4(e[0], e[1], e[2], e[3]) : g.modelview * glm::dvec4(v.positions[indices[i]]);
+      const double d = std::sqrt((eye.x * eye.x + eye.y * eye.y) + eye.z * eye.z);
+      size = size * std::sqrt(1.0 / ((ps.attenuation[0] + ps.attenuation[1] * d) + ps.attenuation[2] * (d * d)));
+    }
+    // The clamps one after the other (min above max leaves max), then the implementation's
+    // range, where a NaN size becomes 1.
+    if (size < ps.min_size) size = ps.min_size;
+    if (size > ps.max_size) size = ps.max_size;
+    size = size >= 1.0 ? (size <= kMaxPointSize ? size : kMaxPointSize) : 1.0;
+    const int w = static_cast<int>(std::floor(size + 0.5));
+    // The centre snapped to the sub-pixel grid, as triangle vertices are.
+    const double G = kGuardBand, S = static_cast<double>(kSubpixel);
+    const double xs = round_even(std::clamp(xw, -G, G) * S) / S, ys = round_even(std::clamp(yw, -G, G) * S) / S;
+    std::int64_t x0, x1, y0, y1;
+    point_pixels(xs, w, x0, x1);
+    point_pixels(ys, w, y0, y1);
+    const Fx24_8 X0 = static_cast<Fx24_8>(x0 * kSubpixel), X1 = static_cast<Fx24_8>((x1 + 1) * kSubpixel);
+    const Fx24_8 Y0 = static_cast<Fx24_8>(y0 * kSubpixel), Y1 = static_cast<Fx24_8>((y1 + 1) * kSubpixel);
+    const double z = static_cast<double>(depth_from_unit(zw));
+    const std::array<double, 3> zs{z, z, z}, iws{1.0, 1.0, 1.0};
+    for (int t = 0; t < 2; ++t) {
+      const auto at = static_cast<std::uint32_t>(out.attrs.size());
+      for (int k = 0; k < 3; ++k) out.attrs.insert(out.attrs.end(), cv.attr.data(), cv.attr.data() + n_attr);
+      if (t == 0) out.tris.emplace_back(std::array<Fx24_8, 3>{X0, X1, X1}, std::array<Fx24_8, 3>{Y0, Y0, Y1}, zs, iws, static_cast<std::uint32_t>(i), at);
+      else out.tris.emplace_back(std::array<Fx24_8, 3>{X0, X1, X0}, std::array<Fx24_8, 3>{Y0, Y1, Y1}, zs, iws, static_cast<std::uint32_t>(i), at);
+    }
+  }
+}
+
+}  // namespace
+
 void process_triangles_reference(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices,
                                  std::size_t first, std::size_t last, GeometryChunk& out) {
+  if (g.primitive == Primitive::Points) return process_points(g, v, indices, first, last, out);
   ClipVertex buf_a[kMaxPolygon], buf_b[kMaxPolygon];
   for (std::size_t tri = first; tri < last; ++tri) {
     ClipVertex* poly = buf_a;
@@ -567,7 +633,8 @@ void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<
                        std::size_t last, GeometryChunk& out) {
   // Two-sided lighting and user clip planes carry attributes past the pool's stride: the plain
   // statement does those draws.
-  if (g.back_primary >= 0 || g.eye_slot >= 0) return process_triangles_reference(g, v, indices, first, last, out);
+  if (g.back_primary >= 0 || g.eye_slot >= 0 || g.primitive == Primitive::Points)
+    return process_triangles_reference(g, v, indices, first, last, out);
   bool lit = g.needs_normal;
   for (bool t : g.texgen_on) lit = lit || t;
   if (lit) return process_triangles_fast<true>(g, v, indices, first, last, out);

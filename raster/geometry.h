@@ -34,6 +34,25 @@ struct Scissor {
 
 enum class Cull : std::uint8_t { None, Front, Back, Both };
 
+// What a draw's index list holds: independent triangles (three indices each) or points (one).
+enum class Primitive : std::uint8_t { Triangles, Points };
+
+// Points (GL 1.5 §3.3 with GL 1.4's point parameters), aliased: the derived size is size ·
+// sqrt(1 / (a + b·d + c·d²)) (d the vertex's distance from the eye, (a, b, c) the distance
+// attenuation; skipped when it is (1, 0, 0)), clamped to [min_size, max_size] and to
+// [1, kMaxPointSize]; the width w is that rounded to the nearest integer (halves up). With the
+// window position snapped to the sub-pixel grid like a triangle's vertices, odd w covers the
+// pixels x_f in ⌊x_w⌋ ± (w − 1)/2, even w the w pixels centred on ⌊x_w + 1/2⌋; y alike. Without multisample buffers the fade threshold has no effect (GL 1.5 §3.3.1).
+inline constexpr double kMaxPointSize = 256.0;
+struct PointState {
+  float size = 1.0f;
+  float min_size = 0.0f, max_size = 256.0f;
+  std::array<float, 3> attenuation{1.0f, 0.0f, 0.0f};
+  float fade_threshold = 1.0f;
+  bool smooth = false;  // GL_POINT_SMOOTH: recorded; points are rasterized aliased
+  friend bool operator==(const PointState&, const PointState&) = default;
+};
+
 // A user clip plane (GL 1.5 §2.12): inside where plane·(x_e, y_e, z_e, w_e) >= 0, the plane
 // already in eye coordinates (eye_clip_plane() of the modelview at the glClipPlane call).
 inline constexpr int kMaxClipPlanes = 6;
@@ -77,6 +96,8 @@ struct GeometryState {
   // The enabled user clip planes (eye coordinates), and where the eye position rides along
   // through clipping as four attributes when there is one (their distances are taken from it).
   DepthOffset depth_offset{};  // polygon offset, applied by the set-up
+  Primitive primitive = Primitive::Triangles;
+  PointState point{};
   int user_planes = 0;
   std::array<glm::dvec4, kMaxClipPlanes> user_plane{};
   int eye_slot = -1;
@@ -149,7 +170,9 @@ struct GeometryChunk {
 };
 
 // Runs the vertex stage on triangles [first, last) of the index list (triangle i uses indices
-// 3i..3i+2), appending to out. Indices must be in range (checked by the caller).
+// 3i..3i+2), appending to out; for Primitive::Points on points [first, last) (point i is index
+// i), each kept point becoming the two triangles of its square (both statements run the one
+// point stage, process_points()). Indices must be in range (checked by the caller).
 // Triangles with a non-finite clip coordinate are dropped; clipped polygons are fan
 // triangulated from their first vertex; zero-area and culled triangles produce nothing.
 // process_triangles_reference() is the plain statement of it (draw_reference() runs it):

@@ -48,8 +48,9 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   check_size(v.fog_coords.size(), nv, "fog_coords");
   check_size(v.normals.size(), nv, "normals");
   for (int u = 0; u < kMaxTextureUnits; ++u) check_size(v.texcoords[u].size(), nv, "texcoords");
-  plan.triangles = indices.size() / 3;
-  for (std::size_t i = 0; i < plan.triangles * 3; ++i)
+  const std::size_t per = state.primitive == Primitive::Points ? 1 : 3;
+  plan.triangles = indices.size() / per;
+  for (std::size_t i = 0; i < plan.triangles * per; ++i)
     if (indices[i] >= nv) reject("index " + std::to_string(indices[i]) + " at " + std::to_string(i) + " >= " + std::to_string(nv) + " vertices");
 
   // Viewport: {0,0,0,0} (the default) is the whole framebuffer; sizes are clamped to
@@ -158,7 +159,10 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   }
   g.fog_coord = state.current_fog_coord;
   g.clip_count = L.count;
-  if (state.polygon_offset_fill) g.depth_offset = {true, state.polygon_offset_factor, state.polygon_offset_units};
+  g.primitive = state.primitive;
+  g.point = state.point;
+  if (!(state.point.size > 0.0f)) reject("point size must be positive");
+  if (state.polygon_offset_fill && state.primitive == Primitive::Triangles) g.depth_offset = {true, state.polygon_offset_factor, state.polygon_offset_units};
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     if (L.texcoord[u] < 0 || !state.texgen[u].any()) continue;
     g.texgen[u] = state.texgen[u];

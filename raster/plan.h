@@ -18,7 +18,7 @@ struct DrawPlan {
   GeometryState geometry;
   ShadeState shade;
   Scissor scissor;
-  std::size_t triangles = 0;  // complete triangles in the index list
+  std::size_t triangles = 0;  // complete primitives in the index list (triangles, or points)
   bool empty = false;         // nothing can reach the framebuffer
 };
 

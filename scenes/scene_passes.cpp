@@ -220,7 +220,7 @@ LightingState Loader::lighting(const Node& n) {
 Pass Loader::pass(const Node& n) {
   n.expect_object({"name", "description", "mesh", "color", "secondary_color", "normal", "color_sum", "shade_model", "modelview", "projection",
                    "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "lighting", "normalize",
-                   "rescale_normal", "clip_planes", "polygon_offset", "units"},
+                   "rescale_normal", "clip_planes", "polygon_offset", "primitive", "point", "units"},
                   "a pass");
   Pass p;
   p.label = n.pointer();
@@ -291,6 +291,22 @@ Pass Loader::pass(const Node& n) {
   if (auto v = n.find("depth")) s.depth = depth(*v);
   if (auto v = n.find("blend")) s.fragment.blend = blend(*v);
   if (auto v = n.find("lighting")) s.lighting = lighting(*v);
+  if (auto v = n.find("primitive")) {
+    const std::string p = v->string();
+    if (p != "triangles" && p != "points") v->fail("primitive is \"triangles\" or \"points\"");
+    s.primitive = p == "points" ? Primitive::Points : Primitive::Triangles;
+  }
+  if (auto v = n.find("point")) {
+    v->expect_object({"size", "min_size", "max_size", "distance_attenuation", "fade_threshold"}, "point state (GL 1.5 §3.3 and point parameters)");
+    if (auto f = v->find("size")) s.point.size = f->number_f(1e-30, 1e30);
+    if (auto f = v->find("min_size")) s.point.min_size = f->number_f(0.0, 1e30);
+    if (auto f = v->find("max_size")) s.point.max_size = f->number_f(0.0, 1e30);
+    if (auto f = v->find("distance_attenuation")) {
+      const auto a = f->numbers_between(3, 3, -1e30, 1e30);
+      s.point.attenuation = {static_cast<float>(a[0]), static_cast<float>(a[1]), static_cast<float>(a[2])};
+    }
+    if (auto f = v->find("fade_threshold")) s.point.fade_threshold = f->number_f(0.0, 1e30);
+  }
   if (auto v = n.find("polygon_offset")) {
     v->expect_object({"factor", "units"}, "polygon offset (its presence enables GL_POLYGON_OFFSET_FILL)");
     s.polygon_offset_fill = true;

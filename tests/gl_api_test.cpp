@@ -93,7 +93,8 @@ constexpr GLenum kStatePnames[] = {
     GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT0, GL_LIGHT1, GL_LIGHT2,
     GL_LIGHT3, GL_LIGHT4, GL_LIGHT5, GL_LIGHT6, GL_LIGHT7, GL_PROVOKING_VERTEX, GL_CLIP_PLANE0, GL_CLIP_PLANE1,
     GL_CLIP_PLANE2, GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5, GL_POLYGON_OFFSET_FACTOR, GL_POLYGON_OFFSET_UNITS,
-    GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT,
+    GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT, GL_POINT_SIZE, GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX,
+    GL_POINT_FADE_THRESHOLD_SIZE, GL_POINT_DISTANCE_ATTENUATION, GL_POINT_SMOOTH,
 };
 constexpr GLenum kLightPnames[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT,
                                    GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION};
@@ -326,6 +327,12 @@ const ErrorCase kErrorCases[] = {
        glGetClipPlane(GL_LIGHT0, eq);
      },
      GL_INVALID_ENUM},
+    {"PointSizeZero", nullptr, [] { glPointSize(0.0f); }, GL_INVALID_VALUE},
+    {"PointSizeNaN", nullptr, [] { glPointSize(std::nanf("")); }, GL_INVALID_VALUE},
+    {"PointParameterBadPname", nullptr, [] { glPointParameterf(kBad, 1.0f); }, GL_INVALID_ENUM},
+    {"PointParameterNegativeMin", nullptr, [] { glPointParameterf(GL_POINT_SIZE_MIN, -1.0f); }, GL_INVALID_VALUE},
+    {"PointParameterNegativeThreshold", nullptr, [] { glPointParameteri(GL_POINT_FADE_THRESHOLD_SIZE, -2); }, GL_INVALID_VALUE},
+    {"PointParameterfAttenuationIsAVector", nullptr, [] { glPointParameterf(GL_POINT_DISTANCE_ATTENUATION, 1.0f); }, GL_INVALID_ENUM},
     {"ProvokingVertexBad", nullptr, [] { glProvokingVertexEXT(GL_FIRST_VERTEX_CONVENTION + 7); }, GL_INVALID_ENUM},
     {"TexGenBadCoord", nullptr, [] { glTexGeni(GL_TEXTURE_2D, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR); }, GL_INVALID_ENUM},
     {"TexGenBadPname", nullptr, [] { glTexGeni(GL_S, kBad, GL_OBJECT_LINEAR); }, GL_INVALID_ENUM},
@@ -793,6 +800,8 @@ const BeginEndCase kOutsideOnly[] = {
     {"TexGen", [] { glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP); }},
     {"ProvokingVertex", [] { glProvokingVertexEXT(GL_FIRST_VERTEX_CONVENTION); }},
     {"PolygonOffset", [] { glPolygonOffset(1.0f, 2.0f); }},
+    {"PointSize", [] { glPointSize(4.0f); }},
+    {"PointParameter", [] { glPointParameterf(GL_POINT_SIZE_MAX, 4.0f); }},
     {"ClipPlane",
      [] {
        const GLdouble eq[4] = {1, 0, 0, 0};
@@ -1131,6 +1140,43 @@ TEST_F(Gl, ClipPlanesInEyeCoordinatesCutTheDraw) {
   glClipPlane(GL_CLIP_PLANE0, eq);
   glDisable(GL_CLIP_PLANE3);
   glEnable(GL_CLIP_PLANE1);
+  glPopAttrib();
+  expect_same(before, snapshot());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// GL_POINTS are drawn: squares of the point size with the vertex's colour; GL_POINT_BIT saves
+// the size and parameters.
+TEST_F(Gl, PointsAreDrawnAndThePointBitRestoresThem) {
+  glDisable(GL_DITHER);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPointSize(3.0f);
+  glBegin(GL_POINTS);
+  glColor4ub(200, 100, 50, 255);
+  glVertex2f(-0.5f + 0.01f, -0.5f + 0.01f);  // window (2.04, 2.04): pixels 1..3
+  glEnd();
+  std::uint8_t px[kW * kH * 4];
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  int covered = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const std::uint8_t* p = px + (y * kW + x) * 4;
+      const bool in = x >= 1 && x <= 3 && y >= 1 && y <= 3;
+      EXPECT_EQ(p[0], in ? 200 : 0) << x << "," << y;
+      covered += p[0] != 0;
+    }
+  EXPECT_EQ(covered, 9);
+  const Snapshot before = snapshot();
+  glPushAttrib(GL_POINT_BIT);
+  glPointSize(7.0f);
+  const GLfloat att[3] = {1, 0.5f, 0.25f};
+  glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, att);
+  glEnable(GL_POINT_SMOOTH);
+  GLfloat range[2] = {};
+  glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, range);
+  EXPECT_EQ(range[0], 1.0f);
+  EXPECT_GE(range[1], 64.0f);
   glPopAttrib();
   expect_same(before, snapshot());
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
@@ -1566,7 +1612,7 @@ TEST(OSMesa, GetProcAddress) {
                            "glBlendEquationSeparate", "glLoadTransposeMatrixf", "glMultiTexCoord2f", "glActiveTexture",
                            "glClientActiveTexture", "glFogCoordf", "glSecondaryColor3f", "glGetError", "glGetString",
                            "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D", "glLightfv", "glMaterialfv",
-                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset",
+                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv",
                            // aliases
                            "glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord2fARB", "glBindBufferARB",
                            "glGenBuffersARB", "glMapBufferARB", "glUnmapBufferARB", "glSecondaryColor3fEXT", "glFogCoordfEXT",

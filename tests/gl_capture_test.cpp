@@ -276,6 +276,18 @@ void frame_texgen() {
   glDisable(GL_TEXTURE_GEN_S);
   glDisable(GL_TEXTURE_GEN_T);
   glDisable(GL_TEXTURE_2D);
+  // Points: sizes attenuated with distance, clamped.
+  glPointSize(6.0f);
+  const GLfloat att[3] = {0.1f, 0.2f, 0.05f};
+  glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, att);
+  glPointParameterf(GL_POINT_SIZE_MAX, 9.0f);
+  glBegin(GL_POINTS);
+  for (int k = 0; k < 12; ++k) {
+    glColor3f(0.1f * static_cast<float>(k % 10), 1.0f - 0.07f * static_cast<float>(k), 0.5f);
+    glVertex3f(-1.2f + 0.2f * static_cast<float>(k), 0.8f * std::sin(0.7f * static_cast<float>(k)), -0.5f * static_cast<float>(k % 4));
+  }
+  glEnd();
+  glPointSize(1.0f);
 }
 
 // Arrays and buffer objects, fog, alpha test, colour sum, scissored clear and draw, a cube map,

@@ -452,7 +452,15 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
     glEnableClientState(GL_FOG_COORD_ARRAY);
     glFogCoordPointer(GL_FLOAT, 0, v.fog_coords.data());
   }
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, indices.data());
+  if (s.primitive == Primitive::Points) {
+    glPointSize(s.point.size);
+    glPointParameterf(GL_POINT_SIZE_MIN, s.point.min_size);
+    glPointParameterf(GL_POINT_SIZE_MAX, s.point.max_size);
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, s.point.attenuation.data());
+    glDisable(GL_POINT_SMOOTH);
+  }
+  glDrawElements(s.primitive == Primitive::Points ? GL_POINTS : GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT,
+                 indices.data());
   glDisableClientState(GL_SECONDARY_COLOR_ARRAY);
   glDisableClientState(GL_FOG_COORD_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);

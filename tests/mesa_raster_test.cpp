@@ -456,6 +456,37 @@ TEST(MesaRaster, UserClipPlanesCoverTheSamePixels) {
   EXPECT_LE(percent(differ, covered), 0.1) << mesa::environment();
 }
 
+// Aliased points of sizes 1 to 9 (integer and not) at random positions: the same pixels (both
+// snap the window position to 1/256 before the pixel rule).
+TEST(MesaRaster, PointsCoverTheSamePixels) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> pos(0.0, kSize), size(0.6, 9.4);
+  long differ = 0, covered = 0, points = 0;
+  for (int batch = 0; batch < 40; ++batch) {
+    DrawState s = counting_state();
+    s.primitive = Primitive::Points;
+    s.point.size = batch % 2 ? static_cast<float>(1 + batch % 9) : static_cast<float>(size(rng));
+    VertexArrays v;
+    std::vector<std::uint32_t> idx;
+    for (int i = 0; i < 60; ++i) {
+      v.positions.push_back(clip_of_window(pos(rng), pos(rng)));
+      idx.push_back(static_cast<std::uint32_t>(i));
+    }
+    points += 60;
+    const Both both = draw_both(v, idx, s);
+    long d = 0;
+    for (int i = 0; i < kSize * kSize; ++i) {
+      const int a = both.ours.color()[static_cast<std::size_t>(i)].r, b = both.theirs[static_cast<std::size_t>(i)].r;
+      covered += a != 0 || b != 0;
+      d += a != b;
+    }
+    differ += d;
+  }
+  std::printf("points: %ld points, %ld pixels covered by either, %ld (%.4f%%) differ\n", points, covered, differ, percent(differ, covered));
+  EXPECT_GT(covered, 40L * 60);
+  EXPECT_EQ(differ, 0) << mesa::environment();
+}
+
 TEST(MesaRaster, NearestSamplingIdenticalTexelAligned) {
   // Magnification by 1, 2 and 4 with pixel centres strictly inside texels: the texel choice is
   // not on a boundary, so any correct implementation picks the same texel.

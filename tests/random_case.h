@@ -90,7 +90,7 @@ struct CaseOptions {
   bool fragment_ops = true;   // blending, alpha test, fog, colour sum, masks; off: plain colour
   bool lighting = false;      // some passes lit (lights, light model, materials, normals)
   bool texgen = false;        // some units' coordinates generated (every mode, planes, normals)
-  bool clip_planes = false;   // some passes with user clip planes
+  bool clip_planes = false;   // some passes with user clip planes, polygon offset, or drawn as points
 };
 
 inline Rgba8 random_rgba(Rng& r) { return {r.byte(), r.byte(), r.byte(), r.byte()}; }
@@ -444,6 +444,12 @@ inline RandomCase random_case(Rng& r, const CaseOptions& o = {}) {
       p.state.polygon_offset_fill = true;
       p.state.polygon_offset_factor = r.f(-4, 4);
       p.state.polygon_offset_units = r.chance(50) ? static_cast<float>(r.range(-3, 3)) : r.f(-1e6, 1e6);
+    }
+    if (o.clip_planes && r.chance(15)) {  // the pass's indices as points
+      p.state.primitive = Primitive::Points;
+      p.state.point.size = r.chance(50) ? static_cast<float>(r.range(1, 9)) : r.f(0.3, 12);
+      if (r.chance(40)) p.state.point.attenuation = {r.f(0.05, 2), r.f(0, 1), r.f(0, 0.5)};
+      if (r.chance(30)) p.state.point.min_size = r.f(0, 4), p.state.point.max_size = r.f(0, 10);
     }
     if (o.clip_planes && r.chance(40))
       for (ClipPlaneState& cp : p.state.clip_planes)

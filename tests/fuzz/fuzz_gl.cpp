@@ -703,12 +703,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         break;
       }
-      case 42: {  // texture coordinate generation, user clip planes, the provoking vertex
+      case 42: {  // texture coordinate generation, user clip planes, the provoking vertex, points
         const std::uint8_t k = in.byte();
         const GLenum coord = in.pick(kCoords), pname = in.pick(kTexGenPnames);
         const GLdouble d[4] = {in.f(), in.f(), in.f(), in.f()};
         const GLfloat f[4] = {static_cast<GLfloat>(d[0]), static_cast<GLfloat>(d[1]), static_cast<GLfloat>(d[2]), static_cast<GLfloat>(d[3])};
-        switch (k % 6) {
+        switch (k % 8) {
+          case 6: glPointSize(in.byte() & 1 ? f[0] : static_cast<GLfloat>(in.byte() % 12)); break;
+          case 7: {
+            static const GLenum kPointPnames[] = {GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX, GL_POINT_FADE_THRESHOLD_SIZE,
+                                                  GL_POINT_DISTANCE_ATTENUATION, kBad};
+            glPointParameterfv(in.pick(kPointPnames), f);
+            break;
+          }
           case 0: glTexGeni(coord, GL_TEXTURE_GEN_MODE, in.pick(kTexGenModes)); break;
           case 1: glTexGenfv(coord, pname, f); break;
           case 2: glTexGendv(coord, pname, d); break;
