@@ -116,7 +116,8 @@ void material_value(Context* ctx, GLenum face, GLenum pname, const float* v, boo
   for (int f = 0; f < 2; ++f) {
     if (!(face == GL_FRONT_AND_BACK || (face == GL_FRONT) == (f == 0))) continue;
     Material& m = ctx->s.light.material[static_cast<std::size_t>(f)];
-    const glm::vec4 c(v[0], v[1], v[2], v[3]);
+    // Four values only for the colours (the scalar forms pass one: SHININESS).
+    const glm::vec4 c = pname == GL_SHININESS || pname == GL_COLOR_INDEXES ? glm::vec4(0.0f) : glm::vec4(v[0], v[1], v[2], v[3]);
     switch (pname) {
       case GL_AMBIENT: m.ambient = c; break;
       case GL_DIFFUSE: m.diffuse = c; break;

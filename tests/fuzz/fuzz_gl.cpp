@@ -692,11 +692,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const GLfloat v[4] = {in.f(), in.f(), in.f(), in.f()};
         const GLint iv[4] = {in.pick(kModelValues), static_cast<GLint>(in.u32()), static_cast<GLint>(in.byte()), 0};
         switch (k % 8) {
-          case 0: glLightModelfv(in.pick(kModelPnames), v); break;
+          case 0:
+            if (in.byte() & 1) glLightModelfv(in.pick(kModelPnames), v);
+            else glLightModelf(in.pick(kModelPnames), v[0]);
+            break;
           case 1: glLightModeli(in.pick(kModelPnames), iv[0]); break;
           case 2: glLightModeliv(in.pick(kModelPnames), iv); break;
           case 3: glMaterialfv(in.pick(kFaces), in.pick(kMaterialPnames), v); break;
-          case 4: glMateriali(in.pick(kFaces), in.pick(kMaterialPnames), iv[2]); break;
+          case 4:
+            if (in.byte() & 1) glMateriali(in.pick(kFaces), in.pick(kMaterialPnames), iv[2]);
+            else glMaterialf(in.pick(kFaces), in.pick(kMaterialPnames), v[0]);  // the scalar float form reads one value
+            break;
           case 5: glColorMaterial(in.pick(kFaces), in.pick(kMaterialPnames)); break;
           case 6: glNormal3f(v[0], v[1], v[2]); break;
           default: glNormal3b(static_cast<GLbyte>(in.byte()), static_cast<GLbyte>(in.byte()), static_cast<GLbyte>(in.byte())); break;
