@@ -261,6 +261,17 @@ void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>
                      std::vector<std::uint32_t> indices, std::uint64_t call, const char* entry) {
   if (indices.empty() || (state.primitive == Primitive::Triangles && indices.size() < 3) || width == 0) return;
   if (s.viewport[2] == 0 || s.viewport[3] == 0) return;  // an empty viewport draws nothing
+  // A current value that every vertex of the draw overrides with its own reaches no pixel: set
+  // to GL's default, so that consecutive glBegin/glEnd batches, whose current colour has moved
+  // on with their last vertex, merge into one draw.
+  // So is one that the state does not read: the secondary colour without colour sum (or lit),
+  // the fog coordinate without fog from it, the coordinates of a disabled unit.
+  if (!v.colors.empty()) state.current_color = {1, 1, 1, 1};
+  if (!v.secondary_colors.empty() || !state.fragment.color_sum || state.lighting.enabled) state.current_secondary_color = {0, 0, 0, 1};
+  if (!v.fog_coords.empty() || !state.fragment.fog || state.fog.source != FogSource::FogCoord) state.current_fog_coord = 0.0f;
+  if (!v.normals.empty()) state.current_normal = {0, 0, 1};
+  for (int u = 0; u < kUnits; ++u)
+    if (!v.texcoords[u].empty() || !state.fragment.units[u].enabled) state.current_texcoord[u] = {0, 0, 0, 1};
   // A traced pixel names the GL call of each fragment: then every call is its own draw.
   if (!trace_pixel && pending && pending->state == state && pending->vertices.positions.size() + v.positions.size() <= kMaxPendingVertices) {
     PendingDraw& p = *pending;

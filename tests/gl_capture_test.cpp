@@ -16,6 +16,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <functional>
 #include <string>
 #include <vector>
@@ -444,6 +446,19 @@ void expect_replay_equal(const std::function<void()>& draw, const char* name) {
 }
 
 TEST(GlCapture, Dot3FrameReplaysByteForByte) { expect_replay_equal(frame_dot3, "dot3"); }
+
+// The sphere's twelve glBegin/glEnd strips of one state are one draw: each batch's current
+// colour and texture coordinates (overridden by its every vertex) do not keep them apart.
+TEST(GlCapture, BatchesOfOneStateAreOneDraw) {
+  const fs::path dir = fs::path(FFRASTER_BINARY_DIR) / "gl_capture_test" / "batches";
+  const Result r = run_frame(frame_dot3, dir);
+  ASSERT_FALSE(r.scene.empty());
+  std::ifstream in(r.scene);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t passes = 0;
+  for (std::size_t at = text.find("\"GL call "); at != std::string::npos; at = text.find("\"GL call ", at + 1)) ++passes;
+  EXPECT_EQ(passes, 1u);
+}
 TEST(GlCapture, EmbossFrameReplaysByteForByte) { expect_replay_equal(frame_emboss, "emboss"); }
 TEST(GlCapture, ArraysFogScissorCubeFrameReplaysByteForByte) { expect_replay_equal(frame_misc, "misc"); }
 TEST(GlCapture, LitFrameReplaysByteForByte) { expect_replay_equal(frame_lit, "lit"); }
