@@ -65,6 +65,7 @@ void light_value(Context* ctx, GLenum light, GLenum pname, const float* v, bool 
 }
 
 // Integer forms: colours are signed normalised (GL 1.5 table 2.9), everything else as is.
+// light_value() reads as many values as the parameter has, so these convert that many.
 void light_int(Context* ctx, GLenum light, GLenum pname, const GLint* v, bool vector) {
   const bool colour = pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR;
   const int n = !vector ? 1 : pname == GL_SPOT_DIRECTION ? 3 : (colour || pname == GL_POSITION) ? 4 : 1;
@@ -151,13 +152,12 @@ void glLightf(GLenum light, GLenum pname, GLfloat param) {
   FFR_ENTER_OUTSIDE(glLightf, light, pname, param);
   light_value(ctx, light, pname, &param, false);
 }
+// The v forms hand their parameters on as they are: each setter reads only as many values as
+// the parameter has.
 void glLightfv(GLenum light, GLenum pname, const GLfloat* params) {
   FFR_ENTER_OUTSIDE(glLightfv, light, pname, params);
   if (!params) return ctx->set_error(GL_INVALID_VALUE, "params is NULL");
-  float v[4] = {params[0], 0, 0, 0};
-  const int n = pname == GL_SPOT_DIRECTION ? 3 : (pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR || pname == GL_POSITION) ? 4 : 1;
-  for (int i = 1; i < n; ++i) v[i] = params[i];
-  light_value(ctx, light, pname, v, true);
+  light_value(ctx, light, pname, params, true);
 }
 void glLighti(GLenum light, GLenum pname, GLint param) {
   FFR_ENTER_OUTSIDE(glLighti, light, pname, param);
@@ -176,10 +176,7 @@ void glLightModelf(GLenum pname, GLfloat param) {
 void glLightModelfv(GLenum pname, const GLfloat* params) {
   FFR_ENTER_OUTSIDE(glLightModelfv, pname, params);
   if (!params) return ctx->set_error(GL_INVALID_VALUE, "params is NULL");
-  float v[4] = {params[0], 0, 0, 0};
-  if (pname == GL_LIGHT_MODEL_AMBIENT)
-    for (int i = 1; i < 4; ++i) v[i] = params[i];
-  light_model_value(ctx, pname, v, true);
+  light_model_value(ctx, pname, params, true);
 }
 void glLightModeli(GLenum pname, GLint param) {
   FFR_ENTER_OUTSIDE(glLightModeli, pname, param);
@@ -188,10 +185,7 @@ void glLightModeli(GLenum pname, GLint param) {
 void glLightModeliv(GLenum pname, const GLint* params) {
   FFR_ENTER_OUTSIDE(glLightModeliv, pname, params);
   if (!params) return ctx->set_error(GL_INVALID_VALUE, "params is NULL");
-  GLint v[4] = {params[0], 0, 0, 0};
-  if (pname == GL_LIGHT_MODEL_AMBIENT)
-    for (int i = 1; i < 4; ++i) v[i] = params[i];
-  light_model_int(ctx, pname, v, true);
+  light_model_int(ctx, pname, params, true);
 }
 
 // glMaterial is allowed between glBegin and glEnd (GL 1.5 §2.6.3).
@@ -202,10 +196,7 @@ void glMaterialf(GLenum face, GLenum pname, GLfloat param) {
 void glMaterialfv(GLenum face, GLenum pname, const GLfloat* params) {
   FFR_ENTER(glMaterialfv, face, pname, params);
   if (!params) return ctx->set_error(GL_INVALID_VALUE, "params is NULL");
-  float v[4] = {params[0], 0, 0, 0};
-  const int n = pname == GL_SHININESS ? 1 : pname == GL_COLOR_INDEXES ? 3 : 4;
-  for (int i = 1; i < n; ++i) v[i] = params[i];
-  material_value(ctx, face, pname, v, true);
+  material_value(ctx, face, pname, params, true);
 }
 void glMateriali(GLenum face, GLenum pname, GLint param) {
   FFR_ENTER(glMateriali, face, pname, param);
@@ -214,10 +205,7 @@ void glMateriali(GLenum face, GLenum pname, GLint param) {
 void glMaterialiv(GLenum face, GLenum pname, const GLint* params) {
   FFR_ENTER(glMaterialiv, face, pname, params);
   if (!params) return ctx->set_error(GL_INVALID_VALUE, "params is NULL");
-  GLint v[4] = {params[0], 0, 0, 0};
-  const int n = pname == GL_SHININESS ? 1 : pname == GL_COLOR_INDEXES ? 3 : 4;
-  for (int i = 1; i < n; ++i) v[i] = params[i];
-  material_int(ctx, face, pname, v, true);
+  material_int(ctx, face, pname, params, true);
 }
 
 void glColorMaterial(GLenum face, GLenum mode) {

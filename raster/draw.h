@@ -35,7 +35,6 @@ struct VertexArrays {
 };
 
 enum class ShadeModel : std::uint8_t { Smooth, Flat };
-
 enum class FrontFace : std::uint8_t { Ccw, Cw };
 enum class CullFace : std::uint8_t { Front, Back, FrontAndBack };
 enum class FogMode : std::uint8_t { Linear, Exp, Exp2 };

@@ -52,11 +52,13 @@ void light_vertex(const GeometryState& g, const glm::dvec4& eye, const glm::dvec
     for (int k = 0; k < 4; ++k) attr[g.back_secondary + k] = b.secondary[k];
 }
 
-// Fetches vertex `i` and transforms it; false when its clip coordinates are not finite.
-bool fetch(const GeometryState& g, const VertexArrays& v, std::uint32_t i, ClipVertex& out) {
+// Fetches vertex `i` and transforms it; false when its clip coordinates are not finite. Its
+// eye position into *eye_out when given (the point stage's distance attenuation reads it).
+bool fetch(const GeometryState& g, const VertexArrays& v, std::uint32_t i, ClipVertex& out, glm::dvec4* eye_out = nullptr) {
   const glm::vec4 pf = v.positions[i];
   const glm::dvec4 obj(pf);
   const glm::dvec4 eye = g.modelview * obj;
+  if (eye_out) *eye_out = eye;
   out.pos = g.projection * eye;
   if (!finite(out.pos) || !finite(eye)) return false;
   const AttributeLayout& L = g.layout;
@@ -380,8 +382,6 @@ void flat_colours(const GeometryState& g, ClipVertex* poly) {
 
 }  // namespace
 
-glm::dvec4 eye_clip_plane(const glm::dmat4& modelview, const glm::dvec4& p) { return glm::transpose(glm::inverse(modelview)) * p; }
-
 void set_viewport(GeometryState& g, int vx, int vy, int vw, int vh, double near, double far) {
   g.sx = vw / 2.0;
   g.sy = vh / 2.0;
@@ -430,13 +430,14 @@ RasterPosition raster_position(const DrawState& s, int fb_width, int fb_height, 
 
 namespace {
 
-// The pixel range [lo, hi] of an aliased point of width w at window coordinate c (GL 1.5 §3.3).
-void point_pixels(double c, int w, std::int64_t& lo, std::int64_t& hi) {
+// The pixel range [lo, hi] of an aliased point of width w at snapped window coordinate c
+// (GL 1.5 §3.3): ⌊c⌋ and ⌊c + 1/2⌋ exactly, by arithmetic shifts of the fixed-point value.
+void point_pixels(Fx24_8 c, int w, std::int64_t& lo, std::int64_t& hi) {
   if (w % 2 == 1) {
-    const std::int64_t f = static_cast<std::int64_t>(std::floor(c));
+    const std::int64_t f = std::int64_t{c} >> kSubpixelBits;
     lo = f - (w - 1) / 2, hi = f + (w - 1) / 2;
   } else {
-    const std::int64_t m = static_cast<std::int64_t>(std::floor(c + 0.5));
+    const std::int64_t m = (std::int64_t{c} + kSubpixel / 2) >> kSubpixelBits;
     lo = m - w / 2, hi = m + w / 2 - 1;
   }
 }
@@ -448,21 +449,20 @@ void process_points(const GeometryState& g, const VertexArrays& v, std::span<con
                     std::size_t last, GeometryChunk& out) {
   const int n_attr = g.layout.count;
   ClipVertex cv;
+  glm::dvec4 eye;
   for (std::size_t i = first; i < last; ++i) {
-    if (!fetch(g, v, indices[i], cv)) continue;
+    if (!fetch(g, v, indices[i], cv, &eye)) continue;
     const glm::dvec4& c = cv.pos;
     if (!(c.w > 0.0) || !(std::abs(c.x) <= c.w) || !(std::abs(c.y) <= c.w) || !(std::abs(c.z) <= c.w)) continue;
     bool inside = true;
     for (int p = 6; p < 6 + g.user_planes; ++p) inside = inside && distance(g, p, cv) >= 0.0;
     if (!inside) continue;
-    const double iw = 1.0 / c.w;
-    const double xw = g.ox + g.sx * (c.x * iw), yw = g.oy + g.sy * (c.y * iw), zw = g.oz + g.sz * (c.z * iw);
-    if (!std::isfinite(xw) || !std::isfinite(yw) || !std::isfinite(zw)) continue;
+    // Divide, viewport, snap to the sub-pixel grid and depth as for a triangle's vertex.
+    Projected pr;
+    if (!project(g, c, pr)) continue;
     const PointState& ps = g.point;
     double size = ps.size;
     if (ps.attenuation != std::array<float, 3>{1.0f, 0.0f, 0.0f}) {
-      const double* e = cv.attr.data() + g.eye_slot;
-      const glm::dvec4 eye = g.eye_slot >= 0 ? glm::dvec4(e[0], e[1], e[2], e[3]) : g.modelview * glm::dvec4(v.positions[indices[i]]);
       const double d = std::sqrt((eye.x * eye.x + eye.y * eye.y) + eye.z * eye.z);
       size = size * std::sqrt(1.0 / ((ps.attenuation[0] + ps.attenuation[1] * d) + ps.attenuation[2] * (d * d)));
     }
@@ -472,16 +472,12 @@ void process_points(const GeometryState& g, const VertexArrays& v, std::span<con
     if (size > ps.max_size) size = ps.max_size;
     size = size >= 1.0 ? (size <= kMaxPointSize ? size : kMaxPointSize) : 1.0;
     const int w = static_cast<int>(std::floor(size + 0.5));
-    // The centre snapped to the sub-pixel grid, as triangle vertices are.
-    const double G = kGuardBand, S = static_cast<double>(kSubpixel);
-    const double xs = round_even(std::clamp(xw, -G, G) * S) / S, ys = round_even(std::clamp(yw, -G, G) * S) / S;
     std::int64_t x0, x1, y0, y1;
-    point_pixels(xs, w, x0, x1);
-    point_pixels(ys, w, y0, y1);
+    point_pixels(pr.x, w, x0, x1);
+    point_pixels(pr.y, w, y0, y1);
     const Fx24_8 X0 = static_cast<Fx24_8>(x0 * kSubpixel), X1 = static_cast<Fx24_8>((x1 + 1) * kSubpixel);
     const Fx24_8 Y0 = static_cast<Fx24_8>(y0 * kSubpixel), Y1 = static_cast<Fx24_8>((y1 + 1) * kSubpixel);
-    const double z = static_cast<double>(depth_from_unit(zw));
-    const std::array<double, 3> zs{z, z, z}, iws{1.0, 1.0, 1.0};
+    const std::array<double, 3> zs{pr.z, pr.z, pr.z}, iws{1.0, 1.0, 1.0};
     for (int t = 0; t < 2; ++t) {
       const auto at = static_cast<std::uint32_t>(out.attrs.size());
       for (int k = 0; k < 3; ++k) out.attrs.insert(out.attrs.end(), cv.attr.data(), cv.attr.data() + n_attr);

@@ -42,7 +42,8 @@ enum class Primitive : std::uint8_t { Triangles, Points };
 // attenuation; skipped when it is (1, 0, 0)), clamped to [min_size, max_size] and to
 // [1, kMaxPointSize]; the width w is that rounded to the nearest integer (halves up). With the
 // window position snapped to the sub-pixel grid like a triangle's vertices, odd w covers the
-// pixels x_f in ⌊x_w⌋ ± (w − 1)/2, even w the w pixels centred on ⌊x_w + 1/2⌋; y alike. Without multisample buffers the fade threshold has no effect (GL 1.5 §3.3.1).
+// pixels x_f in ⌊x_w⌋ ± (w − 1)/2, even w the w pixels centred on ⌊x_w + 1/2⌋; y alike.
+// Without multisample buffers the fade threshold has no effect (GL 1.5 §3.3.1).
 inline constexpr double kMaxPointSize = 256.0;
 struct PointState {
   float size = 1.0f;
@@ -92,19 +93,16 @@ struct GeometryState {
   std::array<bool, kMaxTextureUnits> texgen_on{};
   glm::dvec3 normal{0, 0, 1};  // the current normal, for an empty normal array
   int back_primary = -1, back_secondary = -1;
-  int clip_count = 4;  // attributes carried through clipping: layout.count, plus the back colours
-  // The enabled user clip planes (eye coordinates), and where the eye position rides along
-  // through clipping as four attributes when there is one (their distances are taken from it).
+  int clip_count = 4;  // attributes carried through clipping: layout.count, the back colours, the eye position
   DepthOffset depth_offset{};  // polygon offset, applied by the set-up
   Primitive primitive = Primitive::Triangles;
   PointState point{};
+  // The enabled user clip planes (eye coordinates), and where the eye position rides along
+  // through clipping as four attributes when there is one (their distances are taken from it).
   int user_planes = 0;
   std::array<glm::dvec4, kMaxClipPlanes> user_plane{};
   int eye_slot = -1;
 };
-
-// glClipPlane's equation p·M⁻¹ (M the modelview, inverted in double), kept in double as GL does.
-glm::dvec4 eye_clip_plane(const glm::dmat4& modelview, const glm::dvec4& p);
 
 // The current raster position (GL 1.5 §2.13) of an object-space point under the state's
 // matrices, viewport and depth range, by the vertex stage's own arithmetic: valid when its clip

@@ -23,10 +23,12 @@ glm::vec4 eye_position(const glm::dmat4& modelview, const glm::vec4& p) { return
 
 glm::vec3 eye_direction(const glm::dmat4& modelview, const glm::vec3& d) { return glm::vec3(glm::dmat3(modelview) * glm::dvec3(d)); }
 
-glm::vec4 eye_plane(const glm::dmat4& modelview, const glm::vec4& p) {
+glm::dvec4 eye_clip_plane(const glm::dmat4& modelview, const glm::dvec4& p) {
   // A row vector times M⁻¹ is M⁻ᵀ times the column vector.
-  return glm::vec4(glm::transpose(glm::inverse(modelview)) * glm::dvec4(p));
+  return glm::transpose(glm::inverse(modelview)) * p;
 }
+
+glm::vec4 eye_plane(const glm::dmat4& modelview, const glm::vec4& p) { return glm::vec4(eye_clip_plane(modelview, glm::dvec4(p))); }
 
 void generate_texcoords(const TexGenState& g, const glm::dvec4& obj, const glm::dvec4& eye, const glm::dvec3& n, glm::dvec4& t) {
   auto dot4 = [](const glm::vec4& p, const glm::dvec4& v) {

@@ -85,7 +85,9 @@ struct LightingState {
 // 3×3), in double, rounded to float once.
 glm::vec4 eye_position(const glm::dmat4& modelview, const glm::vec4& p);
 glm::vec3 eye_direction(const glm::dmat4& modelview, const glm::vec3& d);
-// glTexGen's EYE_PLANE: p·M⁻¹ (the modelview inverted in double), rounded to float once.
+// A plane p given in object coordinates, in eye coordinates: p·M⁻¹ (the modelview inverted in
+// double). glClipPlane keeps it in double, as GL does; glTexGen's EYE_PLANE rounds it to float.
+glm::dvec4 eye_clip_plane(const glm::dmat4& modelview, const glm::dvec4& p);
 glm::vec4 eye_plane(const glm::dmat4& modelview, const glm::vec4& p);
 
 // The generated coordinates of a vertex (GL 1.5 §2.11.4) into t, where g's mode is not Off:

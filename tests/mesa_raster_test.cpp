@@ -267,16 +267,10 @@ TEST(MesaRaster, GouraudWithinOne) {
   EXPECT_LE(worst, 1) << mesa::environment();
 }
 
-// A lit UV sphere (positions and normals) under random lights, materials and light models.
-TEST(MesaRaster, LightingWithinTwo) {
-  // llvmpipe lights in float (Mesa's fixed-function vertex program), we in double: per-vertex
-  // colours differ by float roundings, and pow() of the specular and spot terms by llvmpipe's
-  // approximation; after interpolation and the 8-bit rounding that should stay within ±2.
-  std::mt19937_64 rng(2024);
-  std::uniform_real_distribution<float> u01(0.0f, 1.0f), u11(-1.0f, 1.0f);
-  auto colour = [&](float k) { return glm::vec4(k * u01(rng), k * u01(rng), k * u01(rng), 1.0f); };
+// A UV sphere of radius 1 (40 segments, 20 rings) with unit normals and colours from the normal,
+// as indexed triangles into idx.
+VertexArrays unit_sphere(std::vector<std::uint32_t>& idx) {
   VertexArrays v;
-  std::vector<std::uint32_t> idx;
   const int seg = 40, rings = 20;
   for (int i = 0; i <= rings; ++i)
     for (int j = 0; j <= seg; ++j) {
@@ -291,6 +285,19 @@ TEST(MesaRaster, LightingWithinTwo) {
       const std::uint32_t a = static_cast<std::uint32_t>(i * (seg + 1) + j), b = a + 1, c = a + seg + 1, d = c + 1;
       idx.insert(idx.end(), {a, c, b, b, c, d});
     }
+  return v;
+}
+
+// A lit UV sphere (positions and normals) under random lights, materials and light models.
+TEST(MesaRaster, LightingWithinTwo) {
+  // llvmpipe lights in float (Mesa's fixed-function vertex program), we in double: per-vertex
+  // colours differ by float roundings, and pow() of the specular and spot terms by llvmpipe's
+  // approximation; after interpolation and the 8-bit rounding that should stay within ±2.
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f), u11(-1.0f, 1.0f);
+  auto colour = [&](float k) { return glm::vec4(k * u01(rng), k * u01(rng), k * u01(rng), 1.0f); };
+  std::vector<std::uint32_t> idx;
+  const VertexArrays v = unit_sphere(idx);
   long differ = 0, any = 0, total = 0, worst = 0;
   for (int trial = 0; trial < 24; ++trial) {
     DrawState s;
@@ -350,21 +357,9 @@ TEST(MesaRaster, TexGenWithinTwo) {
     for (int x = 0; x < 64; ++x)
       level[0].texels.push_back({static_cast<std::uint8_t>(x * 4), static_cast<std::uint8_t>(y * 4), static_cast<std::uint8_t>(128 + (x - y)), 255});
   const Texture tex = Texture::make_2d(BaseFormat::Rgba, std::move(level));
-  VertexArrays v;
   std::vector<std::uint32_t> idx;
-  const int seg = 40, rings = 20;
-  for (int i = 0; i <= rings; ++i)
-    for (int j = 0; j <= seg; ++j) {
-      const float th = 3.14159265f * static_cast<float>(i) / rings, ph = 6.2831853f * static_cast<float>(j) / seg;
-      const glm::vec3 n(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
-      v.positions.push_back(glm::vec4(n, 1.0f));
-      v.normals.push_back(n);
-    }
-  for (int i = 0; i < rings; ++i)
-    for (int j = 0; j < seg; ++j) {
-      const std::uint32_t a = static_cast<std::uint32_t>(i * (seg + 1) + j), b = a + 1, c = a + seg + 1, d = c + 1;
-      idx.insert(idx.end(), {a, c, b, b, c, d});
-    }
+  VertexArrays v = unit_sphere(idx);
+  v.colors.clear();
   const TexGenMode kModes[][2] = {{TexGenMode::SphereMap, TexGenMode::SphereMap},
                                   {TexGenMode::ReflectionMap, TexGenMode::ReflectionMap},
                                   {TexGenMode::NormalMap, TexGenMode::NormalMap},
@@ -411,19 +406,9 @@ TEST(MesaRaster, TexGenWithinTwo) {
 // the inverse projection, we in eye space in double, so coverage may differ only where a plane
 // passes within rounding of a pixel centre.
 TEST(MesaRaster, UserClipPlanesCoverTheSamePixels) {
-  VertexArrays v;
   std::vector<std::uint32_t> idx;
-  const int seg = 40, rings = 20;
-  for (int i = 0; i <= rings; ++i)
-    for (int j = 0; j <= seg; ++j) {
-      const float th = 3.14159265f * static_cast<float>(i) / rings, ph = 6.2831853f * static_cast<float>(j) / seg;
-      v.positions.push_back({std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph), 1.0f});
-    }
-  for (int i = 0; i < rings; ++i)
-    for (int j = 0; j < seg; ++j) {
-      const std::uint32_t a = static_cast<std::uint32_t>(i * (seg + 1) + j), b = a + 1, c = a + seg + 1, d = c + 1;
-      idx.insert(idx.end(), {a, c, b, b, c, d});
-    }
+  VertexArrays v = unit_sphere(idx);
+  v.colors.clear(), v.normals.clear();  // the counting state's colour, no lighting
   std::mt19937_64 rng(31);
   std::uniform_real_distribution<double> u11(-1.0, 1.0);
   long differ = 0, covered = 0, removed = 0;

@@ -111,6 +111,17 @@ int analytic(const std::array<glm::dvec4, 3>& c, long double X, long double Y, i
   return w > 0 && z >= -w && z <= w ? 1 : 0;
 }
 
+// analytic() at pixel (x, y)'s centre, or -1 when the classification is not stable under ±0.01 px
+// (the pixel is then skipped: snapping may legitimately move the edge that far).
+int unambiguous(const std::array<glm::dvec4, 3>& c, int x, int y, int W, int H, std::span<const glm::dvec4> planes = {}) {
+  const long double X = x + 0.5L, Y = y + 0.5L, d = 0.01L;
+  const int a = analytic(c, X, Y, W, H, planes);
+  if (a != analytic(c, X + d, Y, W, H, planes) || a != analytic(c, X - d, Y, W, H, planes) || a != analytic(c, X, Y + d, W, H, planes) ||
+      a != analytic(c, X, Y - d, W, H, planes))
+    return -1;
+  return a;
+}
+
 TEST(RasterClip, ClippedCoverageMatchesTheClipVolume) {
   gen::Rng r(5);
   const int W = 48, H = 40;
@@ -140,10 +151,8 @@ TEST(RasterClip, ClippedCoverageMatchesTheClipVolume) {
     draw(fb, v, std::vector<std::uint32_t>{0, 1, 2}, s);
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
-        const long double X = x + 0.5L, Y = y + 0.5L, d = 0.01L;
-        const int a = analytic(c, X, Y, W, H);
-        if (a != analytic(c, X + d, Y, W, H) || a != analytic(c, X - d, Y, W, H) || a != analytic(c, X, Y + d, W, H) ||
-            a != analytic(c, X, Y - d, W, H)) {
+        const int a = unambiguous(c, x, y, W, H);
+        if (a < 0) {
           ++ambiguous;
           continue;
         }
@@ -190,14 +199,11 @@ TEST(RasterClip, UserClipPlanesCutExactlyWhereTheirEquationSays) {
     ASSERT_TRUE(same(fb, ref)) << "triangle " << n;
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
-        const long double X = x + 0.5L, Y = y + 0.5L, d = 0.01L;
-        const int a = analytic(c, X, Y, W, H, planes);
-        if (a != analytic(c, X + d, Y, W, H, planes) || a != analytic(c, X - d, Y, W, H, planes) || a != analytic(c, X, Y + d, W, H, planes) ||
-            a != analytic(c, X, Y - d, W, H, planes))
-          continue;
+        const int a = unambiguous(c, x, y, W, H, planes);
+        if (a < 0) continue;
         ++checked;
         covered += a;
-        cut += a == 0 && analytic(c, X, Y, W, H) == 1;
+        cut += a == 0 && analytic(c, x + 0.5L, y + 0.5L, W, H) == 1;
         ASSERT_EQ(fb.pixel(x, y).r, a) << "triangle " << n << " pixel " << x << "," << y;
       }
   }
