@@ -95,9 +95,10 @@ struct DrawState {
   std::array<glm::vec4, kMaxTextureUnits> current_texcoord{};  // default (0,0,0,1) each
   float current_fog_coord = 0.0f;                 // used when VertexArrays::fog_coords is empty
   glm::vec3 current_normal{0, 0, 1};              // used when VertexArrays::normals is empty
-  // Independent triangles, or points (one index each) of point.size etc.
+  // Independent triangles, points (one index each) of point.size etc., or lines (geometry.h).
   Primitive primitive = Primitive::Triangles;
   PointState point{};
+  LineState line{};  // lines: width, stipple, the provoking vertex of flat shading
   // glPolygonOffset with GL_POLYGON_OFFSET_FILL (GL 1.5 §3.5.5; interpolate.h DepthOffset).
   bool polygon_offset_fill = false;
   float polygon_offset_factor = 0.0f, polygon_offset_units = 0.0f;

@@ -24,10 +24,6 @@
 namespace ffr {
 namespace {
 
-// Triangles per vertex-stage chunk: large enough to amortise the task, small enough that a
-// few hundred triangles keep two threads busy.
-constexpr std::size_t kTrianglesPerChunk = 256;
-
 // Below this many pixels (bounding boxes and clears) a frame runs its bands serially: waking a
 // thread team costs more than shading a small frame. Output bytes are the same either way.
 constexpr std::int64_t kParallelPixels = 128 * 128;
@@ -241,10 +237,10 @@ void Frame::draw(const VertexArrays& v, std::span<const std::uint32_t> indices, 
     throw std::invalid_argument(why);
   }
   if (plan->empty) return;
-  const int chunks = static_cast<int>((plan->triangles + kTrianglesPerChunk - 1) / kTrianglesPerChunk);
+  const int chunks = static_cast<int>((plan->triangles + plan->per_chunk - 1) / plan->per_chunk);
   if (serial_) return draw_now(*plan, v, indices, chunks, trace);
   const bool owned = options_.schedule == Schedule::Owners ||
-                     (options_.schedule == Schedule::Auto && plan->triangles >= kTrianglesPerChunk && small_triangles(*plan, v, indices));
+                     (options_.schedule == Schedule::Auto && plan->triangles >= kPrimitivesPerChunk && small_triangles(*plan, v, indices));
   if (owned) {
     // Many small triangles: executed now by the rows' owners, set-up next to shading.
     flush();
@@ -261,7 +257,7 @@ bool Frame::small_triangles(const DrawPlan& p, const VertexArrays& v, std::span<
   GeometryChunk& geo = geometry_storage();
   geo.tris.clear();
   geo.attrs.clear();
-  process_triangles(p.geometry, v, indices, 0, std::min(p.triangles, kTrianglesPerChunk), geo);
+  process_triangles(p.geometry, v, indices, 0, std::min(p.triangles, kPrimitivesPerChunk), geo);
   return !geo.tris.empty() && box_pixels(geo) <= kOwnedBoxPixels * static_cast<std::int64_t>(geo.tris.size());
 }
 
@@ -283,8 +279,8 @@ void Frame::draw_owned(const DrawPlan& p, const VertexArrays& v, std::span<const
     TriangleSetup s;
     Span spans[kBandRows];
     for (int c = 0; c < chunks; ++c) {
-      const std::size_t first = static_cast<std::size_t>(c) * kTrianglesPerChunk;
-      vertex_stage(p, v, indices, first, std::min(p.triangles, first + kTrianglesPerChunk), geo, one);
+      const std::size_t first = static_cast<std::size_t>(c) * p.per_chunk;
+      vertex_stage(p, v, indices, first, std::min(p.triangles, first + p.per_chunk), geo, one);
       for (const ScreenTriangle& st : geo.tris) {
         if (!setup_coverage(st, p.scissor, s)) continue;
         const TriangleSetup* t = nullptr;
@@ -332,8 +328,8 @@ void Frame::draw_now(const DrawPlan& p, const VertexArrays& v, std::span<const s
   TriangleSetup s;
   Span spans[kBandRows];
   for (int c = 0; c < chunks; ++c) {
-    const std::size_t first = static_cast<std::size_t>(c) * kTrianglesPerChunk;
-    const std::size_t last = std::min(p.triangles, first + kTrianglesPerChunk);
+    const std::size_t first = static_cast<std::size_t>(c) * p.per_chunk;
+    const std::size_t last = std::min(p.triangles, first + p.per_chunk);
     vertex_stage(p, v, indices, first, last, geo, one);
     for (const ScreenTriangle& st : geo.tris) {
       if (!setup_coverage(st, p.scissor, s)) continue;
@@ -363,8 +359,8 @@ void Frame::record_chunks(const std::shared_ptr<const DrawPlan>& plan, const Ver
   d.chunks = c1 - c0;
   if (d.setups.size() < static_cast<std::size_t>(d.chunks)) d.setups.resize(static_cast<std::size_t>(d.chunks));
   parallel_for(d.chunks, options_.threads, [&](int k) {
-    const std::size_t first = static_cast<std::size_t>(c0 + k) * kTrianglesPerChunk;
-    const std::size_t last = std::min(p.triangles, first + kTrianglesPerChunk);
+    const std::size_t first = static_cast<std::size_t>(c0 + k) * p.per_chunk;
+    const std::size_t last = std::min(p.triangles, first + p.per_chunk);
     GeometryChunk& geo = geometry_storage();
     SetupChunk& out = d.setups[static_cast<std::size_t>(k)];
     vertex_stage(p, v, indices, first, last, geo, out);
@@ -384,8 +380,8 @@ void Frame::record_chunks(const std::shared_ptr<const DrawPlan>& plan, const Ver
       hi = std::max(hi, t.y_max / kBandRows + 1);
     }
   }
-  triangles_ += static_cast<std::size_t>(std::min(p.triangles, static_cast<std::size_t>(c1) * kTrianglesPerChunk) -
-                                         static_cast<std::size_t>(c0) * kTrianglesPerChunk);
+  triangles_ += static_cast<std::size_t>(std::min(p.triangles, static_cast<std::size_t>(c1) * p.per_chunk) -
+                                         static_cast<std::size_t>(c0) * p.per_chunk);
   if (lo >= hi) return;  // no triangle survived clipping, culling and the scissor
   d.band_lo = lo, d.band_hi = hi;
   ops_.push_back(Op{Op::Kind::Draw, static_cast<std::uint32_t>(used_)});

@@ -487,11 +487,123 @@ void process_points(const GeometryState& g, const VertexArrays& v, std::span<con
   }
 }
 
+// The rounded line width (halves up), clamped to [1, kMaxLineWidth]; NaN gives 1.
+int line_width(float width) {
+  const double w = std::floor(static_cast<double>(width) + 0.5);
+  return w >= 1.0 ? (w <= kMaxLineWidth ? static_cast<int>(w) : kMaxLineWidth) : 1;
+}
+
+// Clips segment a-b against the plane whose distance `dist` gives (GL 1.5 §2.12): false when
+// both ends are outside; an outside end moves to the crossing, computed from the inside end.
+template <class Distance>
+bool clip_segment(ClipVertex& a, ClipVertex& b, int n_attr, Distance dist) {
+  const double da = dist(a), db = dist(b);
+  if (da < 0.0 && db < 0.0) return false;
+  ClipVertex r;
+  if (da < 0.0) {
+    intersect(b, a, db / (db - da), n_attr, r);
+    a = r;
+  } else if (db < 0.0) {
+    intersect(a, b, da / (da - db), n_attr, r);
+    b = r;
+  }
+  return true;
+}
+
+// The line stage: each segment clipped to the view volume (near, far, and −w <= x, y <= w: a
+// line stops at the viewport's edge as GL clips it), the guard band and the user planes; its
+// snapped ends rasterized by raster/lines.h; its fragments' major range split into the stipple's
+// dashes, each a line triangle sharing the segment's attributes in the pool.
+void process_lines(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
+                   std::size_t last, GeometryChunk& out) {
+  static const glm::dvec4 kViewVolume[4] = {{1, 0, 0, 1}, {-1, 0, 0, 1}, {0, 1, 0, 1}, {0, -1, 0, 1}};
+  const AttributeLayout& L = g.layout;
+  const bool strip = g.primitive == Primitive::LineStrip;
+  const int width = line_width(g.line.width);
+  const LineStipple& stipple = g.line.stipple;
+  std::int64_t counter = 0;  // the stipple's fragment count in the current strip
+  ClipVertex a, b;
+  for (std::size_t i = first; i < last; ++i) {
+    std::uint32_t ia, ib;
+    if (strip) {
+      if (i > first && indices[i - 1] == kPrimitiveRestart) counter = 0;
+      ia = indices[i], ib = indices[i + 1];
+      if (ia == kPrimitiveRestart || ib == kPrimitiveRestart) continue;
+    } else {
+      counter = 0;
+      ia = indices[2 * i], ib = indices[2 * i + 1];
+    }
+    if (!fetch(g, v, ia, a) || !fetch(g, v, ib, b)) continue;
+    if (g.flat) {
+      const ClipVertex& from = g.line.first_vertex_provokes ? a : b;
+      ClipVertex& to = g.line.first_vertex_provokes ? b : a;
+      for (const int slot : {L.primary, L.secondary})
+        if (slot >= 0) std::copy_n(from.attr.data() + slot, 4, to.attr.data() + slot);
+    }
+    const int n_attr = g.clip_count;
+    bool kept = clip_segment(a, b, n_attr, [&](const ClipVertex& c) { return distance(g, 0, c); }) &&
+                clip_segment(a, b, n_attr, [&](const ClipVertex& c) { return distance(g, 1, c); });
+    for (const glm::dvec4& p : kViewVolume)
+      kept = kept && clip_segment(a, b, n_attr, [&](const ClipVertex& c) { return plane_distance(p, c.pos); });
+    for (int p = 2; p < 6 + g.user_planes; ++p)
+      kept = kept && clip_segment(a, b, n_attr, [&](const ClipVertex& c) { return distance(g, p, c); });
+    Projected pa, pb;
+    if (!kept || !project(g, a.pos, pa) || !project(g, b.pos, pb)) continue;
+    const LineSegment seg{pa.x, pa.y, pb.x, pb.y};
+    std::int64_t lo, hi;
+    if (!line_extent(offset_segment(seg, width), lo, hi)) continue;
+    const bool x_major = seg.x_major();
+    const bool a_low = x_major ? pa.x < pb.x : pa.y < pb.y;  // the fragments run from a's end
+    const std::int64_t n = hi - lo + 1;
+
+    // The attribute triangle: a, b and a moved by b − a turned a quarter (counter-clockwise),
+    // with a's values; its 1/w normalised as a triangle's. Its planes extrapolate to the pixels a
+    // little past the ends (within w/2 + 1 pixels along the segment); where 1/w would fall below
+    // a sixteenth of its smaller end value there (a short segment of very unequal w, whose
+    // extrapolated perspective division would approach 0), it is interpolated without
+    // perspective.
+    const Fx24_8 dx = pb.x - pa.x, dy = pb.y - pa.y;
+    const double max_iw = std::max(pa.inv_w, pb.inv_w);
+    std::array<double, 3> iw{std::max(pa.inv_w / max_iw, 0x1p-960), std::max(pb.inv_w / max_iw, 0x1p-960), 0};
+    const double length = std::sqrt(static_cast<double>(dx) * dx + static_cast<double>(dy) * dy) / kSubpixel;
+    const double reach = (width / 2.0 + 2.0) / length, slope = iw[1] - iw[0];
+    if (!(std::min(iw[0] - reach * slope, iw[1] + reach * slope) >= 0.0625 * std::min(iw[0], iw[1]))) iw = {1.0, 1.0, 1.0};
+    iw[2] = iw[0];
+    const auto at = static_cast<std::uint32_t>(out.attrs.size());
+    for (const ClipVertex* c : {&a, &b, &a}) out.attrs.insert(out.attrs.end(), c->attr.data(), c->attr.data() + L.count);
+    const std::array<Fx24_8, 3> xs{pa.x, pb.x, static_cast<Fx24_8>(pa.x - dy)}, ys{pa.y, pb.y, static_cast<Fx24_8>(pa.y + dx)};
+    const std::array<double, 3> zs{pa.z, pb.z, pa.z};
+    const auto dash = [&](std::int64_t m0, std::int64_t m1) {
+      out.tris.emplace_back(xs, ys, zs, iw, static_cast<std::uint32_t>(i), at);
+      out.tris.back().line = {x_major ? LineKind::XMajor : LineKind::YMajor, static_cast<std::int16_t>(width), static_cast<std::int32_t>(m0),
+                              static_cast<std::int32_t>(m1)};
+    };
+    if (!stipple.enabled) {
+      dash(lo, hi);
+    } else {
+      // Fragment j (from a's end) is number counter + j of the strip.
+      for (std::int64_t j = 0; j < n;) {
+        if (!stipple.keeps(counter + j)) {
+          ++j;
+          continue;
+        }
+        std::int64_t k = j;
+        while (k + 1 < n && stipple.keeps(counter + k + 1)) ++k;
+        if (a_low) dash(lo + j, lo + k);
+        else dash(hi - k, hi - j);
+        j = k + 1;
+      }
+    }
+    counter += n;
+  }
+}
+
 }  // namespace
 
 void process_triangles_reference(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices,
                                  std::size_t first, std::size_t last, GeometryChunk& out) {
   if (g.primitive == Primitive::Points) return process_points(g, v, indices, first, last, out);
+  if (g.primitive == Primitive::Lines || g.primitive == Primitive::LineStrip) return process_lines(g, v, indices, first, last, out);
   ClipVertex buf_a[kMaxPolygon], buf_b[kMaxPolygon];
   for (std::size_t tri = first; tri < last; ++tri) {
     ClipVertex* poly = buf_a;
@@ -628,8 +740,8 @@ void process_triangles_fast(const GeometryState& g, const VertexArrays& v, std::
 void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
                        std::size_t last, GeometryChunk& out) {
   // Two-sided lighting and user clip planes carry attributes past the pool's stride: the plain
-  // statement does those draws.
-  if (g.back_primary >= 0 || g.eye_slot >= 0 || g.primitive == Primitive::Points)
+  // statement does those draws, and points and lines.
+  if (g.back_primary >= 0 || g.eye_slot >= 0 || g.primitive != Primitive::Triangles)
     return process_triangles_reference(g, v, indices, first, last, out);
   bool lit = g.needs_normal;
   for (bool t : g.texgen_on) lit = lit || t;

@@ -20,6 +20,7 @@
 #include "raster/fixed.h"
 #include "raster/interpolate.h"
 #include "raster/lighting.h"
+#include "raster/lines.h"
 
 namespace ffr {
 
@@ -34,8 +35,23 @@ struct Scissor {
 
 enum class Cull : std::uint8_t { None, Front, Back, Both };
 
-// What a draw's index list holds: independent triangles (three indices each) or points (one).
-enum class Primitive : std::uint8_t { Triangles, Points };
+// What a draw's index list holds: independent triangles (three indices each), points (one),
+// independent line segments (two), or line strips (each index after the first of a strip ends
+// a segment that starts at the one before; kPrimitiveRestart between two strips).
+enum class Primitive : std::uint8_t { Triangles, Points, Lines, LineStrip };
+inline constexpr std::uint32_t kPrimitiveRestart = 0xFFFFFFFFu;
+
+// Lines (GL 1.5 §3.4, raster/lines.h), aliased: the width rounded to the nearest integer
+// (halves up) and clamped to [1, kMaxLineWidth]; the stipple's counter restarts with each
+// independent segment and each strip. With flat shading a segment takes the colours of its
+// second vertex, or of its first with first_vertex_provokes (GL_EXT_provoking_vertex).
+struct LineState {
+  float width = 1.0f;
+  LineStipple stipple{};
+  bool smooth = false;  // GL_LINE_SMOOTH: recorded; lines are rasterized aliased
+  bool first_vertex_provokes = false;
+  friend bool operator==(const LineState&, const LineState&) = default;
+};
 
 // Points (GL 1.5 §3.3 with GL 1.4's point parameters), aliased: the derived size is size ·
 // sqrt(1 / (a + b·d + c·d²)) (d the vertex's distance from the eye, (a, b, c) the distance
@@ -97,6 +113,7 @@ struct GeometryState {
   DepthOffset depth_offset{};  // polygon offset, applied by the set-up
   Primitive primitive = Primitive::Triangles;
   PointState point{};
+  LineState line{};
   // The enabled user clip planes (eye coordinates), and where the eye position rides along
   // through clipping as four attributes when there is one (their distances are taken from it).
   int user_planes = 0;
@@ -131,6 +148,10 @@ struct ScreenTriangle {
   std::array<double, 3> inv_w{};      // (1/w_clip) / max over the three, in [2^-960, 1]
   std::uint32_t source = 0;           // index of the triangle in the draw (first index / 3)
   std::uint32_t attr = 0;             // offset of 3 · layout.count doubles (vertex-major) in the pool
+  // A line segment's pixels (kind != None): the segment runs from vertex 0 to vertex 1, and the
+  // triangle, whose vertex 2 is vertex 0 moved perpendicular to it with vertex 0's values,
+  // carries its attributes: its planes give every pixel GL's interpolation along the segment.
+  LineCoverage line{};
   ScreenTriangle() = default;
   // Every member, so that emplace_back() builds the triangle in the vector: a copy of one built
   // beside it was a rep movs per triangle.
@@ -169,8 +190,12 @@ struct GeometryChunk {
 
 // Runs the vertex stage on triangles [first, last) of the index list (triangle i uses indices
 // 3i..3i+2), appending to out; for Primitive::Points on points [first, last) (point i is index
-// i), each kept point becoming the two triangles of its square (both statements run the one
-// point stage, process_points()). Indices must be in range (checked by the caller).
+// i), each kept point becoming the two triangles of its square; for lines on segments [first,
+// last) (independent segment i: indices 2i, 2i+1; strip segment i: indices i, i+1, skipped
+// when either is kPrimitiveRestart), each kept segment becoming one line triangle per dash of
+// its stipple (ScreenTriangle::line). Both statements run the one point and line stages,
+// process_points() and process_lines(); a stippled strip's counter starts from 0 at `first`,
+// which the caller makes a strip's start (plan.h per_chunk). Indices must be in range (checked by the caller).
 // Triangles with a non-finite clip coordinate are dropped; clipped polygons are fan
 // triangulated from their first vertex; zero-area and culled triangles produce nothing.
 // process_triangles_reference() is the plain statement of it (draw_reference() runs it):

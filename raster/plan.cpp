@@ -48,10 +48,16 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   check_size(v.fog_coords.size(), nv, "fog_coords");
   check_size(v.normals.size(), nv, "normals");
   for (int u = 0; u < kMaxTextureUnits; ++u) check_size(v.texcoords[u].size(), nv, "texcoords");
-  const std::size_t per = state.primitive == Primitive::Points ? 1 : 3;
-  plan.triangles = indices.size() / per;
-  for (std::size_t i = 0; i < plan.triangles * per; ++i)
-    if (indices[i] >= nv) reject("index " + std::to_string(indices[i]) + " at " + std::to_string(i) + " >= " + std::to_string(nv) + " vertices");
+  const Primitive prim = state.primitive;
+  const bool strip = prim == Primitive::LineStrip;
+  const std::size_t per = prim == Primitive::Points ? 1 : prim == Primitive::Lines ? 2 : 3;
+  plan.triangles = strip ? (indices.size() >= 2 ? indices.size() - 1 : 0) : indices.size() / per;
+  const std::size_t used = strip ? indices.size() : plan.triangles * per;
+  for (std::size_t i = 0; i < used; ++i)
+    if (indices[i] >= nv && !(strip && indices[i] == kPrimitiveRestart))
+      reject("index " + std::to_string(indices[i]) + " at " + std::to_string(i) + " >= " + std::to_string(nv) + " vertices");
+  // A stippled strip's counter runs through the whole strip: the draw is one chunk.
+  if (strip && state.line.stipple.enabled) plan.per_chunk = std::max<std::size_t>(plan.triangles, 1);
 
   // Viewport: {0,0,0,0} (the default) is the whole framebuffer; sizes are clamped to
   // kMaxFramebufferSize like GL's MAX_VIEWPORT_DIMS.
@@ -162,6 +168,9 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   g.primitive = state.primitive;
   g.point = state.point;
   if (!(state.point.size > 0.0f)) reject("point size must be positive");
+  g.line = state.line;
+  if (!(state.line.width > 0.0f)) reject("line width must be positive");
+  if (state.line.stipple.factor < 1 || state.line.stipple.factor > 256) reject("line stipple factor must be in [1, 256]");
   if (state.polygon_offset_fill && state.primitive == Primitive::Triangles) g.depth_offset = {true, state.polygon_offset_factor, state.polygon_offset_units};
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     if (L.texcoord[u] < 0 || !state.texgen[u].any()) continue;

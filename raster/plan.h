@@ -14,11 +14,18 @@
 
 namespace ffr {
 
+// Primitives per vertex-stage chunk: large enough to amortise the task, small enough that a few
+// hundred triangles keep two threads busy.
+inline constexpr std::size_t kPrimitivesPerChunk = 256;
+
 struct DrawPlan {
   GeometryState geometry;
   ShadeState shade;
   Scissor scissor;
-  std::size_t triangles = 0;  // complete primitives in the index list (triangles, or points)
+  std::size_t triangles = 0;  // complete primitives in the index list (triangles, points or segments)
+  // Primitives per chunk of the vertex stage (raster/frame.cpp): kPrimitivesPerChunk, or all of a
+  // draw whose primitives depend on earlier ones (a stippled strip).
+  std::size_t per_chunk = kPrimitivesPerChunk;
   bool empty = false;         // nothing can reach the framebuffer
 };
 

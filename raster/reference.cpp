@@ -11,6 +11,7 @@
 #include "raster/draw.h"
 #include "raster/geometry.h"
 #include "raster/interpolate.h"
+#include "raster/lines.h"
 #include "raster/plan.h"
 
 namespace ffr {
@@ -73,11 +74,29 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
       grad[u] = make_gradient(kx, ky, tv);
     }
 
-    // A loose bounding box: the exact test below decides.
-    const int px0 = static_cast<int>(std::max<std::int64_t>(sc.x0, std::min({t.x[0], t.x[1], t.x[2]}) / S - 1));
-    const int px1 = static_cast<int>(std::min<std::int64_t>(sc.x1 - 1, std::max({t.x[0], t.x[1], t.x[2]}) / S + 1));
-    const int py0 = static_cast<int>(std::max<std::int64_t>(sc.y0, std::min({t.y[0], t.y[1], t.y[2]}) / S - 1));
-    const int py1 = static_cast<int>(std::min<std::int64_t>(sc.y1 - 1, std::max({t.y[0], t.y[1], t.y[2]}) / S + 1));
+    // A loose bounding box: the exact test below decides. A line's: the diamonds that meet its
+    // rasterized segment have their centres within half a pixel of it, and its columns (rows)
+    // reach w − 1 pixels above (right of) them.
+    const LineCoverage& line = t.line;
+    const LineSegment seg = offset_segment({t.x[0], t.y[0], t.x[1], t.y[1]}, line.width);
+    const bool is_line = line.kind != LineKind::None, x_major = line.kind == LineKind::XMajor;
+    std::int64_t bx0 = std::min({t.x[0], t.x[1], t.x[2]}) / S - 1, bx1 = std::max({t.x[0], t.x[1], t.x[2]}) / S + 1;
+    std::int64_t by0 = std::min({t.y[0], t.y[1], t.y[2]}) / S - 1, by1 = std::max({t.y[0], t.y[1], t.y[2]}) / S + 1;
+    if (is_line) {
+      bx0 = std::min(seg.xa, seg.xb) / S - 2, bx1 = std::max(seg.xa, seg.xb) / S + 2 + (x_major ? 0 : line.width - 1);
+      by0 = std::min(seg.ya, seg.yb) / S - 2, by1 = std::max(seg.ya, seg.yb) / S + 2 + (x_major ? line.width - 1 : 0);
+    }
+    const int px0 = static_cast<int>(std::max<std::int64_t>(sc.x0, bx0)), px1 = static_cast<int>(std::min<std::int64_t>(sc.x1 - 1, bx1));
+    const int py0 = static_cast<int>(std::max<std::int64_t>(sc.y0, by0)), py1 = static_cast<int>(std::min<std::int64_t>(sc.y1 - 1, by1));
+    // A line's pixel: in its major range, and above (right of) a fragment of its rasterized
+    // width-1 segment by less than its width.
+    auto line_covers = [&](int px, int py) {
+      const std::int64_t m = x_major ? px : py;
+      if (m < line.first || m > line.last) return false;
+      for (int j = 0; j < line.width; ++j)
+        if (x_major ? diamond_exit(seg, px, py - j) : diamond_exit(seg, px - j, py)) return true;
+      return false;
+    };
     for (int py = py0; py <= py1; ++py) {
       for (int px = px0; px <= px1; ++px) {
         const std::int64_t X = px * S + S / 2, Y = py * S + S / 2;
@@ -87,6 +106,7 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
           E[i] = dx[i] * (Y - ya[i]) - dy[i] * (X - xa[i]);
           inside = inside && (E[i] > 0 || (E[i] == 0 && owns[i]));
         }
+        if (is_line) inside = line_covers(px, py);
         if (!inside) continue;
         const double e0 = static_cast<double>(E[0]), e1 = static_cast<double>(E[1]), e2 = static_cast<double>(E[2]);
         const Weights w = perspective_weights(e0, e1, e2, t.inv_w);

@@ -15,7 +15,32 @@ EdgeSetup make_edge(const ScreenTriangle& t, int i) {
   }
 }
 
+namespace {
+
+// A line's box: its major range, and the minor range from its two ends' lowest fragments to the
+// top (right) of their columns (rows); the candidate is monotonic along the segment.
+[[gnu::noinline]] bool setup_line_coverage(const ScreenTriangle& t, const Scissor& scissor, TriangleSetup& s) {
+  const LineCoverage& l = t.line;
+  const LineSegment seg = offset_segment({t.x[0], t.y[0], t.x[1], t.y[1]}, l.width);
+  const std::int64_t n0 = line_candidate(seg, l.first), n1 = line_candidate(seg, l.last);
+  const std::int64_t lo = std::min(n0, n1), hi = std::max(n0, n1) + l.width - 1;
+  const bool xm = l.kind == LineKind::XMajor;
+  const std::int64_t x0 = xm ? l.first : lo, x1 = xm ? l.last : hi, y0 = xm ? lo : l.first, y1 = xm ? hi : l.last;
+  s.x_min = static_cast<int>(std::max<std::int64_t>(scissor.x0, x0));
+  s.x_max = static_cast<int>(std::min<std::int64_t>(scissor.x1 - 1, x1));
+  s.y_min = static_cast<int>(std::max<std::int64_t>(scissor.y0, y0));
+  s.y_max = static_cast<int>(std::min<std::int64_t>(scissor.y1 - 1, y1));
+  s.line = l;
+  if (s.x_min > s.x_max || s.y_min > s.y_max) return false;
+  s.edge = {make_edge_from<0>(t), make_edge_from<1>(t), make_edge_from<2>(t)};
+  return true;
+}
+
+}  // namespace
+
 bool setup_coverage(const ScreenTriangle& t, const Scissor& scissor, TriangleSetup& s) {
+  if (t.line.kind != LineKind::None) return setup_line_coverage(t, scissor, s);
+  s.line.kind = LineKind::None;
   // Pixel rows and columns whose centres 256·p + 128 lie within the vertices' extent. Written
   // without branches (min and max as selects, floor(v / 256) as the arithmetic shift v >> 8,
   // C++20): which vertex is lowest is random, and the branches the compiler made of

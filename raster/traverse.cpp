@@ -71,11 +71,24 @@ int traverse_direct(const TriangleSetup& t, int y0, int y1, Span* out) {
   return count;
 }
 
+// The spans of a line: one per row, raster/lines.h line_row() (its pixels of a row are
+// contiguous).
+[[gnu::noinline]] int traverse_line(const TriangleSetup& t, int y0, int y1, Span* out) {
+  const EdgeSetup& e = t.edge[2];
+  int count = 0;
+  for (int y = y0; y <= y1; ++y) {
+    const LineRow r = line_row(e.a, e.b, e.c, t.line, y, t.x_min, t.x_max);
+    if (r.x0 < r.x1) out[count++] = {y, static_cast<int>(r.x0), static_cast<int>(r.x1)};
+  }
+  return count;
+}
+
 }  // namespace
 
 int traverse(const TriangleSetup& t, int y_begin, int y_end, Span* out) {
   const int y0 = std::max(y_begin, t.y_min), y1 = std::min(y_end - 1, t.y_max);
   if (y0 > y1) return 0;
+  if (t.line.kind != LineKind::None) return traverse_line(t, y0, y1, out);
   if (t.x_max - t.x_min < kDirectWidth) return traverse_direct(t, y0, y1, out);
   return traverse_walkers(t, y_begin, y_end, out);
 }
@@ -83,6 +96,7 @@ int traverse(const TriangleSetup& t, int y_begin, int y_end, Span* out) {
 int traverse_walkers(const TriangleSetup& t, int y_begin, int y_end, Span* out) {
   const int y0 = std::max(y_begin, t.y_min), y1 = std::min(y_end - 1, t.y_max);
   if (y0 > y1) return 0;
+  if (t.line.kind != LineKind::None) return traverse_line(t, y0, y1, out);
   Walker w[3] = {start(t.edge[0], y0), start(t.edge[1], y0), start(t.edge[2], y0)};
   int count = 0;
   for (int y = y0; y <= y1; ++y) {
