@@ -72,6 +72,13 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_POLYGON_OFFSET_LINE: b(s.polygon_offset_line); return true;
     case GL_POLYGON_OFFSET_POINT: b(s.polygon_offset_point); return true;
     case GL_POINT_SMOOTH: b(s.point.smooth); return true;
+    case GL_LINE_SMOOTH: b(s.line.smooth); return true;
+    case GL_LINE_STIPPLE: b(s.line.stipple.enabled); return true;
+    case GL_LINE_WIDTH: out.add(s.line.width); return true;
+    case GL_LINE_STIPPLE_PATTERN: out.add(s.line.stipple.pattern); return true;
+    case GL_LINE_STIPPLE_REPEAT: out.add(s.line.stipple.factor); return true;
+    case GL_ALIASED_LINE_WIDTH_RANGE: case GL_SMOOTH_LINE_WIDTH_RANGE: out.add(1.0); out.add(kMaxLineWidth); return true;
+    case GL_SMOOTH_LINE_WIDTH_GRANULARITY: out.add(1.0); return true;
     case GL_POINT_SIZE: out.add(s.point.size); return true;
     case GL_POINT_SIZE_MIN: out.add(s.point.min_size); return true;
     case GL_POINT_SIZE_MAX: out.add(s.point.max_size); return true;

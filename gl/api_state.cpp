@@ -45,6 +45,8 @@ bool* capability(Context& c, GLenum cap) {
     case GL_POLYGON_OFFSET_LINE: return &s.polygon_offset_line;
     case GL_POLYGON_OFFSET_POINT: return &s.polygon_offset_point;
     case GL_POINT_SMOOTH: return &s.point.smooth;
+    case GL_LINE_SMOOTH: return &s.line.smooth;
+    case GL_LINE_STIPPLE: return &s.line.stipple.enabled;
     case GL_TEXTURE_2D: return &c.active().enable_2d;
     case GL_TEXTURE_CUBE_MAP: return &c.active().enable_cube;
     case GL_COLOR_MATERIAL: return &s.light.color_material;
@@ -65,7 +67,7 @@ bool* capability(Context& c, GLenum cap) {
 bool unimplemented_effect(GLenum cap) {
   switch (cap) {
     case GL_COLOR_LOGIC_OP: case GL_STENCIL_TEST: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT: case GL_POINT_SMOOTH:
-    case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
+    case GL_LINE_SMOOTH: case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
       return true;
     default:
       return false;
@@ -216,6 +218,19 @@ void glPointSize(GLfloat size) {
   FFR_ENTER_OUTSIDE(glPointSize, size);
   if (!(size > 0.0f)) return ctx->set_error(GL_INVALID_VALUE, "the point size must be positive");
   ctx->s.point.size = size;
+}
+
+// Lines (GL 1.5 §3.4), rasterized by raster (geometry.h LineState, lines.h).
+void glLineWidth(GLfloat width) {
+  FFR_ENTER_OUTSIDE(glLineWidth, width);
+  if (!(width > 0.0f)) return ctx->set_error(GL_INVALID_VALUE, "the line width must be positive");
+  ctx->s.line.width = width;
+}
+
+void glLineStipple(GLint factor, GLushort pattern) {
+  FFR_ENTER_OUTSIDE(glLineStipple, factor, pattern);
+  ctx->s.line.stipple.factor = std::clamp(factor, 1, 256);  // GL clamps the factor to [1, 256]
+  ctx->s.line.stipple.pattern = pattern;
 }
 
 }  // extern "C"
@@ -538,6 +553,7 @@ void glPopAttrib() {
     s.stencil_test = o.stencil_test, s.multisample = o.multisample, s.polygon_offset_fill = o.polygon_offset_fill;
     s.polygon_offset_line = o.polygon_offset_line, s.polygon_offset_point = o.polygon_offset_point;
     s.point.smooth = o.point.smooth;
+    s.line.smooth = o.line.smooth, s.line.stipple.enabled = o.line.stipple.enabled;
     s.sample_alpha_to_coverage = o.sample_alpha_to_coverage, s.sample_alpha_to_one = o.sample_alpha_to_one;
     s.sample_coverage_enable = o.sample_coverage_enable;
     for (int u = 0; u < kUnits; ++u) {
@@ -562,6 +578,7 @@ void glPopAttrib() {
     s.material_indexes[0] = o.material_indexes[0], s.material_indexes[1] = o.material_indexes[1];
   }
   if (m & GL_POINT_BIT) s.point = o.point;
+  if (m & GL_LINE_BIT) s.line = o.line;
   if (m & GL_POLYGON_BIT) {
     s.cull = o.cull, s.cull_face = o.cull_face, s.front_face = o.front_face, s.polygon_offset_fill = o.polygon_offset_fill;
     s.polygon_offset_line = o.polygon_offset_line, s.polygon_offset_point = o.polygon_offset_point;

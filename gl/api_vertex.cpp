@@ -26,18 +26,6 @@ bool is_triangle_mode(GLenum m) {
 }
 bool is_mode(GLenum m) { return is_triangle_mode(m) || m == GL_POINTS || m == GL_LINES || m == GL_LINE_STRIP || m == GL_LINE_LOOP; }
 
-// A primitive mode's name: token_name() reads 0 and 1, which many tokens share, as GL_NONE and
-// GL_ONE, but here they are GL_POINTS and GL_LINES.
-const char* primitive_name(GLenum m) {
-  switch (m) {
-    case GL_POINTS: return "GL_POINTS";
-    case GL_LINES: return "GL_LINES";
-    case GL_LINE_LOOP: return "GL_LINE_LOOP";
-    case GL_LINE_STRIP: return "GL_LINE_STRIP";
-    default: return "a primitive";
-  }
-}
-
 void assemble(GLenum mode, std::uint32_t n, bool first_vertex, std::vector<std::uint32_t>& out) {
   auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     out.push_back(a);
@@ -136,10 +124,22 @@ void draw_vertices_unguarded(Context* ctx, GLenum mode, VertexArrays v, const ch
     return;
   }
   if (!is_triangle_mode(mode)) {
-    if (ctx->debug && n > 0)
-      std::fprintf(stderr, "ffraster-gl: call %llu %s: %s are not drawn yet (lines come with GL 1.5's rest)\n",
-                   static_cast<unsigned long long>(ctx->call_count), call_text(ctx->current_entry, ctx->arguments).c_str(),
-                   primitive_name(mode));
+    // Lines: independent segments in pairs; a strip in order, a loop as a strip closed by its
+    // first vertex (GL 1.5 §2.6.1).
+    if (n < 2) return;
+    std::vector<std::uint32_t> indices;
+    const std::uint32_t pairs = mode == GL_LINES ? n / 2 * 2 : n;
+    indices.reserve(pairs + 1);
+    for (std::uint32_t i = 0; i < pairs; ++i) indices.push_back(i);
+    if (mode == GL_LINE_LOOP) indices.push_back(0);
+    std::vector<std::shared_ptr<const Texture>> used;
+    DrawState state = ctx->draw_state(used);
+    state.primitive = mode == GL_LINES ? Primitive::Lines : Primitive::LineStrip;
+    state.line = ctx->s.line;
+    state.line.smooth = false;  // lines are rasterized aliased
+    state.line.first_vertex_provokes = ctx->s.provoking_first;
+    state.polygon_offset_fill = false, state.polygon_offset_factor = 0, state.polygon_offset_units = 0;  // polygons only
+    ctx->submit(std::move(state), std::move(used), std::move(v), std::move(indices), call, entry);
     return;
   }
   // The index list of an earlier executed draw, emptied: its memory is reused.

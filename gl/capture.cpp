@@ -162,7 +162,16 @@ struct Writer {
       for (float c : v.fog_coords) f.push_back(std::isfinite(c) && std::fabs(c) <= 1e30f ? num(c) : 0.0);
       m["fog_coords"] = f;
     }
-    m["indices"] = d.indices;
+    // How the indices group; a strip's restarts are nulls.
+    const Primitive prim = d.state.primitive;
+    if (prim != Primitive::Triangles)
+      m["primitive"] = prim == Primitive::Points ? "points" : prim == Primitive::Lines ? "lines" : "line_strip";
+    ordered_json ix = ordered_json::array();
+    for (const std::uint32_t i : d.indices) {
+      if (i == kPrimitiveRestart) ix.push_back(nullptr);
+      else ix.push_back(i);
+    }
+    m["indices"] = std::move(ix);
     return m;
   }
 
@@ -257,8 +266,16 @@ struct Writer {
       units.push_back(un);
     }
     if (s.lighting.enabled) p["lighting"] = lighting(s.lighting);
+    if (s.primitive == Primitive::Lines || s.primitive == Primitive::LineStrip) {
+      const LineState& l = s.line;
+      if (!(l.width <= 1e30f)) note("a line width beyond 1e30 cannot be written; the lines are written with width 1");
+      ordered_json line = ordered_json::object();
+      if (l.width <= 1e30f) line["width"] = num(l.width);
+      if (l.stipple.enabled) line["stipple"] = {{"pattern", l.stipple.pattern}, {"factor", l.stipple.factor}};
+      if (l.first_vertex_provokes) line["provoking_vertex"] = "first";
+      p["line"] = line;
+    }
     if (s.primitive == Primitive::Points) {
-      p["primitive"] = "points";
       const PointState& pt = s.point;
       const bool ok = pt.size <= 1e30f && pt.min_size <= 1e30f && pt.max_size <= 1e30f && pt.fade_threshold <= 1e30f &&
                       std::fabs(pt.attenuation[0]) <= 1e30f && std::fabs(pt.attenuation[1]) <= 1e30f && std::fabs(pt.attenuation[2]) <= 1e30f;

@@ -289,7 +289,9 @@ void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>
       append(p.vertices.fog_coords, v.fog_coords);
       append(p.vertices.normals, v.normals);
       for (int u = 0; u < kUnits; ++u) append(p.vertices.texcoords[u], v.texcoords[u]);
-      for (auto i : indices) p.indices.push_back(i + base);
+      // Strips stay apart: the restart index between them (it is not a vertex).
+      if (state.primitive == Primitive::LineStrip) p.indices.push_back(kPrimitiveRestart);
+      for (auto i : indices) p.indices.push_back(i == kPrimitiveRestart ? i : i + base);
       return;
     }
   }

@@ -99,6 +99,9 @@ struct ServerState {
   float polygon_offset_factor = 0.0f, polygon_offset_units = 0.0f;
   // points (GL_POINT_BIT): raster's PointState, its `smooth` the GL_POINT_SMOOTH enable
   PointState point{};
+  // lines (GL_LINE_BIT): raster's LineState, its stipple's `enabled` GL_LINE_STIPPLE and its
+  // `smooth` GL_LINE_SMOOTH (first_vertex_provokes is set per draw from provoking_first)
+  LineState line{};
   // fragment
   GLenum alpha_func = GL_ALWAYS;
   float alpha_ref = 0.0f;

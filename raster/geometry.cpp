@@ -556,8 +556,11 @@ void process_lines(const GeometryState& g, const VertexArrays& v, std::span<cons
     const bool a_low = x_major ? pa.x < pb.x : pa.y < pb.y;  // the fragments run from a's end
     const std::int64_t n = hi - lo + 1;
 
-    // The attribute triangle: a, b and a moved by b − a turned a quarter (counter-clockwise),
-    // with a's values; its 1/w normalised as a triangle's. Its planes extrapolate to the pixels a
+    // The attribute triangle: a, b and a third vertex with a's values, so that its planes are
+    // constant along the line a -> c. Width 1: c is a moved by b − a turned a quarter
+    // (counter-clockwise), and each fragment takes GL's t of its centre (GL 1.5 (3.6)). Wider, c
+    // is a moved along the minor axis: a column (row) of replicated fragments shares one value,
+    // (3.6)'s t of the segment's point in that column (row). Its 1/w normalised as a triangle's. Its planes extrapolate to the pixels a
     // little past the ends (within w/2 + 1 pixels along the segment); where 1/w would fall below
     // a sixteenth of its smaller end value there (a short segment of very unequal w, whose
     // extrapolated perspective division would approach 0), it is interpolated without
@@ -571,7 +574,8 @@ void process_lines(const GeometryState& g, const VertexArrays& v, std::span<cons
     iw[2] = iw[0];
     const auto at = static_cast<std::uint32_t>(out.attrs.size());
     for (const ClipVertex* c : {&a, &b, &a}) out.attrs.insert(out.attrs.end(), c->attr.data(), c->attr.data() + L.count);
-    const std::array<Fx24_8, 3> xs{pa.x, pb.x, static_cast<Fx24_8>(pa.x - dy)}, ys{pa.y, pb.y, static_cast<Fx24_8>(pa.y + dx)};
+    const Fx24_8 cx = width == 1 ? pa.x - dy : x_major ? pa.x : pa.x - dy, cy = width == 1 ? pa.y + dx : x_major ? pa.y + dx : pa.y;
+    const std::array<Fx24_8, 3> xs{pa.x, pb.x, cx}, ys{pa.y, pb.y, cy};
     const std::array<double, 3> zs{pa.z, pb.z, pa.z};
     const auto dash = [&](std::int64_t m0, std::int64_t m1) {
       out.tris.emplace_back(xs, ys, zs, iw, static_cast<std::uint32_t>(i), at);

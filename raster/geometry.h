@@ -149,8 +149,8 @@ struct ScreenTriangle {
   std::uint32_t source = 0;           // index of the triangle in the draw (first index / 3)
   std::uint32_t attr = 0;             // offset of 3 · layout.count doubles (vertex-major) in the pool
   // A line segment's pixels (kind != None): the segment runs from vertex 0 to vertex 1, and the
-  // triangle, whose vertex 2 is vertex 0 moved perpendicular to it with vertex 0's values,
-  // carries its attributes: its planes give every pixel GL's interpolation along the segment.
+  // triangle, whose vertex 2 is vertex 0 moved off the segment with vertex 0's values, carries
+  // its attributes: its planes give every pixel GL's interpolation along the segment.
   LineCoverage line{};
   ScreenTriangle() = default;
   // Every member, so that emplace_back() builds the triangle in the vector: a copy of one built

@@ -92,6 +92,10 @@ struct MeshDef {
   Mesh mesh;                                // positions, normals, uvs (set 0), tangents if computed
   std::shared_ptr<const Geometry> geometry; // the passes layer's arrays: all texcoord sets, colours
   bool has_normals = false, has_uvs = false, has_tangents = false;
+  // How the indices group (an inline mesh's "primitive"; triangles for every other mesh), and
+  // whether they hold primitive restarts (null in a line strip's indices).
+  Primitive primitive = Primitive::Triangles;
+  bool restarts = false;
   std::shared_ptr<const Model> model;        // {"gltf": ...} and {"obj": ...}: objects expand into its parts
 };
 

@@ -79,8 +79,11 @@ Mesh Loader::builtin(const Node& n) {
 
 // Inline arrays. Fills `mesh` (for techniques) and `arrays` (for passes).
 void Loader::inline_mesh(const Node& n, Mesh& mesh, VertexArrays& a, std::vector<std::uint32_t>& indices, MeshDef& def) {
-  n.expect_object({"description", "tangents", "positions", "colors", "secondary_colors", "normals", "texcoords", "fog_coords", "indices"},
+  n.expect_object({"description", "tangents", "positions", "colors", "secondary_colors", "normals", "texcoords", "fog_coords", "indices",
+                   "primitive"},
                   "an inline mesh (or use \"builtin\" or \"file\")");
+  if (auto p = n.find("primitive")) def.primitive = read_name<Primitive>(*p, "mesh primitive");
+  const Primitive prim = def.primitive;
   const Node pos = n.at("positions");
   const std::size_t count = pos.expect_array(1, SIZE_MAX, "an array of vertex positions ([x, y, z] or [x, y, z, w])");
   check_vertex_count(pos, static_cast<std::int64_t>(count), 0);
@@ -136,13 +139,28 @@ void Loader::inline_mesh(const Node& n, Mesh& mesh, VertexArrays& a, std::vector
     }
     def.has_uvs = true;
   }
+  // Independent triangles take three indices each, segments two, points and strips any number
+  // (a strip at least two); a strip's null is a restart: the next index begins a new strip.
+  const std::size_t group = prim == Primitive::Triangles ? 3 : prim == Primitive::Lines ? 2 : 1;
+  const char* what = prim == Primitive::Triangles ? "three per triangle"
+                     : prim == Primitive::Lines   ? "two per segment"
+                     : prim == Primitive::Points  ? "one per point"
+                                                  : "a strip's vertices in order, null between two strips";
   if (auto ix = n.find("indices")) {
-    const std::size_t ni = ix->expect_array(3, SIZE_MAX, "an array of vertex indices, three per triangle");
+    const std::size_t ni = ix->expect_array(prim == Primitive::Points ? 1 : prim == Primitive::Triangles ? 3 : 2, SIZE_MAX,
+                                            std::string("an array of vertex indices, ") + what);
     check_vertex_count(*ix, static_cast<std::int64_t>(count), static_cast<std::int64_t>(ni));
-    if (ni % 3 != 0) ix->fail("has " + std::to_string(ni) + " indices, not a multiple of 3 (independent triangles)");
+    if (ni % group != 0)
+      ix->fail("has " + std::to_string(ni) + " indices, not a multiple of " + std::to_string(group) +
+               (prim == Primitive::Triangles ? " (independent triangles)" : " (independent segments)"));
     indices.reserve(ni);
     for (std::size_t i = 0; i < ni; ++i) {
       const Node e = (*ix)[i];
+      if (prim == Primitive::LineStrip && e.is_null()) {
+        indices.push_back(kPrimitiveRestart);
+        def.restarts = true;
+        continue;
+      }
       if (!e.is_number()) e.fail("expected a vertex index, got " + e.describe());
       const std::int64_t k = e.integer(std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::max());
       if (k < 0 || k >= static_cast<std::int64_t>(count))
@@ -151,8 +169,9 @@ void Loader::inline_mesh(const Node& n, Mesh& mesh, VertexArrays& a, std::vector
       indices.push_back(static_cast<std::uint32_t>(k));
     }
   } else {
-    if (count % 3 != 0)
-      pos.fail("has " + std::to_string(count) + " vertices and there are no \"indices\": without indices the vertex count must be a multiple of 3");
+    if (count % group != 0)
+      pos.fail("has " + std::to_string(count) + " vertices and there are no \"indices\": without indices the vertex count must be a multiple of " +
+               std::to_string(group));
     for (std::size_t i = 0; i < count; ++i) indices.push_back(static_cast<std::uint32_t>(i));
   }
   mesh.indices = indices;
@@ -193,7 +212,7 @@ MeshDef Loader::mesh(const Node& n) {
   }
   TangentOptions to;
   if (auto t = n.find("tangents")) to.method = read_name<TangentMethod>(*t, "tangent method");
-  if (def.has_normals && def.has_uvs) {
+  if (def.has_normals && def.has_uvs && def.primitive == Primitive::Triangles) {
     try {
       compute_tangents(def.mesh, to);
       def.has_tangents = true;

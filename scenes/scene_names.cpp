@@ -80,6 +80,13 @@ std::span<const sj::Named<ShadeModel>> table<ShadeModel>() {
 }
 
 template <>
+std::span<const sj::Named<Primitive>> table<Primitive>() {
+  static const sj::Named<Primitive> t[] = {
+      {"triangles", Primitive::Triangles}, {"points", Primitive::Points}, {"lines", Primitive::Lines}, {"line_strip", Primitive::LineStrip}};
+  return t;
+}
+
+template <>
 std::span<const sj::Named<CullFace>> table<CullFace>() {
   static const sj::Named<CullFace> t[] = {
       {"back", CullFace::Back}, {"front", CullFace::Front}, {"front_and_back", CullFace::FrontAndBack}};

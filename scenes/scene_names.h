@@ -45,6 +45,8 @@ std::span<const sj::Named<Wrap>> table<Wrap>();
 template <>
 std::span<const sj::Named<ShadeModel>> table<ShadeModel>();
 template <>
+std::span<const sj::Named<Primitive>> table<Primitive>();
+template <>
 std::span<const sj::Named<CullFace>> table<CullFace>();
 template <>
 std::span<const sj::Named<FrontFace>> table<FrontFace>();

@@ -220,7 +220,7 @@ LightingState Loader::lighting(const Node& n) {
 Pass Loader::pass(const Node& n) {
   n.expect_object({"name", "description", "mesh", "color", "secondary_color", "normal", "color_sum", "shade_model", "modelview", "projection",
                    "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "lighting", "normalize",
-                   "rescale_normal", "clip_planes", "polygon_offset", "primitive", "point", "units"},
+                   "rescale_normal", "clip_planes", "polygon_offset", "primitive", "point", "line", "units"},
                   "a pass");
   Pass p;
   p.label = n.pointer();
@@ -291,10 +291,33 @@ Pass Loader::pass(const Node& n) {
   if (auto v = n.find("depth")) s.depth = depth(*v);
   if (auto v = n.find("blend")) s.fragment.blend = blend(*v);
   if (auto v = n.find("lighting")) s.lighting = lighting(*v);
+  // The mesh's primitive, or the pass's reading of its indices: points and segments from any
+  // indices without restarts, strips from any, triangles from a mesh of triangles.
+  s.primitive = md.primitive;
   if (auto v = n.find("primitive")) {
-    const std::string p = v->string();
-    if (p != "triangles" && p != "points") v->fail("primitive is \"triangles\" or \"points\"");
-    s.primitive = p == "points" ? Primitive::Points : Primitive::Triangles;
+    s.primitive = read_name<Primitive>(*v, "primitive");
+    const std::size_t ni = md.geometry->indices.size();
+    if (s.primitive == Primitive::Triangles && md.primitive != Primitive::Triangles)
+      v->fail("a triangles pass needs a mesh of triangles; mesh \"" + mesh_name + "\" holds " + std::string(names::of(md.primitive)));
+    if (md.restarts && s.primitive != Primitive::LineStrip)
+      v->fail("mesh \"" + mesh_name + "\" has strip restarts (null indices), which only a line_strip pass reads");
+    if (s.primitive == Primitive::Lines && ni % 2 != 0)
+      v->fail("a lines pass takes two indices per segment; mesh \"" + mesh_name + "\" has " + std::to_string(ni));
+  }
+  if (auto v = n.find("line")) {
+    v->expect_object({"width", "stipple", "provoking_vertex"}, "line state (GL 1.5 §3.4)");
+    if (auto f = v->find("width")) s.line.width = f->number_f(1e-30, 1e30);
+    if (auto f = v->find("stipple")) {
+      f->expect_object({"pattern", "factor"}, "a line stipple (its presence enables GL_LINE_STIPPLE)");
+      s.line.stipple.enabled = true;
+      if (auto g = f->find("pattern")) s.line.stipple.pattern = static_cast<std::uint16_t>(g->integer(0, 0xFFFF));
+      if (auto g = f->find("factor")) s.line.stipple.factor = g->int32(1, 256);
+    }
+    if (auto f = v->find("provoking_vertex")) {
+      const std::string pv = f->string();
+      if (pv != "first" && pv != "last") f->fail("provoking_vertex is \"first\" or \"last\"");
+      s.line.first_vertex_provokes = pv == "first";
+    }
   }
   if (auto v = n.find("point")) {
     v->expect_object({"size", "min_size", "max_size", "distance_attenuation", "fade_threshold"}, "point state (GL 1.5 §3.3 and point parameters)");

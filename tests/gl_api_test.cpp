@@ -1182,6 +1182,93 @@ TEST_F(Gl, PointsAreDrawnAndThePointBitRestoresThem) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+// GL_LINES, GL_LINE_STRIP and GL_LINE_LOOP are drawn by the diamond-exit rule with width and
+// stipple; glLineWidth rejects a width <= 0 and leaves the state; GL_LINE_BIT saves it all.
+TEST_F(Gl, LinesAreDrawnAndTheLineBitRestoresThem) {
+  glDisable(GL_DITHER);
+  glClearColor(0, 0, 0, 0);
+  std::uint8_t px[kW * kH * 4];
+  const auto ndc = [](double w, int size) { return static_cast<float>(2.0 * w / size - 1.0); };
+  const auto covered_rows = [&](int x) {
+    glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    std::string r;
+    for (int y = 0; y < kH; ++y) r += px[(y * kW + x) * 4] ? '#' : '.';
+    return r;
+  };
+  // A horizontal segment through row 3's centres, from column 1's centre to column 6's: columns
+  // 1..5 (half-open), width 3 rows 2..4.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glLineWidth(3.0f);
+  glColor4ub(200, 100, 50, 255);
+  glBegin(GL_LINES);
+  glVertex2f(ndc(1.5, kW), ndc(3.5, kH));
+  glVertex2f(ndc(6.5, kW), ndc(3.5, kH));
+  glEnd();
+  EXPECT_EQ(covered_rows(3).substr(0, 6), "..###.");
+  EXPECT_EQ(covered_rows(6).substr(0, 6), "......");
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  int count = 0;
+  for (int i = 0; i < kW * kH; ++i) count += px[i * 4] != 0;
+  EXPECT_EQ(count, 15);
+  EXPECT_EQ(px[(3 * kW + 1) * 4], 200);
+  // A loop closes itself; every segment of a strip is drawn.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glLineWidth(1.0f);
+  glBegin(GL_LINE_LOOP);
+  glVertex2f(ndc(1.5, kW), ndc(1.5, kH));
+  glVertex2f(ndc(6.5, kW), ndc(1.5, kH));
+  glVertex2f(ndc(6.5, kW), ndc(6.5, kH));
+  glVertex2f(ndc(1.5, kW), ndc(6.5, kH));
+  glEnd();
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  count = 0;
+  for (int i = 0; i < kW * kH; ++i) count += px[i * 4] != 0;
+  EXPECT_EQ(count, 20);  // four sides of five fragments, no corner twice
+  // Stipple: every other fragment of a strip along row 1.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_LINE_STIPPLE);
+  glLineStipple(1, 0x5555);
+  glBegin(GL_LINE_STRIP);
+  glVertex2f(ndc(0.5, kW), ndc(1.5, kH));
+  glVertex2f(ndc(3.5, kW), ndc(1.5, kH));
+  glVertex2f(ndc(7.5, kW), ndc(1.5, kH));
+  glEnd();
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  std::string row;
+  for (int x = 0; x < kW; ++x) row += px[(1 * kW + x) * 4] ? '#' : '.';
+  EXPECT_EQ(row.substr(0, 8), "#.#.#.#.");
+  GLint v = 0;
+  glGetIntegerv(GL_LINE_STIPPLE_PATTERN, &v);
+  EXPECT_EQ(v, 0x5555);
+  glLineStipple(1000, 0x0F0F);
+  glGetIntegerv(GL_LINE_STIPPLE_REPEAT, &v);
+  EXPECT_EQ(v, 256);  // clamped
+  glDisable(GL_LINE_STIPPLE);
+  // Errors leave the state.
+  glLineWidth(0.0f);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  GLfloat f = 0;
+  glGetFloatv(GL_LINE_WIDTH, &f);
+  EXPECT_EQ(f, 1.0f);
+  glBegin(GL_LINES);
+  glLineWidth(2.0f);
+  glEnd();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  GLfloat range[2] = {};
+  glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
+  EXPECT_EQ(range[0], 1.0f);
+  EXPECT_GE(range[1], 64.0f);
+  const Snapshot before = snapshot();
+  glPushAttrib(GL_LINE_BIT);
+  glLineWidth(5.5f);
+  glLineStipple(3, 0x1234);
+  glEnable(GL_LINE_STIPPLE);
+  glEnable(GL_LINE_SMOOTH);
+  glPopAttrib();
+  expect_same(before, snapshot());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 // GL_POLYGON_BIT saves the polygon offset and its enables (ENABLE_BIT the enables).
 TEST_F(Gl, PolygonOffsetStateAndAttribStack) {
   const Snapshot before = snapshot();
@@ -1612,7 +1699,7 @@ TEST(OSMesa, GetProcAddress) {
                            "glBlendEquationSeparate", "glLoadTransposeMatrixf", "glMultiTexCoord2f", "glActiveTexture",
                            "glClientActiveTexture", "glFogCoordf", "glSecondaryColor3f", "glGetError", "glGetString",
                            "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D", "glLightfv", "glMaterialfv",
-                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv",
+                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple",
                            // aliases
                            "glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord2fARB", "glBindBufferARB",
                            "glGenBuffersARB", "glMapBufferARB", "glUnmapBufferARB", "glSecondaryColor3fEXT", "glFogCoordfEXT",
@@ -1620,7 +1707,7 @@ TEST(OSMesa, GetProcAddress) {
                            // the OSMesa API itself
                            "OSMesaMakeCurrent", "OSMesaGetProcAddress", "OSMesaCreateContextAttribs"})
     EXPECT_NE(OSMesaGetProcAddress(name), nullptr) << name;
-  for (const char* name : {"glStencilFunc", "glLineWidth", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
+  for (const char* name : {"glStencilFunc", "glPolygonStipple", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
     EXPECT_EQ(OSMesaGetProcAddress(name), nullptr) << name;
   EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);
   EXPECT_EQ(reinterpret_cast<void*>(OSMesaGetProcAddress("glClear")), reinterpret_cast<void*>(&glClear));

@@ -292,6 +292,79 @@ void frame_texgen() {
   glPointSize(1.0f);
 }
 
+// Lines over a lit sphere: widths 1 to 7, stippled strips and loops (the counter through a strip,
+// restarted per glBegin), flat shading under both provoking-vertex conventions, depth-tested
+// and blended segments, a textured strip from client arrays; two points (their mesh is not a
+// multiple of three indices).
+void frame_lines() {
+  glClearColor(0.05f, 0.1f, 0.15f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-0.6, 0.6, -0.45, 0.45, 1.0, 10.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTranslatef(0.0f, 0.0f, -3.0f);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  lit_sphere(0.8f, 16, 8);
+  glDisable(GL_LIGHTING);
+  for (int w = 1; w <= 7; ++w) {
+    glLineWidth(static_cast<float>(w) + 0.2f);
+    glBegin(GL_LINES);
+    glColor3f(1.0f, 0.1f * static_cast<float>(w), 0.2f);
+    glVertex3f(-1.5f, -1.0f + 0.3f * static_cast<float>(w), 0.5f);
+    glColor3f(0.1f, 0.9f, 1.0f - 0.1f * static_cast<float>(w));
+    glVertex3f(1.4f, -0.8f + 0.25f * static_cast<float>(w), -0.6f);
+    glEnd();
+  }
+  glLineWidth(2.0f);
+  glEnable(GL_LINE_STIPPLE);
+  glLineStipple(2, 0x3F1D);
+  glBegin(GL_LINE_STRIP);
+  for (int k = 0; k < 9; ++k) {
+    glColor3f(0.1f * static_cast<float>(k), 1.0f, 0.3f);
+    glVertex3f(-1.3f + 0.3f * static_cast<float>(k), 0.9f * std::cos(0.8f * static_cast<float>(k)), 0.2f);
+  }
+  glEnd();
+  glLineStipple(1, 0xF0F0);
+  glShadeModel(GL_FLAT);
+  glProvokingVertexEXT(GL_FIRST_VERTEX_CONVENTION);
+  glBegin(GL_LINE_LOOP);
+  glColor3f(1, 0, 0), glVertex3f(-0.9f, -0.9f, 0.9f);
+  glColor3f(0, 1, 0), glVertex3f(0.9f, -0.7f, 0.9f);
+  glColor3f(0, 0, 1), glVertex3f(0.6f, 0.8f, 0.9f);
+  glEnd();
+  glProvokingVertexEXT(GL_LAST_VERTEX_CONVENTION);
+  glDisable(GL_LINE_STIPPLE);
+  glBegin(GL_LINES);
+  glColor3f(1, 1, 0), glVertex3f(-1.0f, 0.6f, 0.0f);
+  glColor3f(0, 1, 1), glVertex3f(1.0f, 0.7f, 0.0f);
+  glEnd();
+  glShadeModel(GL_SMOOTH);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glLineWidth(4.0f);
+  const GLfloat pos[] = {-1.2f, -0.2f, 1.0f, 0.0f, 0.3f, -1.0f, 1.2f, -0.1f, 0.5f, 0.4f, -0.9f, 0.0f};
+  const GLfloat col[] = {1, 0, 0, 0.5f, 0, 1, 0, 0.25f, 0, 0, 1, 0.75f, 1, 1, 1, 0.5f};
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, pos);
+  glColorPointer(4, GL_FLOAT, 0, col);
+  glDrawArrays(GL_LINE_STRIP, 0, 4);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisable(GL_BLEND);
+  glLineWidth(1.0f);
+  glPointSize(5.0f);
+  glBegin(GL_POINTS);
+  glColor3f(1, 0.5f, 0), glVertex3f(0.2f, -0.5f, 1.0f);
+  glColor3f(0.5f, 0, 1), glVertex3f(-0.4f, 0.5f, 1.0f);
+  glEnd();
+  glPointSize(1.0f);
+}
+
 // Arrays and buffer objects, fog, alpha test, colour sum, scissored clear and draw, a cube map,
 // flat shading, quads, quad strips, fans and polygons, crossbar combine.
 void frame_misc() {
@@ -463,6 +536,7 @@ TEST(GlCapture, EmbossFrameReplaysByteForByte) { expect_replay_equal(frame_embos
 TEST(GlCapture, ArraysFogScissorCubeFrameReplaysByteForByte) { expect_replay_equal(frame_misc, "misc"); }
 TEST(GlCapture, LitFrameReplaysByteForByte) { expect_replay_equal(frame_lit, "lit"); }
 TEST(GlCapture, TexGenFrameReplaysByteForByte) { expect_replay_equal(frame_texgen, "texgen"); }
+TEST(GlCapture, LinesFrameReplaysByteForByte) { expect_replay_equal(frame_lines, "lines"); }
 
 // FFRASTER_TRACE_PIXEL prints raster's trace of each fragment at the pixel with the GL call that
 // drew it; FFRASTER_GL_DEBUG prints each error with the call and why.

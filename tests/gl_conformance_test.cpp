@@ -100,6 +100,7 @@ TEST(GlConformance, RandomVertexStageStatesEqualRaster) {
   o.lighting = true;
   o.texgen = true;
   o.clip_planes = true;
+  o.lines = true;
   run(0x63000000, 3000, o);
 }
 

@@ -459,8 +459,29 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
     glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, s.point.attenuation.data());
     glDisable(GL_POINT_SMOOTH);
   }
-  glDrawElements(s.primitive == Primitive::Points ? GL_POINTS : GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT,
-                 indices.data());
+  if (s.primitive == Primitive::Lines || s.primitive == Primitive::LineStrip) {
+    glLineWidth(s.line.width);
+    glLineStipple(s.line.stipple.factor, s.line.stipple.pattern);
+    if (s.line.stipple.enabled) glEnable(GL_LINE_STIPPLE);
+    glDisable(GL_LINE_SMOOTH);
+    glProvokingVertexEXT(s.line.first_vertex_provokes ? GL_FIRST_VERTEX_CONVENTION : GL_LAST_VERTEX_CONVENTION);
+    if (s.primitive == Primitive::Lines) {
+      glDrawElements(GL_LINES, static_cast<GLsizei>(indices.size() / 2 * 2), GL_UNSIGNED_INT, indices.data());
+    } else {
+      // One glDrawElements per strip: GL 1.5 has no primitive restart.
+      std::size_t start = 0;
+      for (std::size_t i = 0; i <= indices.size(); ++i)
+        if (i == indices.size() || indices[i] == kPrimitiveRestart) {
+          if (i - start >= 2) glDrawElements(GL_LINE_STRIP, static_cast<GLsizei>(i - start), GL_UNSIGNED_INT, indices.data() + start);
+          start = i + 1;
+        }
+    }
+    glDisable(GL_LINE_STIPPLE);
+    glProvokingVertexEXT(GL_LAST_VERTEX_CONVENTION);
+  } else {
+    glDrawElements(s.primitive == Primitive::Points ? GL_POINTS : GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT,
+                   indices.data());
+  }
   glDisableClientState(GL_SECONDARY_COLOR_ARRAY);
   glDisableClientState(GL_FOG_COORD_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);

@@ -472,6 +472,99 @@ TEST(MesaRaster, PointsCoverTheSamePixels) {
   EXPECT_EQ(differ, 0) << mesa::environment();
 }
 
+// Lines (GL 1.5 §3.4): segments with ends on the 1/256 grid (on pixel centres in the first
+// batches: Bresenham's case), widths 1 to 5, counted by additive blending. GL lets an
+// implementation depart from the diamond-exit rule by a fragment at each end; llvmpipe (lines as
+// rectangles with its own end rule) does, by a whole end column (row) of a wide line, and breaks
+// the exact ties of a line through the midpoint of two pixel centres the other way from the
+// specification's perturbation (ffraster follows the perturbation; raster_lines_test).
+TEST(MesaRaster, LinesCoverNearlyTheSamePixels) {
+  std::mt19937_64 rng(13);
+  std::uniform_int_distribution<int> coord(8 * 256, (kSize - 8) * 256 - 1), centre(8, kSize - 9);
+  long differ = 0, covered = 0, segments = 0, centred_differ = 0, centred_covered = 0;
+  long by_width[6][2] = {};
+  for (int batch = 0; batch < 60; ++batch) {
+    DrawState s = counting_state();
+    s.primitive = Primitive::Lines;
+    const int w = 1 + batch % 5;
+    s.line.width = static_cast<float>(w);
+    const bool centred = batch < 20;
+    VertexArrays v;
+    std::vector<std::uint32_t> idx;
+    for (int i = 0; i < 2 * 30; ++i) {
+      const double x = centred ? centre(rng) + 0.5 : coord(rng) / 256.0, y = centred ? centre(rng) + 0.5 : coord(rng) / 256.0;
+      v.positions.push_back(clip_of_window(x, y));
+      idx.push_back(static_cast<std::uint32_t>(i));
+    }
+    segments += 30;
+    const Both both = draw_both(v, idx, s);
+    for (int i = 0; i < kSize * kSize; ++i) {
+      const int a = both.ours.color()[static_cast<std::size_t>(i)].r, b = both.theirs[static_cast<std::size_t>(i)].r;
+      const bool either = a != 0 || b != 0;
+      covered += either;
+      differ += a != b;
+      if (centred && w == 1) centred_covered += either, centred_differ += a != b;
+      if (!centred) by_width[w][0] += either, by_width[w][1] += a != b;
+    }
+  }
+  long random_covered = 0, random_differ = 0;
+  for (int k = 1; k <= 5; ++k) {
+    std::printf("width %d (random ends): %ld of %ld differ\n", k, by_width[k][1], by_width[k][0]);
+    random_covered += by_width[k][0], random_differ += by_width[k][1];
+  }
+  std::printf("lines: %ld segments, %ld pixels covered by either, %ld (%.4f%%) differ; width 1 on pixel centres: %ld of %ld differ\n",
+              segments, covered, differ, percent(differ, covered), centred_differ, centred_covered);
+  EXPECT_GT(covered, 20000);
+  EXPECT_LE(percent(by_width[1][1], by_width[1][0]), 0.1) << mesa::environment();
+  EXPECT_LE(percent(random_differ, random_covered), 0.5) << mesa::environment();
+}
+
+// Smooth-shaded lines, affine and in perspective, widths 1 to 4: where both draw a pixel, its
+// colour within 2 of llvmpipe's (which also gives a wide line's column one value).
+TEST(MesaRaster, LineColoursWithinTwo) {
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<float> u(-0.9f, 0.9f), u01(0.0f, 1.0f);
+  long both_cover = 0, within1 = 0, beyond2 = 0;
+  for (int batch = 0; batch < 40; ++batch) {
+    DrawState s;
+    s.primitive = Primitive::Lines;
+    s.line.width = static_cast<float>(1 + batch % 4);
+    const bool perspective = batch % 2 == 1;
+    if (perspective) s.projection = glm::frustum(-0.5f, 0.5f, -0.5f, 0.5f, 1.0f, 10.0f);
+    VertexArrays v;
+    std::vector<std::uint32_t> idx;
+    for (int i = 0; i < 2 * 20; ++i) {
+      const float z = 1.5f + 4.0f * u01(rng);
+      v.positions.push_back(perspective ? glm::vec4(u(rng) * 0.5f * z, u(rng) * 0.5f * z, -z, 1) : glm::vec4(u(rng), u(rng), 0, 1));
+      v.colors.push_back({u01(rng), u01(rng), u01(rng), 1});
+      idx.push_back(static_cast<std::uint32_t>(i));
+    }
+    Framebuffer ours(kSize, kSize);
+    ours.clear_color({0, 0, 0, 0});
+    mesa::Context& ctx = context();
+    // One segment per draw, so that crossing segments compare the same (last) fragment.
+    for (std::size_t k = 0; k + 1 < idx.size(); k += 2) {
+      const std::uint32_t seg[2] = {idx[k], idx[k + 1]};
+      ours.clear_color({0, 0, 0, 0});
+      ctx.clear({0, 0, 0, 0});
+      draw(ours, v, seg, s);
+      ctx.draw(v, seg, s);
+      const std::span<const Rgba8> theirs = ctx.pixels();
+      for (int i = 0; i < kSize * kSize; ++i) {
+        const Rgba8 a = ours.color()[static_cast<std::size_t>(i)], b = theirs[static_cast<std::size_t>(i)];
+        if (a.a == 0 || b.a == 0) continue;
+        ++both_cover;
+        const long d = std::max({std::labs(a.r - b.r), std::labs(a.g - b.g), std::labs(a.b - b.b)});
+        within1 += d <= 1;
+        beyond2 += d > 2;
+      }
+    }
+  }
+  std::printf("line colours: %ld pixels drawn by both, %.4f%% within 1, %ld beyond 2\n", both_cover, percent(within1, both_cover), beyond2);
+  EXPECT_GT(both_cover, 20000);
+  EXPECT_LE(percent(beyond2, both_cover), 0.1) << mesa::environment();
+}
+
 TEST(MesaRaster, NearestSamplingIdenticalTexelAligned) {
   // Magnification by 1, 2 and 4 with pixel centres strictly inside texels: the texel choice is
   // not on a boundary, so any correct implementation picks the same texel.

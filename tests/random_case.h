@@ -91,6 +91,7 @@ struct CaseOptions {
   bool lighting = false;      // some passes lit (lights, light model, materials, normals)
   bool texgen = false;        // some units' coordinates generated (every mode, planes, normals)
   bool clip_planes = false;   // some passes with user clip planes, polygon offset, or drawn as points
+  bool lines = false;         // some passes drawn as lines or line strips (widths, stipple, provoking vertex)
 };
 
 inline Rgba8 random_rgba(Rng& r) { return {r.byte(), r.byte(), r.byte(), r.byte()}; }
@@ -426,7 +427,8 @@ inline RandomCase random_case(Rng& r, const CaseOptions& o = {}) {
     if (k > 0 && r.chance(40)) {
       // A second pass over the previous pass's geometry (multi-pass: LEQUAL / EQUAL, blending).
       p.vertices.positions = c.passes.back().vertices.positions;
-      p.indices = c.passes.back().indices;
+      for (const std::uint32_t i : c.passes.back().indices)
+        if (i != kPrimitiveRestart) p.indices.push_back(i);
       p.state.modelview = c.passes.back().state.modelview;
       p.state.projection = c.passes.back().state.projection;
       p.state.viewport = c.passes.back().state.viewport;
@@ -450,6 +452,17 @@ inline RandomCase random_case(Rng& r, const CaseOptions& o = {}) {
       p.state.point.size = r.chance(50) ? static_cast<float>(r.range(1, 9)) : r.f(0.3, 12);
       if (r.chance(40)) p.state.point.attenuation = {r.f(0.05, 2), r.f(0, 1), r.f(0, 0.5)};
       if (r.chance(30)) p.state.point.min_size = r.f(0, 4), p.state.point.max_size = r.f(0, 10);
+    }
+    if (o.lines && r.chance(30)) {  // the pass's indices as segments, or as strips with restarts
+      const bool strip = r.chance(50);
+      p.state.primitive = strip ? Primitive::LineStrip : Primitive::Lines;
+      p.state.polygon_offset_fill = false;
+      if (strip)
+        for (std::size_t i = 3; i < p.indices.size(); i += 4)
+          if (r.chance(30)) p.indices.insert(p.indices.begin() + static_cast<std::ptrdiff_t>(i), kPrimitiveRestart);
+      p.state.line.width = r.chance(50) ? static_cast<float>(r.range(1, 6)) : r.f(0.3, 9);
+      if (r.chance(30)) p.state.line.stipple = {true, static_cast<std::uint16_t>(r.range(0, 0xFFFF)), r.range(1, 4)};
+      p.state.line.first_vertex_provokes = r.chance(25);
     }
     if (o.clip_planes && r.chance(40))
       for (ClipPlaneState& cp : p.state.clip_planes)

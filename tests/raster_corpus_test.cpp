@@ -92,6 +92,7 @@ TEST(RasterCorpus, FastEqualsReferenceVertexStageStates) {
   o.lighting = true;
   o.texgen = true;
   o.clip_planes = true;
+  o.lines = true;
   run_corpus(0x4C000000, 3000, o, 30000);
 }
 

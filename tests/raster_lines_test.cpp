@@ -326,7 +326,12 @@ TEST(RasterLines, ColoursFollowGLsInterpolationAlongTheSegment) {
       for (int x = 0; x < W; ++x) {
         const Rgba8 p = fb.pixel(x, y);
         if (p.a == 0) continue;
-        const long double t = ((x + 0.5L - xw[0]) * dx + (y + 0.5L - yw[0]) * dy) / len2;
+        // Width 1: the centre's t; wider, the t of the segment's point in the fragment's column
+        // (row), shared by the replicated fragments there.
+        const bool xm = std::fabs(dx) >= std::fabs(dy);
+        const long double t = s.line.width == 1.0f ? ((x + 0.5L - xw[0]) * dx + (y + 0.5L - yw[0]) * dy) / len2
+                              : xm                 ? (x + 0.5L - xw[0]) / dx
+                                                   : (y + 0.5L - yw[0]) / dy;
         const long double ia = 1.0L / clip[0].w, ib = 1.0L / clip[1].w;
         for (int c = 0; c < 3; ++c) {
           const long double f = ((1 - t) * v.colors[0][c] * ia + t * v.colors[1][c] * ib) / ((1 - t) * ia + t * ib);
