@@ -44,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   o.max_size = 40;       // up to three bands of kBandRows rows
   o.max_passes = 4;
   o.max_triangles = 6;   // the reference tests every pixel of each bounding box
-  o.lighting = o.texgen = o.clip_planes = true;  // the vertex stage's lighting, texgen, user planes
+  o.lighting = o.texgen = o.clip_planes = o.lines = true;  // the vertex stage's lighting, texgen, user planes, lines
   const gen::RandomCase c = gen::random_case(r, o);
   std::vector<std::vector<Clear>> clears(c.passes.size() + 1);
   for (auto& list : clears)

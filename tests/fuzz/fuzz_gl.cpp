@@ -277,7 +277,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // float state to GLint unchecked, undefined beyond 2^31.
   while (!in.empty()) {
     const std::uint8_t op = in.byte();
-    switch (op % 44) {
+    switch (op % 45) {
       case 0: {
         const bool was_inside = inside_begin();
         if (!was_inside) begin_arrays_safe = arrays_safe(kMaxArrayIndex, false);
@@ -740,6 +740,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           case 3: glGetMaterialfv(in.pick(kFaces), in.pick(kMaterialPnames), reinterpret_cast<GLfloat*>(out)); break;
           case 4: glGetTexGeniv(in.pick(kCoords), in.pick(kTexGenPnames), reinterpret_cast<GLint*>(out)); break;
           default: glGetMaterialiv(in.pick(kFaces), in.pick(kMaterialPnames), reinterpret_cast<GLint*>(out)); break;
+        }
+        break;
+      }
+      case 44: {  // lines: width, stipple (any factor: GL clamps it), their enables and queries
+        const std::uint8_t k = in.byte();
+        switch (k % 5) {
+          case 0: glLineWidth(in.byte() & 1 ? static_cast<GLfloat>(in.f()) : static_cast<GLfloat>(in.byte() % 12)); break;
+          case 1: glLineStipple(static_cast<GLint>(in.byte()) * (in.byte() & 1 ? 1 : -3), static_cast<GLushort>(in.byte() | in.byte() << 8)); break;
+          case 2: (in.byte() & 1 ? glEnable : glDisable)(in.byte() & 1 ? GL_LINE_STIPPLE : GL_LINE_SMOOTH); break;
+          case 3: {
+            static const GLenum kLinePnames[] = {GL_LINE_WIDTH, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT, GL_ALIASED_LINE_WIDTH_RANGE,
+                                                 GL_LINE_WIDTH_RANGE, GL_LINE_WIDTH_GRANULARITY, GL_LINE_STIPPLE, GL_LINE_SMOOTH};
+            glGetFloatv(in.pick(kLinePnames), reinterpret_cast<GLfloat*>(out));
+            break;
+          }
+          default: glPushAttrib(GL_LINE_BIT), glLineWidth(3.0f), glPopAttrib(); break;
         }
         break;
       }
