@@ -87,6 +87,7 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_ALIASED_POINT_SIZE_RANGE: case GL_SMOOTH_POINT_SIZE_RANGE: out.add(1.0); out.add(kMaxPointSize); return true;
     case GL_SMOOTH_POINT_SIZE_GRANULARITY: out.add(1.0); return true;
     case GL_POLYGON_OFFSET_FACTOR: out.add(s.polygon_offset_factor); return true;
+    case GL_POLYGON_MODE: out.add(s.polygon_mode[0]); out.add(s.polygon_mode[1]); return true;
     case GL_POLYGON_OFFSET_UNITS: out.add(s.polygon_offset_units); return true;
     case GL_SAMPLE_ALPHA_TO_COVERAGE: b(s.sample_alpha_to_coverage); return true;
     case GL_SAMPLE_ALPHA_TO_ONE: b(s.sample_alpha_to_one); return true;

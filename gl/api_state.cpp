@@ -66,7 +66,7 @@ bool* capability(Context& c, GLenum cap) {
 // (glIsEnabled reports it) and, enabled, they have no effect; FFRASTER_GL_DEBUG says so.
 bool unimplemented_effect(GLenum cap) {
   switch (cap) {
-    case GL_COLOR_LOGIC_OP: case GL_STENCIL_TEST: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT: case GL_POINT_SMOOTH:
+    case GL_COLOR_LOGIC_OP: case GL_STENCIL_TEST: case GL_POINT_SMOOTH:
     case GL_LINE_SMOOTH: case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
       return true;
     default:
@@ -218,6 +218,16 @@ void glPointSize(GLfloat size) {
   FFR_ENTER_OUTSIDE(glPointSize, size);
   if (!(size > 0.0f)) return ctx->set_error(GL_INVALID_VALUE, "the point size must be positive");
   ctx->s.point.size = size;
+}
+
+// Polygon modes (GL 1.5 §3.5.4), applied by raster after culling (geometry.h PolygonMode).
+void glPolygonMode(GLenum face, GLenum mode) {
+  FFR_ENTER_OUTSIDE(glPolygonMode, face, mode);
+  if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK)
+    return ctx->set_error(GL_INVALID_ENUM, "the face is FRONT, BACK or FRONT_AND_BACK");
+  if (mode != GL_FILL && mode != GL_LINE && mode != GL_POINT) return ctx->set_error(GL_INVALID_ENUM, "the mode is FILL, LINE or POINT");
+  if (face != GL_BACK) ctx->s.polygon_mode[0] = mode;
+  if (face != GL_FRONT) ctx->s.polygon_mode[1] = mode;
 }
 
 // Lines (GL 1.5 §3.4), rasterized by raster (geometry.h LineState, lines.h).
@@ -583,6 +593,7 @@ void glPopAttrib() {
     s.cull = o.cull, s.cull_face = o.cull_face, s.front_face = o.front_face, s.polygon_offset_fill = o.polygon_offset_fill;
     s.polygon_offset_line = o.polygon_offset_line, s.polygon_offset_point = o.polygon_offset_point;
     s.polygon_offset_factor = o.polygon_offset_factor, s.polygon_offset_units = o.polygon_offset_units;
+    s.polygon_mode[0] = o.polygon_mode[0], s.polygon_mode[1] = o.polygon_mode[1];
   }
   if (m & GL_SCISSOR_BIT) {
     s.scissor_test = o.scissor_test;

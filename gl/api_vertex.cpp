@@ -91,11 +91,47 @@ void assemble(GLenum mode, std::uint32_t n, bool first_vertex, std::vector<std::
   }
 }
 
+// The edge masks (raster's VertexArrays::edge_masks) of assemble()'s triangles, in its order,
+// from the vertices' edge flags: the flags of independent triangles and quads and of polygons;
+// strips' and fans' edges are all boundary (GL 1.5 §2.6.2), and the diagonals that split quads
+// and polygons are none.
+void assemble_edges(GLenum mode, std::uint32_t n, bool first_vertex, const std::uint8_t* f, std::vector<std::uint8_t>& out) {
+  const auto bits = [](unsigned a, unsigned b, unsigned c) { return static_cast<std::uint8_t>((a ? 1 : 0) | (b ? 2 : 0) | (c ? 4 : 0)); };
+  const bool first = first_vertex && mode != GL_POLYGON;
+  switch (mode) {
+    case GL_TRIANGLES:
+      for (std::uint32_t i = 0; i + 2 < n; i += 3) out.push_back(first ? bits(f[i + 1], f[i + 2], f[i]) : bits(f[i], f[i + 1], f[i + 2]));
+      break;
+    case GL_TRIANGLE_STRIP:
+    case GL_TRIANGLE_FAN:
+      for (std::uint32_t i = 0; i + 2 < n; ++i) out.push_back(7);
+      break;
+    case GL_QUADS:
+      for (std::uint32_t i = 0; i + 3 < n; i += 4) {
+        if (first) out.push_back(bits(f[i + 1], 0, f[i])), out.push_back(bits(f[i + 2], f[i + 3], 0));
+        else out.push_back(bits(f[i], 0, f[i + 3])), out.push_back(bits(f[i + 1], f[i + 2], 0));
+      }
+      break;
+    case GL_QUAD_STRIP:
+      for (std::uint32_t i = 0; i + 3 < n; i += 2) {
+        if (first) out.push_back(bits(1, 0, 1)), out.push_back(bits(1, 1, 0));
+        else out.push_back(bits(1, 1, 0)), out.push_back(bits(1, 0, 1));
+      }
+      break;
+    case GL_POLYGON:
+      for (std::uint32_t i = 1; i + 1 < n; ++i) out.push_back(bits(f[i], i + 2 == n ? f[n - 1] : 0, i == 1 ? f[0] : 0));
+      break;
+    default:
+      break;
+  }
+}
+
 // Which attributes a draw issued now reads per vertex (the rest take their current values).
 struct Layout {
   std::array<bool, kUnits> units{};
   bool secondary = false, fog = false;
   bool normal = false;  // lighting reads a normal per vertex
+  bool edges = false;   // a polygon mode reads the edge flags
 };
 Layout layout_now(const Context& c) {
   Layout l;
@@ -105,6 +141,7 @@ Layout layout_now(const Context& c) {
   // Lighting and texgen read normals: every vertex carries one.
   l.normal = c.s.lighting;
   for (int u = 0; u < kUnits; ++u) l.normal = l.normal || (l.units[u] && c.s.units[u].texgen_any());
+  l.edges = c.s.outlines();
   return l;
 }
 
@@ -148,6 +185,10 @@ void draw_vertices_unguarded(Context* ctx, GLenum mode, VertexArrays v, const ch
   indices.clear();
   assemble(mode, n, ctx->s.provoking_first, indices);
   if (indices.empty()) return;
+  if (ctx->s.outlines() && ctx->vertex_edges.size() == n) {
+    v.edge_masks.reserve(indices.size() / 3);
+    assemble_edges(mode, n, ctx->s.provoking_first, ctx->vertex_edges.data(), v.edge_masks);
+  }
   std::vector<std::shared_ptr<const Texture>> used;
   DrawState state = ctx->draw_state(used);
   ctx->submit(std::move(state), std::move(used), std::move(v), std::move(indices), call, entry);
@@ -171,6 +212,7 @@ void emit_vertex_unguarded(Context* ctx, glm::vec4 p) {
   if (ctx->immediate_secondary) v.secondary_colors.push_back(ctx->current_secondary);
   if (ctx->immediate_fog) v.fog_coords.push_back(ctx->current_fog_coord);
   if (ctx->immediate_normal) v.normals.push_back(ctx->current_normal);
+  if (ctx->immediate_edges) ctx->vertex_edges.push_back(ctx->current_edge_flag ? 1 : 0);
   for (int j = 0; j < ctx->immediate_unit_count; ++j) {
     const int u = ctx->immediate_unit_list[j];
     v.texcoords[u].push_back(ctx->s.units[u].current_texcoord);
@@ -350,9 +392,15 @@ bool fetch_element(Context* ctx, std::size_t i, const Layout& l, VertexArrays& o
   if (l.fog && c.fog_coord.enabled) ctx->current_fog_coord = fogc;
   if (l.normal && c.normal.enabled) ctx->current_normal = nrm;
   if (c.color.enabled && ctx->s.light.color_material) ctx->track_color_material();
+  if (c.edge_flag.enabled) {
+    const ArrayView ev = view(ctx, c.edge_flag);
+    if (!ev.ok(i)) return false;
+    ctx->current_edge_flag = *ev.at(i) != 0;
+  }
   for (int u = 0; u < kUnits; ++u)
     if (l.units[u] && c.texcoord[u].enabled) ctx->s.units[u].current_texcoord = tcs[u];
   if (!c.vertex.enabled) return true;
+  if (l.edges) ctx->vertex_edges.push_back(ctx->current_edge_flag ? 1 : 0);
   glm::vec4 pos;
   read4(c.vertex, {0, 0, 0, 1}, false, pos);
   out.positions.push_back(pos);
@@ -411,6 +459,7 @@ void draw_elements_list_unguarded(Context* ctx, GLenum mode, const std::vector<s
   const Layout l = layout_now(*ctx);
   VertexArrays v;
   v.positions.reserve(elements.size());
+  ctx->vertex_edges.clear();
   for (const std::uint32_t e : elements)
     if (!fetch_element(ctx, e, l, v))
       return ctx->set_error(GL_INVALID_OPERATION, "an array element lies outside its buffer object");
@@ -760,6 +809,8 @@ void glBegin(GLenum mode) {
   ctx->immediate_secondary = l.secondary;
   ctx->immediate_fog = l.fog;
   ctx->immediate_normal = l.normal;
+  ctx->immediate_edges = l.edges;
+  ctx->vertex_edges.clear();
   ctx->immediate = std::move(ctx->spare);  // empty vectors with the capacity of an earlier draw
   ctx->spare = VertexArrays{};
 }

@@ -254,6 +254,21 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
     d.polygon_offset_factor = s.polygon_offset_factor;
     d.polygon_offset_units = s.polygon_offset_units;
   }
+  // Polygon modes: their lines and points take the line and point state and the LINE / POINT
+  // offsets.
+  if (s.outlines()) {
+    const auto mode = [](GLenum m) { return m == GL_LINE ? PolygonMode::Line : m == GL_POINT ? PolygonMode::Point : PolygonMode::Fill; };
+    d.polygon_mode = {mode(s.polygon_mode[0]), mode(s.polygon_mode[1])};
+    d.line = s.line;
+    d.line.smooth = false;
+    d.point = s.point;
+    d.point.smooth = false;
+    if (d.depth.test && (s.polygon_offset_line || s.polygon_offset_point)) {
+      d.polygon_offset_line = s.polygon_offset_line, d.polygon_offset_point = s.polygon_offset_point;
+      d.polygon_offset_factor = s.polygon_offset_factor;
+      d.polygon_offset_units = s.polygon_offset_units;
+    }
+  }
   return d;
 }
 
@@ -280,7 +295,8 @@ void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>
     // Attributes an earlier draw had and this one has not (or the reverse) cannot be merged.
     bool same_layout = p.vertices.colors.empty() == v.colors.empty() &&
                        p.vertices.secondary_colors.empty() == v.secondary_colors.empty() &&
-                       p.vertices.fog_coords.empty() == v.fog_coords.empty() && p.vertices.normals.empty() == v.normals.empty();
+                       p.vertices.fog_coords.empty() == v.fog_coords.empty() && p.vertices.normals.empty() == v.normals.empty() &&
+                       p.vertices.edge_masks.empty() == v.edge_masks.empty();
     for (int u = 0; u < kUnits; ++u) same_layout = same_layout && p.vertices.texcoords[u].empty() == v.texcoords[u].empty();
     if (same_layout) {
       append(p.vertices.positions, v.positions);
@@ -288,6 +304,7 @@ void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>
       append(p.vertices.secondary_colors, v.secondary_colors);
       append(p.vertices.fog_coords, v.fog_coords);
       append(p.vertices.normals, v.normals);
+      append(p.vertices.edge_masks, v.edge_masks);
       for (int u = 0; u < kUnits; ++u) append(p.vertices.texcoords[u], v.texcoords[u]);
       // Strips stay apart: the restart index between them (it is not a vertex).
       if (state.primitive == Primitive::LineStrip) p.indices.push_back(kPrimitiveRestart);
@@ -327,6 +344,7 @@ void Context::record_pending() {
   if (p.vertices.positions.capacity() > spare.positions.capacity()) {
     spare = std::move(p.vertices);
     spare.positions.clear(), spare.colors.clear(), spare.secondary_colors.clear(), spare.normals.clear(), spare.fog_coords.clear();
+    spare.edge_masks.clear();
     for (auto& t : spare.texcoords) t.clear();
   }
   if (p.indices.capacity() > spare_indices.capacity()) spare_indices = std::move(p.indices);

@@ -95,7 +95,9 @@ struct ServerState {
   bool alpha_test = false, blend = false, cull = false, depth_test = false, fog = false, scissor_test = false;
   bool color_sum = false, dither = true, normalize = false, rescale_normal = false, lighting = false;
   bool color_logic_op = false, stencil_test = false, multisample = true, polygon_offset_fill = false;
-  bool polygon_offset_line = false, polygon_offset_point = false;  // no effect until polygon modes
+  bool polygon_offset_line = false, polygon_offset_point = false;
+  GLenum polygon_mode[2] = {GL_FILL, GL_FILL};  // front, back (GL_POLYGON_BIT)
+  bool outlines() const { return polygon_mode[0] != GL_FILL || polygon_mode[1] != GL_FILL; }
   float polygon_offset_factor = 0.0f, polygon_offset_units = 0.0f;
   // points (GL_POINT_BIT): raster's PointState, its `smooth` the GL_POINT_SMOOTH enable
   PointState point{};
@@ -257,6 +259,10 @@ class Context {
   glm::vec3 current_normal{0, 0, 1};
   float current_fog_coord = 0.0f, current_index = 1.0f;
   bool current_edge_flag = true;
+  // The edge flag of each vertex of the primitive being assembled, kept while a polygon mode is
+  // not FILL (immediate_edges inside glBegin/glEnd).
+  std::vector<std::uint8_t> vertex_edges;
+  bool immediate_edges = false;
   std::vector<std::uint8_t> stencil;  // width × height, row 0 at the bottom
   // The current raster position (GL 1.5 §2.13, table 6.5).
   struct RasterPos {

@@ -32,6 +32,10 @@ struct VertexArrays {
   std::array<std::vector<glm::vec4>, kMaxTextureUnits> texcoords{};  // (s, t, r, q) per unit
   std::vector<glm::vec3> normals;                             // object space, for lighting
   std::vector<float> fog_coords;                              // FOG_COORD, when fog uses it
+  // Per triangle, not per vertex: bit k set when the edge from the triangle's vertex k to vertex
+  // k + 1 (mod 3) is a boundary edge of its polygon (GL's edge flags, for polygon modes LINE and
+  // POINT). Empty: every edge is one. A non-empty one has an entry per triangle.
+  std::vector<std::uint8_t> edge_masks;
 };
 
 enum class ShadeModel : std::uint8_t { Smooth, Flat };
@@ -99,7 +103,11 @@ struct DrawState {
   Primitive primitive = Primitive::Triangles;
   PointState point{};
   LineState line{};  // lines: width, stipple, the provoking vertex of flat shading
-  // glPolygonOffset with GL_POLYGON_OFFSET_FILL (GL 1.5 §3.5.5; interpolate.h DepthOffset).
+  // glPolygonMode per face (front, back; geometry.h PolygonMode).
+  std::array<PolygonMode, 2> polygon_mode{PolygonMode::Fill, PolygonMode::Fill};
+  // glPolygonOffset with GL_POLYGON_OFFSET_FILL, _LINE, _POINT (GL 1.5 §3.5.5; interpolate.h
+  // DepthOffset): filled polygons, and the lines and points of polygon modes.
+  bool polygon_offset_line = false, polygon_offset_point = false;
   bool polygon_offset_fill = false;
   float polygon_offset_factor = 0.0f, polygon_offset_units = 0.0f;
   // User clip planes, applied after the near and far planes, in plane order.

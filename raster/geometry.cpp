@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "raster/draw.h"
+#include "raster/setup.h"
 
 namespace ffr {
 namespace {
@@ -28,6 +29,7 @@ constexpr int kMaxClipAttributes = kMaxAttributes + 8 + 4;
 struct ClipVertex {
   glm::dvec4 pos;
   std::array<double, kMaxClipAttributes> attr;
+  bool edge = true;  // the edge from this vertex to the polygon's next is a boundary edge (polygon modes)
 };
 
 bool finite(const glm::dvec4& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w); }
@@ -211,8 +213,10 @@ int clip_plane(const GeometryState& g, int p, const ClipVertex* in, int n, ClipV
     const bool ia = da >= 0.0, ib = db >= 0.0;
     if (ia) out[m++] = a;
     if (ia != ib && m < kMaxPolygon) {
-      if (ia) intersect(a, b, da / (da - db), n_attr, out[m++]);
-      else intersect(b, a, db / (db - da), n_attr, out[m++]);
+      // Leaving, the new vertex starts an edge along the plane, which is no boundary; entering,
+      // it starts the rest of a -> b.
+      if (ia) intersect(a, b, da / (da - db), n_attr, out[m]), out[m++].edge = false;
+      else intersect(b, a, db / (db - da), n_attr, out[m]), out[m++].edge = a.edge;
     }
     if (m >= kMaxPolygon) break;
   }
@@ -301,6 +305,52 @@ void face_colours(const GeometryState& g, bool front, ClipVertex* poly, int n) {
   }
 }
 
+// A line segment between two projected vertices with their attributes, as line triangles (one
+// per dash; `counter` the stipple's count so far); a point at a projected vertex of eye position
+// `eye` (process_lines(), process_points()).
+void emit_segment(const GeometryState& g, const Projected& pa, const Projected& pb, const double* attr_a, const double* attr_b,
+                  std::uint32_t source, std::int64_t& counter, GeometryChunk& out);
+void emit_point(const GeometryState& g, const Projected& p, const glm::dvec4& eye, const double* attr, std::uint32_t source,
+                GeometryChunk& out);
+
+// Polygon modes LINE and POINT (GL 1.5 §3.5.4) of a clipped, projected polygon of n vertices: its
+// boundary edges as segments in order (one stipple count through them), or the vertices that
+// start one as points; with their mode's polygon offset, the polygon's factor·m + units (m from
+// its first fan triangle with an area, as a filled triangle's), added to every vertex's depth.
+void polygon_outline(const GeometryState& g, PolygonMode mode, const ClipVertex* poly, const Projected* projected, int n,
+                     std::uint32_t source, GeometryChunk& out) {
+  Projected proj[kMaxPolygon];
+  std::copy_n(projected, n, proj);
+  const DepthOffset& o = mode == PolygonMode::Line ? g.offset_line : g.offset_point;
+  for (int k = 1; o.enabled && k + 1 < n; ++k) {
+    const std::int64_t area = cross(proj[0], proj[k], proj[k + 1]);
+    if (area == 0) continue;
+    const Projected& b = proj[area > 0 ? k : k + 1];
+    const Projected& c = proj[area > 0 ? k + 1 : k];
+    ScreenTriangle t;
+    t.x = {proj[0].x, b.x, c.x};
+    t.y = {proj[0].y, b.y, c.y};
+    t.z = {proj[0].z, b.z, c.z};
+    const EdgeSetup e0 = make_edge(t, 0), e1 = make_edge(t, 1), e2 = make_edge(t, 2);
+    const DepthPlane plane = make_depth_plane(t.z, static_cast<double>(e0.c + e1.c + e2.c));
+    const DepthPlane moved = offset_depth_plane(plane, o, static_cast<double>(e1.a), static_cast<double>(e2.a), static_cast<double>(e1.b),
+                                                static_cast<double>(e2.b));
+    for (int j = 0; j < n; ++j) proj[j].z += moved.z0 - plane.z0;
+    break;
+  }
+  std::int64_t counter = 0;
+  for (int k = 0; k < n; ++k) {
+    if (!poly[k].edge) continue;
+    if (mode == PolygonMode::Line) {
+      const int j = (k + 1) % n;
+      emit_segment(g, proj[k], proj[j], poly[k].attr.data(), poly[j].attr.data(), source, counter, out);
+    } else {
+      const double* e = poly[k].attr.data() + g.eye_slot;
+      emit_point(g, proj[k], glm::dvec4(e[0], e[1], e[2], e[3]), poly[k].attr.data(), source, out);
+    }
+  }
+}
+
 // Clipping (the planes in `cut`), divide and snap, facing and culling, and the fan triangles of
 // one triangle whose vertices are poly[0..2]; `spare` holds kMaxPolygon vertices.
 void finish_triangle(const GeometryState& g, ClipVertex* poly, ClipVertex* spare, unsigned cut, std::uint32_t source,
@@ -314,6 +364,7 @@ void finish_triangle(const GeometryState& g, ClipVertex* poly, ClipVertex* spare
     const bool front = (area > 0) == g.front_ccw;
     if (g.cull == Cull::Both || (g.cull == Cull::Front && front) || (g.cull == Cull::Back && !front)) return;
     face_colours(g, front, poly, 3);
+    if (const PolygonMode mode = g.polygon_mode[front ? 0 : 1]; mode != PolygonMode::Fill) return polygon_outline(g, mode, poly, proj, 3, source, out);
     if (area > 0) emit(g, proj, poly, 0, 1, 2, source, out);
     else emit(g, proj, poly, 0, 2, 1, source, out);
     return;
@@ -337,6 +388,7 @@ void finish_triangle(const GeometryState& g, ClipVertex* poly, ClipVertex* spare
   const bool front = (area > 0) == g.front_ccw;
   if (g.cull == Cull::Both || (g.cull == Cull::Front && front) || (g.cull == Cull::Back && !front)) return;
   face_colours(g, front, poly, n);
+  if (const PolygonMode mode = g.polygon_mode[front ? 0 : 1]; mode != PolygonMode::Fill) return polygon_outline(g, mode, poly, proj, n, source, out);
   // Fan triangles, each made counter-clockwise. A piece whose snapped orientation disagrees
   // with the polygon's (a sliver that snapping turned over) or has no area is dropped.
   for (int k = 1; k + 1 < n; ++k) {
@@ -447,7 +499,6 @@ void point_pixels(Fx24_8 c, int w, std::int64_t& lo, std::int64_t& hi) {
 // whose edges lie on pixel boundaries, every corner with the point's attributes, depth and 1/w.
 void process_points(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
                     std::size_t last, GeometryChunk& out) {
-  const int n_attr = g.layout.count;
   ClipVertex cv;
   glm::dvec4 eye;
   for (std::size_t i = first; i < last; ++i) {
@@ -460,31 +511,37 @@ void process_points(const GeometryState& g, const VertexArrays& v, std::span<con
     // Divide, viewport, snap to the sub-pixel grid and depth as for a triangle's vertex.
     Projected pr;
     if (!project(g, c, pr)) continue;
-    const PointState& ps = g.point;
-    double size = ps.size;
-    if (ps.attenuation != std::array<float, 3>{1.0f, 0.0f, 0.0f}) {
-      const double d = std::sqrt((eye.x * eye.x + eye.y * eye.y) + eye.z * eye.z);
-      size = size * std::sqrt(1.0 / ((ps.attenuation[0] + ps.attenuation[1] * d) + ps.attenuation[2] * (d * d)));
-    }
-    // The clamps one after the other (min above max leaves max), then the implementation's
-    // range, where a NaN size becomes 1.
-    if (size < ps.min_size) size = ps.min_size;
-    if (size > ps.max_size) size = ps.max_size;
-    size = size >= 1.0 ? (size <= kMaxPointSize ? size : kMaxPointSize) : 1.0;
-    const int w = static_cast<int>(std::floor(size + 0.5));
-    std::int64_t x0, x1, y0, y1;
-    point_pixels(pr.x, w, x0, x1);
-    point_pixels(pr.y, w, y0, y1);
-    const Fx24_8 X0 = static_cast<Fx24_8>(x0 * kSubpixel), X1 = static_cast<Fx24_8>((x1 + 1) * kSubpixel);
-    const Fx24_8 Y0 = static_cast<Fx24_8>(y0 * kSubpixel), Y1 = static_cast<Fx24_8>((y1 + 1) * kSubpixel);
-    const std::array<double, 3> zs{pr.z, pr.z, pr.z}, iws{1.0, 1.0, 1.0};
-    for (int t = 0; t < 2; ++t) {
-      const auto at = static_cast<std::uint32_t>(out.attrs.size());
-      for (int k = 0; k < 3; ++k) out.attrs.insert(out.attrs.end(), cv.attr.data(), cv.attr.data() + n_attr);
-      if (t == 0) out.tris.emplace_back(std::array<Fx24_8, 3>{X0, X1, X1}, std::array<Fx24_8, 3>{Y0, Y0, Y1}, zs, iws, static_cast<std::uint32_t>(i), at);
-      else out.tris.emplace_back(std::array<Fx24_8, 3>{X0, X1, X0}, std::array<Fx24_8, 3>{Y0, Y1, Y1}, zs, iws, static_cast<std::uint32_t>(i), at);
-    }
+    emit_point(g, pr, eye, cv.attr.data(), static_cast<std::uint32_t>(i), out);
   }
+}
+
+void emit_point(const GeometryState& g, const Projected& pr, const glm::dvec4& eye, const double* attr, std::uint32_t source,
+                GeometryChunk& out) {
+  const int n_attr = g.layout.count;
+  const PointState& ps = g.point;
+  double size = ps.size;
+  if (ps.attenuation != std::array<float, 3>{1.0f, 0.0f, 0.0f}) {
+    const double d = std::sqrt((eye.x * eye.x + eye.y * eye.y) + eye.z * eye.z);
+    size = size * std::sqrt(1.0 / ((ps.attenuation[0] + ps.attenuation[1] * d) + ps.attenuation[2] * (d * d)));
+  }
+  // The clamps one after the other (min above max leaves max), then the implementation's
+  // range, where a NaN size becomes 1.
+  if (size < ps.min_size) size = ps.min_size;
+  if (size > ps.max_size) size = ps.max_size;
+  size = size >= 1.0 ? (size <= kMaxPointSize ? size : kMaxPointSize) : 1.0;
+  const int w = static_cast<int>(std::floor(size + 0.5));
+  std::int64_t x0, x1, y0, y1;
+  point_pixels(pr.x, w, x0, x1);
+  point_pixels(pr.y, w, y0, y1);
+  const Fx24_8 X0 = static_cast<Fx24_8>(x0 * kSubpixel), X1 = static_cast<Fx24_8>((x1 + 1) * kSubpixel);
+  const Fx24_8 Y0 = static_cast<Fx24_8>(y0 * kSubpixel), Y1 = static_cast<Fx24_8>((y1 + 1) * kSubpixel);
+  const std::array<double, 3> zs{pr.z, pr.z, pr.z}, iws{1.0, 1.0, 1.0};
+  const auto at = static_cast<std::uint32_t>(out.attrs.size());
+  for (int k = 0; k < 3; ++k) out.attrs.insert(out.attrs.end(), attr, attr + n_attr);
+  out.tris.emplace_back(std::array<Fx24_8, 3>{X0, X1, X1}, std::array<Fx24_8, 3>{Y0, Y0, Y1}, zs, iws, source, at);
+  out.tris.back().filled = false;
+  out.tris.emplace_back(std::array<Fx24_8, 3>{X0, X1, X0}, std::array<Fx24_8, 3>{Y0, Y1, Y1}, zs, iws, source, at);
+  out.tris.back().filled = false;
 }
 
 // The rounded line width (halves up), clamped to [1, kMaxLineWidth]; NaN gives 1.
@@ -519,8 +576,6 @@ void process_lines(const GeometryState& g, const VertexArrays& v, std::span<cons
   static const glm::dvec4 kViewVolume[4] = {{1, 0, 0, 1}, {-1, 0, 0, 1}, {0, 1, 0, 1}, {0, -1, 0, 1}};
   const AttributeLayout& L = g.layout;
   const bool strip = g.primitive == Primitive::LineStrip;
-  const int width = line_width(g.line.width);
-  const LineStipple& stipple = g.line.stipple;
   std::int64_t counter = 0;  // the stipple's fragment count in the current strip
   ClipVertex a, b;
   for (std::size_t i = first; i < last; ++i) {
@@ -549,57 +604,66 @@ void process_lines(const GeometryState& g, const VertexArrays& v, std::span<cons
       kept = kept && clip_segment(a, b, n_attr, [&](const ClipVertex& c) { return distance(g, p, c); });
     Projected pa, pb;
     if (!kept || !project(g, a.pos, pa) || !project(g, b.pos, pb)) continue;
-    const LineSegment seg{pa.x, pa.y, pb.x, pb.y};
-    std::int64_t lo, hi;
-    if (!line_extent(offset_segment(seg, width), lo, hi)) continue;
-    const bool x_major = seg.x_major();
-    const bool a_low = x_major ? pa.x < pb.x : pa.y < pb.y;  // the fragments run from a's end
-    const std::int64_t n = hi - lo + 1;
-
-    // The attribute triangle: a, b and a third vertex with a's values, so that its planes are
-    // constant along the line a -> c. Width 1: c is a moved by b − a turned a quarter
-    // (counter-clockwise), and each fragment takes GL's t of its centre (GL 1.5 (3.6)). Wider, c
-    // is a moved along the minor axis: a column (row) of replicated fragments shares one value,
-    // (3.6)'s t of the segment's point in that column (row). Its 1/w normalised as a triangle's. Its planes extrapolate to the pixels a
-    // little past the ends (within w/2 + 1 pixels along the segment); where 1/w would fall below
-    // a sixteenth of its smaller end value there (a short segment of very unequal w, whose
-    // extrapolated perspective division would approach 0), it is interpolated without
-    // perspective.
-    const Fx24_8 dx = pb.x - pa.x, dy = pb.y - pa.y;
-    const double max_iw = std::max(pa.inv_w, pb.inv_w);
-    std::array<double, 3> iw{std::max(pa.inv_w / max_iw, 0x1p-960), std::max(pb.inv_w / max_iw, 0x1p-960), 0};
-    const double length = std::sqrt(static_cast<double>(dx) * dx + static_cast<double>(dy) * dy) / kSubpixel;
-    const double reach = (width / 2.0 + 2.0) / length, slope = iw[1] - iw[0];
-    if (!(std::min(iw[0] - reach * slope, iw[1] + reach * slope) >= 0.0625 * std::min(iw[0], iw[1]))) iw = {1.0, 1.0, 1.0};
-    iw[2] = iw[0];
-    const auto at = static_cast<std::uint32_t>(out.attrs.size());
-    for (const ClipVertex* c : {&a, &b, &a}) out.attrs.insert(out.attrs.end(), c->attr.data(), c->attr.data() + L.count);
-    const Fx24_8 cx = width == 1 ? pa.x - dy : x_major ? pa.x : pa.x - dy, cy = width == 1 ? pa.y + dx : x_major ? pa.y + dx : pa.y;
-    const std::array<Fx24_8, 3> xs{pa.x, pb.x, cx}, ys{pa.y, pb.y, cy};
-    const std::array<double, 3> zs{pa.z, pb.z, pa.z};
-    const auto dash = [&](std::int64_t m0, std::int64_t m1) {
-      out.tris.emplace_back(xs, ys, zs, iw, static_cast<std::uint32_t>(i), at);
-      out.tris.back().line = {x_major ? LineKind::XMajor : LineKind::YMajor, static_cast<std::int16_t>(width), static_cast<std::int32_t>(m0),
-                              static_cast<std::int32_t>(m1)};
-    };
-    if (!stipple.enabled) {
-      dash(lo, hi);
-    } else {
-      // Fragment j (from a's end) is number counter + j of the strip.
-      for (std::int64_t j = 0; j < n;) {
-        if (!stipple.keeps(counter + j)) {
-          ++j;
-          continue;
-        }
-        std::int64_t k = j;
-        while (k + 1 < n && stipple.keeps(counter + k + 1)) ++k;
-        if (a_low) dash(lo + j, lo + k);
-        else dash(hi - k, hi - j);
-        j = k + 1;
-      }
-    }
-    counter += n;
+    emit_segment(g, pa, pb, a.attr.data(), b.attr.data(), static_cast<std::uint32_t>(i), counter, out);
   }
+}
+
+void emit_segment(const GeometryState& g, const Projected& pa, const Projected& pb, const double* attr_a, const double* attr_b,
+                  std::uint32_t source, std::int64_t& counter, GeometryChunk& out) {
+  const AttributeLayout& L = g.layout;
+  const int width = line_width(g.line.width);
+  const LineStipple& stipple = g.line.stipple;
+  const LineSegment seg{pa.x, pa.y, pb.x, pb.y};
+  std::int64_t lo, hi;
+  if (!line_extent(offset_segment(seg, width), lo, hi)) return;
+  const bool x_major = seg.x_major();
+  const bool a_low = x_major ? pa.x < pb.x : pa.y < pb.y;  // the fragments run from a's end
+  const std::int64_t n = hi - lo + 1;
+
+  // The attribute triangle: a, b and a third vertex with a's values, so that its planes are
+  // constant along the line a -> c. Width 1: c is a moved by b − a turned a quarter
+  // (counter-clockwise), and each fragment takes GL's t of its centre (GL 1.5 (3.6)). Wider, c
+  // is a moved along the minor axis: a column (row) of replicated fragments shares one value,
+  // (3.6)'s t of the segment's point in that column (row). Its 1/w normalised as a triangle's.
+  // Its planes extrapolate to the pixels a little past the ends (within w/2 + 1 pixels along the
+  // segment); where 1/w would fall below a sixteenth of its smaller end value there (a short
+  // segment of very unequal w, whose extrapolated perspective division would approach 0), it is
+  // interpolated without perspective.
+  const Fx24_8 dx = pb.x - pa.x, dy = pb.y - pa.y;
+  const double max_iw = std::max(pa.inv_w, pb.inv_w);
+  std::array<double, 3> iw{std::max(pa.inv_w / max_iw, 0x1p-960), std::max(pb.inv_w / max_iw, 0x1p-960), 0};
+  const double length = std::sqrt(static_cast<double>(dx) * dx + static_cast<double>(dy) * dy) / kSubpixel;
+  const double reach = (width / 2.0 + 2.0) / length, slope = iw[1] - iw[0];
+  if (!(std::min(iw[0] - reach * slope, iw[1] + reach * slope) >= 0.0625 * std::min(iw[0], iw[1]))) iw = {1.0, 1.0, 1.0};
+  iw[2] = iw[0];
+  const auto at = static_cast<std::uint32_t>(out.attrs.size());
+  for (const double* c : {attr_a, attr_b, attr_a}) out.attrs.insert(out.attrs.end(), c, c + L.count);
+  const Fx24_8 cx = width == 1 ? pa.x - dy : x_major ? pa.x : pa.x - dy, cy = width == 1 ? pa.y + dx : x_major ? pa.y + dx : pa.y;
+  const std::array<Fx24_8, 3> xs{pa.x, pb.x, cx}, ys{pa.y, pb.y, cy};
+  const std::array<double, 3> zs{pa.z, pb.z, pa.z};
+  const auto dash = [&](std::int64_t m0, std::int64_t m1) {
+    out.tris.emplace_back(xs, ys, zs, iw, source, at);
+    out.tris.back().filled = false;
+    out.tris.back().line = {x_major ? LineKind::XMajor : LineKind::YMajor, static_cast<std::int16_t>(width), static_cast<std::int32_t>(m0),
+                            static_cast<std::int32_t>(m1)};
+  };
+  if (!stipple.enabled) {
+    dash(lo, hi);
+  } else {
+    // Fragment j (from a's end) is number counter + j of the strip.
+    for (std::int64_t j = 0; j < n;) {
+      if (!stipple.keeps(counter + j)) {
+        ++j;
+        continue;
+      }
+      std::int64_t k = j;
+      while (k + 1 < n && stipple.keeps(counter + k + 1)) ++k;
+      if (a_low) dash(lo + j, lo + k);
+      else dash(hi - k, hi - j);
+      j = k + 1;
+    }
+  }
+  counter += n;
 }
 
 }  // namespace
@@ -614,6 +678,7 @@ void process_triangles_reference(const GeometryState& g, const VertexArrays& v, 
     bool ok = true;
     for (int k = 0; k < 3 && ok; ++k) ok = fetch(g, v, indices[3 * tri + k], poly[k]);
     if (!ok) continue;  // NaN or infinite position: the triangle is dropped
+    for (int k = 0; k < 3; ++k) poly[k].edge = !g.edge_masks || ((g.edge_masks[tri] >> k) & 1) != 0;
     if (g.flat) flat_colours(g, poly);
     // Trivial accept and reject, then Sutherland-Hodgman over the planes that cut.
     bool rejected = false;
@@ -744,8 +809,9 @@ void process_triangles_fast(const GeometryState& g, const VertexArrays& v, std::
 void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
                        std::size_t last, GeometryChunk& out) {
   // Two-sided lighting and user clip planes carry attributes past the pool's stride: the plain
-  // statement does those draws, and points and lines.
-  if (g.back_primary >= 0 || g.eye_slot >= 0 || g.primitive != Primitive::Triangles)
+  // statement does those draws, and points, lines and polygon modes.
+  if (g.back_primary >= 0 || g.eye_slot >= 0 || g.primitive != Primitive::Triangles || g.polygon_mode[0] != PolygonMode::Fill ||
+      g.polygon_mode[1] != PolygonMode::Fill)
     return process_triangles_reference(g, v, indices, first, last, out);
   bool lit = g.needs_normal;
   for (bool t : g.texgen_on) lit = lit || t;

@@ -70,6 +70,12 @@ struct PointState {
   friend bool operator==(const PointState&, const PointState&) = default;
 };
 
+// glPolygonMode (GL 1.5 §3.5.4): a polygon facing front (back) is filled, or its boundary edges
+// are drawn as lines, or the vertices that start a boundary edge as points, with the line and
+// point state. The mode is applied after clipping and culling; edges that clipping makes along a
+// clip plane are not boundary edges.
+enum class PolygonMode : std::uint8_t { Fill, Line, Point };
+
 // A user clip plane (GL 1.5 §2.12): inside where plane·(x_e, y_e, z_e, w_e) >= 0, the plane
 // already in eye coordinates (eye_clip_plane() of the modelview at the glClipPlane call).
 inline constexpr int kMaxClipPlanes = 6;
@@ -114,6 +120,11 @@ struct GeometryState {
   Primitive primitive = Primitive::Triangles;
   PointState point{};
   LineState line{};
+  // Polygon modes (front, back) and GL_POLYGON_OFFSET_LINE / _POINT's offsets of their lines and
+  // points (the polygon's factor·m + units, added to their vertices' depths).
+  std::array<PolygonMode, 2> polygon_mode{PolygonMode::Fill, PolygonMode::Fill};
+  DepthOffset offset_line{}, offset_point{};
+  const std::uint8_t* edge_masks = nullptr;  // VertexArrays::edge_masks, or nullptr: every edge a boundary
   // The enabled user clip planes (eye coordinates), and where the eye position rides along
   // through clipping as four attributes when there is one (their distances are taken from it).
   int user_planes = 0;
@@ -152,6 +163,9 @@ struct ScreenTriangle {
   // triangle, whose vertex 2 is vertex 0 moved off the segment with vertex 0's values, carries
   // its attributes: its planes give every pixel GL's interpolation along the segment.
   LineCoverage line{};
+  // Part of a filled polygon: GL_POLYGON_OFFSET_FILL applies (not to the lines and points of
+  // polygon modes, whose offsets the vertex stage has added to their depths).
+  bool filled = true;
   ScreenTriangle() = default;
   // Every member, so that emplace_back() builds the triangle in the vector: a copy of one built
   // beside it was a rep movs per triangle.

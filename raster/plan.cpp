@@ -47,6 +47,8 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   check_size(v.secondary_colors.size(), nv, "secondary_colors");
   check_size(v.fog_coords.size(), nv, "fog_coords");
   check_size(v.normals.size(), nv, "normals");
+  if (!v.edge_masks.empty() && state.primitive == Primitive::Triangles && v.edge_masks.size() < indices.size() / 3)
+    reject("edge_masks has " + std::to_string(v.edge_masks.size()) + " entries for " + std::to_string(indices.size() / 3) + " triangles");
   for (int u = 0; u < kMaxTextureUnits; ++u) check_size(v.texcoords[u].size(), nv, "texcoords");
   const Primitive prim = state.primitive;
   const bool strip = prim == Primitive::LineStrip;
@@ -171,7 +173,14 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   g.line = state.line;
   if (!(state.line.width > 0.0f)) reject("line width must be positive");
   if (state.line.stipple.factor < 1 || state.line.stipple.factor > 256) reject("line stipple factor must be in [1, 256]");
-  if (state.polygon_offset_fill && state.primitive == Primitive::Triangles) g.depth_offset = {true, state.polygon_offset_factor, state.polygon_offset_units};
+  if (state.primitive == Primitive::Triangles) {
+    const DepthOffset o{true, state.polygon_offset_factor, state.polygon_offset_units};
+    if (state.polygon_offset_fill) g.depth_offset = o;
+    g.polygon_mode = state.polygon_mode;
+    if (state.polygon_offset_line) g.offset_line = o;
+    if (state.polygon_offset_point) g.offset_point = o;
+    if (!v.edge_masks.empty()) g.edge_masks = v.edge_masks.data();
+  }
   for (int u = 0; u < kMaxTextureUnits; ++u) {
     if (L.texcoord[u] < 0 || !state.texgen[u].any()) continue;
     g.texgen[u] = state.texgen[u];
@@ -192,7 +201,10 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
       if (L.secondary >= 0) g.back_secondary = g.clip_count, g.clip_count += 4;
     }
   }
-  if (g.user_planes > 0) g.eye_slot = g.clip_count, g.clip_count += 4;
+  // The eye position rides through clipping for the user planes, and for the points of polygon
+  // mode POINT, whose size may depend on their distance.
+  const bool polygon_points = g.polygon_mode[0] == PolygonMode::Point || g.polygon_mode[1] == PolygonMode::Point;
+  if (g.user_planes > 0 || polygon_points) g.eye_slot = g.clip_count, g.clip_count += 4;
   return plan;
 }
 

@@ -54,7 +54,7 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
       step_x[i] = static_cast<double>(-dy[i] * S);
       step_y[i] = static_cast<double>(dx[i] * S);
     }
-    depth = offset_depth_plane(depth, plan.geometry.depth_offset, step_x[1], step_x[2], step_y[1], step_y[2]);
+    depth = offset_depth_plane(depth, t.filled ? plan.geometry.depth_offset : DepthOffset{}, step_x[1], step_x[2], step_y[1], step_y[2]);
     auto edge_at = [&](int i, int px, int py) {
       const std::int64_t X = px * S + S / 2, Y = py * S + S / 2;
       return static_cast<double>(dx[i] * (Y - ya[i]) - dy[i] * (X - xa[i]));

@@ -69,7 +69,7 @@ void setup_attributes(const ScreenTriangle& t, const double* attrs, const Attrib
                       const DepthOffset& offset) {
   // 2·area = E0 + E1 + E2 at any point; at pixel (0, 0) the c terms.
   const double area2 = static_cast<double>(s.edge[0].c + s.edge[1].c + s.edge[2].c);
-  s.depth = offset_depth_plane(make_depth_plane(t.z, area2), offset, static_cast<double>(s.edge[1].a), static_cast<double>(s.edge[2].a),
+  s.depth = offset_depth_plane(make_depth_plane(t.z, area2), t.filled ? offset : DepthOffset{}, static_cast<double>(s.edge[1].a), static_cast<double>(s.edge[2].a),
                                static_cast<double>(s.edge[1].b), static_cast<double>(s.edge[2].b));
   s.inv_w = t.inv_w;
   s.affine = t.inv_w[0] == 1.0 && t.inv_w[1] == 1.0 && t.inv_w[2] == 1.0;

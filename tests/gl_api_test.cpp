@@ -1269,6 +1269,74 @@ TEST_F(Gl, LinesAreDrawnAndTheLineBitRestoresThem) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+// glPolygonMode: a quad in LINE mode is its outline (the bytes of GL_LINE_LOOP over its
+// vertices), a vertex whose edge flag is false starts no edge, POINT draws the flagged vertices;
+// GL_POLYGON_MODE reads both faces; GL_POLYGON_BIT restores them; bad enums change nothing.
+TEST_F(Gl, PolygonModesDrawOutlinesWithEdgeFlags) {
+  glDisable(GL_DITHER);
+  glClearColor(0, 0, 0, 0);
+  constexpr int N = kW * kH * 4;
+  std::uint8_t a[N], b[N];
+  const GLfloat q[4][2] = {{-0.8f, -0.7f}, {0.7f, -0.8f}, {0.8f, 0.6f}, {-0.6f, 0.8f}};
+  const auto shape = [&](GLenum mode, bool flag_third) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(mode);
+    for (int k = 0; k < 4; ++k) {
+      glEdgeFlag(k == 2 && !flag_third ? GL_FALSE : GL_TRUE);
+      glColor4ub(static_cast<GLubyte>(60 * k + 30), 200, 100, 255);
+      glVertex2fv(q[k]);
+    }
+    glEnd();
+    glEdgeFlag(GL_TRUE);
+  };
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  shape(GL_QUADS, true);
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, a);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  shape(GL_LINE_LOOP, true);
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, b);
+  EXPECT_EQ(std::memcmp(a, b, N), 0);
+  int outline = 0;
+  for (int i = 0; i < kW * kH; ++i) outline += a[i * 4 + 3] != 0;
+  EXPECT_GT(outline, 15);
+  // Without the edge from vertex 2 to 3 (GL_POLYGON): fewer fragments, all of them the loop's.
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  shape(GL_POLYGON, false);
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, a);
+  int partial = 0;
+  for (int i = 0; i < kW * kH; ++i) {
+    partial += a[i * 4 + 3] != 0;
+    if (a[i * 4 + 3]) EXPECT_NE(b[i * 4 + 3], 0) << i;
+  }
+  EXPECT_LT(partial, outline);
+  // POINT: the three flagged vertices of the polygon.
+  glPolygonMode(GL_FRONT, GL_POINT);
+  glPointSize(1.0f);
+  shape(GL_POLYGON, false);
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, a);
+  int points = 0;
+  for (int i = 0; i < kW * kH; ++i) points += a[i * 4 + 3] != 0;
+  EXPECT_EQ(points, 3);
+  GLint modes[2] = {};
+  glGetIntegerv(GL_POLYGON_MODE, modes);
+  EXPECT_EQ(modes[0], GL_POINT);
+  EXPECT_EQ(modes[1], GL_LINE);
+  glPolygonMode(GL_FRONT, GL_LINE_LOOP);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glPolygonMode(GL_LEFT, GL_FILL);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glGetIntegerv(GL_POLYGON_MODE, modes);
+  EXPECT_EQ(modes[0], GL_POINT);
+  const Snapshot before = snapshot();
+  glPushAttrib(GL_POLYGON_BIT);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glEnable(GL_POLYGON_OFFSET_LINE);
+  glPopAttrib();
+  expect_same(before, snapshot());
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 // GL_POLYGON_BIT saves the polygon offset and its enables (ENABLE_BIT the enables).
 TEST_F(Gl, PolygonOffsetStateAndAttribStack) {
   const Snapshot before = snapshot();
@@ -1699,7 +1767,7 @@ TEST(OSMesa, GetProcAddress) {
                            "glBlendEquationSeparate", "glLoadTransposeMatrixf", "glMultiTexCoord2f", "glActiveTexture",
                            "glClientActiveTexture", "glFogCoordf", "glSecondaryColor3f", "glGetError", "glGetString",
                            "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D", "glLightfv", "glMaterialfv",
-                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple",
+                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple", "glPolygonMode",
                            // aliases
                            "glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord2fARB", "glBindBufferARB",
                            "glGenBuffersARB", "glMapBufferARB", "glUnmapBufferARB", "glSecondaryColor3fEXT", "glFogCoordfEXT",

@@ -206,7 +206,42 @@ void Context::clear(Rgba8 c, double depth) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
+namespace {
+// Per-triangle edge masks as GL's per-vertex edge flags: every triangle's corners become vertices
+// of their own, corner k flagged with bit k.
+VertexArrays corners(const VertexArrays& v, std::span<const std::uint32_t> indices, std::vector<GLboolean>& flags) {
+  VertexArrays e;
+  const auto copy = [&](const auto& from, auto& to, std::uint32_t i) {
+    if (!from.empty()) to.push_back(from[i]);
+  };
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t i = indices[t + static_cast<std::size_t>(k)];
+      copy(v.positions, e.positions, i);
+      copy(v.colors, e.colors, i);
+      copy(v.secondary_colors, e.secondary_colors, i);
+      copy(v.normals, e.normals, i);
+      copy(v.fog_coords, e.fog_coords, i);
+      for (int u = 0; u < kMaxTextureUnits; ++u) copy(v.texcoords[u], e.texcoords[u], i);
+      flags.push_back(((v.edge_masks[t / 3] >> k) & 1) ? GL_TRUE : GL_FALSE);
+    }
+  return e;
+}
+}  // namespace
+
 void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& s) {
+  if (!v.edge_masks.empty() && s.primitive == Primitive::Triangles) {
+    std::vector<GLboolean> flags;
+    const VertexArrays e = corners(v, indices, flags);
+    std::vector<std::uint32_t> all(e.positions.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::uint32_t>(i);
+    glEnableClientState(GL_EDGE_FLAG_ARRAY);
+    glEdgeFlagPointer(0, flags.data());
+    draw(e, all, s);
+    glDisableClientState(GL_EDGE_FLAG_ARRAY);
+    glEdgeFlag(GL_TRUE);  // the array left the current flag undefined (GL 1.5 §2.8)
+    return;
+  }
   const Viewport vp = s.viewport.width > 0 ? s.viewport : Viewport{0, 0, width_, height_};
   glViewport(vp.x, vp.y, vp.width, vp.height);
   glDepthRange(s.depth.range_near, s.depth.range_far);
@@ -414,6 +449,20 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
   if (s.polygon_offset_fill) glEnable(GL_POLYGON_OFFSET_FILL);
   else glDisable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(s.polygon_offset_factor, s.polygon_offset_units);
+  (s.polygon_offset_line ? glEnable : glDisable)(GL_POLYGON_OFFSET_LINE);
+  (s.polygon_offset_point ? glEnable : glDisable)(GL_POLYGON_OFFSET_POINT);
+  const auto mode = [](PolygonMode m) { return m == PolygonMode::Fill ? GL_FILL : m == PolygonMode::Line ? GL_LINE : GL_POINT; };
+  glPolygonMode(GL_FRONT, static_cast<GLenum>(mode(s.polygon_mode[0])));
+  glPolygonMode(GL_BACK, static_cast<GLenum>(mode(s.polygon_mode[1])));
+  if (s.primitive == Primitive::Triangles && (s.polygon_mode[0] != PolygonMode::Fill || s.polygon_mode[1] != PolygonMode::Fill)) {
+    glLineWidth(s.line.width);
+    glLineStipple(s.line.stipple.factor, s.line.stipple.pattern);
+    (s.line.stipple.enabled ? glEnable : glDisable)(GL_LINE_STIPPLE);
+    glPointSize(s.point.size);
+    glPointParameterf(GL_POINT_SIZE_MIN, s.point.min_size);
+    glPointParameterf(GL_POINT_SIZE_MAX, s.point.max_size);
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, s.point.attenuation.data());
+  }
   const BlendState& b = f.blend;
   if (b.enabled) glEnable(GL_BLEND);
   else glDisable(GL_BLEND);

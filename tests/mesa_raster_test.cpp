@@ -519,6 +519,33 @@ TEST(MesaRaster, LinesCoverNearlyTheSamePixels) {
   EXPECT_LE(percent(random_differ, random_covered), 0.5) << mesa::environment();
 }
 
+// Polygon modes: random triangles (ends on the 1/256 grid) outlined (LINE, widths 1 and 2) or
+// as their vertices (POINT), counted by additive blending, against llvmpipe's unfilled stage.
+TEST(MesaRaster, PolygonModesCoverNearlyTheSamePixels) {
+  std::mt19937_64 rng(15);
+  long differ[2] = {}, covered[2] = {};
+  for (int batch = 0; batch < 40; ++batch) {
+    DrawState s = counting_state();
+    const bool points = batch % 4 == 3;
+    s.polygon_mode = {points ? PolygonMode::Point : PolygonMode::Line, points ? PolygonMode::Point : PolygonMode::Line};
+    s.line.width = static_cast<float>(1 + batch % 2);
+    s.point.size = 2.0f;
+    std::vector<std::uint32_t> idx;
+    const VertexArrays v = random_grid_triangles(rng, 12, idx);
+    const Both both = draw_both(v, idx, s);
+    for (int i = 0; i < kSize * kSize; ++i) {
+      const int a = both.ours.color()[static_cast<std::size_t>(i)].r, b = both.theirs[static_cast<std::size_t>(i)].r;
+      covered[points] += a != 0 || b != 0;
+      differ[points] += a != b;
+    }
+  }
+  std::printf("polygon mode LINE: %ld of %ld pixels differ (%.4f%%); POINT: %ld of %ld\n", differ[0], covered[0],
+              percent(differ[0], covered[0]), differ[1], covered[1]);
+  EXPECT_GT(covered[0], 20000);
+  EXPECT_LE(percent(differ[0], covered[0]), 1.0) << mesa::environment();
+  EXPECT_EQ(differ[1], 0) << mesa::environment();
+}
+
 // Smooth-shaded lines, affine and in perspective, widths 1 to 4: where both draw a pixel, its
 // colour within 2 of llvmpipe's (which also gives a wide line's column one value).
 TEST(MesaRaster, LineColoursWithinTwo) {

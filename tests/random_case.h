@@ -463,6 +463,19 @@ inline RandomCase random_case(Rng& r, const CaseOptions& o = {}) {
       p.state.line.width = r.chance(50) ? static_cast<float>(r.range(1, 6)) : r.f(0.3, 9);
       if (r.chance(30)) p.state.line.stipple = {true, static_cast<std::uint16_t>(r.range(0, 0xFFFF)), r.range(1, 4)};
       p.state.line.first_vertex_provokes = r.chance(25);
+    } else if (o.lines && r.chance(20)) {  // polygon modes per face, edge flags, their offsets
+      const PolygonMode modes[3] = {PolygonMode::Fill, PolygonMode::Line, PolygonMode::Point};
+      p.state.polygon_mode = {modes[r.range(0, 2)], modes[r.range(0, 2)]};
+      if (r.chance(50)) {
+        p.vertices.edge_masks.resize(p.indices.size() / 3);
+        for (auto& m : p.vertices.edge_masks) m = static_cast<std::uint8_t>(r.range(0, 7));
+      }
+      p.state.line.width = r.chance(50) ? 1.0f : r.f(0.5, 5);
+      if (r.chance(25)) p.state.line.stipple = {true, static_cast<std::uint16_t>(r.range(0, 0xFFFF)), r.range(1, 3)};
+      p.state.point.size = r.chance(50) ? 1.0f : r.f(0.5, 6);
+      p.state.polygon_offset_line = r.chance(30), p.state.polygon_offset_point = r.chance(30);
+      p.state.polygon_offset_factor = r.f(-4, 4);
+      p.state.polygon_offset_units = static_cast<float>(r.range(-3, 3));
     }
     if (o.clip_planes && r.chance(40))
       for (ClipPlaneState& cp : p.state.clip_planes)
@@ -540,6 +553,10 @@ inline std::string describe(const RandomCase& c) {
       << (d.scissor.enabled ? "on " : "off ") << d.scissor.x << " " << d.scissor.y << " " << d.scissor.width << "x" << d.scissor.height
       << ", cull " << (d.cull.enabled ? "on" : "off") << " mode " << static_cast<int>(d.cull.mode) << " front "
       << static_cast<int>(d.cull.front) << ", shade " << static_cast<int>(d.shade_model) << "\n";
+    s << "  primitive " << static_cast<int>(d.primitive) << ", polygon modes " << static_cast<int>(d.polygon_mode[0]) << "/"
+      << static_cast<int>(d.polygon_mode[1]) << ", edge masks " << p.vertices.edge_masks.size() << ", line width " << d.line.width
+      << " stipple " << d.line.stipple.enabled << " " << d.line.stipple.pattern << "x" << d.line.stipple.factor << ", point size "
+      << d.point.size << ", offsets fill/line/point " << d.polygon_offset_fill << d.polygon_offset_line << d.polygon_offset_point << "\n";
     s << "  depth test " << d.depth.test << " func " << name(d.depth.func) << " mask " << d.depth.mask << " range [" << d.depth.range_near
       << ", " << d.depth.range_far << "]; fog mode " << static_cast<int>(d.fog.mode) << " source " << static_cast<int>(d.fog.source)
       << " density " << d.fog.density << " start " << d.fog.start << " end " << d.fog.end << "\n";

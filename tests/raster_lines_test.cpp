@@ -392,3 +392,100 @@ TEST(RasterLines, FastEqualsReferenceOnRandomLineDraws) {
 }
 
 }  // namespace
+
+namespace {
+
+// Polygon modes (GL 1.5 §3.5.4): LINE draws a polygon's boundary edges as segments — a quad split
+// in two triangles whose shared diagonal is no boundary gives the bytes of its outline drawn as a
+// closed strip; POINT draws the vertices that start a boundary edge; each face takes its own
+// mode after culling; an edge made by clipping is no boundary; GL_POLYGON_OFFSET_LINE moves the
+// lines by the polygon's offset.
+TEST(RasterPolygonMode, LineModeIsTheOutlineAndPointModeTheVertices) {
+  const int W = 40, H = 32;
+  const auto ndc = [](double w, int size) { return static_cast<float>(2.0 * w / size - 1.0); };
+  VertexArrays quad;
+  quad.positions = {{ndc(5.3, W), ndc(4.7, H), 0, 1}, {ndc(33.1, W), ndc(6.2, H), 0, 1}, {ndc(30.6, W), ndc(27.4, H), 0, 1}, {ndc(7.9, W), ndc(25.5, H), 0, 1}};
+  quad.colors = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}};
+  quad.edge_masks = {0b101, 0b011};  // (0, 1, 3): edges 0->1 and 3->0; (1, 2, 3): 1->2 and 2->3
+  const std::vector<std::uint32_t> tris = {0, 1, 3, 1, 2, 3};
+  DrawState s;
+  s.polygon_mode = {PolygonMode::Line, PolygonMode::Line};
+  Framebuffer a(W, H), b(W, H), ref(W, H);
+  draw(a, quad, tris, s);
+  draw_reference(ref, quad, tris, s);
+  EXPECT_TRUE(same(a, ref));
+  DrawState strip;
+  strip.primitive = Primitive::LineStrip;
+  VertexArrays outline = quad;
+  outline.edge_masks.clear();
+  draw(b, outline, std::vector<std::uint32_t>{0, 1, 2, 3, 0}, strip);
+  EXPECT_TRUE(same(a, b));
+  long covered = 0;
+  for (const Rgba8& p : a.color()) covered += p.a != 0;
+  EXPECT_GT(covered, 90);
+  // POINT: the vertices that start a boundary edge (all four here), each a point of size 3.
+  s.polygon_mode = {PolygonMode::Point, PolygonMode::Point};
+  s.point.size = 3.0f;
+  Framebuffer p(W, H), pref(W, H);
+  draw(p, quad, tris, s);
+  draw_reference(pref, quad, tris, s);
+  EXPECT_TRUE(same(p, pref));
+  covered = 0;
+  for (const Rgba8& c : p.color()) covered += c.a != 0;
+  EXPECT_EQ(covered, 4 * 9);
+  // Front filled, back outlined: the quad drawn clockwise is its back.
+  s.polygon_mode = {PolygonMode::Fill, PolygonMode::Line};
+  Framebuffer f(W, H), back(W, H);
+  draw(f, quad, tris, s);
+  draw(back, quad, std::vector<std::uint32_t>{0, 3, 1, 1, 3, 2}, s);
+  long filled = 0, outlined = 0;
+  for (const Rgba8& c : f.color()) filled += c.a != 0;
+  for (const Rgba8& c : back.color()) outlined += c.a != 0;
+  EXPECT_GT(filled, 400);
+  EXPECT_LT(outlined, 150);
+  EXPECT_GT(outlined, 60);
+}
+
+TEST(RasterPolygonMode, ClippedEdgesAreNoBoundaryAndOffsetMovesTheLines) {
+  // A triangle reaching past the right edge: in LINE mode nothing is drawn along the viewport's
+  // edge (the clipped edge is no boundary), so column W - 1 holds only the two crossing edges.
+  const int W = 32, H = 32;
+  VertexArrays t;
+  t.positions = {{-0.8f, -0.8f, 0.25f, 1}, {1.8f, -0.1f, 0.25f, 1}, {-0.7f, 0.8f, 0.25f, 1}};
+  const std::vector<std::uint32_t> idx = {0, 1, 2};
+  DrawState s;
+  s.polygon_mode = {PolygonMode::Line, PolygonMode::Line};
+  s.depth.test = true;
+  s.depth.func = CompareFunc::Always;
+  Framebuffer fb(W, H), ref(W, H);
+  draw(fb, t, idx, s);
+  draw_reference(ref, t, idx, s);
+  EXPECT_TRUE(same(fb, ref));
+  int last_column = 0;
+  for (int y = 0; y < H; ++y) last_column += fb.pixel(W - 1, y).a != 0;
+  EXPECT_LE(last_column, 2);
+  EXPECT_GE(last_column, 1);
+  // Constant depth: m = 0, so GL_POLYGON_OFFSET_LINE adds `units` steps to every line fragment.
+  const std::uint32_t plain = fb.depth()[static_cast<std::size_t>(4 * W + 8)];
+  s.polygon_offset_line = true;
+  s.polygon_offset_factor = 3.0f;
+  s.polygon_offset_units = 1000.0f;
+  Framebuffer off(W, H);
+  draw(off, t, idx, s);
+  int moved = 0;
+  for (std::size_t i = 0; i < fb.depth().size(); ++i)
+    if (fb.color()[i].a != 0) {
+      EXPECT_EQ(off.depth()[i], fb.depth()[i] + 1000u) << i;
+      ++moved;
+    }
+  EXPECT_GT(moved, 40);
+  (void)plain;
+  // The fill offset does not move lines.
+  s.polygon_offset_line = false;
+  s.polygon_offset_fill = true;
+  Framebuffer fill(W, H);
+  draw(fill, t, idx, s);
+  EXPECT_TRUE(same(fill, fb));
+}
+
+}  // namespace
