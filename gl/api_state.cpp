@@ -13,6 +13,7 @@
 #include "gl/debug.h"
 #include "raster/convert.h"
 #include "raster/fixed.h"
+#include "raster/pixels.h"
 #include "raster/framebuffer.h"
 
 using namespace ffr;
@@ -47,6 +48,7 @@ bool* capability(Context& c, GLenum cap) {
     case GL_POINT_SMOOTH: return &s.point.smooth;
     case GL_LINE_SMOOTH: return &s.line.smooth;
     case GL_LINE_STIPPLE: return &s.line.stipple.enabled;
+    case GL_POLYGON_STIPPLE: return &s.polygon_stipple;
     case GL_TEXTURE_2D: return &c.active().enable_2d;
     case GL_TEXTURE_CUBE_MAP: return &c.active().enable_cube;
     case GL_COLOR_MATERIAL: return &s.light.color_material;
@@ -228,6 +230,30 @@ void glPolygonMode(GLenum face, GLenum mode) {
   if (mode != GL_FILL && mode != GL_LINE && mode != GL_POINT) return ctx->set_error(GL_INVALID_ENUM, "the mode is FILL, LINE or POINT");
   if (face != GL_BACK) ctx->s.polygon_mode[0] = mode;
   if (face != GL_FRONT) ctx->s.polygon_mode[1] = mode;
+}
+
+// The polygon stipple (GL 1.5 §3.5.6): a 32 × 32 bitmap unpacked with the pixel-store modes.
+void glPolygonStipple(const GLubyte* mask) {
+  FFR_ENTER_OUTSIDE(glPolygonStipple, mask);
+  if (!mask) return ctx->set_error(GL_INVALID_VALUE, "mask is NULL");
+  const PixelStore& u = ctx->c.unpack;
+  std::uint8_t bits[32 * 32];
+  pixels::unpack_bitmap(32, 32, mask, {u.lsb_first, u.row_length, u.skip_rows, u.skip_pixels, u.alignment}, bits);
+  for (int y = 0; y < 32; ++y) {
+    std::uint32_t r = 0;
+    for (int x = 0; x < 32; ++x) r |= static_cast<std::uint32_t>(bits[y * 32 + x]) << x;
+    ctx->s.stipple[static_cast<std::size_t>(y)] = r;
+  }
+}
+
+void glGetPolygonStipple(GLubyte* mask) {
+  FFR_ENTER_OUTSIDE(glGetPolygonStipple, mask);
+  if (!mask) return ctx->set_error(GL_INVALID_VALUE, "mask is NULL");
+  const PixelStore& p = ctx->c.pack;
+  std::uint8_t bits[32 * 32];
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) bits[y * 32 + x] = (ctx->s.stipple[static_cast<std::size_t>(y)] >> x) & 1u;
+  pixels::pack_bitmap(32, 32, bits, {p.lsb_first, p.row_length, p.skip_rows, p.skip_pixels, p.alignment}, mask);
 }
 
 // Lines (GL 1.5 §3.4), rasterized by raster (geometry.h LineState, lines.h).
@@ -564,6 +590,7 @@ void glPopAttrib() {
     s.polygon_offset_line = o.polygon_offset_line, s.polygon_offset_point = o.polygon_offset_point;
     s.point.smooth = o.point.smooth;
     s.line.smooth = o.line.smooth, s.line.stipple.enabled = o.line.stipple.enabled;
+    s.polygon_stipple = o.polygon_stipple;
     s.sample_alpha_to_coverage = o.sample_alpha_to_coverage, s.sample_alpha_to_one = o.sample_alpha_to_one;
     s.sample_coverage_enable = o.sample_coverage_enable;
     for (int u = 0; u < kUnits; ++u) {
@@ -595,6 +622,8 @@ void glPopAttrib() {
     s.polygon_offset_factor = o.polygon_offset_factor, s.polygon_offset_units = o.polygon_offset_units;
     s.polygon_mode[0] = o.polygon_mode[0], s.polygon_mode[1] = o.polygon_mode[1];
   }
+  if (m & GL_POLYGON_STIPPLE_BIT) s.stipple = o.stipple;
+  if (m & GL_POLYGON_BIT) s.polygon_stipple = o.polygon_stipple;
   if (m & GL_SCISSOR_BIT) {
     s.scissor_test = o.scissor_test;
     std::memcpy(s.scissor, o.scissor, sizeof s.scissor);

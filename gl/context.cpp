@@ -254,6 +254,10 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
     d.polygon_offset_factor = s.polygon_offset_factor;
     d.polygon_offset_units = s.polygon_offset_units;
   }
+  if (s.polygon_stipple) {
+    d.polygon_stipple = true;
+    d.stipple = s.stipple;
+  }
   // Polygon modes: their lines and points take the line and point state and the LINE / POINT
   // offsets.
   if (s.outlines()) {

@@ -97,6 +97,12 @@ struct ServerState {
   bool color_logic_op = false, stencil_test = false, multisample = true, polygon_offset_fill = false;
   bool polygon_offset_line = false, polygon_offset_point = false;
   GLenum polygon_mode[2] = {GL_FILL, GL_FILL};  // front, back (GL_POLYGON_BIT)
+  bool polygon_stipple = false;                  // GL_POLYGON_STIPPLE
+  std::array<std::uint32_t, 32> stipple = [] {   // GL_POLYGON_STIPPLE_BIT: bit x of row y; all ones at first
+    std::array<std::uint32_t, 32> r{};
+    r.fill(0xFFFFFFFFu);
+    return r;
+  }();
   bool outlines() const { return polygon_mode[0] != GL_FILL || polygon_mode[1] != GL_FILL; }
   float polygon_offset_factor = 0.0f, polygon_offset_units = 0.0f;
   // points (GL_POINT_BIT): raster's PointState, its `smooth` the GL_POINT_SMOOTH enable

@@ -103,6 +103,10 @@ struct DrawState {
   Primitive primitive = Primitive::Triangles;
   PointState point{};
   LineState line{};  // lines: width, stipple, the provoking vertex of flat shading
+  // GL_POLYGON_STIPPLE (GL 1.5 §3.5.6): a filled polygon's fragment at window (x, y) is kept
+  // when bit x mod 32 of stipple[y mod 32] is set (not the lines and points of polygon modes).
+  bool polygon_stipple = false;
+  std::array<std::uint32_t, 32> stipple{};
   // glPolygonMode per face (front, back; geometry.h PolygonMode).
   std::array<PolygonMode, 2> polygon_mode{PolygonMode::Fill, PolygonMode::Fill};
   // glPolygonOffset with GL_POLYGON_OFFSET_FILL, _LINE, _POINT (GL 1.5 §3.5.5; interpolate.h

@@ -8,9 +8,42 @@
 #include <algorithm>
 
 namespace ffr {
+namespace {
+
+// A stippled polygon's spans: the runs of kept pixels become the pieces of chunks (at most
+// kMaxPieces pieces and kSpanChunk fragments each, every piece within one anchor block).
+void shade_stippled(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span* spans, int count, Framebuffer& fb,
+                    SpanScratch& scratch) {
+  RowPiece* pieces = scratch.pieces;
+  int np = 0, n = 0;
+  for (int i = 0; i < count; ++i) {
+    const Span& sp = spans[i];
+    const std::uint32_t row = s.stipple_rows[static_cast<std::size_t>(sp.y & 31)];
+    for (int x = sp.x0; x < sp.x1;) {
+      if (((row >> (x & 31)) & 1u) == 0) {
+        ++x;
+        continue;
+      }
+      int end = x + 1;
+      const int limit = std::min({sp.x1, x + (kSpanChunk - n), anchor_col(x) + kAnchorCols});
+      while (end < limit && ((row >> (end & 31)) & 1u) != 0) ++end;
+      pieces[np++] = {sp.y, x, end - x};
+      n += end - x;
+      x = end;
+      if (n == kSpanChunk || np == kMaxPieces) {
+        s.shade_chunk(s, t, chunk, pieces, np, n, fb, scratch);
+        np = n = 0;
+      }
+    }
+  }
+  if (n > 0) s.shade_chunk(s, t, chunk, pieces, np, n, fb, scratch);
+}
+
+}  // namespace
 
 void shade_span(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span& span, Framebuffer& fb,
                 SpanScratch& scratch) {
+  if (s.stipple && t.filled) return shade_stippled(s, t, chunk, &span, 1, fb, scratch);
   for (int x = span.x0; x < span.x1;) {
     const RowPiece p{span.y, x, std::min(anchor_col(x) + kAnchorCols, span.x1) - x};
     s.shade_chunk(s, t, chunk, &p, 1, p.n, fb, scratch);
@@ -20,6 +53,7 @@ void shade_span(const ShadeState& s, const TriangleSetup& t, const SetupChunk& c
 
 void shade_spans(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span* spans, int count, Framebuffer& fb,
                  SpanScratch& scratch) {
+  if (s.stipple && t.filled) return shade_stippled(s, t, chunk, spans, count, fb, scratch);
   int total = 0;
   for (int i = 0; i < count; ++i) total += spans[i].x1 - spans[i].x0;
   if (count < 2 || total >= kGatherBelow * count) {

@@ -70,6 +70,12 @@ struct ShadeState {
   bool depth_test = false;
   CompareFunc depth_func = CompareFunc::Less;
   bool depth_write = false;   // test enabled and mask on
+  // The polygon stipple (DrawState::polygon_stipple) of filled polygons' fragments.
+  bool stipple = false;
+  std::array<std::uint32_t, 32> stipple_rows{};
+  bool stippled_out(const TriangleSetup& t, int x, int y) const {
+    return stipple && t.filled && ((stipple_rows[static_cast<std::size_t>(y & 31)] >> (x & 31)) & 1u) == 0;
+  }
 };
 
 // Fragments per chunk: the combiners' chunk size, so one pipeline call is one of its chunks.

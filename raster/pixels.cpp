@@ -289,4 +289,46 @@ void pack_stencil(Type t, int w, int h, const std::uint8_t* in, const Store& s, 
     }
 }
 
+namespace {
+std::size_t bitmap_stride(int w, const BitmapStore& s) {
+  const std::size_t bits = static_cast<std::size_t>(s.row_length > 0 ? s.row_length : w);
+  const std::size_t a = static_cast<std::size_t>(s.alignment);
+  return ((bits + 7) / 8 + a - 1) / a * a;
+}
+}  // namespace
+
+std::size_t bitmap_extent(int w, int h, const BitmapStore& s) {
+  if (w <= 0 || h <= 0) return 0;
+  const std::size_t last_bit = static_cast<std::size_t>(s.skip_pixels) + static_cast<std::size_t>(w) - 1;
+  return (static_cast<std::size_t>(s.skip_rows) + static_cast<std::size_t>(h) - 1) * bitmap_stride(w, s) + last_bit / 8 + 1;
+}
+
+void unpack_bitmap(int w, int h, const void* data, const BitmapStore& s, std::uint8_t* out) {
+  const auto* base = static_cast<const std::uint8_t*>(data);
+  const std::size_t stride = bitmap_stride(w, s);
+  for (int k = 0; k < h; ++k) {
+    const std::uint8_t* row = base + (static_cast<std::size_t>(s.skip_rows) + static_cast<std::size_t>(k)) * stride;
+    for (int j = 0; j < w; ++j) {
+      const std::size_t bit = static_cast<std::size_t>(s.skip_pixels + j);
+      const int shift = s.lsb_first ? static_cast<int>(bit % 8) : 7 - static_cast<int>(bit % 8);
+      out[static_cast<std::size_t>(k) * static_cast<std::size_t>(w) + static_cast<std::size_t>(j)] = (row[bit / 8] >> shift) & 1;
+    }
+  }
+}
+
+void pack_bitmap(int w, int h, const std::uint8_t* in, const BitmapStore& s, void* data) {
+  auto* base = static_cast<std::uint8_t*>(data);
+  const std::size_t stride = bitmap_stride(w, s);
+  for (int k = 0; k < h; ++k) {
+    std::uint8_t* row = base + (static_cast<std::size_t>(s.skip_rows) + static_cast<std::size_t>(k)) * stride;
+    for (int j = 0; j < w; ++j) {
+      const std::size_t bit = static_cast<std::size_t>(s.skip_pixels + j);
+      const int shift = s.lsb_first ? static_cast<int>(bit % 8) : 7 - static_cast<int>(bit % 8);
+      const std::uint8_t m = static_cast<std::uint8_t>(1u << shift);
+      if (in[static_cast<std::size_t>(k) * static_cast<std::size_t>(w) + static_cast<std::size_t>(j)]) row[bit / 8] |= m;
+      else row[bit / 8] = static_cast<std::uint8_t>(row[bit / 8] & ~m);
+    }
+  }
+}
+
 }  // namespace ffr::pixels

@@ -48,4 +48,17 @@ void pack_depth(Type t, int w, int h, const std::uint32_t* in, const Store& s, v
 // Packs stencil indices as STENCIL_INDEX of an unpacked type (integers, not normalised).
 void pack_stencil(Type t, int w, int h, const std::uint8_t* in, const Store& s, void* data);
 
+// Bitmaps (GL 1.5 §3.6.4, type BITMAP): w × h bits, rows bottom first, row k at
+// (skip_rows + k)·stride bytes, stride = ⌈(row_length or w) / 8⌉ rounded up to the alignment,
+// pixel j at bit skip_pixels + j of its row, from the byte's most significant bit (least with
+// lsb_first). unpack_bitmap() reads them (out: w·h values 0 or 1), pack_bitmap() writes them
+// (the other bits of each byte it touches are left as they were).
+struct BitmapStore {
+  bool lsb_first = false;
+  int row_length = 0, skip_rows = 0, skip_pixels = 0, alignment = 4;
+};
+std::size_t bitmap_extent(int w, int h, const BitmapStore& s);
+void unpack_bitmap(int w, int h, const void* data, const BitmapStore& s, std::uint8_t* out);
+void pack_bitmap(int w, int h, const std::uint8_t* in, const BitmapStore& s, void* data);
+
 }  // namespace ffr::pixels

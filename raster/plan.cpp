@@ -142,6 +142,8 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   sh.depth_func = state.depth.func;
   sh.depth_write = state.depth.test && state.depth.mask;
   sh.writes_primary = !sh.depth_test && sh.pipeline.writes_primary();
+  sh.stipple = state.polygon_stipple && state.primitive == Primitive::Triangles;
+  if (sh.stipple) sh.stipple_rows = state.stipple;
 
   GeometryState& g = plan.geometry;
   g.modelview = glm::dmat4(state.modelview);

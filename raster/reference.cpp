@@ -107,6 +107,8 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
           inside = inside && (E[i] > 0 || (E[i] == 0 && owns[i]));
         }
         if (is_line) inside = line_covers(px, py);
+        // The polygon stipple: a filled polygon's fragment where its bit is clear is not produced.
+        if (sh.stipple && t.filled && ((sh.stipple_rows[static_cast<std::size_t>(py % 32)] >> (px % 32)) & 1u) == 0) inside = false;
         if (!inside) continue;
         const double e0 = static_cast<double>(E[0]), e1 = static_cast<double>(E[1]), e2 = static_cast<double>(E[2]);
         const Weights w = perspective_weights(e0, e1, e2, t.inv_w);

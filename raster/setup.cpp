@@ -31,6 +31,7 @@ namespace {
   s.y_min = static_cast<int>(std::max<std::int64_t>(scissor.y0, y0));
   s.y_max = static_cast<int>(std::min<std::int64_t>(scissor.y1 - 1, y1));
   s.line = l;
+  s.filled = false;
   if (s.x_min > s.x_max || s.y_min > s.y_max) return false;
   s.edge = {make_edge_from<0>(t), make_edge_from<1>(t), make_edge_from<2>(t)};
   return true;
@@ -41,6 +42,7 @@ namespace {
 bool setup_coverage(const ScreenTriangle& t, const Scissor& scissor, TriangleSetup& s) {
   if (t.line.kind != LineKind::None) return setup_line_coverage(t, scissor, s);
   s.line.kind = LineKind::None;
+  s.filled = t.filled;
   // Pixel rows and columns whose centres 256·p + 128 lie within the vertices' extent. Written
   // without branches (min and max as selects, floor(v / 256) as the arithmetic shift v >> 8,
   // C++20): which vertex is lowest is random, and the branches the compiler made of

@@ -42,6 +42,7 @@ struct TriangleSetup {
   bool affine = false;          // inv_w = (1, 1, 1): 1/P = inv_area2 at every pixel
   double inv_area2 = 0;         // 1 / (E0 + E1 + E2)
   LineCoverage line{};          // a line's pixels (ScreenTriangle::line); edge[2] is its segment
+  bool filled = true;           // ScreenTriangle::filled: the polygon stipple applies
 };
 
 struct SetupChunk {

@@ -49,6 +49,7 @@ std::string rgba(Rgba8 c) {
 
 void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, int x, int y, Framebuffer& fb,
                   std::vector<FragmentTrace>& out) {
+  if (s.stippled_out(t, x, y)) return;  // the polygon stipple produces no fragment there
   const AttributeLayout& L = s.layout;
   const Plane* planes = chunk.planes.data() + t.planes;
   FragmentTrace tr;

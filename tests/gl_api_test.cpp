@@ -1337,6 +1337,48 @@ TEST_F(Gl, PolygonModesDrawOutlinesWithEdgeFlags) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+// glPolygonStipple: a 32 x 32 bitmap (pixel-store modes applied) masks filled polygons by window
+// position; glGetPolygonStipple packs it back; GL_POLYGON_STIPPLE_BIT saves it.
+TEST_F(Gl, PolygonStippleMasksFilledPolygons) {
+  glDisable(GL_DITHER);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  GLubyte mask[128];
+  for (int row = 0; row < 32; ++row)
+    for (int b = 0; b < 4; ++b) mask[row * 4 + b] = row % 2 ? 0xAA : 0x55;  // MSB first: x even clear on odd rows
+  glPolygonStipple(mask);
+  glEnable(GL_POLYGON_STIPPLE);
+  glColor4ub(255, 255, 255, 255);
+  glRectf(-1, -1, 1, 1);
+  std::uint8_t px[kW * kH * 4];
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      // 0x55 = 01010101: from the most significant bit, pixels 1, 3, 5, 7 set on even rows.
+      const bool set = y % 2 ? x % 2 == 0 : x % 2 == 1;
+      EXPECT_EQ(px[(y * kW + x) * 4], set ? 255 : 0) << x << "," << y;
+    }
+  GLubyte back[128] = {};
+  glGetPolygonStipple(back);
+  EXPECT_EQ(std::memcmp(back, mask, sizeof mask), 0);
+  glPixelStorei(GL_PACK_LSB_FIRST, GL_TRUE);
+  glGetPolygonStipple(back);
+  EXPECT_EQ(back[0], 0xAA);  // the even row's bits reversed
+  glPixelStorei(GL_PACK_LSB_FIRST, GL_FALSE);
+  const Snapshot before = snapshot();
+  glPushAttrib(GL_POLYGON_STIPPLE_BIT | GL_ENABLE_BIT);
+  GLubyte ones[128];
+  std::memset(ones, 0xFF, sizeof ones);
+  glPolygonStipple(ones);
+  glDisable(GL_POLYGON_STIPPLE);
+  glPopAttrib();
+  expect_same(before, snapshot());
+  glGetPolygonStipple(back);
+  EXPECT_EQ(std::memcmp(back, mask, sizeof mask), 0);
+  glDisable(GL_POLYGON_STIPPLE);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 // GL_POLYGON_BIT saves the polygon offset and its enables (ENABLE_BIT the enables).
 TEST_F(Gl, PolygonOffsetStateAndAttribStack) {
   const Snapshot before = snapshot();
@@ -1767,7 +1809,7 @@ TEST(OSMesa, GetProcAddress) {
                            "glBlendEquationSeparate", "glLoadTransposeMatrixf", "glMultiTexCoord2f", "glActiveTexture",
                            "glClientActiveTexture", "glFogCoordf", "glSecondaryColor3f", "glGetError", "glGetString",
                            "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D", "glLightfv", "glMaterialfv",
-                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple", "glPolygonMode",
+                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple", "glPolygonMode", "glPolygonStipple", "glGetPolygonStipple",
                            // aliases
                            "glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord2fARB", "glBindBufferARB",
                            "glGenBuffersARB", "glMapBufferARB", "glUnmapBufferARB", "glSecondaryColor3fEXT", "glFogCoordfEXT",
@@ -1775,7 +1817,7 @@ TEST(OSMesa, GetProcAddress) {
                            // the OSMesa API itself
                            "OSMesaMakeCurrent", "OSMesaGetProcAddress", "OSMesaCreateContextAttribs"})
     EXPECT_NE(OSMesaGetProcAddress(name), nullptr) << name;
-  for (const char* name : {"glStencilFunc", "glPolygonStipple", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
+  for (const char* name : {"glStencilFunc", "glLogicOp", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
     EXPECT_EQ(OSMesaGetProcAddress(name), nullptr) << name;
   EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);
   EXPECT_EQ(reinterpret_cast<void*>(OSMesaGetProcAddress("glClear")), reinterpret_cast<void*>(&glClear));

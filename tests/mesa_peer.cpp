@@ -449,6 +449,19 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
   if (s.polygon_offset_fill) glEnable(GL_POLYGON_OFFSET_FILL);
   else glDisable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(s.polygon_offset_factor, s.polygon_offset_units);
+  if (s.polygon_stipple) {
+    GLubyte mask[128];
+    for (int y = 0; y < 32; ++y)
+      for (int b = 0; b < 4; ++b) {
+        GLubyte v = 0;
+        for (int k = 0; k < 8; ++k) v = static_cast<GLubyte>(v | (((s.stipple[static_cast<std::size_t>(y)] >> (8 * b + k)) & 1u) << (7 - k)));
+        mask[y * 4 + b] = v;
+      }
+    glPolygonStipple(mask);
+    glEnable(GL_POLYGON_STIPPLE);
+  } else {
+    glDisable(GL_POLYGON_STIPPLE);
+  }
   (s.polygon_offset_line ? glEnable : glDisable)(GL_POLYGON_OFFSET_LINE);
   (s.polygon_offset_point ? glEnable : glDisable)(GL_POLYGON_OFFSET_POINT);
   const auto mode = [](PolygonMode m) { return m == PolygonMode::Fill ? GL_FILL : m == PolygonMode::Line ? GL_LINE : GL_POINT; };

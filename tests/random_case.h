@@ -477,6 +477,10 @@ inline RandomCase random_case(Rng& r, const CaseOptions& o = {}) {
       p.state.polygon_offset_factor = r.f(-4, 4);
       p.state.polygon_offset_units = static_cast<float>(r.range(-3, 3));
     }
+    if (o.lines && r.chance(15)) {  // the polygon stipple
+      p.state.polygon_stipple = true;
+      for (auto& row : p.state.stipple) row = static_cast<std::uint32_t>(r.range(0, 0xFFFF)) << 16 | static_cast<std::uint32_t>(r.range(0, 0xFFFF));
+    }
     if (o.clip_planes && r.chance(40))
       for (ClipPlaneState& cp : p.state.clip_planes)
         if (r.chance(35)) cp = {true, glm::dvec4(r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-0.5, 0.5))};

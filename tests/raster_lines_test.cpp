@@ -489,3 +489,60 @@ TEST(RasterPolygonMode, ClippedEdgesAreNoBoundaryAndOffsetMovesTheLines) {
 }
 
 }  // namespace
+
+namespace {
+
+// The polygon stipple (GL 1.5 §3.5.6): a filled triangle's pixel survives exactly where it is
+// covered without the stipple and its bit (x mod 32 of row y mod 32) is set, through every path
+// (fast on one and two threads, reference); lines, points and polygon-mode outlines ignore it.
+TEST(RasterPolygonStipple, KeepsTheCoveredPixelsWhoseBitIsSet) {
+  std::mt19937 rng(16);
+  std::uniform_real_distribution<float> u(-1.2f, 1.2f), u01(0.0f, 1.0f);
+  const int W = 80, H = 70;
+  long kept = 0, dropped = 0;
+  for (int n = 0; n < 60; ++n) {
+    DrawState s;
+    VertexArrays v;
+    std::vector<std::uint32_t> idx;
+    for (int k = 0; k < 3 * 6; ++k) {
+      v.positions.push_back({u(rng), u(rng), 0, 1});
+      v.colors.push_back({u01(rng), u01(rng), u01(rng), 1});
+      idx.push_back(static_cast<std::uint32_t>(k));
+    }
+    for (auto& r : s.stipple) r = static_cast<std::uint32_t>(rng());
+    Framebuffer plain(W, H), fast(W, H), two(W, H), ref(W, H);
+    draw(plain, v, idx, s);
+    s.polygon_stipple = true;
+    if (n % 5 == 4) s.primitive = n % 2 ? Primitive::Points : Primitive::Lines, s.point.size = 3, idx.resize(16);
+    if (n % 7 == 6) s.polygon_mode = {PolygonMode::Line, PolygonMode::Line};
+    const bool applies = s.primitive == Primitive::Triangles && s.polygon_mode[0] == PolygonMode::Fill;
+    DrawOptions serial, parallel;
+    serial.threads = 1;
+    parallel.threads = 2;
+    draw(fast, v, idx, s, serial);
+    draw(two, v, idx, s, parallel);
+    draw_reference(ref, v, idx, s);
+    ASSERT_TRUE(same(fast, ref)) << n;
+    ASSERT_TRUE(same(two, ref)) << n;
+    if (!applies) {
+      Framebuffer again(W, H);
+      DrawState t = s;
+      t.polygon_stipple = false;
+      draw(again, v, idx, t);
+      EXPECT_TRUE(same(again, fast)) << n;
+      continue;
+    }
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const bool bit = (s.stipple[static_cast<std::size_t>(y % 32)] >> (x % 32)) & 1u;
+        const Rgba8 want = bit ? plain.pixel(x, y) : Rgba8{0, 0, 0, 0};
+        ASSERT_EQ(fast.pixel(x, y), want) << n << " pixel " << x << "," << y;
+        if (plain.pixel(x, y).a != 0) (bit ? kept : dropped) += 1;
+      }
+  }
+  std::printf("%ld pixels kept, %ld dropped by the stipple\n", kept, dropped);
+  EXPECT_GT(kept, 10000);
+  EXPECT_GT(dropped, 10000);
+}
+
+}  // namespace
