@@ -145,6 +145,15 @@ Layout layout_now(const Context& c) {
   return l;
 }
 
+// A point or line draw at GL's defaults for what only polygons read, so that it keeps no draws
+// apart.
+void polygons_only(DrawState& s) {
+  s.polygon_offset_fill = s.polygon_offset_line = s.polygon_offset_point = false;
+  s.polygon_offset_factor = 0, s.polygon_offset_units = 0;
+  s.polygon_mode = {PolygonMode::Fill, PolygonMode::Fill};
+  s.polygon_stipple = false, s.stipple = {};
+}
+
 void draw_vertices_unguarded(Context* ctx, GLenum mode, VertexArrays v, const char* entry, std::uint64_t call) {
   const auto n = static_cast<std::uint32_t>(v.positions.size());
   if (mode == GL_POINTS) {
@@ -156,7 +165,8 @@ void draw_vertices_unguarded(Context* ctx, GLenum mode, VertexArrays v, const ch
     state.primitive = Primitive::Points;
     state.point = ctx->s.point;
     state.point.smooth = false;  // points are rasterized aliased
-    state.polygon_offset_fill = false, state.polygon_offset_factor = 0, state.polygon_offset_units = 0;  // polygons only
+    state.line = {};
+    polygons_only(state);
     ctx->submit(std::move(state), std::move(used), std::move(v), std::move(indices), call, entry);
     return;
   }
@@ -175,7 +185,8 @@ void draw_vertices_unguarded(Context* ctx, GLenum mode, VertexArrays v, const ch
     state.line = ctx->s.line;
     state.line.smooth = false;  // lines are rasterized aliased
     state.line.first_vertex_provokes = ctx->s.provoking_first;
-    state.polygon_offset_fill = false, state.polygon_offset_factor = 0, state.polygon_offset_units = 0;  // polygons only
+    state.point = {};
+    polygons_only(state);
     ctx->submit(std::move(state), std::move(used), std::move(v), std::move(indices), call, entry);
     return;
   }

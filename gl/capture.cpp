@@ -172,6 +172,7 @@ struct Writer {
       else ix.push_back(i);
     }
     m["indices"] = std::move(ix);
+    if (!v.edge_masks.empty()) m["edge_masks"] = v.edge_masks;
     return m;
   }
 
@@ -287,11 +288,38 @@ struct Writer {
                       {"distance_attenuation", {num(pt.attenuation[0]), num(pt.attenuation[1]), num(pt.attenuation[2])}},
                       {"fade_threshold", num(pt.fade_threshold)}};
     }
-    if (s.polygon_offset_fill) {
+    if (s.polygon_offset_fill || s.polygon_offset_line || s.polygon_offset_point) {
       const bool ok = std::fabs(s.polygon_offset_factor) <= 1e30f && std::fabs(s.polygon_offset_units) <= 1e30f;
-      if (!ok) note("a polygon offset beyond 1e30 cannot be written; the offset is dropped");
-      else p["polygon_offset"] = {{"factor", num(s.polygon_offset_factor)}, {"units", num(s.polygon_offset_units)}};
+      if (!ok) {
+        note("a polygon offset beyond 1e30 cannot be written; the offset is dropped");
+      } else {
+        ordered_json o = {{"factor", num(s.polygon_offset_factor)}, {"units", num(s.polygon_offset_units)}};
+        if (!s.polygon_offset_fill) o["fill"] = false;
+        if (s.polygon_offset_line) o["line"] = true;
+        if (s.polygon_offset_point) o["point"] = true;
+        p["polygon_offset"] = o;
+      }
     }
+    if (s.primitive == Primitive::Triangles && (s.polygon_mode[0] != PolygonMode::Fill || s.polygon_mode[1] != PolygonMode::Fill)) {
+      const auto name = [](PolygonMode m) { return m == PolygonMode::Fill ? "fill" : m == PolygonMode::Line ? "line" : "point"; };
+      p["polygon_mode"] = {name(s.polygon_mode[0]), name(s.polygon_mode[1])};
+      // The outlines' lines and points take the line and point state.
+      const LineState& l = s.line;
+      ordered_json line = ordered_json::object();
+      if (l.width <= 1e30f) line["width"] = num(l.width);
+      if (l.stipple.enabled) line["stipple"] = {{"pattern", l.stipple.pattern}, {"factor", l.stipple.factor}};
+      p["line"] = line;
+      const PointState& pt = s.point;
+      if (pt.size <= 1e30f && pt.min_size <= 1e30f && pt.max_size <= 1e30f && std::fabs(pt.attenuation[0]) <= 1e30f &&
+          std::fabs(pt.attenuation[1]) <= 1e30f && std::fabs(pt.attenuation[2]) <= 1e30f)
+        p["point"] = {{"size", num(pt.size)},
+                      {"min_size", num(pt.min_size)},
+                      {"max_size", num(pt.max_size)},
+                      {"distance_attenuation", {num(pt.attenuation[0]), num(pt.attenuation[1]), num(pt.attenuation[2])}},
+                      {"fade_threshold", num(pt.fade_threshold)}};
+      else note("a point parameter beyond 1e30 cannot be written; the outline's points are written with GL's defaults");
+    }
+    if (s.polygon_stipple) p["polygon_stipple"] = s.stipple;
     int last_plane = -1;
     for (int i = 0; i < kMaxClipPlanes; ++i)
       if (s.clip_planes[i].enabled) last_plane = i;

@@ -80,7 +80,7 @@ Mesh Loader::builtin(const Node& n) {
 // Inline arrays. Fills `mesh` (for techniques) and `arrays` (for passes).
 void Loader::inline_mesh(const Node& n, Mesh& mesh, VertexArrays& a, std::vector<std::uint32_t>& indices, MeshDef& def) {
   n.expect_object({"description", "tangents", "positions", "colors", "secondary_colors", "normals", "texcoords", "fog_coords", "indices",
-                   "primitive"},
+                   "primitive", "edge_masks"},
                   "an inline mesh (or use \"builtin\" or \"file\")");
   if (auto p = n.find("primitive")) def.primitive = read_name<Primitive>(*p, "mesh primitive");
   const Primitive prim = def.primitive;
@@ -175,6 +175,13 @@ void Loader::inline_mesh(const Node& n, Mesh& mesh, VertexArrays& a, std::vector
     for (std::size_t i = 0; i < count; ++i) indices.push_back(static_cast<std::uint32_t>(i));
   }
   mesh.indices = indices;
+  if (auto em = n.find("edge_masks")) {
+    if (prim != Primitive::Triangles) em->fail("edge_masks belong to a mesh of triangles");
+    const std::size_t ne = em->expect_array(0, SIZE_MAX, "an array of edge masks, one per triangle (bit k: the edge from its vertex k to k + 1 is a boundary)");
+    if (ne != indices.size() / 3)
+      em->fail("has " + std::to_string(ne) + " edge masks for " + std::to_string(indices.size() / 3) + " triangles (one per triangle)");
+    for (std::size_t i = 0; i < ne; ++i) a.edge_masks.push_back(static_cast<std::uint8_t>((*em)[i].integer(0, 7)));
+  }
 }
 
 MeshDef Loader::mesh(const Node& n) {

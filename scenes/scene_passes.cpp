@@ -220,7 +220,7 @@ LightingState Loader::lighting(const Node& n) {
 Pass Loader::pass(const Node& n) {
   n.expect_object({"name", "description", "mesh", "color", "secondary_color", "normal", "color_sum", "shade_model", "modelview", "projection",
                    "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "lighting", "normalize",
-                   "rescale_normal", "clip_planes", "polygon_offset", "primitive", "point", "line", "units"},
+                   "rescale_normal", "clip_planes", "polygon_offset", "polygon_mode", "polygon_stipple", "primitive", "point", "line", "units"},
                   "a pass");
   Pass p;
   p.label = n.pointer();
@@ -330,9 +330,27 @@ Pass Loader::pass(const Node& n) {
     }
     if (auto f = v->find("fade_threshold")) s.point.fade_threshold = f->number_f(0.0, 1e30);
   }
+  if (auto v = n.find("polygon_mode")) {
+    v->expect_array(2, 2, "[front, back], each \"fill\", \"line\" or \"point\"");
+    for (std::size_t i = 0; i < 2; ++i) {
+      const Node m = (*v)[i];
+      const std::string name = m.string();
+      if (name != "fill" && name != "line" && name != "point") m.fail("a polygon mode is \"fill\", \"line\" or \"point\"");
+      s.polygon_mode[i] = name == "fill" ? PolygonMode::Fill : name == "line" ? PolygonMode::Line : PolygonMode::Point;
+    }
+  }
+  if (auto v = n.find("polygon_stipple")) {
+    v->expect_array(32, 32, "32 rows bottom first, each an integer whose bit x is column x (GL_POLYGON_STIPPLE on)");
+    s.polygon_stipple = true;
+    for (std::size_t i = 0; i < 32; ++i) s.stipple[i] = static_cast<std::uint32_t>((*v)[i].integer(0, 0xFFFFFFFFll));
+  }
   if (auto v = n.find("polygon_offset")) {
-    v->expect_object({"factor", "units"}, "polygon offset (its presence enables GL_POLYGON_OFFSET_FILL)");
+    v->expect_object({"factor", "units", "fill", "line", "point"},
+                     "polygon offset (its presence enables GL_POLYGON_OFFSET_FILL, unless \"fill\" is false)");
     s.polygon_offset_fill = true;
+    if (auto f = v->find("fill")) s.polygon_offset_fill = f->boolean();
+    if (auto f = v->find("line")) s.polygon_offset_line = f->boolean();
+    if (auto f = v->find("point")) s.polygon_offset_point = f->boolean();
     if (auto f = v->find("factor")) s.polygon_offset_factor = f->number_f(-1e30, 1e30);
     if (auto f = v->find("units")) s.polygon_offset_units = f->number_f(-1e30, 1e30);
   }

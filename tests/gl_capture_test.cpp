@@ -294,8 +294,9 @@ void frame_texgen() {
 
 // Lines over a lit sphere: widths 1 to 7, stippled strips and loops (the counter through a strip,
 // restarted per glBegin), flat shading under both provoking-vertex conventions, depth-tested
-// and blended segments, a textured strip from client arrays; two points (their mesh is not a
-// multiple of three indices).
+// and blended segments, a strip from client arrays; polygon modes per face with an edge flag
+// and the line offset; a stippled polygon; two points (their mesh is not a multiple of three
+// indices).
 void frame_lines() {
   glClearColor(0.05f, 0.1f, 0.15f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -357,6 +358,40 @@ void frame_lines() {
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisable(GL_BLEND);
   glLineWidth(1.0f);
+  // Polygon modes: a filled quad with its outline offset toward the eye, a back face as points,
+  // an edge flag cleared, and a stippled rectangle.
+  glDepthFunc(GL_LEQUAL);
+  glColor3f(0.3f, 0.3f, 0.8f);
+  glRectf(0.2f, -0.9f, 1.1f, -0.3f);
+  glPolygonMode(GL_FRONT, GL_LINE);
+  glPolygonMode(GL_BACK, GL_POINT);
+  glEnable(GL_POLYGON_OFFSET_LINE);
+  glPolygonOffset(-1.0f, -2.0f);
+  glLineWidth(2.0f);
+  glBegin(GL_QUADS);
+  glColor3f(1, 1, 1), glVertex2f(0.2f, -0.9f);
+  glColor3f(1, 0, 1), glVertex2f(1.1f, -0.9f);
+  glEdgeFlag(GL_FALSE);
+  glColor3f(0, 1, 1), glVertex2f(1.1f, -0.3f);
+  glEdgeFlag(GL_TRUE);
+  glColor3f(1, 1, 0), glVertex2f(0.2f, -0.3f);
+  glEnd();
+  glPointSize(3.0f);
+  glBegin(GL_TRIANGLES);  // clockwise: its back
+  glColor3f(1, 0.5f, 0), glVertex2f(-1.1f, -0.9f);
+  glVertex2f(-0.6f, -0.2f);
+  glVertex2f(-0.3f, -0.9f);
+  glEnd();
+  glDisable(GL_POLYGON_OFFSET_LINE);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glLineWidth(1.0f);
+  GLubyte mask[128];
+  for (int k = 0; k < 128; ++k) mask[k] = static_cast<GLubyte>(k * 37 + 11);
+  glPolygonStipple(mask);
+  glEnable(GL_POLYGON_STIPPLE);
+  glColor3f(0.9f, 0.8f, 0.2f);
+  glRectf(-0.4f, 0.2f, 0.4f, 0.9f);
+  glDisable(GL_POLYGON_STIPPLE);
   glPointSize(5.0f);
   glBegin(GL_POINTS);
   glColor3f(1, 0.5f, 0), glVertex3f(0.2f, -0.5f, 1.0f);
