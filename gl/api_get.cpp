@@ -171,6 +171,12 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_COLOR_CLEAR_VALUE: color4(s.clear_color); return true;
     case GL_DEPTH_CLEAR_VALUE: out.kind = Kind::Color; out.add(s.clear_depth); return true;
     case GL_STENCIL_CLEAR_VALUE: out.add(s.clear_stencil); return true;
+    case GL_STENCIL_FUNC: out.add(s.stencil_func); return true;
+    case GL_STENCIL_REF: out.add(s.stencil_ref); return true;
+    case GL_STENCIL_VALUE_MASK: out.add(s.stencil_value_mask & 0xff); return true;
+    case GL_STENCIL_FAIL: out.add(s.stencil_fail); return true;
+    case GL_STENCIL_PASS_DEPTH_FAIL: out.add(s.stencil_zfail); return true;
+    case GL_STENCIL_PASS_DEPTH_PASS: out.add(s.stencil_zpass); return true;
     case GL_INDEX_CLEAR_VALUE: out.add(s.clear_index); return true;
     case GL_DRAW_BUFFER: out.add(s.draw_buffer); return true;
     case GL_READ_BUFFER: out.add(s.read_buffer); return true;
@@ -481,7 +487,7 @@ void glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum 
     if (format == GL_DEPTH_COMPONENT) {
       pixels::pack_depth(pt, cw, 1, ctx->fb.depth_row(yy) + x0, row, data);
     } else if (format == GL_STENCIL_INDEX) {
-      pixels::pack_stencil(pt, cw, 1, ctx->stencil.data() + static_cast<std::size_t>(yy) * ctx->width + x0, row, data);
+      pixels::pack_stencil(pt, cw, 1, ctx->fb.stencil_row(yy) + x0, row, data);
     } else {
       pixels::Format pf;
       color_transfer(ctx, format, type, pf, pt);

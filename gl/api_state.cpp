@@ -68,7 +68,7 @@ bool* capability(Context& c, GLenum cap) {
 // (glIsEnabled reports it) and, enabled, they have no effect; FFRASTER_GL_DEBUG says so.
 bool unimplemented_effect(GLenum cap) {
   switch (cap) {
-    case GL_COLOR_LOGIC_OP: case GL_STENCIL_TEST: case GL_POINT_SMOOTH:
+    case GL_COLOR_LOGIC_OP: case GL_POINT_SMOOTH:
     case GL_LINE_SMOOTH: case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
       return true;
     default:
@@ -462,17 +462,27 @@ void glClear(GLbitfield mask) {
   op.color_mask = s.color_mask;
   if (ctx->format == GL_RGB || ctx->format == OSMESA_BGR) op.color_mask[3] = false;
   op.clear_depth = s.clear_depth;
+  op.stencil = (mask & GL_STENCIL_BUFFER_BIT) && ctx->stencil_bits > 0 && (s.stencil_writemask & 0xff) != 0;
+  op.clear_stencil = static_cast<std::uint8_t>(s.clear_stencil & 0xff);
+  op.stencil_mask = static_cast<std::uint8_t>(s.stencil_writemask & 0xff);
   op.x0 = x0, op.y0 = y0, op.x1 = x1, op.y1 = y1;
   ctx->clear(op);
-  if (mask & GL_STENCIL_BUFFER_BIT && ctx->stencil_bits > 0) {
-    const auto v = static_cast<std::uint8_t>(s.clear_stencil & 0xff);
-    const auto wm = static_cast<std::uint8_t>(s.stencil_writemask & 0xff);
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
-        std::uint8_t& p = ctx->stencil[static_cast<std::size_t>(y) * ctx->width + x];
-        p = static_cast<std::uint8_t>((p & ~wm) | (v & wm));
-      }
-  }
+}
+
+// The stencil test (GL 1.5 §4.1.5), applied by raster (raster/stencil.h).
+void glStencilFunc(GLenum func, GLint ref, GLuint mask) {
+  FFR_ENTER_OUTSIDE(glStencilFunc, func, ref, mask);
+  CompareFunc f;
+  if (!from_gl(kCompareFuncs, func, f)) return ctx->set_error(GL_INVALID_ENUM, token_name(func) + " is not a comparison function");
+  ctx->s.stencil_func = func, ctx->s.stencil_ref = ref, ctx->s.stencil_value_mask = mask;
+}
+
+void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
+  FFR_ENTER_OUTSIDE(glStencilOp, fail, zfail, zpass);
+  StencilOp o;
+  if (!from_gl(kStencilOps, fail, o) || !from_gl(kStencilOps, zfail, o) || !from_gl(kStencilOps, zpass, o))
+    return ctx->set_error(GL_INVALID_ENUM, "a stencil operation is KEEP, ZERO, REPLACE, INCR, DECR, INVERT, INCR_WRAP or DECR_WRAP");
+  ctx->s.stencil_fail = fail, ctx->s.stencil_zfail = zfail, ctx->s.stencil_zpass = zpass;
 }
 
 void glFinish() {
@@ -628,7 +638,11 @@ void glPopAttrib() {
     s.scissor_test = o.scissor_test;
     std::memcpy(s.scissor, o.scissor, sizeof s.scissor);
   }
-  if (m & GL_STENCIL_BUFFER_BIT) s.stencil_test = o.stencil_test, s.clear_stencil = o.clear_stencil, s.stencil_writemask = o.stencil_writemask;
+  if (m & GL_STENCIL_BUFFER_BIT) {
+    s.stencil_test = o.stencil_test, s.clear_stencil = o.clear_stencil, s.stencil_writemask = o.stencil_writemask;
+    s.stencil_func = o.stencil_func, s.stencil_ref = o.stencil_ref, s.stencil_value_mask = o.stencil_value_mask;
+    s.stencil_fail = o.stencil_fail, s.stencil_zfail = o.stencil_zfail, s.stencil_zpass = o.stencil_zpass;
+  }
   if (m & GL_TEXTURE_BIT) {
     s.active_unit = o.active_unit;
     for (int u = 0; u < kUnits; ++u) {

@@ -320,6 +320,16 @@ struct Writer {
       else note("a point parameter beyond 1e30 cannot be written; the outline's points are written with GL's defaults");
     }
     if (s.polygon_stipple) p["polygon_stipple"] = s.stipple;
+    if (s.stencil.test) {
+      const StencilState& st = s.stencil;
+      p["stencil"] = {{"func", std::string(names::of(st.func))},
+                      {"ref", st.ref},
+                      {"value_mask", st.value_mask},
+                      {"write_mask", st.write_mask},
+                      {"fail", std::string(names::of(st.fail))},
+                      {"depth_fail", std::string(names::of(st.depth_fail))},
+                      {"depth_pass", std::string(names::of(st.depth_pass))}};
+    }
     int last_plane = -1;
     for (int i = 0; i < kMaxClipPlanes; ++i)
       if (s.clip_planes[i].enabled) last_plane = i;
@@ -409,6 +419,10 @@ ordered_json clear_pass(const ClearOp& c, int width, int height) {
   ordered_json cl;
   if (c.color) cl["color"] = rgba(c.clear_color);
   if (c.depth) cl["depth"] = c.clear_depth;
+  if (c.stencil) {
+    cl["stencil"] = c.clear_stencil;
+    if (c.stencil_mask != 0xFF) cl["stencil_mask"] = c.stencil_mask;
+  }
   cl["color_mask"] = c.color_mask;
   if (c.x0 != 0 || c.y0 != 0 || c.x1 != width || c.y1 != height) cl["scissor"] = {c.x0, c.y0, std::max(0, c.x1 - c.x0), std::max(0, c.y1 - c.y0)};
   return {{"clear", cl}};
@@ -443,9 +457,15 @@ void Capture::end_frame(int width, int height, bool depth) {
     }
     ordered_json meshes = ordered_json::object();
     ordered_json passes = ordered_json::array();
+    if (first == 1 && c0.stencil) {  // the scene's clear has no stencil: the stencil part as a pass of its own
+      ClearOp s = c0;
+      s.color = s.depth = false;
+      passes.push_back(clear_pass(s, width, height));
+    }
     for (std::size_t i = first; i < ops.size(); ++i) {
       if (!ops[i].draw) {
-        passes.push_back(clear_pass(ops[i].clear, width, height));
+        const ClearOp& c = ops[i].clear;
+        if (c.color || c.depth || c.stencil) passes.push_back(clear_pass(c, width, height));
         continue;
       }
       const std::string mesh_name = "m" + std::to_string(meshes.size());

@@ -254,6 +254,17 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
     d.polygon_offset_factor = s.polygon_offset_factor;
     d.polygon_offset_units = s.polygon_offset_units;
   }
+  if (s.stencil_test && stencil_bits > 0) {
+    StencilState& st = d.stencil;
+    st.test = true;
+    from_gl(kCompareFuncs, s.stencil_func, st.func);
+    st.ref = s.stencil_ref;
+    st.value_mask = static_cast<std::uint8_t>(s.stencil_value_mask & 0xff);
+    st.write_mask = static_cast<std::uint8_t>(s.stencil_writemask & 0xff);
+    from_gl(kStencilOps, s.stencil_fail, st.fail);
+    from_gl(kStencilOps, s.stencil_zfail, st.depth_fail);
+    from_gl(kStencilOps, s.stencil_zpass, st.depth_pass);
+  }
   if (s.polygon_stipple) {
     d.polygon_stipple = true;
     d.stipple = s.stipple;
@@ -376,10 +387,12 @@ void Context::clear(const ClearOp& op) {
   if (frame) {
     if (op.color) frame->clear_color(op.clear_color, op.color_mask, op.x0, op.y0, op.x1, op.y1);
     if (op.depth) frame->clear_depth(op.clear_depth, op.x0, op.y0, op.x1, op.y1);
+    if (op.stencil) frame->clear_stencil(op.clear_stencil, op.stencil_mask, op.x0, op.y0, op.x1, op.y1);
     return;
   }
   if (op.color) fb.clear_color(op.clear_color, op.color_mask, op.x0, op.y0, op.x1, op.y1);
   if (op.depth) fb.clear_depth(op.clear_depth, op.x0, op.y0, op.x1, op.y1);
+  if (op.stencil) fb.clear_stencil(op.clear_stencil, op.stencil_mask, op.x0, op.y0, op.x1, op.y1);
 }
 
 void Context::ensure_fb() {

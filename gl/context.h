@@ -130,6 +130,10 @@ struct ServerState {
   float clear_index = 0.0f;
   GLuint index_mask = ~0u;
   GLuint stencil_writemask = ~0u;
+  // glStencilFunc, glStencilOp (GL_STENCIL_BUFFER_BIT)
+  GLenum stencil_func = GL_ALWAYS, stencil_fail = GL_KEEP, stencil_zfail = GL_KEEP, stencil_zpass = GL_KEEP;
+  GLint stencil_ref = 0;
+  GLuint stencil_value_mask = ~0u;
   // geometry
   GLint viewport[4] = {0, 0, 0, 0};
   GLint scissor[4] = {0, 0, 0, 0};
@@ -225,7 +229,8 @@ struct CallArguments {
 
 // One glClear of colour and/or depth, as raster's Framebuffer clears take it.
 struct ClearOp {
-  bool color = false, depth = false;
+  bool color = false, depth = false, stencil = false;
+  std::uint8_t clear_stencil = 0, stencil_mask = 0xFF;
   Rgba8 clear_color{};
   std::array<bool, 4> color_mask{true, true, true, true};
   double clear_depth = 1.0;
@@ -269,7 +274,6 @@ class Context {
   // not FILL (immediate_edges inside glBegin/glEnd).
   std::vector<std::uint8_t> vertex_edges;
   bool immediate_edges = false;
-  std::vector<std::uint8_t> stencil;  // width × height, row 0 at the bottom
   // The current raster position (GL 1.5 §2.13, table 6.5).
   struct RasterPos {
     bool valid = true;

@@ -23,6 +23,12 @@ inline constexpr Token<CompareFunc> kCompareFuncs[] = {
     {GL_GEQUAL, CompareFunc::Gequal}, {GL_ALWAYS, CompareFunc::Always},
 };
 
+inline constexpr Token<StencilOp> kStencilOps[] = {
+    {GL_KEEP, StencilOp::Keep},         {GL_ZERO, StencilOp::Zero},          {GL_REPLACE, StencilOp::Replace},
+    {GL_INCR, StencilOp::Incr},         {GL_DECR, StencilOp::Decr},          {GL_INVERT, StencilOp::Invert},
+    {GL_INCR_WRAP, StencilOp::IncrWrap}, {GL_DECR_WRAP, StencilOp::DecrWrap},
+};
+
 inline constexpr Token<BlendFactor> kBlendFactors[] = {
     {GL_ZERO, BlendFactor::Zero},
     {GL_ONE, BlendFactor::One},

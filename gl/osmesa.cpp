@@ -103,7 +103,6 @@ GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsize
   try {
     if (c.width != width || c.height != height) {
       c.fb = Framebuffer(width, height);
-      c.stencil.assign(c.stencil_bits > 0 ? static_cast<std::size_t>(width) * height : 0, 0);
     }
   } catch (const std::bad_alloc&) {
     return GL_FALSE;

@@ -19,6 +19,7 @@
 #include "raster/lighting.h"
 #include "raster/texture.h"
 #include "raster/span_kernels.h"
+#include "raster/stencil.h"
 #include "raster/trace.h"
 
 namespace ffr {
@@ -128,6 +129,7 @@ struct DrawState {
   FragmentState fragment{};  // texture environments, colour sum, fog colour, alpha test, blend, mask
   FogState fog{};
   DepthState depth{};
+  StencilState stencil{};  // raster/stencil.h
   DrawState() {
     for (auto& t : current_texcoord) t = {0, 0, 0, 1};
     for (auto& m : texture_matrix) m = glm::mat4(1.0f);

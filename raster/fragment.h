@@ -17,6 +17,7 @@
 #include "raster/interpolate.h"
 #include "raster/setup.h"
 #include "raster/span_kernels.h"
+#include "raster/stencil.h"
 #include "raster/texture.h"
 #include "raster/trace.h"
 #include "raster/traverse.h"
@@ -70,6 +71,13 @@ struct ShadeState {
   bool depth_test = false;
   CompareFunc depth_func = CompareFunc::Less;
   bool depth_write = false;   // test enabled and mask on
+  // The stencil test and operations (raster/stencil.h), when the test is enabled; `probe`: the
+  // alpha test decides whether a fragment failing the stencil or depth test still updates the
+  // buffer, so the pipeline runs once more to learn it (only with the alpha test on and a fail
+  // or depth-fail operation that is not KEEP).
+  bool stencil = false;
+  StencilState stencil_state{};
+  bool stencil_probe = false;
   // The polygon stipple (DrawState::polygon_stipple) of filled polygons' fragments.
   bool stipple = false;
   std::array<std::uint32_t, 32> stipple_rows{};
@@ -115,6 +123,10 @@ struct SpanScratch {
   double e[3][kSpanChunk + 8];  // + 8: fill_edges() writes whole blocks of 8
   Rgba8 dst[kSpanChunk];
   std::uint32_t zs[kSpanChunk];
+  // Stencil: the stored values (gathered, like zs), the stencil and depth test results, the
+  // alpha test's (probe), and the probe's scratch colours.
+  std::uint8_t ss[kSpanChunk], spass[kSpanChunk], zpass[kSpanChunk], apass[kSpanChunk];
+  Rgba8 probe[kSpanChunk];
   // The row pieces of a gathered chunk, and the span handed to the pipeline: kept here because
   // both have default member initialisers, and zeroing them per chunk (a rep stos each) cost
   // more than shading a small triangle's pixels. The span's texel pointers are the same for

@@ -410,6 +410,16 @@ void Frame::clear_depth(double d, int x0, int y0, int x1, int y1) {
   pixels_ += std::int64_t{x1 - x0} * (y1 - y0);
 }
 
+void Frame::clear_stencil(std::uint8_t s, std::uint8_t mask, int x0, int y0, int x1, int y1) {
+  x0 = std::max(x0, 0), y0 = std::max(y0, 0), x1 = std::min(x1, fb_.width()), y1 = std::min(y1, fb_.height());
+  if (x0 >= x1 || y0 >= y1 || mask == 0) return;
+  if (serial_ || ops_.empty()) return fb_.clear_stencil(s, mask, x0, y0, x1, y1);
+  Op op{Op::Kind::ClearStencil};
+  op.x0 = x0, op.y0 = y0, op.x1 = x1, op.y1 = y1, op.stencil = s, op.stencil_mask = mask;
+  ops_.push_back(op);
+  pixels_ += std::int64_t{x1 - x0} * (y1 - y0);
+}
+
 void Frame::flush() {
   if (!ops_.empty()) {
     const int band_threads = pixels_ < kParallelPixels ? 1 : options_.threads;
@@ -432,6 +442,10 @@ void Frame::run_band(int b) {
       for (int y = r0; y < r1; ++y) {
         if (op.kind == Op::Kind::ClearDepth) {
           std::fill(fb_.depth_row(y) + op.x0, fb_.depth_row(y) + op.x1, op.depth);
+          continue;
+        }
+        if (op.kind == Op::Kind::ClearStencil) {
+          fb_.clear_stencil(op.stencil, op.stencil_mask, op.x0, y, op.x1, y + 1);
           continue;
         }
         Rgba8* row = fb_.color_row(y);

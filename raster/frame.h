@@ -56,6 +56,7 @@ class Frame {
   // (clipped to the buffer). With nothing recorded before them they run at once.
   void clear_color(Rgba8 c, std::array<bool, 4> mask, int x0, int y0, int x1, int y1);
   void clear_depth(double d, int x0, int y0, int x1, int y1);
+  void clear_stencil(std::uint8_t s, std::uint8_t mask, int x0, int y0, int x1, int y1);
 
   // Executes everything recorded, in order, and empties the frame (its storage is kept for the
   // next frame).
@@ -69,12 +70,13 @@ class Frame {
 
  private:
   struct Op {
-    enum class Kind : std::uint8_t { Draw, ClearColor, ClearDepth } kind;
+    enum class Kind : std::uint8_t { Draw, ClearColor, ClearDepth, ClearStencil } kind;
     std::uint32_t index = 0;  // into draws_ for a draw
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     Rgba8 color{};
     std::array<bool, 4> mask{};
     std::uint32_t depth = 0;
+    std::uint8_t stencil = 0, stencil_mask = 0;
   };
   void record_chunks(const std::shared_ptr<const DrawPlan>& plan, const VertexArrays& v, std::span<const std::uint32_t> indices,
                      int c0, int c1, std::vector<FragmentTrace>* trace);

@@ -18,6 +18,7 @@ Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height)
   const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   color_.assign(n, Rgba8{});
   depth_.assign(n, depth_from_unit(1.0));
+  stencil_.assign(n, 0);
 }
 
 namespace {
@@ -76,6 +77,16 @@ void Framebuffer::clear_depth(double d, int x0, int y0, int x1, int y1) {
   const std::uint32_t v = depth_from_unit(d);
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) depth_[index(x, y)] = v;
+}
+
+void Framebuffer::clear_stencil(std::uint8_t s, std::uint8_t mask, int x0, int y0, int x1, int y1) {
+  x0 = std::max(x0, 0), y0 = std::max(y0, 0), x1 = std::min(x1, width_), y1 = std::min(y1, height_);
+  const auto keep = static_cast<std::uint8_t>(~mask), set = static_cast<std::uint8_t>(s & mask);
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      std::uint8_t& v = stencil_[index(x, y)];
+      v = static_cast<std::uint8_t>((v & keep) | set);
+    }
 }
 
 }  // namespace ffr

@@ -1,6 +1,7 @@
-// raster/framebuffer.h — the colour and depth buffers draw() writes (GL 1.5 §4.1, §4.2.3).
-// In: a size, clear values. Out: an RGBA8 colour buffer and a 32-bit unsigned normalized depth
-// buffer, row 0 at window y = 0 (the bottom row, GL order), x left to right.
+// raster/framebuffer.h — the colour, depth and stencil buffers draw() writes (GL 1.5 §4.1,
+// §4.2.3). In: a size, clear values. Out: an RGBA8 colour buffer, a 32-bit unsigned normalized
+// depth buffer and an 8-bit stencil buffer, row 0 at window y = 0 (the bottom row, GL order), x
+// left to right.
 #pragma once
 
 #include <array>
@@ -45,6 +46,9 @@ class Framebuffer {
   // with the scissor test on (GL 1.5 §4.2.3).
   void clear_color(Rgba8 c, std::array<bool, 4> mask, int x0, int y0, int x1, int y1);
   void clear_depth(double d, int x0, int y0, int x1, int y1);
+  // glClear of the stencil buffer: the bits of `mask` (glStencilMask) take those of s, in the
+  // pixels x0 <= x < x1, y0 <= y < y1 (clipped to the buffer).
+  void clear_stencil(std::uint8_t s, std::uint8_t mask, int x0, int y0, int x1, int y1);
   Rgba8& pixel(int x, int y) { return color_[index(x, y)]; }
   Rgba8 pixel(int x, int y) const { return color_[index(x, y)]; }
   std::uint32_t depth_at(int x, int y) const { return depth_[index(x, y)]; }
@@ -52,15 +56,19 @@ class Framebuffer {
   std::span<const Rgba8> color() const { return color_; }
   std::span<std::uint32_t> depth() { return depth_; }
   std::span<const std::uint32_t> depth() const { return depth_; }
+  std::span<std::uint8_t> stencil() { return stencil_; }
+  std::span<const std::uint8_t> stencil() const { return stencil_; }
   // Row y of each buffer (width() entries).
   Rgba8* color_row(int y) { return color_.data() + index(0, y); }
   std::uint32_t* depth_row(int y) { return depth_.data() + index(0, y); }
+  std::uint8_t* stencil_row(int y) { return stencil_.data() + index(0, y); }
 
  private:
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x); }
   int width_ = 0, height_ = 0;
   std::vector<Rgba8> color_;
   std::vector<std::uint32_t> depth_;  // 32-bit unsigned normalized, window z in [0,1]
+  std::vector<std::uint8_t> stencil_;  // 8-bit stencil indices, 0 at first
 };
 
 }  // namespace ffr

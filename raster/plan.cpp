@@ -141,7 +141,13 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   sh.depth_test = state.depth.test;
   sh.depth_func = state.depth.func;
   sh.depth_write = state.depth.test && state.depth.mask;
-  sh.writes_primary = !sh.depth_test && sh.pipeline.writes_primary();
+  sh.writes_primary = !sh.depth_test && !state.stencil.test && sh.pipeline.writes_primary();
+  sh.stencil = state.stencil.test;
+  if (sh.stencil) {
+    sh.stencil_state = state.stencil;
+    const StencilState& st = state.stencil;
+    sh.stencil_probe = state.fragment.alpha_test.enabled && (st.fail != StencilOp::Keep || st.depth_fail != StencilOp::Keep);
+  }
   sh.stipple = state.polygon_stipple && state.primitive == Primitive::Triangles;
   if (sh.stipple) sh.stipple_rows = state.stipple;
 

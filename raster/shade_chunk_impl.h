@@ -162,18 +162,32 @@ void anchor_projected(const Plane* p, const TriangleSetup& t, const RowPiece* pi
 
 // The n fragments of a chunk whose edge values `e` gives (RowEdges along one row, GivenEdges
 // gathered from several), at the `count` row pieces `pieces`, their colours and stored depths at
-// crow and drow. Returns false when it wrote nothing (every fragment failed the depth test).
+// crow and drow (stencil values at srow). Returns false when it wrote nothing (every fragment
+// failed the depth test, and no stencil operation can change the buffer).
 // edges_ready() makes e's values available: a gathered chunk's are formed only when the depth
 // test or the weights read them (an affine triangle's anchored planes do not).
 template <class Edges, class EdgesReady>
 bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Edges& e, const EdgesReady& edges_ready,
-           const RowPiece* pieces, int count, int n, Rgba8* crow, std::uint32_t* drow, SpanScratch& m) {
+           const RowPiece* pieces, int count, int n, Rgba8* crow, std::uint32_t* drow, std::uint8_t* srow, SpanScratch& m) {
   const AttributeLayout& L = s.layout;
   const Plane* planes = chunk.planes.data() + t.planes;
+  bool any = true;
   if (s.depth_test) {
     edges_ready();
     const double dp[3] = {t.depth.z0, t.depth.g1, t.depth.g2};
-    if (!depth_test(dp, e, n, s.depth_func, drow, m.z, m.live)) return false;
+    any = depth_test(dp, e, n, s.depth_func, drow, m.z, m.live);
+  }
+  const StencilState& st = s.stencil_state;
+  const std::uint8_t ref = st.clamped_ref();
+  if (s.stencil) {
+    // The stencil test beside the depth test, neither with a side effect yet: live = S and Z.
+    for (int i = 0; i < n; ++i) {
+      m.zpass[i] = s.depth_test ? m.live[i] : 1;
+      m.spass[i] = stencil_passes(st.func, ref, st.value_mask, srow[i]) ? 1 : 0;
+      m.live[i] = m.zpass[i] & m.spass[i];
+    }
+  } else if (!any) {
+    return false;
   }
 
   // Weights, structure of arrays so the attribute loops below vectorise: filled only once
@@ -304,11 +318,28 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
   span.primary = m.primary;
   span.secondary = L.secondary >= 0 ? m.secondary : nullptr;
   span.fog = L.fog >= 0 ? m.fog : nullptr;
-  span.live = s.depth_test ? m.live : nullptr;
+  span.live = s.depth_test || s.stencil ? m.live : nullptr;
   span.color = crow;
-  span.passed = s.depth_write ? m.passed : nullptr;
+  span.passed = s.depth_write || s.stencil ? m.passed : nullptr;
+  if (s.stencil_probe) {
+    // Which fragments pass the alpha test, live or not: a run over a copy of the colours.
+    std::memcpy(m.probe, crow, sizeof(Rgba8) * static_cast<std::size_t>(n));
+    FragmentSpan probe = span;
+    probe.live = nullptr;
+    probe.color = m.probe;
+    probe.passed = m.apass;
+    s.pipeline.run(probe);
+  }
   s.pipeline.run(span);
   if (s.depth_write) write_passed(m.passed, m.z, n, drow);
+  if (s.stencil)
+    for (int i = 0; i < n; ++i) {
+      // A fragment the alpha test discards changes nothing (without the probe, a fragment that is
+      // not live can only meet KEEP, or the alpha test is off).
+      const bool alpha = s.stencil_probe ? m.apass[i] != 0 : (m.live[i] ? m.passed[i] != 0 : true);
+      const StencilOp op = !m.spass[i] ? st.fail : !m.zpass[i] ? st.depth_fail : st.depth_pass;
+      if (alpha) srow[i] = stencil_apply(op, srow[i], ref, st.write_mask);
+    }
   return true;
 }
 
@@ -326,7 +357,7 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     const int y = pieces[0].y, x = pieces[0].x;
     const double E[3] = {static_cast<double>(t.edge[0].at(x, y)), static_cast<double>(t.edge[1].at(x, y)),
                          static_cast<double>(t.edge[2].at(x, y))};
-    shade(s, t, chunk, RowEdges(E, a), [] {}, pieces, 1, n, fb.color_row(y) + x, fb.depth_row(y) + x, m);
+    shade(s, t, chunk, RowEdges(E, a), [] {}, pieces, 1, n, fb.color_row(y) + x, fb.depth_row(y) + x, fb.stencil_row(y) + x, m);
     return;
   }
   double Ep[3 * kMaxPieces];
@@ -338,6 +369,7 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     len[p] = r.n;
     std::memcpy(m.dst + o, fb.color_row(r.y) + r.x, sizeof(Rgba8) * static_cast<std::size_t>(r.n));
     if (s.depth_test) std::memcpy(m.zs + o, fb.depth_row(r.y) + r.x, sizeof(std::uint32_t) * static_cast<std::size_t>(r.n));
+    if (s.stencil) std::memcpy(m.ss + o, fb.stencil_row(r.y) + r.x, static_cast<std::size_t>(r.n));
     o += r.n;
   }
   bool filled = false;
@@ -351,13 +383,14 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     // The padding the weight loops compute: finite values, read by no result.
     for (int j = j0; j < 3; ++j) std::fill(m.e[j] + n, m.e[j] + std::min(kSpanChunk, (n + 15) & ~15), 1.0);
   };
-  if (!shade(s, t, chunk, GivenEdges{m.e[0], m.e[1], m.e[2]}, edges_ready, pieces, count, n, m.dst, m.zs, m)) return;
+  if (!shade(s, t, chunk, GivenEdges{m.e[0], m.e[1], m.e[2]}, edges_ready, pieces, count, n, m.dst, m.zs, m.ss, m)) return;
   // The colours and depths of the pieces back into their rows.
   o = 0;
   for (int p = 0; p < count; ++p) {
     const RowPiece& r = pieces[p];
     std::memcpy(fb.color_row(r.y) + r.x, m.dst + o, sizeof(Rgba8) * static_cast<std::size_t>(r.n));
     if (s.depth_write) std::memcpy(fb.depth_row(r.y) + r.x, m.zs + o, sizeof(std::uint32_t) * static_cast<std::size_t>(r.n));
+    if (s.stencil) std::memcpy(fb.stencil_row(r.y) + r.x, m.ss + o, static_cast<std::size_t>(r.n));
     o += r.n;
   }
 }

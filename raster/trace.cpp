@@ -105,7 +105,12 @@ void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk&
   // The fragment itself, through the same pipeline as its span neighbours.
   Rgba8* px = fb.color_row(y) + x;
   f.dst = tr.blend_dst = *px;
-  std::uint8_t live = tr.depth_passed ? 1 : 0, passed = 0;
+  std::uint8_t& sv = fb.stencil_row(y)[x];
+  const StencilState& sst = s.stencil_state;
+  tr.stencil_tested = s.stencil;
+  tr.stencil_stored = tr.stencil_result = sv;
+  tr.stencil_passed = !s.stencil || stencil_passes(sst.func, sst.clamped_ref(), sst.value_mask, sv);
+  std::uint8_t live = tr.depth_passed && tr.stencil_passed ? 1 : 0, passed = 0;
   FragmentSpan span;
   span.count = 1;
   span.primary = &f.primary;
@@ -115,6 +120,17 @@ void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk&
   span.live = &live;
   span.color = px;
   span.passed = &passed;
+  bool alpha = true;  // the alpha test's verdict, live or not (for the stencil update)
+  if (s.stencil && s.fragment.alpha_test.enabled) {
+    Rgba8 copy = *px;
+    std::uint8_t all = 1, probe = 0;
+    FragmentSpan p = span;
+    p.live = &all;
+    p.color = &copy;
+    p.passed = &probe;
+    s.pipeline.run(p);
+    alpha = probe != 0;
+  }
   s.pipeline.run(span);
   tr.written = passed != 0;
   tr.result = *px;
@@ -122,6 +138,9 @@ void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk&
     fb.depth_row(y)[x] = z;
     tr.depth_written = true;
   }
+  if (s.stencil && alpha)
+    sv = tr.stencil_result = stencil_apply(!tr.stencil_passed ? sst.fail : !tr.depth_passed ? sst.depth_fail : sst.depth_pass, sv,
+                                           sst.clamped_ref(), sst.write_mask);
 
   // The breakdown, from the reference.
   const FragmentState& st = s.fragment;
@@ -176,6 +195,11 @@ std::string to_string(const FragmentTrace& t) {
   std::snprintf(b, sizeof b, "  texturing %s  colour sum %s  fog %s  alpha test %s\n", rgba(t.after_texturing).c_str(),
                 rgba(t.after_color_sum).c_str(), rgba(t.after_fog).c_str(), t.alpha_passed ? "pass" : "FAIL");
   s += b;
+  if (t.stencil_tested) {
+    std::snprintf(b, sizeof b, "  stencil test vs stored %u: %s, stencil now %u\n", t.stencil_stored, t.stencil_passed ? "pass" : "FAIL",
+                  t.stencil_result);
+    s += b;
+  }
   if (t.depth_tested) {
     std::snprintf(b, sizeof b, "  depth test %u vs stored %u: %s%s\n", t.depth, t.depth_stored, t.depth_passed ? "pass" : "FAIL",
                   t.depth_written ? ", written" : "");

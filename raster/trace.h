@@ -45,6 +45,9 @@ struct FragmentTrace {
   bool depth_passed = true;
   std::uint32_t depth_stored = 0;  // the depth buffer value before this fragment
   bool depth_written = false;
+  bool stencil_tested = false;   // stencil test enabled
+  bool stencil_passed = true;
+  std::uint8_t stencil_stored = 0, stencil_result = 0;  // the stencil value before and after this fragment
   Rgba8 blend_src{}, blend_dst{}, blend_result{};  // blend_result before the colour mask
   Rgba8 result{};                // the pixel after this fragment
   bool written = false;          // passed every test: the colour buffer was updated

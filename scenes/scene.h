@@ -58,10 +58,11 @@ struct Geometry {
   std::vector<std::uint32_t> indices;
 };
 
-// A pass that clears instead of drawing: glClear of the colour and/or depth buffer with the
-// colour mask and, when given, the scissor box (GL 1.5 §4.2.3).
+// A pass that clears instead of drawing: glClear of the colour, depth and/or stencil buffer with
+// the colour mask, the stencil write mask and, when given, the scissor box (GL 1.5 §4.2.3).
 struct ClearPass {
-  bool color = false, depth = false;
+  bool color = false, depth = false, stencil = false;
+  std::uint8_t stencil_value = 0, stencil_mask = 0xFF;  // the bits of stencil_mask take stencil_value's
   Rgba8 color_value{};
   std::array<bool, 4> color_mask{true, true, true, true};
   double depth_value = 1.0;

@@ -87,6 +87,14 @@ std::span<const sj::Named<Primitive>> table<Primitive>() {
 }
 
 template <>
+std::span<const sj::Named<StencilOp>> table<StencilOp>() {
+  static const sj::Named<StencilOp> t[] = {{"keep", StencilOp::Keep},         {"zero", StencilOp::Zero},         {"replace", StencilOp::Replace},
+                                           {"incr", StencilOp::Incr},         {"decr", StencilOp::Decr},         {"invert", StencilOp::Invert},
+                                           {"incr_wrap", StencilOp::IncrWrap}, {"decr_wrap", StencilOp::DecrWrap}};
+  return t;
+}
+
+template <>
 std::span<const sj::Named<CullFace>> table<CullFace>() {
   static const sj::Named<CullFace> t[] = {
       {"back", CullFace::Back}, {"front", CullFace::Front}, {"front_and_back", CullFace::FrontAndBack}};

@@ -47,6 +47,8 @@ std::span<const sj::Named<ShadeModel>> table<ShadeModel>();
 template <>
 std::span<const sj::Named<Primitive>> table<Primitive>();
 template <>
+std::span<const sj::Named<StencilOp>> table<StencilOp>();
+template <>
 std::span<const sj::Named<CullFace>> table<CullFace>();
 template <>
 std::span<const sj::Named<FrontFace>> table<FrontFace>();

@@ -13,8 +13,9 @@ void Loader::passes(const Node& n) {
   for (std::size_t i = 0; i < count; ++i) scene_.passes.push_back(n[i].has("clear") ? clear_pass(n[i]) : pass(n[i]));
 }
 
-// {"clear": {"color": colour, "depth": number, "color_mask": [4 booleans], "scissor": [x, y, w, h]}}:
-// glClear of the buffers named (at least one of color and depth).
+// {"clear": {"color": colour, "depth": number, "stencil": 0..255, "stencil_mask": 0..255,
+// "color_mask": [4 booleans], "scissor": [x, y, w, h]}}: glClear of the buffers named (at least one
+// of color, depth and stencil).
 Pass Loader::clear_pass(const Node& n) {
   n.expect_object({"clear", "name", "description"}, "a clear pass");
   Pass p;
@@ -22,11 +23,13 @@ Pass Loader::clear_pass(const Node& n) {
   if (auto v = n.find("name")) p.label += " (" + v->string() + ")";
   if (auto v = n.find("description")) v->string();
   const Node c = n.at("clear");
-  c.expect_object({"color", "depth", "color_mask", "scissor"}, "a clear");
+  c.expect_object({"color", "depth", "stencil", "stencil_mask", "color_mask", "scissor"}, "a clear");
   ClearPass cp;
   if (auto v = c.find("color")) cp.color = true, cp.color_value = read_rgba8(*v);
   if (auto v = c.find("depth")) cp.depth = true, cp.depth_value = v->number(0.0, 1.0);
-  if (!cp.color && !cp.depth) c.fail("a clear names \"color\", \"depth\" or both");
+  if (auto v = c.find("stencil")) cp.stencil = true, cp.stencil_value = static_cast<std::uint8_t>(v->integer(0, 255));
+  if (auto v = c.find("stencil_mask")) cp.stencil_mask = static_cast<std::uint8_t>(v->integer(0, 255));
+  if (!cp.color && !cp.depth && !cp.stencil) c.fail("a clear names \"color\", \"depth\", \"stencil\" or several");
   if (auto v = c.find("color_mask")) {
     v->expect_array(4, 4, "[red, green, blue, alpha] booleans");
     for (std::size_t i = 0; i < 4; ++i) cp.color_mask[i] = (*v)[i].boolean();
@@ -220,7 +223,8 @@ LightingState Loader::lighting(const Node& n) {
 Pass Loader::pass(const Node& n) {
   n.expect_object({"name", "description", "mesh", "color", "secondary_color", "normal", "color_sum", "shade_model", "modelview", "projection",
                    "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "lighting", "normalize",
-                   "rescale_normal", "clip_planes", "polygon_offset", "polygon_mode", "polygon_stipple", "primitive", "point", "line", "units"},
+                   "rescale_normal", "clip_planes", "polygon_offset", "polygon_mode", "polygon_stipple", "primitive", "point", "line", "stencil",
+                   "units"},
                   "a pass");
   Pass p;
   p.label = n.pointer();
@@ -329,6 +333,19 @@ Pass Loader::pass(const Node& n) {
       s.point.attenuation = {static_cast<float>(a[0]), static_cast<float>(a[1]), static_cast<float>(a[2])};
     }
     if (auto f = v->find("fade_threshold")) s.point.fade_threshold = f->number_f(0.0, 1e30);
+  }
+  if (auto v = n.find("stencil")) {
+    v->expect_object({"func", "ref", "value_mask", "write_mask", "fail", "depth_fail", "depth_pass"},
+                     "the stencil test (its presence enables GL_STENCIL_TEST)");
+    StencilState& st = s.stencil;
+    st.test = true;
+    if (auto f = v->find("func")) st.func = read_name<CompareFunc>(*f, "stencil func");
+    if (auto f = v->find("ref")) st.ref = f->int32(-1000000, 1000000);
+    if (auto f = v->find("value_mask")) st.value_mask = static_cast<std::uint8_t>(f->integer(0, 255));
+    if (auto f = v->find("write_mask")) st.write_mask = static_cast<std::uint8_t>(f->integer(0, 255));
+    if (auto f = v->find("fail")) st.fail = read_name<StencilOp>(*f, "stencil fail");
+    if (auto f = v->find("depth_fail")) st.depth_fail = read_name<StencilOp>(*f, "stencil depth_fail");
+    if (auto f = v->find("depth_pass")) st.depth_pass = read_name<StencilOp>(*f, "stencil depth_pass");
   }
   if (auto v = n.find("polygon_mode")) {
     v->expect_array(2, 2, "[front, back], each \"fill\", \"line\" or \"point\"");

@@ -82,6 +82,7 @@ Framebuffer render_framebuffer(const Scene& scene, const RenderOptions& options,
       const PixelRect r = clear_rect(w, h, c.scissor);
       if (c.color) frame.clear_color(c.color_value, c.color_mask, r.x0, r.y0, r.x1, r.y1);
       if (c.depth) frame.clear_depth(c.depth_value, r.x0, r.y0, r.x1, r.y1);
+      if (c.stencil) frame.clear_stencil(c.stencil_value, c.stencil_mask, r.x0, r.y0, r.x1, r.y1);
       if (window && out) *out << "\npass " << i << ": " << p.label << ": clear\n";
       continue;
     }

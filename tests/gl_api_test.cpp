@@ -1030,7 +1030,7 @@ TEST_F(Gl, ErrorsAreKeptPerContext) {
 }
 
 TEST_F(Gl, UnimplementedEntryPointRecordsInvalidOperation) {
-  glStencilFunc(GL_LESS, 1, 0xFF);
+  glLogicOp(GL_XOR);
   EXPECT_EQ(hex(glGetError()), hex(GL_INVALID_OPERATION));
 }
 
@@ -1376,6 +1376,68 @@ TEST_F(Gl, PolygonStippleMasksFilledPolygons) {
   glGetPolygonStipple(back);
   EXPECT_EQ(std::memcmp(back, mask, sizeof mask), 0);
   glDisable(GL_POLYGON_STIPPLE);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// The stencil test: a rectangle marks the stencil buffer (REPLACE where drawn), a full-screen
+// quad then colours only the marked pixels (EQUAL) and increments them; glClear honours the
+// stencil write mask; glReadPixels reads STENCIL_INDEX; bad enums change nothing;
+// GL_STENCIL_BUFFER_BIT restores the state.
+TEST_F(Gl, StencilTestMarksAndMasks) {
+  glDisable(GL_DITHER);
+  glClearColor(0, 0, 0, 0);
+  glClearStencil(0x0F);
+  glStencilMask(0xFF);
+  glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 0x42, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glRectf(-1, -1, 0, 0);  // the lower-left 4 x 4 pixels
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glStencilFunc(GL_EQUAL, 0x42, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+  glColor4ub(10, 200, 30, 255);
+  glRectf(-1, -1, 1, 1);
+  std::uint8_t px[kW * kH * 4], st[kW * kH];
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  glReadPixels(0, 0, kW, kH, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, st);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const bool marked = x < kW / 2 && y < kH / 2;
+      EXPECT_EQ(px[(y * kW + x) * 4 + 1], marked ? 200 : 0) << x << "," << y;
+      EXPECT_EQ(st[y * kW + x], marked ? 0x43 : 0x0F) << x << "," << y;
+    }
+  // A masked clear changes only the mask's bits.
+  glStencilMask(0xF0);
+  glClearStencil(0xA5);
+  glClear(GL_STENCIL_BUFFER_BIT);
+  glReadPixels(0, 0, kW, kH, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, st);
+  EXPECT_EQ(st[0], 0xA3);                   // 0x43 -> high nibble A
+  EXPECT_EQ(st[kW * kH - 1], 0xAF);         // 0x0F -> high nibble A
+  GLint v = 0;
+  glGetIntegerv(GL_STENCIL_FUNC, &v);
+  EXPECT_EQ(v, GL_EQUAL);
+  glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &v);
+  EXPECT_EQ(v, GL_INCR);
+  glGetIntegerv(GL_STENCIL_BITS, &v);
+  EXPECT_EQ(v, 8);
+  glStencilOp(GL_KEEP, GL_BLEND, GL_KEEP);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glStencilFunc(GL_REPLACE, 0, 0);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &v);
+  EXPECT_EQ(v, GL_INCR);
+  const Snapshot before = snapshot();
+  glPushAttrib(GL_STENCIL_BUFFER_BIT);
+  glStencilFunc(GL_NEVER, 3, 0x0F);
+  glStencilOp(GL_INVERT, GL_INCR_WRAP, GL_DECR_WRAP);
+  glStencilMask(0x01);
+  glDisable(GL_STENCIL_TEST);
+  glPopAttrib();
+  expect_same(before, snapshot());
+  glDisable(GL_STENCIL_TEST);
+  glStencilMask(0xFF);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
@@ -1809,7 +1871,7 @@ TEST(OSMesa, GetProcAddress) {
                            "glBlendEquationSeparate", "glLoadTransposeMatrixf", "glMultiTexCoord2f", "glActiveTexture",
                            "glClientActiveTexture", "glFogCoordf", "glSecondaryColor3f", "glGetError", "glGetString",
                            "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D", "glLightfv", "glMaterialfv",
-                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple", "glPolygonMode", "glPolygonStipple", "glGetPolygonStipple",
+                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple", "glPolygonMode", "glPolygonStipple", "glGetPolygonStipple", "glStencilFunc", "glStencilOp",
                            // aliases
                            "glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord2fARB", "glBindBufferARB",
                            "glGenBuffersARB", "glMapBufferARB", "glUnmapBufferARB", "glSecondaryColor3fEXT", "glFogCoordfEXT",
@@ -1817,7 +1879,7 @@ TEST(OSMesa, GetProcAddress) {
                            // the OSMesa API itself
                            "OSMesaMakeCurrent", "OSMesaGetProcAddress", "OSMesaCreateContextAttribs"})
     EXPECT_NE(OSMesaGetProcAddress(name), nullptr) << name;
-  for (const char* name : {"glStencilFunc", "glLogicOp", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
+  for (const char* name : {"glAccum", "glLogicOp", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
     EXPECT_EQ(OSMesaGetProcAddress(name), nullptr) << name;
   EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);
   EXPECT_EQ(reinterpret_cast<void*>(OSMesaGetProcAddress("glClear")), reinterpret_cast<void*>(&glClear));

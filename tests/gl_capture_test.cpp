@@ -400,6 +400,54 @@ void frame_lines() {
   glPointSize(1.0f);
 }
 
+// The stencil buffer: a masked stencil clear, a sphere's front and back faces counted with
+// wrapping operations (shadow-volume style), a pass coloured where the count is odd under a
+// value mask, and a scissored stencil clear between them.
+void frame_stencil() {
+  glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+  glClearStencil(0x30);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-0.6, 0.6, -0.45, 0.45, 1.0, 10.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTranslatef(0.0f, 0.0f, -3.0f);
+  glColor3f(0.5f, 0.4f, 0.3f);
+  glRectf(-2.0f, -2.0f, 2.0f, 2.0f);  // the floor the volume is tested against
+  glEnable(GL_STENCIL_TEST);
+  glDepthMask(GL_FALSE);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glEnable(GL_CULL_FACE);
+  glStencilFunc(GL_ALWAYS, 0, 0xFF);
+  glCullFace(GL_BACK);
+  glStencilOp(GL_KEEP, GL_INCR_WRAP, GL_KEEP);
+  glPushMatrix();
+  glTranslatef(0.2f, 0.1f, 0.3f);
+  lit_sphere(0.7f, 16, 8);
+  glCullFace(GL_FRONT);
+  glStencilOp(GL_KEEP, GL_DECR_WRAP, GL_KEEP);
+  lit_sphere(0.7f, 16, 8);
+  glPopMatrix();
+  glDisable(GL_CULL_FACE);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(60, 0, 36, 20);
+  glStencilMask(0x0F);
+  glClearStencil(0x05);
+  glClear(GL_STENCIL_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  glStencilMask(0xFF);
+  glStencilFunc(GL_NOTEQUAL, 0x30, 0xF1);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
+  glDepthFunc(GL_LEQUAL);
+  glColor3f(0.1f, 0.2f, 0.9f);
+  glRectf(-2.0f, -2.0f, 2.0f, 2.0f);
+  glDisable(GL_STENCIL_TEST);
+}
+
 // Arrays and buffer objects, fog, alpha test, colour sum, scissored clear and draw, a cube map,
 // flat shading, quads, quad strips, fans and polygons, crossbar combine.
 void frame_misc() {
@@ -510,7 +558,7 @@ Result run_frame(const std::function<void()>& draw, const fs::path& dir) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   setenv("FFRASTER_CAPTURE", dir.c_str(), 1);
-  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   unsetenv("FFRASTER_CAPTURE");
   std::vector<std::uint8_t> buf(static_cast<std::size_t>(kW) * kH * 4);
   EXPECT_TRUE(OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, kW, kH));
@@ -572,6 +620,7 @@ TEST(GlCapture, ArraysFogScissorCubeFrameReplaysByteForByte) { expect_replay_equ
 TEST(GlCapture, LitFrameReplaysByteForByte) { expect_replay_equal(frame_lit, "lit"); }
 TEST(GlCapture, TexGenFrameReplaysByteForByte) { expect_replay_equal(frame_texgen, "texgen"); }
 TEST(GlCapture, LinesFrameReplaysByteForByte) { expect_replay_equal(frame_lines, "lines"); }
+TEST(GlCapture, StencilFrameReplaysByteForByte) { expect_replay_equal(frame_stencil, "stencil"); }
 
 // FFRASTER_TRACE_PIXEL prints raster's trace of each fragment at the pixel with the GL call that
 // drew it; FFRASTER_GL_DEBUG prints each error with the call and why.

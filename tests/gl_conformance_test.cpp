@@ -101,6 +101,7 @@ TEST(GlConformance, RandomVertexStageStatesEqualRaster) {
   o.texgen = true;
   o.clip_planes = true;
   o.lines = true;
+  o.stencil = true;
   run(0x63000000, 3000, o);
 }
 

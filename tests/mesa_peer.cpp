@@ -181,7 +181,7 @@ struct Context::Impl {
 void Context::cache_textures_by_address(bool on) { impl_->by_address = on; }
 
 Context::Context(int width, int height) : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
-  impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!impl_->ctx) throw std::runtime_error("OSMesaCreateContextExt failed");
   impl_->buffer.resize(static_cast<std::size_t>(width) * height);
   if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, width, height))
@@ -203,7 +203,9 @@ void Context::clear(Rgba8 c, double depth) {
   glDisable(GL_SCISSOR_TEST);  // a clear of the whole buffer
   glClearColor(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, c.a / 255.0f);
   glClearDepth(depth);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glStencilMask(0xFF);
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
 
 namespace {
@@ -449,6 +451,27 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
   if (s.polygon_offset_fill) glEnable(GL_POLYGON_OFFSET_FILL);
   else glDisable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(s.polygon_offset_factor, s.polygon_offset_units);
+  if (s.stencil.test) {
+    const auto op = [](StencilOp o) -> GLenum {
+      switch (o) {
+        case StencilOp::Keep: return GL_KEEP;
+        case StencilOp::Zero: return GL_ZERO;
+        case StencilOp::Replace: return GL_REPLACE;
+        case StencilOp::Incr: return GL_INCR;
+        case StencilOp::Decr: return GL_DECR;
+        case StencilOp::Invert: return GL_INVERT;
+        case StencilOp::IncrWrap: return GL_INCR_WRAP;
+        case StencilOp::DecrWrap: return GL_DECR_WRAP;
+      }
+      return GL_KEEP;
+    };
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(gl(s.stencil.func), s.stencil.ref, s.stencil.value_mask);
+    glStencilOp(op(s.stencil.fail), op(s.stencil.depth_fail), op(s.stencil.depth_pass));
+    glStencilMask(s.stencil.write_mask);
+  } else {
+    glDisable(GL_STENCIL_TEST);
+  }
   if (s.polygon_stipple) {
     GLubyte mask[128];
     for (int y = 0; y < 32; ++y)
@@ -552,6 +575,13 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
 std::span<const Rgba8> Context::pixels() {
   glFinish();
   return impl_->buffer;
+}
+
+std::vector<std::uint8_t> Context::stencil() {
+  std::vector<std::uint8_t> s(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_));
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, s.data());
+  return s;
 }
 
 void Context::read(Framebuffer& fb) {

@@ -23,7 +23,7 @@ void set_threads(int n);
 
 class Context {
  public:
-  // An RGBA8 OSMesa context with a 24-bit depth buffer. Throws std::runtime_error when OSMesa
+  // An RGBA8 OSMesa context with a 24-bit depth buffer and an 8-bit stencil buffer. Throws std::runtime_error when OSMesa
   // cannot create one.
   Context(int width, int height);
   ~Context();
@@ -46,6 +46,8 @@ class Context {
   std::span<const Rgba8> pixels();
   // The colour buffer copied into a Framebuffer's colour (depth untouched).
   void read(Framebuffer& fb);
+  // glReadPixels of the stencil buffer (8 bits), row 0 at the bottom.
+  std::vector<std::uint8_t> stencil();
 
  private:
   struct Impl;

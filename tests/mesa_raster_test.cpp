@@ -546,6 +546,56 @@ TEST(MesaRaster, PolygonModesCoverNearlyTheSamePixels) {
   EXPECT_EQ(differ[1], 0) << mesa::environment();
 }
 
+// The stencil buffer as shadow volumes use it (GL 1.5 has no two-sided stencil: two passes):
+// random grid triangles, front faces incrementing and back faces decrementing with wrap where
+// the depth test passes behind a floor, then a pass colouring where the count is not 0 — and
+// random tests and operations with masks: llvmpipe's stencil and colour buffers equal ours.
+TEST(MesaRaster, StencilBuffersAreIdentical) {
+  std::mt19937_64 rng(16);
+  std::uniform_int_distribution<int> pick(0, 7), byte(0, 255);
+  const StencilOp ops[] = {StencilOp::Keep, StencilOp::Zero, StencilOp::Replace, StencilOp::Incr,
+                           StencilOp::Decr, StencilOp::Invert, StencilOp::IncrWrap, StencilOp::DecrWrap};
+  long stencil_differ = 0, colour_differ = 0, nonzero = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    Framebuffer ours(kSize, kSize);
+    ours.clear_color({0, 0, 0, 0});
+    mesa::Context& ctx = context();
+    ctx.clear({0, 0, 0, 0});
+    for (int pass = 0; pass < 4; ++pass) {
+      std::vector<std::uint32_t> idx;
+      VertexArrays v = random_grid_triangles(rng, 20, idx);
+      for (auto& p : v.positions) p.z = static_cast<float>(byte(rng)) / 300.0f - 0.4f;
+      DrawState s;
+      s.depth.test = true;
+      s.depth.func = CompareFunc::Lequal;
+      s.current_color = {byte(rng) / 255.0f, byte(rng) / 255.0f, byte(rng) / 255.0f, 1};
+      if (trial % 2 == 0) {  // shadow-volume passes
+        s.cull.enabled = pass < 2;
+        s.cull.mode = pass == 0 ? CullFace::Back : CullFace::Front;
+        s.depth.mask = pass >= 2;
+        s.stencil = {true, pass < 2 ? CompareFunc::Always : CompareFunc::Notequal, 0, 0xFF, 0xFF, StencilOp::Keep, StencilOp::Keep,
+                     pass == 0 ? StencilOp::IncrWrap : pass == 1 ? StencilOp::DecrWrap : StencilOp::Keep};
+      } else {
+        s.stencil = {true, static_cast<CompareFunc>(pick(rng)), byte(rng), static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)),
+                     ops[pick(rng)], ops[pick(rng)], ops[pick(rng)]};
+      }
+      draw(ours, v, idx, s);
+      ctx.draw(v, idx, s);
+    }
+    const std::vector<std::uint8_t> theirs = ctx.stencil();
+    const std::span<const Rgba8> colours = ctx.pixels();
+    for (std::size_t i = 0; i < theirs.size(); ++i) {
+      stencil_differ += ours.stencil()[i] != theirs[i];
+      nonzero += ours.stencil()[i] != 0;
+      colour_differ += !(ours.color()[i] == colours[i]);
+    }
+  }
+  std::printf("stencil: %ld of %d values differ (%ld nonzero), %ld colours differ\n", stencil_differ, 12 * kSize * kSize, nonzero, colour_differ);
+  EXPECT_GT(nonzero, 10000);
+  EXPECT_EQ(stencil_differ, 0) << mesa::environment();
+  EXPECT_EQ(colour_differ, 0) << mesa::environment();
+}
+
 // Smooth-shaded lines, affine and in perspective, widths 1 to 4: where both draw a pixel, its
 // colour within 2 of llvmpipe's (which also gives a wide line's column one value).
 TEST(MesaRaster, LineColoursWithinTwo) {

@@ -92,6 +92,7 @@ struct CaseOptions {
   bool texgen = false;        // some units' coordinates generated (every mode, planes, normals)
   bool clip_planes = false;   // some passes with user clip planes, polygon offset, or drawn as points
   bool lines = false;         // some passes drawn as lines or line strips (widths, stipple, provoking vertex)
+  bool stencil = false;       // some passes with the stencil test and its operations
 };
 
 inline Rgba8 random_rgba(Rng& r) { return {r.byte(), r.byte(), r.byte(), r.byte()}; }
@@ -476,6 +477,12 @@ inline RandomCase random_case(Rng& r, const CaseOptions& o = {}) {
       p.state.polygon_offset_line = r.chance(30), p.state.polygon_offset_point = r.chance(30);
       p.state.polygon_offset_factor = r.f(-4, 4);
       p.state.polygon_offset_units = static_cast<float>(r.range(-3, 3));
+    }
+    if (o.stencil && r.chance(40)) {
+      const StencilOp ops[] = {StencilOp::Keep, StencilOp::Zero, StencilOp::Replace, StencilOp::Incr,
+                               StencilOp::Decr, StencilOp::Invert, StencilOp::IncrWrap, StencilOp::DecrWrap};
+      p.state.stencil = {true, static_cast<CompareFunc>(r.range(0, 7)), r.range(-2, 260), static_cast<std::uint8_t>(r.chance(50) ? 0xFF : r.range(0, 255)),
+                         static_cast<std::uint8_t>(r.chance(50) ? 0xFF : r.range(0, 255)), ops[r.range(0, 7)], ops[r.range(0, 7)], ops[r.range(0, 7)]};
     }
     if (o.lines && r.chance(15)) {  // the polygon stipple
       p.state.polygon_stipple = true;

@@ -93,6 +93,7 @@ TEST(RasterCorpus, FastEqualsReferenceVertexStageStates) {
   o.texgen = true;
   o.clip_planes = true;
   o.lines = true;
+  o.stencil = true;
   run_corpus(0x4C000000, 3000, o, 30000);
 }
 

@@ -666,7 +666,7 @@ TEST(SceneLoader, ClearPassesScissorAndTextureMatrix) {
 
 TEST(SceneErrors, ClearPassesAndLevels) {
   const std::string head = R"({"meshes": {"screen": {"builtin": "quad"}}, "passes": [)";
-  expect_error(head + R"({"clear": {}}]})", "/passes/0/clear", {"names \"color\", \"depth\" or both"});
+  expect_error(head + R"({"clear": {}}]})", "/passes/0/clear", {"names \"color\", \"depth\", \"stencil\" or several"});
   expect_error(head + R"({"clear": {"depth": 2}}]})", "/passes/0/clear/depth", {});
   expect_error(head + R"({"clear": {"depth": 1}, "mesh": "screen"}]})", "/passes/0/mesh", {});
   expect_error(head + R"({"mesh": "screen", "scissor": [0, 0, -1, 2]}]})", "/passes/0/scissor/2", {});

@@ -44,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   o.max_size = 40;       // up to three bands of kBandRows rows
   o.max_passes = 4;
   o.max_triangles = 6;   // the reference tests every pixel of each bounding box
-  o.lighting = o.texgen = o.clip_planes = o.lines = true;  // the vertex stage's lighting, texgen, user planes, lines
+  o.lighting = o.texgen = o.clip_planes = o.lines = o.stencil = true;  // the vertex stage, lines, polygon modes, stencil
   const gen::RandomCase c = gen::random_case(r, o);
   std::vector<std::vector<Clear>> clears(c.passes.size() + 1);
   for (auto& list : clears)
@@ -70,6 +70,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       } else {
         frame.clear_color(k.color, k.mask, k.x0, k.y0, k.x1, k.y1);
         ref.clear_color(k.color, k.mask, k.x0, k.y0, k.x1, k.y1);
+        if (k.mask[3]) {  // and the stencil, with the colour's red as value and green as write mask
+          frame.clear_stencil(k.color.r, k.color.g, k.x0, k.y0, k.x1, k.y1);
+          ref.clear_stencil(k.color.r, k.color.g, k.x0, k.y0, k.x1, k.y1);
+        }
       }
     }
     if (i == c.passes.size()) break;
@@ -79,7 +83,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   frame.flush();
   if (std::memcmp(frame_fb.color().data(), ref.color().data(), ref.color().size_bytes()) != 0 ||
-      std::memcmp(frame_fb.depth().data(), ref.depth().data(), ref.depth().size_bytes()) != 0)
+      std::memcmp(frame_fb.depth().data(), ref.depth().data(), ref.depth().size_bytes()) != 0 ||
+      std::memcmp(frame_fb.stencil().data(), ref.stencil().data(), ref.stencil().size_bytes()) != 0)
     std::abort();  // the frame and the reference disagree
   return 0;
 }
