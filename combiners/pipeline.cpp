@@ -49,7 +49,8 @@ const char* name(PipelineKernel k) {
 }
 
 const char* name(BlendKernel k) {
-  static const char* const names[] = {"generic", "off", "one_one", "dst_color_src_color", "dst_color_zero", "src_alpha_one_minus_src_alpha"};
+  static const char* const names[] = {"generic", "off", "one_one", "dst_color_src_color", "dst_color_zero", "src_alpha_one_minus_src_alpha",
+                                      "logic_op"};
   return names[static_cast<int>(k)];
 }
 
@@ -112,7 +113,8 @@ FragmentPipeline FragmentPipeline::compile(const FragmentState& state, Isa isa) 
   }
 
   const BlendState& b = state.blend;
-  if (!b.enabled) prog.blend_kernel = BlendKernel::Off;
+  if (state.logic_op_enabled) prog.blend_kernel = BlendKernel::LogicOp;
+  else if (!b.enabled) prog.blend_kernel = BlendKernel::Off;
   else if (simple_blend(b, BlendFactor::One, BlendFactor::One)) prog.blend_kernel = BlendKernel::OneOne;
   else if (simple_blend(b, BlendFactor::DstColor, BlendFactor::SrcColor)) prog.blend_kernel = BlendKernel::DstColorSrcColor;
   else if (simple_blend(b, BlendFactor::DstColor, BlendFactor::Zero)) prog.blend_kernel = BlendKernel::DstColorZero;

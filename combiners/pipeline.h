@@ -54,6 +54,7 @@ enum class BlendKernel : std::uint8_t {
   DstColorSrcColor,  // FUNC_ADD, DST_COLOR, SRC_COLOR (emboss base pass, 2·s·d)
   DstColorZero,   // FUNC_ADD, DST_COLOR, ZERO (DOT3 colour pass, s·d)
   SrcAlphaOneMinusSrcAlpha,  // FUNC_ADD, SRC_ALPHA, ONE_MINUS_SRC_ALPHA (transparency)
+  LogicOp,        // the colour logic op, in place of blending
 };
 
 const char* name(PipelineKernel k);

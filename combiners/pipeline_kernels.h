@@ -402,7 +402,8 @@ void run_chunk(const FragmentPipeline::Program& prog, const FragmentSpan& span, 
   Rgba8* dst = span.color + begin;
   Chunk blended;
   const Rgba8* out = blended.data();
-  const BlendKernel bk = generic && blend_kernel_ != BlendKernel::Off ? BlendKernel::Generic : blend_kernel_;
+  const BlendKernel bk =
+      generic && blend_kernel_ != BlendKernel::Off && blend_kernel_ != BlendKernel::LogicOp ? BlendKernel::Generic : blend_kernel_;
   switch (bk) {
     case BlendKernel::Off: out = fr; break;
     case BlendKernel::OneOne: {
@@ -439,6 +440,14 @@ void run_chunk(const FragmentPipeline::Program& prog, const FragmentSpan& span, 
       break;
     }
     case BlendKernel::Generic: blend_generic(state_.blend, fr, dst, blended.data(), n); break;
+    case BlendKernel::LogicOp: {
+      const LogicOp op = state_.logic_op;
+      const Byte* __restrict__ s = bytes(fr);
+      const Byte* __restrict__ d = bytes(dst);
+      Byte* __restrict__ o = bytes(blended.data());
+      for (std::size_t j = 0; j < 4 * n; ++j) o[j] = logic_op(op, s[j], d[j]);
+      break;
+    }
   }
 
   if (color_mask_all_ && all_pass) {

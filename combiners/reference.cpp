@@ -320,7 +320,33 @@ Result shade(const FragmentState& state, const Fragment& f) {
     c = round_colour({fog * r.r + (one() - fog) * fc.r, fog * r.g + (one() - fog) * fc.g, fog * r.b + (one() - fog) * fc.b, r.a});
   }
   if (state.alpha_test.enabled && !compare(state.alpha_test.func, c.a, state.alpha_test.ref)) return {f.dst, false};
-  const Rgba8 blended = state.blend.enabled ? blend(state.blend, c, f.dst) : c;
+  // §4.1.10: the logic op, when enabled, takes blending's place (table 4.5, bitwise).
+  const auto logic = [&](std::uint8_t s8, std::uint8_t d8) {
+    const unsigned s = s8, d = d8;
+    unsigned r = 0;
+    switch (state.logic_op) {
+      case LogicOp::Clear: r = 0; break;
+      case LogicOp::And: r = s & d; break;
+      case LogicOp::AndReverse: r = s & ~d; break;
+      case LogicOp::Copy: r = s; break;
+      case LogicOp::AndInverted: r = ~s & d; break;
+      case LogicOp::Noop: r = d; break;
+      case LogicOp::Xor: r = s ^ d; break;
+      case LogicOp::Or: r = s | d; break;
+      case LogicOp::Nor: r = ~(s | d); break;
+      case LogicOp::Equiv: r = ~(s ^ d); break;
+      case LogicOp::Invert: r = ~d; break;
+      case LogicOp::OrReverse: r = s | ~d; break;
+      case LogicOp::CopyInverted: r = ~s; break;
+      case LogicOp::OrInverted: r = ~s | d; break;
+      case LogicOp::Nand: r = ~(s & d); break;
+      case LogicOp::Set: r = 0xFF; break;
+    }
+    return static_cast<std::uint8_t>(r & 0xFFu);
+  };
+  const Rgba8 blended = state.logic_op_enabled ? Rgba8{logic(c.r, f.dst.r), logic(c.g, f.dst.g), logic(c.b, f.dst.b), logic(c.a, f.dst.a)}
+                        : state.blend.enabled  ? blend(state.blend, c, f.dst)
+                                               : c;
   const auto& m = state.color_mask;
   return {{m[0] ? blended.r : f.dst.r, m[1] ? blended.g : f.dst.g, m[2] ? blended.b : f.dst.b, m[3] ? blended.a : f.dst.a}, true};
 }

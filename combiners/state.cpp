@@ -76,6 +76,7 @@ std::string to_string(const FragmentState& state) {
   if (b.enabled)
     s += std::string("blend[") + name(b.src_rgb) + "," + name(b.dst_rgb) + "," + name(b.equation_rgb) + " / " + name(b.src_alpha) + "," +
          name(b.dst_alpha) + "," + name(b.equation_alpha) + " color=" + to_string(b.color) + "] ";
+  if (state.logic_op_enabled) s += "logic_op[" + std::to_string(static_cast<int>(state.logic_op)) + "] ";
   if (state.color_mask != std::array<bool, 4>{true, true, true, true}) {
     s += "mask=";
     for (bool m : state.color_mask) s += m ? '1' : '0';
@@ -115,6 +116,7 @@ std::string validate(const FragmentState& state) {
     return "src_alpha_saturate is a source factor only";
   for (BlendEquation e : {b.equation_rgb, b.equation_alpha})
     if (static_cast<int>(e) > static_cast<int>(BlendEquation::Max)) return "unknown blend equation";
+  if (static_cast<int>(state.logic_op) > static_cast<int>(LogicOp::Set)) return "unknown logic op";
   return {};
 }
 

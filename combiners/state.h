@@ -140,6 +140,22 @@ struct BlendState {
   friend bool operator==(const BlendState&, const BlendState&) = default;
 };
 
+// The colour logic op (GL 1.5 §4.1.10, table 4.5), in GL's token order (CLEAR = 0x1500 …
+// SET = 0x150F): a bitwise function of the fragment's value s and the framebuffer's d per
+// component; while it is enabled it replaces blending.
+enum class LogicOp : std::uint8_t {
+  Clear, And, AndReverse, Copy, AndInverted, Noop, Xor, Or, Nor, Equiv, Invert, OrReverse, CopyInverted, OrInverted, Nand, Set
+};
+// Per bit: kTruth[op] holds the result for (s, d) = (1, 1) in bit 3, (1, 0) in bit 2, (0, 1) in
+// bit 1 and (0, 0) in bit 0 (AND 1000, XOR 0110, ...); the result is the union of the four
+// minterms the table selects.
+constexpr std::uint8_t logic_op(LogicOp op, std::uint8_t s, std::uint8_t d) {
+  constexpr std::uint8_t kTruth[16] = {0x0, 0x8, 0x4, 0xC, 0x2, 0xA, 0x6, 0xE, 0x1, 0x9, 0x5, 0xD, 0x3, 0xB, 0x7, 0xF};
+  const unsigned t = kTruth[static_cast<int>(op)];
+  const unsigned sd = s & d, sn = s & ~d & 0xFFu, ns = ~s & d & 0xFFu, nn = ~(s | d) & 0xFFu;
+  return static_cast<std::uint8_t>(((t & 8) ? sd : 0u) | ((t & 4) ? sn : 0u) | ((t & 2) ? ns : 0u) | ((t & 1) ? nn : 0u));
+}
+
 // The per-fragment colour state from texturing to the colour buffer write, in GL order:
 // texture units -> colour sum -> fog -> alpha test -> (depth test, in raster/) -> blend -> mask.
 struct FragmentState {
@@ -149,6 +165,8 @@ struct FragmentState {
   Rgba8 fog_color{};
   AlphaTest alpha_test{};
   BlendState blend{};
+  bool logic_op_enabled = false;  // GL_COLOR_LOGIC_OP: logic_op replaces blending
+  LogicOp logic_op = LogicOp::Copy;
   std::array<bool, 4> color_mask{true, true, true, true};
   friend bool operator==(const FragmentState&, const FragmentState&) = default;
 };

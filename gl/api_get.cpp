@@ -172,6 +172,7 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_DEPTH_CLEAR_VALUE: out.kind = Kind::Color; out.add(s.clear_depth); return true;
     case GL_STENCIL_CLEAR_VALUE: out.add(s.clear_stencil); return true;
     case GL_STENCIL_FUNC: out.add(s.stencil_func); return true;
+    case GL_LOGIC_OP_MODE: out.add(s.logic_op); return true;
     case GL_STENCIL_REF: out.add(s.stencil_ref); return true;
     case GL_STENCIL_VALUE_MASK: out.add(s.stencil_value_mask & 0xff); return true;
     case GL_STENCIL_FAIL: out.add(s.stencil_fail); return true;

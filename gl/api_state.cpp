@@ -68,7 +68,7 @@ bool* capability(Context& c, GLenum cap) {
 // (glIsEnabled reports it) and, enabled, they have no effect; FFRASTER_GL_DEBUG says so.
 bool unimplemented_effect(GLenum cap) {
   switch (cap) {
-    case GL_COLOR_LOGIC_OP: case GL_POINT_SMOOTH:
+    case GL_POINT_SMOOTH:
     case GL_LINE_SMOOTH: case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
       return true;
     default:
@@ -469,6 +469,13 @@ void glClear(GLbitfield mask) {
   ctx->clear(op);
 }
 
+// The colour logic op (GL 1.5 §4.1.10), applied by the combiners in place of blending.
+void glLogicOp(GLenum opcode) {
+  FFR_ENTER_OUTSIDE(glLogicOp, opcode);
+  if (opcode < GL_CLEAR || opcode > GL_SET) return ctx->set_error(GL_INVALID_ENUM, token_name(opcode) + " is not a logic op");
+  ctx->s.logic_op = opcode;
+}
+
 // The stencil test (GL 1.5 §4.1.5), applied by raster (raster/stencil.h).
 void glStencilFunc(GLenum func, GLint ref, GLuint mask) {
   FFR_ENTER_OUTSIDE(glStencilFunc, func, ref, mask);
@@ -587,7 +594,7 @@ void glPopAttrib() {
     s.blend = o.blend, s.blend_src_rgb = o.blend_src_rgb, s.blend_dst_rgb = o.blend_dst_rgb;
     s.blend_src_alpha = o.blend_src_alpha, s.blend_dst_alpha = o.blend_dst_alpha;
     s.blend_eq_rgb = o.blend_eq_rgb, s.blend_eq_alpha = o.blend_eq_alpha, s.blend_color = o.blend_color;
-    s.dither = o.dither, s.color_logic_op = o.color_logic_op, s.draw_buffer = o.draw_buffer;
+    s.dither = o.dither, s.color_logic_op = o.color_logic_op, s.draw_buffer = o.draw_buffer, s.logic_op = o.logic_op;
     s.color_mask = o.color_mask, s.clear_color = o.clear_color, s.index_mask = o.index_mask, s.clear_index = o.clear_index;
   }
   if (m & GL_DEPTH_BUFFER_BIT)

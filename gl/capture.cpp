@@ -320,6 +320,7 @@ struct Writer {
       else note("a point parameter beyond 1e30 cannot be written; the outline's points are written with GL's defaults");
     }
     if (s.polygon_stipple) p["polygon_stipple"] = s.stipple;
+    if (s.fragment.logic_op_enabled) p["logic_op"] = std::string(names::of(s.fragment.logic_op));
     if (s.stencil.test) {
       const StencilState& st = s.stencil;
       p["stencil"] = {{"func", std::string(names::of(st.func))},

@@ -234,6 +234,10 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
   from_gl(kBlendEquations, s.blend_eq_alpha, b.equation_alpha);
   b.color = rgba8(s.blend_color);
   f.color_mask = s.color_mask;
+  if (s.color_logic_op) {
+    f.logic_op_enabled = true;
+    f.logic_op = static_cast<LogicOp>(s.logic_op - GL_CLEAR);  // GL's tokens run CLEAR .. SET in LogicOp's order
+  }
   // A buffer without alpha: alpha stays 1 (255, set when it is copied in), which is what
   // DST_ALPHA reads where there are no alpha bitplanes (GL 1.5 §4.1.8).
   if (bytes_per_pixel(format) == 3) f.color_mask[3] = false;

@@ -95,6 +95,7 @@ struct ServerState {
   bool alpha_test = false, blend = false, cull = false, depth_test = false, fog = false, scissor_test = false;
   bool color_sum = false, dither = true, normalize = false, rescale_normal = false, lighting = false;
   bool color_logic_op = false, stencil_test = false, multisample = true, polygon_offset_fill = false;
+  GLenum logic_op = GL_COPY;  // glLogicOp (GL_COLOR_BUFFER_BIT)
   bool polygon_offset_line = false, polygon_offset_point = false;
   GLenum polygon_mode[2] = {GL_FILL, GL_FILL};  // front, back (GL_POLYGON_BIT)
   bool polygon_stipple = false;                  // GL_POLYGON_STIPPLE

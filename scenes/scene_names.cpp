@@ -95,6 +95,16 @@ std::span<const sj::Named<StencilOp>> table<StencilOp>() {
 }
 
 template <>
+std::span<const sj::Named<LogicOp>> table<LogicOp>() {
+  static const sj::Named<LogicOp> t[] = {
+      {"clear", LogicOp::Clear},   {"and", LogicOp::And},       {"and_reverse", LogicOp::AndReverse},     {"copy", LogicOp::Copy},
+      {"and_inverted", LogicOp::AndInverted}, {"noop", LogicOp::Noop}, {"xor", LogicOp::Xor},           {"or", LogicOp::Or},
+      {"nor", LogicOp::Nor},       {"equiv", LogicOp::Equiv},   {"invert", LogicOp::Invert},             {"or_reverse", LogicOp::OrReverse},
+      {"copy_inverted", LogicOp::CopyInverted}, {"or_inverted", LogicOp::OrInverted}, {"nand", LogicOp::Nand}, {"set", LogicOp::Set}};
+  return t;
+}
+
+template <>
 std::span<const sj::Named<CullFace>> table<CullFace>() {
   static const sj::Named<CullFace> t[] = {
       {"back", CullFace::Back}, {"front", CullFace::Front}, {"front_and_back", CullFace::FrontAndBack}};

@@ -49,6 +49,8 @@ std::span<const sj::Named<Primitive>> table<Primitive>();
 template <>
 std::span<const sj::Named<StencilOp>> table<StencilOp>();
 template <>
+std::span<const sj::Named<LogicOp>> table<LogicOp>();
+template <>
 std::span<const sj::Named<CullFace>> table<CullFace>();
 template <>
 std::span<const sj::Named<FrontFace>> table<FrontFace>();

@@ -224,7 +224,7 @@ Pass Loader::pass(const Node& n) {
   n.expect_object({"name", "description", "mesh", "color", "secondary_color", "normal", "color_sum", "shade_model", "modelview", "projection",
                    "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "lighting", "normalize",
                    "rescale_normal", "clip_planes", "polygon_offset", "polygon_mode", "polygon_stipple", "primitive", "point", "line", "stencil",
-                   "units"},
+                   "logic_op", "units"},
                   "a pass");
   Pass p;
   p.label = n.pointer();
@@ -346,6 +346,10 @@ Pass Loader::pass(const Node& n) {
     if (auto f = v->find("fail")) st.fail = read_name<StencilOp>(*f, "stencil fail");
     if (auto f = v->find("depth_fail")) st.depth_fail = read_name<StencilOp>(*f, "stencil depth_fail");
     if (auto f = v->find("depth_pass")) st.depth_pass = read_name<StencilOp>(*f, "stencil depth_pass");
+  }
+  if (auto v = n.find("logic_op")) {
+    s.fragment.logic_op_enabled = true;
+    s.fragment.logic_op = read_name<LogicOp>(*v, "logic_op");
   }
   if (auto v = n.find("polygon_mode")) {
     v->expect_array(2, 2, "[front, back], each \"fill\", \"line\" or \"point\"");

@@ -1030,7 +1030,7 @@ TEST_F(Gl, ErrorsAreKeptPerContext) {
 }
 
 TEST_F(Gl, UnimplementedEntryPointRecordsInvalidOperation) {
-  glLogicOp(GL_XOR);
+  glAccum(GL_ACCUM, 0.5f);
   EXPECT_EQ(hex(glGetError()), hex(GL_INVALID_OPERATION));
 }
 
@@ -1438,6 +1438,45 @@ TEST_F(Gl, StencilTestMarksAndMasks) {
   expect_same(before, snapshot());
   glDisable(GL_STENCIL_TEST);
   glStencilMask(0xFF);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// GL_COLOR_LOGIC_OP: XOR twice restores the pixels; the logic op replaces blending; glLogicOp
+// rejects other tokens; GL_COLOR_BUFFER_BIT saves the mode.
+TEST_F(Gl, LogicOpReplacesBlending) {
+  glDisable(GL_DITHER);
+  glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  std::uint8_t before[kW * kH * 4], px[kW * kH * 4];
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, before);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glEnable(GL_COLOR_LOGIC_OP);
+  glLogicOp(GL_XOR);
+  glColor4ub(0xF0, 0x0F, 0x55, 0xAA);
+  glRectf(-1, -1, 1, 1);
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  EXPECT_EQ(px[0], before[0] ^ 0xF0);
+  EXPECT_EQ(px[1], before[1] ^ 0x0F);
+  EXPECT_EQ(px[3], before[3] ^ 0xAA);
+  glRectf(-1, -1, 1, 1);
+  glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  EXPECT_EQ(std::memcmp(px, before, sizeof px), 0);
+  GLint v = 0;
+  glGetIntegerv(GL_LOGIC_OP_MODE, &v);
+  EXPECT_EQ(v, GL_XOR);
+  glLogicOp(GL_ONE);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glGetIntegerv(GL_LOGIC_OP_MODE, &v);
+  EXPECT_EQ(v, GL_XOR);
+  const Snapshot snap = snapshot();
+  glPushAttrib(GL_COLOR_BUFFER_BIT);
+  glLogicOp(GL_NAND);
+  glDisable(GL_COLOR_LOGIC_OP);
+  glPopAttrib();
+  expect_same(snap, snapshot());
+  glDisable(GL_COLOR_LOGIC_OP);
+  glDisable(GL_BLEND);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
@@ -1871,7 +1910,7 @@ TEST(OSMesa, GetProcAddress) {
                            "glBlendEquationSeparate", "glLoadTransposeMatrixf", "glMultiTexCoord2f", "glActiveTexture",
                            "glClientActiveTexture", "glFogCoordf", "glSecondaryColor3f", "glGetError", "glGetString",
                            "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D", "glLightfv", "glMaterialfv",
-                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple", "glPolygonMode", "glPolygonStipple", "glGetPolygonStipple", "glStencilFunc", "glStencilOp",
+                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple", "glPolygonMode", "glPolygonStipple", "glGetPolygonStipple", "glStencilFunc", "glStencilOp", "glLogicOp",
                            // aliases
                            "glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord2fARB", "glBindBufferARB",
                            "glGenBuffersARB", "glMapBufferARB", "glUnmapBufferARB", "glSecondaryColor3fEXT", "glFogCoordfEXT",
@@ -1879,7 +1918,7 @@ TEST(OSMesa, GetProcAddress) {
                            // the OSMesa API itself
                            "OSMesaMakeCurrent", "OSMesaGetProcAddress", "OSMesaCreateContextAttribs"})
     EXPECT_NE(OSMesaGetProcAddress(name), nullptr) << name;
-  for (const char* name : {"glAccum", "glLogicOp", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
+  for (const char* name : {"glAccum", "glGenQueries", "glNewList", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
     EXPECT_EQ(OSMesaGetProcAddress(name), nullptr) << name;
   EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);
   EXPECT_EQ(reinterpret_cast<void*>(OSMesaGetProcAddress("glClear")), reinterpret_cast<void*>(&glClear));

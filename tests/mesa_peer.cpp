@@ -451,6 +451,12 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
   if (s.polygon_offset_fill) glEnable(GL_POLYGON_OFFSET_FILL);
   else glDisable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(s.polygon_offset_factor, s.polygon_offset_units);
+  if (f.logic_op_enabled) {
+    glEnable(GL_COLOR_LOGIC_OP);
+    glLogicOp(static_cast<GLenum>(GL_CLEAR + static_cast<int>(f.logic_op)));
+  } else {
+    glDisable(GL_COLOR_LOGIC_OP);
+  }
   if (s.stencil.test) {
     const auto op = [](StencilOp o) -> GLenum {
       switch (o) {

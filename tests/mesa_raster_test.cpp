@@ -578,6 +578,8 @@ TEST(MesaRaster, StencilBuffersAreIdentical) {
       } else {
         s.stencil = {true, static_cast<CompareFunc>(pick(rng)), byte(rng), static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)),
                      ops[pick(rng)], ops[pick(rng)], ops[pick(rng)]};
+        s.fragment.logic_op_enabled = pass % 2 == 1;  // and the colour logic op
+        s.fragment.logic_op = static_cast<LogicOp>(byte(rng) % 16);
       }
       draw(ours, v, idx, s);
       ctx.draw(v, idx, s);

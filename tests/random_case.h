@@ -484,6 +484,10 @@ inline RandomCase random_case(Rng& r, const CaseOptions& o = {}) {
       p.state.stencil = {true, static_cast<CompareFunc>(r.range(0, 7)), r.range(-2, 260), static_cast<std::uint8_t>(r.chance(50) ? 0xFF : r.range(0, 255)),
                          static_cast<std::uint8_t>(r.chance(50) ? 0xFF : r.range(0, 255)), ops[r.range(0, 7)], ops[r.range(0, 7)], ops[r.range(0, 7)]};
     }
+    if (o.stencil && r.chance(15)) {  // the colour logic op, in place of blending
+      p.state.fragment.logic_op_enabled = true;
+      p.state.fragment.logic_op = static_cast<LogicOp>(r.range(0, 15));
+    }
     if (o.lines && r.chance(15)) {  // the polygon stipple
       p.state.polygon_stipple = true;
       for (auto& row : p.state.stipple) row = static_cast<std::uint32_t>(r.range(0, 0xFFFF)) << 16 | static_cast<std::uint32_t>(r.range(0, 0xFFFF));
