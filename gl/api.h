@@ -49,6 +49,9 @@ inline Context* enter_outside(const char* entry, const A&... args) {
   return ctx;
 }
 
+// The client array an enable names (VERTEX_ARRAY, COLOR_ARRAY, …), or nullptr (gl/api_vertex.cpp).
+ClientArray* client_array_of(Context& c, GLenum cap);
+
 // Pixel transfers shared by textures and glReadPixels (gl/api_texture.cpp).
 bool pixel_type(GLenum t, pixels::Type& out);
 pixels::Store store_of(const PixelStore& p);

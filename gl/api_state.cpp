@@ -78,6 +78,13 @@ bool unimplemented_effect(GLenum cap) {
 
 void set_capability(Context* ctx, GLenum cap, bool on) {
   bool* flag = capability(*ctx, cap);
+  // glEnable of a client array acts as glEnableClientState: GL 1.5 names the arrays only there,
+  // but Mesa and the other drivers accept them here, and programs of the era rely on it.
+  if (!flag)
+    if (ClientArray* a = client_array_of(*ctx, cap)) {
+      a->enabled = on;
+      return;
+    }
   if (!flag) {
     ctx->set_error(GL_INVALID_ENUM, token_name(cap) + " is not a capability ffraster implements");
     return;

@@ -551,6 +551,8 @@ BufferObject* bound_buffer(Context* ctx, GLenum target, const char* what) {
 
 }  // namespace
 
+ClientArray* ffr::gl::client_array_of(Context& c, GLenum cap) { return client_array(c, cap); }
+
 // ---- entry points --------------------------------------------------------------------------------
 
 // The attribute calls' forms, each entering as itself (FFR_ENTER with its own parameters) and

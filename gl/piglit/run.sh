@@ -46,6 +46,15 @@ TESTS=(
   "ext_fog_coord-modes|spec/ext_fog_coord/modes.c|"
   "depthfunc|general/depthfunc.c|"
   "gl-1.0-no-op-paths|spec/gl-1.0/no-op-paths.c|"
+  "lineloop|general/lineloop.c|"
+  "line-flat-clip-color|general/line-flat-clip-color.c|"
+  "line-aa-width|general/line-aa-width.c|"
+  "polygon-mode|general/polygon-mode.c|"
+  "polygon-offset|general/polygon-offset.c|"
+  "point-line-no-cull|general/point-line-no-cull.c|"
+  "provoking-vertex|general/provoking-vertex.c|"
+  "stencil-wrap|general/stencil-wrap.c|"
+  "user-clip|general/user-clip.c|"
 )
 
 for lib in "${LIBS[@]}"; do
