@@ -277,7 +277,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // float state to GLint unchecked, undefined beyond 2^31.
   while (!in.empty()) {
     const std::uint8_t op = in.byte();
-    switch (op % 45) {
+    switch (op % 46) {
       case 0: {
         const bool was_inside = inside_begin();
         if (!was_inside) begin_arrays_safe = arrays_safe(kMaxArrayIndex, false);
@@ -756,6 +756,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             break;
           }
           default: glPushAttrib(GL_LINE_BIT), glLineWidth(3.0f), glPopAttrib(); break;
+        }
+        break;
+      }
+      case 45: {  // stencil, logic op, polygon modes, edge flags, polygon stipple
+        static const GLenum kStencilOps[] = {GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_DECR, GL_INVERT, GL_INCR_WRAP, GL_DECR_WRAP, kBad};
+        static const GLenum kFuncs[] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS, kBad};
+        static const GLenum kPolyFaces[] = {GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, kBad};
+        static const GLenum kPolyModes[] = {GL_FILL, GL_LINE, GL_POINT, kBad};
+        const std::uint8_t k = in.byte();
+        switch (k % 9) {
+          case 0: glStencilFunc(in.pick(kFuncs), static_cast<GLint>(in.byte()) - 20, in.byte()); break;
+          case 1: glStencilOp(in.pick(kStencilOps), in.pick(kStencilOps), in.pick(kStencilOps)); break;
+          case 2: glStencilMask(in.byte()), glClearStencil(in.byte()), glClear(GL_STENCIL_BUFFER_BIT); break;
+          case 3: glLogicOp(static_cast<GLenum>(GL_CLEAR + in.byte() % 17)); break;
+          case 4: (in.byte() & 1 ? glEnable : glDisable)(in.byte() & 1 ? GL_COLOR_LOGIC_OP : GL_POLYGON_STIPPLE); break;
+          case 5: glPolygonMode(in.pick(kPolyFaces), in.pick(kPolyModes)); break;
+          case 6: glEdgeFlag(in.byte() & 1); break;
+          case 7: {
+            GLubyte mask[128];
+            for (auto& b : mask) b = in.byte();
+            glPolygonStipple(mask);
+            glGetPolygonStipple(reinterpret_cast<GLubyte*>(out));
+            break;
+          }
+          default: (in.byte() & 1 ? glEnable : glDisable)(in.byte() & 1 ? GL_POLYGON_OFFSET_LINE : GL_POLYGON_OFFSET_POINT); break;
         }
         break;
       }
