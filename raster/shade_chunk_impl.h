@@ -165,8 +165,9 @@ void anchor_projected(const Plane* p, const TriangleSetup& t, const RowPiece* pi
 // crow and drow (stencil values at srow). Returns false when it wrote nothing (every fragment
 // failed the depth test, and no stencil operation can change the buffer).
 // edges_ready() makes e's values available: a gathered chunk's are formed only when the depth
-// test or the weights read them (an affine triangle's anchored planes do not).
-template <class Edges, class EdgesReady>
+// test or the weights read them (an affine triangle's anchored planes do not). Stencil: the
+// draw's stencil test is on (s.stencil), compiled apart so that draws without it carry none of it.
+template <bool Stencil, class Edges, class EdgesReady>
 bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Edges& e, const EdgesReady& edges_ready,
            const RowPiece* pieces, int count, int n, Rgba8* crow, std::uint32_t* drow, std::uint8_t* srow, SpanScratch& m) {
   const AttributeLayout& L = s.layout;
@@ -179,7 +180,7 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
   }
   const StencilState& st = s.stencil_state;
   const std::uint8_t ref = st.clamped_ref();
-  if (s.stencil) {
+  if constexpr (Stencil) {
     // The stencil test beside the depth test, neither with a side effect yet: live = S and Z.
     for (int i = 0; i < n; ++i) {
       m.zpass[i] = s.depth_test ? m.live[i] : 1;
@@ -318,10 +319,10 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
   span.primary = m.primary;
   span.secondary = L.secondary >= 0 ? m.secondary : nullptr;
   span.fog = L.fog >= 0 ? m.fog : nullptr;
-  span.live = s.depth_test || s.stencil ? m.live : nullptr;
+  span.live = s.depth_test || Stencil ? m.live : nullptr;
   span.color = crow;
-  span.passed = s.depth_write || s.stencil ? m.passed : nullptr;
-  if (s.stencil_probe) {
+  span.passed = s.depth_write || Stencil ? m.passed : nullptr;
+  if (Stencil && s.stencil_probe) {
     // Which fragments pass the alpha test, live or not: a run over a copy of the colours.
     std::memcpy(m.probe, crow, sizeof(Rgba8) * static_cast<std::size_t>(n));
     FragmentSpan probe = span;
@@ -332,7 +333,7 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
   }
   s.pipeline.run(span);
   if (s.depth_write) write_passed(m.passed, m.z, n, drow);
-  if (s.stencil)
+  if constexpr (Stencil)
     for (int i = 0; i < n; ++i) {
       // A fragment the alpha test discards changes nothing (without the probe, a fragment that is
       // not live can only meet KEEP, or the alpha test is off).
@@ -357,7 +358,8 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     const int y = pieces[0].y, x = pieces[0].x;
     const double E[3] = {static_cast<double>(t.edge[0].at(x, y)), static_cast<double>(t.edge[1].at(x, y)),
                          static_cast<double>(t.edge[2].at(x, y))};
-    shade(s, t, chunk, RowEdges(E, a), [] {}, pieces, 1, n, fb.color_row(y) + x, fb.depth_row(y) + x, fb.stencil_row(y) + x, m);
+    if (s.stencil) shade<true>(s, t, chunk, RowEdges(E, a), [] {}, pieces, 1, n, fb.color_row(y) + x, fb.depth_row(y) + x, fb.stencil_row(y) + x, m);
+    else shade<false>(s, t, chunk, RowEdges(E, a), [] {}, pieces, 1, n, fb.color_row(y) + x, fb.depth_row(y) + x, nullptr, m);
     return;
   }
   double Ep[3 * kMaxPieces];
@@ -383,7 +385,10 @@ void shade_chunk(const ShadeState& s, const TriangleSetup& t, const SetupChunk& 
     // The padding the weight loops compute: finite values, read by no result.
     for (int j = j0; j < 3; ++j) std::fill(m.e[j] + n, m.e[j] + std::min(kSpanChunk, (n + 15) & ~15), 1.0);
   };
-  if (!shade(s, t, chunk, GivenEdges{m.e[0], m.e[1], m.e[2]}, edges_ready, pieces, count, n, m.dst, m.zs, m.ss, m)) return;
+  const GivenEdges given{m.e[0], m.e[1], m.e[2]};
+  if (!(s.stencil ? shade<true>(s, t, chunk, given, edges_ready, pieces, count, n, m.dst, m.zs, m.ss, m)
+                  : shade<false>(s, t, chunk, given, edges_ready, pieces, count, n, m.dst, m.zs, nullptr, m)))
+    return;
   // The colours and depths of the pieces back into their rows.
   o = 0;
   for (int p = 0; p < count; ++p) {
