@@ -774,8 +774,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           case 5: glPolygonMode(in.pick(kPolyFaces), in.pick(kPolyModes)); break;
           case 6: glEdgeFlag(in.byte() & 1); break;
           case 7: {
-            GLubyte mask[128];
-            for (auto& b : mask) b = in.byte();
+            // The unpack modes (at most 32 rows and pixels skipped, rows of 32 bits aligned to at
+            // most 8 bytes) make GL read up to (32 + 31) · 8 + 8 bytes: the mask has room for them.
+            GLubyte mask[1024];
+            for (std::size_t i = 0; i < sizeof mask; ++i) mask[i] = i < 128 ? in.byte() : static_cast<GLubyte>(i * 37);
             glPolygonStipple(mask);
             glGetPolygonStipple(reinterpret_cast<GLubyte*>(out));
             break;
