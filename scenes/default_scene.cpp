@@ -82,13 +82,16 @@ std::string emboss_stage(std::string_view stage, std::string_view what) {
 }
 
 constexpr std::string_view kFrames = R"json({
-  "description": "Figure 6: the tangent frames of a torus: tangent (red, increasing u), bitangent (green, increasing v), normal (blue).",
+  "description": "Figure 6, as the article draws it: one triangle and the tangent frames of its three vertices as lines: tangent (red, increasing u), bitangent (green, increasing v), normal (blue).",
   "framebuffer": {"width": 512, "height": 512, "clear_color": [0.08, 0.08, 0.1, 1]},
-  "meshes": {"ring": {"builtin": "torus", "major_radius": 1.0, "minor_radius": 0.4, "major_segments": 24, "minor_segments": 12}},
-  "camera": {"eye": [0, -2.6, 3.0], "target": [0, 0, 0], "up": [0, 0, 1]},
+  "meshes": {"triangle": {
+    "positions": [[-0.9, -0.6, 0.0], [0.9, -0.5, 0.15], [0.1, 0.8, -0.1]],
+    "normals": [[-0.15, -0.1, 1.0], [0.2, -0.05, 1.0], [0.0, 0.2, 1.0]],
+    "texcoords": [[[0.0, 0.0], [1.0, 0.1], [0.45, 1.0]]]}},
+  "camera": {"eye": [0.7, -2.0, 3.0], "target": [0.05, 0.05, 0], "up": [0, 0, 1]},
   "light": {"position": [1, -3, 4], "ambient": 0.15},
   "objects": [
-    {"mesh": "ring", "technique": "tangent_frames", "color": [0.55, 0.55, 0.6, 1], "frame_length": 0.18, "frame_width": 2}
+    {"mesh": "triangle", "technique": "tangent_frames", "color": [0.55, 0.55, 0.6, 1], "frame_length": 0.45, "frame_width": 3}
   ]
 }
 )json";
@@ -135,7 +138,7 @@ const std::vector<Figure>& figures() {
        emboss_stage("sum", "Figure 4: the embossed sum H/2 + (1-H')/2 (passes 1 and 2, ONE/ONE).")},
       {"fig5_emboss_base.png", "emboss over the base texture",
        emboss_stage("full", "Figure 5: emboss over the base texture (pass 3, DST_COLOR/SRC_COLOR).")},
-      {"fig6_tangent_frames.png", "tangent frames on a torus (T red, B green, N blue)", std::string(kFrames)},
+      {"fig6_tangent_frames.png", "one triangle's tangent frames as lines (T red, B green, N blue)", std::string(kFrames)},
       {"fig7_base_texture.png", "the base texture", std::string(kBase)},
       {"fig8_bump_map.png", "the height map and its normal map", std::string(kBump)},
       {"fig9_dot3_vs_emboss.png", "DOT3 (left) beside emboss (right): the default scene", std::string(kDefault)},

@@ -317,14 +317,13 @@ void dot3_cubemap(const ObjectFrame& f, std::vector<Pass>& out) {
 }
 
 // The mesh, vertex-lit, with each vertex's tangent (red), bitangent (green) and normal (blue)
-// drawn as ribbons `frame_width` pixels wide. Ribbons are built in clip space (identity
-// matrices), pulled towards the eye by a small depth bias so that they win over the surface.
+// drawn as GL lines `frame_width` pixels wide (GL 1.5 §3.4, the article's figure 6). The lines
+// are placed in clip space (identity matrices), pulled towards the eye by a small depth bias so
+// that they win over the surface they start on.
 void tangent_frames(const ObjectFrame& f, std::vector<Pass>& out) {
   gouraud(f, out);
   const Mesh& m = f.mesh.mesh;
   const glm::mat4 mvp = f.projection * f.modelview;
-  const glm::vec2 half(0.5f * static_cast<float>(f.viewport.width), 0.5f * static_cast<float>(f.viewport.height));
-  const float half_width = 0.5f * f.object.frame_width_px;
   constexpr float kDepthBias = 2e-4f;  // in NDC z; a few depth steps at the default near/far
   auto g = std::make_shared<Geometry>();
   const glm::vec4 colors[3] = {{1, 0.15f, 0.15f, 1}, {0.15f, 1, 0.15f, 1}, {0.3f, 0.5f, 1, 1}};
@@ -333,28 +332,21 @@ void tangent_frames(const ObjectFrame& f, std::vector<Pass>& out) {
     for (int a = 0; a < 3; ++a) {
       const glm::vec4 c0 = mvp * glm::vec4(m.positions[i], 1.0f);
       const glm::vec4 c1 = mvp * glm::vec4(m.positions[i] + f.object.frame_length * axes[a], 1.0f);
-      if (c0.w < 1e-4f || c1.w < 1e-4f) continue;
-      const glm::vec2 p0 = glm::vec2(c0) / c0.w * half, p1 = glm::vec2(c1) / c1.w * half;
-      const glm::vec2 d = p1 - p0;
-      const float len = glm::length(d);
-      if (len < 1e-3f) continue;
-      const glm::vec2 off = glm::vec2(-d.y, d.x) / len * half_width / half;
       const auto base = static_cast<std::uint32_t>(g->arrays.positions.size());
       for (const glm::vec4& c : {c0, c1}) {
-        const glm::vec2 ndc = glm::vec2(c) / c.w;
-        const float z = c.z - kDepthBias * c.w;
-        g->arrays.positions.emplace_back((ndc - off) * c.w, z, c.w);
-        g->arrays.positions.emplace_back((ndc + off) * c.w, z, c.w);
-        g->arrays.colors.push_back(colors[a]);
+        g->arrays.positions.emplace_back(c.x, c.y, c.z - kDepthBias * c.w, c.w);
         g->arrays.colors.push_back(colors[a]);
       }
-      for (std::uint32_t k : {0u, 1u, 3u, 0u, 3u, 2u}) g->indices.push_back(base + k);
+      g->indices.push_back(base);
+      g->indices.push_back(base + 1);
     }
   }
   Pass p;
   p.label = f.label + " frames (T red, B green, N blue)";
   p.geometry = std::move(g);
   p.state.viewport = f.viewport;
+  p.state.primitive = Primitive::Lines;
+  p.state.line.width = f.object.frame_width_px;
   p.state.depth.test = true;
   p.state.depth.func = CompareFunc::Lequal;
   out.push_back(std::move(p));
