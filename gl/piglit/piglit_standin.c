@@ -5,6 +5,7 @@
 #include "piglit_standin.h"
 
 #include <GL/osmesa.h>
+#include <stdarg.h>
 
 int piglit_automatic = 0; /* 1 with -auto, as in piglit */
 bool piglit_khr_no_error = false;
@@ -509,6 +510,13 @@ static int probe_pixel(int x, int y, const float* expected, GLenum format, int n
 }
 
 int piglit_probe_pixel_rgb(int x, int y, const float* expected) { return probe_pixel(x, y, expected, GL_RGB, 3); }
+int piglit_probe_pixel_rgb_silent(int x, int y, const float* expected, float* probed) {
+  float probe[3];
+  piglit_read_pixels_float(x, y, 1, 1, GL_RGB, probe);
+  if (probed)
+    for (int i = 0; i < 3; ++i) probed[i] = probe[i];
+  return piglit_compare_pixels_float(probe, expected, piglit_tolerance, 3);
+}
 int piglit_probe_pixel_rgba(int x, int y, const float* expected) { return probe_pixel(x, y, expected, GL_RGBA, 4); }
 
 /* One colour (rect) or one colour per pixel (image) over a w x h block; the first differing
@@ -541,4 +549,29 @@ int piglit_probe_image_rgb(int x, int y, int w, int h, const float* image) {
 }
 int piglit_probe_image_rgba(int x, int y, int w, int h, const float* image) {
   return probe_block(x, y, w, h, image, true, GL_RGBA, 4);
+}
+
+void piglit_report_subtest_result(enum piglit_result result, const char* format, ...) {
+  char name[512];
+  va_list ap;
+  va_start(ap, format);
+  vsnprintf(name, sizeof name, format, ap);
+  va_end(ap);
+  printf("PIGLIT: {\"subtest\": {\"%s\" : \"%s\"}}\n", name, result_name(result));
+  fflush(stdout);
+}
+
+enum piglit_result piglit_run_selected_subtests(const struct piglit_subtest* all, const char** selected, size_t n,
+                                                enum piglit_result previous) {
+  enum piglit_result merged = previous;
+  for (const struct piglit_subtest* t = all; t->name; ++t) {
+    bool run = n == 0;
+    for (size_t i = 0; i < n && !run; ++i) run = strcmp(selected[i], t->name) == 0;
+    if (!run) continue;
+    const enum piglit_result r = t->subtest_func(t->data);
+    piglit_report_subtest_result(r, "%s", t->name);
+    if (r == PIGLIT_FAIL || merged == PIGLIT_FAIL) merged = PIGLIT_FAIL;
+    else if (r == PIGLIT_WARN || merged == PIGLIT_WARN) merged = PIGLIT_WARN;
+  }
+  return merged;
 }

@@ -44,6 +44,20 @@ enum piglit_result { PIGLIT_PASS, PIGLIT_FAIL, PIGLIT_SKIP, PIGLIT_WARN };
 #define MIN2(a, b) ((a) > (b) ? (b) : (a))
 #define MAX2(a, b) ((a) > (b) ? (a) : (b))
 
+/* Subtests: each runs its function on its data; the results merge with `previous` (a FAIL
+ * anywhere fails, else a WARN warns, else PASS unless every one skipped). selected: the names
+ * to run (n of them), or all when n is 0. Each result prints as piglit's subtest line. */
+struct piglit_subtest {
+  const char* name;
+  const char* option;
+  enum piglit_result (*subtest_func)(void* data);
+  void* data;
+};
+enum piglit_result piglit_run_selected_subtests(const struct piglit_subtest* all, const char** selected, size_t n,
+                                                enum piglit_result previous);
+/* Prints one subtest's result line (its name formatted). */
+void piglit_report_subtest_result(enum piglit_result result, const char* format, ...) __attribute__((format(printf, 2, 3)));
+
 /* Prints the PIGLIT result line and exits (0 for pass, skip and warn; 1 for fail). */
 void piglit_report_result(enum piglit_result result) __attribute__((noreturn));
 
@@ -166,6 +180,8 @@ void piglit_set_tolerance_for_bits(int rbits, int gbits, int bbits, int abits);
 GLfloat* piglit_read_pixels_float(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLfloat* pixels);
 bool piglit_compare_pixels_float(const float* color1, const float* color2, const float* tolerance, int components);
 int piglit_probe_pixel_rgb(int x, int y, const float* expected);
+/* The same without printing; the pixel read into probed (3 floats). */
+int piglit_probe_pixel_rgb_silent(int x, int y, const float* expected, float* probed);
 int piglit_probe_pixel_rgba(int x, int y, const float* expected);
 int piglit_probe_rect_rgb(int x, int y, int w, int h, const float* expected);
 int piglit_probe_rect_rgba(int x, int y, int w, int h, const float* expected);
