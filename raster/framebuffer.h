@@ -62,6 +62,8 @@ class Framebuffer {
   Rgba8* color_row(int y) { return color_.data() + index(0, y); }
   std::uint32_t* depth_row(int y) { return depth_.data() + index(0, y); }
   std::uint8_t* stencil_row(int y) { return stencil_.data() + index(0, y); }
+  // The same size and the same bytes in every buffer.
+  friend bool operator==(const Framebuffer&, const Framebuffer&) = default;
 
  private:
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x); }

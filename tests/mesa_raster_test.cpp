@@ -619,7 +619,6 @@ TEST(MesaRaster, LineColoursWithinTwo) {
       idx.push_back(static_cast<std::uint32_t>(i));
     }
     Framebuffer ours(kSize, kSize);
-    ours.clear_color({0, 0, 0, 0});
     mesa::Context& ctx = context();
     // One segment per draw, so that crossing segments compare the same (last) fragment.
     for (std::size_t k = 0; k + 1 < idx.size(); k += 2) {

@@ -17,11 +17,6 @@ namespace {
 
 using namespace ffr;
 
-bool same(const Framebuffer& a, const Framebuffer& b) {
-  return std::memcmp(a.color().data(), b.color().data(), a.color().size_bytes()) == 0 &&
-         std::memcmp(a.depth().data(), b.depth().data(), a.depth().size_bytes()) == 0;
-}
-
 TEST(RasterClip, NonFiniteAndEnormousCoordinatesNeverBreakAnything) {
   const float special[] = {std::numeric_limits<float>::quiet_NaN(), INFINITY, -INFINITY, 1e30f, -1e30f, 3.4e38f, -3.4e38f,
                            0.0f, -0.0f, 1e-30f, 1e-45f, 1.0f, -1.0f, 0.5f};
@@ -45,7 +40,7 @@ TEST(RasterClip, NonFiniteAndEnormousCoordinatesNeverBreakAnything) {
             Framebuffer fast(24, 20), ref(24, 20);
             draw(fast, v, std::vector<std::uint32_t>{0, 1, 2}, s);
             draw_reference(ref, v, std::vector<std::uint32_t>{0, 1, 2}, s);
-            ASSERT_TRUE(same(fast, ref)) << proj << " " << comp << " " << vert << " " << a << " " << b;
+            ASSERT_TRUE(fast == ref) << proj << " " << comp << " " << vert << " " << a << " " << b;
             ++draws;
           }
   EXPECT_GT(draws, 1000);
@@ -62,7 +57,7 @@ TEST(RasterClip, NonFiniteAndEnormousCoordinatesNeverBreakAnything) {
       Framebuffer fast(24, 20), ref(24, 20);
       draw(fast, v, std::vector<std::uint32_t>{0, 1, 2}, s);
       draw_reference(ref, v, std::vector<std::uint32_t>{0, 1, 2}, s);
-      ASSERT_TRUE(same(fast, ref)) << m << " " << c;
+      ASSERT_TRUE(fast == ref) << m << " " << c;
     }
   }
 }
@@ -196,7 +191,7 @@ TEST(RasterClip, UserClipPlanesCutExactlyWhereTheirEquationSays) {
     Framebuffer fb(W, H), ref(W, H);
     draw(fb, v, std::vector<std::uint32_t>{0, 1, 2}, s);
     draw_reference(ref, v, std::vector<std::uint32_t>{0, 1, 2}, s);
-    ASSERT_TRUE(same(fb, ref)) << "triangle " << n;
+    ASSERT_TRUE(fb == ref) << "triangle " << n;
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
         const int a = unambiguous(c, x, y, W, H, planes);

@@ -11,11 +11,6 @@ namespace {
 
 using namespace ffr;
 
-bool same(const Framebuffer& a, const Framebuffer& b) {
-  return std::memcmp(a.color().data(), b.color().data(), a.color().size_bytes()) == 0 &&
-         std::memcmp(a.depth().data(), b.depth().data(), a.depth().size_bytes()) == 0;
-}
-
 VertexArrays quad(float z = 0.0f) {
   VertexArrays v;
   v.positions = {{-1, -1, z, 1}, {1, -1, z, 1}, {1, 1, z, 1}, {-1, 1, z, 1}};
@@ -35,7 +30,7 @@ TEST(RasterDraw, ConstantColourArrivesExactlyForEveryK) {
       ASSERT_EQ(p.g, 255 - k);
       ASSERT_EQ(p.a, 255);
     }
-    ASSERT_TRUE(same(fb, ref));
+    ASSERT_TRUE(fb == ref);
   }
 }
 
@@ -84,7 +79,7 @@ TEST(RasterDraw, ViewportLimitsTheDrawnPixels) {
       const bool inside = x >= 3 && x < 13 && y >= 5 && y < 12;
       EXPECT_EQ(fb.pixel(x, y).r, inside ? 255 : 0) << x << "," << y;
     }
-  EXPECT_TRUE(same(fb, ref));
+  EXPECT_TRUE(fb == ref);
 }
 
 TEST(RasterDraw, ScissorTestLimitsTheDrawnPixels) {
@@ -101,7 +96,7 @@ TEST(RasterDraw, ScissorTestLimitsTheDrawnPixels) {
         const bool inside = in_viewport && (!enabled || (x < 6 && y >= 7));
         EXPECT_EQ(fb.pixel(x, y).r, inside ? 255 : 0) << x << "," << y << " scissor " << enabled;
       }
-    EXPECT_TRUE(same(fb, ref));
+    EXPECT_TRUE(fb == ref);
   }
   Framebuffer fb(4, 4);
   DrawState s;
@@ -127,7 +122,7 @@ TEST(RasterDraw, TextureMatrixTransformsTexcoords) {
   draw(fb, v, kQuad, s);
   draw_reference(ref, v, kQuad, s);
   for (int x = 0; x < 8; ++x) EXPECT_EQ(fb.pixel(x, 0).r, 32 * ((x + 2) % 8)) << x;
-  EXPECT_TRUE(same(fb, ref));
+  EXPECT_TRUE(fb == ref);
 }
 
 TEST(RasterDraw, CullingFollowsFrontFaceAndCullFace) {
@@ -160,7 +155,7 @@ TEST(RasterDraw, FlatShadingUsesTheLastVertex) {
   // Triangle (0,1,2) is below the diagonal, provoking vertex 2 (blue); (0,2,3) above, vertex 3 (yellow).
   EXPECT_EQ(fb.pixel(12, 2), (Rgba8{0, 0, 255, 255}));
   EXPECT_EQ(fb.pixel(2, 12), (Rgba8{255, 255, 0, 255}));
-  EXPECT_TRUE(same(fb, ref));
+  EXPECT_TRUE(fb == ref);
 }
 
 TEST(RasterDraw, RejectsBadInput) {
@@ -197,7 +192,7 @@ TEST(RasterDraw, PolygonOffsetAddsFactorTimesSlopePlusUnits) {
   s.polygon_offset_units = 3.0f;
   draw(offset, v, kQuad, s);
   draw_reference(ref, v, kQuad, s);
-  EXPECT_TRUE(same(offset, ref));
+  EXPECT_TRUE(offset == ref);
   const double m = 4294967295.0 * 0.25 * 2.0 / W, o = 2.0 * m + 3.0;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {

@@ -96,11 +96,6 @@ Framebuffer render(const FrameCase& f, Path path, int threads) {
   return fb;
 }
 
-bool same(const Framebuffer& a, const Framebuffer& b) {
-  return std::memcmp(a.color().data(), b.color().data(), a.color().size_bytes()) == 0 &&
-         std::memcmp(a.depth().data(), b.depth().data(), a.depth().size_bytes()) == 0;
-}
-
 void run_corpus(std::uint64_t first_seed, int cases, const gen::CaseOptions& o, std::size_t min_triangles) {
   std::size_t triangles = 0;
   int failures = 0;
@@ -110,8 +105,8 @@ void run_corpus(std::uint64_t first_seed, int cases, const gen::CaseOptions& o, 
     triangles += f.c.triangle_count();
     const Framebuffer seq = render(f, Path::Sequential, 1);
     const Framebuffer ref = render(f, Path::Reference, 1);
-    bool ok = same(seq, ref);
-    for (int threads : {1, 2, 3}) ok = ok && same(render(f, Path::Frame, threads), seq);
+    bool ok = seq == ref;
+    for (int threads : {1, 2, 3}) ok = ok && render(f, Path::Frame, threads) == seq;
     if (!ok) {
       ADD_FAILURE() << "seed " << seed << " (" << f.c.width << "x" << f.c.height << ", " << f.c.passes.size()
                     << " passes): the frame, draw() and the reference differ; replay it: FFRASTER_SEED=" << seed;
@@ -162,7 +157,7 @@ TEST(RasterFrame, SeveralFlushesAndReuse) {
     for (const ClearStep& s : f.clears.back()) apply(frame, s);
     frame.flush();
     frame.flush();  // nothing recorded: no change
-    EXPECT_TRUE(same(fb, seq)) << "seed " << seed;
+    EXPECT_TRUE(fb == seq) << "seed " << seed;
   }
 }
 
@@ -191,7 +186,7 @@ TEST(RasterFrame, TraceEqualsEachDrawsTrace) {
     Frame frame(b, fo);
     for (std::size_t i = 0; i < c.passes.size(); ++i) frame.draw(c.passes[i].vertices, c.passes[i].indices, c.passes[i].state, &framed[i]);
     frame.flush();
-    ASSERT_TRUE(same(a, b)) << "seed " << seed;
+    ASSERT_TRUE(a == b) << "seed " << seed;
     for (std::size_t i = 0; i < c.passes.size(); ++i) {
       ASSERT_EQ(each[i].size(), framed[i].size()) << "seed " << seed << " pass " << i;
       for (std::size_t k = 0; k < each[i].size(); ++k) EXPECT_EQ(to_string(each[i][k]), to_string(framed[i][k])) << "seed " << seed;
@@ -242,7 +237,7 @@ TEST(RasterFrame, ABigDrawIsExecutedInSlices) {
     }
     EXPECT_LT(most, triangles) << "the budget never made the frame execute early";
     frame.flush();
-    EXPECT_TRUE(same(fb, ref)) << threads << " threads";
+    EXPECT_TRUE(fb == ref) << threads << " threads";
   }
 }
 
@@ -265,7 +260,7 @@ TEST(RasterFrame, ARefusedDrawRecordsNothing) {
   EXPECT_THROW(frame.draw(v, past_end, good), std::invalid_argument);
   EXPECT_EQ(frame.triangles(), 1u);
   frame.flush();
-  EXPECT_TRUE(same(fb, expect));
+  EXPECT_TRUE(fb == expect);
 }
 
 }  // namespace

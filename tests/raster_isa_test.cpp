@@ -361,11 +361,6 @@ TEST(RasterIsa, SpanProgramSharesEqualCoordinates) {
   EXPECT_FALSE(p.needs_inv_p);
 }
 
-bool same(const Framebuffer& a, const Framebuffer& b) {
-  return std::memcmp(a.color().data(), b.color().data(), a.color().size_bytes()) == 0 &&
-         std::memcmp(a.depth().data(), b.depth().data(), a.depth().size_bytes()) == 0;
-}
-
 TEST(RasterIsa, RandomCorporaEqualReferenceOnEveryIsa) {
   int cases = 0, fast_units = 0;
   for (const std::uint64_t seed : gen::corpus_seeds(7000, 2000)) {
@@ -391,7 +386,7 @@ TEST(RasterIsa, RandomCorporaEqualReferenceOnEveryIsa) {
       o.threads = 1;
       o.isa = isa;
       for (const gen::Pass& p : c.passes) draw(fast, p.vertices, p.indices, p.state, o);
-      ASSERT_TRUE(same(fast, ref)) << "seed " << seed << " isa " << name(isa) << " (replay it: FFRASTER_SEED=" << seed << ")";
+      ASSERT_TRUE(fast == ref) << "seed " << seed << " isa " << name(isa) << " (replay it: FFRASTER_SEED=" << seed << ")";
     }
     ++cases;
   }
@@ -478,7 +473,7 @@ TEST(RasterIsa, MipmappedMeshesEqualReferenceOnEveryIsa) {
       o.threads = 1;
       o.isa = isa;
       for (int k = 0; k < 2; ++k) draw(fast, p.vertices, p.indices, p.state, o);
-      ASSERT_TRUE(same(fast, ref)) << "seed " << seed << " isa " << name(isa) << " (replay it: FFRASTER_SEED=" << seed << ")";
+      ASSERT_TRUE(fast == ref) << "seed " << seed << " isa " << name(isa) << " (replay it: FFRASTER_SEED=" << seed << ")";
     }
     ++cases;
   }
@@ -500,7 +495,7 @@ TEST(RasterIsa, CanonicalStatesEqualReferenceOnEveryIsa) {
       DrawOptions o;
       o.isa = isa;
       for (int k = 0; k < 2; ++k) draw(fast, c.vertices, c.indices, c.state, o);
-      EXPECT_TRUE(same(fast, ref)) << state << " isa " << name(isa);
+      EXPECT_TRUE(fast == ref) << state << " isa " << name(isa);
     }
   }
 }

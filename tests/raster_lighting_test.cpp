@@ -243,11 +243,6 @@ TEST(RasterTexGen, EyePlanesAndRasterPosition) {
   EXPECT_EQ(raster_position(s, 8, 8, {0, 0, 0, 1}).color.r, static_cast<float>(static_cast<double>(0.2f) * static_cast<double>(0.2f) + static_cast<double>(0.8f)));
 }
 
-bool same(const Framebuffer& a, const Framebuffer& b) {
-  return std::memcmp(a.color().data(), b.color().data(), a.color().size_bytes()) == 0 &&
-         std::memcmp(a.depth().data(), b.depth().data(), a.depth().size_bytes()) == 0;
-}
-
 TEST(RasterLighting, DrawEqualsReferenceOnLitMeshes) {
   std::mt19937 rng(99);
   for (int trial = 0; trial < 24; ++trial) {
@@ -280,7 +275,7 @@ TEST(RasterLighting, DrawEqualsReferenceOnLitMeshes) {
       DrawOptions options;
       options.threads = threads;
       draw(fast, v, idx, s, options);
-      ASSERT_TRUE(same(ref, fast)) << "trial " << trial << " threads " << threads;
+      ASSERT_TRUE(ref == fast) << "trial " << trial << " threads " << threads;
     }
     // Something was lit: not every pixel is the clear colour.
     int lit = 0;

@@ -200,11 +200,6 @@ TEST(RasterLines, TraversalGivesTheDefinitionsPixels) {
   std::printf("%ld pixels\n", pixels);
 }
 
-bool same(const Framebuffer& a, const Framebuffer& b) {
-  return std::memcmp(a.color().data(), b.color().data(), a.color().size_bytes()) == 0 &&
-         std::memcmp(a.depth().data(), b.depth().data(), a.depth().size_bytes()) == 0;
-}
-
 // The snapped window coordinate of an identity-transformed x (or y) in a viewport of `size`
 // pixels at 0, as the vertex stage computes it.
 std::int64_t snapped(float ndc, int size) { return static_cast<std::int64_t>(std::nearbyint((size / 2.0 + size / 2.0 * ndc) * 256.0)); }
@@ -226,7 +221,7 @@ TEST(RasterLines, DrawCoversTheDefinitionsPixelsWithStippleAndWidth) {
     Framebuffer fb(W, H), ref(W, H);
     draw(fb, v, idx, s);
     draw_reference(ref, v, idx, s);
-    ASSERT_TRUE(same(fb, ref)) << n;
+    ASSERT_TRUE(fb == ref) << n;
     const LineSegment seg{snapped(v.positions[0].x, W), snapped(v.positions[0].y, H), snapped(v.positions[1].x, W),
                           snapped(v.positions[1].y, H)};
     const LineSegment moved = offset_segment(seg, w);
@@ -386,8 +381,8 @@ TEST(RasterLines, FastEqualsReferenceOnRandomLineDraws) {
     draw(fb, v, idx, s, two);
     draw(one, v, idx, s, serial);
     draw_reference(ref, v, idx, s);
-    ASSERT_TRUE(same(fb, ref)) << n;
-    ASSERT_TRUE(same(one, ref)) << n;
+    ASSERT_TRUE(fb == ref) << n;
+    ASSERT_TRUE(one == ref) << n;
   }
 }
 
@@ -413,13 +408,13 @@ TEST(RasterPolygonMode, LineModeIsTheOutlineAndPointModeTheVertices) {
   Framebuffer a(W, H), b(W, H), ref(W, H);
   draw(a, quad, tris, s);
   draw_reference(ref, quad, tris, s);
-  EXPECT_TRUE(same(a, ref));
+  EXPECT_TRUE(a == ref);
   DrawState strip;
   strip.primitive = Primitive::LineStrip;
   VertexArrays outline = quad;
   outline.edge_masks.clear();
   draw(b, outline, std::vector<std::uint32_t>{0, 1, 2, 3, 0}, strip);
-  EXPECT_TRUE(same(a, b));
+  EXPECT_TRUE(a == b);
   long covered = 0;
   for (const Rgba8& p : a.color()) covered += p.a != 0;
   EXPECT_GT(covered, 90);
@@ -429,7 +424,7 @@ TEST(RasterPolygonMode, LineModeIsTheOutlineAndPointModeTheVertices) {
   Framebuffer p(W, H), pref(W, H);
   draw(p, quad, tris, s);
   draw_reference(pref, quad, tris, s);
-  EXPECT_TRUE(same(p, pref));
+  EXPECT_TRUE(p == pref);
   covered = 0;
   for (const Rgba8& c : p.color()) covered += c.a != 0;
   EXPECT_EQ(covered, 4 * 9);
@@ -460,7 +455,7 @@ TEST(RasterPolygonMode, ClippedEdgesAreNoBoundaryAndOffsetMovesTheLines) {
   Framebuffer fb(W, H), ref(W, H);
   draw(fb, t, idx, s);
   draw_reference(ref, t, idx, s);
-  EXPECT_TRUE(same(fb, ref));
+  EXPECT_TRUE(fb == ref);
   int last_column = 0;
   for (int y = 0; y < H; ++y) last_column += fb.pixel(W - 1, y).a != 0;
   EXPECT_LE(last_column, 2);
@@ -485,7 +480,7 @@ TEST(RasterPolygonMode, ClippedEdgesAreNoBoundaryAndOffsetMovesTheLines) {
   s.polygon_offset_fill = true;
   Framebuffer fill(W, H);
   draw(fill, t, idx, s);
-  EXPECT_TRUE(same(fill, fb));
+  EXPECT_TRUE(fill == fb);
 }
 
 }  // namespace
@@ -522,14 +517,14 @@ TEST(RasterPolygonStipple, KeepsTheCoveredPixelsWhoseBitIsSet) {
     draw(fast, v, idx, s, serial);
     draw(two, v, idx, s, parallel);
     draw_reference(ref, v, idx, s);
-    ASSERT_TRUE(same(fast, ref)) << n;
-    ASSERT_TRUE(same(two, ref)) << n;
+    ASSERT_TRUE(fast == ref) << n;
+    ASSERT_TRUE(two == ref) << n;
     if (!applies) {
       Framebuffer again(W, H);
       DrawState t = s;
       t.polygon_stipple = false;
       draw(again, v, idx, t);
-      EXPECT_TRUE(same(again, fast)) << n;
+      EXPECT_TRUE(again == fast) << n;
       continue;
     }
     for (int y = 0; y < H; ++y)

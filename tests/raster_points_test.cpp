@@ -20,11 +20,6 @@ namespace {
 using namespace ffr;
 using LD = long double;
 
-bool same(const Framebuffer& a, const Framebuffer& b) {
-  return std::memcmp(a.color().data(), b.color().data(), a.color().size_bytes()) == 0 &&
-         std::memcmp(a.depth().data(), b.depth().data(), a.depth().size_bytes()) == 0;
-}
-
 // [lo, hi] of a point of width w at window coordinate c, snapped to 1/256; false when c·256 lies
 // within 1e-6 of a half-integer (the double and long double evaluations might snap apart).
 bool spec_pixels(LD c, int w, long& lo, long& hi) {
@@ -63,7 +58,7 @@ TEST(RasterPoints, CoverTheSpecsSquaresWithTheirColourAndDepth) {
     Framebuffer fb(W, H), ref(W, H);
     draw(fb, v, idx, s);
     draw_reference(ref, v, idx, s);
-    ASSERT_TRUE(same(fb, ref)) << trial;
+    ASSERT_TRUE(fb == ref) << trial;
     // The spec's pixels, in long double from the same float matrices.
     const glm::dvec4 obj(v.positions[0]);
     const glm::dvec4 eye = glm::dmat4(s.modelview) * obj, clip = glm::dmat4(s.projection) * eye;

@@ -83,12 +83,6 @@ TEST(RasterStencil, OperationsAndTestAreTheSpecsTable) {
   std::printf("%ld cases\n", checked);
 }
 
-bool same(const Framebuffer& a, const Framebuffer& b) {
-  return std::memcmp(a.color().data(), b.color().data(), a.color().size_bytes()) == 0 &&
-         std::memcmp(a.depth().data(), b.depth().data(), a.depth().size_bytes()) == 0 &&
-         std::memcmp(a.stencil().data(), b.stencil().data(), a.stencil().size_bytes()) == 0;
-}
-
 // Random triangles, each drawn with a random stencil state (no depth or alpha test): the buffer
 // and the colours equal a model that applies the state at every pixel the triangle covers alone.
 TEST(RasterStencil, SequencesOfOperationsMatchThePerPixelModel) {
@@ -131,7 +125,7 @@ TEST(RasterStencil, SequencesOfOperationsMatchThePerPixelModel) {
         if (pass) colours[static_cast<std::size_t>(i)] = c, ++coloured;
       }
     }
-    ASSERT_TRUE(same(fb, ref)) << n;
+    ASSERT_TRUE(fb == ref) << n;
     for (int i = 0; i < W * H; ++i) {
       ASSERT_EQ(fb.stencil()[static_cast<std::size_t>(i)], model[static_cast<std::size_t>(i)]) << n << " pixel " << i;
       ASSERT_EQ(fb.color()[static_cast<std::size_t>(i)], colours[static_cast<std::size_t>(i)]) << n << " pixel " << i;
@@ -165,7 +159,7 @@ TEST(RasterStencil, AlphaDiscardsChangeNothingAndDepthFailsTakeTheirOperation) {
   s.stencil = {true, CompareFunc::Always, 7, 0xFF, 0xFF, StencilOp::Zero, StencilOp::Replace, StencilOp::Incr};
   draw(fb, v, idx, s);
   draw_reference(ref, v, idx, s);
-  ASSERT_TRUE(same(fb, ref));
+  ASSERT_TRUE(fb == ref);
   for (int x = 0; x < W; ++x) {
     const double xc = (x + 0.5) / W;  // alpha and depth both grow with x
     const std::uint8_t sv = fb.stencil()[static_cast<std::size_t>(3 * W + x)];
@@ -176,7 +170,7 @@ TEST(RasterStencil, AlphaDiscardsChangeNothingAndDepthFailsTakeTheirOperation) {
   s.stencil = {true, CompareFunc::Never, 0, 0xFF, 0x0F, StencilOp::Invert, StencilOp::Keep, StencilOp::Keep};
   draw(fb, v, idx, s);
   draw_reference(ref, v, idx, s);
-  ASSERT_TRUE(same(fb, ref));
+  ASSERT_TRUE(fb == ref);
   EXPECT_EQ(fb.stencil()[static_cast<std::size_t>(3 * W + 0)], 0x00);  // discarded by alpha: unchanged
   EXPECT_EQ(fb.stencil()[static_cast<std::size_t>(3 * W + 28)], 7 ^ 0x0F);
 }

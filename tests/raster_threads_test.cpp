@@ -120,11 +120,6 @@ struct Scene {
   }
 };
 
-bool same(const Framebuffer& a, const Framebuffer& b) {
-  return std::memcmp(a.color().data(), b.color().data(), a.color().size_bytes()) == 0 &&
-         std::memcmp(a.depth().data(), b.depth().data(), a.depth().size_bytes()) == 0;
-}
-
 TEST(RasterThreads, BusySceneIsByteIdenticalForAnyThreadCount) {
   std::printf("OpenMP: %s\n", have_openmp() ? "yes" : "no (serial build)");
   const Scene scene;
@@ -134,14 +129,14 @@ TEST(RasterThreads, BusySceneIsByteIdenticalForAnyThreadCount) {
   EXPECT_GT(drawn, 20000);
   for (int t : {2, 3, 7})
     for (const Schedule sc : {Schedule::Auto, Schedule::Bands, Schedule::Owners})
-      EXPECT_TRUE(same(one, scene.render(t, false, sc))) << t << " threads, schedule " << int(sc);
+      EXPECT_TRUE(one == scene.render(t, false, sc)) << t << " threads, schedule " << int(sc);
 #ifdef _OPENMP
   for (int t : {1, 2, 3, 7}) {
     omp_set_num_threads(t);
-    EXPECT_TRUE(same(one, scene.render(0))) << "omp_set_num_threads(" << t << ")";
+    EXPECT_TRUE(one == scene.render(0)) << "omp_set_num_threads(" << t << ")";
   }
 #endif
-  EXPECT_TRUE(same(one, scene.render(1, true))) << "reference path";
+  EXPECT_TRUE(one == scene.render(1, true)) << "reference path";
 }
 
 TEST(RasterThreads, LargeRandomDrawsAreByteIdenticalForAnyThreadCount) {
@@ -163,7 +158,7 @@ TEST(RasterThreads, LargeRandomDrawsAreByteIdenticalForAnyThreadCount) {
         d.schedule = sc;
         for (const gen::Pass& p : c.passes) draw(fb, p.vertices, p.indices, p.state, d);
         if (t == 1) base = fb;
-        else EXPECT_TRUE(same(base, fb)) << "seed " << seed << ", " << t << " threads, schedule " << int(sc) << " (replay it: FFRASTER_SEED=" << seed << ")";
+        else EXPECT_TRUE(base == fb) << "seed " << seed << ", " << t << " threads, schedule " << int(sc) << " (replay it: FFRASTER_SEED=" << seed << ")";
       }
   }
 }
@@ -220,7 +215,7 @@ TEST(RasterThreads, SmallTrianglesFusedLoopEqualsBandLoop) {
     EXPECT_GT(std::count(one_trace.begin(), one_trace.end(), '\n'), 20) << "the traced pixel is drawn many times";
     for (int t : {2, 3})
       for (const Schedule sc : {Schedule::Auto, Schedule::Bands, Schedule::Owners}) {
-        EXPECT_TRUE(same(one, render(t, trace, depth, sc))) << t << " threads, schedule " << int(sc) << ", depth test " << depth;
+        EXPECT_TRUE(one == render(t, trace, depth, sc)) << t << " threads, schedule " << int(sc) << ", depth test " << depth;
         EXPECT_EQ(one_trace, trace) << t << " threads, schedule " << int(sc) << ", depth test " << depth;
       }
     Framebuffer ref(w, h);
@@ -229,7 +224,7 @@ TEST(RasterThreads, SmallTrianglesFusedLoopEqualsBandLoop) {
     DrawState st = s;
     st.depth.test = depth;
     draw_reference(ref, p.vertices, p.indices, st);
-    EXPECT_TRUE(same(one, ref)) << "reference path, depth test " << depth;
+    EXPECT_TRUE(one == ref) << "reference path, depth test " << depth;
   }
 }
 

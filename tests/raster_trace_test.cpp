@@ -12,11 +12,6 @@ namespace {
 
 using namespace ffr;
 
-bool same(const Framebuffer& a, const Framebuffer& b) {
-  return std::memcmp(a.color().data(), b.color().data(), a.color().size_bytes()) == 0 &&
-         std::memcmp(a.depth().data(), b.depth().data(), a.depth().size_bytes()) == 0;
-}
-
 TEST(RasterTrace, TracingDoesNotChangeTheBytesAndRecordsAreConsistent) {
   gen::Rng pick(4);
   std::size_t records = 0;
@@ -74,7 +69,7 @@ TEST(RasterTrace, TracingDoesNotChangeTheBytesAndRecordsAreConsistent) {
       }
       ASSERT_EQ(dst, traced.pixel(tx, ty)) << "seed " << seed;
     }
-    ASSERT_TRUE(same(plain, traced)) << "seed " << seed << " (replay it: FFRASTER_SEED=" << seed << ")";
+    ASSERT_TRUE(plain == traced) << "seed " << seed << " (replay it: FFRASTER_SEED=" << seed << ")";
   }
   if (!only) {
     EXPECT_GT(records, 200u);
