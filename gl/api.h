@@ -9,6 +9,7 @@
 
 #include "gl/context.h"
 #include "gl/enums.h"
+#include "gl/lists.h"
 #include "raster/pixels.h"
 
 namespace ffr::gl {
@@ -38,17 +39,6 @@ inline Context* enter(const char* entry, const A&... args) {
   return ctx;
 }
 
-// For calls GL forbids between glBegin and glEnd (GL 1.5 §2.6.3): GL_INVALID_OPERATION.
-template <class... A>
-inline Context* enter_outside(const char* entry, const A&... args) {
-  Context* ctx = enter(entry, args...);
-  if (ctx && ctx->in_begin) [[unlikely]] {
-    ctx->set_error(GL_INVALID_OPERATION, "not allowed between glBegin and glEnd");
-    return nullptr;
-  }
-  return ctx;
-}
-
 // The client array an enable names (VERTEX_ARRAY, COLOR_ARRAY, …), or nullptr (gl/api_vertex.cpp).
 ClientArray* client_array_of(Context& c, GLenum cap);
 
@@ -69,22 +59,24 @@ inline double clamp01d(double v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }
 
 // The first line of an entry point: FFR_ENTER(glTexEnvf, target, pname, param) with the entry
 // point itself and every one of its parameters, in order; then `ctx` is the current context,
-// and without one the entry point returns (GL then has no defined behaviour). The _OUTSIDE
-// forms refuse the call between glBegin and glEnd; the _R forms return `ret` from a function
-// that returns a value.
-#define FFR_ENTER(fn, ...)                                           \
-  ::ffr::gl::check_arguments(&fn __VA_OPT__(, ) __VA_ARGS__);        \
-  ::ffr::gl::Context* ctx = ::ffr::gl::enter(#fn __VA_OPT__(, ) __VA_ARGS__); \
-  if (!ctx) return
-#define FFR_ENTER_OUTSIDE(fn, ...)                                   \
-  ::ffr::gl::check_arguments(&fn __VA_OPT__(, ) __VA_ARGS__);        \
-  ::ffr::gl::Context* ctx = ::ffr::gl::enter_outside(#fn __VA_OPT__(, ) __VA_ARGS__); \
-  if (!ctx) return
-#define FFR_ENTER_R(ret, fn, ...)                                    \
-  ::ffr::gl::check_arguments(&fn __VA_OPT__(, ) __VA_ARGS__);        \
-  ::ffr::gl::Context* ctx = ::ffr::gl::enter(#fn __VA_OPT__(, ) __VA_ARGS__); \
-  if (!ctx) return ret
-#define FFR_ENTER_OUTSIDE_R(ret, fn, ...)                            \
-  ::ffr::gl::check_arguments(&fn __VA_OPT__(, ) __VA_ARGS__);        \
-  ::ffr::gl::Context* ctx = ::ffr::gl::enter_outside(#fn __VA_OPT__(, ) __VA_ARGS__); \
-  if (!ctx) return ret
+// and without one the entry point returns (GL then has no defined behaviour). While a display
+// list is being compiled the call is compiled by its gl/lists.h rule, and with GL_COMPILE not
+// executed. The _OUTSIDE forms refuse the call between glBegin and glEnd (GL 1.5 §2.6.3:
+// GL_INVALID_OPERATION); the _R forms return `ret` from a function that returns a value.
+#define FFR_ENTER_IMPL(outside, ret, fn, ...)                                        \
+  ::ffr::gl::check_arguments(&fn __VA_OPT__(, ) __VA_ARGS__);                        \
+  ::ffr::gl::Context* ctx = ::ffr::gl::enter(#fn __VA_OPT__(, ) __VA_ARGS__);        \
+  if (!ctx) return ret;                                                              \
+  ::ffr::gl::ListSuspend ffr_list_suspend_;                                          \
+  if (ctx->recording) [[unlikely]] {                                                 \
+    if (::ffr::gl::compile_call<&fn>(ctx __VA_OPT__(, ) __VA_ARGS__)) return ret;    \
+    ffr_list_suspend_.suspend(ctx);                                                  \
+  }                                                                                  \
+  if (outside && ctx->in_begin) [[unlikely]] {                                       \
+    ctx->set_error(GL_INVALID_OPERATION, "not allowed between glBegin and glEnd");   \
+    return ret;                                                                      \
+  }
+#define FFR_ENTER(fn, ...) FFR_ENTER_IMPL(false, , fn __VA_OPT__(, ) __VA_ARGS__)
+#define FFR_ENTER_OUTSIDE(fn, ...) FFR_ENTER_IMPL(true, , fn __VA_OPT__(, ) __VA_ARGS__)
+#define FFR_ENTER_R(ret, fn, ...) FFR_ENTER_IMPL(false, ret, fn __VA_OPT__(, ) __VA_ARGS__)
+#define FFR_ENTER_OUTSIDE_R(ret, fn, ...) FFR_ENTER_IMPL(true, ret, fn __VA_OPT__(, ) __VA_ARGS__)

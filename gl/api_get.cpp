@@ -275,6 +275,10 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_MAX_TEXTURE_STACK_DEPTH: out.add(kTextureStackDepth); return true;
     case GL_MAX_ATTRIB_STACK_DEPTH: case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: out.add(kAttribStackDepth); return true;
     case GL_ATTRIB_STACK_DEPTH: out.add(static_cast<double>(ctx->attrib_stack.size())); return true;
+    case GL_MAX_LIST_NESTING: out.add(kMaxListNesting); return true;
+    case GL_LIST_BASE: out.add(s.list_base); return true;
+    case GL_LIST_INDEX: out.add(ctx->list_index); return true;
+    case GL_LIST_MODE: out.add(ctx->list_mode); return true;
     case GL_CLIENT_ATTRIB_STACK_DEPTH: out.add(static_cast<double>(ctx->client_attrib_stack.size())); return true;
     case GL_MAX_ELEMENTS_VERTICES: case GL_MAX_ELEMENTS_INDICES: out.add(1 << 20); return true;
     case GL_SUBPIXEL_BITS: out.add(8); return true;

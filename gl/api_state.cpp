@@ -164,6 +164,21 @@ void clear_color(Context* ctx, float r, float g, float b, float a) {
 
 }  // namespace
 
+// A compiled glPolygonStipple (gl/lists.h): the mask's bytes under the pixel store of now.
+std::optional<ListCommand> ffr::gl::record_polygon_stipple(Context* ctx, const GLubyte* mask) {
+  const PixelStore store = ctx->c.unpack;
+  std::vector<GLubyte> bytes;
+  if (mask) bytes.assign(mask, mask + pixels::bitmap_extent(32, 32, {store.lsb_first, store.row_length, store.skip_rows, store.skip_pixels, store.alignment}));
+  return [store, bytes = std::move(bytes)]() {
+    Context* c = current();
+    if (!c) return;
+    const PixelStore saved = c->c.unpack;
+    c->c.unpack = store;
+    glPolygonStipple(bytes.empty() ? nullptr : bytes.data());
+    c->c.unpack = saved;
+  };
+}
+
 extern "C" {
 
 void glEnable(GLenum cap) {
@@ -638,6 +653,7 @@ void glPopAttrib() {
     s.shade_model = o.shade_model, s.lighting = o.lighting, s.light = o.light, s.provoking_first = o.provoking_first;
     s.material_indexes[0] = o.material_indexes[0], s.material_indexes[1] = o.material_indexes[1];
   }
+  if (m & GL_LIST_BIT) s.list_base = o.list_base;
   if (m & GL_POINT_BIT) s.point = o.point;
   if (m & GL_LINE_BIT) s.line = o.line;
   if (m & GL_POLYGON_BIT) {

@@ -96,6 +96,50 @@ void to_base_format(BaseFormat b, std::vector<Rgba8>& texels) {
   }
 }
 
+// A compiled image call (gl/lists.h): the bytes the call reads now, under the pixel store of
+// now, given again with that store. Calls whose arguments fail keep no bytes (they fail again
+// on execution, before reading); proxy targets are not compiled (§5.4).
+namespace {
+ListCommand replay_with_unpack(const PixelStore& store, std::function<void()> call) {
+  return [store, call = std::move(call)]() {
+    Context* c = current();
+    if (!c) return;
+    const PixelStore saved = c->c.unpack;
+    c->c.unpack = store;
+    call();
+    c->c.unpack = saved;
+  };
+}
+std::vector<std::uint8_t> image_bytes(const PixelStore& unpack, GLenum format, GLenum type, GLsizei w, GLsizei h, const void* data) {
+  pixels::Format f;
+  pixels::Type t;
+  if (!data || w < 0 || h < 0 || !pixel_format(format, f) || !pixel_type(type, t) || !pixels::compatible(f, t)) return {};
+  const std::optional<std::size_t> n = pixels::extent(f, t, w, h, store_of(unpack));
+  if (!n) return {};
+  const auto* p = static_cast<const std::uint8_t*>(data);
+  return std::vector<std::uint8_t>(p, p + *n);
+}
+}  // namespace
+
+std::optional<ListCommand> record_tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h,
+                                            GLint border, GLenum format, GLenum type, const void* data) {
+  if (target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP) return std::nullopt;
+  auto bytes = std::make_shared<const std::vector<std::uint8_t>>(image_bytes(ctx->c.unpack, format, type, w, h, data));
+  const bool null = bytes->empty();
+  return replay_with_unpack(ctx->c.unpack, [=] {
+    glTexImage2D(target, level, internal_format, w, h, border, format, type, null ? nullptr : bytes->data());
+  });
+}
+
+std::optional<ListCommand> record_tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h,
+                                                GLenum format, GLenum type, const void* data) {
+  auto bytes = std::make_shared<const std::vector<std::uint8_t>>(image_bytes(ctx->c.unpack, format, type, w, h, data));
+  const bool null = bytes->empty();
+  return replay_with_unpack(ctx->c.unpack, [=] {
+    glTexSubImage2D(target, level, xo, yo, w, h, format, type, null ? nullptr : bytes->data());
+  });
+}
+
 }  // namespace ffr::gl
 
 namespace {

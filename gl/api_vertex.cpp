@@ -549,9 +549,150 @@ BufferObject* bound_buffer(Context* ctx, GLenum target, const char* what) {
   return &ctx->buffers[*b];
 }
 
+// ---- display lists: array draws as the vertices they make ---------------------------------------
+// What an array draw compiled into a list keeps (§5.4: the arrays are dereferenced at compile
+// time): which arrays were enabled and each element's values in the order glArrayElement gives
+// them (§2.8): edge flag, texture coordinates, colour, secondary colour, fog coordinate, normal,
+// vertex.
+struct CompiledElements {
+  bool edge = false, color = false, secondary = false, fog = false, normal = false, vertex = false;
+  std::array<bool, kUnits> units{};
+  std::size_t count = 0;
+  std::vector<float> values;
+};
+
+CompiledElements compiled_layout(const ClientState& c) {
+  CompiledElements e;
+  e.edge = c.edge_flag.enabled, e.color = c.color.enabled, e.secondary = c.secondary_color.enabled;
+  e.fog = c.fog_coord.enabled, e.normal = c.normal.enabled, e.vertex = c.vertex.enabled;
+  for (int u = 0; u < kUnits; ++u) e.units[u] = c.texcoord[u].enabled;
+  return e;
+}
+
+// Appends element i's values of the enabled arrays; false when a buffer-object array does not
+// hold it. The current values are not touched: compiling draws nothing.
+bool read_element(Context* ctx, std::size_t i, CompiledElements& out) {
+  const ClientState& c = ctx->c;
+  auto read = [&](const ClientArray& a, int n, bool colour, glm::vec4 def) -> bool {
+    const ArrayView av = view(ctx, a);
+    if (!av.ok(i)) return false;
+    const int ts = type_size(a.type);
+    for (int k = 0; k < a.size && k < 4; ++k)
+      def[k] = colour ? read_color(av.at(i) + k * ts, a.type) : static_cast<float>(read_raw(av.at(i) + k * ts, a.type));
+    for (int k = 0; k < n; ++k) out.values.push_back(def[k]);
+    return true;
+  };
+  if (out.edge) {
+    const ArrayView ev = view(ctx, c.edge_flag);
+    if (!ev.ok(i)) return false;
+    out.values.push_back(*ev.at(i) != 0 ? 1.0f : 0.0f);
+  }
+  for (int u = 0; u < kUnits; ++u)
+    if (out.units[u] && !read(c.texcoord[u], 4, false, {0, 0, 0, 1})) return false;
+  if (out.color && !read(c.color, 4, true, {0, 0, 0, 1})) return false;
+  if (out.secondary && !read(c.secondary_color, 3, true, {0, 0, 0, 1})) return false;
+  if (out.fog && !read(c.fog_coord, 1, false, {0, 0, 0, 1})) return false;
+  if (out.normal) {
+    ClientArray n = c.normal;
+    n.size = 3;  // signed normalised for integer types (table 2.9), as colours
+    if (!read(n, 3, true, {0, 0, 0, 1})) return false;
+  }
+  if (out.vertex && !read(c.vertex, 4, false, {0, 0, 0, 1})) return false;
+  ++out.count;
+  return true;
+}
+
+// The commands an element stands for, made again through the entry points.
+void replay_element(const CompiledElements& e, const float*& p) {
+  if (e.edge) glEdgeFlag(*p++ != 0.0f ? GL_TRUE : GL_FALSE);
+  for (int u = 0; u < kUnits; ++u)
+    if (e.units[u]) glMultiTexCoord4f(GL_TEXTURE0 + static_cast<GLenum>(u), p[0], p[1], p[2], p[3]), p += 4;
+  if (e.color) glColor4f(p[0], p[1], p[2], p[3]), p += 4;
+  if (e.secondary) glSecondaryColor3f(p[0], p[1], p[2]), p += 3;
+  if (e.fog) glFogCoordf(*p++);
+  if (e.normal) glNormal3f(p[0], p[1], p[2]), p += 3;
+  if (e.vertex) glVertex4f(p[0], p[1], p[2], p[3]), p += 4;
+}
+
+ListCommand error_command(GLenum e, std::string why) {
+  return [e, why = std::move(why)]() {
+    if (Context* c = current()) c->set_error(e, why);
+  };
+}
+
+// A compiled draw call (begin_end) or glArrayElement: glBegin(mode), the elements, glEnd; or the
+// element alone. A draw executed between glBegin and glEnd fails as the call would; e is null
+// when the call draws nothing (no vertex array).
+ListCommand elements_command(GLenum mode, bool begin_end, std::shared_ptr<const CompiledElements> e) {
+  return [mode, begin_end, e = std::move(e)]() {
+    if (begin_end) {
+      Context* c = current();
+      if (!c) return;
+      if (c->in_begin) return c->set_error(GL_INVALID_OPERATION, "an array draw of a display list between glBegin and glEnd");
+      if (!e) return;
+      glBegin(mode);
+    }
+    const float* p = e->values.data();
+    for (std::size_t k = 0; k < e->count; ++k) replay_element(*e, p);
+    if (begin_end) glEnd();
+  };
+}
+
+ListCommand compile_elements(Context* ctx, GLenum mode, bool begin_end, const std::vector<std::uint32_t>& elements) {
+  if (buffer_mapped(ctx)) return error_command(GL_INVALID_OPERATION, "a buffer object the draw reads is mapped");
+  if (begin_end && !ctx->c.vertex.enabled) return elements_command(mode, true, nullptr);  // nothing is drawn (§2.8)
+  auto e = std::make_shared<CompiledElements>(compiled_layout(ctx->c));
+  for (const std::uint32_t i : elements)
+    if (!read_element(ctx, i, *e)) return error_command(GL_INVALID_OPERATION, "an array element lies outside its buffer object");
+  e->values.shrink_to_fit();
+  return elements_command(mode, begin_end, std::move(e));
+}
+
 }  // namespace
 
 ClientArray* ffr::gl::client_array_of(Context& c, GLenum cap) { return client_array(c, cap); }
+
+std::optional<ListCommand> ffr::gl::record_array_element(Context* ctx, GLint i) {
+  if (i < 0) return [] {};
+  return compile_elements(ctx, 0, false, {static_cast<std::uint32_t>(i)});
+}
+
+std::optional<ListCommand> ffr::gl::record_draw_arrays(Context* ctx, GLenum mode, GLint first, GLsizei count) {
+  // A call that fails is kept as it is: it fails again on execution.
+  if (!is_mode(mode) || first < 0 || count < 0) return [=] { glDrawArrays(mode, first, count); };
+  std::vector<std::uint32_t> e(static_cast<std::size_t>(count));
+  for (GLsizei k = 0; k < count; ++k) e[k] = static_cast<std::uint32_t>(first) + static_cast<std::uint32_t>(k);
+  return compile_elements(ctx, mode, true, e);
+}
+
+std::optional<ListCommand> ffr::gl::record_draw_elements(Context* ctx, GLenum mode, GLsizei count, GLenum type, const void* indices) {
+  if (!is_mode(mode) || count < 0 || !index_type_ok(type)) return [=] { glDrawElements(mode, count, type, nullptr); };
+  if (!ctx->c.vertex.enabled) return elements_command(mode, true, nullptr);
+  std::vector<std::uint32_t> e;
+  if (!read_indices(ctx, count, type, indices, e))
+    return error_command(GL_INVALID_OPERATION, "the indices lie outside the element array buffer");
+  return compile_elements(ctx, mode, true, e);
+}
+
+std::optional<ListCommand> ffr::gl::record_multi_draw_arrays(Context* ctx, GLenum mode, const GLint* first, const GLsizei* count,
+                                                             GLsizei n) {
+  if (n < 0) return [=] { glMultiDrawArrays(mode, nullptr, nullptr, n); };
+  std::vector<ListCommand> draws;
+  for (GLsizei k = 0; k < n; ++k) draws.push_back(*record_draw_arrays(ctx, mode, first[k], count[k]));
+  return [draws = std::move(draws)]() {
+    for (const ListCommand& d : draws) d();
+  };
+}
+
+std::optional<ListCommand> ffr::gl::record_multi_draw_elements(Context* ctx, GLenum mode, const GLsizei* count, GLenum type,
+                                                               const void* const* indices, GLsizei n) {
+  if (n < 0) return [=] { glMultiDrawElements(mode, nullptr, type, nullptr, n); };
+  std::vector<ListCommand> draws;
+  for (GLsizei k = 0; k < n; ++k) draws.push_back(*record_draw_elements(ctx, mode, count[k], type, indices[k]));
+  return [draws = std::move(draws)]() {
+    for (const ListCommand& d : draws) d();
+  };
+}
 
 // ---- entry points --------------------------------------------------------------------------------
 
@@ -782,18 +923,22 @@ void glEdgeFlagv(const GLboolean* f) {
   ctx->current_edge_flag = f[0] != 0;
 }
 
+// Every glRect form comes here, and a display list compiles it as this call (executed between
+// glBegin and glEnd it fails, as the call does, rather than adding its vertices there).
 void glRectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) {
   // GL 1.5 §2.10: glBegin(POLYGON) with (x1,y1), (x2,y1), (x2,y2), (x1,y2); not inside glBegin.
-  if (ffr::gl::Context* c = current(); c && c->in_begin) {
-    FFR_ENTER(glRectf, x1, y1, x2, y2);
-    return ctx->set_error(GL_INVALID_OPERATION, "glRect between glBegin and glEnd");
-  }
+  FFR_ENTER(glRectf, x1, y1, x2, y2);
+  if (ctx->in_begin) return ctx->set_error(GL_INVALID_OPERATION, "glRect between glBegin and glEnd");
+  // The calls below are this one's: traces name the draw by the glRect call's number.
+  const std::uint64_t call = ctx->call_count;
   glBegin(GL_POLYGON);
+  ctx->begin_call = call;
   glVertex2f(x1, y1);
   glVertex2f(x2, y1);
   glVertex2f(x2, y2);
   glVertex2f(x1, y2);
   glEnd();
+  ctx->call_count = call;
 }
 void glRectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2) {
   glRectf(static_cast<float>(x1), static_cast<float>(y1), static_cast<float>(x2), static_cast<float>(y2));

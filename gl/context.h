@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -158,6 +159,7 @@ struct ServerState {
   // user clip planes (GL_TRANSFORM_BIT), in eye coordinates, and their enables
   std::array<ClipPlaneState, kMaxClipPlanes> clip_planes{};
   std::array<GLint, 3> material_indexes[2] = {{0, 1, 1}, {0, 1, 1}};  // COLOR_INDEXES, front and back
+  GLuint list_base = 0;  // glListBase (GL_LIST_BIT)
 };
 
 struct PixelStore {
@@ -194,6 +196,14 @@ struct PendingDraw {
 };
 
 class Capture;
+
+// A display list (GL 1.5 §5.4, gl/lists.h): its commands, each the call it was compiled from with
+// copies of what that call read from client memory.
+using ListCommand = std::function<void()>;
+struct DisplayList {
+  std::vector<ListCommand> commands;
+};
+inline constexpr int kMaxListNesting = 64;  // GL_MAX_LIST_NESTING (GL: at least 64)
 
 // The arguments of the GL call being made, as api.h enter() keeps them while FFRASTER_GL_DEBUG
 // is set (entry_points.h ffr_gl_arg: the value and whether it is a signed or unsigned integer,
@@ -297,6 +307,16 @@ class Context {
   std::array<std::uint8_t, kUnits> immediate_unit_list{};  // the units set in immediate_units
   int immediate_unit_count = 0;
   bool immediate_secondary = false, immediate_fog = false, immediate_normal = false;
+
+  // ---- display lists ------------------------------------------------------------------------
+  // Every name in use, those glGenLists reserved with empty lists; shared so that a list being
+  // executed lives until it ends.
+  std::map<GLuint, std::shared_ptr<const DisplayList>> lists;
+  std::shared_ptr<DisplayList> list_new;  // the list glNewList began, until glEndList
+  GLuint list_index = 0;                  // its name (GL_LIST_INDEX)
+  GLenum list_mode = 0;                   // GL_COMPILE or GL_COMPILE_AND_EXECUTE (GL_LIST_MODE)
+  bool recording = false;                 // calls are being compiled into list_new now
+  int list_depth = 0;                     // glCallList nesting
 
   // ---- the framebuffer -------------------------------------------------------------------------
   Framebuffer fb;

@@ -633,11 +633,11 @@ TEST(GlTools, TracePixelNamesEachFragmentsCall) {
   testing::internal::CaptureStdout();
   glClear(GL_COLOR_BUFFER_BIT);  // call 1
   glColor3ub(10, 20, 30);        // call 2
-  glRectf(-1, -1, 1, 1);         // calls 3-8: glBegin, 4 glVertex2f, glEnd
+  glRectf(-1, -1, 1, 1);         // call 3 (its glBegin, glVertex and glEnd are not the program's)
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE);
   glColor3ub(1, 2, 3);
-  glBegin(GL_TRIANGLES);         // call 12: a triangle that misses pixel 10,5 and one that covers it
+  glBegin(GL_TRIANGLES);         // call 7: a triangle that misses pixel 10,5 and one that covers it
   glVertex2f(-1, 0.9f);
   glVertex2f(-0.9f, 0.9f);
   glVertex2f(-1, 1);
@@ -650,7 +650,7 @@ TEST(GlTools, TracePixelNamesEachFragmentsCall) {
   OSMesaDestroyContext(ctx);
   EXPECT_EQ(buf[(5 * 32 + 10) * 4], 11);
   EXPECT_NE(out.find("pixel 10,5: draw from call 3 (glBegin/glEnd)"), std::string::npos) << out;
-  EXPECT_NE(out.find("pixel 10,5: draw from call 12 (glBegin/glEnd)"), std::string::npos) << out;
+  EXPECT_NE(out.find("pixel 10,5: draw from call 7 (glBegin/glEnd)"), std::string::npos) << out;
   EXPECT_NE(out.find("(10,20,30,255)"), std::string::npos) << out;
 }
 

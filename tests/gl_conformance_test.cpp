@@ -52,7 +52,7 @@ std::string first_difference(const Framebuffer& a, std::span<const Rgba8> b) {
 }
 
 // Runs `cases` seeds; returns the number of pixels compared.
-std::size_t run(std::uint64_t first_seed, int cases, const gen::CaseOptions& o) {
+std::size_t run(std::uint64_t first_seed, int cases, const gen::CaseOptions& o, unsigned list_mode = 0) {
   int failures = 0;
   std::size_t pixels = 0, triangles = 0, textured = 0;
   const std::vector<std::uint64_t> seeds = gen::corpus_seeds(first_seed, static_cast<std::uint64_t>(cases));
@@ -62,6 +62,7 @@ std::size_t run(std::uint64_t first_seed, int cases, const gen::CaseOptions& o) 
     Framebuffer fb(c.width, c.height);
     render_raster(c, fb);
     mesa::Context gl(c.width, c.height);
+    gl.use_display_lists(list_mode);
     gl.clear(c.clear_color, c.clear_depth);
     for (const gen::Pass& p : c.passes) {
       gl.draw(p.vertices, p.indices, p.state);
@@ -103,6 +104,31 @@ TEST(GlConformance, RandomVertexStageStatesEqualRaster) {
   o.lines = true;
   o.stencil = true;
   run(0x63000000, 3000, o);
+}
+
+// Display lists (GL 1.5 §5.4): every pass's calls (state, texture objects and images under the
+// pixel store, the arrays dereferenced into the vertices they make) compiled into a list, then
+// called, and compiled while executed: the same bytes as ffr::draw().
+TEST(GlConformance, DisplayListsEqualRaster) {
+  gen::CaseOptions o;
+  o.max_size = 24;
+  o.max_passes = 4;
+  o.max_triangles = 12;
+  o.non_finite = false;
+  run(0x64000000, 600, o, GL_COMPILE);
+  run(0x64100000, 600, o, GL_COMPILE_AND_EXECUTE);
+}
+
+TEST(GlConformance, DisplayListsOfVertexStageStatesEqualRaster) {
+  gen::CaseOptions o;
+  o.max_size = 32;
+  o.lighting = true;
+  o.texgen = true;
+  o.clip_planes = true;
+  o.lines = true;
+  o.stencil = true;
+  run(0x65000000, 600, o, GL_COMPILE);
+  run(0x65100000, 600, o, GL_COMPILE_AND_EXECUTE);
 }
 
 // ---- focused features against the declared model ----------------------------------------------

@@ -176,6 +176,7 @@ struct Context::Impl {
   std::vector<Rgba8> buffer;
   std::map<std::pair<const Texture*, std::uint64_t>, GLuint> textures;
   bool by_address = false;
+  unsigned list_mode = 0;
 };
 
 void Context::cache_textures_by_address(bool on) { impl_->by_address = on; }
@@ -231,7 +232,19 @@ VertexArrays corners(const VertexArrays& v, std::span<const std::uint32_t> indic
 }
 }  // namespace
 
+void Context::use_display_lists(unsigned mode) { impl_->list_mode = mode; }
+
 void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& s) {
+  if (!impl_->list_mode) return draw_calls(v, indices, s);
+  const GLuint list = glGenLists(1);
+  glNewList(list, impl_->list_mode);
+  draw_calls(v, indices, s);
+  glEndList();
+  if (impl_->list_mode == GL_COMPILE) glCallList(list);
+  glDeleteLists(list, 1);
+}
+
+void Context::draw_calls(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& s) {
   if (!v.edge_masks.empty() && s.primitive == Primitive::Triangles) {
     std::vector<GLboolean> flags;
     const VertexArrays e = corners(v, indices, flags);
@@ -239,7 +252,7 @@ void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::uint32_t>(i);
     glEnableClientState(GL_EDGE_FLAG_ARRAY);
     glEdgeFlagPointer(0, flags.data());
-    draw(e, all, s);
+    draw_calls(e, all, s);
     glDisableClientState(GL_EDGE_FLAG_ARRAY);
     glEdgeFlag(GL_TRUE);  // the array left the current flag undefined (GL 1.5 §2.8)
     return;

@@ -42,6 +42,9 @@ class Context {
   // Caches uploaded textures by address alone, for callers whose textures never change while
   // the context lives (the benchmarks: hashing every texel per draw would be charged to Mesa).
   void cache_textures_by_address(bool on);
+  // Compiles each draw's calls into a display list first: 0 (the default) draws directly,
+  // GL_COMPILE compiles then calls the list, GL_COMPILE_AND_EXECUTE draws while compiling.
+  void use_display_lists(unsigned mode);
   // glFinish, then the colour buffer.
   std::span<const Rgba8> pixels();
   // The colour buffer copied into a Framebuffer's colour (depth untouched).
@@ -52,6 +55,7 @@ class Context {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  void draw_calls(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state);
   int width_, height_;
 };
 

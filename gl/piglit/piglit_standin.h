@@ -85,6 +85,10 @@ struct piglit_gl_test_config {
   enum piglit_khr_no_error_support khr_no_error_support;
   void (*init)(int argc, char* argv[]);
   enum piglit_result (*display)(void);
+  /* The test's subtests, and those chosen on the command line: none, so all of them run. */
+  const struct piglit_subtest* subtests;
+  const char** selected_subtests;
+  size_t num_selected_subtests;
 };
 
 extern int piglit_automatic;     /* 1 with -auto (piglit's runner passes it) */

@@ -57,6 +57,18 @@ TESTS=(
   "provoking-vertex|general/provoking-vertex.c|"
   "stencil-wrap|general/stencil-wrap.c|"
   "user-clip|general/user-clip.c|"
+  "dlist-clear|general/dlist-clear.c|"
+  "dlist-color-material|general/dlist-color-material.c|"
+  "dlist-fdo3129-01|general/dlist-fdo3129-01.c|"
+  "dlist-fdo3129-02|general/dlist-fdo3129-02.c|"
+  "dlist-fdo31590|general/dlist-fdo31590.c|"
+  "gl-1.0-dlist-beginend|spec/gl-1.0/dlist-beginend.c|"
+  "gl-1.0-dlist-materials|spec/gl-1.0/dlist-materials.c|"
+  "gl-1.0-dlist-shademodel|spec/gl-1.0/dlist-shademodel.c|"
+  "gl-1.0-long-dlist|spec/gl-1.0/long-dlist.c|"
+  "lineloop-dlist|general/lineloop.c|-dlist"
+  "gl-1.4-dlist-multidrawarrays|spec/gl-1.4/dlist-multidrawarrays.c|"
+  "gl-1.1-read-pixels-after-display-list|spec/gl-1.1/read-pixels-after-display-list.c|"
 )
 
 for lib in "${LIBS[@]}"; do

@@ -267,6 +267,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }();
   (void)arena_filled;
   bool begin_arrays_safe = false;  // the client arrays' state at the last glBegin (frozen inside)
+  // Display lists: the name being compiled (GL_LIST_INDEX, as last seen outside glBegin), the
+  // calls of other lists and the commands it holds so far, and the lists called from outside one.
+  // A list only calls lists of smaller names (so no list reaches itself), at most 3 times, and
+  // holds at most 64 commands; at most 16 lists are called from outside: every input stays fast.
+  GLuint compiling = 0;
+  int list_calls = 0, list_commands = 0, outer_calls = 0;
+  auto update_compiling = [&] {
+    GLint v = -1;
+    glGetIntegerv(GL_LIST_INDEX, &v);
+    if (v >= 0) compiling = static_cast<GLuint>(v);
+    list_calls = list_commands = 0;
+  };
   GLuint names[8] = {};
 
   // Library bugs kept out of the inputs (undefined behaviour, reported; the floats of these calls
@@ -277,7 +289,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // float state to GLint unchecked, undefined beyond 2^31.
   while (!in.empty()) {
     const std::uint8_t op = in.byte();
-    switch (op % 46) {
+    if (compiling && ++list_commands > 64) {
+      glEndList();
+      update_compiling();
+    }
+    switch (op % 47) {
       case 0: {
         const bool was_inside = inside_begin();
         if (!was_inside) begin_arrays_safe = arrays_safe(kMaxArrayIndex, false);
@@ -460,7 +476,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const GLenum mode = in.pick(kModes);
         const GLint first = static_cast<GLint>(in.byte() % 34) - 1;
         const GLsizei count = static_cast<GLsizei>(in.byte() % 34) - 1;
-        if (inside_begin() || arrays_safe(static_cast<std::size_t>(first > 0 ? first : 0) + (count > 0 ? count : 0), false))
+        // Inside glBegin the call fails before reading, unless a list compiles it (and reads the arrays).
+        if ((inside_begin() && !compiling) || arrays_safe(static_cast<std::size_t>(first > 0 ? first : 0) + (count > 0 ? count : 0), false))
           glDrawArrays(mode, first, count);
         break;
       }
@@ -476,7 +493,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           if (!arrays_safe(0, true)) break;  // indices from a buffer object: only buffer-object arrays
           indices = reinterpret_cast<const void*>(static_cast<std::uintptr_t>(in.byte() % 16));
         } else {
-          if (!inside && !arrays_safe(kMaxArrayIndex, false)) break;
+          if ((!inside || compiling) && !arrays_safe(kMaxArrayIndex, false)) break;
           auto* p = out + 16384;  // the indices, each <= kMaxArrayIndex
           for (GLsizei i = 0; i < (count > 0 ? count : 0); ++i) {
             const std::uint32_t v = in.byte() % (kMaxArrayIndex + 1);
@@ -502,7 +519,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       case 23: {
         const GLint i = static_cast<GLint>(in.byte() % (kMaxArrayIndex + 2)) - 1;
-        if (inside_begin() ? begin_arrays_safe : arrays_safe(kMaxArrayIndex, false)) glArrayElement(i);
+        const bool inside = inside_begin();
+        bool safe = inside ? begin_arrays_safe : arrays_safe(kMaxArrayIndex, false);
+        if (inside && compiling) safe = safe && arrays_safe(kMaxArrayIndex, false);  // compiled: read now
+        if (safe) glArrayElement(i);
         break;
       }
       case 24: {
@@ -640,7 +660,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const GLint first[3] = {static_cast<GLint>(in.byte() % 20), static_cast<GLint>(in.byte() % 20), static_cast<GLint>(in.byte() % 20) - 1};
         const GLsizei count[3] = {static_cast<GLsizei>(in.byte() % 20), static_cast<GLsizei>(in.byte() % 20),
                                   static_cast<GLsizei>(in.byte() % 20) - 1};
-        if (inside_begin() || arrays_safe(40, false)) glMultiDrawArrays(mode, first, count, static_cast<GLsizei>(in.byte() % 5) - 1);
+        if ((inside_begin() && !compiling) || arrays_safe(40, false))
+          glMultiDrawArrays(mode, first, count, static_cast<GLsizei>(in.byte() % 5) - 1);
         break;
       }
       case 36: {
@@ -783,6 +804,62 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             break;
           }
           default: (in.byte() & 1 ? glEnable : glDisable)(in.byte() & 1 ? GL_POLYGON_OFFSET_LINE : GL_POLYGON_OFFSET_POINT); break;
+        }
+        break;
+      }
+      case 46: {  // display lists
+        static const GLenum kListModes[] = {GL_COMPILE, GL_COMPILE_AND_EXECUTE, kBad};
+        static const GLenum kNameTypes[] = {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT, GL_UNSIGNED_INT,
+                                            GL_FLOAT, GL_2_BYTES, GL_3_BYTES, GL_4_BYTES, kBad};
+        // Names a call may run: below the list being compiled (glCallLists adds the base, at most 2).
+        auto allowed = [&](GLuint name) { return compiling ? name < compiling && list_calls < 3 : outer_calls < 16; };
+        const std::uint8_t k = in.byte();
+        switch (k % 7) {
+          case 0:
+            glNewList(in.byte() % 7, in.pick(kListModes));
+            update_compiling();
+            break;
+          case 1:
+            glEndList();
+            update_compiling();
+            break;
+          case 2: {
+            const GLuint n = in.byte() % 8;
+            if (!allowed(n)) break;
+            compiling ? ++list_calls : ++outer_calls;
+            glCallList(n);
+            break;
+          }
+          case 3: {
+            const GLenum type = in.pick(kNameTypes);
+            const GLsizei n = static_cast<GLsizei>(in.byte() % 4) - 1;
+            // Small names in every type's bytes (the n-byte types big-endian, floats exact).
+            std::uint8_t names_bytes[16] = {};
+            bool ok = true;
+            for (GLsizei i = 0; i < (n > 0 ? n : 0); ++i) {
+              const std::uint8_t v = in.byte() % 5;
+              ok = ok && allowed(v + 2u);
+              switch (type) {
+                case GL_SHORT: case GL_UNSIGNED_SHORT: { const std::uint16_t w = v; std::memcpy(names_bytes + 2 * i, &w, 2); break; }
+                case GL_INT: case GL_UNSIGNED_INT: { const std::uint32_t w = v; std::memcpy(names_bytes + 4 * i, &w, 4); break; }
+                case GL_FLOAT: { const float w = v; std::memcpy(names_bytes + 4 * i, &w, 4); break; }
+                case GL_2_BYTES: names_bytes[2 * i + 1] = v; break;
+                case GL_3_BYTES: names_bytes[3 * i + 2] = v; break;
+                case GL_4_BYTES: names_bytes[4 * i + 3] = v; break;
+                default: names_bytes[i] = v;
+              }
+            }
+            if (!ok) break;
+            compiling ? list_calls += 1 : outer_calls += 1;
+            glCallLists(n, type, names_bytes);
+            break;
+          }
+          case 4: (void)glGenLists(static_cast<GLsizei>(in.byte() % 5) - 1); break;
+          case 5: glDeleteLists(in.byte() % 7, static_cast<GLsizei>(in.byte() % 4) - 1); break;
+          default:
+            if (!compiling) glListBase(in.byte() % 3);
+            (void)glIsList(in.byte() % 7);
+            glGetIntegerv(in.byte() & 1 ? GL_LIST_MODE : GL_LIST_BASE, reinterpret_cast<GLint*>(out));
         }
         break;
       }

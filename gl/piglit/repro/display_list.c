@@ -1,7 +1,6 @@
-/* crossbar (probed): a quad compiled into a display list is drawn at once (white, the current
- * colour then) and nothing at glCallList
- * (display lists not implemented yet: glNewList/glEndList/glCallList record
- * GL_INVALID_OPERATION and do nothing).
+/* crossbar (probed): a quad compiled into a display list must not be drawn at glNewList time but
+ * at glCallList. Before display lists ffraster drew it at once and nothing at glCallList; both
+ * libraries now print no error and the expected pixel.
  * Build: cc display_list.c -L BUILD/gl -lffraster-gl -Wl,-rpath,BUILD/gl (or -lOSMesa for Mesa) */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
