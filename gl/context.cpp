@@ -307,7 +307,8 @@ void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>
   for (int u = 0; u < kUnits; ++u)
     if (!v.texcoords[u].empty() || !state.fragment.units[u].enabled) state.current_texcoord[u] = {0, 0, 0, 1};
   // A traced pixel names the GL call of each fragment: then every call is its own draw.
-  if (!trace_pixel && pending && pending->state == state && pending->vertices.positions.size() + v.positions.size() <= kMaxPendingVertices) {
+  if (!trace_pixel && pending && pending->state == state && pending->samples == query_samples &&
+      pending->vertices.positions.size() + v.positions.size() <= kMaxPendingVertices) {
     PendingDraw& p = *pending;
     const auto base = static_cast<std::uint32_t>(p.vertices.positions.size());
     auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
@@ -332,7 +333,7 @@ void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>
     }
   }
   record_pending();
-  pending = PendingDraw{std::move(state), std::move(v), std::move(indices), std::move(used), call, entry};
+  pending = PendingDraw{std::move(state), std::move(v), std::move(indices), std::move(used), call, entry, query_samples};
 }
 
 void Context::record_pending() {
@@ -348,7 +349,8 @@ void Context::record_pending() {
   }
   std::vector<FragmentTrace> trace;
   try {
-    frame->draw(p.vertices, p.indices, p.state, trace_pixel ? &trace : nullptr);
+    if (p.samples) frame_samples.push_back(p.samples);  // alive until the frame has executed
+    frame->draw(p.vertices, p.indices, p.state, trace_pixel ? &trace : nullptr, p.samples.get());
     for (auto& t : p.textures) frame_textures.push_back(std::move(t));
     // A traced pixel prints each call's fragments as it is drawn; a frame too large to keep
     // executes early (the bytes are the same).
@@ -382,6 +384,7 @@ void Context::flush_pending() {
   }
   frame.reset();
   frame_textures.clear();
+  frame_samples.clear();
 }
 
 void Context::clear(const ClearOp& op) {

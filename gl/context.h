@@ -193,6 +193,14 @@ struct PendingDraw {
   std::vector<std::shared_ptr<const Texture>> textures;
   std::uint64_t call = 0;  // the GL call number of the first draw (traces)
   const char* entry = "";  // and its entry point
+  std::shared_ptr<SampleCounter> samples;  // the occlusion query active at the draw, if any
+};
+
+// An occlusion query object (GL 1.5 §4.1.6A): the samples of the draws made while it was last
+// active, added by raster when they execute.
+struct QueryObject {
+  bool used = false;  // begun at least once (glGenQueries only reserves the name)
+  std::shared_ptr<SampleCounter> samples;
 };
 
 class Capture;
@@ -318,6 +326,12 @@ class Context {
   bool recording = false;                 // calls are being compiled into list_new now
   int list_depth = 0;                     // glCallList nesting
 
+  // ---- occlusion queries ----------------------------------------------------------------------
+  std::map<GLuint, QueryObject> queries;  // every name in use, reserved or begun
+  GLuint next_query_name = 1;
+  GLuint active_query = 0;                       // GL_CURRENT_QUERY
+  std::shared_ptr<SampleCounter> query_samples;  // the active query's counter, for the draws made now
+
   // ---- the framebuffer -------------------------------------------------------------------------
   Framebuffer fb;
   bool fb_valid = false;  // fb holds the caller's buffer (copied in since the last copy out)
@@ -326,6 +340,7 @@ class Context {
   std::optional<PendingDraw> pending;
   std::unique_ptr<Frame> frame;                                  // nullptr when nothing is recorded
   std::vector<std::shared_ptr<const Texture>> frame_textures;    // what the recorded draws read
+  std::vector<std::shared_ptr<SampleCounter>> frame_samples;     // and the query counters they add to
 
   // ---- tools ---------------------------------------------------------------------------------
   // The first three are read or written by every call (api.h enter()): side by side, in one line.

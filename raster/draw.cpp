@@ -16,8 +16,10 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
   const bool tracing = options.trace != nullptr && options.trace_pixel.has_value();
   if (tracing) fo.trace_pixel = options.trace_pixel;
   Frame frame(fb, fo);
-  frame.draw(v, indices, state, tracing ? options.trace : nullptr);
+  SampleCounter samples{0};
+  frame.draw(v, indices, state, tracing ? options.trace : nullptr, options.samples_passed ? &samples : nullptr);
   frame.flush();
+  if (options.samples_passed) *options.samples_passed += samples.load();
 }
 
 }  // namespace ffr

@@ -160,6 +160,9 @@ struct DrawOptions {
   // std::invalid_argument.
   Isa isa = Isa::Auto;
   Schedule schedule = Schedule::Auto;
+  // Occlusion queries: when set, the samples the draw's fragments pass (through the alpha,
+  // stencil and depth tests; GL's SAMPLES_PASSED) are added to *samples_passed.
+  std::uint64_t* samples_passed = nullptr;
 };
 
 // Draws independent triangles (indices taken three at a time; a trailing incomplete triangle
@@ -173,6 +176,8 @@ void draw(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t>
 // The slow per-pixel reference: an exact integer edge test at every pixel centre of each
 // triangle's bounding box, attributes evaluated per pixel with the same declared formulas, the
 // combiners' rational reference (ref::run). Produces the same bytes as draw(). Serial.
-void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state);
+// samples_passed, when set, has the passed samples added, as DrawOptions::samples_passed.
+void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
+                    std::uint64_t* samples_passed = nullptr);
 
 }  // namespace ffr

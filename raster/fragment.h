@@ -81,6 +81,9 @@ struct ShadeState {
   // The polygon stipple (DrawState::polygon_stipple) of filled polygons' fragments.
   bool stipple = false;
   std::array<std::uint32_t, 32> stipple_rows{};
+  // Occlusion queries (GL 1.5 §4.1.6A): the fragments that pass the alpha, stencil and depth
+  // tests are counted (SpanScratch::samples), one sample each (no multisample buffers).
+  bool count_samples = false;
   bool stippled_out(const TriangleSetup& t, int x, int y) const {
     return stipple && t.filled && ((stipple_rows[static_cast<std::size_t>(y & 31)] >> (x & 31)) & 1u) == 0;
   }
@@ -133,6 +136,9 @@ struct SpanScratch {
   // every chunk of a draw; the other fields are set per chunk.
   RowPiece pieces[kMaxPieces];
   FragmentSpan span;
+  // The samples the chunks shaded with this scratch passed (ShadeState::count_samples); the
+  // caller collects and resets it.
+  std::uint64_t samples = 0;
 };
 
 // Spans shorter than this on average are shaded in chunks gathered across rows (shade_spans()):

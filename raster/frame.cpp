@@ -112,7 +112,9 @@ class BandShader {
     int x = -1, y = -1;
     std::vector<FragmentTrace>* out = nullptr;
   };
-  BandShader(const ShadeState& s, Framebuffer& fb, const Trace& trace) : s_(s), fb_(fb), trace_(trace) {}
+  // samples: where the samples the fragments pass are added when ShadeState::count_samples.
+  BandShader(const ShadeState& s, Framebuffer& fb, const Trace& trace, SampleCounter* samples = nullptr)
+      : s_(s), fb_(fb), trace_(trace), samples_(samples) {}
 
   // Rows [y0, y1) of t, at most kBandRows (a band, or a window of the triangle's rows).
   void push(const SetupChunk& chunk, const TriangleSetup& t, int y0, int y1) {
@@ -131,6 +133,8 @@ class BandShader {
   void drain() {
     if (waiting_) shade(pending_[ahead_ ^ 1]);
     waiting_ = false;
+    if (samples_ && scratch_.samples) samples_->fetch_add(scratch_.samples, std::memory_order_relaxed);
+    scratch_.samples = 0;
   }
 
  private:
@@ -178,7 +182,12 @@ class BandShader {
       if (sp.y == ty && sp.x0 <= tx && tx < sp.x1) {
         // The traced pixel is shaded on its own, by the same formulas and pipeline.
         if (sp.x0 < tx) shade_span(s_, t, chunk, {sp.y, sp.x0, tx}, fb_, scratch_);
+        const std::size_t before = trace_.out->size();
         shade_traced(s_, t, chunk, tx, ty, fb_, *trace_.out);
+        if (s_.count_samples && trace_.out->size() > before) {
+          const FragmentTrace& r = trace_.out->back();
+          if (r.alpha_passed && (!r.stencil_tested || r.stencil_passed) && (!r.depth_tested || r.depth_passed)) ++scratch_.samples;
+        }
         if (tx + 1 < sp.x1) shade_span(s_, t, chunk, {sp.y, tx + 1, sp.x1}, fb_, scratch_);
       } else {
         shade_span(s_, t, chunk, sp, fb_, scratch_);
@@ -189,6 +198,7 @@ class BandShader {
   const ShadeState& s_;
   Framebuffer& fb_;
   Trace trace_;
+  SampleCounter* samples_;
   SpanScratch scratch_;
   Pending pending_[2];
   int ahead_ = 0;  // pending_[ahead_ ^ 1] waits to be shaded when waiting_
@@ -203,6 +213,7 @@ struct Frame::RecordedDraw {
   int chunks = 0;
   int band_lo = 0, band_hi = 0;  // the bands its triangles touch: [band_lo, band_hi)
   std::vector<FragmentTrace>* trace = nullptr;
+  SampleCounter* samples = nullptr;
 };
 
 namespace {
@@ -228,8 +239,9 @@ Frame::~Frame() {
 }
 
 void Frame::draw(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
-                 std::vector<FragmentTrace>* trace) {
+                 std::vector<FragmentTrace>* trace, SampleCounter* samples) {
   auto plan = std::make_shared<DrawPlan>(prepare(fb_, v, indices, state));
+  plan->shade.count_samples = samples != nullptr;
   plan->shade.shade_chunk = chunk_shader(options_.isa);
   if (!plan->shade.shade_chunk || !plan->shade.pipeline.select_isa(options_.isa)) {
     std::string why = "draw: this CPU cannot run the span kernels for ";
@@ -238,16 +250,16 @@ void Frame::draw(const VertexArrays& v, std::span<const std::uint32_t> indices, 
   }
   if (plan->empty) return;
   const int chunks = static_cast<int>((plan->triangles + plan->per_chunk - 1) / plan->per_chunk);
-  if (serial_) return draw_now(*plan, v, indices, chunks, trace);
+  if (serial_) return draw_now(*plan, v, indices, chunks, trace, samples);
   const bool owned = options_.schedule == Schedule::Owners ||
                      (options_.schedule == Schedule::Auto && plan->triangles >= kPrimitivesPerChunk && small_triangles(*plan, v, indices));
   if (owned) {
     // Many small triangles: executed now by the rows' owners, set-up next to shading.
     flush();
-    return draw_owned(*plan, v, indices, chunks, trace);
+    return draw_owned(*plan, v, indices, chunks, trace, samples);
   }
   for (int c0 = 0; c0 < chunks; c0 += kChunksPerGroup) {
-    record_chunks(plan, v, indices, c0, std::min(chunks, c0 + kChunksPerGroup), trace);
+    record_chunks(plan, v, indices, c0, std::min(chunks, c0 + kChunksPerGroup), trace, samples);
     if (setup_bytes_ > kSetupBudget) flush();
   }
 }
@@ -262,7 +274,7 @@ bool Frame::small_triangles(const DrawPlan& p, const VertexArrays& v, std::span<
 }
 
 void Frame::draw_owned(const DrawPlan& p, const VertexArrays& v, std::span<const std::uint32_t> indices, int chunks,
-                       std::vector<FragmentTrace>* trace) {
+                       std::vector<FragmentTrace>* trace, SampleCounter* samples) {
   // Rows belong to owners in stripes of kOwnerRows: owner o of `owners` shades the rows of the
   // stripes k with k % owners == o. Each owner runs the vertex stage of the whole draw itself
   // and sets up the triangles touching its rows (a small triangle mostly touches one stripe),
@@ -275,7 +287,7 @@ void Frame::draw_owned(const DrawPlan& p, const VertexArrays& v, std::span<const
   parallel_for(owners, options_.threads, [&](int o) {
     SetupChunk& one = owned_setups();
     GeometryChunk& geo = geometry_storage();
-    BandShader shader(p.shade, fb_, tr);
+    BandShader shader(p.shade, fb_, tr, samples);
     TriangleSetup s;
     Span spans[kBandRows];
     for (int c = 0; c < chunks; ++c) {
@@ -309,7 +321,7 @@ void Frame::draw_owned(const DrawPlan& p, const VertexArrays& v, std::span<const
 }
 
 void Frame::draw_now(const DrawPlan& p, const VertexArrays& v, std::span<const std::uint32_t> indices, int chunks,
-                     std::vector<FragmentTrace>* trace) {
+                     std::vector<FragmentTrace>* trace, SampleCounter* samples) {
   // One thread: each chunk is shaded as soon as it is set up, triangle by triangle, each in
   // windows of kBandRows rows from its first row (a small triangle is one window wherever the
   // band edges fall). A pixel still sees the triangles in submission order, each shaded from
@@ -322,7 +334,7 @@ void Frame::draw_now(const DrawPlan& p, const VertexArrays& v, std::span<const s
   GeometryChunk& geo = geometry_storage();
   const bool tracing = trace != nullptr && options_.trace_pixel.has_value();
   const BandShader::Trace tr{tracing, tracing ? (*options_.trace_pixel)[0] : -1, tracing ? (*options_.trace_pixel)[1] : -1, trace};
-  BandShader shader(p.shade, fb_, tr);
+  BandShader shader(p.shade, fb_, tr, samples);
   // Out of the loop: both have default member initialisers, and zeroing them per triangle was
   // most of this loop's own time. Set-up rewrites every field.
   TriangleSetup s;
@@ -350,11 +362,12 @@ void Frame::draw_now(const DrawPlan& p, const VertexArrays& v, std::span<const s
 }
 
 void Frame::record_chunks(const std::shared_ptr<const DrawPlan>& plan, const VertexArrays& v, std::span<const std::uint32_t> indices,
-                          int c0, int c1, std::vector<FragmentTrace>* trace) {
+                          int c0, int c1, std::vector<FragmentTrace>* trace, SampleCounter* samples) {
   if (draws_.size() <= used_) draws_.resize(used_ + 1);
   RecordedDraw& d = draws_[used_];
   d.plan = plan;
   d.trace = options_.trace_pixel ? trace : nullptr;
+  d.samples = samples;
   const DrawPlan& p = *plan;
   d.chunks = c1 - c0;
   if (d.setups.size() < static_cast<std::size_t>(d.chunks)) d.setups.resize(static_cast<std::size_t>(d.chunks));
@@ -461,7 +474,7 @@ void Frame::run_band(int b) {
     if (b < d.band_lo || b >= d.band_hi) continue;
     const bool trace_on = tracing && d.trace != nullptr;
     const BandShader::Trace t{trace_on, trace_on ? (*options_.trace_pixel)[0] : -1, trace_on ? (*options_.trace_pixel)[1] : -1, d.trace};
-    BandShader shader(d.plan->shade, fb_, t);
+    BandShader shader(d.plan->shade, fb_, t, d.samples);
     for (int c = 0; c < d.chunks; ++c) {
       const SetupChunk& chunk = d.setups[static_cast<std::size_t>(c)];
       const auto [first, last] = chunk.bin(b);

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -24,6 +25,10 @@
 namespace ffr {
 
 struct DrawPlan;  // raster/plan.h
+
+// Where a draw's passed samples are added (occlusion queries): by every thread shading it, so an
+// atomic integer; the sum does not depend on the order.
+using SampleCounter = std::atomic<std::uint64_t>;
 
 // How a frame runs; none of it changes the output bytes.
 struct FrameOptions {
@@ -48,9 +53,10 @@ class Frame {
   // their budget (512 KiB) executes what it holds early, within a draw if need be: the same
   // bytes, in cache-sized slices. The textures of state must
   // stay alive and unchanged until flush(). trace, when set, receives the fragments reaching
-  // FrameOptions::trace_pixel.
+  // FrameOptions::trace_pixel. samples, when set, has the draw's passed samples added (GL's
+  // SAMPLES_PASSED: fragments through the alpha, stencil and depth tests) by flush().
   void draw(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
-            std::vector<FragmentTrace>* trace = nullptr);
+            std::vector<FragmentTrace>* trace = nullptr, SampleCounter* samples = nullptr);
 
   // Records Framebuffer::clear_color / clear_depth of the pixels x0 <= x < x1, y0 <= y < y1
   // (clipped to the buffer). With nothing recorded before them they run at once.
@@ -79,12 +85,12 @@ class Frame {
     std::uint8_t stencil = 0, stencil_mask = 0;
   };
   void record_chunks(const std::shared_ptr<const DrawPlan>& plan, const VertexArrays& v, std::span<const std::uint32_t> indices,
-                     int c0, int c1, std::vector<FragmentTrace>* trace);
+                     int c0, int c1, std::vector<FragmentTrace>* trace, SampleCounter* samples);
   bool small_triangles(const DrawPlan& plan, const VertexArrays& v, std::span<const std::uint32_t> indices);
   void draw_owned(const DrawPlan& plan, const VertexArrays& v, std::span<const std::uint32_t> indices, int chunks,
-                  std::vector<FragmentTrace>* trace);
+                  std::vector<FragmentTrace>* trace, SampleCounter* samples);
   void draw_now(const DrawPlan& plan, const VertexArrays& v, std::span<const std::uint32_t> indices, int chunks,
-                std::vector<FragmentTrace>* trace);
+                std::vector<FragmentTrace>* trace, SampleCounter* samples);
   void run_band(int band);
 
   Framebuffer& fb_;

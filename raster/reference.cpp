@@ -16,7 +16,8 @@
 
 namespace ffr {
 
-void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state) {
+void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
+                    std::uint64_t* samples_passed) {
   const DrawPlan plan = prepare(fb, v, indices, state);
   if (plan.empty) return;
   GeometryChunk geo;
@@ -176,6 +177,7 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
         span.color = &pixel;
         span.passed = &passed;
         ref::run(sh.fragment, span);
+        if (passed && samples_passed) ++*samples_passed;  // live, and through the alpha test
         if (passed && sh.depth_write) stored = z;
         if (sh.stencil && alpha) sv = stencil_apply(!spass ? st.fail : !zpass ? st.depth_fail : st.depth_pass, sv, st.clamped_ref(), st.write_mask);
       }

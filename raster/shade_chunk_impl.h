@@ -237,6 +237,7 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
 
   if (s.writes_primary) {
     colours(planes + L.primary, t.primary_constant, crow);
+    if (s.count_samples) m.samples += static_cast<std::uint64_t>(n);  // no test can fail
     return true;
   }
   colours(planes + L.primary, t.primary_constant, m.primary);
@@ -321,7 +322,7 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
   span.fog = L.fog >= 0 ? m.fog : nullptr;
   span.live = s.depth_test || Stencil ? m.live : nullptr;
   span.color = crow;
-  span.passed = s.depth_write || Stencil ? m.passed : nullptr;
+  span.passed = s.depth_write || Stencil || s.count_samples ? m.passed : nullptr;
   if (Stencil && s.stencil_probe) {
     // Which fragments pass the alpha test, live or not: a run over a copy of the colours.
     std::memcpy(m.probe, crow, sizeof(Rgba8) * static_cast<std::size_t>(n));
@@ -332,6 +333,12 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
     s.pipeline.run(probe);
   }
   s.pipeline.run(span);
+  if (s.count_samples) {
+    // passed: live (stencil and depth) and through the alpha test.
+    unsigned k = 0;
+    for (int i = 0; i < n; ++i) k += m.passed[i];
+    m.samples += k;
+  }
   if (s.depth_write) write_passed(m.passed, m.z, n, drow);
   if constexpr (Stencil)
     for (int i = 0; i < n; ++i) {

@@ -1910,7 +1910,7 @@ TEST(OSMesa, GetProcAddress) {
                            "glBlendEquationSeparate", "glLoadTransposeMatrixf", "glMultiTexCoord2f", "glActiveTexture",
                            "glClientActiveTexture", "glFogCoordf", "glSecondaryColor3f", "glGetError", "glGetString",
                            "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D", "glLightfv", "glMaterialfv",
-                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple", "glPolygonMode", "glPolygonStipple", "glGetPolygonStipple", "glStencilFunc", "glStencilOp", "glLogicOp", "glNewList", "glCallLists",
+                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple", "glPolygonMode", "glPolygonStipple", "glGetPolygonStipple", "glStencilFunc", "glStencilOp", "glLogicOp", "glNewList", "glCallLists", "glGenQueries", "glGetQueryObjectuiv",
                            // aliases
                            "glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord2fARB", "glBindBufferARB",
                            "glGenBuffersARB", "glMapBufferARB", "glUnmapBufferARB", "glSecondaryColor3fEXT", "glFogCoordfEXT",
@@ -1918,7 +1918,7 @@ TEST(OSMesa, GetProcAddress) {
                            // the OSMesa API itself
                            "OSMesaMakeCurrent", "OSMesaGetProcAddress", "OSMesaCreateContextAttribs"})
     EXPECT_NE(OSMesaGetProcAddress(name), nullptr) << name;
-  for (const char* name : {"glAccum", "glGenQueries", "glEvalMesh2", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
+  for (const char* name : {"glAccum", "glDrawPixels", "glEvalMesh2", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
     EXPECT_EQ(OSMesaGetProcAddress(name), nullptr) << name;
   EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);
   EXPECT_EQ(reinterpret_cast<void*>(OSMesaGetProcAddress("glClear")), reinterpret_cast<void*>(&glClear));
@@ -1989,6 +1989,11 @@ TEST_F(Gl, AdvertisedExtensionsHaveTheirEntryPoints) {
       {"GL_EXT_blend_func_separate", {"glBlendFuncSeparateEXT"}},
       {"GL_EXT_copy_texture", {"glCopyTexImage2DEXT", "glCopyTexSubImage2DEXT"}},
       {"GL_EXT_provoking_vertex", {"glProvokingVertexEXT"}},
+      {"GL_ARB_occlusion_query", {"glGenQueriesARB", "glDeleteQueriesARB", "glIsQueryARB", "glBeginQueryARB", "glEndQueryARB",
+                                  "glGetQueryivARB", "glGetQueryObjectivARB", "glGetQueryObjectuivARB"}},
+      {"GL_ARB_point_parameters", {"glPointParameterfARB", "glPointParameterfvARB"}},
+      {"GL_EXT_point_parameters", {"glPointParameterfEXT", "glPointParameterfvEXT"}},
+      {"GL_ARB_window_pos", {"glWindowPos2dARB", "glWindowPos2fvARB", "glWindowPos3iARB", "glWindowPos3svARB"}},
   };
   for (const auto& [ext, fns] : needs) {
     if ((" " + all + " ").find(std::string(" ") + ext + " ") == std::string::npos) continue;

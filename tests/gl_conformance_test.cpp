@@ -131,6 +131,46 @@ TEST(GlConformance, DisplayListsOfVertexStageStatesEqualRaster) {
   run(0x65100000, 600, o, GL_COMPILE_AND_EXECUTE);
 }
 
+// Occlusion queries (GL 1.5 §4.1.6A): a query around each pass of the corpus counts what
+// ffr::draw() counts for it (DrawOptions::samples_passed), and the bytes stay the same.
+TEST(GlConformance, OcclusionQueriesCountAsRaster) {
+  gen::CaseOptions o;
+  o.max_size = 32;
+  o.lighting = true;
+  o.lines = true;
+  o.stencil = true;
+  o.clip_planes = true;
+  int failures = 0;
+  std::size_t passes = 0;
+  std::uint64_t total = 0;
+  for (const std::uint64_t seed : gen::corpus_seeds(0x66000000, 1500)) {
+    const gen::RandomCase c = gen::random_case(seed, o);
+    gen::print_replayed(seed, c);
+    Framebuffer fb(c.width, c.height);
+    fb.clear_color(c.clear_color);
+    fb.clear_depth(c.clear_depth);
+    mesa::Context gl(c.width, c.height);
+    gl.clear(c.clear_color, c.clear_depth);
+    for (const gen::Pass& p : c.passes) {
+      std::uint64_t want = 0;
+      DrawOptions d;
+      d.threads = 1;
+      d.samples_passed = &want;
+      draw(fb, p.vertices, p.indices, p.state, d);
+      gl.begin_samples();
+      gl.draw(p.vertices, p.indices, p.state);
+      const std::uint64_t got = gl.end_samples();
+      ++passes;
+      total += want;
+      if (got != want && ++failures <= 5) ADD_FAILURE() << "seed " << seed << ": GL counted " << got << ", raster " << want;
+    }
+    const std::string diff = first_difference(fb, gl.pixels());
+    if (!diff.empty() && ++failures <= 5) ADD_FAILURE() << "seed " << seed << ": " << diff;
+  }
+  std::printf("%zu passes, %llu samples, %d differ\n", passes, static_cast<unsigned long long>(total), failures);
+  EXPECT_EQ(failures, 0);
+}
+
 // ---- focused features against the declared model ----------------------------------------------
 
 // A full-viewport quad with constant colour `primary` through one unit with a constant 1x1

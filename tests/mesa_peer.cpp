@@ -177,6 +177,7 @@ struct Context::Impl {
   std::map<std::pair<const Texture*, std::uint64_t>, GLuint> textures;
   bool by_address = false;
   unsigned list_mode = 0;
+  GLuint query = 0;
 };
 
 void Context::cache_textures_by_address(bool on) { impl_->by_address = on; }
@@ -233,6 +234,18 @@ VertexArrays corners(const VertexArrays& v, std::span<const std::uint32_t> indic
 }  // namespace
 
 void Context::use_display_lists(unsigned mode) { impl_->list_mode = mode; }
+
+void Context::begin_samples() {
+  if (!impl_->query) glGenQueries(1, &impl_->query);
+  glBeginQuery(GL_SAMPLES_PASSED, impl_->query);
+}
+
+std::uint64_t Context::end_samples() {
+  glEndQuery(GL_SAMPLES_PASSED);
+  GLuint n = 0;
+  glGetQueryObjectuiv(impl_->query, GL_QUERY_RESULT, &n);
+  return n;
+}
 
 void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& s) {
   if (!impl_->list_mode) return draw_calls(v, indices, s);

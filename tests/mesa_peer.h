@@ -45,6 +45,10 @@ class Context {
   // Compiles each draw's calls into a display list first: 0 (the default) draws directly,
   // GL_COMPILE compiles then calls the list, GL_COMPILE_AND_EXECUTE draws while compiling.
   void use_display_lists(unsigned mode);
+  // An occlusion query (GL_SAMPLES_PASSED) around the draws between the two calls; the second
+  // returns its result.
+  void begin_samples();
+  std::uint64_t end_samples();
   // glFinish, then the colour buffer.
   std::span<const Rgba8> pixels();
   // The colour buffer copied into a Framebuffer's colour (depth untouched).

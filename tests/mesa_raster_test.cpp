@@ -598,6 +598,54 @@ TEST(MesaRaster, StencilBuffersAreIdentical) {
   EXPECT_EQ(colour_differ, 0) << mesa::environment();
 }
 
+// Occlusion queries: llvmpipe's GL_SAMPLES_PASSED of each pass against raster's count
+// (DrawOptions::samples_passed), over depth-tested grid triangles (every function, the depth
+// mask on and off) with the alpha test on exact colours and the stencil test.
+TEST(MesaRaster, OcclusionQueriesCountTheSameSamples) {
+  std::mt19937_64 rng(17);
+  std::uniform_int_distribution<int> pick(0, 7), byte(0, 255);
+  const CompareFunc funcs[] = {CompareFunc::Never, CompareFunc::Less,     CompareFunc::Equal,  CompareFunc::Lequal,
+                               CompareFunc::Greater, CompareFunc::Notequal, CompareFunc::Gequal, CompareFunc::Always};
+  long passes = 0, differ = 0;
+  std::uint64_t samples = 0, off = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    Framebuffer ours(kSize, kSize);
+    ours.clear_color({0, 0, 0, 0});
+    mesa::Context& ctx = context();
+    ctx.clear({0, 0, 0, 0});
+    for (int pass = 0; pass < 6; ++pass) {
+      std::vector<std::uint32_t> idx;
+      VertexArrays v = random_grid_triangles(rng, 20, idx);
+      for (auto& p : v.positions) p.z = static_cast<float>(byte(rng)) / 300.0f - 0.4f;
+      DrawState s;
+      s.depth.test = pass > 0;
+      s.depth.func = funcs[pick(rng)];
+      s.depth.mask = pass % 3 != 2;
+      s.current_color = {byte(rng) / 255.0f, byte(rng) / 255.0f, byte(rng) / 255.0f, byte(rng) / 255.0f};
+      if (trial % 2 == 1) s.fragment.alpha_test = {true, funcs[pick(rng)], static_cast<std::uint8_t>(byte(rng))};
+      if (trial % 3 == 0)
+        s.stencil = {true, funcs[pick(rng)], byte(rng) % 4, 0xFF, 0xFF, StencilOp::Keep, StencilOp::Incr, StencilOp::IncrWrap};
+      std::uint64_t want = 0;
+      DrawOptions o;
+      o.samples_passed = &want;
+      draw(ours, v, idx, s, o);
+      ctx.begin_samples();
+      ctx.draw(v, idx, s);
+      const std::uint64_t got = ctx.end_samples();
+      ++passes;
+      samples += want;
+      differ += got != want;
+      off += got > want ? got - want : want - got;
+    }
+  }
+  std::printf("occlusion queries: %ld of %ld passes count differently, by %llu of %llu samples\n", differ, passes,
+              static_cast<unsigned long long>(off), static_cast<unsigned long long>(samples));
+  EXPECT_GT(samples, 10000u);
+  // llvmpipe's depth buffer has 24 bits and raster's 32: a depth comparison at a near-tie may go
+  // the other way (GL leaves the precision to the implementation); nothing else may differ.
+  EXPECT_LE(off * 100000, samples) << mesa::environment();
+}
+
 // Smooth-shaded lines, affine and in perspective, widths 1 to 4: where both draw a pixel, its
 // colour within 2 of llvmpipe's (which also gives a wide line's column one value).
 TEST(MesaRaster, LineColoursWithinTwo) {

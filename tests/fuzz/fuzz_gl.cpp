@@ -476,8 +476,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const GLenum mode = in.pick(kModes);
         const GLint first = static_cast<GLint>(in.byte() % 34) - 1;
         const GLsizei count = static_cast<GLsizei>(in.byte() % 34) - 1;
-        // Inside glBegin the call fails before reading, unless a list compiles it (and reads the arrays).
-        if ((inside_begin() && !compiling) || arrays_safe(static_cast<std::size_t>(first > 0 ? first : 0) + (count > 0 ? count : 0), false))
+        // Inside glBegin the call fails before reading, unless a list compiles it: then it reads
+        // the arrays, which the queries cannot inspect inside glBegin: their state at glBegin
+        // tells (the calls that set them fail inside).
+        const bool inside = inside_begin();
+        if (inside ? (!compiling || begin_arrays_safe)
+                   : arrays_safe(static_cast<std::size_t>(first > 0 ? first : 0) + (count > 0 ? count : 0), false))
           glDrawArrays(mode, first, count);
         break;
       }
@@ -493,7 +497,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           if (!arrays_safe(0, true)) break;  // indices from a buffer object: only buffer-object arrays
           indices = reinterpret_cast<const void*>(static_cast<std::uintptr_t>(in.byte() % 16));
         } else {
-          if ((!inside || compiling) && !arrays_safe(kMaxArrayIndex, false)) break;
+          if (inside && compiling) break;  // the element buffer cannot be asked for inside glBegin
+          if (!inside && !arrays_safe(kMaxArrayIndex, false)) break;
           auto* p = out + 16384;  // the indices, each <= kMaxArrayIndex
           for (GLsizei i = 0; i < (count > 0 ? count : 0); ++i) {
             const std::uint32_t v = in.byte() % (kMaxArrayIndex + 1);
@@ -519,10 +524,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       case 23: {
         const GLint i = static_cast<GLint>(in.byte() % (kMaxArrayIndex + 2)) - 1;
-        const bool inside = inside_begin();
-        bool safe = inside ? begin_arrays_safe : arrays_safe(kMaxArrayIndex, false);
-        if (inside && compiling) safe = safe && arrays_safe(kMaxArrayIndex, false);  // compiled: read now
-        if (safe) glArrayElement(i);
+        if (inside_begin() ? begin_arrays_safe : arrays_safe(kMaxArrayIndex, false)) glArrayElement(i);
         break;
       }
       case 24: {
@@ -660,7 +662,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const GLint first[3] = {static_cast<GLint>(in.byte() % 20), static_cast<GLint>(in.byte() % 20), static_cast<GLint>(in.byte() % 20) - 1};
         const GLsizei count[3] = {static_cast<GLsizei>(in.byte() % 20), static_cast<GLsizei>(in.byte() % 20),
                                   static_cast<GLsizei>(in.byte() % 20) - 1};
-        if ((inside_begin() && !compiling) || arrays_safe(40, false))
+        const bool inside = inside_begin();
+        if (inside ? (!compiling || begin_arrays_safe) : arrays_safe(40, false))
           glMultiDrawArrays(mode, first, count, static_cast<GLsizei>(in.byte() % 5) - 1);
         break;
       }
@@ -814,12 +817,31 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         // Names a call may run: below the list being compiled (glCallLists adds the base, at most 2).
         auto allowed = [&](GLuint name) { return compiling ? name < compiling && list_calls < 3 : outer_calls < 16; };
         const std::uint8_t k = in.byte();
-        switch (k % 7) {
+        switch (k % 10) {
+          case 7: {  // occlusion queries
+            static const GLenum kQueryTargets[] = {GL_SAMPLES_PASSED, GL_SAMPLES_PASSED, kBad};
+            static const GLenum kQueryPnames[] = {GL_QUERY_RESULT, GL_QUERY_RESULT_AVAILABLE, GL_CURRENT_QUERY, GL_QUERY_COUNTER_BITS, kBad};
+            GLuint ids[3] = {in.byte() % 5u, in.byte() % 5u, in.byte() % 5u};
+            switch (in.byte() % 6) {
+              case 0: glGenQueries(static_cast<GLsizei>(in.byte() % 4) - 1, ids); break;
+              case 1: glDeleteQueries(static_cast<GLsizei>(in.byte() % 4) - 1, ids); break;
+              case 2: glBeginQuery(in.pick(kQueryTargets), ids[0]); break;
+              case 3: glEndQuery(in.pick(kQueryTargets)); break;
+              case 4: glGetQueryiv(in.pick(kQueryTargets), in.pick(kQueryPnames), reinterpret_cast<GLint*>(out)); break;
+              default:
+                (in.byte() & 1 ? glGetQueryObjectiv(ids[0], in.pick(kQueryPnames), reinterpret_cast<GLint*>(out))
+                               : glGetQueryObjectuiv(ids[0], in.pick(kQueryPnames), reinterpret_cast<GLuint*>(out)));
+                (void)glIsQuery(ids[1]);
+            }
+            break;
+          }
           case 0:
+          case 8:
             glNewList(in.byte() % 7, in.pick(kListModes));
             update_compiling();
             break;
           case 1:
+          case 9:
             glEndList();
             update_compiling();
             break;
