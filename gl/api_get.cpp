@@ -170,6 +170,7 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_STENCIL_WRITEMASK: out.add(s.stencil_writemask & 0xff); return true;
     case GL_INDEX_WRITEMASK: out.add(s.index_mask); return true;
     case GL_COLOR_CLEAR_VALUE: color4(s.clear_color); return true;
+    case GL_ACCUM_CLEAR_VALUE: color4(s.clear_accum); return true;
     case GL_DEPTH_CLEAR_VALUE: out.kind = Kind::Color; out.add(s.clear_depth); return true;
     case GL_STENCIL_CLEAR_VALUE: out.add(s.clear_stencil); return true;
     case GL_STENCIL_FUNC: out.add(s.stencil_func); return true;
@@ -287,7 +288,7 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_ALPHA_BITS: out.add((ctx->format == GL_RGB || ctx->format == 0x4) ? 0 : 8); return true;
     case GL_DEPTH_BITS: out.add(ctx->depth_bits > 0 ? 32 : 0); return true;
     case GL_STENCIL_BITS: out.add(ctx->stencil_bits > 0 ? 8 : 0); return true;
-    case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS: out.add(0); return true;
+    case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS: out.add(ctx->accum_bits > 0 ? 16 : 0); return true;
     case GL_INDEX_BITS: out.add(0); return true;
     case GL_RGBA_MODE: b(true); return true;
     case GL_INDEX_MODE: case GL_DOUBLEBUFFER: case GL_STEREO: b(false); return true;

@@ -10,6 +10,7 @@
 #include <GL/osmesa.h>
 
 #include "gl/api.h"
+#include "gl/capture.h"
 #include "gl/debug.h"
 #include "raster/convert.h"
 #include "raster/fixed.h"
@@ -462,7 +463,38 @@ void glClearIndex(GLfloat c) {
 
 void glClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   FFR_ENTER_OUTSIDE(glClearAccum, r, g, b, a);
-  ctx->set_error(GL_INVALID_OPERATION, "the context has no accumulation buffer");
+  auto c = [](float v) { return v != v ? 0.0f : std::clamp(v, -1.0f, 1.0f); };  // NaN -> 0
+  ctx->s.clear_accum = {c(r), c(g), c(b), c(a)};
+}
+
+// GL 1.5 §4.2.4, raster/accum.h's arithmetic. ACCUM and LOAD read the colour buffer, RETURN
+// writes it (through the colour mask), all within the scissor box: what is recorded executes
+// first.
+void glAccum(GLenum op, GLfloat value) {
+  FFR_ENTER_OUTSIDE(glAccum, op, value);
+  AccumOp o;
+  switch (op) {
+    case GL_ACCUM: o = AccumOp::Accum; break;
+    case GL_LOAD: o = AccumOp::Load; break;
+    case GL_RETURN: o = AccumOp::Return; break;
+    case GL_MULT: o = AccumOp::Mult; break;
+    case GL_ADD: o = AccumOp::Add; break;
+    default: return ctx->set_error(GL_INVALID_ENUM, token_name(op) + " is not an accumulation operation");
+  }
+  if (!ctx->accum) return ctx->set_error(GL_INVALID_OPERATION, "the context has no accumulation buffer");
+  if (!ctx->buffer) return;
+  const ServerState& s = ctx->s;
+  if (o == AccumOp::Return && s.draw_buffer == GL_NONE) return;
+  ctx->flush_pending();
+  ctx->ensure_fb();
+  const PixelRect r = clear_rect(ctx->width, ctx->height,
+                                 s.scissor_test ? std::optional<std::array<int, 4>>({s.scissor[0], s.scissor[1], s.scissor[2], s.scissor[3]})
+                                                : std::nullopt);
+  std::array<bool, 4> mask = s.color_mask;
+  if (ctx->format == GL_RGB || ctx->format == OSMESA_BGR) mask[3] = false;
+  accumulate(*ctx->accum, ctx->fb, o, value, r, mask);
+  if (o == AccumOp::Return && ctx->capture)
+    ctx->capture->note("glAccum(GL_RETURN) wrote colours from the accumulation buffer, which scene files do not hold: the replay lacks them");
 }
 
 void glClear(GLbitfield mask) {
@@ -489,6 +521,8 @@ void glClear(GLbitfield mask) {
   op.stencil_mask = static_cast<std::uint8_t>(s.stencil_writemask & 0xff);
   op.x0 = x0, op.y0 = y0, op.x1 = x1, op.y1 = y1;
   ctx->clear(op);
+  // The accumulation buffer is not part of the recorded frame (draws do not touch it): cleared now.
+  if ((mask & GL_ACCUM_BUFFER_BIT) && ctx->accum) clear_accum(*ctx->accum, s.clear_accum, r);
 }
 
 // The colour logic op (GL 1.5 §4.1.10), applied by the combiners in place of blending.
@@ -668,6 +702,7 @@ void glPopAttrib() {
     s.scissor_test = o.scissor_test;
     std::memcpy(s.scissor, o.scissor, sizeof s.scissor);
   }
+  if (m & GL_ACCUM_BUFFER_BIT) s.clear_accum = o.clear_accum;
   if (m & GL_STENCIL_BUFFER_BIT) {
     s.stencil_test = o.stencil_test, s.clear_stencil = o.clear_stencil, s.stencil_writemask = o.stencil_writemask;
     s.stencil_func = o.stencil_func, s.stencil_ref = o.stencil_ref, s.stencil_value_mask = o.stencil_value_mask;

@@ -474,6 +474,7 @@ void Capture::end_frame(int width, int height, bool depth) {
       meshes[mesh_name] = w.mesh(*ops[i].draw, sets);
       passes.push_back(w.pass(*ops[i].draw, mesh_name, sets));
     }
+    for (auto& n : notes_) w.note(std::move(n));
     std::string description = std::string("captured by libffraster-gl (FFRASTER_CAPTURE): ") + stem;
     for (const auto& n : w.notes) {
       description += "; " + n;

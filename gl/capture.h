@@ -21,6 +21,8 @@ class Capture {
   explicit Capture(std::string dir) : dir_(std::move(dir)) {}
   void clear(const ClearOp& op) { ops_.push_back({op, nullptr}); }
   void draw(std::shared_ptr<const PendingDraw> d) { ops_.push_back({{}, std::move(d)}); }
+  // Something the frame did that its scene file cannot hold (written in the frame's notes).
+  void note(std::string what) { notes_.push_back(std::move(what)); }
   // Writes the frame recorded since the last one (if anything was drawn or cleared) for a
   // framebuffer of width × height with `depth` telling whether there is a depth buffer.
   void end_frame(int width, int height, bool depth);
@@ -32,6 +34,7 @@ class Capture {
   };
   std::string dir_;
   std::vector<Op> ops_;
+  std::vector<std::string> notes_;
 };
 
 }  // namespace ffr::gl

@@ -24,6 +24,7 @@
 #include <glm/glm.hpp>
 
 #include "gl/entry_points.h"
+#include "raster/accum.h"
 #include "raster/draw.h"
 #include "raster/frame.h"
 
@@ -129,6 +130,7 @@ struct ServerState {
   std::array<float, 4> clear_color{0, 0, 0, 0};
   double clear_depth = 1.0;
   GLint clear_stencil = 0;
+  std::array<float, 4> clear_accum{0, 0, 0, 0};  // glClearAccum, clamped to [-1, 1] (GL_ACCUM_BUFFER_BIT)
   float clear_index = 0.0f;
   GLuint index_mask = ~0u;
   GLuint stencil_writemask = ~0u;
@@ -334,6 +336,7 @@ class Context {
 
   // ---- the framebuffer -------------------------------------------------------------------------
   Framebuffer fb;
+  std::optional<AccumBuffer> accum;  // when the context asked for accumulation bits: 16 per component
   bool fb_valid = false;  // fb holds the caller's buffer (copied in since the last copy out)
   // Draws are merged while their state is equal (pending), then recorded into the frame, which
   // executes them band by band when the program reads the framebuffer (flush_pending()).

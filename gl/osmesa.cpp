@@ -30,10 +30,10 @@ bool format_ok(GLenum f) { return f == OSMESA_RGBA || f == OSMESA_BGRA || f == O
 OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum) {
   // OSMESA_RGB_565 is refused: the datapath is 8 bits per channel end to end, and a 5-6-5 buffer
   // would round every result a second time. OSMESA_COLOR_INDEX has no fixed-function colour.
+  // Accumulation bits asked for give 16 per component (raster/accum.h), whatever the number.
   if (!format_ok(format) || depth < 0 || stencil < 0 || accum < 0) return nullptr;
-  if (accum > 0) return nullptr;  // no accumulation buffer yet (glAccum comes with GL 1.5's rest)
   try {
-    return new osmesa_context{Context(format, depth, stencil > 0 ? 8 : 0, 0)};
+    return new osmesa_context{Context(format, depth, stencil > 0 ? 8 : 0, accum > 0 ? 16 : 0)};
   } catch (const std::bad_alloc&) {
     return nullptr;
   }
@@ -103,6 +103,8 @@ GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsize
   try {
     if (c.width != width || c.height != height) {
       c.fb = Framebuffer(width, height);
+      // The accumulation buffer is the context's own memory: a new size starts it from zero.
+      if (c.accum_bits > 0) c.accum = AccumBuffer(width, height);
     }
   } catch (const std::bad_alloc&) {
     return GL_FALSE;

@@ -182,8 +182,8 @@ struct Context::Impl {
 
 void Context::cache_textures_by_address(bool on) { impl_->by_address = on; }
 
-Context::Context(int width, int height) : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
-  impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+Context::Context(int width, int height, int accum_bits) : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
+  impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, accum_bits, nullptr);
   if (!impl_->ctx) throw std::runtime_error("OSMesaCreateContextExt failed");
   impl_->buffer.resize(static_cast<std::size_t>(width) * height);
   if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, width, height))
@@ -234,6 +234,19 @@ VertexArrays corners(const VertexArrays& v, std::span<const std::uint32_t> indic
 }  // namespace
 
 void Context::use_display_lists(unsigned mode) { impl_->list_mode = mode; }
+
+void Context::accum(AccumOp op, float value) {
+  const GLenum ops[] = {GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT, GL_ADD};
+  glDisable(GL_SCISSOR_TEST);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glAccum(ops[static_cast<int>(op)], value);
+}
+
+void Context::clear_accum(std::array<float, 4> c) {
+  glDisable(GL_SCISSOR_TEST);
+  glClearAccum(c[0], c[1], c[2], c[3]);
+  glClear(GL_ACCUM_BUFFER_BIT);
+}
 
 void Context::begin_samples() {
   if (!impl_->query) glGenQueries(1, &impl_->query);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "raster/accum.h"
 #include "raster/draw.h"
 
 namespace ffr::mesa {
@@ -25,7 +26,7 @@ class Context {
  public:
   // An RGBA8 OSMesa context with a 24-bit depth buffer and an 8-bit stencil buffer. Throws std::runtime_error when OSMesa
   // cannot create one.
-  Context(int width, int height);
+  Context(int width, int height, int accum_bits = 0);
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
@@ -47,6 +48,9 @@ class Context {
   void use_display_lists(unsigned mode);
   // An occlusion query (GL_SAMPLES_PASSED) around the draws between the two calls; the second
   // returns its result.
+  // glAccum (a context made with accumulation bits); glClearAccum and its clear.
+  void accum(AccumOp op, float value);
+  void clear_accum(std::array<float, 4> color);
   void begin_samples();
   std::uint64_t end_samples();
   // glFinish, then the colour buffer.

@@ -646,6 +646,69 @@ TEST(MesaRaster, OcclusionQueriesCountTheSameSamples) {
   EXPECT_LE(off * 100000, samples) << mesa::environment();
 }
 
+// The accumulation buffer: motion-blur averages of n frames (glAccum LOAD and ACCUM by 1/n), then
+// MULT or ADD and a RETURN with a factor, leave colours within 1 of llvmpipe's, whose buffer is
+// 16-bit too but truncates where raster rounds. Nothing in the sequence reads llvmpipe's buffer
+// back: after a glFinish, its accumulation operations no longer see the buffer's contents
+// (docs/mesa-peer.md).
+TEST(MesaRaster, AccumulationWithinOne) {
+  std::mt19937_64 rng(18);
+  std::uniform_int_distribution<int> byte(0, 255);
+  long compared = 0, off = 0, beyond = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    mesa::Context ctx(kSize, kSize, 16);
+    Framebuffer ours(kSize, kSize);
+    AccumBuffer acc(kSize, kSize);
+    // n frames averaged: LOAD 1/n of the first, ACCUM 1/n of the others, RETURN 1 (with thirds,
+    // fifths and sevenths the factor is not a binary fraction).
+    const int n = 2 + trial % 7;
+    const float value = 1.0f / static_cast<float>(n);
+    for (int f = 0; f <= n; ++f) {
+      if (f < n) {
+        std::vector<std::uint32_t> idx;
+        VertexArrays v = random_grid_triangles(rng, 12, idx);
+        for (auto& c : v.colors) c = {byte(rng) / 255.0f, byte(rng) / 255.0f, byte(rng) / 255.0f, byte(rng) / 255.0f};
+        const Rgba8 clear{static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)), 255};
+        // Flat triangles of exact colours: both colour buffers hold the same bytes (coverage is
+        // identical, CoverageIdenticalOnGridTriangles), without reading llvmpipe's back, which
+        // would be a glFinish: after one, llvmpipe's next ACCUM starts from an empty buffer.
+        DrawState s;
+        s.shade_model = ShadeModel::Flat;
+        ours.clear_color(clear);
+        draw(ours, v, idx, s);
+        ctx.clear(clear);
+        ctx.draw(v, idx, s);
+      }
+      if (f == n) {
+        // Then MULT or ADD (within llvmpipe's range: it does not clamp) and RETURN with a factor.
+        const float mult[] = {0.5f, 0.75f, 0.9f}, add[] = {-0.1f, -0.25f}, ret[] = {1.0f, 0.5f, 1.5f};
+        const bool by = rng() % 2 == 0;
+        const float k = by ? mult[rng() % 3] : add[rng() % 2];
+        accumulate(acc, ours, by ? AccumOp::Mult : AccumOp::Add, k, {0, 0, kSize, kSize}, {});
+        ctx.accum(by ? AccumOp::Mult : AccumOp::Add, k);
+        const float r = ret[rng() % 3];
+        accumulate(acc, ours, AccumOp::Return, r, {0, 0, kSize, kSize}, {true, true, true, true});
+        ctx.accum(AccumOp::Return, r);
+        break;
+      }
+      const AccumOp op = f == 0 ? AccumOp::Load : AccumOp::Accum;
+      accumulate(acc, ours, op, value, {0, 0, kSize, kSize}, {true, true, true, true});
+      ctx.accum(op, value);
+    }
+    const std::span<const Rgba8> theirs = ctx.pixels();
+    for (std::size_t i = 0; i < theirs.size(); ++i) {
+      const Rgba8 a = ours.color()[i], b = theirs[i];
+      const int d = std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b), std::abs(a.a - b.a)});
+      off += d > 0;
+      beyond += d > 1;
+      ++compared;
+    }
+  }
+  std::printf("accumulation: %ld of %ld pixels differ, %ld by more than 1\n", off, compared, beyond);
+  EXPECT_GT(compared, 10000);
+  EXPECT_EQ(beyond, 0) << mesa::environment();
+}
+
 // Smooth-shaded lines, affine and in perspective, widths 1 to 4: where both draw a pixel, its
 // colour within 2 of llvmpipe's (which also gives a wide line's column one value).
 TEST(MesaRaster, LineColoursWithinTwo) {

@@ -255,8 +255,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Reader in{data, size};
   const std::uint8_t head = in.byte();
   const GLenum format = kOsmesaFormats[head % 5];
-  const GLint depth = (head & 0x08) ? 0 : 24, stencil = (head & 0x10) ? 8 : 0;
-  OSMesaContext ctx = OSMesaCreateContextExt(format, depth, stencil, 0, nullptr);
+  const GLint depth = (head & 0x08) ? 0 : 24, stencil = (head & 0x10) ? 8 : 0, accum = (head & 0x20) ? 16 : 0;
+  OSMesaContext ctx = OSMesaCreateContextExt(format, depth, stencil, accum, nullptr);
   if (!ctx) fail("OSMesaCreateContextExt refused a valid format");
   int width = 1 + (in.byte() & 15), height = 1 + (in.byte() & 15);
   std::memset(color_buffer, 0x5a, sizeof color_buffer);
@@ -817,7 +817,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         // Names a call may run: below the list being compiled (glCallLists adds the base, at most 2).
         auto allowed = [&](GLuint name) { return compiling ? name < compiling && list_calls < 3 : outer_calls < 16; };
         const std::uint8_t k = in.byte();
-        switch (k % 10) {
+        switch (k % 11) {
+          case 10: {  // the accumulation buffer
+            static const GLenum kAccumOps[] = {GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT, GL_ADD, kBad};
+            const std::uint8_t a = in.byte();
+            if (a % 3 == 0) glClearAccum(in.f(), in.f(), in.f(), in.f()), glClear(GL_ACCUM_BUFFER_BIT);
+            else glAccum(in.pick(kAccumOps), in.f());
+            break;
+          }
           case 7: {  // occlusion queries
             static const GLenum kQueryTargets[] = {GL_SAMPLES_PASSED, GL_SAMPLES_PASSED, kBad};
             static const GLenum kQueryPnames[] = {GL_QUERY_RESULT, GL_QUERY_RESULT_AVAILABLE, GL_CURRENT_QUERY, GL_QUERY_COUNTER_BITS, kBad};
