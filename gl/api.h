@@ -46,6 +46,9 @@ ClientArray* client_array_of(Context& c, GLenum cap);
 bool pixel_type(GLenum t, pixels::Type& out);
 pixels::Store store_of(const PixelStore& p);
 bool color_transfer(Context* ctx, GLenum format, GLenum type, pixels::Format& f, pixels::Type& t);
+// The colour buffer's RGBA8 pixels of a rectangle, after what is recorded has executed (pixels
+// outside the window read as 0), row 0 at the bottom (gl/api_texture.cpp).
+std::vector<Rgba8> read_rgba(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h);
 
 // A parameter given as a number, read as an enum (or an int): values that are not one (negative,
 // NaN, too large) become 0, which no enum is, instead of undefined conversions.

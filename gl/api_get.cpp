@@ -279,6 +279,8 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_ATTRIB_STACK_DEPTH: out.add(static_cast<double>(ctx->attrib_stack.size())); return true;
     case GL_MAX_LIST_NESTING: out.add(kMaxListNesting); return true;
     case GL_LIST_BASE: out.add(s.list_base); return true;
+    case GL_ZOOM_X: out.add(s.pixel_zoom[0]); return true;
+    case GL_ZOOM_Y: out.add(s.pixel_zoom[1]); return true;
     case GL_LIST_INDEX: out.add(ctx->list_index); return true;
     case GL_LIST_MODE: out.add(ctx->list_mode); return true;
     case GL_CLIENT_ATTRIB_STACK_DEPTH: out.add(static_cast<double>(ctx->client_attrib_stack.size())); return true;

@@ -688,6 +688,7 @@ void glPopAttrib() {
     s.material_indexes[0] = o.material_indexes[0], s.material_indexes[1] = o.material_indexes[1];
   }
   if (m & GL_LIST_BIT) s.list_base = o.list_base;
+  if (m & GL_PIXEL_MODE_BIT) s.pixel_zoom = o.pixel_zoom;
   if (m & GL_POINT_BIT) s.point = o.point;
   if (m & GL_LINE_BIT) s.line = o.line;
   if (m & GL_POLYGON_BIT) {

@@ -121,6 +121,25 @@ std::vector<std::uint8_t> image_bytes(const PixelStore& unpack, GLenum format, G
 }
 }  // namespace
 
+// A compiled glDrawPixels (gl/lists.h): its bytes under the pixel store of now, as an image's.
+std::optional<ListCommand> record_draw_pixels(Context* ctx, GLsizei w, GLsizei h, GLenum format, GLenum type, const void* data) {
+  std::vector<std::uint8_t> copy = image_bytes(ctx->c.unpack, format, type, w, h, data);
+  if ((format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX) && data && w > 0 && h > 0) {
+    // Depth and stencil images, and stencil bitmaps, have their own extents.
+    const PixelStore& u = ctx->c.unpack;
+    std::optional<std::size_t> n;
+    pixels::Type t;
+    if (format == GL_STENCIL_INDEX && type == GL_BITMAP)
+      n = pixels::bitmap_extent(w, h, {u.lsb_first, u.row_length, u.skip_rows, u.skip_pixels, u.alignment});
+    else if (pixel_type(type, t) && !pixels::is_packed(t))
+      n = pixels::extent(format == GL_DEPTH_COMPONENT ? pixels::Format::Depth : pixels::Format::Stencil, t, w, h, store_of(u));
+    if (n) copy.assign(static_cast<const std::uint8_t*>(data), static_cast<const std::uint8_t*>(data) + *n);
+  }
+  auto bytes = std::make_shared<const std::vector<std::uint8_t>>(std::move(copy));
+  const bool null = bytes->empty();
+  return replay_with_unpack(ctx->c.unpack, [=] { glDrawPixels(w, h, format, type, null ? nullptr : bytes->data()); });
+}
+
 std::optional<ListCommand> record_tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h,
                                             GLint border, GLenum format, GLenum type, const void* data) {
   if (target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP) return std::nullopt;
@@ -556,6 +575,8 @@ void pixel_store(Context* ctx, GLenum pname, double v) {
 }
 
 }  // namespace
+
+std::vector<Rgba8> ffr::gl::read_rgba(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h) { return read_rect(ctx, x, y, w, h); }
 
 extern "C" {
 

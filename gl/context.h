@@ -162,6 +162,7 @@ struct ServerState {
   std::array<ClipPlaneState, kMaxClipPlanes> clip_planes{};
   std::array<GLint, 3> material_indexes[2] = {{0, 1, 1}, {0, 1, 1}};  // COLOR_INDEXES, front and back
   GLuint list_base = 0;  // glListBase (GL_LIST_BIT)
+  std::array<float, 2> pixel_zoom{1, 1};  // glPixelZoom (GL_PIXEL_MODE_BIT)
 };
 
 struct PixelStore {

@@ -348,6 +348,23 @@ template <> struct ListEntry<&glCompressedTexImage3D> : WithoutData<&glCompresse
 template <> struct ListEntry<&glCompressedTexSubImage1D> : WithoutData<&glCompressedTexSubImage1D> {};
 template <> struct ListEntry<&glCompressedTexSubImage2D> : WithoutData<&glCompressedTexSubImage2D> {};
 template <> struct ListEntry<&glCompressedTexSubImage3D> : WithoutData<&glCompressedTexSubImage3D> {};
+std::optional<ListCommand> record_draw_pixels(Context* ctx, GLsizei w, GLsizei h, GLenum format, GLenum type, const void* data);
+template <>
+struct ListEntry<&glDrawPixels> : Compiled {
+  template <class... A>
+  static std::optional<ListCommand> record(Context* ctx, const A&... a) {
+    return record_draw_pixels(ctx, a...);
+  }
+};
+std::optional<ListCommand> record_bitmap(Context* ctx, GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLfloat xm, GLfloat ym,
+                                         const GLubyte* bits);
+template <>
+struct ListEntry<&glBitmap> : Compiled {
+  template <class... A>
+  static std::optional<ListCommand> record(Context* ctx, const A&... a) {
+    return record_bitmap(ctx, a...);
+  }
+};
 std::optional<ListCommand> record_polygon_stipple(Context* ctx, const GLubyte* mask);
 template <>
 struct ListEntry<&glPolygonStipple> : Compiled {

@@ -58,6 +58,16 @@ constexpr std::uint64_t unsigned_from_depth(std::uint32_t d, int bits) {
   return (2 * std::uint64_t{d} + m) / (2 * m);
 }
 
+// Into 32-bit depth units (glDrawPixels of DEPTH_COMPONENT): unsigned b bits, k / (2^b − 1), is
+// k · (2^32 − 1)/(2^b − 1) exactly for b in {8, 16, 32} (the quotient is an integer); signed
+// (2c + 1)/(2^b − 1) and floats are clamped to [0, 1] and rounded like a fragment's depth.
+constexpr std::uint32_t depth_from_unsigned(std::uint64_t k, int bits) {
+  return static_cast<std::uint32_t>(k * (4294967295ull / ((std::uint64_t{1} << bits) - 1)));
+}
+inline double unit_from_signed(std::int64_t c, int bits) {
+  return (2.0 * static_cast<double>(c) + 1.0) / static_cast<double>((std::uint64_t{1} << bits) - 1);
+}
+
 // ---- vertex colours (glColor*, colour arrays; GL 1.5 table 2.9) --------------------------------
 // Unsigned b bits: u / (2^b − 1); signed: (2c + 1) / (2^b − 1); as a float. Bytes are one
 // correctly rounded float division (so glColor4ub(k) gives the float k/255 a scene file's k/255

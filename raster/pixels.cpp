@@ -1,11 +1,14 @@
 // raster/pixels.cpp — GL's client pixel layouts (see pixels.h).
 #include "raster/pixels.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
 #include "raster/convert.h"
+#include "raster/fixed.h"
 
 namespace ffr::pixels {
 namespace {
@@ -243,6 +246,53 @@ void pack(Format f, Type t, int w, int h, const Rgba8* in, const Store& s, void*
       }
     }
   }
+}
+
+void unpack_depth(Type t, int w, int h, const void* data, const Store& s, std::uint32_t* out) {
+  const auto L = layout(Format::Depth, t, w, h, s);
+  if (!L) return;
+  const auto* base = static_cast<const std::uint8_t*>(data) + L->start;
+  const int es = element_size(t);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::uint32_t v = load(base + static_cast<std::size_t>(y) * L->row + static_cast<std::size_t>(x) * L->group, es, s.swap_bytes);
+      std::uint32_t d = 0;
+      auto from_unit = [](double u) { return depth_from_unit(u > 0.0 ? (u < 1.0 ? u : 1.0) : 0.0); };  // NaN -> 0
+      switch (t) {
+        case Type::UnsignedByte: d = convert::depth_from_unsigned(v, 8); break;
+        case Type::UnsignedShort: d = convert::depth_from_unsigned(v, 16); break;
+        case Type::UnsignedInt: d = v; break;
+        case Type::Byte: d = from_unit(convert::unit_from_signed(static_cast<std::int8_t>(v), 8)); break;
+        case Type::Short: d = from_unit(convert::unit_from_signed(static_cast<std::int16_t>(v), 16)); break;
+        case Type::Int: d = from_unit(convert::unit_from_signed(static_cast<std::int32_t>(v), 32)); break;
+        case Type::Float: {
+          float f;
+          std::memcpy(&f, &v, 4);
+          d = from_unit(f);
+          break;
+        }
+        default: break;
+      }
+      out[static_cast<std::size_t>(y) * w + x] = d;
+    }
+}
+
+void unpack_stencil(Type t, int w, int h, const void* data, const Store& s, std::uint8_t* out) {
+  const auto L = layout(Format::Stencil, t, w, h, s);
+  if (!L) return;
+  const auto* base = static_cast<const std::uint8_t*>(data) + L->start;
+  const int es = element_size(t);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      std::uint32_t v = load(base + static_cast<std::size_t>(y) * L->row + static_cast<std::size_t>(x) * L->group, es, s.swap_bytes);
+      if (t == Type::Float) {
+        float f;
+        std::memcpy(&f, &v, 4);
+        const double r = f == f ? std::round(std::clamp(static_cast<double>(f), -2147483648.0, 2147483647.0)) : 0.0;
+        v = static_cast<std::uint32_t>(static_cast<std::int64_t>(r));
+      }
+      out[static_cast<std::size_t>(y) * w + x] = static_cast<std::uint8_t>(v & 0xFF);
+    }
 }
 
 void pack_depth(Type t, int w, int h, const std::uint32_t* in, const Store& s, void* data) {

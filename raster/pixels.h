@@ -43,6 +43,12 @@ void unpack(Format f, Type t, int w, int h, const void* data, const Store& s, Rg
 // Packs w × h RGBA8 pixels; LUMINANCE is min(255, R + G + B) (GL 1.5 §4.3.2: L = R + G + B,
 // clamped), LUMINANCE_ALPHA the same with A.
 void pack(Format f, Type t, int w, int h, const Rgba8* in, const Store& s, void* data);
+// Unpacks DEPTH_COMPONENT of an unpacked type into 32-bit depth units (convert.h
+// depth_from_unsigned(), signed and float values clamped to [0, 1]).
+void unpack_depth(Type t, int w, int h, const void* data, const Store& s, std::uint32_t* out);
+// Unpacks STENCIL_INDEX of an unpacked type: the integer's low 8 bits (a float rounded to the
+// nearest integer first, ties away from zero; NaN is 0).
+void unpack_stencil(Type t, int w, int h, const void* data, const Store& s, std::uint8_t* out);
 // Packs depth values (32-bit units k / (2^32 − 1)) as DEPTH_COMPONENT of an unpacked type.
 void pack_depth(Type t, int w, int h, const std::uint32_t* in, const Store& s, void* data);
 // Packs stencil indices as STENCIL_INDEX of an unpacked type (integers, not normalised).

@@ -13,8 +13,50 @@
 #include "raster/interpolate.h"
 #include "raster/lines.h"
 #include "raster/plan.h"
+#include "raster/reference.h"
 
 namespace ffr {
+
+// One fragment at (px, py) with window depth z through the stencil and depth tests, the
+// combiners' reference and the buffer writes, in GL's order: alpha test, stencil test, depth
+// test (raster/stencil.h). The span contract of the fast path: not live when the stencil or
+// depth test fails; `passed` gates the depth write.
+void reference_fragment(const ShadeState& sh, Framebuffer& fb, int px, int py, std::uint32_t z, const ref::Fragment& f,
+                        std::uint64_t* samples_passed) {
+  std::uint32_t& stored = fb.depth()[static_cast<std::size_t>(py) * fb.width() + px];
+  Rgba8& pixel = fb.pixel(px, py);
+  const bool zpass = !sh.depth_test || compare(sh.depth_func, z, stored);
+  std::uint8_t& sv = fb.stencil()[static_cast<std::size_t>(py) * fb.width() + px];
+  const StencilState& st = sh.stencil_state;
+  const bool spass = !sh.stencil || stencil_passes(st.func, st.clamped_ref(), st.value_mask, sv);
+  std::uint8_t live = zpass && spass ? 1 : 0, passed = 0;
+  FragmentSpan span;
+  span.count = 1;
+  span.primary = &f.primary;
+  span.secondary = &f.secondary;
+  span.fog = &f.fog;
+  for (int u = 0; u < kMaxTextureUnits; ++u) span.texel[u] = &f.texel[u];
+  // The alpha test's verdict whether or not the fragment is live: the same fragment over a
+  // copy of the pixel.
+  bool alpha = true;
+  if (sh.stencil && sh.fragment.alpha_test.enabled) {
+    Rgba8 copy = pixel;
+    std::uint8_t all = 1, probe = 0;
+    FragmentSpan p = span;
+    p.live = &all;
+    p.color = &copy;
+    p.passed = &probe;
+    ref::run(sh.fragment, p);
+    alpha = probe != 0;
+  }
+  span.live = &live;
+  span.color = &pixel;
+  span.passed = &passed;
+  ref::run(sh.fragment, span);
+  if (passed && samples_passed) ++*samples_passed;  // live, and through the alpha test
+  if (passed && sh.depth_write) stored = z;
+  if (sh.stencil && alpha) sv = stencil_apply(!spass ? st.fail : !zpass ? st.depth_fail : st.depth_pass, sv, st.clamped_ref(), st.write_mask);
+}
 
 void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
                     std::uint64_t* samples_passed) {
@@ -144,42 +186,7 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
         }
 
         const std::uint32_t z = eval_depth(depth, e1, e2);
-        std::uint32_t& stored = fb.depth()[static_cast<std::size_t>(py) * fb.width() + px];
-        Rgba8& pixel = fb.pixel(px, py);
-        // One fragment through the combiners' reference, with the span contract of the fast
-        // path: not live when the stencil or depth test fails; `passed` gates the depth write.
-        // GL's order: alpha test, stencil test, depth test (raster/stencil.h).
-        const bool zpass = !sh.depth_test || compare(sh.depth_func, z, stored);
-        std::uint8_t& sv = fb.stencil()[static_cast<std::size_t>(py) * fb.width() + px];
-        const StencilState& st = sh.stencil_state;
-        const bool spass = !sh.stencil || stencil_passes(st.func, st.clamped_ref(), st.value_mask, sv);
-        std::uint8_t live = zpass && spass ? 1 : 0, passed = 0;
-        FragmentSpan span;
-        span.count = 1;
-        span.primary = &f.primary;
-        span.secondary = &f.secondary;
-        span.fog = &f.fog;
-        for (int u = 0; u < kMaxTextureUnits; ++u) span.texel[u] = &f.texel[u];
-        // The alpha test's verdict whether or not the fragment is live: the same fragment over a
-        // copy of the pixel.
-        bool alpha = true;
-        if (sh.stencil && sh.fragment.alpha_test.enabled) {
-          Rgba8 copy = pixel;
-          std::uint8_t all = 1, probe = 0;
-          FragmentSpan p = span;
-          p.live = &all;
-          p.color = &copy;
-          p.passed = &probe;
-          ref::run(sh.fragment, p);
-          alpha = probe != 0;
-        }
-        span.live = &live;
-        span.color = &pixel;
-        span.passed = &passed;
-        ref::run(sh.fragment, span);
-        if (passed && samples_passed) ++*samples_passed;  // live, and through the alpha test
-        if (passed && sh.depth_write) stored = z;
-        if (sh.stencil && alpha) sv = stencil_apply(!spass ? st.fail : !zpass ? st.depth_fail : st.depth_pass, sv, st.clamped_ref(), st.write_mask);
+        reference_fragment(sh, fb, px, py, z, f, samples_passed);
       }
     }
   }

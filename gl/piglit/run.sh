@@ -69,6 +69,16 @@ TESTS=(
   "lineloop-dlist|general/lineloop.c|-dlist"
   "gl-1.4-dlist-multidrawarrays|spec/gl-1.4/dlist-multidrawarrays.c|"
   "gl-1.1-read-pixels-after-display-list|spec/gl-1.1/read-pixels-after-display-list.c|"
+  "gl-1.0-dlist-bitmap|spec/gl-1.0/dlist-bitmap.c|"
+  "gl-1.0-drawpixels-depth-test|spec/gl-1.0/drawpixels-depth-test.c|"
+  "gl-1.0-drawpixels-stencil-test|spec/gl-1.0/drawpixels-stencil-test.c|"
+  "gl-1.0-scissor-copypixels|spec/gl-1.0/scissor-copypixels.c|"
+  "copypixels-draw-sync|general/copypixels-draw-sync.c|"
+  "copypixels-sync|general/copypixels-sync.c|"
+  "draw-copypixels-sync|general/draw-copypixels-sync.c|"
+  "draw-pixel-with-texture|general/draw-pixel-with-texture.c|"
+  "drawpix-z|general/drawpix-z.c|"
+  "gl-1.1-xor-copypixels|spec/gl-1.1/xor-copypixels.c|"
 )
 
 for lib in "${LIBS[@]}"; do

@@ -817,7 +817,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         // Names a call may run: below the list being compiled (glCallLists adds the base, at most 2).
         auto allowed = [&](GLuint name) { return compiling ? name < compiling && list_calls < 3 : outer_calls < 16; };
         const std::uint8_t k = in.byte();
-        switch (k % 11) {
+        switch (k % 12) {
+          case 11: {  // pixel rectangles at the raster position (image bounds as glTexSubImage2D's)
+            static const GLenum kCopyTypes[] = {GL_COLOR, GL_COLOR, GL_DEPTH, GL_STENCIL, kBad};
+            const GLsizei w = in.pick(kSizes), h = in.pick(kSizes);
+            const std::uint8_t b = in.byte();
+            const void* pixels = (b & 0x80) ? nullptr : arena + (b & 0x3f) * 16;
+            switch (b % 4) {
+              case 0: glDrawPixels(w, h, in.pick(kFormats), in.pick(kTypes), pixels); break;
+              case 1: glBitmap(w, h, in.f(), in.f(), in.f(), in.f(), static_cast<const GLubyte*>(pixels)); break;
+              case 2: glCopyPixels(static_cast<GLint>(in.byte() % 24) - 4, static_cast<GLint>(in.byte() % 24) - 4, w, h, in.pick(kCopyTypes)); break;
+              default: glPixelZoom(in.f(), in.f());
+            }
+            break;
+          }
           case 10: {  // the accumulation buffer
             static const GLenum kAccumOps[] = {GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT, GL_ADD, kBad};
             const std::uint8_t a = in.byte();

@@ -1,0 +1,296 @@
+// tests/gl_pixels_test.cpp — glDrawPixels, glCopyPixels, glBitmap and glPixelZoom through GL
+// (GL 1.5 §3.6.5, §3.7, §4.3.3), each pixel's expected value written here from the spec: images
+// at the raster position (glRasterPos, glWindowPos) unpacked under the pixel store, zoomed and
+// mirrored; bitmaps in the raster colour, the raster position's move, an invalid raster position;
+// copies, overlapping ones too; the fragment operations (additive blending, the depth test
+// against the raster position's depth, texturing at its coordinates); display lists holding
+// them; GL_ZOOM_X/Y and GL_PIXEL_MODE_BIT; the errors.
+#ifndef GL_GLEXT_PROTOTYPES
+#define GL_GLEXT_PROTOTYPES 1
+#endif
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace {
+
+constexpr int kW = 16, kH = 12;
+using Px = std::array<int, 4>;
+
+class Pixels : public ::testing::Test {
+ protected:
+  std::vector<std::uint8_t> buf = std::vector<std::uint8_t>(kW * kH * 4, 0);
+  OSMesaContext ctx = nullptr;
+  void SetUp() override {
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+    ASSERT_NE(ctx, nullptr);
+    ASSERT_EQ(OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, kW, kH), GL_TRUE);
+    glDisable(GL_DITHER);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  }
+  void TearDown() override {
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(ctx);
+  }
+  Px at(int x, int y) {
+    glFinish();
+    const std::uint8_t* p = &buf[static_cast<std::size_t>(y * kW + x) * 4];
+    return {p[0], p[1], p[2], p[3]};
+  }
+};
+
+// A 3 × 2 RGBA image: pixel (i, j) = (10 + i, 20 + j, 30 + 10i + j, 255).
+std::vector<std::uint8_t> image() {
+  std::vector<std::uint8_t> img;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 3; ++i) img.insert(img.end(), {static_cast<std::uint8_t>(10 + i), static_cast<std::uint8_t>(20 + j),
+                                                       static_cast<std::uint8_t>(30 + 10 * i + j), 255});
+  return img;
+}
+Px pixel(int i, int j) { return {10 + i, 20 + j, 30 + 10 * i + j, 255}; }
+
+TEST_F(Pixels, DrawPixelsAtTheRasterPositionZoomedAndMirrored) {
+  const auto img = image();
+  glWindowPos2i(4, 3);
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(at(4 + i, 3 + j), pixel(i, j)) << i << "," << j;
+  EXPECT_EQ(at(7, 3), (Px{0, 0, 0, 0}));
+  // Zoom 2 × 3 at (1, 5): image pixel (i, j) fills columns 1 + 2i .. 2 + 2i, rows 5 + 3j .. 7 + 3j.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPixelZoom(2, 3);
+  GLfloat z[2];
+  glGetFloatv(GL_ZOOM_X, &z[0]);
+  glGetFloatv(GL_ZOOM_Y, &z[1]);
+  EXPECT_EQ(z[0], 2.0f);
+  EXPECT_EQ(z[1], 3.0f);
+  glWindowPos2i(1, 5);
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  for (int y = 5; y < 11; ++y)
+    for (int x = 1; x < 7; ++x) EXPECT_EQ(at(x, y), pixel((x - 1) / 2, (y - 5) / 3)) << x << "," << y;
+  // Mirrored in x: zoom -1 from x = 10: image column i covers [9 - i, 10 - i).
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPushAttrib(GL_PIXEL_MODE_BIT);
+  glPixelZoom(-1, 1);
+  glWindowPos2i(10, 0);
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  glPopAttrib();
+  glGetFloatv(GL_ZOOM_X, &z[0]);
+  EXPECT_EQ(z[0], 2.0f);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(at(9 - i, 1), pixel(i, 1));
+  // Other formats and the unpack state: BGR of unsigned shorts, rows of 4 pixels, 1 skipped.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPixelZoom(1, 1);
+  std::vector<GLushort> bgr(4 * 3 * 2, 0);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 3; ++i) {
+      GLushort* p = &bgr[static_cast<std::size_t>((j * 4 + i + 1) * 3)];
+      p[0] = 0xFFFF, p[1] = static_cast<GLushort>(257 * (i + 1)), p[2] = 0;  // B, G, R
+    }
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 4);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
+  glWindowPos2i(0, 0);
+  glDrawPixels(3, 2, GL_BGR, GL_UNSIGNED_SHORT, bgr.data());
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  EXPECT_EQ(at(2, 1), (Px{0, 3, 255, 255}));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST_F(Pixels, FragmentOperationsApply) {
+  const auto img = image();
+  // Additive blending over a cleared grey.
+  glClearColor(100.0f / 255, 0, 1, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glWindowPos2i(0, 0);
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  glDisable(GL_BLEND);
+  EXPECT_EQ(at(1, 1), (Px{111, 21, 255, 255}));
+  // The depth test against the raster position's depth: at 0.75 behind a buffer cleared to 0.5.
+  glClearDepth(0.5);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glWindowPos3f(0, 0, 0.75f);
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  EXPECT_EQ(at(0, 0), (Px{100, 0, 255, 0}));  // the clear colour stays
+  glWindowPos3f(0, 0, 0.25f);
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  EXPECT_EQ(at(0, 0), pixel(0, 0));
+  glDisable(GL_DEPTH_TEST);
+  // Texturing at the raster position's coordinates: REPLACE with the texel at (0.75, 0.25).
+  const std::uint8_t tex[2 * 2 * 4] = {1, 2, 3, 4, 200, 201, 202, 203, 5, 6, 7, 8, 9, 10, 11, 12};
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glEnable(GL_TEXTURE_2D);
+  glTexCoord2f(0.75f, 0.25f);
+  glWindowPos2i(5, 5);
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  glDisable(GL_TEXTURE_2D);
+  EXPECT_EQ(at(6, 6), (Px{200, 201, 202, 203}));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST_F(Pixels, BitmapsInTheRasterColourAndTheMove) {
+  // 5 × 2, rows bottom first, MSB first: row 0 = 1 0 1 1 0, row 1 = 0 1 0 0 1.
+  const GLubyte bits[2] = {0xB0, 0x48};
+  glColor3f(0, 1, 0);
+  glWindowPos2i(3, 4);  // takes the current colour as the raster colour
+  glColor3f(1, 0, 0);   // later colours do not reach it
+  glBitmap(5, 2, 1, 0, 7, 1, bits);
+  const int row0[5] = {1, 0, 1, 1, 0}, row1[5] = {0, 1, 0, 0, 1};
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(at(2 + i, 4)[1], row0[i] ? 255 : 0) << i;
+    EXPECT_EQ(at(2 + i, 5)[1], row1[i] ? 255 : 0) << i;
+    EXPECT_EQ(at(2 + i, 4)[0], 0);
+  }
+  GLfloat pos[4];
+  glGetFloatv(GL_CURRENT_RASTER_POSITION, pos);
+  EXPECT_EQ(pos[0], 10.0f);
+  EXPECT_EQ(pos[1], 5.0f);
+  // A NULL bitmap only moves the raster position.
+  glBitmap(0, 0, 0, 0, -4, 2, nullptr);
+  glGetFloatv(GL_CURRENT_RASTER_POSITION, pos);
+  EXPECT_EQ(pos[0], 6.0f);
+  EXPECT_EQ(pos[1], 7.0f);
+  // An invalid raster position: nothing drawn, no move.
+  glRasterPos4f(0, 0, 0, -1);  // w < 0: clipped
+  GLboolean valid = GL_TRUE;
+  glGetBooleanv(GL_CURRENT_RASTER_POSITION_VALID, &valid);
+  EXPECT_FALSE(valid);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBitmap(5, 2, 0, 0, 3, 3, bits);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) ASSERT_EQ(at(x, y), (Px{0, 0, 0, 0}));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST_F(Pixels, CopyPixelsOverlappingToo) {
+  const auto img = image();
+  glWindowPos2i(0, 0);
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  glWindowPos2i(5, 6);
+  glCopyPixels(0, 0, 3, 2, GL_COLOR);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(at(5 + i, 6 + j), pixel(i, j));
+  // Onto itself shifted by one: the source is read before anything is written.
+  glWindowPos2i(1, 0);
+  glCopyPixels(0, 0, 3, 2, GL_COLOR);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(at(1 + i, j), pixel(i, j));
+  EXPECT_EQ(at(0, 0), pixel(0, 0));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST_F(Pixels, DisplayListsKeepTheImagesOfTheCompile) {
+  auto img = image();
+  const GLubyte bits[2] = {0xF8, 0xF8};
+  glNewList(1, GL_COMPILE);
+  glWindowPos2i(2, 2);
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  glWindowPos2i(8, 8);
+  glBitmap(5, 2, 0, 0, 0, 0, bits);
+  glEndList();
+  img.assign(img.size(), 0);  // the client's memory changes after the compile
+  glColor3f(1, 1, 1);
+  glCallList(1);
+  EXPECT_EQ(at(3, 3), pixel(1, 1));
+  EXPECT_EQ(at(12, 9), (Px{255, 255, 255, 255}));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST_F(Pixels, DepthAndStencilImagesAndCopies) {
+  // Depth: 2 × 2 unsigned shorts k become k · 65537 in the 32-bit buffer; the fragments take
+  // the raster colour and pass the depth test against their own depths.
+  const GLushort depth[4] = {0, 1000, 65535, 32768};
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glColor3f(0, 0, 1);
+  glWindowPos2i(2, 3);
+  glDrawPixels(2, 2, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, depth);
+  GLuint got[4] = {};
+  glReadPixels(2, 3, 2, 2, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, got);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(got[i], depth[i] * 65537u) << i;
+  EXPECT_EQ(at(3, 4), (Px{0, 0, 255, 255}));
+  // Copied to (6, 0) with zoom 2: each value over 2 × 2 pixels.
+  glPixelZoom(2, 2);
+  glWindowPos2i(6, 0);
+  glCopyPixels(2, 3, 2, 2, GL_DEPTH);
+  glPixelZoom(1, 1);
+  GLuint copied[16] = {};
+  glReadPixels(6, 0, 4, 4, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, copied);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x) EXPECT_EQ(copied[y * 4 + x], depth[(y / 2) * 2 + x / 2] * 65537u) << x << "," << y;
+  glDisable(GL_DEPTH_TEST);
+  // Stencil: indices through the write mask 0x0F over a buffer cleared to 0xA0; nothing else.
+  glClearStencil(0xA0);
+  glClear(GL_STENCIL_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+  glStencilMask(0x0F);
+  const GLubyte idx[3] = {0x12, 0xFF, 0x07};
+  glWindowPos2i(1, 1);
+  glDrawPixels(3, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, idx);
+  GLubyte st[5] = {};
+  glReadPixels(0, 1, 5, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, st);
+  EXPECT_EQ(st[0], 0xA0);
+  EXPECT_EQ(st[1], 0xA2);
+  EXPECT_EQ(st[2], 0xAF);
+  EXPECT_EQ(st[3], 0xA7);
+  EXPECT_EQ(at(2, 1), (Px{0, 0, 0, 0}));  // no colour written
+  // Copied within the buffer (mask 0xFF), and a stencil bitmap in a display list.
+  glStencilMask(0xFF);
+  glWindowPos2i(1, 5);
+  glCopyPixels(1, 1, 3, 1, GL_STENCIL);
+  glReadPixels(1, 5, 3, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, st);
+  EXPECT_EQ(st[0], 0xA2);
+  EXPECT_EQ(st[2], 0xA7);
+  const GLubyte bits = 0xA0;  // 1 0 1
+  glNewList(1, GL_COMPILE);
+  glWindowPos2i(0, 8);
+  glDrawPixels(3, 1, GL_STENCIL_INDEX, GL_BITMAP, &bits);
+  glEndList();
+  glCallList(1);
+  glReadPixels(0, 8, 3, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, st);
+  EXPECT_EQ(st[0], 1);
+  EXPECT_EQ(st[1], 0);
+  EXPECT_EQ(st[2], 1);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST_F(Pixels, TheErrorsGlNames) {
+  const auto img = image();
+  auto err = [] { return glGetError(); };
+  glDrawPixels(-1, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  EXPECT_EQ(err(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glDrawPixels(3, 2, GL_TEXTURE_2D, GL_UNSIGNED_BYTE, img.data());
+  EXPECT_EQ(err(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, img.data());
+  EXPECT_EQ(err(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  glBitmap(-1, 1, 0, 0, 0, 0, nullptr);
+  EXPECT_EQ(err(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glCopyPixels(0, 0, 1, 1, GL_RGBA);
+  EXPECT_EQ(err(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glCopyPixels(0, 0, -1, 1, GL_COLOR);
+  EXPECT_EQ(err(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glBegin(GL_POINTS);
+  glPixelZoom(2, 2);
+  glEnd();
+  EXPECT_EQ(err(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  GLfloat z = 0;
+  glGetFloatv(GL_ZOOM_X, &z);
+  EXPECT_EQ(z, 1.0f);
+}
+
+}  // namespace
