@@ -64,6 +64,7 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_COLOR_SUM: b(s.color_sum); return true;
     case GL_DITHER: b(s.dither); return true;
     case GL_NORMALIZE: b(s.normalize); return true;
+    case GL_AUTO_NORMAL: b(s.auto_normal); return true;
     case GL_RESCALE_NORMAL: b(s.rescale_normal); return true;
     case GL_LIGHTING: b(s.lighting); return true;
     case GL_COLOR_LOGIC_OP: b(s.color_logic_op); return true;
@@ -280,6 +281,11 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_MAX_LIST_NESTING: out.add(kMaxListNesting); return true;
     case GL_LIST_BASE: out.add(s.list_base); return true;
     case GL_ZOOM_X: out.add(s.pixel_zoom[0]); return true;
+    case GL_MAX_EVAL_ORDER: out.add(kMaxEvalOrder); return true;
+    case GL_MAP1_GRID_DOMAIN: out.add(s.grid1_u1); out.add(s.grid1_u2); return true;
+    case GL_MAP1_GRID_SEGMENTS: out.add(s.grid1_n); return true;
+    case GL_MAP2_GRID_DOMAIN: out.add(s.grid2_u1); out.add(s.grid2_u2); out.add(s.grid2_v1); out.add(s.grid2_v2); return true;
+    case GL_MAP2_GRID_SEGMENTS: out.add(s.grid2_un); out.add(s.grid2_vn); return true;
     case GL_ZOOM_Y: out.add(s.pixel_zoom[1]); return true;
     case GL_LIST_INDEX: out.add(ctx->list_index); return true;
     case GL_LIST_MODE: out.add(ctx->list_mode); return true;
@@ -298,6 +304,14 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     default:
       if (pname >= GL_LIGHT0 && pname < GL_LIGHT0 + kMaxLights) {
         b(s.light.lights[pname - GL_LIGHT0].enabled);
+        return true;
+      }
+      if (pname >= GL_MAP1_COLOR_4 && pname <= GL_MAP1_VERTEX_4) {
+        b(s.map1_on[pname - GL_MAP1_COLOR_4]);
+        return true;
+      }
+      if (pname >= GL_MAP2_COLOR_4 && pname <= GL_MAP2_VERTEX_4) {
+        b(s.map2_on[pname - GL_MAP2_COLOR_4]);
         return true;
       }
       return false;

@@ -59,8 +59,11 @@ bool* capability(Context& c, GLenum cap) {
     case GL_TEXTURE_GEN_T: return &c.active().texgen_enable[1];
     case GL_TEXTURE_GEN_R: return &c.active().texgen_enable[2];
     case GL_TEXTURE_GEN_Q: return &c.active().texgen_enable[3];
+    case GL_AUTO_NORMAL: return &s.auto_normal;
     default:
       if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return &s.light.lights[cap - GL_LIGHT0].enabled;
+      if (cap >= GL_MAP1_COLOR_4 && cap <= GL_MAP1_VERTEX_4) return &s.map1_on[cap - GL_MAP1_COLOR_4];
+      if (cap >= GL_MAP2_COLOR_4 && cap <= GL_MAP2_VERTEX_4) return &s.map2_on[cap - GL_MAP2_COLOR_4];
       return nullptr;
   }
 }
@@ -689,6 +692,12 @@ void glPopAttrib() {
   }
   if (m & GL_LIST_BIT) s.list_base = o.list_base;
   if (m & GL_PIXEL_MODE_BIT) s.pixel_zoom = o.pixel_zoom;
+  if (m & (GL_EVAL_BIT | GL_ENABLE_BIT)) s.map1_on = o.map1_on, s.map2_on = o.map2_on, s.auto_normal = o.auto_normal;
+  if (m & GL_EVAL_BIT) {
+    s.grid1_n = o.grid1_n, s.grid1_u1 = o.grid1_u1, s.grid1_u2 = o.grid1_u2;
+    s.grid2_un = o.grid2_un, s.grid2_u1 = o.grid2_u1, s.grid2_u2 = o.grid2_u2;
+    s.grid2_vn = o.grid2_vn, s.grid2_v1 = o.grid2_v1, s.grid2_v2 = o.grid2_v2;
+  }
   if (m & GL_POINT_BIT) s.point = o.point;
   if (m & GL_LINE_BIT) s.line = o.line;
   if (m & GL_POLYGON_BIT) {

@@ -26,6 +26,7 @@
 #include "gl/entry_points.h"
 #include "raster/accum.h"
 #include "raster/draw.h"
+#include "raster/evaluators.h"
 #include "raster/frame.h"
 
 namespace ffr::gl {
@@ -163,6 +164,13 @@ struct ServerState {
   std::array<GLint, 3> material_indexes[2] = {{0, 1, 1}, {0, 1, 1}};  // COLOR_INDEXES, front and back
   GLuint list_base = 0;  // glListBase (GL_LIST_BIT)
   std::array<float, 2> pixel_zoom{1, 1};  // glPixelZoom (GL_PIXEL_MODE_BIT)
+  // Evaluators (GL_EVAL_BIT; the maps themselves are the Context's): the MAP1_* and MAP2_*
+  // enables in GL's order (COLOR_4, INDEX, NORMAL, TEXTURE_COORD_1..4, VERTEX_3, VERTEX_4),
+  // AUTO_NORMAL, the grids.
+  std::array<bool, 9> map1_on{}, map2_on{};
+  bool auto_normal = false;
+  int grid1_n = 1, grid2_un = 1, grid2_vn = 1;
+  double grid1_u1 = 0, grid1_u2 = 1, grid2_u1 = 0, grid2_u2 = 1, grid2_v1 = 0, grid2_v2 = 1;
 };
 
 struct PixelStore {
@@ -207,6 +215,21 @@ struct QueryObject {
 };
 
 class Capture;
+
+// The components of each evaluator map (GL's order, as ServerState::map1_on) and its initial
+// single control point (GL 1.5 table 5.1 defaults: the current values' initial ones).
+inline constexpr int kMapComponents[9] = {4, 1, 3, 1, 2, 3, 4, 3, 4};
+template <class M>
+std::array<M, 9> default_maps() {
+  static constexpr double kInitial[9][4] = {{1, 1, 1, 1}, {1, 0, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 0}, {0, 0, 0, 0},
+                                            {0, 0, 0, 0}, {0, 0, 0, 1}, {0, 0, 0, 0}, {0, 0, 0, 1}};
+  std::array<M, 9> maps;
+  for (int i = 0; i < 9; ++i) {
+    maps[i].k = kMapComponents[i];
+    maps[i].points.assign(kInitial[i], kInitial[i] + kMapComponents[i]);
+  }
+  return maps;
+}
 
 // A display list (GL 1.5 §5.4, gl/lists.h): its commands, each the call it was compiled from with
 // copies of what that call read from client memory.
@@ -328,6 +351,10 @@ class Context {
   GLenum list_mode = 0;                   // GL_COMPILE or GL_COMPILE_AND_EXECUTE (GL_LIST_MODE)
   bool recording = false;                 // calls are being compiled into list_new now
   int list_depth = 0;                     // glCallList nesting
+
+  // ---- evaluators: the nine maps of each dimension, GL_MAP1_COLOR_4 + i and GL_MAP2_COLOR_4 + i
+  std::array<Map1, 9> map1 = default_maps<Map1>();
+  std::array<Map2, 9> map2 = default_maps<Map2>();
 
   // ---- occlusion queries ----------------------------------------------------------------------
   std::map<GLuint, QueryObject> queries;  // every name in use, reserved or begun

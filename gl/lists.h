@@ -302,6 +302,50 @@ FFR_LIST_BY_PNAME(glTexGeniv, 1, tex_gen_values);
 FFR_LIST_BY_PNAME(glPointParameterfv, 0, point_parameter_values);
 FFR_LIST_BY_PNAME(glPointParameteriv, 0, point_parameter_values);
 
+FFR_LIST_ARRAY(glEvalCoord1fv, 1);
+FFR_LIST_ARRAY(glEvalCoord1dv, 1);
+FFR_LIST_ARRAY(glEvalCoord2fv, 2);
+FFR_LIST_ARRAY(glEvalCoord2dv, 2);
+FFR_LIST_NOT_COMPILED(glGetMapdv);
+FFR_LIST_NOT_COMPILED(glGetMapfv);
+FFR_LIST_NOT_COMPILED(glGetMapiv);
+
+// The evaluator maps' control points: as many values as glMap reads with its strides (none for
+// a call that fails: a bad target or order reads nothing).
+inline std::size_t map_values(GLenum target, GLint stride, GLint order) {
+  const int m = target >= GL_MAP1_COLOR_4 && target <= GL_MAP1_VERTEX_4 ? static_cast<int>(target - GL_MAP1_COLOR_4)
+                : target >= GL_MAP2_COLOR_4 && target <= GL_MAP2_VERTEX_4 ? static_cast<int>(target - GL_MAP2_COLOR_4)
+                                                                          : -1;
+  if (m < 0 || order < 1 || order > kMaxEvalOrder || stride < kMapComponents[m]) return 0;
+  return static_cast<std::size_t>(stride) * static_cast<std::size_t>(order - 1) + static_cast<std::size_t>(kMapComponents[m]);
+}
+inline std::size_t map_values(GLenum target, GLint ustride, GLint uorder, GLint vstride, GLint vorder) {
+  const std::size_t u = map_values(target, ustride, uorder), v = map_values(target, vstride, vorder);
+  if (u == 0 || v == 0) return 0;
+  return static_cast<std::size_t>(ustride) * static_cast<std::size_t>(uorder - 1) + static_cast<std::size_t>(vstride) * static_cast<std::size_t>(vorder - 1) +
+         static_cast<std::size_t>(kMapComponents[target - GL_MAP2_COLOR_4]);
+}
+template <>
+struct ListEntry<&glMap1f> : Compiled {
+  static std::size_t elements(GLenum t, GLfloat, GLfloat, GLint stride, GLint order, const GLfloat*) { return map_values(t, stride, order); }
+};
+template <>
+struct ListEntry<&glMap1d> : Compiled {
+  static std::size_t elements(GLenum t, GLdouble, GLdouble, GLint stride, GLint order, const GLdouble*) { return map_values(t, stride, order); }
+};
+template <>
+struct ListEntry<&glMap2f> : Compiled {
+  static std::size_t elements(GLenum t, GLfloat, GLfloat, GLint us, GLint uo, GLfloat, GLfloat, GLint vs, GLint vo, const GLfloat*) {
+    return map_values(t, us, uo, vs, vo);
+  }
+};
+template <>
+struct ListEntry<&glMap2d> : Compiled {
+  static std::size_t elements(GLenum t, GLdouble, GLdouble, GLint us, GLint uo, GLdouble, GLdouble, GLint vs, GLint vo, const GLdouble*) {
+    return map_values(t, us, uo, vs, vo);
+  }
+};
+
 template <>
 struct ListEntry<&glPrioritizeTextures> : Compiled {
   static std::size_t elements(GLsizei n, const GLuint*, const GLclampf*) { return n > 0 ? static_cast<std::size_t>(n) : 0; }
