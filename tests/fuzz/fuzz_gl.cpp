@@ -477,11 +477,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const GLint first = static_cast<GLint>(in.byte() % 34) - 1;
         const GLsizei count = static_cast<GLsizei>(in.byte() % 34) - 1;
         // Inside glBegin the call fails before reading, unless a list compiles it: then it reads
-        // the arrays, which the queries cannot inspect inside glBegin: their state at glBegin
-        // tells (the calls that set them fail inside).
+        // every enabled array, which the queries cannot inspect inside glBegin (and
+        // glEnableClientState may have changed since it): not made then.
         const bool inside = inside_begin();
-        if (inside ? (!compiling || begin_arrays_safe)
-                   : arrays_safe(static_cast<std::size_t>(first > 0 ? first : 0) + (count > 0 ? count : 0), false))
+        if (inside ? !compiling : arrays_safe(static_cast<std::size_t>(first > 0 ? first : 0) + (count > 0 ? count : 0), false))
           glDrawArrays(mode, first, count);
         break;
       }
@@ -524,7 +523,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       case 23: {
         const GLint i = static_cast<GLint>(in.byte() % (kMaxArrayIndex + 2)) - 1;
-        if (inside_begin() ? begin_arrays_safe : arrays_safe(kMaxArrayIndex, false)) glArrayElement(i);
+        const bool inside = inside_begin();
+        if (inside ? begin_arrays_safe && !compiling : arrays_safe(kMaxArrayIndex, false)) glArrayElement(i);
         break;
       }
       case 24: {
@@ -663,8 +663,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const GLsizei count[3] = {static_cast<GLsizei>(in.byte() % 20), static_cast<GLsizei>(in.byte() % 20),
                                   static_cast<GLsizei>(in.byte() % 20) - 1};
         const bool inside = inside_begin();
-        if (inside ? (!compiling || begin_arrays_safe) : arrays_safe(40, false))
-          glMultiDrawArrays(mode, first, count, static_cast<GLsizei>(in.byte() % 5) - 1);
+        if (inside ? !compiling : arrays_safe(40, false)) glMultiDrawArrays(mode, first, count, static_cast<GLsizei>(in.byte() % 5) - 1);
         break;
       }
       case 36: {
@@ -870,6 +869,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             if (!allowed(n)) break;
             compiling ? ++list_calls : ++outer_calls;
             glCallList(n);
+            begin_arrays_safe = false;  // a list may have begun a primitive the harness did not see
             break;
           }
           case 3: {
@@ -894,6 +894,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             if (!ok) break;
             compiling ? list_calls += 1 : outer_calls += 1;
             glCallLists(n, type, names_bytes);
+            begin_arrays_safe = false;
             break;
           }
           case 4: (void)glGenLists(static_cast<GLsizei>(in.byte() % 5) - 1); break;
