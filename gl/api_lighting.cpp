@@ -111,9 +111,15 @@ void material_value(Context* ctx, GLenum face, GLenum pname, const float* v, boo
                      pname == GL_AMBIENT_AND_DIFFUSE || pname == GL_COLOR_INDEXES;
   if (!known) return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a material parameter");
   if (pname == GL_SHININESS && !(v[0] >= 0.0f && v[0] <= 128.0f)) return ctx->set_error(GL_INVALID_VALUE, "GL_SHININESS must lie in [0, 128]");
-  if (ctx->in_begin && ctx->debug)
-    std::fprintf(stderr, "ffraster-gl: call %llu %s: between glBegin and glEnd the material applies to the whole primitive\n",
-                 static_cast<unsigned long long>(ctx->call_count), call_text(ctx->current_entry, ctx->arguments).c_str());
+  if (ctx->in_begin && !ctx->immediate_materials) {
+    // The first change within the primitive: from here on each vertex carries its materials.
+    try {
+      ctx->immediate.materials.assign(ctx->immediate.positions.size(), ctx->begin_materials);
+    } catch (const std::bad_alloc&) {
+      return ctx->set_error(GL_OUT_OF_MEMORY, "out of memory for per-vertex materials");
+    }
+    ctx->immediate_materials = true;
+  }
   for (int f = 0; f < 2; ++f) {
     if (!(face == GL_FRONT_AND_BACK || (face == GL_FRONT) == (f == 0))) continue;
     Material& m = ctx->s.light.material[static_cast<std::size_t>(f)];

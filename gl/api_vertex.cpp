@@ -224,6 +224,7 @@ void emit_vertex_unguarded(Context* ctx, glm::vec4 p) {
   if (ctx->immediate_fog) v.fog_coords.push_back(ctx->current_fog_coord);
   if (ctx->immediate_normal) v.normals.push_back(ctx->current_normal);
   if (ctx->immediate_edges) ctx->vertex_edges.push_back(ctx->current_edge_flag ? 1 : 0);
+  if (ctx->immediate_materials) v.materials.push_back(ctx->s.light.material);
   for (int j = 0; j < ctx->immediate_unit_count; ++j) {
     const int u = ctx->immediate_unit_list[j];
     v.texcoords[u].push_back(ctx->s.units[u].current_texcoord);
@@ -968,6 +969,8 @@ void glBegin(GLenum mode) {
   ctx->immediate_fog = l.fog;
   ctx->immediate_normal = l.normal;
   ctx->immediate_edges = l.edges;
+  ctx->immediate_materials = false;
+  ctx->begin_materials = ctx->s.light.material;
   ctx->vertex_edges.clear();
   ctx->immediate = std::move(ctx->spare);  // empty vectors with the capacity of an earlier draw
   ctx->spare = VertexArrays{};

@@ -120,6 +120,9 @@ struct Writer {
       for (const glm::vec4& c : cs) a.push_back({colour01(c.r), colour01(c.g), colour01(c.b), colour01(c.a)});
       return a;
     };
+    if (!v.materials.empty())
+      note("materials changed between glBegin and glEnd, which scene files do not hold: the replay lights the primitive with the "
+           "material at glEnd");
     if (!v.colors.empty()) m["colors"] = colours(v.colors);
     if (!v.secondary_colors.empty()) m["secondary_colors"] = colours(v.secondary_colors);
     if (!v.normals.empty()) {

@@ -316,7 +316,7 @@ void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>
     bool same_layout = p.vertices.colors.empty() == v.colors.empty() &&
                        p.vertices.secondary_colors.empty() == v.secondary_colors.empty() &&
                        p.vertices.fog_coords.empty() == v.fog_coords.empty() && p.vertices.normals.empty() == v.normals.empty() &&
-                       p.vertices.edge_masks.empty() == v.edge_masks.empty();
+                       p.vertices.edge_masks.empty() == v.edge_masks.empty() && p.vertices.materials.empty() == v.materials.empty();
     for (int u = 0; u < kUnits; ++u) same_layout = same_layout && p.vertices.texcoords[u].empty() == v.texcoords[u].empty();
     if (same_layout) {
       append(p.vertices.positions, v.positions);
@@ -325,6 +325,7 @@ void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>
       append(p.vertices.fog_coords, v.fog_coords);
       append(p.vertices.normals, v.normals);
       append(p.vertices.edge_masks, v.edge_masks);
+      append(p.vertices.materials, v.materials);
       for (int u = 0; u < kUnits; ++u) append(p.vertices.texcoords[u], v.texcoords[u]);
       // Strips stay apart: the restart index between them (it is not a vertex).
       if (state.primitive == Primitive::LineStrip) p.indices.push_back(kPrimitiveRestart);
@@ -365,7 +366,7 @@ void Context::record_pending() {
   if (p.vertices.positions.capacity() > spare.positions.capacity()) {
     spare = std::move(p.vertices);
     spare.positions.clear(), spare.colors.clear(), spare.secondary_colors.clear(), spare.normals.clear(), spare.fog_coords.clear();
-    spare.edge_masks.clear();
+    spare.edge_masks.clear(), spare.materials.clear();
     for (auto& t : spare.texcoords) t.clear();
   }
   if (p.indices.capacity() > spare_indices.capacity()) spare_indices = std::move(p.indices);

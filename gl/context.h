@@ -341,6 +341,10 @@ class Context {
   std::array<std::uint8_t, kUnits> immediate_unit_list{};  // the units set in immediate_units
   int immediate_unit_count = 0;
   bool immediate_secondary = false, immediate_fog = false, immediate_normal = false;
+  // glMaterial between glBegin and glEnd: from the first such call every vertex carries the
+  // materials of its glVertex (VertexArrays::materials), the earlier ones those of glBegin.
+  bool immediate_materials = false;
+  std::array<Material, 2> begin_materials{};
 
   // ---- display lists ------------------------------------------------------------------------
   // Every name in use, those glGenLists reserved with empty lists; shared so that a list being

@@ -37,6 +37,9 @@ struct VertexArrays {
   // k + 1 (mod 3) is a boundary edge of its polygon (GL's edge flags, for polygon modes LINE and
   // POINT). Empty: every edge is one. A non-empty one has an entry per triangle.
   std::vector<std::uint8_t> edge_masks;
+  // Per vertex, when the material changes within a primitive (glMaterial between glBegin and
+  // glEnd): the front and back materials lighting uses at that vertex in place of the state's.
+  std::vector<std::array<Material, 2>> materials;
 };
 
 enum class ShadeModel : std::uint8_t { Smooth, Flat };

@@ -41,14 +41,15 @@ double plane_distance(const glm::dvec4& p, const glm::dvec4& v) { return ((p.x *
 // The lit colours of a vertex into attr (its primary and, with a secondary slot, secondary
 // colour; with two-sided lighting the back ones too). `colour` is the vertex colour unclamped,
 // as colour material reads it; `n` the eye-space normal.
-void light_vertex(const GeometryState& g, const glm::dvec4& eye, const glm::dvec3& n, const glm::dvec4& colour, double* attr) {
+void light_vertex(const GeometryState& g, const glm::dvec4& eye, const glm::dvec3& n, const glm::dvec4& colour, double* attr,
+                  const std::array<Material, 2>* materials) {
   const AttributeLayout& L = g.layout;
-  const LitColours f = g.lighting.light(eye, n, colour, 0);
+  const LitColours f = g.lighting.light(eye, n, colour, 0, materials);
   for (int k = 0; k < 4; ++k) attr[L.primary + k] = f.primary[k];
   if (L.secondary >= 0)
     for (int k = 0; k < 4; ++k) attr[L.secondary + k] = f.secondary[k];
   if (g.back_primary < 0) return;
-  const LitColours b = g.lighting.light(eye, n, colour, 1);
+  const LitColours b = g.lighting.light(eye, n, colour, 1, materials);
   for (int k = 0; k < 4; ++k) attr[g.back_primary + k] = b.primary[k];
   if (g.back_secondary >= 0)
     for (int k = 0; k < 4; ++k) attr[g.back_secondary + k] = b.secondary[k];
@@ -68,7 +69,7 @@ bool fetch(const GeometryState& g, const VertexArrays& v, std::uint32_t i, ClipV
   glm::dvec3 n(0.0);
   if (g.needs_normal) n = g.lighting.eye_normal(v.normals.empty() ? g.normal : glm::dvec3(v.normals[i]));
   if (g.lit) {
-    light_vertex(g, eye, n, c, out.attr.data());
+    light_vertex(g, eye, n, c, out.attr.data(), v.materials.empty() ? nullptr : &v.materials[i]);
   } else {
     for (int k = 0; k < 4; ++k) out.attr[L.primary + k] = colour01(c[k]);
   }
@@ -124,6 +125,7 @@ struct FastFetch {
   const glm::vec4* secondary = nullptr;
   const float* fog = nullptr;
   const glm::vec3* normals = nullptr;
+  const std::array<Material, 2>* materials = nullptr;
   struct Unit {
     int u, slot;
     const glm::vec4* texcoords;  // nullptr: the current texture coordinate
@@ -137,6 +139,7 @@ struct FastFetch {
     if (!v.secondary_colors.empty()) secondary = v.secondary_colors.data();
     if (!v.fog_coords.empty()) fog = v.fog_coords.data();
     if (!v.normals.empty()) normals = v.normals.data();
+    if (!v.materials.empty()) materials = v.materials.data();
     for (int u = 0; u < kMaxTextureUnits; ++u)
       if (g.layout.texcoord[u] >= 0) units[n_units++] = {u, g.layout.texcoord[u], v.texcoords[u].empty() ? nullptr : v.texcoords[u].data()};
     both_identity = g.modelview_identity && g.projection_identity;
@@ -163,7 +166,7 @@ struct FastFetch {
     glm::dvec3 n(0.0);
     if (Lit && g.needs_normal) n = g.lighting.eye_normal(normals ? glm::dvec3(normals[i]) : g.normal);
     if (Lit && g.lit) {
-      light_vertex(g, eye, n, c, attr);
+      light_vertex(g, eye, n, c, attr, materials ? materials + i : nullptr);
     } else {
       for (int k = 0; k < 4; ++k) attr[L.primary + k] = colour01(c[k]);
     }

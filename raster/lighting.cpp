@@ -110,8 +110,9 @@ glm::dvec3 LightingPlan::eye_normal(const glm::dvec3& n) const {
 // 1/(k0 + k1·d + k2·d²) for a positional light at distance d (else 1), spot_i = (−VP_i·ŝ)^e
 // where −VP_i·ŝ >= cos(cutoff) (0 outside, 1 for a cutoff of 180), f_i = 1 where n⊙VP_i != 0,
 // ĥ_i = unit(VP_i + (local viewer ? unit(−V) : (0, 0, 1))).
-LitColours LightingPlan::light(const glm::dvec4& eye, const glm::dvec3& normal, const glm::dvec4& colour, int face) const {
-  const Material& m = material_[static_cast<std::size_t>(face)];
+LitColours LightingPlan::light(const glm::dvec4& eye, const glm::dvec3& normal, const glm::dvec4& colour, int face,
+                               const std::array<Material, 2>* materials) const {
+  const Material& m = (materials ? *materials : material_)[static_cast<std::size_t>(face)];
   const bool* tr = tracks_[face];
   const glm::dvec3 rgb(colour);
   const glm::dvec3 em = tr[0] ? rgb : glm::dvec3(m.emission);

@@ -120,8 +120,10 @@ class LightingPlan {
 
   // The colours of a vertex at eye position `eye` with eye-space normal `n` and vertex colour
   // `colour` (the colour colour material reads; already clamped to [0, 1]). face 0: front, n as
-  // given; face 1: back, the back material and −n.
-  LitColours light(const glm::dvec4& eye, const glm::dvec3& n, const glm::dvec4& colour, int face) const;
+  // given; face 1: back, the back material and −n. `materials`, when given, are the vertex's own
+  // (VertexArrays::materials) in place of the state's.
+  LitColours light(const glm::dvec4& eye, const glm::dvec3& n, const glm::dvec4& colour, int face,
+                   const std::array<Material, 2>* materials = nullptr) const;
 
  private:
   struct LightTerms {

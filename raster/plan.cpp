@@ -47,6 +47,7 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   check_size(v.secondary_colors.size(), nv, "secondary_colors");
   check_size(v.fog_coords.size(), nv, "fog_coords");
   check_size(v.normals.size(), nv, "normals");
+  check_size(v.materials.size(), nv, "materials");
   if (!v.edge_masks.empty() && state.primitive == Primitive::Triangles && v.edge_masks.size() < indices.size() / 3)
     reject("edge_masks has " + std::to_string(v.edge_masks.size()) + " entries for " + std::to_string(indices.size() / 3) + " triangles");
   for (int u = 0; u < kMaxTextureUnits; ++u) check_size(v.texcoords[u].size(), nv, "texcoords");

@@ -327,3 +327,51 @@ TEST(GlConformance, RasterPositionFollowsTheVertexTransform) {
 }
 
 }  // namespace
+
+// glMaterial between glBegin and glEnd (GL 1.5 §2.14.2): each vertex is lit with the material
+// current at its glVertex; the same bytes as raster drawing the strip with per-vertex
+// materials (VertexArrays::materials).
+TEST(GlConformance, MaterialsChangedWithinAPrimitiveLightEachVertex) {
+  mesa::Context gl(48, 32);
+  glViewport(0, 0, 48, 32);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  DrawState s;
+  s.lighting.enabled = true;
+  s.lighting.lights[0].enabled = true;
+  s.primitive = Primitive::Triangles;
+  VertexArrays v;
+  const float xs[6] = {-1, -1, 0, 0, 1, 1}, ys[6] = {-1, 1, -1, 1, -1, 1};
+  Material m = s.lighting.material[0];
+  glBegin(GL_TRIANGLE_STRIP);
+  glNormal3f(0.2f, 0.1f, 1);
+  for (int i = 0; i < 6; ++i) {
+    // A new diffuse colour at every vertex after the first two.
+    if (i >= 2) {
+      const GLfloat d[4] = {0.2f * static_cast<float>(i), 1.0f - 0.15f * static_cast<float>(i), 0.5f, 1};
+      glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, d);
+      m.diffuse = {d[0], d[1], d[2], d[3]};
+    }
+    glVertex2f(xs[i], ys[i]);
+    v.positions.push_back({xs[i], ys[i], 0, 1});
+    v.normals.push_back({0.2f, 0.1f, 1});
+    v.colors.push_back({1, 1, 1, 1});
+    v.materials.push_back({m, m});
+  }
+  glEnd();
+  const std::vector<std::uint32_t> idx = {0, 1, 2, 2, 1, 3, 2, 3, 4, 4, 3, 5};  // the strip's triangles, provoking last
+  Framebuffer fb(48, 32);
+  fb.clear_color({0, 0, 0, 0});
+  draw(fb, v, idx, s);
+  const std::string diff = first_difference(fb, gl.pixels());
+  EXPECT_TRUE(diff.empty()) << diff;
+  GLfloat d[4];
+  glGetMaterialfv(GL_FRONT, GL_DIFFUSE, d);  // the last one stays current
+  EXPECT_EQ(d[0], 1.0f);
+}

@@ -284,6 +284,52 @@ TEST(RasterLighting, DrawEqualsReferenceOnLitMeshes) {
   }
 }
 
+// Per-vertex materials (VertexArrays::materials, glMaterial between glBegin and glEnd): each
+// vertex is lit with its own. Points drawn in one draw with a material per vertex are the same
+// bytes as each point drawn alone with its material as the state's; meshes with per-vertex
+// materials: draw() == draw_reference().
+TEST(RasterLighting, PerVertexMaterialsLightEachVertexWithItsOwn) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 12; ++trial) {
+    VertexArrays v;
+    DrawState s;
+    s.lighting = random_state(rng);
+    s.lighting.two_side = trial % 2 == 1;
+    s.primitive = Primitive::Points;
+    s.point.size = 3;
+    const int n = 40;
+    std::vector<std::uint32_t> idx;
+    for (int i = 0; i < n; ++i) {
+      v.positions.push_back({uni(rng, -0.9f, 0.9f), uni(rng, -0.9f, 0.9f), uni(rng, -0.5f, 0.5f), 1});
+      v.normals.push_back({uni(rng, -1, 1), uni(rng, -1, 1), 1});
+      v.colors.push_back(colour(rng));
+      std::array<Material, 2> m = random_state(rng).material;
+      v.materials.push_back(m);
+      idx.push_back(static_cast<std::uint32_t>(i));
+    }
+    Framebuffer together(64, 64), alone(64, 64);
+    draw(together, v, idx, s);
+    for (int i = 0; i < n; ++i) {
+      VertexArrays one;
+      one.positions = {v.positions[i]};
+      one.normals = {v.normals[i]};
+      one.colors = {v.colors[i]};
+      DrawState si = s;
+      si.lighting.material = v.materials[i];
+      const std::uint32_t zero = 0;
+      draw(alone, one, std::span<const std::uint32_t>(&zero, 1), si);
+    }
+    ASSERT_TRUE(together == alone) << "trial " << trial;
+    // Triangles: the fast path and the reference light every vertex with its material.
+    s.primitive = Primitive::Triangles;
+    idx.resize(39);
+    Framebuffer ref(64, 64), fast(64, 64);
+    draw_reference(ref, v, idx, s);
+    draw(fast, v, idx, s);
+    ASSERT_TRUE(ref == fast) << "trial " << trial;
+  }
+}
+
 TEST(RasterLighting, TwoSidedLightingPicksTheBackColoursOfABackFacingTriangle) {
   VertexArrays v;
   v.positions = {{-1, -1, 0, 1}, {1, -1, 0, 1}, {0, 1, 0, 1}};

@@ -161,12 +161,14 @@ static const struct promotion kPromotions[] = {
      "glFogCoordfv glFogCoordd glFogCoorddv glFogCoordPointer glSecondaryColor3b glSecondaryColor3bv "
      "glSecondaryColor3d glSecondaryColor3dv glSecondaryColor3f glSecondaryColor3fv glSecondaryColor3i "
      "glSecondaryColor3iv glSecondaryColor3s glSecondaryColor3sv glSecondaryColor3ub glSecondaryColor3ubv "
-     "glSecondaryColor3ui glSecondaryColor3uiv glSecondaryColor3us glSecondaryColor3usv glSecondaryColorPointer",
+     "glSecondaryColor3ui glSecondaryColor3uiv glSecondaryColor3us glSecondaryColor3usv glSecondaryColorPointer "
+     "glPointParameterf glPointParameterfv glPointParameteri glPointParameteriv glWindowPos2d glWindowPos2dv "
+     "glWindowPos2f glWindowPos2fv glWindowPos2i glWindowPos2iv glWindowPos2s glWindowPos2sv glWindowPos3d "
+     "glWindowPos3dv glWindowPos3f glWindowPos3fv glWindowPos3i glWindowPos3iv glWindowPos3s glWindowPos3sv",
      "GL_ARB_texture_env_crossbar GL_ARB_texture_mirrored_repeat GL_EXT_blend_color GL_EXT_blend_minmax "
      "GL_EXT_blend_subtract GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_secondary_color "
-     "GL_EXT_multi_draw_arrays GL_EXT_texture_lod_bias GL_NV_blend_square GL_SGIS_generate_mipmap",
-     "point parameters (glPointParameter*), window raster position (glWindowPos*), depth textures and "
-     "shadow comparison (ARB_depth_texture, ARB_shadow), stencil wrap (EXT_stencil_wrap)"},
+     "GL_EXT_multi_draw_arrays GL_EXT_texture_lod_bias GL_NV_blend_square GL_SGIS_generate_mipmap GL_EXT_stencil_wrap",
+     "depth textures and shadow comparison (ARB_depth_texture, ARB_shadow)"},
 };
 
 /* Calls f for each name of the space-separated `list`, where "glMultiTexCoord*" stands for the 32
