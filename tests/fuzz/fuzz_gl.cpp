@@ -816,7 +816,32 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         // Names a call may run: below the list being compiled (glCallLists adds the base, at most 2).
         auto allowed = [&](GLuint name) { return compiling ? name < compiling && list_calls < 3 : outer_calls < 16; };
         const std::uint8_t k = in.byte();
-        switch (k % 12) {
+        switch (k % 13) {
+          case 12: {  // evaluators: maps of small orders from the arena's floats, grids, meshes, points
+            static const GLenum kMeshModes[] = {GL_POINT, GL_LINE, GL_FILL, kBad};
+            const std::uint8_t e = in.byte();
+            const GLenum t1 = static_cast<GLenum>(GL_MAP1_COLOR_4 + in.byte() % 10), t2 = static_cast<GLenum>(GL_MAP2_COLOR_4 + in.byte() % 10);
+            const GLint order = static_cast<GLint>(in.byte() % 6), stride = static_cast<GLint>(in.byte() % 6);
+            // At most 6 points of stride 5 (and rows of 6 · 5): inside the arena's first KiB.
+            const auto* pts = reinterpret_cast<const GLfloat*>(arena);
+            switch (e % 8) {
+              case 0: glMap1f(t1, in.f(), in.f(), stride, order, pts); break;
+              case 1: glMap2f(t2, 0, 1, stride, order, in.f(), in.f(), stride * 6, static_cast<GLint>(in.byte() % 6), pts); break;
+              case 2: (in.byte() & 1 ? glEnable : glDisable)(in.byte() & 1 ? t1 : (in.byte() & 1 ? t2 : GL_AUTO_NORMAL)); break;
+              case 3: glMapGrid1f(static_cast<GLint>(in.byte() % 9) - 1, in.f(), in.f()); break;
+              case 4: glMapGrid2f(static_cast<GLint>(in.byte() % 9) - 1, in.f(), in.f(), static_cast<GLint>(in.byte() % 9) - 1, in.f(), in.f()); break;
+              case 5: glEvalMesh1(in.pick(kMeshModes), static_cast<GLint>(in.byte() % 12) - 2, static_cast<GLint>(in.byte() % 12) - 2); break;
+              case 6:
+                glEvalMesh2(in.pick(kMeshModes), static_cast<GLint>(in.byte() % 10) - 2, static_cast<GLint>(in.byte() % 10) - 2,
+                            static_cast<GLint>(in.byte() % 10) - 2, static_cast<GLint>(in.byte() % 10) - 2);
+                break;
+              default:
+                if (in.byte() & 1) glEvalCoord2f(in.f(), in.f()), glEvalPoint2(in.byte() % 9, in.byte() % 9);
+                else glEvalCoord1f(in.f()), glEvalPoint1(in.byte() % 9);
+                glGetMapfv(in.byte() & 1 ? t1 : t2, static_cast<GLenum>(GL_COEFF + in.byte() % 4), reinterpret_cast<GLfloat*>(out));
+            }
+            break;
+          }
           case 11: {  // pixel rectangles at the raster position (image bounds as glTexSubImage2D's)
             static const GLenum kCopyTypes[] = {GL_COLOR, GL_COLOR, GL_DEPTH, GL_STENCIL, kBad};
             const GLsizei w = in.pick(kSizes), h = in.pick(kSizes);
