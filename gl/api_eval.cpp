@@ -148,9 +148,9 @@ void get_map(Context* ctx, GLenum target, GLenum query, T* v) {
 }
 
 // The grid's parameter i of n (GL 1.5 §5.1: u1 + i·(u2 − u1)/n).
-double grid1(const ServerState& s, GLint i) { return grid_value(s.grid1_u1, s.grid1_u2, s.grid1_n, i); }
-double grid2u(const ServerState& s, GLint i) { return grid_value(s.grid2_u1, s.grid2_u2, s.grid2_un, i); }
-double grid2v(const ServerState& s, GLint j) { return grid_value(s.grid2_v1, s.grid2_v2, s.grid2_vn, j); }
+double grid1(const ServerState& s, long long i) { return grid_value(s.grid1_u1, s.grid1_u2, s.grid1_n, i); }
+double grid2u(const ServerState& s, long long i) { return grid_value(s.grid2_u1, s.grid2_u2, s.grid2_un, i); }
+double grid2v(const ServerState& s, long long j) { return grid_value(s.grid2_v1, s.grid2_v2, s.grid2_vn, j); }
 
 // The mesh's mode: POINT, LINE or (2D) FILL.
 bool mesh_mode(Context* ctx, GLenum mode, bool fill_allowed) {
@@ -268,7 +268,7 @@ void glEvalMesh1(GLenum mode, GLint i1, GLint i2) {
   const std::uint64_t call = ctx->call_count;
   glBegin(mode == GL_POINT ? GL_POINTS : GL_LINE_STRIP);
   ctx->begin_call = call;
-  for (GLint i = i1; i <= i2; ++i) eval1(ctx, grid1(ctx->s, i));
+  for (long long i = i1; i <= i2; ++i) eval1(ctx, grid1(ctx->s, i));
   glEnd();
   ctx->call_count = call;
 }
@@ -284,24 +284,24 @@ void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
   };
   if (mode == GL_POINT) {
     begin(GL_POINTS);
-    for (GLint j = j1; j <= j2; ++j)
-      for (GLint i = i1; i <= i2; ++i) eval2(ctx, grid2u(s, i), grid2v(s, j));
+    for (long long j = j1; j <= j2; ++j)
+      for (long long i = i1; i <= i2; ++i) eval2(ctx, grid2u(s, i), grid2v(s, j));
     glEnd();
   } else if (mode == GL_LINE) {
-    for (GLint j = j1; j <= j2; ++j) {
+    for (long long j = j1; j <= j2; ++j) {
       begin(GL_LINE_STRIP);
-      for (GLint i = i1; i <= i2; ++i) eval2(ctx, grid2u(s, i), grid2v(s, j));
+      for (long long i = i1; i <= i2; ++i) eval2(ctx, grid2u(s, i), grid2v(s, j));
       glEnd();
     }
-    for (GLint i = i1; i <= i2; ++i) {
+    for (long long i = i1; i <= i2; ++i) {
       begin(GL_LINE_STRIP);
-      for (GLint j = j1; j <= j2; ++j) eval2(ctx, grid2u(s, i), grid2v(s, j));
+      for (long long j = j1; j <= j2; ++j) eval2(ctx, grid2u(s, i), grid2v(s, j));
       glEnd();
     }
   } else {
-    for (GLint j = j1; j < j2; ++j) {
+    for (long long j = j1; j < j2; ++j) {
       begin(GL_QUAD_STRIP);
-      for (GLint i = i1; i <= i2; ++i) {
+      for (long long i = i1; i <= i2; ++i) {
         eval2(ctx, grid2u(s, i), grid2v(s, j));
         eval2(ctx, grid2u(s, i), grid2v(s, j + 1));
       }

@@ -435,7 +435,12 @@ ordered_json clear_pass(const ClearOp& c, int width, int height) {
 }  // namespace
 
 void Capture::end_frame(int width, int height, bool depth) {
-  if (ops_.empty()) return;
+  if (ops_.empty()) {
+    // Nothing a scene file holds was drawn: what was, it says on stderr.
+    for (const auto& n : notes_) std::fprintf(stderr, "ffraster-gl: capture: a frame of nothing but what scene files cannot hold: %s\n", n.c_str());
+    notes_.clear();
+    return;
+  }
   std::vector<Op> ops = std::move(ops_);
   ops_.clear();
   char stem[32];
@@ -477,7 +482,8 @@ void Capture::end_frame(int width, int height, bool depth) {
       meshes[mesh_name] = w.mesh(*ops[i].draw, sets);
       passes.push_back(w.pass(*ops[i].draw, mesh_name, sets));
     }
-    for (auto& n : notes_) w.note(std::move(n));
+    for (const auto& n : notes_) w.note(n);
+    notes_.clear();
     std::string description = std::string("captured by libffraster-gl (FFRASTER_CAPTURE): ") + stem;
     for (const auto& n : w.notes) {
       description += "; " + n;

@@ -8,6 +8,7 @@
 // file's "description"), never dropped silently.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,7 +23,9 @@ class Capture {
   void clear(const ClearOp& op) { ops_.push_back({op, nullptr}); }
   void draw(std::shared_ptr<const PendingDraw> d) { ops_.push_back({{}, std::move(d)}); }
   // Something the frame did that its scene file cannot hold (written in the frame's notes).
-  void note(std::string what) { notes_.push_back(std::move(what)); }
+  void note(std::string what) {
+    if (std::find(notes_.begin(), notes_.end(), what) == notes_.end()) notes_.push_back(std::move(what));
+  }
   // Writes the frame recorded since the last one (if anything was drawn or cleared) for a
   // framebuffer of width × height with `depth` telling whether there is a depth buffer.
   void end_frame(int width, int height, bool depth);

@@ -381,9 +381,13 @@ A without_data(const A& a) {
 }
 template <auto F>
 struct WithoutData : Compiled {
-  template <class... A>
-  static std::optional<ListCommand> record(Context*, const A&... a) {
-    return [args = std::make_tuple(without_data(a)...)]() { std::apply([](auto... v) { F(v...); }, args); };
+  template <class T, class... A>
+  static std::optional<ListCommand> record(Context*, const T& target, const A&... a) {
+    // A proxy target is not compiled (§5.4): executed at once.
+    if (target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_3D ||
+        target == GL_PROXY_TEXTURE_CUBE_MAP)
+      return std::nullopt;
+    return [args = std::make_tuple(target, without_data(a)...)]() { std::apply([](auto... v) { F(v...); }, args); };
   }
 };
 template <> struct ListEntry<&glCompressedTexImage1D> : WithoutData<&glCompressedTexImage1D> {};

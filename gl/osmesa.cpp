@@ -100,14 +100,19 @@ GLboolean OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsize
   if (Context* c = current()) c->finish();
   Context& c = ctx->gl;
   c.finish();
-  try {
-    if (c.width != width || c.height != height) {
-      c.fb = Framebuffer(width, height);
-      // The accumulation buffer is the context's own memory: a new size starts it from zero.
-      if (c.accum_bits > 0) c.accum = AccumBuffer(width, height);
+  if (c.width != width || c.height != height) {
+    // Both buffers are made before either replaces the old one: a failure leaves the context as
+    // it was. The accumulation buffer is the context's own memory: a new size starts it at zero.
+    Framebuffer fb;
+    std::optional<AccumBuffer> accum;
+    try {
+      fb = Framebuffer(width, height);
+      if (c.accum_bits > 0) accum = AccumBuffer(width, height);
+    } catch (const std::bad_alloc&) {
+      return GL_FALSE;
     }
-  } catch (const std::bad_alloc&) {
-    return GL_FALSE;
+    c.fb = std::move(fb);
+    c.accum = std::move(accum);
   }
   c.buffer = buffer;
   c.width = width;

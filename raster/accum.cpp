@@ -27,6 +27,14 @@ std::int32_t round_half_even(i128 n, i128 d) {
   return static_cast<std::int32_t>(q);
 }
 
+// x rounded to the nearest integer, ties to even, whatever the caller's rounding mode (floor and
+// the difference are exact).
+double nearest_even(double x) {
+  if (!(std::abs(x) < 4503599627370496.0)) return x;  // 2^52: already an integer (or infinite)
+  const double f = std::floor(x), d = x - f;
+  return d > 0.5 ? f + 1 : d < 0.5 ? f : (std::fmod(f, 2.0) == 0.0 ? f : f + 1);
+}
+
 std::int16_t clamp_entry(std::int32_t v) { return static_cast<std::int16_t>(std::clamp(v, -kAccumOne, kAccumOne)); }
 std::uint8_t clamp_colour(std::int32_t v) { return static_cast<std::uint8_t>(std::clamp(v, 0, 255)); }
 
@@ -119,13 +127,13 @@ void accumulate(AccumBuffer& a, Framebuffer& fb, AccumOp op, float value, const 
     }
     case AccumOp::Mult: {
       // A · v is exact in double (15 + 24 significant bits), so rounding it to the nearest
-      // integer in the default mode (ties to even) is rnd() itself.
+      // integer, ties to even, is rnd() itself.
       const double dv = v;
       for (int y = r.y0; y < r.y1; ++y) {
         std::int16_t* row = a.row(y);
         for (int i = 4 * r.x0; i < 4 * r.x1; ++i) {
           const double x = static_cast<double>(row[i]) * dv;
-          const double p = x != x ? 0.0 : std::nearbyint(x);  // 0 · ∞: the entry 0 stays 0
+          const double p = x != x ? 0.0 : nearest_even(x);  // 0 · ∞: the entry 0 stays 0
           row[i] = static_cast<std::int16_t>(p >= kAccumOne ? kAccumOne : p <= -kAccumOne ? -kAccumOne : p);
         }
       }

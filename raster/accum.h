@@ -28,7 +28,8 @@ enum class AccumOp : std::uint8_t { Accum, Load, Return, Mult, Add };
 inline constexpr int kAccumOne = 32767;  // the entry that stands for 1
 
 // rnd(v · num / den) of the model above, exact, saturated to ±2^20 (beyond every clamp): v a
-// float (NaN -> 0, infinities saturate unless num is 0), num and den integers, den > 0,
+// float (NaN -> 0, infinities saturate unless num is 0), num and den integers,
+// 0 < den < 2^26 (the 128-bit products need it; the operations' are 1, 255 and 32767),
 // |num| < 2^31.
 std::int32_t accum_round(float v, std::int64_t num, std::int64_t den);
 

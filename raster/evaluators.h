@@ -37,7 +37,11 @@ void evaluate(const Map2& m, double u, double v, double* out, double* du = nullp
 // product gives (0, 0, 0).
 std::array<double, 3> auto_normal(int k, const double* p, const double* du, const double* dv);
 
-// Grid value i of n between a and b (glMapGrid, glEvalMesh, glEvalPoint): a + i·(b − a)/n.
-inline double grid_value(double a, double b, int n, int i) { return a + static_cast<double>(i) * ((b - a) / static_cast<double>(n)); }
+// Grid value i of n between a and b (glMapGrid, glEvalMesh, glEvalPoint): a + i·(b − a)/n, and
+// b exactly for i = n (GL 1.5 §5.1's one absolute numeric requirement: patches sharing an edge
+// meet there without cracks).
+inline double grid_value(double a, double b, long long n, long long i) {
+  return i == n ? b : a + static_cast<double>(i) * ((b - a) / static_cast<double>(n));
+}
 
 }  // namespace ffr

@@ -111,7 +111,7 @@ struct RunScratch {
 };
 
 // n <= kSpanChunk fragments at x0.. of row y, their primary colours and depths in m.primary, m.z.
-void shade_run(const ShadeState& sh, Framebuffer& fb, int y, int x0, int n, RunScratch& m) {
+void shade_run(const ShadeState& sh, Framebuffer& fb, int y, int x0, int n, RunScratch& m, std::uint64_t* samples) {
   Rgba8* crow = fb.color_row(y) + x0;
   std::uint32_t* drow = fb.depth_row(y) + x0;
   std::uint8_t* srow = fb.stencil_row(y) + x0;
@@ -143,6 +143,7 @@ void shade_run(const ShadeState& sh, Framebuffer& fb, int y, int x0, int n, RunS
   }
   sh.pipeline.run(span);
   for (int i = 0; i < n; ++i) {
+    if (samples) *samples += m.passed[i];  // live, and through the alpha test
     if (m.passed[i] && sh.depth_write) drow[i] = m.z[i];
     if (!sh.stencil) continue;
     const bool alpha = sh.stencil_probe ? m.apass[i] != 0 : (m.live[i] ? m.passed[i] != 0 : true);
@@ -153,7 +154,7 @@ void shade_run(const ShadeState& sh, Framebuffer& fb, int y, int x0, int n, RunS
 
 }  // namespace
 
-void draw_pixel_rectangle(Framebuffer& fb, const PixelRectangle& r, const DrawState& state) {
+void draw_pixel_rectangle(Framebuffer& fb, const PixelRectangle& r, const DrawState& state, std::uint64_t* samples_passed) {
   const ShadeState sh = shade_state(fb, state);
   if (empty_image(r)) return;
   const PixelRect b = bounds(fb, state);
@@ -190,14 +191,14 @@ void draw_pixel_rectangle(Framebuffer& fb, const PixelRectangle& r, const DrawSt
           m.z[n] = deep ? r.depths[k] : c.z;
           ++n;
         }
-        shade_run(sh, fb, y, x, n, m);
+        shade_run(sh, fb, y, x, n, m, samples_passed);
         x += n;
       }
     }
   }
 }
 
-void draw_pixel_rectangle_reference(Framebuffer& fb, const PixelRectangle& r, const DrawState& state) {
+void draw_pixel_rectangle_reference(Framebuffer& fb, const PixelRectangle& r, const DrawState& state, std::uint64_t* samples_passed) {
   const ShadeState sh = shade_state(fb, state);
   if (empty_image(r)) return;
   const PixelRect b = bounds(fb, state);
@@ -225,7 +226,7 @@ void draw_pixel_rectangle_reference(Framebuffer& fb, const PixelRectangle& r, co
           f.secondary = c.secondary;
           f.fog = c.fog;
           f.texel = c.texel;
-          reference_fragment(sh, fb, px, py, deep ? r.depths[k] : c.z, f, nullptr);
+          reference_fragment(sh, fb, px, py, deep ? r.depths[k] : c.z, f, samples_passed);
         }
     }
 }

@@ -44,10 +44,13 @@ struct PixelRectangle {
 
 // The fast path: row by row, each row's fragments in chunks through the fragment pipeline.
 // Throws std::invalid_argument for a state draw() would refuse.
-void draw_pixel_rectangle(Framebuffer& fb, const PixelRectangle& r, const DrawState& state);
+// samples_passed, when set, has the fragments that pass the alpha, stencil and depth tests added
+// (occlusion queries), in both paths.
+void draw_pixel_rectangle(Framebuffer& fb, const PixelRectangle& r, const DrawState& state, std::uint64_t* samples_passed = nullptr);
 // The reference: every window pixel of each image pixel's bounding box tested against its
 // rectangle, each fragment through reference_fragment() (the combiners' rational reference).
-void draw_pixel_rectangle_reference(Framebuffer& fb, const PixelRectangle& r, const DrawState& state);
+void draw_pixel_rectangle_reference(Framebuffer& fb, const PixelRectangle& r, const DrawState& state,
+                                    std::uint64_t* samples_passed = nullptr);
 
 // glDrawPixels and glCopyPixels of stencil indices (GL 1.5 §4.3.1): the rectangle's pixels (the
 // same rule, r's geometry and zoom) take `values` (width × height) through the write mask, within

@@ -269,6 +269,37 @@ TEST_F(Pixels, DepthAndStencilImagesAndCopies) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+// glBitmap's corner is (⌊x − xorig⌋, ⌊y − yorig⌋) (§3.7); an occlusion query counts the
+// fragments of pixel rectangles; a copy from partly outside the window copies the inside part.
+TEST_F(Pixels, BitmapCornerQueriesAndClippedCopies) {
+  const GLubyte bit = 0x80;
+  glWindowPos2f(10.7f, 3.9f);
+  glBitmap(1, 1, 0, 0, 0, 0, &bit);
+  EXPECT_EQ(at(10, 3), (Px{255, 255, 255, 255}));
+  EXPECT_EQ(at(11, 3), (Px{0, 0, 0, 0}));
+  GLuint q = 0, n = 0;
+  glGenQueries(1, &q);
+  glBeginQuery(GL_SAMPLES_PASSED, q);
+  const auto img = image();
+  glWindowPos2i(0, 0);
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  glWindowPos2i(kW - 1, 0);  // one column of three inside the window
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  glEndQuery(GL_SAMPLES_PASSED);
+  glGetQueryObjectuiv(q, GL_QUERY_RESULT, &n);
+  EXPECT_EQ(n, 6u + 2u);
+  // Source from x = -1: its first column is outside, so the copy starts one to the right.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glWindowPos2i(0, 0);
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  glWindowPos2i(5, 5);
+  glCopyPixels(-1, 0, 4, 2, GL_COLOR);
+  EXPECT_EQ(at(5, 5), (Px{0, 0, 0, 0}));
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(at(6 + i, 5), pixel(i, 0));
+  glCopyPixels(-100000, -100000, 2000000000, 2000000000, GL_COLOR);  // huge: only the window is read
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 TEST_F(Pixels, TheErrorsGlNames) {
   const auto img = image();
   auto err = [] { return glGetError(); };

@@ -130,7 +130,8 @@ TEST(RasterEvaluators, AutomaticNormalAndGrid) {
   EXPECT_EQ(grid_value(2, 6, 4, 0), 2.0);
   EXPECT_EQ(grid_value(2, 6, 4, 2), 4.0);
   EXPECT_EQ(grid_value(2, 6, 4, 4), 6.0);
-  EXPECT_EQ(grid_value(0, 1, 3, 3), 1.0);  // 3 · (1/3) rounds back to 1
+  EXPECT_EQ(grid_value(0, 1, 3, 3), 1.0);
+  EXPECT_EQ(grid_value(-1, 0.3, 1, 1), 0.3);  // -1 + 1.3 would be 0.30000000000000004
 }
 
 }  // namespace

@@ -122,6 +122,7 @@ TEST(RasterPixelRect, FastEqualsReferenceUnderRandomStates) {
   const float zooms[] = {1, 1, 2, 0.5f, -1, 1.5f, -2.5f, 3, 0.75f, -0.5f};
   int failures = 0, cases = 0;
   long fragments_drawn = 0;
+  std::uint64_t samples = 0;
   for (const std::uint64_t seed : gen::corpus_seeds(0x50000000, 4000)) {
     const gen::RandomCase c = gen::random_case(seed, o);
     gen::print_replayed(seed, c);
@@ -160,8 +161,11 @@ TEST(RasterPixelRect, FastEqualsReferenceUnderRandomStates) {
     r.fog_coord = static_cast<float>(unit(rng) * 2);
     for (auto& t : r.texcoords) t = {unit(rng) * 3 - 1, unit(rng) * 3 - 1, unit(rng), rng() % 3 ? 1.0 : 0.5 + unit(rng)};
     Framebuffer a = fb, b = fb;
-    draw_pixel_rectangle(a, r, state);
-    draw_pixel_rectangle_reference(b, r, state);
+    std::uint64_t na = 0, nb = 0;
+    draw_pixel_rectangle(a, r, state, &na);
+    draw_pixel_rectangle_reference(b, r, state, &nb);
+    if (na != nb && ++failures <= 5) ADD_FAILURE() << "seed " << seed << ": " << na << " samples passed, the reference " << nb;
+    samples += na;
     // And the stencil indices of the same rectangle, through a random write mask.
     const auto mask = static_cast<std::uint8_t>(rng());
     draw_stencil_rectangle(a, r, stencil, mask, state);
@@ -170,7 +174,8 @@ TEST(RasterPixelRect, FastEqualsReferenceUnderRandomStates) {
     for (std::size_t i = 0; i < fb.color().size(); ++i) fragments_drawn += !(a.color()[i] == fb.color()[i]);
     if (!(a == b) && ++failures <= 5) ADD_FAILURE() << "seed " << seed << ": fast and reference differ";
   }
-  std::printf("%d rectangles, %ld pixels changed, %d differ\n", cases, fragments_drawn, failures);
+  std::printf("%d rectangles, %ld pixels changed, %llu samples passed, %d differ\n", cases, fragments_drawn,
+              static_cast<unsigned long long>(samples), failures);
   EXPECT_EQ(failures, 0);
   EXPECT_GT(fragments_drawn, 30000);
 }
