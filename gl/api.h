@@ -46,6 +46,11 @@ ClientArray* client_array_of(Context& c, GLenum cap);
 bool pixel_type(GLenum t, pixels::Type& out);
 pixels::Store store_of(const PixelStore& p);
 bool color_transfer(Context* ctx, GLenum format, GLenum type, pixels::Format& f, pixels::Type& t);
+// Colour images as the pixel path delivers them (GL 1.5 §3.6.4–§3.6.5): the format and type
+// checked (COLOR_INDEX too, of any unpacked type or GL_BITMAP), then w × h unpacked under the
+// unpack store and through pixel transfer (COLOR_INDEX through the index maps). data non-null.
+bool color_image_ok(Context* ctx, GLenum format, GLenum type);
+void unpack_colors(Context* ctx, GLenum format, GLenum type, GLsizei w, GLsizei h, const void* data, Rgba8* out);
 // The colour buffer's RGBA8 pixels of a rectangle, after what is recorded has executed (pixels
 // outside the window read as 0), row 0 at the bottom (gl/api_texture.cpp).
 std::vector<Rgba8> read_rgba(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h);

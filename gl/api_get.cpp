@@ -281,6 +281,29 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_MAX_LIST_NESTING: out.add(kMaxListNesting); return true;
     case GL_LIST_BASE: out.add(s.list_base); return true;
     case GL_ZOOM_X: out.add(s.pixel_zoom[0]); return true;
+    case GL_MAP_COLOR: b(s.transfer.map_color); return true;
+    case GL_MAP_STENCIL: b(s.transfer.map_stencil); return true;
+    case GL_INDEX_SHIFT: out.add(s.transfer.index_shift); return true;
+    case GL_INDEX_OFFSET: out.add(s.transfer.index_offset); return true;
+    case GL_RED_SCALE: out.add(s.transfer.scale[0]); return true;
+    case GL_GREEN_SCALE: out.add(s.transfer.scale[1]); return true;
+    case GL_BLUE_SCALE: out.add(s.transfer.scale[2]); return true;
+    case GL_ALPHA_SCALE: out.add(s.transfer.scale[3]); return true;
+    case GL_RED_BIAS: out.add(s.transfer.bias[0]); return true;
+    case GL_GREEN_BIAS: out.add(s.transfer.bias[1]); return true;
+    case GL_BLUE_BIAS: out.add(s.transfer.bias[2]); return true;
+    case GL_ALPHA_BIAS: out.add(s.transfer.bias[3]); return true;
+    case GL_DEPTH_SCALE: out.add(s.transfer.depth_scale); return true;
+    case GL_DEPTH_BIAS: out.add(s.transfer.depth_bias); return true;
+    case GL_MAX_PIXEL_MAP_TABLE: out.add(pixels::kMaxPixelMapTable); return true;
+    case GL_PIXEL_MAP_I_TO_I_SIZE: out.add(static_cast<double>(ctx->index_to_index_map.size())); return true;
+    case GL_PIXEL_MAP_S_TO_S_SIZE: out.add(static_cast<double>(s.transfer.stencil_map.size())); return true;
+    case GL_PIXEL_MAP_I_TO_R_SIZE: case GL_PIXEL_MAP_I_TO_G_SIZE: case GL_PIXEL_MAP_I_TO_B_SIZE: case GL_PIXEL_MAP_I_TO_A_SIZE:
+      out.add(static_cast<double>(s.transfer.index_maps[pname - GL_PIXEL_MAP_I_TO_R_SIZE].size()));
+      return true;
+    case GL_PIXEL_MAP_R_TO_R_SIZE: case GL_PIXEL_MAP_G_TO_G_SIZE: case GL_PIXEL_MAP_B_TO_B_SIZE: case GL_PIXEL_MAP_A_TO_A_SIZE:
+      out.add(static_cast<double>(s.transfer.rgba_maps[pname - GL_PIXEL_MAP_R_TO_R_SIZE].size()));
+      return true;
     case GL_MAX_EVAL_ORDER: out.add(kMaxEvalOrder); return true;
     case GL_MAP1_GRID_DOMAIN: out.add(s.grid1_u1); out.add(s.grid1_u2); return true;
     case GL_MAP1_GRID_SEGMENTS: out.add(s.grid1_n); return true;
@@ -502,19 +525,44 @@ void glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum 
   const int y1 = static_cast<int>(std::min<long long>(static_cast<long long>(y) + h, ctx->height));
   if (x0 >= x1 || y0 >= y1) return;
   const int cw = x1 - x0;
+  // Pixel transfer (§4.3.2) on a copy of each row, when it changes anything.
+  const pixels::PixelTransfer& tr = ctx->s.transfer;
+  std::vector<Rgba8> colours;
+  std::vector<std::uint32_t> depths;
+  std::vector<std::uint8_t> stencils;
+  std::vector<long long> indices;
+  try {
+    colours.resize(static_cast<std::size_t>(cw));
+    depths.resize(static_cast<std::size_t>(cw));
+    stencils.resize(static_cast<std::size_t>(cw));
+    indices.resize(static_cast<std::size_t>(cw));
+  } catch (const std::bad_alloc&) {
+    return ctx->set_error(GL_OUT_OF_MEMORY, "out of memory for the read");
+  }
+  const bool stencil_same = tr.index_shift == 0 && tr.index_offset == 0 && !tr.map_stencil;
   for (int yy = y0; yy < y1; ++yy) {
     pixels::Store row = st;
     row.skip_rows += yy - y;
     row.skip_pixels += x0 - x;
     row.row_length = st.row_length > 0 ? st.row_length : w;
     if (format == GL_DEPTH_COMPONENT) {
-      pixels::pack_depth(pt, cw, 1, ctx->fb.depth_row(yy) + x0, row, data);
+      std::copy_n(ctx->fb.depth_row(yy) + x0, cw, depths.begin());
+      pixels::transfer_depths(tr, depths);
+      pixels::pack_depth(pt, cw, 1, depths.data(), row, data);
     } else if (format == GL_STENCIL_INDEX) {
-      pixels::pack_stencil(pt, cw, 1, ctx->fb.stencil_row(yy) + x0, row, data);
+      const std::uint8_t* src = ctx->fb.stencil_row(yy) + x0;
+      if (!stencil_same) {
+        std::copy_n(src, cw, indices.begin());
+        pixels::transfer_stencil(tr, indices, stencils.data());
+        src = stencils.data();
+      }
+      pixels::pack_stencil(pt, cw, 1, src, row, data);
     } else {
       pixels::Format pf;
       color_transfer(ctx, format, type, pf, pt);
-      pixels::pack(pf, pt, cw, 1, ctx->fb.color_row(yy) + x0, row, data);
+      std::copy_n(ctx->fb.color_row(yy) + x0, cw, colours.begin());
+      pixels::transfer_colors(tr, colours);
+      pixels::pack(pf, pt, cw, 1, colours.data(), row, data);
     }
   }
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 #include <span>
 
 #include "gl/api.h"
@@ -115,7 +116,6 @@ void glBitmap(GLsizei w, GLsizei h, GLfloat xorig, GLfloat yorig, GLfloat xmove,
 void glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const GLvoid* data) {
   FFR_ENTER_OUTSIDE(glDrawPixels, w, h, format, type, data);
   if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative width or height");
-  if (format == GL_COLOR_INDEX) return ctx->set_error(GL_INVALID_OPERATION, "COLOR_INDEX images need pixel maps, which ffraster does not have yet");
   const bool depth = format == GL_DEPTH_COMPONENT, stencil = format == GL_STENCIL_INDEX;
   const bool bitmap_stencil = stencil && type == GL_BITMAP;  // §3.6.4: STENCIL_INDEX may be a bitmap
   pixels::Format pf;
@@ -126,7 +126,7 @@ void glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const GLvoid
       return ctx->set_error(GL_INVALID_OPERATION, "a packed pixel type with " + token_name(format));  // §3.6.4
     if (depth && ctx->depth_bits == 0) return ctx->set_error(GL_INVALID_OPERATION, "the context has no depth buffer");
     if (stencil && ctx->stencil_bits == 0) return ctx->set_error(GL_INVALID_OPERATION, "the context has no stencil buffer");
-  } else if (!color_transfer(ctx, format, type, pf, pt)) {
+  } else if (!color_image_ok(ctx, format, type)) {
     return;
   }
   if (!ctx->raster_pos.valid || w == 0 || h == 0 || !ctx->buffer) return;
@@ -135,30 +135,39 @@ void glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const GLvoid
   std::vector<Rgba8> img;
   std::vector<std::uint32_t> depths;
   std::vector<std::uint8_t> indices;
-  try {
-    if (depth) depths.resize(n);
-    else if (stencil) indices.resize(n);
-    else img.resize(n);
-  } catch (const std::exception&) {  // bad_alloc, or length_error beyond the address space
-    return ctx->set_error(GL_OUT_OF_MEMORY, "out of memory for the image");
-  }
   PixelRectangle r = at_raster_position(ctx);
   r.width = w;
   r.height = h;
-  if (stencil) {
-    // Stencil indices go to the stencil buffer through its write mask (§4.3.1), nothing else.
-    if (bitmap_stencil) pixels::unpack_bitmap(w, h, data, bitmap_store(ctx->c.unpack), indices.data());
-    else pixels::unpack_stencil(pt, w, h, data, store_of(ctx->c.unpack), indices.data());
-    return draw_rectangle(ctx, r, "glDrawPixels", indices);
+  const pixels::PixelTransfer& tr = ctx->s.transfer;
+  try {
+    if (stencil) {
+      // Stencil indices, shifted, offset and mapped, go to the stencil buffer through its write
+      // mask (§4.3.1), nothing else.
+      std::vector<long long> k(n);
+      if (bitmap_stencil) {
+        std::vector<std::uint8_t> bits(n);
+        pixels::unpack_bitmap(w, h, data, bitmap_store(ctx->c.unpack), bits.data());
+        std::copy(bits.begin(), bits.end(), k.begin());
+      } else {
+        pixels::unpack_indices(pt, w, h, data, store_of(ctx->c.unpack), k.data());
+      }
+      indices.resize(n);
+      pixels::transfer_stencil(tr, k, indices.data());
+    } else if (depth) {
+      // Depth images' fragments take the raster position's colour (§3.6.5).
+      depths.resize(n);
+      pixels::unpack_depth(pt, w, h, data, store_of(ctx->c.unpack), depths.data());
+      pixels::transfer_depths(tr, depths);
+    } else {
+      img.resize(n);
+      unpack_colors(ctx, format, type, w, h, data, img.data());
+    }
+  } catch (const std::exception&) {  // bad_alloc, or length_error beyond the address space
+    return ctx->set_error(GL_OUT_OF_MEMORY, "out of memory for the image");
   }
-  if (depth) {
-    // Depth images' fragments take the raster position's colour (§3.6.5).
-    pixels::unpack_depth(pt, w, h, data, store_of(ctx->c.unpack), depths.data());
-    r.depths = depths;
-  } else {
-    pixels::unpack(pf, pt, w, h, data, store_of(ctx->c.unpack), img.data());
-    r.colors = img;
-  }
+  if (stencil) return draw_rectangle(ctx, r, "glDrawPixels", indices);
+  if (depth) r.depths = depths;
+  else r.colors = img;
   draw_rectangle(ctx, r, "glDrawPixels");
 }
 
@@ -204,10 +213,141 @@ void glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type) {
       if (type == GL_DEPTH) depths[k] = ctx->fb.depth_row(py)[px];
       else indices[k] = ctx->fb.stencil_row(py)[px];
     }
+  // The copy goes through pixel transfer as a read and a draw would (§4.3.3).
+  const pixels::PixelTransfer& tr = ctx->s.transfer;
+  try {
+    if (type == GL_COLOR) pixels::transfer_colors(tr, img);
+    else if (type == GL_DEPTH) pixels::transfer_depths(tr, depths);
+    else {
+      const std::vector<long long> k(indices.begin(), indices.end());
+      pixels::transfer_stencil(tr, k, indices.data());
+    }
+  } catch (const std::bad_alloc&) {
+    return ctx->set_error(GL_OUT_OF_MEMORY, "out of memory for the copy");
+  }
   if (type == GL_STENCIL) return draw_rectangle(ctx, r, "glCopyPixels", indices);
   if (type == GL_DEPTH) r.depths = depths;
   else r.colors = img;
   draw_rectangle(ctx, r, "glCopyPixels");
+}
+
+}  // extern "C"
+
+// ---- pixel transfer (§3.6.5) ---------------------------------------------------------------------
+
+namespace {
+
+void pixel_transfer(Context* ctx, GLenum pname, double v) {
+  pixels::PixelTransfer& t = ctx->s.transfer;
+  auto as_int = [](double x) { return x != x ? 0 : static_cast<int>(std::lround(std::clamp(x, -2147483648.0, 2147483647.0))); };
+  switch (pname) {
+    case GL_MAP_COLOR: t.map_color = v != 0.0; return;
+    case GL_MAP_STENCIL: t.map_stencil = v != 0.0; return;
+    case GL_INDEX_SHIFT: t.index_shift = as_int(v); return;
+    case GL_INDEX_OFFSET: t.index_offset = as_int(v); return;
+    case GL_RED_SCALE: case GL_GREEN_SCALE: case GL_BLUE_SCALE: case GL_ALPHA_SCALE:
+      t.scale[pname == GL_RED_SCALE ? 0 : pname == GL_GREEN_SCALE ? 1 : pname == GL_BLUE_SCALE ? 2 : 3] = static_cast<float>(v);
+      return;
+    case GL_RED_BIAS: case GL_GREEN_BIAS: case GL_BLUE_BIAS: case GL_ALPHA_BIAS:
+      t.bias[pname == GL_RED_BIAS ? 0 : pname == GL_GREEN_BIAS ? 1 : pname == GL_BLUE_BIAS ? 2 : 3] = static_cast<float>(v);
+      return;
+    case GL_DEPTH_SCALE: t.depth_scale = static_cast<float>(v); return;
+    case GL_DEPTH_BIAS: t.depth_bias = static_cast<float>(v); return;
+    default: ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a pixel transfer parameter (the imaging subset has none here)");
+  }
+}
+
+// The map a GL_PIXEL_MAP_* token names, whether its entries are colours (clamped to [0, 1],
+// integers normalised), and whether its size must be a power of two (index maps).
+std::vector<float>* pixel_map(Context* ctx, GLenum map, bool& colour, bool& pow2) {
+  pixels::PixelTransfer& t = ctx->s.transfer;
+  colour = map != GL_PIXEL_MAP_I_TO_I && map != GL_PIXEL_MAP_S_TO_S;
+  pow2 = map >= GL_PIXEL_MAP_I_TO_I && map <= GL_PIXEL_MAP_I_TO_A;
+  switch (map) {
+    case GL_PIXEL_MAP_I_TO_I: return &ctx->index_to_index_map;
+    case GL_PIXEL_MAP_S_TO_S: return &t.stencil_map;
+    case GL_PIXEL_MAP_I_TO_R: case GL_PIXEL_MAP_I_TO_G: case GL_PIXEL_MAP_I_TO_B: case GL_PIXEL_MAP_I_TO_A:
+      return &t.index_maps[map - GL_PIXEL_MAP_I_TO_R];
+    case GL_PIXEL_MAP_R_TO_R: case GL_PIXEL_MAP_G_TO_G: case GL_PIXEL_MAP_B_TO_B: case GL_PIXEL_MAP_A_TO_A:
+      return &t.rgba_maps[map - GL_PIXEL_MAP_R_TO_R];
+    default:
+      ctx->set_error(GL_INVALID_ENUM, token_name(map) + " is not a pixel map");
+      return nullptr;
+  }
+}
+
+// glPixelMap of `size` values, each read by get(i) as a colour in [0, 1] (normalised integer
+// forms) or as given (index maps).
+template <class T>
+void set_pixel_map(Context* ctx, GLenum map, GLsizei size, const T* values) {
+  bool colour = false, pow2 = false;
+  std::vector<float>* m = pixel_map(ctx, map, colour, pow2);
+  if (!m) return;
+  if (size < 1 || size > pixels::kMaxPixelMapTable) return ctx->set_error(GL_INVALID_VALUE, "size outside [1, GL_MAX_PIXEL_MAP_TABLE]");
+  if (pow2 && (size & (size - 1)) != 0) return ctx->set_error(GL_INVALID_VALUE, "an index map's size must be a power of two");
+  if (!values) return ctx->set_error(GL_INVALID_VALUE, "values is NULL");
+  std::vector<float> v(static_cast<std::size_t>(size));
+  for (GLsizei i = 0; i < size; ++i) {
+    double x = static_cast<double>(values[i]);
+    if constexpr (std::is_same_v<T, GLuint>) x = colour ? x / 4294967295.0 : x;
+    if constexpr (std::is_same_v<T, GLushort>) x = colour ? x / 65535.0 : x;
+    v[static_cast<std::size_t>(i)] = colour ? static_cast<float>(x > 0.0 ? (x < 1.0 ? x : 1.0) : 0.0) : static_cast<float>(x);
+  }
+  *m = std::move(v);
+}
+
+template <class T>
+void get_pixel_map(Context* ctx, GLenum map, T* values) {
+  bool colour = false, pow2 = false;
+  const std::vector<float>* m = pixel_map(ctx, map, colour, pow2);
+  if (!m) return;
+  if (!values) return ctx->set_error(GL_INVALID_VALUE, "values is NULL");
+  for (std::size_t i = 0; i < m->size(); ++i) {
+    const double x = (*m)[i];
+    if constexpr (std::is_same_v<T, GLfloat>) values[i] = static_cast<GLfloat>(x);
+    else {
+      const double top = std::is_same_v<T, GLuint> ? 4294967295.0 : 65535.0;
+      const double y = colour ? std::round(x * top) : std::round(x);
+      values[i] = static_cast<T>(y > 0.0 ? (y < top ? y : top) : 0.0);
+    }
+  }
+}
+
+}  // namespace
+
+extern "C" {
+
+void glPixelTransferf(GLenum pname, GLfloat param) {
+  FFR_ENTER_OUTSIDE(glPixelTransferf, pname, param);
+  pixel_transfer(ctx, pname, param);
+}
+void glPixelTransferi(GLenum pname, GLint param) {
+  FFR_ENTER_OUTSIDE(glPixelTransferi, pname, param);
+  pixel_transfer(ctx, pname, param);
+}
+void glPixelMapfv(GLenum map, GLsizei size, const GLfloat* values) {
+  FFR_ENTER_OUTSIDE(glPixelMapfv, map, size, values);
+  set_pixel_map(ctx, map, size, values);
+}
+void glPixelMapuiv(GLenum map, GLsizei size, const GLuint* values) {
+  FFR_ENTER_OUTSIDE(glPixelMapuiv, map, size, values);
+  set_pixel_map(ctx, map, size, values);
+}
+void glPixelMapusv(GLenum map, GLsizei size, const GLushort* values) {
+  FFR_ENTER_OUTSIDE(glPixelMapusv, map, size, values);
+  set_pixel_map(ctx, map, size, values);
+}
+void glGetPixelMapfv(GLenum map, GLfloat* values) {
+  FFR_ENTER_OUTSIDE(glGetPixelMapfv, map, values);
+  get_pixel_map(ctx, map, values);
+}
+void glGetPixelMapuiv(GLenum map, GLuint* values) {
+  FFR_ENTER_OUTSIDE(glGetPixelMapuiv, map, values);
+  get_pixel_map(ctx, map, values);
+}
+void glGetPixelMapusv(GLenum map, GLushort* values) {
+  FFR_ENTER_OUTSIDE(glGetPixelMapusv, map, values);
+  get_pixel_map(ctx, map, values);
 }
 
 }  // extern "C"

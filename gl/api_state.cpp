@@ -691,7 +691,13 @@ void glPopAttrib() {
     s.material_indexes[0] = o.material_indexes[0], s.material_indexes[1] = o.material_indexes[1];
   }
   if (m & GL_LIST_BIT) s.list_base = o.list_base;
-  if (m & GL_PIXEL_MODE_BIT) s.pixel_zoom = o.pixel_zoom;
+  if (m & GL_PIXEL_MODE_BIT) {
+    // The transfer's parameters; the maps belong to no attribute group and stay.
+    s.pixel_zoom = o.pixel_zoom;
+    pixels::PixelTransfer t = o.transfer;
+    t.rgba_maps = s.transfer.rgba_maps, t.index_maps = s.transfer.index_maps, t.stencil_map = s.transfer.stencil_map;
+    s.transfer = std::move(t);
+  }
   if (m & (GL_EVAL_BIT | GL_ENABLE_BIT)) s.map1_on = o.map1_on, s.map2_on = o.map2_on, s.auto_normal = o.auto_normal;
   if (m & GL_EVAL_BIT) {
     s.grid1_n = o.grid1_n, s.grid1_u1 = o.grid1_u1, s.grid1_u2 = o.grid1_u2;

@@ -65,6 +65,50 @@ bool pixel_type(GLenum t, pixels::Type& out) {
 pixels::Store store_of(const PixelStore& p) { return {p.swap_bytes, p.row_length, p.skip_rows, p.skip_pixels, p.alignment}; }
 
 // Validates (format, type) for a colour transfer; records the error and returns false.
+bool color_image_ok(Context* ctx, GLenum format, GLenum type) {
+  if (format == GL_COLOR_INDEX) {
+    pixels::Type t;
+    if (type == GL_BITMAP) return true;
+    if (!pixel_type(type, t)) {
+      ctx->set_error(GL_INVALID_ENUM, token_name(type) + " is not a pixel type");
+      return false;
+    }
+    if (pixels::is_packed(t)) {
+      ctx->set_error(GL_INVALID_OPERATION, "a packed pixel type with COLOR_INDEX");
+      return false;
+    }
+    return true;
+  }
+  pixels::Format f;
+  pixels::Type t;
+  return color_transfer(ctx, format, type, f, t);
+}
+
+void unpack_colors(Context* ctx, GLenum format, GLenum type, GLsizei w, GLsizei h, const void* data, Rgba8* out) {
+  const PixelStore& u = ctx->c.unpack;
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  if (format == GL_COLOR_INDEX) {
+    std::vector<long long> idx(n);
+    if (type == GL_BITMAP) {
+      std::vector<std::uint8_t> bits(n);
+      pixels::unpack_bitmap(w, h, data, {u.lsb_first, u.row_length, u.skip_rows, u.skip_pixels, u.alignment}, bits.data());
+      std::copy(bits.begin(), bits.end(), idx.begin());
+    } else {
+      pixels::Type t;
+      pixel_type(type, t);
+      pixels::unpack_indices(t, w, h, data, store_of(u), idx.data());
+    }
+    pixels::indices_to_colors(ctx->s.transfer, idx, out);
+    return;
+  }
+  pixels::Format f;
+  pixels::Type t;
+  pixel_format(format, f);
+  pixel_type(type, t);
+  pixels::unpack(f, t, w, h, data, store_of(u), out);
+  pixels::transfer_colors(ctx->s.transfer, std::span<Rgba8>(out, n));
+}
+
 bool color_transfer(Context* ctx, GLenum format, GLenum type, pixels::Format& f, pixels::Type& t) {
   if (!pixel_format(format, f)) {
     ctx->set_error(GL_INVALID_ENUM, token_name(format) + " is not a colour pixel format");
@@ -111,10 +155,20 @@ ListCommand replay_with_unpack(const PixelStore& store, std::function<void()> ca
   };
 }
 std::vector<std::uint8_t> image_bytes(const PixelStore& unpack, GLenum format, GLenum type, GLsizei w, GLsizei h, const void* data) {
+  if (!data || w <= 0 || h <= 0) return {};
+  std::optional<std::size_t> n;
   pixels::Format f;
   pixels::Type t;
-  if (!data || w < 0 || h < 0 || !pixel_format(format, f) || !pixel_type(type, t) || !pixels::compatible(f, t)) return {};
-  const std::optional<std::size_t> n = pixels::extent(f, t, w, h, store_of(unpack));
+  const bool index = format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX;
+  if (index && type == GL_BITMAP) {
+    n = pixels::bitmap_extent(w, h, {unpack.lsb_first, unpack.row_length, unpack.skip_rows, unpack.skip_pixels, unpack.alignment});
+  } else if (index || format == GL_DEPTH_COMPONENT) {
+    // One component of an unpacked type.
+    if (pixel_type(type, t) && !pixels::is_packed(t))
+      n = pixels::extent(format == GL_DEPTH_COMPONENT ? pixels::Format::Depth : pixels::Format::Stencil, t, w, h, store_of(unpack));
+  } else if (pixel_format(format, f) && pixel_type(type, t) && pixels::compatible(f, t)) {
+    n = pixels::extent(f, t, w, h, store_of(unpack));
+  }
   if (!n) return {};
   const auto* p = static_cast<const std::uint8_t*>(data);
   return std::vector<std::uint8_t>(p, p + *n);
@@ -123,19 +177,7 @@ std::vector<std::uint8_t> image_bytes(const PixelStore& unpack, GLenum format, G
 
 // A compiled glDrawPixels (gl/lists.h): its bytes under the pixel store of now, as an image's.
 std::optional<ListCommand> record_draw_pixels(Context* ctx, GLsizei w, GLsizei h, GLenum format, GLenum type, const void* data) {
-  std::vector<std::uint8_t> copy = image_bytes(ctx->c.unpack, format, type, w, h, data);
-  if ((format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX) && data && w > 0 && h > 0) {
-    // Depth and stencil images, and stencil bitmaps, have their own extents.
-    const PixelStore& u = ctx->c.unpack;
-    std::optional<std::size_t> n;
-    pixels::Type t;
-    if (format == GL_STENCIL_INDEX && type == GL_BITMAP)
-      n = pixels::bitmap_extent(w, h, {u.lsb_first, u.row_length, u.skip_rows, u.skip_pixels, u.alignment});
-    else if (pixel_type(type, t) && !pixels::is_packed(t))
-      n = pixels::extent(format == GL_DEPTH_COMPONENT ? pixels::Format::Depth : pixels::Format::Stencil, t, w, h, store_of(u));
-    if (n) copy.assign(static_cast<const std::uint8_t*>(data), static_cast<const std::uint8_t*>(data) + *n);
-  }
-  auto bytes = std::make_shared<const std::vector<std::uint8_t>>(std::move(copy));
+  auto bytes = std::make_shared<const std::vector<std::uint8_t>>(image_bytes(ctx->c.unpack, format, type, w, h, data));
   const bool null = bytes->empty();
   return replay_with_unpack(ctx->c.unpack, [=] { glDrawPixels(w, h, format, type, null ? nullptr : bytes->data()); });
 }
@@ -207,9 +249,7 @@ void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, 
   BaseFormat bf;
   if (!base_format_of(internal_format, bf))
     return ctx->set_error(GL_INVALID_VALUE, "internal format " + token_name(static_cast<GLenum>(internal_format)) + " is not one GL 1.5 lists");
-  pixels::Format pf;
-  pixels::Type pt;
-  if (!color_transfer(ctx, format, type, pf, pt)) return;
+  if (!color_image_ok(ctx, format, type)) return;
   std::string why;
   const GLenum e = check_image(level, w, h, border, cube, why);
   if (proxy) {
@@ -236,7 +276,11 @@ void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, 
     return ctx->set_error(GL_OUT_OF_MEMORY, "cannot allocate the texture image");
   }
   if (data && w > 0 && h > 0) {
-    pixels::unpack(pf, pt, w, h, data, store_of(ctx->c.unpack), lv.image.texels.data());
+    try {
+      unpack_colors(ctx, format, type, w, h, data, lv.image.texels.data());
+    } catch (const std::exception&) {
+      return ctx->set_error(GL_OUT_OF_MEMORY, "cannot unpack the texture image");
+    }
     to_base_format(bf, lv.image.texels);
   } else {
     to_base_format(bf, lv.image.texels);  // NULL data: contents undefined; ffraster's are zero
@@ -252,9 +296,7 @@ void tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo,
   bool cube = false;
   const int face = face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
-  pixels::Format pf;
-  pixels::Type pt;
-  if (!color_transfer(ctx, format, type, pf, pt)) return;
+  if (!color_image_ok(ctx, format, type)) return;
   if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
   TextureObject* obj = ctx->bound_texture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
   if (!obj || !obj->faces[face][level]) return ctx->set_error(GL_INVALID_OPERATION, "the level has no image");
@@ -262,8 +304,13 @@ void tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo,
   if (w < 0 || h < 0 || xo < 0 || yo < 0 || static_cast<long long>(xo) + w > lv.image.width || static_cast<long long>(yo) + h > lv.image.height)
     return ctx->set_error(GL_INVALID_VALUE, "the region lies outside the level");
   if (w == 0 || h == 0 || !data) return;
-  std::vector<Rgba8> sub(static_cast<std::size_t>(w) * h);
-  pixels::unpack(pf, pt, w, h, data, store_of(ctx->c.unpack), sub.data());
+  std::vector<Rgba8> sub;
+  try {
+    sub.resize(static_cast<std::size_t>(w) * h);
+    unpack_colors(ctx, format, type, w, h, data, sub.data());
+  } catch (const std::exception&) {
+    return ctx->set_error(GL_OUT_OF_MEMORY, "cannot unpack the texture image");
+  }
   to_base_format(lv.format, sub);
   for (int y = 0; y < h; ++y)
     std::copy_n(sub.begin() + static_cast<std::ptrdiff_t>(y) * w, w,

@@ -28,6 +28,7 @@
 #include "raster/draw.h"
 #include "raster/evaluators.h"
 #include "raster/frame.h"
+#include "raster/pixels.h"
 
 namespace ffr::gl {
 
@@ -164,6 +165,8 @@ struct ServerState {
   std::array<GLint, 3> material_indexes[2] = {{0, 1, 1}, {0, 1, 1}};  // COLOR_INDEXES, front and back
   GLuint list_base = 0;  // glListBase (GL_LIST_BIT)
   std::array<float, 2> pixel_zoom{1, 1};  // glPixelZoom (GL_PIXEL_MODE_BIT)
+  // glPixelTransfer (GL_PIXEL_MODE_BIT) and glPixelMap (the maps are not in any attribute group).
+  pixels::PixelTransfer transfer{};
   // Evaluators (GL_EVAL_BIT; the maps themselves are the Context's): the MAP1_* and MAP2_*
   // enables in GL's order (COLOR_4, INDEX, NORMAL, TEXTURE_COORD_1..4, VERTEX_3, VERTEX_4),
   // AUTO_NORMAL, the grids.
@@ -355,6 +358,9 @@ class Context {
   GLenum list_mode = 0;                   // GL_COMPILE or GL_COMPILE_AND_EXECUTE (GL_LIST_MODE)
   bool recording = false;                 // calls are being compiled into list_new now
   int list_depth = 0;                     // glCallList nesting
+
+  // PIXEL_MAP_I_TO_I: kept for glGetPixelMap (colour-index mode only, which ffraster has not).
+  std::vector<float> index_to_index_map{0};
 
   // ---- evaluators: the nine maps of each dimension, GL_MAP1_COLOR_4 + i and GL_MAP2_COLOR_4 + i
   std::array<Map1, 9> map1 = default_maps<Map1>();

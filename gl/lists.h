@@ -306,6 +306,22 @@ FFR_LIST_ARRAY(glEvalCoord1fv, 1);
 FFR_LIST_ARRAY(glEvalCoord1dv, 1);
 FFR_LIST_ARRAY(glEvalCoord2fv, 2);
 FFR_LIST_ARRAY(glEvalCoord2dv, 2);
+FFR_LIST_NOT_COMPILED(glGetPixelMapfv);
+FFR_LIST_NOT_COMPILED(glGetPixelMapuiv);
+FFR_LIST_NOT_COMPILED(glGetPixelMapusv);
+inline std::size_t pixel_map_values(GLsizei size) { return size >= 1 && size <= pixels::kMaxPixelMapTable ? static_cast<std::size_t>(size) : 0; }
+template <>
+struct ListEntry<&glPixelMapfv> : Compiled {
+  static std::size_t elements(GLenum, GLsizei size, const GLfloat*) { return pixel_map_values(size); }
+};
+template <>
+struct ListEntry<&glPixelMapuiv> : Compiled {
+  static std::size_t elements(GLenum, GLsizei size, const GLuint*) { return pixel_map_values(size); }
+};
+template <>
+struct ListEntry<&glPixelMapusv> : Compiled {
+  static std::size_t elements(GLenum, GLsizei size, const GLushort*) { return pixel_map_values(size); }
+};
 FFR_LIST_NOT_COMPILED(glGetMapdv);
 FFR_LIST_NOT_COMPILED(glGetMapfv);
 FFR_LIST_NOT_COMPILED(glGetMapiv);

@@ -381,4 +381,97 @@ void pack_bitmap(int w, int h, const std::uint8_t* in, const BitmapStore& s, voi
   }
 }
 
+bool PixelTransfer::color_identity() const {
+  return !map_color && scale == std::array<float, 4>{1, 1, 1, 1} && bias == std::array<float, 4>{0, 0, 0, 0};
+}
+
+namespace {
+// Component k through scale, bias, clamp and (map_color) its map, as 8 bits.
+std::uint8_t transfer_component(const PixelTransfer& t, int c, std::uint8_t k) {
+  float v = static_cast<float>(k) / 255.0f * t.scale[static_cast<std::size_t>(c)] + t.bias[static_cast<std::size_t>(c)];
+  v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;  // NaN -> 0
+  if (t.map_color) {
+    const std::vector<float>& m = t.rgba_maps[static_cast<std::size_t>(c)];
+    const double pos = round_even(static_cast<double>(v) * static_cast<double>(m.size() - 1));  // exact product
+    v = m[static_cast<std::size_t>(pos)];
+  }
+  return to_unorm8_unit(v);
+}
+std::uint8_t map_to_unorm8(const std::vector<float>& m, long long i) {
+  return to_unorm8_unit(m[static_cast<std::size_t>(i & static_cast<long long>(m.size() - 1))]);
+}
+}  // namespace
+
+void transfer_colors(const PixelTransfer& t, std::span<Rgba8> pixels) {
+  if (t.color_identity()) return;
+  std::uint8_t table[4][256];
+  for (int c = 0; c < 4; ++c)
+    for (int k = 0; k < 256; ++k) table[c][k] = transfer_component(t, c, static_cast<std::uint8_t>(k));
+  for (Rgba8& p : pixels) p = {table[0][p.r], table[1][p.g], table[2][p.b], table[3][p.a]};
+}
+
+Rgba8 transfer_color_reference(const PixelTransfer& t, Rgba8 p) {
+  return {transfer_component(t, 0, p.r), transfer_component(t, 1, p.g), transfer_component(t, 2, p.b), transfer_component(t, 3, p.a)};
+}
+
+void transfer_depths(const PixelTransfer& t, std::span<std::uint32_t> depths) {
+  if (t.depth_scale == 1.0f && t.depth_bias == 0.0f) return;
+  for (std::uint32_t& d : depths) {
+    const double v = convert::unit_from_depth(d) * static_cast<double>(t.depth_scale) + static_cast<double>(t.depth_bias);
+    d = depth_from_unit(v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0);
+  }
+}
+
+long long shifted_index(const PixelTransfer& t, long long index) {
+  const int s = std::clamp(t.index_shift, -62, 62);
+  // Left shifts as multiplications (of a value below 2^32, so no overflow), right ones arithmetic.
+  const long long v = s >= 0 ? index * (1LL << std::min(s, 30)) : (index >> -s);
+  return v + t.index_offset;
+}
+
+void transfer_stencil(const PixelTransfer& t, std::span<const long long> indices, std::uint8_t* out) {
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    const long long v = shifted_index(t, indices[i]);
+    if (t.map_stencil) {
+      const float m = t.stencil_map[static_cast<std::size_t>(v & static_cast<long long>(t.stencil_map.size() - 1))];
+      out[i] = static_cast<std::uint8_t>(static_cast<long long>(round_even(std::clamp(static_cast<double>(m), -1e9, 1e9))) & 0xFF);
+    } else {
+      out[i] = static_cast<std::uint8_t>(v & 0xFF);
+    }
+  }
+}
+
+void indices_to_colors(const PixelTransfer& t, std::span<const long long> indices, Rgba8* out) {
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    const long long v = shifted_index(t, indices[i]);
+    out[i] = {map_to_unorm8(t.index_maps[0], v), map_to_unorm8(t.index_maps[1], v), map_to_unorm8(t.index_maps[2], v),
+              map_to_unorm8(t.index_maps[3], v)};
+  }
+}
+
+void unpack_indices(Type t, int w, int h, const void* data, const Store& s, long long* out) {
+  const auto L = layout(Format::Stencil, t, w, h, s);
+  if (!L) return;
+  const auto* base = static_cast<const std::uint8_t*>(data) + L->start;
+  const int es = element_size(t);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::uint32_t v = load(base + static_cast<std::size_t>(y) * L->row + static_cast<std::size_t>(x) * L->group, es, s.swap_bytes);
+      long long k = 0;
+      switch (t) {
+        case Type::Byte: k = static_cast<std::int8_t>(v); break;
+        case Type::Short: k = static_cast<std::int16_t>(v); break;
+        case Type::Int: k = static_cast<std::int32_t>(v); break;
+        case Type::Float: {
+          float f;
+          std::memcpy(&f, &v, 4);
+          k = f == f ? static_cast<long long>(std::round(std::clamp(static_cast<double>(f), -2147483648.0, 2147483647.0))) : 0;
+          break;
+        }
+        default: k = v;
+      }
+      out[static_cast<std::size_t>(y) * w + x] = k;
+    }
+}
+
 }  // namespace ffr::pixels

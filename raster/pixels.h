@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "combiners/unorm8.h"
 
@@ -66,5 +68,43 @@ struct BitmapStore {
 std::size_t bitmap_extent(int w, int h, const BitmapStore& s);
 void unpack_bitmap(int w, int h, const void* data, const BitmapStore& s, std::uint8_t* out);
 void pack_bitmap(int w, int h, const std::uint8_t* in, const BitmapStore& s, void* data);
+
+// Pixel transfer (GL 1.5 §3.6.5, glPixelTransfer and glPixelMap) on 8-bit colours, 32-bit
+// depths and stencil and colour indices. The declared arithmetic: a colour component k (the
+// image's, unpacked to 8 bits first) becomes c = (k/255)·scale + bias in float, clamped to
+// [0, 1]; with map_color, map[round(c·(size − 1))] (ties to even, size the map's), clamped; then
+// 8 bits as a state colour (round(255·c), ties to even). A depth d (of 2^32 − 1) becomes
+// clamp(d·scale + bias) in double, back to 32 bits. An index is shifted (left for a positive
+// shift, arithmetic right for a negative one) and offset; a colour index becomes RGBA through
+// the I_TO_R/G/B/A maps, a stencil index with map_stencil goes through S_TO_S, each at
+// index & (size − 1) (the index maps' sizes are powers of two).
+inline constexpr int kMaxPixelMapTable = 256;  // GL_MAX_PIXEL_MAP_TABLE (GL: at least 32)
+
+struct PixelTransfer {
+  std::array<float, 4> scale{1, 1, 1, 1}, bias{0, 0, 0, 0};
+  float depth_scale = 1, depth_bias = 0;
+  int index_shift = 0, index_offset = 0;
+  bool map_color = false, map_stencil = false;
+  // R_TO_R, G_TO_G, B_TO_B, A_TO_A; I_TO_R, I_TO_G, I_TO_B, I_TO_A; S_TO_S (each at least one).
+  std::array<std::vector<float>, 4> rgba_maps{std::vector<float>{0}, std::vector<float>{0}, std::vector<float>{0}, std::vector<float>{0}};
+  std::array<std::vector<float>, 4> index_maps{std::vector<float>{0}, std::vector<float>{0}, std::vector<float>{0}, std::vector<float>{0}};
+  std::vector<float> stencil_map{0};
+  // No colour operation: scale 1, bias 0, no maps.
+  bool color_identity() const;
+};
+// The colour transfer of every pixel (a table per component of the 256 inputs).
+void transfer_colors(const PixelTransfer& t, std::span<Rgba8> pixels);
+// One pixel from the formulas, for the tests.
+Rgba8 transfer_color_reference(const PixelTransfer& t, Rgba8 p);
+void transfer_depths(const PixelTransfer& t, std::span<std::uint32_t> depths);
+// Shift and offset of an index (a colour or stencil index as an integer).
+long long shifted_index(const PixelTransfer& t, long long index);
+// Stencil indices: shifted, offset, with map_stencil mapped; the low 8 bits.
+void transfer_stencil(const PixelTransfer& t, std::span<const long long> indices, std::uint8_t* out);
+// Colour indices to RGBA (8 bits): shifted, offset, through the I_TO_* maps.
+void indices_to_colors(const PixelTransfer& t, std::span<const long long> indices, Rgba8* out);
+// COLOR_INDEX or STENCIL_INDEX images unpacked as integers (unsigned and signed types as their
+// values, floats rounded to the nearest integer; GL_BITMAP through unpack_bitmap()).
+void unpack_indices(Type t, int w, int h, const void* data, const Store& s, long long* out);
 
 }  // namespace ffr::pixels

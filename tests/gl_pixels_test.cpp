@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -298,6 +299,111 @@ TEST_F(Pixels, BitmapCornerQueriesAndClippedCopies) {
   for (int i = 0; i < 3; ++i) EXPECT_EQ(at(6 + i, 5), pixel(i, 0));
   glCopyPixels(-100000, -100000, 2000000000, 2000000000, GL_COLOR);  // huge: only the window is read
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// Pixel transfer (§3.6.5, §4.3.2): scale and bias, the colour maps, colour indices through the
+// index maps (also as a bitmap and into a texture), depth scale and bias, index shift and
+// offset of stencil indices, on draws, copies and reads; the maps' queries and GL_PIXEL_MODE_BIT.
+TEST_F(Pixels, PixelTransfer) {
+  auto to8 = [](float v) { v = v > 0 ? (v < 1 ? v : 1) : 0; return static_cast<int>(std::nearbyint(v * 255.0)); };
+  const auto img = image();
+  glPixelTransferf(GL_RED_SCALE, 0.5f);
+  glPixelTransferf(GL_GREEN_BIAS, 0.25f);
+  glPixelTransferf(GL_BLUE_SCALE, -1.0f);
+  glWindowPos2i(0, 0);
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 3; ++i) {
+      const Px p = pixel(i, j);
+      EXPECT_EQ(at(i, j), (Px{to8(static_cast<float>(p[0]) / 255.0f * 0.5f), to8(static_cast<float>(p[1]) / 255.0f + 0.25f), 0, 255}));
+    }
+  // A read goes through the same transfer: red halved again.
+  GLubyte px[4] = {};
+  glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  EXPECT_EQ(px[0], to8(static_cast<float>(at(1, 1)[0]) / 255.0f * 0.5f));
+  glPushAttrib(GL_PIXEL_MODE_BIT);
+  glPixelTransferf(GL_RED_SCALE, 1.0f);
+  glPixelTransferf(GL_GREEN_BIAS, 0.0f);
+  glPixelTransferf(GL_BLUE_SCALE, 1.0f);
+  // The colour maps: red through {0, 1} (a step at one half), alpha through {1}.
+  const GLfloat step[2] = {0, 1}, one[1] = {1};
+  glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 2, step);
+  glPixelMapfv(GL_PIXEL_MAP_A_TO_A, 1, one);
+  glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+  const GLubyte two[8] = {100, 7, 8, 9, 200, 7, 8, 9};
+  glDrawPixels(2, 1, GL_RGBA, GL_UNSIGNED_BYTE, two);
+  // Every component is mapped: green and blue through their initial maps, {0}.
+  EXPECT_EQ(at(0, 0), (Px{0, 0, 0, 255}));
+  EXPECT_EQ(at(1, 0), (Px{255, 0, 0, 255}));
+  // Colour indices through the I_TO_* maps (size 4: index & 3), shifted left by one, plus one.
+  const GLfloat ir[4] = {0, 0.25f, 0.5f, 1}, ig[4] = {1, 1, 0, 0}, ib[4] = {0, 0, 0, 0}, ia[4] = {1, 1, 1, 1};
+  glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 4, ir);
+  glPixelMapfv(GL_PIXEL_MAP_I_TO_G, 4, ig);
+  glPixelMapfv(GL_PIXEL_MAP_I_TO_B, 4, ib);
+  glPixelMapfv(GL_PIXEL_MAP_I_TO_A, 4, ia);
+  glPixelTransferi(GL_INDEX_SHIFT, 1);
+  glPixelTransferi(GL_INDEX_OFFSET, 1);
+  const GLubyte idx[2] = {0, 1};  // -> 1 and 3
+  glWindowPos2i(4, 0);
+  glDrawPixels(2, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, idx);
+  EXPECT_EQ(at(4, 0), (Px{64, 255, 0, 255}));
+  EXPECT_EQ(at(5, 0), (Px{255, 0, 0, 255}));
+  // A COLOR_INDEX bitmap into a texture: bits 1 0 -> indices 1, 0 -> shifted 3, 1.
+  const GLubyte bits = 0x80;
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 1, 0, GL_COLOR_INDEX, GL_BITMAP, &bits);
+  GLubyte texels[8] = {};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  EXPECT_EQ(texels[0], 255);  // index 3
+  EXPECT_EQ(texels[4], 64);   // index 1
+  glPopAttrib();
+  GLint shift = -1;
+  glGetIntegerv(GL_INDEX_SHIFT, &shift);
+  EXPECT_EQ(shift, 0);
+  GLint size = 0;
+  glGetIntegerv(GL_PIXEL_MAP_I_TO_R_SIZE, &size);  // the maps stay
+  EXPECT_EQ(size, 4);
+  GLushort us[4] = {};
+  glGetPixelMapusv(GL_PIXEL_MAP_I_TO_R, us);
+  EXPECT_EQ(us[1], 16384);  // 0.25 · 65535 = 16383.75
+  GLuint ui[4] = {};
+  glGetPixelMapuiv(GL_PIXEL_MAP_I_TO_R, ui);
+  EXPECT_EQ(ui[3], 4294967295u);
+  // Depth scale and bias on a depth image; stencil indices shifted and offset.
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
+  glPixelTransferf(GL_DEPTH_SCALE, 0.5f);
+  glPixelTransferf(GL_DEPTH_BIAS, 0.25f);
+  const GLfloat d[1] = {0.5f};
+  glWindowPos2i(8, 8);
+  glDrawPixels(1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, d);
+  glPixelTransferf(GL_DEPTH_SCALE, 1.0f);
+  glPixelTransferf(GL_DEPTH_BIAS, 0.0f);
+  GLfloat got = 0;
+  glReadPixels(8, 8, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &got);
+  EXPECT_NEAR(got, 0.5f, 1e-7f);
+  glDisable(GL_DEPTH_TEST);
+  glPixelTransferi(GL_INDEX_SHIFT, 2);
+  glPixelTransferi(GL_INDEX_OFFSET, 1);
+  const GLubyte sidx[1] = {3};  // -> 13
+  glDrawPixels(1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, sidx);
+  glPixelTransferi(GL_INDEX_SHIFT, 0);
+  glPixelTransferi(GL_INDEX_OFFSET, 0);
+  GLubyte sv = 0;
+  glReadPixels(8, 8, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &sv);
+  EXPECT_EQ(sv, 13);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  auto err = [] { return glGetError(); };
+  glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, ir);  // not a power of two
+  EXPECT_EQ(err(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 0, ir);
+  EXPECT_EQ(err(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glPixelMapfv(GL_TEXTURE_2D, 1, ir);
+  EXPECT_EQ(err(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glPixelTransferf(GL_TEXTURE_2D, 1);
+  EXPECT_EQ(err(), static_cast<GLenum>(GL_INVALID_ENUM));
 }
 
 TEST_F(Pixels, TheErrorsGlNames) {

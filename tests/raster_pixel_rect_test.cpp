@@ -113,6 +113,47 @@ TEST(RasterPixelRect, DepthAndStencilUnpacking) {
   EXPECT_EQ(out[2], 44);   // 300's
 }
 
+// Pixel transfer: the table path == the per-pixel formula for every 8-bit value of every
+// component under random scales, biases and maps; indices shifted both ways and offset.
+TEST(RasterPixelRect, PixelTransferTablesAndIndices) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<float> sc(-2, 3), bi(-1, 1), unit(0, 1);
+  for (int trial = 0; trial < 60; ++trial) {
+    pixels::PixelTransfer t;
+    for (int c = 0; c < 4; ++c) t.scale[c] = sc(rng), t.bias[c] = bi(rng);
+    t.map_color = trial % 2 == 1;
+    for (auto& m : t.rgba_maps) {
+      m.resize(1 + rng() % 256);
+      for (float& v : m) v = unit(rng);
+    }
+    std::vector<Rgba8> px(256);
+    for (int k = 0; k < 256; ++k) px[k] = {static_cast<std::uint8_t>(k), static_cast<std::uint8_t>(255 - k), static_cast<std::uint8_t>(k * 7), static_cast<std::uint8_t>(k * 13)};
+    std::vector<Rgba8> fast = px;
+    pixels::transfer_colors(t, fast);
+    for (int k = 0; k < 256; ++k) ASSERT_TRUE(fast[k] == pixels::transfer_color_reference(t, px[k])) << trial << " " << k;
+    // The formula itself for red: (k/255)·scale + bias, clamped, (mapped), to 8 bits.
+    for (int k = 0; k < 256; ++k) {
+      float v = static_cast<float>(k) / 255.0f * t.scale[0] + t.bias[0];
+      v = v > 0 ? (v < 1 ? v : 1) : 0;
+      if (t.map_color) v = t.rgba_maps[0][static_cast<std::size_t>(std::nearbyint(static_cast<double>(v) * static_cast<double>(t.rgba_maps[0].size() - 1)))];
+      ASSERT_EQ(fast[k].r, static_cast<std::uint8_t>(std::nearbyint(static_cast<double>(v) * 255.0))) << trial << " " << k;
+    }
+  }
+  pixels::PixelTransfer t;
+  t.index_shift = 3, t.index_offset = -2;
+  EXPECT_EQ(pixels::shifted_index(t, 5), 38);
+  t.index_shift = -2, t.index_offset = 1;
+  EXPECT_EQ(pixels::shifted_index(t, 13), 4);
+  EXPECT_EQ(pixels::shifted_index(t, -5), -1);  // arithmetic: -5 >> 2 = -2
+  t.map_stencil = true;
+  t.stencil_map = {10, 20, 30, 40};
+  const long long k[2] = {12, 15};  // -> 4 and 4: & 3 = 0 -> 10
+  std::uint8_t out[2];
+  pixels::transfer_stencil(t, k, out);
+  EXPECT_EQ(out[0], 10);
+  EXPECT_EQ(out[1], 10);
+}
+
 TEST(RasterPixelRect, FastEqualsReferenceUnderRandomStates) {
   gen::CaseOptions o;
   o.max_size = 40;

@@ -847,7 +847,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             const GLsizei w = in.pick(kSizes), h = in.pick(kSizes);
             const std::uint8_t b = in.byte();
             const void* pixels = (b & 0x80) ? nullptr : arena + (b & 0x3f) * 16;
-            switch (b % 4) {
+            static const GLenum kTransfer[] = {GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT, GL_INDEX_OFFSET, GL_RED_SCALE, GL_GREEN_BIAS,
+                                               GL_ALPHA_SCALE, GL_DEPTH_SCALE, GL_DEPTH_BIAS, kBad};
+            switch (b % 6) {
+              case 4: glPixelTransferf(in.pick(kTransfer), in.f()); break;
+              case 5: {
+                // A map of up to 300 entries (above GL_MAX_PIXEL_MAP_TABLE too) from the arena.
+                const GLenum map = static_cast<GLenum>(GL_PIXEL_MAP_I_TO_I + in.byte() % 11);
+                const GLsizei size = static_cast<GLsizei>(in.u16() % 301) - 1;
+                glPixelMapfv(map, size, reinterpret_cast<const GLfloat*>(arena));
+                glGetPixelMapfv(map, reinterpret_cast<GLfloat*>(out));
+                break;
+              }
               case 0: glDrawPixels(w, h, in.pick(kFormats), in.pick(kTypes), pixels); break;
               case 1: glBitmap(w, h, in.f(), in.f(), in.f(), in.f(), static_cast<const GLubyte*>(pixels)); break;
               case 2: glCopyPixels(static_cast<GLint>(in.byte() % 24) - 4, static_cast<GLint>(in.byte() % 24) - 4, w, h, in.pick(kCopyTypes)); break;
