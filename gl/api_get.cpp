@@ -101,6 +101,7 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_TEXTURE_GEN_R: b(u.texgen_enable[2]); return true;
     case GL_TEXTURE_GEN_Q: b(u.texgen_enable[3]); return true;
     case GL_TEXTURE_CUBE_MAP: b(u.enable_cube); return true;
+    case GL_TEXTURE_1D: b(u.enable_1d); return true;
     case GL_VERTEX_ARRAY: b(c.vertex.enabled); return true;
     case GL_COLOR_ARRAY: b(c.color.enabled); return true;
     case GL_SECONDARY_COLOR_ARRAY: b(c.secondary_color.enabled); return true;
@@ -219,6 +220,7 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_CLIENT_ACTIVE_TEXTURE: out.add(GL_TEXTURE0 + c.client_active_unit); return true;
     case GL_TEXTURE_BINDING_2D: out.add(u.binding_2d); return true;
     case GL_TEXTURE_BINDING_CUBE_MAP: out.add(u.binding_cube); return true;
+    case GL_TEXTURE_BINDING_1D: out.add(u.binding_1d); return true;
     case GL_NUM_COMPRESSED_TEXTURE_FORMATS: out.add(0); return true;
     case GL_COMPRESSED_TEXTURE_FORMATS: return true;  // none
     // pixel store

@@ -192,6 +192,23 @@ std::optional<ListCommand> record_tex_image(Context* ctx, GLenum target, GLint l
   });
 }
 
+std::optional<ListCommand> record_tex_image_1d(Context* ctx, GLenum target, GLint level, GLint internal_format, GLsizei w, GLint border,
+                                               GLenum format, GLenum type, const void* data) {
+  if (target == GL_PROXY_TEXTURE_1D) return std::nullopt;
+  auto bytes = std::make_shared<const std::vector<std::uint8_t>>(image_bytes(ctx->c.unpack, format, type, w, 1, data));
+  const bool null = bytes->empty();
+  return replay_with_unpack(ctx->c.unpack, [=] {
+    glTexImage1D(target, level, internal_format, w, border, format, type, null ? nullptr : bytes->data());
+  });
+}
+
+std::optional<ListCommand> record_tex_sub_image_1d(Context* ctx, GLenum target, GLint level, GLint xo, GLsizei w, GLenum format,
+                                                   GLenum type, const void* data) {
+  auto bytes = std::make_shared<const std::vector<std::uint8_t>>(image_bytes(ctx->c.unpack, format, type, w, 1, data));
+  const bool null = bytes->empty();
+  return replay_with_unpack(ctx->c.unpack, [=] { glTexSubImage1D(target, level, xo, w, format, type, null ? nullptr : bytes->data()); });
+}
+
 std::optional<ListCommand> record_tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h,
                                                 GLenum format, GLenum type, const void* data) {
   auto bytes = std::make_shared<const std::vector<std::uint8_t>>(image_bytes(ctx->c.unpack, format, type, w, h, data));
@@ -208,12 +225,25 @@ namespace {
 // The face index of a 2D or cube-face image target, or -1; `cube` tells which object it names.
 int face_of(GLenum target, bool& cube) {
   cube = false;
-  if (target == GL_TEXTURE_2D) return 0;
+  if (target == GL_TEXTURE_2D || target == GL_TEXTURE_1D) return 0;
   if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) {
     cube = true;
     return static_cast<int>(target - GL_TEXTURE_CUBE_MAP_POSITIVE_X);
   }
   return -1;
+}
+
+// The texture object an image target belongs to: GL_TEXTURE_1D, GL_TEXTURE_2D (also a proxy's)
+// or GL_TEXTURE_CUBE_MAP (a face's).
+GLenum object_target(GLenum target) {
+  if (target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D) return GL_TEXTURE_1D;
+  if (target == GL_PROXY_TEXTURE_CUBE_MAP || (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z))
+    return GL_TEXTURE_CUBE_MAP;
+  return GL_TEXTURE_2D;
+}
+bool is_proxy(GLenum target) { return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP; }
+TextureObject& proxy_object(Context* ctx, GLenum target) {
+  return target == GL_PROXY_TEXTURE_CUBE_MAP ? ctx->proxy_cube : target == GL_PROXY_TEXTURE_1D ? ctx->proxy_1d : ctx->proxy_2d;
 }
 
 // glTexImage2D's checks (GL 1.5 §3.8.1); the error to record, or GL_NO_ERROR.
@@ -242,7 +272,7 @@ void maybe_generate(TextureObject& t, int face, int level) {
 
 void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLint border,
                GLenum format, GLenum type, const GLvoid* data) {
-  const bool proxy = target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP;
+  const bool proxy = is_proxy(target);
   bool cube = target == GL_PROXY_TEXTURE_CUBE_MAP;
   const int face = proxy ? 0 : face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
@@ -255,7 +285,7 @@ void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, 
   if (proxy) {
     // GL 1.5 §3.8.1: a proxy records the level's size and format when the image could be made
     // and zeroes its level state when it could not (level and border errors stay errors).
-    TextureObject& px = target == GL_PROXY_TEXTURE_CUBE_MAP ? ctx->proxy_cube : ctx->proxy_2d;
+    TextureObject& px = proxy_object(ctx, target);
     if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
     if (border != 0) return ctx->set_error(GL_INVALID_VALUE, "texture borders are not supported (border must be 0)");
     if (e != GL_NO_ERROR || w == 0 || h == 0) px.faces[0][level].reset();
@@ -263,7 +293,7 @@ void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, 
     return;
   }
   if (e != GL_NO_ERROR) return ctx->set_error(e, why);
-  TextureObject* obj = ctx->bound_texture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
+  TextureObject* obj = ctx->bound_texture(object_target(target));
   if (!obj) return;
   Level lv;
   lv.format = bf;
@@ -298,7 +328,7 @@ void tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo,
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   if (!color_image_ok(ctx, format, type)) return;
   if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
-  TextureObject* obj = ctx->bound_texture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
+  TextureObject* obj = ctx->bound_texture(object_target(target));
   if (!obj || !obj->faces[face][level]) return ctx->set_error(GL_INVALID_OPERATION, "the level has no image");
   Level& lv = *obj->faces[face][level];
   if (w < 0 || h < 0 || xo < 0 || yo < 0 || static_cast<long long>(xo) + w > lv.image.width || static_cast<long long>(yo) + h > lv.image.height)
@@ -337,7 +367,7 @@ std::vector<Rgba8> read_rect(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei 
 // ---- parameters --------------------------------------------------------------------------------
 
 void tex_parameter(Context* ctx, GLenum target, GLenum pname, const double* v, int n_given, bool int_form) {
-  if (target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP)
+  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP)
     return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture target");
   TextureObject* obj = ctx->bound_texture(target);
   if (!obj) return;
@@ -519,7 +549,7 @@ void get_tex_env(Context* ctx, GLenum target, GLenum pname, T* out) {
 
 template <class T>
 void get_tex_parameter(Context* ctx, GLenum target, GLenum pname, T* out) {
-  if (target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP)
+  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP)
     return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture target");
   const TextureObject* obj = ctx->bound_texture(target);
   const SamplerState& s = obj->sampler;
@@ -549,13 +579,12 @@ void get_tex_parameter(Context* ctx, GLenum target, GLenum pname, T* out) {
 
 template <class T>
 void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pname, T* out) {
-  const bool proxy = target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP;
+  const bool proxy = is_proxy(target);
   bool cube = target == GL_PROXY_TEXTURE_CUBE_MAP;
   const int face = proxy ? 0 : face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture image target");
   if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
-  const TextureObject* obj = proxy ? (target == GL_PROXY_TEXTURE_CUBE_MAP ? &ctx->proxy_cube : &ctx->proxy_2d)
-                                   : ctx->bound_texture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
+  const TextureObject* obj = proxy ? &proxy_object(ctx, target) : ctx->bound_texture(object_target(target));
   const Level* lv = obj && obj->faces[face][level] ? &*obj->faces[face][level] : nullptr;
   auto bits = [&](int which) -> int {  // which: 0 R, 1 G, 2 B, 3 A, 4 L, 5 I
     if (!lv) return 0;
@@ -646,6 +675,7 @@ void glDeleteTextures(GLsizei n, const GLuint* names) {
     // A deleted texture that is bound reverts the binding to 0 (§3.8.12); a recorded draw keeps
     // the raster texture it holds.
     for (auto& u : ctx->s.units) {
+      if (u.binding_1d == t) u.binding_1d = 0;
       if (u.binding_2d == t) u.binding_2d = 0;
       if (u.binding_cube == t) u.binding_cube = 0;
     }
@@ -654,9 +684,8 @@ void glDeleteTextures(GLsizei n, const GLuint* names) {
 
 void glBindTexture(GLenum target, GLuint name) {
   FFR_ENTER_OUTSIDE(glBindTexture, target, name);
-  if (target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP) {
-    if (target == GL_TEXTURE_1D || target == GL_TEXTURE_3D)
-      return ctx->set_error(GL_INVALID_ENUM, token_name(target) + ": 1D and 3D textures are not implemented yet");
+  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP) {
+    if (target == GL_TEXTURE_3D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + ": 3D textures are not implemented yet");
     return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture target");
   }
   if (name != 0) {
@@ -668,7 +697,8 @@ void glBindTexture(GLenum target, GLuint name) {
       return ctx->set_error(GL_INVALID_OPERATION, "the texture was first bound to another target");
     }
   }
-  (target == GL_TEXTURE_2D ? ctx->active().binding_2d : ctx->active().binding_cube) = name;
+  UnitState& u = ctx->active();
+  (target == GL_TEXTURE_2D ? u.binding_2d : target == GL_TEXTURE_1D ? u.binding_1d : u.binding_cube) = name;
 }
 
 GLboolean glIsTexture(GLuint name) {
@@ -705,19 +735,21 @@ void glPrioritizeTextures(GLsizei n, const GLuint* names, const GLclampf* priori
 void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLint border, GLenum format, GLenum type,
                   const GLvoid* data) {
   FFR_ENTER_OUTSIDE(glTexImage2D, target, level, internal_format, w, h, border, format, type, data);
+  if (object_target(target) == GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   tex_image(ctx, target, level, internal_format, w, h, border, format, type, data);
 }
 
 void glTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format, GLenum type,
                      const GLvoid* data) {
   FFR_ENTER_OUTSIDE(glTexSubImage2D, target, level, xo, yo, w, h, format, type, data);
+  if (object_target(target) == GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   tex_sub_image(ctx, target, level, xo, yo, w, h, format, type, data);
 }
 
 void glCopyTexImage2D(GLenum target, GLint level, GLenum internal_format, GLint x, GLint y, GLsizei w, GLsizei h, GLint border) {
   FFR_ENTER_OUTSIDE(glCopyTexImage2D, target, level, internal_format, x, y, w, h, border);
   bool cube = false;
-  if (face_of(target, cube) < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
+  if (face_of(target, cube) < 0 || target == GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   BaseFormat bf;
   if (!base_format_of(static_cast<GLint>(internal_format), bf) || internal_format == 1 || internal_format == 2 || internal_format == 3 ||
       internal_format == 4)
@@ -736,12 +768,56 @@ void glCopyTexImage2D(GLenum target, GLint level, GLenum internal_format, GLint 
 
 void glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x, GLint y, GLsizei w, GLsizei h) {
   FFR_ENTER_OUTSIDE(glCopyTexSubImage2D, target, level, xo, yo, x, y, w, h);
+  if (object_target(target) == GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, h);
   PixelStore saved = ctx->c.unpack;
   ctx->c.unpack = PixelStore{};
   ctx->c.unpack.alignment = 1;
   tex_sub_image(ctx, target, level, xo, yo, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.empty() ? nullptr : px.data());
+  ctx->c.unpack = saved;
+}
+
+// 1D textures (GL 1.5 §3.8.1): the 2D paths with height 1 (raster samples them at t = 1/2).
+void glTexImage1D(GLenum target, GLint level, GLint internal_format, GLsizei w, GLint border, GLenum format, GLenum type,
+                  const GLvoid* data) {
+  FFR_ENTER_OUTSIDE(glTexImage1D, target, level, internal_format, w, border, format, type, data);
+  if (target != GL_TEXTURE_1D && target != GL_PROXY_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 1D texture target");
+  tex_image(ctx, target, level, internal_format, w, 1, border, format, type, data);
+}
+
+void glTexSubImage1D(GLenum target, GLint level, GLint xo, GLsizei w, GLenum format, GLenum type, const GLvoid* data) {
+  FFR_ENTER_OUTSIDE(glTexSubImage1D, target, level, xo, w, format, type, data);
+  if (target != GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not GL_TEXTURE_1D");
+  tex_sub_image(ctx, target, level, xo, 0, w, 1, format, type, data);
+}
+
+void glCopyTexImage1D(GLenum target, GLint level, GLenum internal_format, GLint x, GLint y, GLsizei w, GLint border) {
+  FFR_ENTER_OUTSIDE(glCopyTexImage1D, target, level, internal_format, x, y, w, border);
+  if (target != GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not GL_TEXTURE_1D");
+  BaseFormat bf;
+  if (!base_format_of(static_cast<GLint>(internal_format), bf) || internal_format == 1 || internal_format == 2 || internal_format == 3 ||
+      internal_format == 4)
+    return ctx->set_error(GL_INVALID_ENUM, "internal format " + token_name(internal_format) + " is not a copy format");
+  std::string why;
+  if (const GLenum e = check_image(level, w, 1, border, false, why); e != GL_NO_ERROR) return ctx->set_error(e, why);
+  const std::vector<Rgba8> px = read_rect(ctx, x, y, w, 1);
+  PixelStore saved = ctx->c.unpack;
+  ctx->c.unpack = PixelStore{};
+  ctx->c.unpack.alignment = 1;
+  tex_image(ctx, target, level, static_cast<GLint>(internal_format), w, 1, border, GL_RGBA, GL_UNSIGNED_BYTE, px.empty() ? nullptr : px.data());
+  ctx->c.unpack = saved;
+}
+
+void glCopyTexSubImage1D(GLenum target, GLint level, GLint xo, GLint x, GLint y, GLsizei w) {
+  FFR_ENTER_OUTSIDE(glCopyTexSubImage1D, target, level, xo, x, y, w);
+  if (target != GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not GL_TEXTURE_1D");
+  if (w < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
+  const std::vector<Rgba8> px = read_rect(ctx, x, y, w, 1);
+  PixelStore saved = ctx->c.unpack;
+  ctx->c.unpack = PixelStore{};
+  ctx->c.unpack.alignment = 1;
+  tex_sub_image(ctx, target, level, xo, 0, w, 1, GL_RGBA, GL_UNSIGNED_BYTE, px.empty() ? nullptr : px.data());
   ctx->c.unpack = saved;
 }
 
@@ -754,7 +830,7 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   pixels::Format pf;
   pixels::Type pt;
   if (!color_transfer(ctx, format, type, pf, pt)) return;
-  const TextureObject* obj = ctx->bound_texture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D);
+  const TextureObject* obj = ctx->bound_texture(object_target(target));
   if (!obj || !obj->faces[face][level] || !out) return;
   const Level& lv = *obj->faces[face][level];
   // GL 1.5 §6.1.4: the image's components as R, G, B, A with L in R (not R + G + B).

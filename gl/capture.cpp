@@ -75,6 +75,8 @@ struct Writer {
     } else {
       def["levels"] = level_files(0);
     }
+    if (t.target() == TextureTarget::Texture1D)
+      note("a 1D texture is written as a 2D image of height 1, which the replay samples at the draw's t (GL ignores t)");
     textures[id] = def;
     return id;
   }

@@ -56,6 +56,7 @@ Context::Context(GLenum format_, int depth, int stencil_, int accum)
   for (auto& t : raster_pos.texcoord) t = {0, 0, 0, 1};
   default_2d.target = GL_TEXTURE_2D;
   default_cube.target = GL_TEXTURE_CUBE_MAP;
+  default_1d.target = GL_TEXTURE_1D;
   const char* dbg = std::getenv("FFRASTER_GL_DEBUG");
   debug = dbg && *dbg && std::strcmp(dbg, "0") != 0;
   if (const char* dir = std::getenv("FFRASTER_CAPTURE"); dir && *dir) capture = std::make_unique<Capture>(dir);
@@ -88,7 +89,7 @@ std::vector<glm::dmat4>& Context::matrix_stack() {
 }
 
 TextureObject* Context::texture_object(GLenum target, GLuint name) {
-  if (name == 0) return target == GL_TEXTURE_CUBE_MAP ? &default_cube : &default_2d;
+  if (name == 0) return target == GL_TEXTURE_CUBE_MAP ? &default_cube : target == GL_TEXTURE_1D ? &default_1d : &default_2d;
   auto it = textures.find(name);
   return it == textures.end() ? nullptr : &it->second;
 }
@@ -98,6 +99,7 @@ TextureObject* Context::bound_texture(GLenum target) {
   switch (target) {
     case GL_TEXTURE_2D: return texture_object(GL_TEXTURE_2D, u.binding_2d);
     case GL_TEXTURE_CUBE_MAP: return texture_object(GL_TEXTURE_CUBE_MAP, u.binding_cube);
+    case GL_TEXTURE_1D: return texture_object(GL_TEXTURE_1D, u.binding_1d);
     default: return nullptr;
   }
 }
@@ -121,7 +123,8 @@ const std::shared_ptr<const Texture>& Context::built(TextureObject& t) {
     if (chains[f].empty()) return t.built;
   }
   try {
-    if (faces == 1) t.built = std::make_shared<const Texture>(Texture::make_2d(format, std::move(chains[0])));
+    if (t.target == GL_TEXTURE_1D) t.built = std::make_shared<const Texture>(Texture::make_1d(format, std::move(chains[0])));
+    else if (faces == 1) t.built = std::make_shared<const Texture>(Texture::make_2d(format, std::move(chains[0])));
     else t.built = std::make_shared<const Texture>(Texture::make_cube(format, std::move(chains)));
   } catch (const std::invalid_argument&) {
     t.built.reset();  // e.g. cube faces of different sizes: not cube complete, the unit is disabled
@@ -204,8 +207,10 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
     d.current_texcoord[u] = us.current_texcoord;
     d.texture_matrix[u] = to_float(us.matrix.back());
     TextureObject* obj = nullptr;
+    // GL 1.5 §3.8.15: the cube map's enable wins over 2D's, 2D's over 1D's.
     if (us.enable_cube) obj = texture_object(GL_TEXTURE_CUBE_MAP, us.binding_cube);
     else if (us.enable_2d) obj = texture_object(GL_TEXTURE_2D, us.binding_2d);
+    else if (us.enable_1d) obj = texture_object(GL_TEXTURE_1D, us.binding_1d);
     f.units[u].env = us.env;
     f.units[u].env.env_color = rgba8(us.env_color);
     if (!obj) continue;

@@ -381,6 +381,24 @@ struct ListEntry<&glTexImage2D> : Compiled {
     return record_tex_image(ctx, a...);
   }
 };
+std::optional<ListCommand> record_tex_image_1d(Context* ctx, GLenum target, GLint level, GLint internal_format, GLsizei w, GLint border,
+                                               GLenum format, GLenum type, const void* data);
+std::optional<ListCommand> record_tex_sub_image_1d(Context* ctx, GLenum target, GLint level, GLint xo, GLsizei w, GLenum format,
+                                                   GLenum type, const void* data);
+template <>
+struct ListEntry<&glTexImage1D> : Compiled {
+  template <class... A>
+  static std::optional<ListCommand> record(Context* ctx, const A&... a) {
+    return record_tex_image_1d(ctx, a...);
+  }
+};
+template <>
+struct ListEntry<&glTexSubImage1D> : Compiled {
+  template <class... A>
+  static std::optional<ListCommand> record(Context* ctx, const A&... a) {
+    return record_tex_sub_image_1d(ctx, a...);
+  }
+};
 template <>
 struct ListEntry<&glTexSubImage2D> : Compiled {
   template <class... A>

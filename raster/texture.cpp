@@ -69,6 +69,14 @@ Texture Texture::make_2d(BaseFormat format, std::vector<TexImage> levels) {
   return t;
 }
 
+Texture Texture::make_1d(BaseFormat format, std::vector<TexImage> levels) {
+  for (const TexImage& img : levels)
+    if (img.height != 1) throw std::invalid_argument("make_1d: a level of height other than 1");
+  Texture t = make_2d(format, std::move(levels));
+  t.target_ = TextureTarget::Texture1D;
+  return t;
+}
+
 void Texture::pack() {
   packed_.clear();
   const auto& levels = faces_[0];
@@ -471,7 +479,14 @@ Rgba8 sample_one(const Setup& st, const TexCoord& tc) {
 
 }  // namespace
 
-Rgba8 sample(const Texture& tex, const SamplerState& s, const TexCoord& tc) { return sample_one(prepare(tex, s), tc); }
+Rgba8 sample(const Texture& tex, const SamplerState& s, const TexCoord& tc) {
+  if (tex.target() == TextureTarget::Texture1D) {
+    TexCoord one = tc;
+    one.t = 0.5f, one.dtdx = one.dtdy = 0.0f;
+    return sample_one(prepare(tex, s), one);
+  }
+  return sample_one(prepare(tex, s), tc);
+}
 
 bool repeat_pot_chain(const Texture& tex, const SamplerState& s, RepeatPotChain& out) {
   if (tex.target() != TextureTarget::Texture2D || !tex.packed() || s.wrap_s != Wrap::Repeat || s.wrap_t != Wrap::Repeat ||
@@ -504,6 +519,14 @@ bool same_layout(const RepeatPotChain& a, const RepeatPotChain& b) {
 
 void sample_span(const Texture& tex, const SamplerState& s, const TexCoord* tc, std::size_t n, Rgba8* out) {
   const Setup st = prepare(tex, s);
+  if (tex.target() == TextureTarget::Texture1D) {
+    for (std::size_t i = 0; i < n; ++i) {
+      TexCoord one = tc[i];
+      one.t = 0.5f, one.dtdx = one.dtdy = 0.0f;
+      out[i] = sample_one(st, one);
+    }
+    return;
+  }
   for (std::size_t i = 0; i < n; ++i) out[i] = sample_one(st, tc[i]);
 }
 

@@ -18,7 +18,9 @@
 
 namespace ffr {
 
-enum class TextureTarget : std::uint8_t { Texture2D, CubeMap };
+// A 1D texture (GL_TEXTURE_1D) is a 2D one of height 1 sampled at t = 1/2 with no t
+// derivatives: then GL's 1D filtering and λ (of s alone) are the 2D ones exactly.
+enum class TextureTarget : std::uint8_t { Texture2D, CubeMap, Texture1D };
 enum class Wrap : std::uint8_t { Repeat, Clamp, ClampToEdge, ClampToBorder, MirroredRepeat };
 enum class Filter : std::uint8_t {
   Nearest,
@@ -74,6 +76,8 @@ class Texture {
   // A mipmap chain whose sizes do not follow level 0 is accepted: it makes the texture
   // incomplete for mipmapping filters (§3.8.10), as in GL.
   static Texture make_2d(BaseFormat format, std::vector<TexImage> levels);
+  // Levels of height 1 (std::invalid_argument otherwise).
+  static Texture make_1d(BaseFormat format, std::vector<TexImage> levels);
   static Texture make_cube(BaseFormat format, std::array<std::vector<TexImage>, 6> faces);
   // Replaces levels 1..p of every face by the chain built from level 0 (p = ⌊log2 max(w, h)⌋,
   // sizes max(1, ⌊size/2⌋) per step), as GENERATE_MIPMAP / gluBuild2DMipmaps would: each texel

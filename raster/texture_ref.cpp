@@ -204,6 +204,7 @@ Rgba8 sample_texture(const Texture& tex, const SamplerState& s, const TexCoord& 
   int face = 0;
   float fs = tc.s, ft = tc.t;
   double dsdx = tc.dsdx, dtdx = tc.dtdx, dsdy = tc.dsdy, dtdy = tc.dtdy;
+  if (tex.target() == TextureTarget::Texture1D) ft = 0.5f, dtdx = dtdy = 0.0;  // texture.h: a 1D texture
   if (tex.target() == TextureTarget::CubeMap) {
     auto fin = [](float v) { return std::isfinite(v) ? static_cast<double>(v) : 0.0; };
     auto nz = [](float v) { return std::isnan(v) ? 0.0 : static_cast<double>(v); };

@@ -406,6 +406,82 @@ TEST_F(Pixels, PixelTransfer) {
   EXPECT_EQ(err(), static_cast<GLenum>(GL_INVALID_ENUM));
 }
 
+// 1D textures (GL 1.5 §3.8): a 1D texture samples by s alone. Quads with t varying wildly, under
+// every filter and wrap, give the same bytes as a 2D texture of height 1 sampled at t = 1/2 (the
+// same texels, the same λ from s); glTexSubImage1D, glCopyTexImage1D and glCopyTexSubImage1D
+// write the level; the queries and errors.
+TEST_F(Pixels, OneDimensionalTextures) {
+  std::vector<std::uint8_t> texels(16 * 4);
+  for (std::size_t i = 0; i < texels.size(); ++i) texels[i] = static_cast<std::uint8_t>(37 * i + 11);
+  const GLenum filters[][2] = {{GL_NEAREST, GL_NEAREST}, {GL_LINEAR, GL_LINEAR}, {GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR},
+                               {GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST}};
+  const GLenum wraps[] = {GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT, GL_CLAMP};
+  GLuint t1 = 0, t2 = 0;
+  glGenTextures(1, &t1);
+  glGenTextures(1, &t2);
+  glBindTexture(GL_TEXTURE_1D, t1);
+  glTexParameteri(GL_TEXTURE_1D, GL_GENERATE_MIPMAP, GL_TRUE);
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+  glBindTexture(GL_TEXTURE_2D, t2);
+  glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+  GLint bound = 0;
+  glGetIntegerv(GL_TEXTURE_BINDING_1D, &bound);
+  EXPECT_EQ(bound, static_cast<GLint>(t1));
+  auto draw = [&](bool one_d) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(one_d ? GL_TEXTURE_1D : GL_TEXTURE_2D);
+    glBegin(GL_QUADS);
+    const float s0 = -0.7f, s1 = 2.3f;
+    glTexCoord2f(s0, one_d ? -3.0f : 0.5f), glVertex2f(-1, -1);
+    glTexCoord2f(s1, one_d ? 5.0f : 0.5f), glVertex2f(1, -1);
+    glTexCoord2f(s1 * 0.5f, one_d ? 0.25f : 0.5f), glVertex2f(1, 1);
+    glTexCoord2f(s0 * 2.0f, one_d ? 9.0f : 0.5f), glVertex2f(-1, 1);
+    glEnd();
+    glDisable(one_d ? GL_TEXTURE_1D : GL_TEXTURE_2D);
+    glFinish();
+    return buf;
+  };
+  for (const auto& f : filters)
+    for (const GLenum w : wraps) {
+      for (const GLenum target : {GL_TEXTURE_1D, GL_TEXTURE_2D}) {
+        glTexParameteri(target, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(f[0]));
+        glTexParameteri(target, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(f[1]));
+        glTexParameteri(target, GL_TEXTURE_WRAP_S, static_cast<GLint>(w));
+      }
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      EXPECT_EQ(draw(true), draw(false)) << f[0] << " " << w;
+    }
+  // glTexSubImage1D and the copies write the level.
+  const GLubyte red[8] = {255, 0, 0, 255, 255, 0, 0, 255};
+  glTexSubImage1D(GL_TEXTURE_1D, 0, 3, 2, GL_RGBA, GL_UNSIGNED_BYTE, red);
+  std::vector<GLubyte> back(16 * 4);
+  glGetTexImage(GL_TEXTURE_1D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back.data());
+  EXPECT_EQ(back[3 * 4], 255);
+  EXPECT_EQ(back[4 * 4 + 1], 0);
+  EXPECT_EQ(back[2 * 4], texels[2 * 4]);
+  glClearColor(0, 1, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glCopyTexSubImage1D(GL_TEXTURE_1D, 0, 0, 0, 0, 2);
+  glGetTexImage(GL_TEXTURE_1D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back.data());
+  EXPECT_EQ(back[1], 255);
+  EXPECT_EQ(back[0], 0);
+  glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 0, 0, 8, 0);
+  GLint width = 0;
+  glGetTexLevelParameteriv(GL_TEXTURE_1D, 0, GL_TEXTURE_WIDTH, &width);
+  EXPECT_EQ(width, 8);
+  glTexImage1D(GL_PROXY_TEXTURE_1D, 0, GL_RGBA, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glGetTexLevelParameteriv(GL_PROXY_TEXTURE_1D, 0, GL_TEXTURE_WIDTH, &width);
+  EXPECT_EQ(width, 64);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  glTexImage1D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glTexImage2D(GL_TEXTURE_1D, 0, GL_RGBA, 4, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glBindTexture(GL_TEXTURE_2D, t1);  // first bound as 1D
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+}
+
 TEST_F(Pixels, TheErrorsGlNames) {
   const auto img = image();
   auto err = [] { return glGetError(); };

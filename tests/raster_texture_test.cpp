@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -819,6 +820,40 @@ TEST(TextureObject, ValidationRejectsBadImages) {
   EXPECT_THROW(Texture::make_cube(BaseFormat::Rgba, {sq, sq, sq, sq, sq, rect}), std::invalid_argument);
   EXPECT_THROW(Texture::make_cube(BaseFormat::Rgba, {sq, sq, sq, sq, sq, {}}), std::invalid_argument);
   EXPECT_NO_THROW(Texture::make_cube(BaseFormat::Rgba, {sq, sq, sq, sq, sq, sq}));
+}
+
+// A 1D texture samples at t = 1/2 with no t derivatives (raster/texture.h): sample() and the
+// reference agree with each other and with the height-1 2D texture sampled there, for every
+// filter and wrap, whatever the fragment's t.
+TEST(RasterTexture, OneDimensionalTexturesIgnoreT) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> u(-3, 3), d(-0.5f, 0.5f);
+  std::vector<TexImage> levels;
+  for (int w = 32; w >= 1; w /= 2) {
+    TexImage img;
+    img.width = w, img.height = 1;
+    for (int i = 0; i < w; ++i) img.texels.push_back({static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng()), 255});
+    levels.push_back(img);
+  }
+  const Texture one = Texture::make_1d(BaseFormat::Rgba, levels), two = Texture::make_2d(BaseFormat::Rgba, levels);
+  const Filter filters[] = {Filter::Nearest, Filter::Linear, Filter::NearestMipmapLinear, Filter::LinearMipmapLinear};
+  const Wrap wraps[] = {Wrap::Repeat, Wrap::Clamp, Wrap::ClampToEdge, Wrap::ClampToBorder, Wrap::MirroredRepeat};
+  int checked = 0;
+  for (const Filter f : filters)
+    for (const Wrap w : wraps) {
+      SamplerState s;
+      s.min_filter = f, s.mag_filter = f == Filter::Nearest ? Filter::Nearest : Filter::Linear, s.wrap_s = w, s.wrap_t = w;
+      for (int k = 0; k < 500; ++k) {
+        TexCoord tc;
+        tc.s = u(rng), tc.t = u(rng), tc.dsdx = d(rng), tc.dsdy = d(rng), tc.dtdx = d(rng), tc.dtdy = d(rng);
+        TexCoord flat = tc;
+        flat.t = 0.5f, flat.dtdx = flat.dtdy = 0;
+        const Rgba8 a = sample(one, s, tc), b = ref::sample_texture(one, s, tc), c = sample(two, s, flat);
+        ASSERT_TRUE(a == b && a == c) << k;
+        ++checked;
+      }
+    }
+  std::printf("%d 1D samples\n", checked);
 }
 
 }  // namespace
