@@ -307,6 +307,10 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
       out.add(static_cast<double>(s.transfer.rgba_maps[pname - GL_PIXEL_MAP_R_TO_R_SIZE].size()));
       return true;
     case GL_MAX_EVAL_ORDER: out.add(kMaxEvalOrder); return true;
+    case GL_RENDER_MODE: out.add(ctx->render_mode); return true;
+    case GL_NAME_STACK_DEPTH: out.add(static_cast<double>(ctx->name_stack.size())); return true;
+    case GL_MAX_NAME_STACK_DEPTH: out.add(64); return true;
+    case GL_SELECTION_BUFFER_SIZE: out.add(ctx->select_size); return true;
     case GL_MAP1_GRID_DOMAIN: out.add(s.grid1_u1); out.add(s.grid1_u2); return true;
     case GL_MAP1_GRID_SEGMENTS: out.add(s.grid1_n); return true;
     case GL_MAP2_GRID_DOMAIN: out.add(s.grid2_u1); out.add(s.grid2_u2); out.add(s.grid2_v1); out.add(s.grid2_v2); return true;

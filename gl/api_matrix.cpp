@@ -185,6 +185,7 @@ void raster_pos(Context* ctx, double x, double y, double z, double w) {
   Context::RasterPos& rp = ctx->raster_pos;
   rp.valid = r.valid;
   if (!r.valid) return;  // the other raster state is left as it was (§2.13)
+  if (ctx->render_mode == GL_SELECT) ctx->record_hit(r.window.z, r.window.z);  // §5.2: a valid raster position is a hit
   rp.window = r.window;
   rp.distance = r.distance;
   rp.color = r.lit ? r.color : clamp01v(ctx->current_color);
@@ -199,6 +200,7 @@ void window_pos(Context* ctx, double x, double y, double z) {
   const double n = ctx->s.depth_near, f = ctx->s.depth_far, zc = clamp01d(z);
   rp.valid = true;
   rp.window = {x, y, n + zc * (f - n), 1.0};
+  if (ctx->render_mode == GL_SELECT) ctx->record_hit(rp.window.z, rp.window.z);
   rp.distance = ctx->s.fog_coord_src == GL_FOG_COORD ? ctx->current_fog_coord : 0.0;
   rp.color = clamp01v(ctx->current_color);
   rp.secondary = clamp01v(ctx->current_secondary);

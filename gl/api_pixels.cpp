@@ -38,6 +38,7 @@ PixelRectangle at_raster_position(const Context* ctx) {
 // The rectangle's fragments (or with `stencil` its stencil indices) under the current state,
 // after what is recorded; an active occlusion query counts the fragments that pass.
 void draw_rectangle(Context* ctx, const PixelRectangle& r, const char* entry, std::span<const std::uint8_t> stencil = {}) {
+  if (ctx->render_mode == GL_SELECT) return ctx->record_hit(r.depth, r.depth);  // nothing is drawn in selection mode
   ctx->flush_pending();
   ctx->ensure_fb();
   std::vector<std::shared_ptr<const Texture>> used;

@@ -1273,7 +1273,8 @@ void glGetPointerv(GLenum pname, GLvoid** params) {
     case GL_INDEX_ARRAY_POINTER: *params = const_cast<void*>(c.index.pointer); return;
     case GL_EDGE_FLAG_ARRAY_POINTER: *params = const_cast<void*>(c.edge_flag.pointer); return;
     case GL_TEXTURE_COORD_ARRAY_POINTER: *params = const_cast<void*>(c.texcoord[c.client_active_unit].pointer); return;
-    case GL_FEEDBACK_BUFFER_POINTER: case GL_SELECTION_BUFFER_POINTER: *params = nullptr; return;
+    case GL_FEEDBACK_BUFFER_POINTER: *params = nullptr; return;
+    case GL_SELECTION_BUFFER_POINTER: *params = ctx->select_buffer; return;
     default: ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a pointer");
   }
 }

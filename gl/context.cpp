@@ -4,6 +4,8 @@
 
 #include <GL/osmesa.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -12,6 +14,7 @@
 
 #include "gl/capture.h"
 #include "gl/debug.h"
+#include "raster/select.h"
 #include "gl/enums.h"
 #include "raster/fixed.h"
 
@@ -299,6 +302,15 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
 void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>> used, VertexArrays v,
                      std::vector<std::uint32_t> indices, std::uint64_t call, const char* entry) {
   if (indices.empty() || (state.primitive == Primitive::Triangles && indices.size() < 3) || width == 0) return;
+  if (render_mode == GL_SELECT) {
+    // Selection rasterizes nothing: the primitives that would be rasterized are hits.
+    try {
+      const SelectionDepths d = selection_depths(v, indices, state);
+      if (d.hit) record_hit(d.min, d.max);
+    } catch (const std::invalid_argument&) {
+    }
+    return;
+  }
   if (s.viewport[2] == 0 || s.viewport[3] == 0) return;  // an empty viewport draws nothing
   // A current value that every vertex of the draw overrides with its own reaches no pixel: set
   // to GL's default, so that consecutive glBegin/glEnd batches, whose current colour has moved
@@ -340,6 +352,33 @@ void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>
   }
   record_pending();
   pending = PendingDraw{std::move(state), std::move(v), std::move(indices), std::move(used), call, entry, query_samples};
+}
+
+void Context::record_hit(double lo, double hi) {
+  hit = true;
+  hit_min = std::min(hit_min, lo);
+  hit_max = std::max(hit_max, hi);
+}
+
+void Context::write_hit_record() {
+  if (!hit) return;
+  hit = false;
+  // {names, z min, z max, the names}, z scaled to [0, 2^32 − 1] (GL 1.5 §5.2).
+  auto z = [](double v) { return static_cast<GLuint>(std::llround(std::clamp(v, 0.0, 1.0) * 4294967295.0)); };
+  std::vector<GLuint> rec;
+  rec.push_back(static_cast<GLuint>(name_stack.size()));
+  rec.push_back(z(hit_min));
+  rec.push_back(z(hit_max));
+  rec.insert(rec.end(), name_stack.begin(), name_stack.end());
+  hit_min = 1.0, hit_max = 0.0;
+  for (const GLuint w : rec) {
+    if (select_used >= select_size) {
+      select_overflow = true;
+      return;
+    }
+    select_buffer[select_used++] = w;
+  }
+  ++hit_records;
 }
 
 void Context::record_pending() {

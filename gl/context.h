@@ -366,6 +366,20 @@ class Context {
   std::array<Map1, 9> map1 = default_maps<Map1>();
   std::array<Map2, 9> map2 = default_maps<Map2>();
 
+  // ---- selection (GL 1.5 §5.2): the render mode, the buffer, the name stack, the pending hit
+  GLenum render_mode = GL_RENDER;
+  GLuint* select_buffer = nullptr;
+  GLsizei select_size = 0;
+  std::vector<GLuint> name_stack;
+  bool hit = false;
+  double hit_min = 1.0, hit_max = 0.0;
+  GLsizei select_used = 0;  // words written
+  GLint hit_records = 0;
+  bool select_overflow = false;
+  // Records a hit at window depths [lo, hi] (selection mode); writes the pending hit record.
+  void record_hit(double lo, double hi);
+  void write_hit_record();
+
   // ---- occlusion queries ----------------------------------------------------------------------
   std::map<GLuint, QueryObject> queries;  // every name in use, reserved or begun
   GLuint next_query_name = 1;

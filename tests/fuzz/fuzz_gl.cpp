@@ -816,7 +816,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         // Names a call may run: below the list being compiled (glCallLists adds the base, at most 2).
         auto allowed = [&](GLuint name) { return compiling ? name < compiling && list_calls < 3 : outer_calls < 16; };
         const std::uint8_t k = in.byte();
-        switch (k % 13) {
+        switch (k % 14) {
+          case 13: {  // selection: the buffer (of `out`, at most 64 words), the mode, the name stack
+            static const GLenum kModesR[] = {GL_RENDER, GL_SELECT, GL_SELECT, GL_FEEDBACK, kBad};
+            const std::uint8_t e = in.byte();
+            switch (e % 6) {
+              case 0: glSelectBuffer(static_cast<GLsizei>(in.byte() % 66) - 1, reinterpret_cast<GLuint*>(out + 8192)); break;
+              case 1: (void)glRenderMode(in.pick(kModesR)); break;
+              case 2: glInitNames(); break;
+              case 3: glLoadName(in.byte()); break;
+              case 4: glPushName(in.byte()); break;
+              default: glPopName();
+            }
+            break;
+          }
           case 12: {  // evaluators: maps of small orders from the arena's floats, grids, meshes, points
             static const GLenum kMeshModes[] = {GL_POINT, GL_LINE, GL_FILL, kBad};
             const std::uint8_t e = in.byte();
