@@ -77,36 +77,68 @@ GLuint glGenLists(GLsizei range) {
     return 0;
   }
   if (range == 0) return 0;
-  // The first run of `range` unused names from 1.
-  GLuint first = 1;
-  for (auto it = ctx->lists.lower_bound(first); it != ctx->lists.end() && it->first - first < static_cast<GLuint>(range); ++it)
-    first = it->first + 1;
-  if (first == 0 || 0xFFFFFFFFu - first + 1 < static_cast<GLuint>(range)) {
-    ctx->set_error(GL_OUT_OF_MEMORY, "no run of that many unused list names");
-    return 0;
+  // The first run of `range` unused names from 1: past every list and reserved run it meets.
+  const std::uint64_t n = static_cast<std::uint64_t>(range);
+  std::uint64_t first = 1;
+  for (;;) {
+    const std::uint64_t end = first + n;
+    if (end > (std::uint64_t{1} << 32)) {
+      ctx->set_error(GL_OUT_OF_MEMORY, "no run of that many unused list names");
+      return 0;
+    }
+    auto r = ctx->reserved_lists.upper_bound(first);
+    if (r != ctx->reserved_lists.begin() && std::prev(r)->second > first) {
+      first = std::prev(r)->second;
+      continue;
+    }
+    if (r != ctx->reserved_lists.end() && r->first < end) {
+      first = r->second;
+      continue;
+    }
+    auto l = ctx->lists.lower_bound(static_cast<GLuint>(first));
+    if (l != ctx->lists.end() && l->first < end) {
+      first = std::uint64_t{l->first} + 1;
+      continue;
+    }
+    break;
   }
   try {
-    for (GLuint k = 0; k < static_cast<GLuint>(range); ++k) ctx->lists[first + k] = std::make_shared<const DisplayList>();
+    ctx->reserved_lists[first] = first + n;
   } catch (const std::bad_alloc&) {
-    for (GLuint k = 0; k < static_cast<GLuint>(range); ++k) ctx->lists.erase(first + k);
     ctx->set_error(GL_OUT_OF_MEMORY, "out of memory reserving list names");
     return 0;
   }
-  return first;
+  return static_cast<GLuint>(first);
 }
 
 GLboolean glIsList(GLuint list) {
   FFR_ENTER_OUTSIDE_R(GL_FALSE, glIsList, list);
-  return ctx->lists.count(list) ? GL_TRUE : GL_FALSE;
+  if (ctx->lists.count(list)) return GL_TRUE;
+  auto r = ctx->reserved_lists.upper_bound(list);
+  return r != ctx->reserved_lists.begin() && std::prev(r)->second > list ? GL_TRUE : GL_FALSE;
 }
 
 void glDeleteLists(GLuint list, GLsizei range) {
   FFR_ENTER_OUTSIDE(glDeleteLists, list, range);
   if (range < 0) return ctx->set_error(GL_INVALID_VALUE, "negative range");
   if (range == 0) return;
-  const std::uint64_t end = static_cast<std::uint64_t>(list) + static_cast<std::uint64_t>(range);  // past the last name
+  const std::uint64_t lo = list, hi = lo + static_cast<std::uint64_t>(range);  // [lo, hi)
   auto it = ctx->lists.lower_bound(list);
-  while (it != ctx->lists.end() && it->first < end) it = ctx->lists.erase(it);
+  while (it != ctx->lists.end() && it->first < hi) it = ctx->lists.erase(it);
+  // The reserved runs lose [lo, hi): a run across an end keeps its part outside.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> keep;
+  auto r = ctx->reserved_lists.upper_bound(lo);
+  if (r != ctx->reserved_lists.begin()) --r;
+  while (r != ctx->reserved_lists.end() && r->first < hi) {
+    if (r->second <= lo) {
+      ++r;
+      continue;
+    }
+    if (r->first < lo) keep.emplace_back(r->first, lo);
+    if (r->second > hi) keep.emplace_back(hi, r->second);
+    r = ctx->reserved_lists.erase(r);
+  }
+  for (const auto& [a, b] : keep) ctx->reserved_lists[a] = b;
 }
 
 void glNewList(GLuint list, GLenum mode) {

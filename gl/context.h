@@ -350,9 +350,11 @@ class Context {
   std::array<Material, 2> begin_materials{};
 
   // ---- display lists ------------------------------------------------------------------------
-  // Every name in use, those glGenLists reserved with empty lists; shared so that a list being
-  // executed lives until it ends.
+  // The lists by name; shared so that a list being executed lives until it ends. Names glGenLists
+  // reserved that hold no list yet are runs [first, end) in reserved_lists (a run of a billion
+  // names costs one entry).
   std::map<GLuint, std::shared_ptr<const DisplayList>> lists;
+  std::map<std::uint64_t, std::uint64_t> reserved_lists;
   std::shared_ptr<DisplayList> list_new;  // the list glNewList began, until glEndList
   GLuint list_index = 0;                  // its name (GL_LIST_INDEX)
   GLenum list_mode = 0;                   // GL_COMPILE or GL_COMPILE_AND_EXECUTE (GL_LIST_MODE)

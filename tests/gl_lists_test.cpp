@@ -297,6 +297,25 @@ TEST_F(Lists, NamesAndDeletion) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+// A huge reservation costs nothing and splits when a part of it is deleted.
+TEST_F(Lists, HugeRangesOfNames) {
+  const GLuint first = glGenLists(0x7FFFFFFF);
+  EXPECT_EQ(first, 1u);
+  EXPECT_TRUE(glIsList(1) && glIsList(0x7FFFFFFF));
+  EXPECT_FALSE(glIsList(0x80000000u));
+  glDeleteLists(1000, 10);
+  EXPECT_TRUE(glIsList(999) && glIsList(1010));
+  EXPECT_FALSE(glIsList(1000) || glIsList(1009));
+  EXPECT_EQ(glGenLists(10), 1000u);  // the hole
+  EXPECT_EQ(glGenLists(11), 0x80000000u);
+  EXPECT_EQ(glGenLists(0x7FFFFFFF), 0u);  // no room left above
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_OUT_OF_MEMORY));
+  glDeleteLists(0, 0x7FFFFFFF);
+  glDeleteLists(0x7FFFFFFF, 0x7FFFFFFF);
+  EXPECT_FALSE(glIsList(5) || glIsList(0x80000005u));
+  EXPECT_EQ(glGenLists(3), 1u);
+}
+
 TEST_F(Lists, TheErrorsGlNames) {
   auto err = [] { return glGetError(); };
   EXPECT_EQ(glGenLists(-1), 0u);
