@@ -1,6 +1,7 @@
 // gl/api_lists.cpp — display lists (GL 1.5 §5.4): names, glNewList/glEndList, execution.
 // How each command is compiled is gl/lists.h's; FFR_ENTER applies it.
 // In: the list calls. Out: Context::lists, and the commands of a list executed in order.
+#include <array>
 #include <cstring>
 
 #include "gl/api.h"
@@ -125,8 +126,10 @@ void glDeleteLists(GLuint list, GLsizei range) {
   const std::uint64_t lo = list, hi = lo + static_cast<std::uint64_t>(range);  // [lo, hi)
   auto it = ctx->lists.lower_bound(list);
   while (it != ctx->lists.end() && it->first < hi) it = ctx->lists.erase(it);
-  // The reserved runs lose [lo, hi): a run across an end keeps its part outside.
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> keep;
+  // The reserved runs lose [lo, hi): a run across an end keeps its part outside (the at most two
+  // such parts, kept in place, so nothing here allocates).
+  std::array<std::pair<std::uint64_t, std::uint64_t>, 2> keep{};
+  int kept = 0;
   auto r = ctx->reserved_lists.upper_bound(lo);
   if (r != ctx->reserved_lists.begin()) --r;
   while (r != ctx->reserved_lists.end() && r->first < hi) {
@@ -134,11 +137,21 @@ void glDeleteLists(GLuint list, GLsizei range) {
       ++r;
       continue;
     }
-    if (r->first < lo) keep.emplace_back(r->first, lo);
-    if (r->second > hi) keep.emplace_back(hi, r->second);
+    if (r->first < lo) {
+      if (r->second > hi) keep[static_cast<std::size_t>(kept++)] = {hi, r->second};  // a run across both ends
+      r->second = lo;  // the part below stays, in its node
+      ++r;
+      continue;
+    }
+    if (r->second > hi) keep[static_cast<std::size_t>(kept++)] = {hi, r->second};
     r = ctx->reserved_lists.erase(r);
   }
-  for (const auto& [a, b] : keep) ctx->reserved_lists[a] = b;
+  // The part above a run that began inside the range: one new node, which may fail.
+  try {
+    for (int i = 0; i < kept; ++i) ctx->reserved_lists[keep[static_cast<std::size_t>(i)].first] = keep[static_cast<std::size_t>(i)].second;
+  } catch (const std::bad_alloc&) {
+    ctx->set_error(GL_OUT_OF_MEMORY, "out of memory keeping the reserved list names");
+  }
 }
 
 void glNewList(GLuint list, GLenum mode) {

@@ -486,7 +486,7 @@ void glAccum(GLenum op, GLfloat value) {
     default: return ctx->set_error(GL_INVALID_ENUM, token_name(op) + " is not an accumulation operation");
   }
   if (!ctx->accum) return ctx->set_error(GL_INVALID_OPERATION, "the context has no accumulation buffer");
-  if (!ctx->buffer) return;
+  if (!ctx->buffer || ctx->render_mode != GL_RENDER) return;
   const ServerState& s = ctx->s;
   if (o == AccumOp::Return && s.draw_buffer == GL_NONE) return;
   ctx->flush_pending();
@@ -505,6 +505,7 @@ void glClear(GLbitfield mask) {
   FFR_ENTER_OUTSIDE(glClear, mask);
   if (mask & ~static_cast<GLbitfield>(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT))
     return ctx->set_error(GL_INVALID_VALUE, "glClear mask has bits other than the four buffer bits");
+  if (ctx->render_mode != GL_RENDER) return;  // selection renders nothing (as Mesa: no clear either)
   if (!ctx->buffer) return;
   ServerState& s = ctx->s;
   // The clear honours the scissor box (§4.2.3) and the colour and depth masks.
@@ -731,8 +732,16 @@ void glPopAttrib() {
     for (int u = 0; u < kUnits; ++u) {
       UnitState& d = s.units[u];
       const UnitState& src = o.units[u];
-      d.enable_2d = src.enable_2d, d.enable_cube = src.enable_cube, d.binding_2d = src.binding_2d, d.binding_cube = src.binding_cube;
-      d.enable_1d = src.enable_1d, d.binding_1d = src.binding_1d;
+      // A binding comes back only to a texture that still exists with that target (a name deleted
+      // or reused for another target since the push reverts to 0, as deletion unbinds it).
+      auto live = [&](GLuint name, GLenum target) {
+        if (name == 0) return name;
+        auto it = ctx->textures.find(name);
+        return it != ctx->textures.end() && it->second.target == target ? name : 0u;
+      };
+      d.enable_2d = src.enable_2d, d.enable_cube = src.enable_cube, d.enable_1d = src.enable_1d;
+      d.binding_2d = live(src.binding_2d, GL_TEXTURE_2D), d.binding_cube = live(src.binding_cube, GL_TEXTURE_CUBE_MAP);
+      d.binding_1d = live(src.binding_1d, GL_TEXTURE_1D);
       d.env = src.env, d.env_color = src.env_color, d.lod_bias = src.lod_bias;
       d.texgen_enable = src.texgen_enable, d.texgen_mode = src.texgen_mode, d.texgen_planes = src.texgen_planes;
     }

@@ -101,8 +101,8 @@ void unpack_colors(Context* ctx, GLenum format, GLenum type, GLsizei w, GLsizei 
     pixels::indices_to_colors(ctx->s.transfer, idx, out);
     return;
   }
-  pixels::Format f;
-  pixels::Type t;
+  pixels::Format f{};
+  pixels::Type t{};
   pixel_format(format, f);
   pixel_type(type, t);
   pixels::unpack(f, t, w, h, data, store_of(u), out);
@@ -552,6 +552,7 @@ void get_tex_parameter(Context* ctx, GLenum target, GLenum pname, T* out) {
   if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP)
     return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture target");
   const TextureObject* obj = ctx->bound_texture(target);
+  if (!obj) return;  // a binding whose object is gone (bindings revert to 0 on deletion)
   const SamplerState& s = obj->sampler;
   switch (pname) {
     case GL_TEXTURE_MIN_FILTER: *out = out_value<T>(to_gl(kFilters, s.min_filter)); return;

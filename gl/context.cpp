@@ -365,19 +365,17 @@ void Context::write_hit_record() {
   hit = false;
   // {names, z min, z max, the names}, z scaled to [0, 2^32 − 1] (GL 1.5 §5.2).
   auto z = [](double v) { return static_cast<GLuint>(std::llround(std::clamp(v, 0.0, 1.0) * 4294967295.0)); };
-  std::vector<GLuint> rec;
-  rec.push_back(static_cast<GLuint>(name_stack.size()));
-  rec.push_back(z(hit_min));
-  rec.push_back(z(hit_max));
-  rec.insert(rec.end(), name_stack.begin(), name_stack.end());
+  const GLuint head[3] = {static_cast<GLuint>(name_stack.size()), z(hit_min), z(hit_max)};
   hit_min = 1.0, hit_max = 0.0;
-  for (const GLuint w : rec) {
-    if (select_used >= select_size) {
-      select_overflow = true;
-      return;
-    }
+  auto put = [&](GLuint w) {
+    if (select_used >= select_size) return select_overflow = true, false;
     select_buffer[select_used++] = w;
-  }
+    return true;
+  };
+  for (const GLuint w : head)
+    if (!put(w)) return;
+  for (const GLuint w : name_stack)
+    if (!put(w)) return;
   ++hit_records;
 }
 

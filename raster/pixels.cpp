@@ -433,7 +433,8 @@ void transfer_stencil(const PixelTransfer& t, std::span<const long long> indices
   for (std::size_t i = 0; i < indices.size(); ++i) {
     const long long v = shifted_index(t, indices[i]);
     if (t.map_stencil) {
-      const float m = t.stencil_map[static_cast<std::size_t>(v & static_cast<long long>(t.stencil_map.size() - 1))];
+      float m = t.stencil_map[static_cast<std::size_t>(v & static_cast<long long>(t.stencil_map.size() - 1))];
+      if (!(m == m)) m = 0;  // a NaN entry (S_TO_S is stored as given) maps to 0
       out[i] = static_cast<std::uint8_t>(static_cast<long long>(round_even(std::clamp(static_cast<double>(m), -1e9, 1e9))) & 0xFF);
     } else {
       out[i] = static_cast<std::uint8_t>(v & 0xFF);

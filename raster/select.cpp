@@ -2,6 +2,7 @@
 #include "raster/select.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -50,7 +51,12 @@ SelectionDepths selection_depths(const VertexArrays& v, std::span<const std::uin
     const glm::dvec4 eye = mv * glm::dvec4(v.positions[i]);
     return Vertex{proj * eye, eye};
   };
+  auto finite = [](const glm::dvec4& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z) && std::isfinite(a.w); };
   auto primitive = [&](std::vector<Vertex> p, bool polygon) {
+    // The draw drops a primitive with a non-finite vertex before clipping, and one whose clipped
+    // vertices do not all have w > 0 after it: neither can be a hit.
+    for (const Vertex& x : p)
+      if (!finite(x.clip) || !finite(x.eye)) return;
     for (int axis = 0; axis < 3; ++axis) {
       clip(p, polygon, [&](const Vertex& x) { return x.clip.w - x.clip[axis]; });
       clip(p, polygon, [&](const Vertex& x) { return x.clip.w + x.clip[axis]; });
@@ -58,6 +64,8 @@ SelectionDepths selection_depths(const VertexArrays& v, std::span<const std::uin
     for (const ClipPlaneState& cp : s.clip_planes)
       if (cp.enabled) clip(p, polygon, [&](const Vertex& x) { return glm::dot(glm::dvec4(cp.plane), x.eye); });
     if (p.empty() || (polygon && p.size() < 3)) return;
+    for (const Vertex& x : p)
+      if (!(x.clip.w > 0.0)) return;
     if (polygon && s.cull.enabled) {
       // The clipped polygon's window area (the viewport's scale keeps its sign).
       double area = 0;
@@ -70,7 +78,9 @@ SelectionDepths selection_depths(const VertexArrays& v, std::span<const std::uin
       if (s.cull.mode == CullFace::FrontAndBack || (s.cull.mode == CullFace::Front) == front) return;
     }
     for (const Vertex& x : p) {
-      const double z = std::clamp((x.clip.z / x.clip.w) * (f - n) / 2 + (n + f) / 2, std::min(n, f), std::max(n, f));
+      const double zw = (x.clip.z / x.clip.w) * (f - n) / 2 + (n + f) / 2;
+      if (!(zw == zw)) continue;
+      const double z = std::clamp(zw, std::min(n, f), std::max(n, f));
       r.hit = true;
       r.min = std::min(r.min, z);
       r.max = std::max(r.max, z);

@@ -1306,7 +1306,9 @@ TEST_F(Gl, PolygonModesDrawOutlinesWithEdgeFlags) {
   int partial = 0;
   for (int i = 0; i < kW * kH; ++i) {
     partial += a[i * 4 + 3] != 0;
-    if (a[i * 4 + 3]) EXPECT_NE(b[i * 4 + 3], 0) << i;
+    if (a[i * 4 + 3]) {
+      EXPECT_NE(b[i * 4 + 3], 0) << i;
+    }
   }
   EXPECT_LT(partial, outline);
   // POINT: the three flagged vertices of the polygon.
@@ -1564,6 +1566,31 @@ TEST_F(Gl, TexGenStateEyePlaneAndAttribStack) {
   glEnable(GL_TEXTURE_GEN_S);
   glPopAttrib();
   expect_same(before, snapshot());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// A binding saved by GL_TEXTURE_BIT comes back only to a texture that still exists with its target:
+// one deleted since the push reverts to 0, one whose name now holds another target's object too.
+TEST_F(Gl, PopAttribDoesNotRebindDeletedOrRetargetedTextures) {
+  GLuint a = 0, b = 0;
+  glGenTextures(1, &a);
+  glGenTextures(1, &b);
+  glBindTexture(GL_TEXTURE_1D, a);
+  glBindTexture(GL_TEXTURE_2D, b);
+  glPushAttrib(GL_TEXTURE_BIT);
+  glDeleteTextures(1, &a);
+  glDeleteTextures(1, &b);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, b);  // name b is now a cube map
+  glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+  glPopAttrib();
+  GLint bound = -1;
+  glGetIntegerv(GL_TEXTURE_BINDING_1D, &bound);
+  EXPECT_EQ(bound, 0);
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+  EXPECT_EQ(bound, 0);
+  GLint filter = 0;
+  glGetTexParameteriv(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, &filter);  // the default texture's
+  EXPECT_EQ(filter, GL_NEAREST_MIPMAP_LINEAR);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 

@@ -131,4 +131,41 @@ TEST_F(Select, UserPlanesOverflowAndErrors) {
   EXPECT_EQ(err(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+// What the draw throws away is no hit either: a point with w = 0, a line to a vertex at infinity or
+// NaN, a triangle with a NaN vertex. A clear in selection mode renders nothing (§5.2).
+TEST_F(Select, DiscardedPrimitivesAreNoHitsAndClearRendersNothing) {
+  glClearColor(0.25f, 0.5f, 0.75f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
+  const std::vector<std::uint8_t> before = buf;
+  glSelectBuffer(64, sel);
+  glRenderMode(GL_SELECT);
+  glPushName(1);
+  glBegin(GL_POINTS);
+  glVertex4f(0, 0, 0, 0);
+  glEnd();
+  const float inf = INFINITY, nan = NAN;
+  glBegin(GL_LINES);
+  glVertex3f(0, 0, 0), glVertex3f(inf, 0, 0);
+  glVertex3f(0, 0, 0), glVertex3f(nan, 0, 0);
+  glEnd();
+  glBegin(GL_TRIANGLES);
+  glVertex3f(-0.5f, -0.5f, 0), glVertex3f(0.5f, -0.5f, 0), glVertex3f(0, nan, 0);
+  glEnd();
+  glClearColor(1, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glLoadName(2);
+  glBegin(GL_POINTS);
+  glVertex3f(0, 0, 0);  // window 0.5: the one hit
+  glEnd();
+  ASSERT_EQ(glRenderMode(GL_RENDER), 1);
+  EXPECT_EQ(sel[0], 1u);
+  EXPECT_NEAR(static_cast<double>(sel[1]), static_cast<double>(zw(0.5)), 2.0);
+  EXPECT_NEAR(static_cast<double>(sel[2]), static_cast<double>(zw(0.5)), 2.0);
+  EXPECT_EQ(sel[3], 2u);
+  glFinish();
+  EXPECT_EQ(buf, before);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 }  // namespace
