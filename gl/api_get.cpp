@@ -37,7 +37,7 @@ const char* kExtensions =
     "GL_SGIS_texture_lod GL_SGIS_generate_mipmap GL_EXT_rescale_normal GL_EXT_separate_specular_color "
     "GL_EXT_copy_texture GL_EXT_subtexture GL_EXT_abgr GL_IBM_texture_mirrored_repeat GL_NV_blend_square "
     "GL_EXT_provoking_vertex GL_ARB_occlusion_query GL_EXT_stencil_wrap GL_ARB_point_parameters GL_EXT_point_parameters "
-    "GL_ARB_window_pos";
+    "GL_ARB_window_pos GL_EXT_vertex_array";
 
 bool fill(Context* ctx, GLenum pname, Values& out) {
   const ServerState& s = ctx->s;
@@ -311,6 +311,8 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_NAME_STACK_DEPTH: out.add(static_cast<double>(ctx->name_stack.size())); return true;
     case GL_MAX_NAME_STACK_DEPTH: out.add(64); return true;
     case GL_SELECTION_BUFFER_SIZE: out.add(ctx->select_size); return true;
+    case GL_FEEDBACK_BUFFER_SIZE: out.add(ctx->feedback_size); return true;
+    case GL_FEEDBACK_BUFFER_TYPE: out.add(ctx->feedback_type); return true;
     case GL_MAP1_GRID_DOMAIN: out.add(s.grid1_u1); out.add(s.grid1_u2); return true;
     case GL_MAP1_GRID_SEGMENTS: out.add(s.grid1_n); return true;
     case GL_MAP2_GRID_DOMAIN: out.add(s.grid2_u1); out.add(s.grid2_u2); out.add(s.grid2_v1); out.add(s.grid2_v2); return true;

@@ -92,7 +92,9 @@ void glBitmap(GLsizei w, GLsizei h, GLfloat xorig, GLfloat yorig, GLfloat xmove,
   if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative width or height");
   Context::RasterPos& rp = ctx->raster_pos;
   if (!rp.valid) return;  // §3.7: an invalid raster position ignores the whole call
-  if (bitmap && w > 0 && h > 0 && ctx->buffer) {
+  if (ctx->render_mode == GL_FEEDBACK) {
+    ctx->feedback_raster_position(GL_BITMAP_TOKEN);  // and the raster position moves as ever (§5.3)
+  } else if (bitmap && w > 0 && h > 0 && ctx->buffer) {
     std::vector<std::uint8_t> bits;
     try {
       bits.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
@@ -119,7 +121,6 @@ void glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const GLvoid
   if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative width or height");
   const bool depth = format == GL_DEPTH_COMPONENT, stencil = format == GL_STENCIL_INDEX;
   const bool bitmap_stencil = stencil && type == GL_BITMAP;  // §3.6.4: STENCIL_INDEX may be a bitmap
-  pixels::Format pf;
   pixels::Type pt = pixels::Type::UnsignedByte;
   if (depth || stencil) {
     if (!bitmap_stencil && !pixel_type(type, pt)) return ctx->set_error(GL_INVALID_ENUM, token_name(type) + " is not a pixel type");
@@ -130,6 +131,7 @@ void glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const GLvoid
   } else if (!color_image_ok(ctx, format, type)) {
     return;
   }
+  if (ctx->render_mode == GL_FEEDBACK) return ctx->feedback_raster_position(GL_DRAW_PIXEL_TOKEN);
   if (!ctx->raster_pos.valid || w == 0 || h == 0 || !ctx->buffer) return;
   if (!data) return ctx->set_error(GL_INVALID_VALUE, "pixels is NULL");
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
@@ -179,6 +181,7 @@ void glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type) {
     return ctx->set_error(GL_INVALID_ENUM, token_name(type) + " is not COLOR, DEPTH or STENCIL");
   if (type == GL_DEPTH && ctx->depth_bits == 0) return ctx->set_error(GL_INVALID_OPERATION, "the context has no depth buffer");
   if (type == GL_STENCIL && ctx->stencil_bits == 0) return ctx->set_error(GL_INVALID_OPERATION, "the context has no stencil buffer");
+  if (ctx->render_mode == GL_FEEDBACK) return ctx->feedback_raster_position(GL_COPY_PIXEL_TOKEN);
   if (!ctx->raster_pos.valid || w == 0 || h == 0 || !ctx->buffer) return;
   // Source pixels outside the window are undefined (§4.3.3): they make no fragments. So only
   // the window's part of the source is read (and allocated), and the image's corner moves by

@@ -1,9 +1,12 @@
-// gl/api_select.cpp — selection (GL 1.5 §5.2): glRenderMode, glSelectBuffer and the name stack.
+// gl/api_select.cpp — selection and feedback (GL 1.5 §5.2, §5.3): glRenderMode, glSelectBuffer,
+// the name stack, glFeedbackBuffer, glPassThrough.
 // In GL_SELECT mode a draw rasterizes nothing: Context::submit asks raster which of its primitives
 // survive clipping and culling (raster/select.h) and records a hit with their window depths; a
 // valid raster position is a hit too. A hit record is written when the name stack changes or the
-// mode is left. GL_FEEDBACK is not implemented yet.
-// In: the calls. Out: the application's selection buffer, the hit count.
+// mode is left. In GL_FEEDBACK mode Context::submit writes raster's records of the draw
+// (raster/feedback.h); glBitmap, glDrawPixels and glCopyPixels write their token and the raster
+// position; glPassThrough its token and value.
+// In: the calls. Out: the application's selection or feedback buffer, the hit or value count.
 #include "gl/api.h"
 
 using namespace ffr;
@@ -31,8 +34,8 @@ GLint glRenderMode(GLenum mode) {
     ctx->set_error(GL_INVALID_ENUM, token_name(mode) + " is not RENDER, SELECT or FEEDBACK");
     return 0;
   }
-  if (mode == GL_FEEDBACK) {
-    ctx->set_error(GL_INVALID_OPERATION, "feedback mode is not implemented by ffraster yet");
+  if (mode == GL_FEEDBACK && !ctx->feedback_given) {
+    ctx->set_error(GL_INVALID_OPERATION, "glRenderMode(GL_FEEDBACK) before glFeedbackBuffer");
     return 0;
   }
   if (mode == GL_SELECT && !ctx->select_buffer) {
@@ -43,6 +46,8 @@ GLint glRenderMode(GLenum mode) {
   if (ctx->render_mode == GL_SELECT) {
     ctx->write_hit_record();
     result = ctx->select_overflow ? -1 : ctx->hit_records;
+  } else if (ctx->render_mode == GL_FEEDBACK) {
+    result = ctx->feedback_overflow ? -1 : ctx->feedback_used;
   } else {
     ctx->record_pending();  // what was drawn in render mode stays drawn
   }
@@ -53,7 +58,29 @@ GLint glRenderMode(GLenum mode) {
   ctx->hit = false;
   ctx->hit_min = 1.0, ctx->hit_max = 0.0;
   ctx->name_stack.clear();
+  ctx->feedback_used = 0;
+  ctx->feedback_overflow = false;
   return result;
+}
+
+void glFeedbackBuffer(GLsizei size, GLenum type, GLfloat* buffer) {
+  FFR_ENTER_OUTSIDE(glFeedbackBuffer, size, type, buffer);
+  if (ctx->render_mode == GL_FEEDBACK) return ctx->set_error(GL_INVALID_OPERATION, "glFeedbackBuffer in feedback mode");
+  if (size < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
+  if (!buffer && size > 0) return ctx->set_error(GL_INVALID_VALUE, "buffer is NULL");
+  if (type != GL_2D && type != GL_3D && type != GL_3D_COLOR && type != GL_3D_COLOR_TEXTURE && type != GL_4D_COLOR_TEXTURE)
+    return ctx->set_error(GL_INVALID_ENUM, token_name(type) + " is not a feedback type");
+  ctx->feedback_buffer = buffer;
+  ctx->feedback_size = size;
+  ctx->feedback_type = type;
+  ctx->feedback_given = true;
+}
+
+void glPassThrough(GLfloat token) {
+  FFR_ENTER_OUTSIDE(glPassThrough, token);
+  if (ctx->render_mode != GL_FEEDBACK) return;
+  ctx->feedback_value(static_cast<GLfloat>(GL_PASS_THROUGH_TOKEN));
+  ctx->feedback_value(token);
 }
 
 // The name stack is only read in selection mode; there each change writes the pending hit first.

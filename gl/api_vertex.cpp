@@ -136,6 +136,7 @@ struct Layout {
 Layout layout_now(const Context& c) {
   Layout l;
   for (int u = 0; u < kUnits; ++u) l.units[u] = c.s.units[u].enable_1d || c.s.units[u].enable_2d || c.s.units[u].enable_cube;
+  l.units[0] = l.units[0] || c.render_mode == GL_FEEDBACK;  // feedback reports unit 0's coordinates
   l.secondary = c.s.color_sum;
   l.fog = c.s.fog && c.s.fog_coord_src == GL_FOG_COORD;
   // Lighting and texgen read normals: every vertex carries one.
@@ -1025,6 +1026,40 @@ void glEdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
             {GL_UNSIGNED_BYTE});
 }
 
+// GL_EXT_vertex_array, the arrays before GL 1.1 made them core (Mesa offers it, and programs of
+// the time ask for it): its count, which GL 1.1 dropped, is checked and otherwise unused. Its
+// other entry points have the core ones' parameters and forward to them (gl/gen_entry_points.py).
+void glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const GLvoid* ptr) {
+  FFR_ENTER_OUTSIDE(glVertexPointerEXT, size, type, stride, count, ptr);
+  if (count < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  glVertexPointer(size, type, stride, ptr);
+}
+void glColorPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const GLvoid* ptr) {
+  FFR_ENTER_OUTSIDE(glColorPointerEXT, size, type, stride, count, ptr);
+  if (count < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  glColorPointer(size, type, stride, ptr);
+}
+void glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const GLvoid* ptr) {
+  FFR_ENTER_OUTSIDE(glTexCoordPointerEXT, size, type, stride, count, ptr);
+  if (count < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  glTexCoordPointer(size, type, stride, ptr);
+}
+void glNormalPointerEXT(GLenum type, GLsizei stride, GLsizei count, const GLvoid* ptr) {
+  FFR_ENTER_OUTSIDE(glNormalPointerEXT, type, stride, count, ptr);
+  if (count < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  glNormalPointer(type, stride, ptr);
+}
+void glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei count, const GLvoid* ptr) {
+  FFR_ENTER_OUTSIDE(glIndexPointerEXT, type, stride, count, ptr);
+  if (count < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  glIndexPointer(type, stride, ptr);
+}
+void glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLboolean* ptr) {
+  FFR_ENTER_OUTSIDE(glEdgeFlagPointerEXT, stride, count, ptr);
+  if (count < 0) return ctx->set_error(GL_INVALID_VALUE, "negative count");
+  glEdgeFlagPointer(stride, ptr);
+}
+
 void glEnableClientState(GLenum cap) {
   FFR_ENTER_OUTSIDE(glEnableClientState, cap);
   client_state(ctx, cap, true);
@@ -1273,7 +1308,7 @@ void glGetPointerv(GLenum pname, GLvoid** params) {
     case GL_INDEX_ARRAY_POINTER: *params = const_cast<void*>(c.index.pointer); return;
     case GL_EDGE_FLAG_ARRAY_POINTER: *params = const_cast<void*>(c.edge_flag.pointer); return;
     case GL_TEXTURE_COORD_ARRAY_POINTER: *params = const_cast<void*>(c.texcoord[c.client_active_unit].pointer); return;
-    case GL_FEEDBACK_BUFFER_POINTER: *params = nullptr; return;
+    case GL_FEEDBACK_BUFFER_POINTER: *params = ctx->feedback_buffer; return;
     case GL_SELECTION_BUFFER_POINTER: *params = ctx->select_buffer; return;
     default: ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a pointer");
   }

@@ -14,9 +14,10 @@
 
 #include "gl/capture.h"
 #include "gl/debug.h"
-#include "raster/select.h"
 #include "gl/enums.h"
+#include "raster/feedback.h"
 #include "raster/fixed.h"
+#include "raster/select.h"
 
 namespace ffr::gl {
 namespace {
@@ -312,6 +313,16 @@ void Context::submit(DrawState state, std::vector<std::shared_ptr<const Texture>
     return;
   }
   if (s.viewport[2] == 0 || s.viewport[3] == 0) return;  // an empty viewport draws nothing
+  if (render_mode == GL_FEEDBACK) {
+    // Feedback rasterizes nothing either: raster reports what would be rasterized.
+    try {
+      feedback_records(feedback(width, height, v, indices, state));
+    } catch (const std::invalid_argument&) {
+    } catch (const std::bad_alloc&) {
+      set_error(GL_OUT_OF_MEMORY, "out of memory for the feedback records");
+    }
+    return;
+  }
   // A current value that every vertex of the draw overrides with its own reaches no pixel: set
   // to GL's default, so that consecutive glBegin/glEnd batches, whose current colour has moved
   // on with their last vertex, merge into one draw.
@@ -358,6 +369,52 @@ void Context::record_hit(double lo, double hi) {
   hit = true;
   hit_min = std::min(hit_min, lo);
   hit_max = std::max(hit_max, hi);
+}
+
+void Context::feedback_value(GLfloat v) {
+  if (feedback_used >= feedback_size) {
+    feedback_overflow = true;
+    return;
+  }
+  feedback_buffer[feedback_used++] = v;
+}
+
+void Context::feedback_vertex(const glm::dvec4& window, const glm::dvec4& color, const glm::dvec4& texcoord) {
+  // GL 1.5 table 5.2: the values each feedback type returns per vertex.
+  const bool z = feedback_type != GL_2D, w = feedback_type == GL_4D_COLOR_TEXTURE;
+  const bool c = feedback_type == GL_3D_COLOR || feedback_type == GL_3D_COLOR_TEXTURE || w;
+  const bool t = feedback_type == GL_3D_COLOR_TEXTURE || w;
+  feedback_value(static_cast<GLfloat>(window.x));
+  feedback_value(static_cast<GLfloat>(window.y));
+  if (z) feedback_value(static_cast<GLfloat>(window.z));
+  if (w) feedback_value(static_cast<GLfloat>(window.w));
+  for (int k = 0; c && k < 4; ++k) feedback_value(static_cast<GLfloat>(color[k]));
+  for (int k = 0; t && k < 4; ++k) feedback_value(static_cast<GLfloat>(texcoord[k]));
+}
+
+void Context::feedback_records(const FeedbackRecords& f) {
+  std::size_t next = 0;
+  for (const FeedbackRecord& r : f.records) {
+    switch (r.token) {
+      case FeedbackToken::Point: feedback_value(static_cast<GLfloat>(GL_POINT_TOKEN)); break;
+      case FeedbackToken::Line: feedback_value(static_cast<GLfloat>(GL_LINE_TOKEN)); break;
+      case FeedbackToken::LineReset: feedback_value(static_cast<GLfloat>(GL_LINE_RESET_TOKEN)); break;
+      case FeedbackToken::Polygon:
+        feedback_value(static_cast<GLfloat>(GL_POLYGON_TOKEN));
+        feedback_value(static_cast<GLfloat>(r.count));
+        break;
+    }
+    for (std::uint32_t k = 0; k < r.count; ++k, ++next) {
+      const FeedbackVertex& v = f.vertices[next];
+      feedback_vertex(v.window, v.color, v.texcoord);
+    }
+  }
+}
+
+void Context::feedback_raster_position(GLenum token) {
+  if (!raster_pos.valid) return;
+  feedback_value(static_cast<GLfloat>(token));
+  feedback_vertex(raster_pos.window, glm::dvec4(raster_pos.color), glm::dvec4(raster_pos.texcoord[0]));
 }
 
 void Context::write_hit_record() {

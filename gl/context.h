@@ -382,6 +382,20 @@ class Context {
   void record_hit(double lo, double hi);
   void write_hit_record();
 
+  // ---- feedback (GL 1.5 §5.3): the buffer, what each vertex reports, the values written
+  GLfloat* feedback_buffer = nullptr;
+  GLsizei feedback_size = 0;
+  GLenum feedback_type = GL_2D;
+  bool feedback_given = false;  // glFeedbackBuffer was called (GL_FEEDBACK needs it)
+  GLsizei feedback_used = 0;  // values written
+  bool feedback_overflow = false;
+  // Writes one value, one vertex by feedback_type (window x, y, then z, w, colour, texture
+  // coordinates as the type asks), a draw's records, or a pixel token and the raster position.
+  void feedback_value(GLfloat v);
+  void feedback_vertex(const glm::dvec4& window, const glm::dvec4& color, const glm::dvec4& texcoord);
+  void feedback_records(const FeedbackRecords& f);
+  void feedback_raster_position(GLenum token);
+
   // ---- occlusion queries ----------------------------------------------------------------------
   std::map<GLuint, QueryObject> queries;  // every name in use, reserved or begun
   GLuint next_query_name = 1;

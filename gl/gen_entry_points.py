@@ -27,7 +27,7 @@ SECTIONS = [
     "GL_EXT_blend_equation_separate", "GL_EXT_secondary_color", "GL_EXT_fog_coord",
     "GL_EXT_texture_object", "GL_EXT_draw_range_elements", "GL_EXT_multi_draw_arrays",
     "GL_EXT_copy_texture", "GL_EXT_subtexture", "GL_EXT_point_parameters", "GL_EXT_polygon_offset",
-    "GL_EXT_texture3D", "GL_EXT_provoking_vertex", "GL_MESA_window_pos",
+    "GL_EXT_texture3D", "GL_EXT_provoking_vertex", "GL_MESA_window_pos", "GL_EXT_vertex_array",
 ]
 SUFFIXES = ("ARB", "EXT", "ATI", "MESA")
 PROTO = re.compile(r"GLAPI\s+([\w\s\*]+?)\s*\b(?:GLAPIENTRY|APIENTRY)\s+(gl\w+)\s*\(([^;]*?)\)\s*;", re.S)

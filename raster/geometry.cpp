@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <initializer_list>
 #include <iterator>
 #include <vector>
 
@@ -820,6 +821,128 @@ void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<
   for (bool t : g.texgen_on) lit = lit || t;
   if (lit) return process_triangles_fast<true>(g, v, indices, first, last, out);
   process_triangles_fast<false>(g, v, indices, first, last, out);
+}
+
+
+namespace {
+
+// A clipped vertex as feedback reports it: window x, y, z without the snap, clip w.
+FeedbackVertex feedback_vertex(const GeometryState& g, const ClipVertex& c) {
+  const AttributeLayout& L = g.layout;
+  FeedbackVertex f;
+  const double iw = 1.0 / c.pos.w;
+  f.window = {g.ox + g.sx * (c.pos.x * iw), g.oy + g.sy * (c.pos.y * iw), g.oz + g.sz * (c.pos.z * iw), c.pos.w};
+  for (int k = 0; k < 4; ++k) f.color[k] = c.attr[static_cast<std::size_t>(L.primary + k)];
+  if (L.texcoord[0] >= 0)
+    for (int k = 0; k < 4; ++k) f.texcoord[k] = c.attr[static_cast<std::size_t>(L.texcoord[0] + k)];
+  return f;
+}
+
+void feedback_record(FeedbackRecords& out, FeedbackToken token, const GeometryState& g, std::initializer_list<const ClipVertex*> vs) {
+  out.records.push_back({token, static_cast<std::uint32_t>(vs.size())});
+  for (const ClipVertex* c : vs) out.vertices.push_back(feedback_vertex(g, *c));
+}
+
+// One triangle (poly[0..2], fetched, flat-shaded, edge flags set): clipped, projected, culled and
+// recorded by its face's polygon mode, as finish_triangle() would draw it.
+void feedback_triangle(const GeometryState& g, ClipVertex* poly, ClipVertex* spare, FeedbackRecords& out) {
+  int n = 3;
+  for (int p = 0; p < 6 + g.user_planes && n >= 3; ++p) {
+    n = clip_plane(g, p, poly, n, spare, g.clip_count);
+    std::swap(poly, spare);
+  }
+  if (n < 3) return;
+  Projected proj[kMaxPolygon];
+  for (int k = 0; k < n; ++k)
+    if (!project(g, poly[k].pos, proj[k])) return;
+  std::int64_t area = 0;
+  for (int k = 1; k + 1 < n; ++k) area += cross(proj[0], proj[k], proj[k + 1]);
+  // A polygon without area is no fragment's, but GL's feedback reports it (Mesa too): as a front
+  // face, unless culling is on, which drops it.
+  if (area == 0 && g.cull != Cull::None) return;
+  const bool front = area == 0 || (area > 0) == g.front_ccw;
+  if (g.cull == Cull::Both || (g.cull == Cull::Front && front) || (g.cull == Cull::Back && !front)) return;
+  face_colours(g, front, poly, n);
+  const PolygonMode mode = g.polygon_mode[front ? 0 : 1];
+  if (mode == PolygonMode::Fill) {
+    out.records.push_back({FeedbackToken::Polygon, static_cast<std::uint32_t>(n)});
+    for (int k = 0; k < n; ++k) out.vertices.push_back(feedback_vertex(g, poly[k]));
+    return;
+  }
+  bool first = true;  // the outline's stipple count restarts with each polygon
+  for (int k = 0; k < n; ++k) {
+    if (!poly[k].edge) continue;
+    if (mode == PolygonMode::Line) {
+      feedback_record(out, first ? FeedbackToken::LineReset : FeedbackToken::Line, g, {&poly[k], &poly[(k + 1) % n]});
+    } else {
+      feedback_record(out, FeedbackToken::Point, g, {&poly[k]});
+    }
+    first = false;
+  }
+}
+
+}  // namespace
+
+void process_feedback(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, FeedbackRecords& out) {
+  const AttributeLayout& L = g.layout;
+  const int n_attr = g.clip_count;
+  auto inside = [&](const ClipVertex& c) {
+    for (int p = 0; p < 6 + g.user_planes; ++p)
+      if (!(distance(g, p, c) >= 0.0)) return false;
+    return c.pos.w > 0.0;
+  };
+  switch (g.primitive) {
+    case Primitive::Points: {
+      ClipVertex c;
+      for (const std::uint32_t i : indices)
+        if (fetch(g, v, i, c) && inside(c)) feedback_record(out, FeedbackToken::Point, g, {&c});
+      return;
+    }
+    case Primitive::Lines:
+    case Primitive::LineStrip: {
+      const bool strip = g.primitive == Primitive::LineStrip;
+      const std::size_t segments = strip ? (indices.size() >= 2 ? indices.size() - 1 : 0) : indices.size() / 2;
+      bool reset = true;  // the stipple counter restarts with each strip and independent segment
+      ClipVertex a, b;
+      for (std::size_t i = 0; i < segments; ++i) {
+        std::uint32_t ia, ib;
+        if (strip) {
+          if (i > 0 && indices[i - 1] == kPrimitiveRestart) reset = true;
+          ia = indices[i], ib = indices[i + 1];
+          if (ia == kPrimitiveRestart || ib == kPrimitiveRestart) continue;
+        } else {
+          reset = true;
+          ia = indices[2 * i], ib = indices[2 * i + 1];
+        }
+        if (!fetch(g, v, ia, a) || !fetch(g, v, ib, b)) continue;
+        if (g.flat) {
+          const ClipVertex& from = g.line.first_vertex_provokes ? a : b;
+          ClipVertex& to = g.line.first_vertex_provokes ? b : a;
+          for (const int slot : {L.primary, L.secondary})
+            if (slot >= 0) std::copy_n(from.attr.data() + slot, 4, to.attr.data() + slot);
+        }
+        bool kept = true;
+        for (int p = 0; p < 6 + g.user_planes; ++p)
+          kept = kept && clip_segment(a, b, n_attr, [&](const ClipVertex& c) { return distance(g, p, c); });
+        if (!kept || !(a.pos.w > 0.0) || !(b.pos.w > 0.0)) continue;
+        feedback_record(out, reset ? FeedbackToken::LineReset : FeedbackToken::Line, g, {&a, &b});
+        reset = false;
+      }
+      return;
+    }
+    case Primitive::Triangles: {
+      ClipVertex buf_a[kMaxPolygon], buf_b[kMaxPolygon];
+      for (std::size_t tri = 0; tri < indices.size() / 3; ++tri) {
+        bool ok = true;
+        for (int k = 0; k < 3 && ok; ++k) ok = fetch(g, v, indices[3 * tri + k], buf_a[k]);
+        if (!ok) continue;
+        for (int k = 0; k < 3; ++k) buf_a[k].edge = !g.edge_masks || ((g.edge_masks[tri] >> k) & 1) != 0;
+        if (g.flat) flat_colours(g, buf_a);
+        feedback_triangle(g, buf_a, buf_b, out);
+      }
+      return;
+    }
+  }
 }
 
 }  // namespace ffr

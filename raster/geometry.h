@@ -222,4 +222,32 @@ void process_triangles_reference(const GeometryState& g, const VertexArrays& v, 
 void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
                        std::size_t last, GeometryChunk& out);
 
+// Feedback (GL 1.5 §5.3): what the vertex stage passes to rasterization, in GL's terms. Each
+// record is a token and the vertices after it (records[i].count of them, following those of
+// the records before): a point, a line segment (LineReset where the stipple counter restarts), a
+// polygon. A vertex carries its window x, y, z as the viewport and depth range make them (before
+// the snap to the sub-pixel grid; z in [0, 1]) and its clip w; the primary colour rasterization
+// would interpolate (lit, clamped, of the face, flat shading's); and unit 0's (s, t, r, q) after
+// texgen and the texture matrix (GL reports that unit only). Primitives are clipped to the view
+// volume and the user planes, culled and given their polygon modes as draw() does them (a
+// polygon without area is reported as a front face, unless culling is on).
+enum class FeedbackToken : std::uint8_t { Point, Line, LineReset, Polygon };
+struct FeedbackVertex {
+  glm::dvec4 window{0, 0, 0, 1};
+  glm::dvec4 color{1.0};
+  glm::dvec4 texcoord{0, 0, 0, 1};
+};
+struct FeedbackRecord {
+  FeedbackToken token = FeedbackToken::Point;
+  std::uint32_t count = 0;
+};
+struct FeedbackRecords {
+  std::vector<FeedbackRecord> records;
+  std::vector<FeedbackVertex> vertices;
+};
+// The vertex stage for feedback. `g` must clip to the view volume (planes 2..5 the planes
+// −w <= x, y <= w, not the guard band) and carry unit 0's coordinates in its layout (prepare()
+// with PrepareFor::Feedback and raster/feedback.cpp arrange both).
+void process_feedback(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, FeedbackRecords& out);
+
 }  // namespace ffr

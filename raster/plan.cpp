@@ -34,7 +34,8 @@ void check_size(std::size_t have, std::size_t need, const char* what) {
 
 }  // namespace
 
-DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state) {
+DrawPlan prepare(int fb_width, int fb_height, const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
+                 PrepareFor purpose) {
   DrawPlan plan;
   if (const std::string e = validate(state.fragment); !e.empty()) reject(e);
   const Viewport& vp = state.viewport;
@@ -65,11 +66,11 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
   // Viewport: {0,0,0,0} (the default) is the whole framebuffer; sizes are clamped to
   // kMaxFramebufferSize like GL's MAX_VIEWPORT_DIMS.
   int vx = vp.x, vy = vp.y, vw = vp.width, vh = vp.height;
-  if (vw == 0 && vh == 0) vx = 0, vy = 0, vw = fb.width(), vh = fb.height();
+  if (vw == 0 && vh == 0) vx = 0, vy = 0, vw = fb_width, vh = fb_height;
   vw = std::min(vw, kMaxFramebufferSize);
   vh = std::min(vh, kMaxFramebufferSize);
-  plan.scissor = {std::max(vx, 0), std::max(vy, 0), static_cast<int>(std::min<long long>(static_cast<long long>(vx) + vw, fb.width())),
-                  static_cast<int>(std::min<long long>(static_cast<long long>(vy) + vh, fb.height()))};
+  plan.scissor = {std::max(vx, 0), std::max(vy, 0), static_cast<int>(std::min<long long>(static_cast<long long>(vx) + vw, fb_width)),
+                  static_cast<int>(std::min<long long>(static_cast<long long>(vy) + vh, fb_height))};
   if (state.scissor.enabled) {
     const ScissorState& s = state.scissor;
     Scissor& p = plan.scissor;
@@ -78,7 +79,7 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
     p.x1 = static_cast<int>(std::min<long long>(p.x1, static_cast<long long>(s.x) + s.width));
     p.y1 = static_cast<int>(std::min<long long>(p.y1, static_cast<long long>(s.y) + s.height));
   }
-  plan.empty = plan.scissor.empty() || plan.triangles == 0 || fb.width() == 0;
+  plan.empty = plan.scissor.empty() || plan.triangles == 0 || fb_width == 0;
 
   // Effective texture units: flagged, bound and complete (§3.8.10); the format is the texture's.
   ShadeState& sh = plan.shade;
@@ -95,7 +96,10 @@ DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const s
     TextureUnit& unit = sh.fragment.units[u];
     const Texture* tex = state.textures[u];
     unit.enabled = unit.enabled && tex != nullptr && tex->complete(state.samplers[u]);
-    if (!unit.enabled) continue;
+    if (!unit.enabled) {
+      if (u == 0 && purpose == PrepareFor::Feedback) L.texcoord[0] = L.count, L.count += 4;
+      continue;
+    }
     unit.format = tex->format();
     sh.textures[u] = tex;
     sh.samplers[u] = state.samplers[u];

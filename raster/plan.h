@@ -6,6 +6,7 @@
 // std::invalid_argument with what GL would reject.
 #pragma once
 
+#include <cstdint>
 #include <span>
 
 #include "raster/draw.h"
@@ -29,6 +30,14 @@ struct DrawPlan {
   bool empty = false;         // nothing can reach the framebuffer
 };
 
-DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state);
+// What the plan is for: a draw, or feedback (raster/feedback.h), whose vertex stage also carries
+// unit 0's texture coordinates when the unit is off, as GL reports them.
+enum class PrepareFor : std::uint8_t { Draw, Feedback };
+
+DrawPlan prepare(int fb_width, int fb_height, const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
+                 PrepareFor purpose = PrepareFor::Draw);
+inline DrawPlan prepare(const Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state) {
+  return prepare(fb.width(), fb.height(), v, indices, state);
+}
 
 }  // namespace ffr

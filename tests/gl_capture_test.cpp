@@ -700,7 +700,7 @@ TEST(GlTools, DebugPrintsTheArgumentsByTheirTypes) {
   glOrtho(0, 0, -1, 1, 0.1, 100);                                           // 6: doubles
   glActiveTextureARB(GL_TEXTURE9);                                          // 7: the alias forwards
   glBindBuffer(0x1234, 4000000000u);                                        // 8: an unsigned integer
-  glPassThrough(0.5f);                                                      // 9: not implemented yet
+  glResetHistogram(GL_HISTOGRAM);                                           // 9: not implemented (imaging)
   for (int i = 0; i < 17; ++i) glPushAttrib(GL_ALL_ATTRIB_BITS);            // 10-26: the 17th overflows
   glBegin(GL_TRIANGLES);                                                    // 27
   glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);                        // 28: GLboolean
@@ -720,7 +720,7 @@ TEST(GlTools, DebugPrintsTheArgumentsByTheirTypes) {
       "ffraster-gl: call 6 glOrtho(0, 0, -1, 1, 0.10000000000000001, 100): GL_INVALID_VALUE: glOrtho with l = r, b = t or n = f\n"
       "ffraster-gl: call 7 glActiveTexture(GL_TEXTURE9): GL_INVALID_ENUM: GL_TEXTURE9 is not GL_TEXTUREi for i < 8\n"
       "ffraster-gl: call 8 glBindBuffer(0x1234, 4000000000): GL_INVALID_ENUM: 0x1234 is not a buffer target\n"
-      "ffraster-gl: call 9 glPassThrough(0.5): GL_INVALID_OPERATION: glPassThrough is not implemented by ffraster yet\n"
+      "ffraster-gl: call 9 glResetHistogram(GL_HISTOGRAM): GL_INVALID_OPERATION: glResetHistogram is not implemented by ffraster yet\n"
       "ffraster-gl: call 26 glPushAttrib(GL_ALL_ATTRIB_BITS): GL_STACK_OVERFLOW: the attribute stack is full\n"
       "ffraster-gl: call 28 glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE): GL_INVALID_OPERATION: not allowed between glBegin and glEnd\n"
       "ffraster-gl: call 29 glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT|GL_CLIENT_VERTEX_ARRAY_BIT): GL_INVALID_OPERATION: not allowed "
@@ -733,7 +733,7 @@ TEST(GlTools, DebugPrintsTheArgumentsByTheirTypes) {
   ASSERT_TRUE(OSMesaMakeCurrent(quiet, buf.data(), GL_UNSIGNED_BYTE, 4, 4));
   testing::internal::CaptureStderr();
   glEnable(0x1234);
-  glPassThrough(0.5f);
+  glResetHistogram(GL_HISTOGRAM);
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);

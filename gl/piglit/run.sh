@@ -79,6 +79,12 @@ TESTS=(
   "draw-pixel-with-texture|general/draw-pixel-with-texture.c|"
   "drawpix-z|general/drawpix-z.c|"
   "gl-1.1-xor-copypixels|spec/gl-1.1/xor-copypixels.c|"
+  "gl-1.0-rendermode-feedback|spec/gl-1.0/rendermode-feedback.c|"
+  "select-gl11|general/select.c|gl11"
+  "select-depth|general/select.c|depth"
+  "select-stencil|general/select.c|stencil"
+  "select-alpha|general/select.c|alpha"
+  "select-scissor|general/select.c|scissor"
 )
 
 for lib in "${LIBS[@]}"; do

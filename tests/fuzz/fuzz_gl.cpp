@@ -817,11 +817,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         auto allowed = [&](GLuint name) { return compiling ? name < compiling && list_calls < 3 : outer_calls < 16; };
         const std::uint8_t k = in.byte();
         switch (k % 14) {
-          case 13: {  // selection: the buffer (of `out`, at most 64 words), the mode, the name stack
-            static const GLenum kModesR[] = {GL_RENDER, GL_SELECT, GL_SELECT, GL_FEEDBACK, kBad};
+          case 13: {  // selection and feedback: the buffers (of `out`, at most 64 words and 1024
+                      // floats), the mode, the name stack, pass-through tokens
+            static const GLenum kModesR[] = {GL_RENDER, GL_SELECT, GL_SELECT, GL_FEEDBACK, GL_FEEDBACK, kBad};
+            static const GLenum kFeedbackTypes[] = {GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE, kBad};
             const std::uint8_t e = in.byte();
-            switch (e % 6) {
+            switch (e % 8) {
               case 0: glSelectBuffer(static_cast<GLsizei>(in.byte() % 66) - 1, reinterpret_cast<GLuint*>(out + 8192)); break;
+              case 6: {
+                const GLsizei size = static_cast<GLsizei>(in.byte()) * 4 - 1;  // -1 .. 1019
+                const GLenum type = in.pick(kFeedbackTypes);
+                glFeedbackBuffer(size, type, in.byte() % 16 ? reinterpret_cast<GLfloat*>(out + 12288) : nullptr);
+                break;
+              }
+              case 7: glPassThrough(in.f()); break;
               case 1: (void)glRenderMode(in.pick(kModesR)); break;
               case 2: glInitNames(); break;
               case 3: glLoadName(in.byte()); break;
