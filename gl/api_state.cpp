@@ -639,7 +639,20 @@ void glPushAttrib(GLbitfield mask) {
   FFR_ENTER_OUTSIDE(glPushAttrib, mask);
   if (ctx->attrib_stack.size() >= static_cast<std::size_t>(kAttribStackDepth))
     return ctx->set_error(GL_STACK_OVERFLOW, "the attribute stack is full");
-  ctx->attrib_stack.push_back({mask, ctx->s});
+  try {
+    AttribFrame f{mask, ctx->s, {}};
+    if (mask & GL_TEXTURE_BIT) {
+      for (int u = 0; u < kUnits; ++u)
+        for (const GLenum target : kTextureTargets) {
+          const GLuint name = unit_binding(ctx->s.units[u], target);
+          if (const TextureObject* t = ctx->texture_object(target, name))
+            f.textures.push_back({target, name, t->sampler, t->border_color, t->generate_mipmap, t->priority});
+        }
+    }
+    ctx->attrib_stack.push_back(std::move(f));
+  } catch (const std::bad_alloc&) {
+    ctx->set_error(GL_OUT_OF_MEMORY, "out of memory for the attribute stack");
+  }
 }
 
 void glPopAttrib() {
@@ -744,6 +757,13 @@ void glPopAttrib() {
       d.binding_1d = live(src.binding_1d, GL_TEXTURE_1D);
       d.env = src.env, d.env_color = src.env_color, d.lod_bias = src.lod_bias;
       d.texgen_enable = src.texgen_enable, d.texgen_mode = src.texgen_mode, d.texgen_planes = src.texgen_planes;
+    }
+    // The objects' parameters go back into the objects that still exist with their target.
+    for (const SavedTextureParams& p : f.textures) {
+      TextureObject* t = ctx->texture_object(p.target, p.name);
+      if (!t || (p.name != 0 && t->target != p.target)) continue;
+      t->sampler = p.sampler, t->border_color = p.border_color, t->generate_mipmap = p.generate_mipmap, t->priority = p.priority;
+      t->built_valid = false;
     }
   }
   if (m & GL_TRANSFORM_BIT) s.normalize = o.normalize, s.rescale_normal = o.rescale_normal, s.clip_planes = o.clip_planes;

@@ -93,6 +93,12 @@ struct UnitState {
   bool texgen_any() const { return texgen_enable[0] || texgen_enable[1] || texgen_enable[2] || texgen_enable[3]; }
 };
 
+// The texture targets a unit binds, and its binding of one.
+inline constexpr GLenum kTextureTargets[] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP};
+inline GLuint unit_binding(const UnitState& u, GLenum target) {
+  return target == GL_TEXTURE_1D ? u.binding_1d : target == GL_TEXTURE_CUBE_MAP ? u.binding_cube : u.binding_2d;
+}
+
 // Everything glPushAttrib can save that this layer implements, as one value.
 struct ServerState {
   // enables
@@ -189,9 +195,21 @@ struct ClientState {
   GLuint array_buffer = 0, element_array_buffer = 0;
 };
 
+// What GL_TEXTURE_BIT saves of a texture object besides the bindings (GL 1.5 table 6.20's
+// texture group: filters, wraps, border colour, LOD range and levels, bias, priority, mipmap
+// generation), for the object a unit had bound to a target at the push.
+struct SavedTextureParams {
+  GLenum target = 0;
+  GLuint name = 0;
+  SamplerState sampler{};
+  std::array<float, 4> border_color{};
+  bool generate_mipmap = false;
+  float priority = 1.0f;
+};
 struct AttribFrame {
   GLbitfield mask = 0;
   ServerState state;
+  std::vector<SavedTextureParams> textures;  // with GL_TEXTURE_BIT
 };
 struct ClientAttribFrame {
   GLbitfield mask = 0;

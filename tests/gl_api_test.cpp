@@ -1595,6 +1595,51 @@ TEST_F(Gl, PopAttribDoesNotRebindDeletedOrRetargetedTextures) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+// GL_TEXTURE_BIT saves the parameters of the objects bound at the push (table 6.20's texture
+// group) and restores them into those objects, also when another object is bound at the pop.
+TEST_F(Gl, PopAttribRestoresBoundTextureObjectParameters) {
+  GLuint a = 0, b = 0;
+  glGenTextures(1, &a);
+  glGenTextures(1, &b);
+  glBindTexture(GL_TEXTURE_2D, a);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glPushAttrib(GL_TEXTURE_BIT);
+  const GLfloat border[4] = {0.25f, 0.5f, 0.75f, 1};
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+  glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, 0.5f);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 3);
+  glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);  // the default 1D texture's
+  glBindTexture(GL_TEXTURE_2D, b);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);  // b's: not saved
+  glPopAttrib();
+  GLint v = 0;
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &v);
+  EXPECT_EQ(v, static_cast<GLint>(a));
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &v);
+  EXPECT_EQ(v, GL_LINEAR);
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, &v);
+  EXPECT_EQ(v, GL_REPEAT);
+  GLfloat f[4] = {1, 1, 1, 1};
+  glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, f);
+  EXPECT_EQ(f[0], 0.0f);
+  EXPECT_EQ(f[3], 0.0f);
+  glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, f);
+  EXPECT_EQ(f[0], 1.0f);
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, &v);
+  EXPECT_EQ(v, 1000);
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, &v);
+  EXPECT_EQ(v, GL_FALSE);
+  glGetTexParameteriv(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, &v);
+  EXPECT_EQ(v, GL_LINEAR);
+  glBindTexture(GL_TEXTURE_2D, b);
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &v);
+  EXPECT_EQ(v, GL_LINEAR_MIPMAP_NEAREST);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 // GL_LIGHTING_BIT saves lights, light model, materials and colour material; GL_ENABLE_BIT the
 // light and colour material enables.
 TEST_F(Gl, PushPopAttribRestoresLighting) {
