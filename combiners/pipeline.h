@@ -1,6 +1,6 @@
 // combiners/pipeline.h — the span API: the whole per-fragment colour pipeline on N fragments.
 // Stages in GL order (GL 1.5 fig. 3.11, §3.9, §3.10, §4.1): texture units 0..7 chained through
-// PREVIOUS -> colour sum -> fog -> alpha test -> blending -> colour mask.
+// PREVIOUS -> colour sum -> fog -> coverage -> alpha test -> blending -> colour mask.
 // In: per-fragment primary colours, per-unit texels, optional secondary colours and fog factors,
 // destination pixels. Out: the destination pixels, updated where the fragment survives.
 // FragmentPipeline::compile() makes every state decision once; run() is a loop over the span.
@@ -22,6 +22,7 @@ struct FragmentSpan {
   const Rgba8* primary = nullptr;    // primary colour per fragment (always read)
   const Rgba8* secondary = nullptr;  // secondary colour, read when FragmentState::color_sum
   const std::uint8_t* fog = nullptr; // fog factor f as 8 bits (255 = no fog), read when ::fog
+  const std::uint8_t* coverage = nullptr;  // coverage c as 8 bits (255 = full), read when ::coverage
   // Texels per enabled unit, as sampled: components at their GL places (texenv.h); expanded to
   // (Cs, As) by the unit's base format inside the pipeline. Units that are disabled are not read.
   std::array<const Rgba8*, kMaxTextureUnits> texel{};
@@ -88,6 +89,7 @@ class FragmentPipeline {
   // primary colours themselves.
   bool writes_primary() const {
     return prog_.kernel == PipelineKernel::Passthrough && prog_.blend_kernel == BlendKernel::Off && !prog_.state.color_sum && !prog_.state.fog &&
+           !prog_.state.coverage &&
            !prog_.state.alpha_test.enabled && prog_.color_mask_all;
   }
   PipelineKernel kernel() const { return prog_.kernel; }

@@ -277,7 +277,7 @@ void run_chunk(const FragmentPipeline::Program& prog, const FragmentSpan& span, 
   switch (kernel) {
     case PipelineKernel::Passthrough:
       // Read in place unless colour sum or fog will modify the fragment colours.
-      if (state_.color_sum || state_.fog) std::memcpy(frag.data(), primary, n * sizeof(Rgba8));
+      if (state_.color_sum || state_.fog || state_.coverage) std::memcpy(frag.data(), primary, n * sizeof(Rgba8));
       break;
     case PipelineKernel::Modulate: {
       Chunk tex;
@@ -383,8 +383,14 @@ void run_chunk(const FragmentPipeline::Program& prog, const FragmentSpan& span, 
                  u8(combine_channel<CombineFunc::Interpolate>(frag[i].b, fc.b, f[i], 1)), frag[i].a};
   }
 
+  // Antialiasing application (§3.12): alpha times the coverage, MODULATE's rounding.
+  if (state_.coverage) {
+    const std::uint8_t* c = span.coverage + begin;
+    for (std::size_t i = 0; i < n; ++i) frag[i].a = u8(mul8(frag[i].a, c[i]));
+  }
+
   // The fragment colours from here on: in place in the primary colours for a passthrough.
-  const Rgba8* fr = kernel == PipelineKernel::Passthrough && !state_.color_sum && !state_.fog ? primary : frag.data();
+  const Rgba8* fr = kernel == PipelineKernel::Passthrough && !state_.color_sum && !state_.fog && !state_.coverage ? primary : frag.data();
 
   // Which fragments survive: all of them without a live mask or alpha test (no per-fragment
   // flags then, unless the caller asks for them).

@@ -319,6 +319,7 @@ Result shade(const FragmentState& state, const Fragment& f) {
     const Colour r = unorm(c), fc = unorm(state.fog_color);
     c = round_colour({fog * r.r + (one() - fog) * fc.r, fog * r.g + (one() - fog) * fc.g, fog * r.b + (one() - fog) * fc.b, r.a});
   }
+  if (state.coverage) c.a = to_unorm8(unorm(c.a) * unorm(f.coverage));  // §3.12: alpha times coverage
   if (state.alpha_test.enabled && !compare(state.alpha_test.func, c.a, state.alpha_test.ref)) return {f.dst, false};
   // §4.1.10: the logic op, when enabled, takes blending's place (table 4.5, bitwise).
   const auto logic = [&](std::uint8_t s8, std::uint8_t d8) {
@@ -357,6 +358,7 @@ void run(const FragmentState& state, const FragmentSpan& span) {
     f.primary = span.primary[i];
     if (state.color_sum) f.secondary = span.secondary[i];
     if (state.fog) f.fog = span.fog[i];
+    if (state.coverage) f.coverage = span.coverage[i];
     for (int u = 0; u < kMaxTextureUnits; ++u)
       if (state.units[u].enabled) f.texel[u] = span.texel[u][i];
     f.dst = span.color[i];

@@ -43,6 +43,7 @@ struct Fragment {
   Rgba8 primary{};
   Rgba8 secondary{};
   std::uint8_t fog = 255;
+  std::uint8_t coverage = 255;
   std::array<Rgba8, kMaxTextureUnits> texel{};
   Rgba8 dst{};
   bool live = true;

@@ -71,6 +71,7 @@ std::string to_string(const FragmentState& state) {
   if (s.empty()) s = "no texture ";
   if (state.color_sum) s += "color_sum ";
   if (state.fog) s += "fog" + to_string(state.fog_color) + " ";
+  if (state.coverage) s += "coverage ";
   if (state.alpha_test.enabled) s += std::string("alpha_test[") + name(state.alpha_test.func) + " " + std::to_string(state.alpha_test.ref) + "] ";
   const BlendState& b = state.blend;
   if (b.enabled)

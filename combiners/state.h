@@ -163,6 +163,9 @@ struct FragmentState {
   bool color_sum = false;  // add the secondary colour (RGB, saturating) after texturing
   bool fog = false;        // mix with fog_color by the per-fragment 8-bit fog factor
   Rgba8 fog_color{};
+  // Antialiasing application (GL 1.5 §3.12): alpha times the per-fragment 8-bit coverage of a
+  // smooth point, line or polygon, A = round(A·c/255) (MODULATE's rule), after fog.
+  bool coverage = false;
   AlphaTest alpha_test{};
   BlendState blend{};
   bool logic_op_enabled = false;  // GL_COLOR_LOGIC_OP: logic_op replaces blending

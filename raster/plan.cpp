@@ -84,6 +84,7 @@ DrawPlan prepare(int fb_width, int fb_height, const VertexArrays& v, std::span<c
   // Effective texture units: flagged, bound and complete (§3.8.10); the format is the texture's.
   ShadeState& sh = plan.shade;
   sh.fragment = state.fragment;
+  sh.fragment.coverage = false;  // antialiasing's: raster sets it where it computes coverage itself
   // Lit, colour sum adds the specular colour (GL 1.5 §3.9); SINGLE_COLOR's secondary colour is 0,
   // and adding 0 changes nothing.
   const LightingState& lights = state.lighting;
