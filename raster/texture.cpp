@@ -1,8 +1,9 @@
 // raster/texture.cpp — texture objects (validation, GENERATE_MIPMAP, completeness §3.8.10) and
 // the fast texel lookup (GL 1.5 §3.8.6 cube maps, §3.8.7 wrap modes, §3.8.8 minification and λ,
-// §3.8.9 magnification). In: a Texture, a SamplerState and per-fragment TexCoords. Out: one
-// 8-bit RGBA texel per fragment, rounded once. The fixed-point formats are in texture_fixed.h
-// and raster/README.md; texture_ref.cpp is the per-texel reference this file must equal.
+// §3.8.9 magnification; 3D textures filtered in s, t and r). In: a Texture, a SamplerState and
+// per-fragment TexCoords. Out: one 8-bit RGBA texel per fragment, rounded once. The fixed-point
+// formats are in texture_fixed.h and raster/README.md; texture_ref.cpp is the per-texel
+// reference this file must equal.
 #include "raster/texture.h"
 
 #include <algorithm>
@@ -27,14 +28,51 @@ int floor_log2(int x) { return std::bit_width(static_cast<unsigned>(x)) - 1; }
 void check_image(const TexImage& img, bool square, const char* what) {
   if (img.width <= 0 || img.height <= 0 || img.width > kMaxTextureSize || img.height > kMaxTextureSize)
     throw std::invalid_argument(std::string(what) + ": level size must be in 1.." + std::to_string(kMaxTextureSize));
+  if (img.depth != 1) throw std::invalid_argument(std::string(what) + ": a level of depth other than 1");
   if (img.texels.size() != static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height))
     throw std::invalid_argument(std::string(what) + ": texel count does not match width * height");
   if (square && img.width != img.height) throw std::invalid_argument(std::string(what) + ": cube map levels must be square");
 }
 
+// Sides of at most 2048 make w·h·d at most 2^33: no size_t overflow, but more memory than any
+// level should take, hence kMax3DTexels.
+void check_image_3d(const TexImage& img) {
+  const auto side_ok = [](int n) { return n >= 1 && n <= kMax3DTextureSize; };
+  if (!side_ok(img.width) || !side_ok(img.height) || !side_ok(img.depth))
+    throw std::invalid_argument("make_3d: level size must be in 1.." + std::to_string(kMax3DTextureSize));
+  const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * static_cast<std::size_t>(img.depth);
+  if (n > kMax3DTexels) throw std::invalid_argument("make_3d: a level of more than 2^28 texels");
+  if (img.texels.size() != n) throw std::invalid_argument("make_3d: texel count does not match width * height * depth");
+}
+
 // round(sum / 4), ties to even: the mean of four 8-bit values.
 std::uint8_t mean4(int a, int b, int c, int d) {
   return static_cast<std::uint8_t>(tex::rne_shift(static_cast<std::uint32_t>(a + b + c + d), 2));
+}
+
+// The 2×2×2 mean of a 3D level: per channel rne(sum / 8) of the eight texels at (2x + {0, dx},
+// 2y + {0, dy}, 2z + {0, dz}), a size-1 dimension (d· = 0) reading its texel twice.
+TexImage halve_3d(const TexImage& src) {
+  TexImage dst;
+  dst.width = std::max(1, src.width / 2);
+  dst.height = std::max(1, src.height / 2);
+  dst.depth = std::max(1, src.depth / 2);
+  dst.texels.resize(static_cast<std::size_t>(dst.width) * static_cast<std::size_t>(dst.height) * static_cast<std::size_t>(dst.depth));
+  const int dx = src.width > 1 ? 1 : 0, dy = src.height > 1 ? 1 : 0, dz = src.depth > 1 ? 1 : 0;
+  std::size_t o = 0;
+  for (int z = 0; z < dst.depth; ++z)
+    for (int y = 0; y < dst.height; ++y)
+      for (int x = 0; x < dst.width; ++x) {
+        const int x0 = dx ? 2 * x : 0, y0 = dy ? 2 * y : 0, z0 = dz ? 2 * z : 0;
+        std::uint32_t sum[4] = {0, 0, 0, 0};
+        for (int k = 0; k < 8; ++k) {
+          const Rgba8 p = src.at(x0 + (k & 1) * dx, y0 + ((k >> 1) & 1) * dy, z0 + (k >> 2) * dz);
+          sum[0] += p.r, sum[1] += p.g, sum[2] += p.b, sum[3] += p.a;
+        }
+        dst.texels[o++] = {static_cast<std::uint8_t>(tex::rne_shift(sum[0], 3)), static_cast<std::uint8_t>(tex::rne_shift(sum[1], 3)),
+                           static_cast<std::uint8_t>(tex::rne_shift(sum[2], 3)), static_cast<std::uint8_t>(tex::rne_shift(sum[3], 3))};
+      }
+  return dst;
 }
 
 TexImage halve(const TexImage& src) {
@@ -77,6 +115,16 @@ Texture Texture::make_1d(BaseFormat format, std::vector<TexImage> levels) {
   return t;
 }
 
+Texture Texture::make_3d(BaseFormat format, std::vector<TexImage> levels) {
+  if (levels.empty()) throw std::invalid_argument("make_3d: no levels");
+  for (const TexImage& img : levels) check_image_3d(img);
+  Texture t;
+  t.target_ = TextureTarget::Texture3D;
+  t.format_ = format;
+  t.faces_[0] = std::move(levels);
+  return t;
+}
+
 void Texture::pack() {
   packed_.clear();
   const auto& levels = faces_[0];
@@ -114,6 +162,10 @@ void Texture::generate_mipmaps() {
   for (int f = 0; f < face_count(); ++f) {
     auto& levels = faces_[f];
     levels.resize(1);
+    if (target_ == TextureTarget::Texture3D) {
+      while (levels.back().width > 1 || levels.back().height > 1 || levels.back().depth > 1) levels.push_back(halve_3d(levels.back()));
+      continue;
+    }
     while (levels.back().width > 1 || levels.back().height > 1) levels.push_back(halve(levels.back()));
   }
   pack();
@@ -133,12 +185,14 @@ bool Texture::complete(const SamplerState& s) const {
   }
   if (!is_mipmap(s.min_filter)) return true;
   if (base > s.max_level) return false;
-  const int q = std::min(floor_log2(std::max(b.width, b.height)) + base, s.max_level);
+  const int q = std::min(floor_log2(std::max({b.width, b.height, b.depth})) + base, s.max_level);
   for (int f = 0; f < face_count(); ++f) {
     for (int i = base + 1; i <= q; ++i) {
       if (i >= level_count(f)) return false;
       const TexImage& img = level(i, f);
-      if (img.width != std::max(1, b.width >> (i - base)) || img.height != std::max(1, b.height >> (i - base))) return false;
+      if (img.width != std::max(1, b.width >> (i - base)) || img.height != std::max(1, b.height >> (i - base)) ||
+          img.depth != std::max(1, b.depth >> (i - base)))
+        return false;
     }
   }
   return true;
@@ -255,10 +309,11 @@ LinearAxis linear_axis(Wrap wrap, double s, int n) {
 struct Setup {
   const Texture* tex = nullptr;
   bool cube = false;
+  bool three_d = false;  // filtered in s, t and r
   bool usable = false;      // the base level exists on every face
   bool need_lambda = false;  // false when both filters are the same non-mipmap filter
   Filter min_filter{}, mag_filter{};
-  Wrap wrap_s{}, wrap_t{};
+  Wrap wrap_s{}, wrap_t{}, wrap_r{};
   Rgba8 border{};
   int base = 0, q = 0;  // levels base..q (q clamped to the levels that exist)
   std::int32_t bias_fx = 0, min_fx = 0, max_fx = 0, c_fx = 0;
@@ -268,10 +323,12 @@ Setup prepare(const Texture& t, const SamplerState& s) {
   Setup st;
   st.tex = &t;
   st.cube = t.target() == TextureTarget::CubeMap;
+  st.three_d = t.target() == TextureTarget::Texture3D;
   st.min_filter = s.min_filter;
   st.mag_filter = s.mag_filter;
   st.wrap_s = s.wrap_s;
   st.wrap_t = s.wrap_t;
+  st.wrap_r = s.wrap_r;
   st.border = s.border_color;
   st.base = s.base_level;
   st.usable = st.base >= 0;
@@ -282,7 +339,7 @@ Setup prepare(const Texture& t, const SamplerState& s) {
   }
   if (!st.usable) return st;
   const TexImage& b = t.level(st.base, 0);
-  st.q = std::min({floor_log2(std::max(b.width, b.height)) + st.base, s.max_level, last});
+  st.q = std::min({floor_log2(std::max({b.width, b.height, b.depth})) + st.base, s.max_level, last});
   if (st.q < st.base) st.q = st.base;
   st.need_lambda = !(s.min_filter == s.mag_filter && !is_mipmap(s.min_filter));
   const double bias_limit = static_cast<double>(kMaxTextureLodBias);
@@ -365,6 +422,15 @@ double rho2(double dsdx, double dtdx, double dsdy, double dtdy, int w, int h) {
   return rx < ry ? ry : rx;
 }
 
+// The 3D form: the terms (∂w/∂x)², (∂w/∂y)² of w = d·r join the sums (eq. 3.18).
+double rho2_3d(const TexCoord& tc, const TexImage& b) {
+  auto z = [](double v) { return std::isnan(v) ? 0.0 : v; };
+  const double ux = z(tc.dsdx) * b.width, vx = z(tc.dtdx) * b.height, wx = z(tc.drdx) * b.depth;
+  const double uy = z(tc.dsdy) * b.width, vy = z(tc.dtdy) * b.height, wy = z(tc.drdy) * b.depth;
+  const double rx = (ux * ux + vx * vx) + wx * wx, ry = (uy * uy + vy * vy) + wy * wy;
+  return rx < ry ? ry : rx;
+}
+
 struct Accum {
   std::uint32_t c[4];
 };
@@ -378,6 +444,19 @@ Rgba8 nearest_texel(const Setup& st, const TexImage& img, double s, double t) {
   const NearestAxis b = nearest_axis(st.wrap_t, t, img.height);
   if (a.outside || b.outside) return st.border;
   return fetch(img, a.i, b.i);
+}
+
+// A point of a lookup: (s, t) and, in a 3D texture, r.
+struct Point {
+  double s = 0, t = 0, r = 0;
+};
+
+Rgba8 nearest_texel_3d(const Setup& st, const TexImage& img, const Point& p) {
+  const NearestAxis a = nearest_axis(st.wrap_s, p.s, img.width);
+  const NearestAxis b = nearest_axis(st.wrap_t, p.t, img.height);
+  const NearestAxis c = nearest_axis(st.wrap_r, p.r, img.depth);
+  if (a.outside || b.outside || c.outside) return st.border;
+  return img.at(a.i, b.i, c.i);
 }
 
 // The bilinear numerator Σ w_ij·τ_ij per channel, weights in 1/65536 (sum 65536), so each
@@ -399,26 +478,63 @@ Accum linear_sum(const Setup& st, const TexImage& img, double s, double t) {
   return r;
 }
 
+// The trilinear numerator of a 3D level: Σ w_ijk·τ_ijk over the eight texels, weights
+// (256 − α or α)(256 − β or β)(256 − γ or γ) in 1/2^24 (sum 2^24), so each channel is
+// <= 255·2^24 < 2^32.
+Accum linear_sum_3d(const Setup& st, const TexImage& img, const Point& p) {
+  const LinearAxis ax[3] = {linear_axis(st.wrap_s, p.s, img.width), linear_axis(st.wrap_t, p.t, img.height),
+                            linear_axis(st.wrap_r, p.r, img.depth)};
+  Accum r{{0, 0, 0, 0}};
+  for (int k = 0; k < 8; ++k) {
+    std::uint32_t w = 1;
+    int idx[3];
+    bool out = false;
+    for (int a = 0; a < 3; ++a) {
+      const bool hi = (k >> a) & 1;
+      w *= hi ? ax[a].w1 : kOne - ax[a].w1;
+      idx[a] = hi ? ax[a].i1 : ax[a].i0;
+      out = out || (hi ? ax[a].out1 : ax[a].out0);
+    }
+    if (w == 0) continue;  // adds nothing
+    const Rgba8 t = out ? st.border : img.at(idx[0], idx[1], idx[2]);
+    r.c[0] += w * t.r, r.c[1] += w * t.g, r.c[2] += w * t.b, r.c[3] += w * t.a;
+  }
+  return r;
+}
+
 Rgba8 round_accum(const Accum& n, int bits) {
   return {static_cast<std::uint8_t>(tex::rne_shift(n.c[0], bits)), static_cast<std::uint8_t>(tex::rne_shift(n.c[1], bits)),
           static_cast<std::uint8_t>(tex::rne_shift(n.c[2], bits)), static_cast<std::uint8_t>(tex::rne_shift(n.c[3], bits))};
 }
 
-Rgba8 single_level(const Setup& st, const TexImage& img, bool linear, double s, double t) {
-  if (!linear) return nearest_texel(st, img, s, t);
-  return round_accum(linear_sum(st, img, s, t), 2 * tex::kFracBits);
+Rgba8 nearest_at(const Setup& st, const TexImage& img, const Point& p) {
+  return st.three_d ? nearest_texel_3d(st, img, p) : nearest_texel(st, img, p.s, p.t);
+}
+
+Rgba8 single_level(const Setup& st, const TexImage& img, bool linear, const Point& p) {
+  if (!linear) return nearest_at(st, img, p);
+  if (st.three_d) return round_accum(linear_sum_3d(st, img, p), 3 * tex::kFracBits);
+  return round_accum(linear_sum(st, img, p.s, p.t), 2 * tex::kFracBits);
 }
 
 // τ = ((256 - f)·τ1 + f·τ2) / 256 (eq. 3.25 with an 8-bit fraction of λ), one rounding: for
-// LINEAR levels the numerators are in 1/2^24 (<= 255·2^24 < 2^32), for NEAREST in 1/2^8.
-Rgba8 two_levels(const Setup& st, const TexImage& l1, const TexImage& l2, bool linear, std::uint32_t f, double s, double t) {
+// LINEAR levels the numerators are in 1/2^24 (<= 255·2^24 < 2^32), for NEAREST in 1/2^8; a 3D
+// level's trilinear numerators are in 1/2^24 too, so their blend is in 1/2^32 and needs 64 bits.
+Rgba8 two_levels(const Setup& st, const TexImage& l1, const TexImage& l2, bool linear, std::uint32_t f, const Point& p) {
   const std::uint32_t f1 = kOne - f;
   if (!linear) {
-    const Rgba8 a = nearest_texel(st, l1, s, t), b = nearest_texel(st, l2, s, t);
+    const Rgba8 a = nearest_at(st, l1, p), b = nearest_at(st, l2, p);
     const Accum n{{f1 * a.r + f * b.r, f1 * a.g + f * b.g, f1 * a.b + f * b.b, f1 * a.a + f * b.a}};
     return round_accum(n, tex::kFracBits);
   }
-  const Accum a = linear_sum(st, l1, s, t), b = linear_sum(st, l2, s, t);
+  if (st.three_d) {
+    const Accum a = linear_sum_3d(st, l1, p), b = linear_sum_3d(st, l2, p);
+    std::uint8_t c[4];
+    for (int k = 0; k < 4; ++k)
+      c[k] = static_cast<std::uint8_t>(tex::rne_shift64(std::uint64_t{f1} * a.c[k] + std::uint64_t{f} * b.c[k], 4 * tex::kFracBits));
+    return {c[0], c[1], c[2], c[3]};
+  }
+  const Accum a = linear_sum(st, l1, p.s, p.t), b = linear_sum(st, l2, p.s, p.t);
   Accum n;
   for (int c = 0; c < 4; ++c) n.c[c] = f1 * a.c[c] + f * b.c[c];
   return round_accum(n, 3 * tex::kFracBits);
@@ -428,6 +544,7 @@ Rgba8 sample_one(const Setup& st, const TexCoord& tc) {
   if (!st.usable) return {};
   int face = 0;
   double s = 0, t = 0, dsdx = 0, dtdx = 0, dsdy = 0, dtdy = 0;
+  Point p;
   if (st.cube) {
     const FaceCoord fc = cube_face(tc);
     face = fc.face;
@@ -439,39 +556,41 @@ Rgba8 sample_one(const Setup& st, const TexCoord& tc) {
     t = tc.t;
     dsdx = tc.dsdx, dtdx = tc.dtdx, dsdy = tc.dsdy, dtdy = tc.dtdy;
   }
-  s = reduce(st.wrap_s, s);
-  t = reduce(st.wrap_t, t);
+  p.s = reduce(st.wrap_s, s);
+  p.t = reduce(st.wrap_t, t);
+  if (st.three_d) p.r = reduce(st.wrap_r, tc.r);
   const Texture& tex = *st.tex;
 
   bool minify = false;
   std::int32_t lambda = 0;
   if (st.need_lambda) {
     const TexImage& b = tex.level(st.base, face);
-    lambda = tex::lambda_fx_from_rho2(rho2(dsdx, dtdx, dsdy, dtdy, b.width, b.height)) + st.bias_fx;
+    const double r2 = st.three_d ? rho2_3d(tc, b) : rho2(dsdx, dtdx, dsdy, dtdy, b.width, b.height);
+    lambda = tex::lambda_fx_from_rho2(r2) + st.bias_fx;
     lambda = std::min(std::max(lambda, st.min_fx), st.max_fx);
     minify = lambda > st.c_fx;
   }
-  if (!minify) return single_level(st, tex.level(st.base, face), st.mag_filter == Filter::Linear, s, t);
+  if (!minify) return single_level(st, tex.level(st.base, face), st.mag_filter == Filter::Linear, p);
   switch (st.min_filter) {
-    case Filter::Nearest: return single_level(st, tex.level(st.base, face), false, s, t);
-    case Filter::Linear: return single_level(st, tex.level(st.base, face), true, s, t);
+    case Filter::Nearest: return single_level(st, tex.level(st.base, face), false, p);
+    case Filter::Linear: return single_level(st, tex.level(st.base, face), true, p);
     case Filter::NearestMipmapNearest:
     case Filter::LinearMipmapNearest: {
       // eq. 3.23: d = base for λ <= 1/2, else ⌈base + λ + 1/2⌉ - 1 = base + ⌊(λ_fx + 127)/256⌋, at most q.
       int d = st.base;
       if (lambda > kHalf) d = static_cast<int>(std::min<std::int64_t>(st.base + ((static_cast<std::int64_t>(lambda) + kHalf - 1) >> tex::kFracBits), st.q));
-      return single_level(st, tex.level(d, face), st.min_filter == Filter::LinearMipmapNearest, s, t);
+      return single_level(st, tex.level(d, face), st.min_filter == Filter::LinearMipmapNearest, p);
     }
     case Filter::NearestMipmapLinear:
     case Filter::LinearMipmapLinear: {
       // eq. 3.24: d1 = ⌊base + λ⌋, d2 = d1 + 1, or q for both once base + λ >= q.
       const bool linear = st.min_filter == Filter::LinearMipmapLinear;
       const std::int64_t whole = lambda >> tex::kFracBits;
-      if (whole >= st.q - st.base) return single_level(st, tex.level(st.q, face), linear, s, t);
+      if (whole >= st.q - st.base) return single_level(st, tex.level(st.q, face), linear, p);
       const int d1 = st.base + static_cast<int>(whole);
       const auto f = static_cast<std::uint32_t>(lambda & (kOne - 1));
-      if (f == 0) return single_level(st, tex.level(d1, face), linear, s, t);
-      return two_levels(st, tex.level(d1, face), tex.level(d1 + 1, face), linear, f, s, t);
+      if (f == 0) return single_level(st, tex.level(d1, face), linear, p);
+      return two_levels(st, tex.level(d1, face), tex.level(d1 + 1, face), linear, f, p);
     }
   }
   return {};

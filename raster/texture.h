@@ -1,6 +1,6 @@
 // raster/texture.h — texture images, sampler state and texel lookup (GL 1.5 §3.8).
-// In: a texture object (2D or cube map, one of the six base formats, 8 bits per component,
-// optional mipmap chain), its sampler state, and per fragment the coordinates (s, t, r) after
+// In: a texture object (1D, 2D, 3D or cube map, one of the six base formats, 8 bits per
+// component, optional mipmap chain), its sampler state, and per fragment the coordinates (s, t, r) after
 // division by q plus their screen-space derivatives. Out: one filtered texel, rounded to 8 bits
 // once, with components at their GL places (L and I in r, A in a; combiners/texenv.h expands it).
 // The fixed-point formats used by filtering are written down in raster/README.md, section
@@ -20,7 +20,9 @@ namespace ffr {
 
 // A 1D texture (GL_TEXTURE_1D) is a 2D one of height 1 sampled at t = 1/2 with no t
 // derivatives: then GL's 1D filtering and λ (of s alone) are the 2D ones exactly.
-enum class TextureTarget : std::uint8_t { Texture2D, CubeMap, Texture1D };
+// A 3D texture (GL_TEXTURE_3D) has levels of width × height × depth texels, filtered in s, t and
+// r (trilinear within a level for LINEAR, §3.8.8).
+enum class TextureTarget : std::uint8_t { Texture2D, CubeMap, Texture1D, Texture3D };
 enum class Wrap : std::uint8_t { Repeat, Clamp, ClampToEdge, ClampToBorder, MirroredRepeat };
 enum class Filter : std::uint8_t {
   Nearest,
@@ -37,16 +39,28 @@ enum class CubeFace : std::uint8_t { PositiveX, NegativeX, PositiveY, NegativeY,
 // fixed-point texel coordinates: 256 · 16384 · 2 = 2^23 fits an int32 with room to spare, and
 // a float coordinate times 256 · 16384 is exact in a double (24 + 22 bits < 53).
 inline constexpr int kMaxTextureSize = 16384;
+// The largest width, height or depth of a 3D level (llvmpipe's MAX_3D_TEXTURE_SIZE, 2^(12 − 1)
+// from its 12 3D levels), and the most texels one 3D level may hold: 2048³ is 2^33 texels
+// (32 GiB), so the sizes alone do not bound memory; 2^28 texels is 1 GiB of RGBA8 (llvmpipe
+// refuses resources above 2 GiB).
+inline constexpr int kMax3DTextureSize = 2048;
+inline constexpr std::size_t kMax3DTexels = std::size_t{1} << 28;
 // MAX_TEXTURE_LOD_BIAS (llvmpipe reports 16): the bias sum is clamped to ±16 (§3.8.8).
 inline constexpr float kMaxTextureLodBias = 16.0f;
 
-// One mipmap level (or cube face level): width × height texels, row 0 at t = 0 (the bottom of
-// the texture, GL order), each texel RGBA with components at their GL places.
+// One mipmap level (or cube face level): width × height × depth texels, row 0 at t = 0 (the
+// bottom of the texture, GL order), slice 0 at r = 0, each texel RGBA with components at their GL
+// places. depth is 1 except in a 3D texture; it comes last so that {w, h, texels} is a 2D image.
 struct TexImage {
   int width = 0;
   int height = 0;
-  std::vector<Rgba8> texels;  // width * height, row-major from row 0
+  std::vector<Rgba8> texels;  // width * height * depth, row-major from row 0, slice after slice
+  int depth = 1;
   Rgba8 at(int x, int y) const { return texels[static_cast<std::size_t>(y) * width + x]; }
+  Rgba8 at(int x, int y, int z) const {
+    return texels[(static_cast<std::size_t>(z) * static_cast<std::size_t>(height) + static_cast<std::size_t>(y)) * static_cast<std::size_t>(width) +
+                  static_cast<std::size_t>(x)];
+  }
   friend bool operator==(const TexImage&, const TexImage&) = default;
 };
 
@@ -56,7 +70,7 @@ struct SamplerState {
   Filter mag_filter = Filter::Linear;
   Wrap wrap_s = Wrap::Repeat;
   Wrap wrap_t = Wrap::Repeat;
-  Wrap wrap_r = Wrap::Repeat;  // unused: 2D and cube lookups only wrap s and t (§3.8.6)
+  Wrap wrap_r = Wrap::Repeat;  // 3D textures only: 1D, 2D and cube lookups wrap s and t alone (§3.8.6)
   Rgba8 border_color{};  // TEXTURE_BORDER_COLOR converted to 8 bits, components at GL places
   float min_lod = -1000.0f;
   float max_lod = 1000.0f;
@@ -72,17 +86,23 @@ class Texture {
  public:
   Texture() = default;
   // Throws std::invalid_argument on an empty level list, sizes that are not positive or exceed
-  // kMaxTextureSize, texel counts that do not match, or (cube) a level that is not square.
+  // kMaxTextureSize, a depth other than 1, texel counts that do not match, or (cube) a level
+  // that is not square.
   // A mipmap chain whose sizes do not follow level 0 is accepted: it makes the texture
   // incomplete for mipmapping filters (§3.8.10), as in GL.
   static Texture make_2d(BaseFormat format, std::vector<TexImage> levels);
   // Levels of height 1 (std::invalid_argument otherwise).
   static Texture make_1d(BaseFormat format, std::vector<TexImage> levels);
   static Texture make_cube(BaseFormat format, std::array<std::vector<TexImage>, 6> faces);
+  // Levels of any depth; std::invalid_argument on a side outside 1..kMax3DTextureSize, more
+  // than kMax3DTexels texels in a level, or a texel count other than width·height·depth.
+  static Texture make_3d(BaseFormat format, std::vector<TexImage> levels);
   // Replaces levels 1..p of every face by the chain built from level 0 (p = ⌊log2 max(w, h)⌋,
   // sizes max(1, ⌊size/2⌋) per step), as GENERATE_MIPMAP / gluBuild2DMipmaps would: each texel
   // of level i+1 is the mean of a 2×2 block of level i (a 2×1 or 1×2 block where a size is 1;
   // the last row or column of an odd size is not read), rounded once per level, ties to even.
+  // A 3D texture halves its depth too (p = ⌊log2 max(w, h, d)⌋) and takes the mean of a 2×2×2
+  // block, a size-1 dimension reading its single texel twice, again rounded once per level.
   void generate_mipmaps();
 
   TextureTarget target() const { return target_; }
@@ -92,8 +112,9 @@ class Texture {
   const TexImage& level(int lvl, int face = 0) const { return faces_[face][lvl]; }
   // GL 1.5 §3.8.10: with this sampler, is the texture complete? A unit whose texture is not
   // complete behaves as if disabled. Mipmapping filters need levels base..q (q = min(p,
-  // max_level), base <= max_level) with sizes halving from the base; cube maps need six square
-  // faces of equal size (cube complete), and per face the same for mipmapping filters.
+  // max_level), base <= max_level) with sizes halving from the base (a 3D texture's depth too,
+  // q from max(w, h, d)); cube maps need six square faces of equal size (cube complete), and per
+  // face the same for mipmapping filters.
   bool complete(const SamplerState& s) const;
 
   // A 2D texture whose levels all have power-of-two sides (at most kMaxPackedLevels of them)
@@ -133,8 +154,8 @@ bool same_layout(const RepeatPotChain& a, const RepeatPotChain& b);
 
 // Per fragment texture coordinate input: (s, t, r) already divided by q; for a cube map the
 // direction (s, t, r) = (rx, ry, rz). Derivatives are with respect to window x and y, used for λ
-// (§3.8.8). For a 2D texture they are of s and t (r and its derivatives are ignored). For a
-// cube map they are of the direction (drdx, drdy give r's); sample() turns them into derivatives
+// (§3.8.8). For a 2D texture they are of s and t (r and its derivatives are ignored); for a 3D
+// texture of s, t and r. For a cube map they are of the direction (drdx, drdy give r's); sample() turns them into derivatives
 // of the face coordinates by the quotient rule. All zero means magnification.
 struct TexCoord {
   float s = 0, t = 0, r = 0;

@@ -47,6 +47,11 @@ constexpr std::uint32_t rne_shift(std::uint32_t n, int k) {
   return (n + (std::uint32_t{1} << (k - 1)) - 1 + ((n >> k) & 1)) >> k;
 }
 
+// The same for 64-bit numerators (n + 2^(k-1) < 2^64): a 3D level blend is in 1/2^32.
+constexpr std::uint64_t rne_shift64(std::uint64_t n, int k) {
+  return (n + (std::uint64_t{1} << (k - 1)) - 1 + ((n >> k) & 1)) >> k;
+}
+
 // Thresholds for round(128·log2 m), m in [1, 2): kLog2Thresholds[j] is the smallest double
 // above 2^((2j+1)/256) (an irrational number, so no double equals it and no tie exists).
 // For a double m, m >= kLog2Thresholds[j] <=> m > 2^((2j+1)/256) <=> 128·log2 m > j + 1/2.

@@ -107,11 +107,18 @@ int wrap_index(Wrap w, Wide i, int n) {
   return static_cast<int>(i);  // outside [0, n) reads the border
 }
 
-// The texel (i, j) of an image, or TEXTURE_BORDER_COLOR for an index outside it (§3.8.8).
-Rgba8 texel(const TexImage& img, const SamplerState& s, int i, int j) {
-  if (i < 0 || j < 0 || i >= img.width || j >= img.height) return s.border_color;
-  return img.at(i, j);
+// The texel (i, j, k) of an image, or TEXTURE_BORDER_COLOR for an index outside it (§3.8.8).
+Rgba8 texel(const TexImage& img, const SamplerState& s, const int (&ijk)[3]) {
+  const auto [i, j, k] = ijk;
+  if (i < 0 || j < 0 || k < 0 || i >= img.width || j >= img.height || k >= img.depth) return s.border_color;
+  return img.at(i, j, k);
 }
+
+// The coordinates of one lookup: s, t and (3D textures, dims = 3) r, as exact fixed point.
+struct Coords {
+  Wide c[3] = {0, 0, 0};
+  int dims = 2;
+};
 
 // The filtered value of one level, per channel, as an exact double in 8-bit units.
 struct Value {
@@ -125,33 +132,32 @@ void add(Value& v, double weight, Rgba8 t) {
   v.c[3] += weight * t.a;
 }
 
-// NEAREST (eq. 3.17): i = ⌊u⌋, or n - 1 when s' = 1 (u = n).
-Value nearest(const TexImage& img, const SamplerState& s, Wide fs, Wide ft) {
-  int idx[2];
-  const Wrap wraps[2] = {s.wrap_s, s.wrap_t};
-  const Wide coords[2] = {fs, ft};
-  const int sizes[2] = {img.width, img.height};
-  for (int k = 0; k < 2; ++k) {
-    const Wide u = wrapped_u(wraps[k], coords[k], sizes[k]);
+// NEAREST (eq. 3.17): i = ⌊u⌋, or n - 1 when s' = 1 (u = n); likewise j and (3D) k.
+Value nearest(const TexImage& img, const SamplerState& s, const Coords& c) {
+  int idx[3] = {0, 0, 0};
+  const Wrap wraps[3] = {s.wrap_s, s.wrap_t, s.wrap_r};
+  const int sizes[3] = {img.width, img.height, img.depth};
+  for (int k = 0; k < c.dims; ++k) {
+    const Wide u = wrapped_u(wraps[k], c.c[k], sizes[k]);
     Wide i = floor_div_pow2(u, kFix);
     if (u == Wide{sizes[k]} * kFixOne) i = sizes[k] - 1;
     idx[k] = wrap_index(wraps[k], i, sizes[k]);
   }
   Value v;
-  add(v, 1.0, texel(img, s, idx[0], idx[1]));
+  add(v, 1.0, texel(img, s, idx));
   return v;
 }
 
-// LINEAR (eq. 3.19-3.21) with u quantised to u_fx = round(256·u): i0 = ⌊u_fx/256 - 1/2⌋,
-// α = frac(u_fx/256 - 1/2) (a multiple of 1/256), i1 = i0 + 1, REPEAT indices mod n.
-Value linear(const TexImage& img, const SamplerState& s, Wide fs, Wide ft) {
-  int i[2][2];
-  double alpha[2];
-  const Wrap wraps[2] = {s.wrap_s, s.wrap_t};
-  const Wide coords[2] = {fs, ft};
-  const int sizes[2] = {img.width, img.height};
-  for (int k = 0; k < 2; ++k) {
-    const Wide u_fx = round_even_pow2(wrapped_u(wraps[k], coords[k], sizes[k]), kFix - 8);
+// LINEAR (§3.8.8, over 4 texels, or 8 in a 3D level) with u quantised to u_fx = round(256·u):
+// i0 = ⌊u_fx/256 - 1/2⌋, α = frac(u_fx/256 - 1/2) (a multiple of 1/256), i1 = i0 + 1, REPEAT
+// indices mod n; the same for t (β) and r (γ). A texel's weight is the product of its axes'.
+Value linear(const TexImage& img, const SamplerState& s, const Coords& c) {
+  int i[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+  double alpha[3] = {0, 0, 0};
+  const Wrap wraps[3] = {s.wrap_s, s.wrap_t, s.wrap_r};
+  const int sizes[3] = {img.width, img.height, img.depth};
+  for (int k = 0; k < c.dims; ++k) {
+    const Wide u_fx = round_even_pow2(wrapped_u(wraps[k], c.c[k], sizes[k]), kFix - 8);
     const Wide x = u_fx - 128;
     const Wide i0 = floor_div_pow2(x, 8);
     alpha[k] = static_cast<double>(x - i0 * 256) / 256.0;
@@ -159,18 +165,21 @@ Value linear(const TexImage& img, const SamplerState& s, Wide fs, Wide ft) {
     i[k][1] = wrap_index(wraps[k], i0 + 1, sizes[k]);
   }
   Value v;
-  for (int b = 0; b < 2; ++b) {
-    for (int a = 0; a < 2; ++a) {
-      const double wa = a ? alpha[0] : 1.0 - alpha[0];
-      const double wb = b ? alpha[1] : 1.0 - alpha[1];
-      add(v, wa * wb, texel(img, s, i[0][a], i[1][b]));
+  for (int corner = 0; corner < (1 << c.dims); ++corner) {
+    double weight = 1.0;
+    int idx[3] = {0, 0, 0};
+    for (int k = 0; k < c.dims; ++k) {
+      const int hi = (corner >> k) & 1;
+      weight *= hi ? alpha[k] : 1.0 - alpha[k];
+      idx[k] = i[k][hi];
     }
+    add(v, weight, texel(img, s, idx));
   }
   return v;
 }
 
-Value filter_level(const TexImage& img, const SamplerState& s, bool lin, Wide fs, Wide ft) {
-  return lin ? linear(img, s, fs, ft) : nearest(img, s, fs, ft);
+Value filter_level(const TexImage& img, const SamplerState& s, bool lin, const Coords& c) {
+  return lin ? linear(img, s, c) : nearest(img, s, c);
 }
 
 Rgba8 round_value(const Value& v) {
@@ -190,10 +199,14 @@ std::int32_t param_fx(float v, double limit) {
 }  // namespace
 
 std::int32_t texture_lambda_fx(double dsdx, double dtdx, double dsdy, double dtdy, int width, int height) {
+  return texture_lambda_fx_3d({dsdx, dtdx, 0.0}, {dsdy, dtdy, 0.0}, width, height, 1);
+}
+
+std::int32_t texture_lambda_fx_3d(const std::array<double, 3>& dx, const std::array<double, 3>& dy, int width, int height, int depth) {
   auto z = [](double v) { return std::isnan(v) ? 0.0 : v; };
-  const double ux = z(dsdx) * width, vx = z(dtdx) * height;
-  const double uy = z(dsdy) * width, vy = z(dtdy) * height;
-  const double rho = std::max(std::sqrt(ux * ux + vx * vx), std::sqrt(uy * uy + vy * vy));
+  const double ux = z(dx[0]) * width, vx = z(dx[1]) * height, wx = z(dx[2]) * depth;
+  const double uy = z(dy[0]) * width, vy = z(dy[1]) * height, wy = z(dy[2]) * depth;
+  const double rho = std::max(std::sqrt(ux * ux + vx * vx + wx * wx), std::sqrt(uy * uy + vy * vy + wy * wy));
   if (rho == 0) return -kLambdaInf;
   if (std::isinf(rho)) return kLambdaInf;
   return static_cast<std::int32_t>(std::nearbyint(256.0 * std::log2(rho)));
@@ -250,10 +263,16 @@ Rgba8 sample_texture(const Texture& tex, const SamplerState& s, const TexCoord& 
 
   const int base = s.base_level;
   const TexImage& b = tex.level(base, face);
-  const Wide cs = to_fixed(fs, s.wrap_s), ct = to_fixed(ft, s.wrap_t);
+  const bool three_d = tex.target() == TextureTarget::Texture3D;
+  Coords cs;
+  cs.c[0] = to_fixed(fs, s.wrap_s);
+  cs.c[1] = to_fixed(ft, s.wrap_t);
+  if (three_d) cs.c[2] = to_fixed(tc.r, s.wrap_r), cs.dims = 3;
 
-  // λ (eq. 3.18): log2 ρ plus the clamped bias, then clamped to [MIN_LOD, MAX_LOD], in 1/256.
-  std::int32_t lam = texture_lambda_fx(dsdx, dtdx, dsdy, dtdy, b.width, b.height);
+  // λ (eq. 3.18): log2 ρ plus the clamped bias, then clamped to [MIN_LOD, MAX_LOD], in 1/256;
+  // a 3D texture's ρ has the terms of w = depth·r too.
+  std::int32_t lam = three_d ? texture_lambda_fx_3d({tc.dsdx, tc.dtdx, tc.drdx}, {tc.dsdy, tc.dtdy, tc.drdy}, b.width, b.height, b.depth)
+                             : texture_lambda_fx(dsdx, dtdx, dsdy, dtdy, b.width, b.height);
   lam += param_fx(s.lod_bias, kMaxTextureLodBias);
   lam = std::min(std::max(lam, param_fx(s.min_lod, 65536.0)), param_fx(s.max_lod, 65536.0));
   const double lambda = lam / 256.0;
@@ -262,17 +281,17 @@ Rgba8 sample_texture(const Texture& tex, const SamplerState& s, const TexCoord& 
   const bool c_half = s.mag_filter == Filter::Linear &&
                       (s.min_filter == Filter::NearestMipmapNearest || s.min_filter == Filter::NearestMipmapLinear);
   const double c = c_half ? 0.5 : 0.0;
-  if (lambda <= c) return round_value(filter_level(b, s, s.mag_filter == Filter::Linear, cs, ct));
+  if (lambda <= c) return round_value(filter_level(b, s, s.mag_filter == Filter::Linear, cs));
 
-  // p = ⌊log2 max(w, h)⌋ + base, q = min(p, MAX_LEVEL) (§3.8.8).
+  // p = ⌊log2 max(w, h, d)⌋ + base, q = min(p, MAX_LEVEL) (§3.8.8; d = 1 but in 3D).
   int p = base;
-  for (int size = std::max(b.width, b.height); size > 1; size /= 2) ++p;
+  for (int size = std::max({b.width, b.height, b.depth}); size > 1; size /= 2) ++p;
   const int q = std::min(p, s.max_level);
   const bool lin = s.min_filter == Filter::Linear || s.min_filter == Filter::LinearMipmapNearest ||
                    s.min_filter == Filter::LinearMipmapLinear;
   switch (s.min_filter) {
     case Filter::Nearest:
-    case Filter::Linear: return round_value(filter_level(b, s, lin, cs, ct));
+    case Filter::Linear: return round_value(filter_level(b, s, lin, cs));
     case Filter::NearestMipmapNearest:
     case Filter::LinearMipmapNearest: {
       // eq. 3.23
@@ -280,7 +299,7 @@ Rgba8 sample_texture(const Texture& tex, const SamplerState& s, const TexCoord& 
       if (lambda <= 0.5) d = base;
       else if (base + lambda <= q + 0.5) d = static_cast<int>(std::ceil(base + lambda + 0.5)) - 1;
       else d = q;
-      return round_value(filter_level(tex.level(d, face), s, lin, cs, ct));
+      return round_value(filter_level(tex.level(d, face), s, lin, cs));
     }
     case Filter::NearestMipmapLinear:
     case Filter::LinearMipmapLinear: {
@@ -293,8 +312,8 @@ Rgba8 sample_texture(const Texture& tex, const SamplerState& s, const TexCoord& 
         d2 = d1 + 1;
       }
       const double f = lambda - std::floor(lambda);
-      const Value t1 = filter_level(tex.level(d1, face), s, lin, cs, ct);
-      const Value t2 = filter_level(tex.level(d2, face), s, lin, cs, ct);
+      const Value t1 = filter_level(tex.level(d1, face), s, lin, cs);
+      const Value t2 = filter_level(tex.level(d2, face), s, lin, cs);
       Value v;
       for (int k = 0; k < 4; ++k) v.c[k] = (1.0 - f) * t1.c[k] + f * t2.c[k];
       return round_value(v);

@@ -8,6 +8,7 @@
 // loop over texels with double weights (exact: every weight is a multiple of 2^-24).
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "raster/texture.h"
@@ -17,6 +18,8 @@ namespace ffr::ref {
 // λ in 1/256 units for a 2D level-base size and derivatives of s and t (eq. 3.18 with the
 // exact ρ, bias and clamps not applied): round(256·log2 ρ), ±2^26 for ρ = 0 or infinite.
 std::int32_t texture_lambda_fx(double dsdx, double dtdx, double dsdy, double dtdy, int width, int height);
+// The same for a 3D level: dx = (∂s/∂x, ∂t/∂x, ∂r/∂x), dy likewise, ρ with the w = depth·r terms.
+std::int32_t texture_lambda_fx_3d(const std::array<double, 3>& dx, const std::array<double, 3>& dy, int width, int height, int depth);
 
 // The texel sample() must return for this fragment.
 Rgba8 sample_texture(const Texture& tex, const SamplerState& s, const TexCoord& tc);

@@ -60,11 +60,11 @@ std::string str(Rgba8 c) {
 std::string describe(const Texture& t, const SamplerState& s, const TexCoord& tc) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "%s %dx%d levels=%d min=%d mag=%d wrap=(%d,%d) base=%d max=%d bias=%a lod=[%a,%a] "
+                "%s %dx%dx%d levels=%d min=%d mag=%d wrap=(%d,%d,%d) base=%d max=%d bias=%a lod=[%a,%a] "
                 "tc=(%a,%a,%a) d/dx=(%a,%a,%a) d/dy=(%a,%a,%a)",
-                t.target() == TextureTarget::CubeMap ? "cube" : "2d", t.level(0).width, t.level(0).height, t.level_count(),
-                static_cast<int>(s.min_filter), static_cast<int>(s.mag_filter), static_cast<int>(s.wrap_s),
-                static_cast<int>(s.wrap_t), s.base_level, s.max_level, static_cast<double>(s.lod_bias),
+                t.target() == TextureTarget::CubeMap ? "cube" : t.target() == TextureTarget::Texture3D ? "3d" : "2d", t.level(0).width,
+                t.level(0).height, t.level(0).depth, t.level_count(), static_cast<int>(s.min_filter), static_cast<int>(s.mag_filter),
+                static_cast<int>(s.wrap_s), static_cast<int>(s.wrap_t), static_cast<int>(s.wrap_r), s.base_level, s.max_level, static_cast<double>(s.lod_bias),
                 static_cast<double>(s.min_lod), static_cast<double>(s.max_lod), static_cast<double>(tc.s),
                 static_cast<double>(tc.t), static_cast<double>(tc.r), static_cast<double>(tc.dsdx),
                 static_cast<double>(tc.dtdx), static_cast<double>(tc.drdx), static_cast<double>(tc.dsdy),
@@ -854,6 +854,253 @@ TEST(RasterTexture, OneDimensionalTexturesIgnoreT) {
       }
     }
   std::printf("%d 1D samples\n", checked);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 3D textures (GL 1.5 §3.8: s, t and r filtered; λ with the w = depth·r terms)
+// ---------------------------------------------------------------------------------------------
+
+TexImage random_volume(Rng& rng, int w, int h, int d, BaseFormat f) {
+  TexImage img{w, h, {}, d};
+  img.texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(d));
+  const bool noise = rng.chance(50);
+  const Rgba8 a = rng.color(), b = rng.color();
+  for (Rgba8& t : img.texels) t = format_texel(f, noise ? rng.color() : (rng.chance(50) ? a : b));
+  return img;
+}
+
+// A full 3D chain: generated from level 0, or every level random.
+std::vector<TexImage> random_volume_chain(Rng& rng, int w, int h, int d, BaseFormat f) {
+  std::vector<TexImage> levels{random_volume(rng, w, h, d, f)};
+  if (rng.chance(50)) {
+    Texture t = Texture::make_3d(f, levels);
+    t.generate_mipmaps();
+    levels.clear();
+    for (int i = 0; i < t.level_count(); ++i) levels.push_back(t.level(i));
+    return levels;
+  }
+  while (w > 1 || h > 1 || d > 1) {
+    w = std::max(1, w / 2), h = std::max(1, h / 2), d = std::max(1, d / 2);
+    levels.push_back(random_volume(rng, w, h, d, f));
+  }
+  return levels;
+}
+
+TexCoord random_texcoord_3d(Rng& rng, const TexImage& b) {
+  TexCoord tc = random_texcoord_2d(rng, b.width, b.height);
+  tc.r = random_coord(rng, b.depth);
+  tc.drdx = random_derivative(rng, b.depth);
+  tc.drdy = random_derivative(rng, b.depth);
+  if (rng.chance(3)) tc.drdy = rng.chance(50) ? INFINITY : NAN;
+  return tc;
+}
+
+TEST(TextureDifferential, ThreeDimensionalMatchesReference) {
+  const int sizes[][3] = {{1, 1, 1}, {1, 1, 7}, {7, 1, 1}, {1, 6, 1}, {2, 2, 2}, {5, 3, 2}, {4, 4, 4}, {8, 2, 16},
+                          {3, 7, 5}, {16, 16, 16}, {13, 1, 9}, {2, 2, 1}, {33, 17, 6}, {1, 32, 3}};
+  Rng rng(0x7e57'3d01);
+  Stats st;
+  for (const auto& sz : sizes) {
+    const BaseFormat f = kFormats[static_cast<std::size_t>(rng.below(6))];
+    const Texture tex = Texture::make_3d(f, random_volume_chain(rng, sz[0], sz[1], sz[2], f));
+    for (const Filter filter : kFilters)
+      for (const Wrap wrap : kWraps) {
+        SamplerState s = random_sampler(rng, tex.level_count());
+        s.min_filter = filter;
+        s.wrap_r = wrap;
+        if (rng.chance(50)) s.wrap_s = s.wrap_t = wrap;
+        ASSERT_TRUE(tex.complete(s));
+        std::vector<TexCoord> tcs(130);
+        for (TexCoord& tc : tcs) tc = random_texcoord_3d(rng, tex.level(s.base_level));
+        compare(tex, s, tcs, st);
+      }
+  }
+  EXPECT_EQ(st.mismatches, 0) << "of " << st.samples;
+  EXPECT_GE(st.samples, 50'000);
+  std::printf("3D corpus: %zu textures, %ld samples, %ld mismatches\n", std::size(sizes), st.samples, st.mismatches);
+}
+
+// A 3D texture of depth 1 with CLAMP_TO_EDGE on r reads its one slice with weight 1 (γ = 0) at
+// every r, and with r constant its λ is the 2D one: the 2D texture's bytes exactly.
+TEST(TextureSpot, DepthOneVolumeIsTheTwoDimensionalTexture) {
+  Rng rng(0x7e57'3d02);
+  long checked = 0;
+  for (const auto& sz : {std::array{1, 1}, std::array{8, 8}, std::array{13, 5}, std::array{1, 32}, std::array{64, 64}}) {
+    const BaseFormat f = kFormats[static_cast<std::size_t>(rng.below(6))];
+    const std::vector<TexImage> chain = random_chain(rng, sz[0], sz[1], f);
+    const Texture flat = Texture::make_2d(f, chain), vol = Texture::make_3d(f, chain);
+    for (const Filter filter : kFilters)
+      for (const Wrap wrap : kWraps) {
+        SamplerState s = random_sampler(rng, flat.level_count());
+        s.min_filter = filter;
+        s.wrap_s = wrap;
+        s.wrap_r = Wrap::ClampToEdge;
+        for (int k = 0; k < 100; ++k) {
+          TexCoord tc = random_texcoord_2d(rng, sz[0], sz[1]);
+          tc.r = k % 2 ? 0.5f : random_coord(rng, 1);
+          tc.drdx = tc.drdy = 0;
+          const Rgba8 a = sample(vol, s, tc), b = sample(flat, s, tc);
+          ASSERT_EQ(a, b) << describe(flat, s, tc);
+          ASSERT_EQ(a, ref::sample_texture(vol, s, tc));
+          ++checked;
+        }
+      }
+    // Generating the chain from a depth-1 level gives the 2D chain.
+    Texture g2 = Texture::make_2d(f, {chain[0]}), g3 = Texture::make_3d(f, {chain[0]});
+    g2.generate_mipmaps();
+    g3.generate_mipmaps();
+    ASSERT_EQ(g2.level_count(), g3.level_count());
+    for (int l = 0; l < g2.level_count(); ++l) EXPECT_EQ(g2.level(l), g3.level(l));
+  }
+  std::printf("%ld depth-1 3D samples == 2D\n", checked);
+}
+
+// NEAREST at texel centres reads texel (i, j, k); LINEAR between two slices is their mean, ties
+// to even; r selects the slice.
+TEST(TextureSpot, VolumeTexelsAndSlices) {
+  Rng rng(0x7e57'3d03);
+  const TexImage img = random_volume(rng, 4, 3, 5, BaseFormat::Rgba);
+  const Texture tex = Texture::make_3d(BaseFormat::Rgba, {img});
+  SamplerState s;
+  s.min_filter = s.mag_filter = Filter::Nearest;
+  for (const Filter f : {Filter::Nearest, Filter::Linear}) {
+    s.min_filter = s.mag_filter = f;
+    for (int k = 0; k < 5; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 4; ++i) {
+          TexCoord tc;
+          tc.s = (static_cast<float>(i) + 0.5f) / 4, tc.t = (static_cast<float>(j) + 0.5f) / 3, tc.r = (static_cast<float>(k) + 0.5f) / 5;
+          ASSERT_EQ(sample(tex, s, tc), img.at(i, j, k)) << i << " " << j << " " << k;
+        }
+  }
+  auto between = [](std::uint8_t a, std::uint8_t b) {
+    const Texture t = Texture::make_3d(BaseFormat::Alpha, {TexImage{1, 1, {{0, 0, 0, a}, {0, 0, 0, b}}, 2}});
+    SamplerState ls;
+    ls.min_filter = ls.mag_filter = Filter::Linear;
+    ls.wrap_r = Wrap::ClampToEdge;
+    TexCoord tc;
+    tc.s = tc.t = 0.5f, tc.r = 0.5f;
+    return sample(t, ls, tc).a;
+  };
+  EXPECT_EQ(between(0, 1), 0);  // 0.5 -> 0
+  EXPECT_EQ(between(1, 2), 2);  // 1.5 -> 2
+  EXPECT_EQ(between(10, 30), 20);
+  EXPECT_EQ(between(255, 254), 254);  // 254.5 -> 254
+  // The border colour for r outside the level under CLAMP_TO_BORDER, whatever s and t.
+  s.min_filter = s.mag_filter = Filter::Nearest;
+  s.wrap_r = Wrap::ClampToBorder;
+  s.border_color = {1, 2, 3, 4};
+  TexCoord tc;
+  tc.s = tc.t = 0.5f, tc.r = -0.25f;
+  EXPECT_EQ(sample(tex, s, tc), s.border_color);
+  tc.r = 1.0f;  // eq. 3.17: r = 1 reads the last slice
+  EXPECT_EQ(sample(tex, s, tc), img.at(2, 1, 4));
+}
+
+// λ grows with ∂r: a texture whose levels are constant colours shows which level is read.
+TEST(TextureSpot, VolumeLambdaCountsTheRDerivatives) {
+  std::vector<TexImage> chain;
+  for (int n = 8, l = 0; n >= 1; n /= 2, ++l)
+    chain.push_back(TexImage{n, n, std::vector<Rgba8>(static_cast<std::size_t>(n) * n * n, Rgba8{static_cast<std::uint8_t>(l), 0, 0, 0}), n});
+  const Texture tex = Texture::make_3d(BaseFormat::Rgba, chain);
+  SamplerState s;
+  s.min_filter = Filter::NearestMipmapNearest;
+  s.mag_filter = Filter::Nearest;
+  TexCoord tc;
+  tc.s = tc.t = tc.r = 0.3f;
+  for (int l = 0; l <= 3; ++l) {
+    tc.drdx = static_cast<float>(1 << l) / 8;  // ρ = 2^l from r alone
+    EXPECT_EQ(sample(tex, s, tc).r, l);
+    EXPECT_EQ(ref::sample_texture(tex, s, tc).r, l);
+  }
+  tc.drdx = 0, tc.drdy = 0.5f;  // ρ = 4 in y
+  EXPECT_EQ(sample(tex, s, tc).r, 2);
+}
+
+// Generated 3D levels against the definition in integers: each texel of level i+1 is
+// rne(sum / 8) of the 2×2×2 block at (2x, 2y, 2z), a size-1 dimension counted twice.
+TEST(TextureObject, GeneratedVolumeMipmapsAreRoundedBoxMeans) {
+  Rng rng(0x7e57'3d04);
+  const int sizes[][3] = {{2, 2, 2}, {5, 3, 4}, {1, 1, 8}, {8, 1, 1}, {1, 7, 1}, {7, 6, 5}, {16, 2, 9}, {3, 3, 3}};
+  for (const auto& sz : sizes) {
+    Texture t = Texture::make_3d(BaseFormat::Rgba, {random_volume(rng, sz[0], sz[1], sz[2], BaseFormat::Rgba)});
+    t.generate_mipmaps();
+    int expect_levels = 1;
+    for (int m = std::max({sz[0], sz[1], sz[2]}); m > 1; m /= 2) ++expect_levels;
+    ASSERT_EQ(t.level_count(), expect_levels);
+    for (int l = 1; l < t.level_count(); ++l) {
+      const TexImage& src = t.level(l - 1);
+      const TexImage& dst = t.level(l);
+      ASSERT_EQ(dst.width, std::max(1, src.width / 2));
+      ASSERT_EQ(dst.height, std::max(1, src.height / 2));
+      ASSERT_EQ(dst.depth, std::max(1, src.depth / 2));
+      for (int z = 0; z < dst.depth; ++z)
+        for (int y = 0; y < dst.height; ++y)
+          for (int x = 0; x < dst.width; ++x) {
+            int sum[4] = {0, 0, 0, 0};
+            for (int zz : {src.depth == 1 ? 0 : 2 * z, src.depth == 1 ? 0 : 2 * z + 1})
+              for (int yy : {src.height == 1 ? 0 : 2 * y, src.height == 1 ? 0 : 2 * y + 1})
+                for (int xx : {src.width == 1 ? 0 : 2 * x, src.width == 1 ? 0 : 2 * x + 1}) {
+                  const Rgba8 v = src.at(xx, yy, zz);
+                  sum[0] += v.r, sum[1] += v.g, sum[2] += v.b, sum[3] += v.a;
+                }
+            const Rgba8 got = dst.at(x, y, z);
+            const int g[4] = {got.r, got.g, got.b, got.a};
+            for (int c = 0; c < 4; ++c) {
+              int q = sum[c] / 8;
+              const int rem = sum[c] % 8;
+              if (rem > 4 || (rem == 4 && q % 2 == 1)) ++q;
+              ASSERT_EQ(g[c], q) << x << " " << y << " " << z << " level " << l;
+            }
+          }
+    }
+  }
+  // Ties to even: (0·4 + 1·4)/8 = 0.5 -> 0, (1·4 + 2·4)/8 = 1.5 -> 2.
+  auto mean = [](std::uint8_t a, std::uint8_t b) {
+    std::vector<Rgba8> texels(8, Rgba8{0, 0, 0, a});
+    for (int i = 4; i < 8; ++i) texels[static_cast<std::size_t>(i)].a = b;
+    Texture t = Texture::make_3d(BaseFormat::Alpha, {TexImage{2, 2, texels, 2}});
+    t.generate_mipmaps();
+    return t.level(1).at(0, 0, 0).a;
+  };
+  EXPECT_EQ(mean(0, 1), 0);
+  EXPECT_EQ(mean(1, 2), 2);
+}
+
+TEST(TextureObject, VolumeCompletenessHalvesEachSide) {
+  auto vol = [](int w, int h, int d) { return TexImage{w, h, std::vector<Rgba8>(static_cast<std::size_t>(w) * h * d), d}; };
+  SamplerState mip;
+  SamplerState plain;
+  plain.min_filter = Filter::Linear;
+  EXPECT_TRUE(Texture::make_3d(BaseFormat::Rgb, {vol(8, 2, 4), vol(4, 1, 2), vol(2, 1, 1), vol(1, 1, 1)}).complete(mip));
+  EXPECT_FALSE(Texture::make_3d(BaseFormat::Rgb, {vol(8, 2, 4), vol(4, 1, 2), vol(2, 1, 1)}).complete(mip));  // 1×1×1 missing
+  EXPECT_FALSE(Texture::make_3d(BaseFormat::Rgb, {vol(8, 2, 4), vol(4, 1, 4), vol(2, 1, 1), vol(1, 1, 1)}).complete(mip));  // depth kept
+  EXPECT_TRUE(Texture::make_3d(BaseFormat::Rgb, {vol(8, 2, 4), vol(4, 1, 4)}).complete(plain));
+  // The chain's length comes from the depth when it is the largest side: 2×2×8 needs 4 levels.
+  EXPECT_FALSE(Texture::make_3d(BaseFormat::Rgb, {vol(2, 2, 8), vol(1, 1, 4)}).complete(mip));
+  EXPECT_TRUE(Texture::make_3d(BaseFormat::Rgb, {vol(2, 2, 8), vol(1, 1, 4), vol(1, 1, 2), vol(1, 1, 1)}).complete(mip));
+  SamplerState capped = mip;
+  capped.max_level = 1;
+  EXPECT_TRUE(Texture::make_3d(BaseFormat::Rgb, {vol(2, 2, 8), vol(1, 1, 4)}).complete(capped));
+  SamplerState based = mip;
+  based.base_level = 1;
+  EXPECT_TRUE(Texture::make_3d(BaseFormat::Rgb, {vol(3, 3, 3), vol(2, 2, 4), vol(1, 1, 2), vol(1, 1, 1)}).complete(based));
+}
+
+TEST(TextureObject, VolumeValidationRejectsBadImages) {
+  EXPECT_THROW(Texture::make_3d(BaseFormat::Rgba, {}), std::invalid_argument);
+  EXPECT_THROW(Texture::make_3d(BaseFormat::Rgba, {TexImage{1, 1, {}, 0}}), std::invalid_argument);
+  EXPECT_THROW(Texture::make_3d(BaseFormat::Rgba, {TexImage{2, 2, std::vector<Rgba8>(4), 2}}), std::invalid_argument);
+  EXPECT_THROW(Texture::make_3d(BaseFormat::Rgba, {TexImage{kMax3DTextureSize + 1, 1, std::vector<Rgba8>(kMax3DTextureSize + 1), 1}}),
+               std::invalid_argument);
+  // Sides within the limit whose product is not: refused before any texel is looked at.
+  EXPECT_THROW(Texture::make_3d(BaseFormat::Rgba, {TexImage{kMax3DTextureSize, kMax3DTextureSize, {}, kMax3DTextureSize}}),
+               std::invalid_argument);
+  EXPECT_THROW(Texture::make_3d(BaseFormat::Rgba, {TexImage{kMax3DTextureSize, kMax3DTextureSize, {}, 128}}), std::invalid_argument);
+  EXPECT_NO_THROW(Texture::make_3d(BaseFormat::Rgba, {TexImage{2, 2, std::vector<Rgba8>(8), 2}}));
+  // 2D, 1D and cube levels have depth 1.
+  EXPECT_THROW(Texture::make_2d(BaseFormat::Rgba, {TexImage{2, 2, std::vector<Rgba8>(8), 2}}), std::invalid_argument);
+  EXPECT_THROW(Texture::make_1d(BaseFormat::Rgba, {TexImage{2, 1, std::vector<Rgba8>(4), 2}}), std::invalid_argument);
 }
 
 }  // namespace
