@@ -183,6 +183,25 @@ std::optional<std::size_t> extent(Format f, Type t, int w, int h, const Store& s
   return L->start + (static_cast<std::size_t>(h) - 1) * L->row + static_cast<std::size_t>(w) * L->group;
 }
 
+std::optional<std::size_t> image_stride(Format f, Type t, int w, int h, const Store& s) {
+  const auto L = layout(f, t, w, h, s);
+  if (!L) return std::nullopt;
+  const std::size_t rows = static_cast<std::size_t>(s.image_height > 0 ? s.image_height : std::max(h, 0));
+  if (L->row != 0 && rows > std::numeric_limits<std::size_t>::max() / 4 / L->row) return std::nullopt;
+  return rows * L->row;
+}
+
+std::optional<std::size_t> extent_3d(Format f, Type t, int w, int h, int d, const Store& s) {
+  if (w <= 0 || h <= 0 || d <= 0) return std::size_t{0};
+  const auto stride = image_stride(f, t, w, h, s);
+  const auto last = extent(f, t, w, h, s);
+  if (!stride || !last) return std::nullopt;
+  const std::size_t images = static_cast<std::size_t>(s.skip_images) + static_cast<std::size_t>(d) - 1;
+  constexpr std::size_t kMax = std::numeric_limits<std::size_t>::max() / 4;
+  if (*stride != 0 && images > (kMax - *last) / *stride) return std::nullopt;
+  return images * *stride + *last;
+}
+
 void unpack(Format f, Type t, int w, int h, const void* data, const Store& s, Rgba8* out) {
   const auto L = layout(f, t, w, h, s);
   if (!L) return;
@@ -339,13 +358,11 @@ void pack_stencil(Type t, int w, int h, const std::uint8_t* in, const Store& s, 
     }
 }
 
-namespace {
 std::size_t bitmap_stride(int w, const BitmapStore& s) {
   const std::size_t bits = static_cast<std::size_t>(s.row_length > 0 ? s.row_length : w);
   const std::size_t a = static_cast<std::size_t>(s.alignment);
   return ((bits + 7) / 8 + a - 1) / a * a;
 }
-}  // namespace
 
 std::size_t bitmap_extent(int w, int h, const BitmapStore& s) {
   if (w <= 0 || h <= 0) return 0;

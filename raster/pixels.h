@@ -3,7 +3,8 @@
 // In: a format, a type, a size, the pixel-store modes and client memory. Out: RGBA8 pixels
 // (components at their RGBA places, missing ones 0 and alpha 255 — the 8-bit image of GL's
 // (0, 0, 0, 1) fill), or client memory from RGBA8, depth or stencil values. Every component
-// conversion is one of raster/convert.h; the addressing is GL's, alignment and skips included.
+// conversion is one of raster/convert.h; the addressing is GL's, alignment and skips included
+// (for 3D images, §3.8.1, also IMAGE_HEIGHT and SKIP_IMAGES).
 #pragma once
 
 #include <cstddef>
@@ -28,6 +29,7 @@ enum class Type : std::uint8_t {
 struct Store {
   bool swap_bytes = false;
   int row_length = 0, skip_rows = 0, skip_pixels = 0, alignment = 4;
+  int image_height = 0, skip_images = 0;  // read by the 3D functions alone (2D images ignore them)
 };
 
 int components(Format f);
@@ -39,6 +41,14 @@ bool compatible(Format f, Type t);
 // The bytes from the start of client memory to the end of the last pixel of a w × h image, or
 // nullopt when it overflows size_t. Requires compatible(f, t).
 std::optional<std::size_t> extent(Format f, Type t, int w, int h, const Store& s);
+
+// 3D images (GL 1.5 §3.8.1, glTexImage3D; §6.1.4, glGetTexImage): d images of w × h, image k
+// starting (skip_images + k)·stride bytes into client memory, stride = the 2D layout's row
+// stride times (image_height > 0 ? image_height : h); within an image the 2D rules (skip_rows,
+// skip_pixels, alignment). image_stride() is that stride and extent_3d() the bytes up to the end
+// of the last pixel of the last image, nullopt when either overflows size_t.
+std::optional<std::size_t> image_stride(Format f, Type t, int w, int h, const Store& s);
+std::optional<std::size_t> extent_3d(Format f, Type t, int w, int h, int d, const Store& s);
 
 // Unpacks w × h pixels (rows bottom first) into out (w·h entries). Colour formats only.
 void unpack(Format f, Type t, int w, int h, const void* data, const Store& s, Rgba8* out);
@@ -66,6 +76,8 @@ struct BitmapStore {
   int row_length = 0, skip_rows = 0, skip_pixels = 0, alignment = 4;
 };
 std::size_t bitmap_extent(int w, int h, const BitmapStore& s);
+// The bytes from one row of a bitmap to the next.
+std::size_t bitmap_stride(int w, const BitmapStore& s);
 void unpack_bitmap(int w, int h, const void* data, const BitmapStore& s, std::uint8_t* out);
 void pack_bitmap(int w, int h, const std::uint8_t* in, const BitmapStore& s, void* data);
 

@@ -11,6 +11,7 @@
 
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include "raster/fixed.h"
@@ -111,6 +112,29 @@ TEST(RasterPixelRect, DepthAndStencilUnpacking) {
   EXPECT_EQ(out[0], 3);    // nearest, ties away from zero
   EXPECT_EQ(out[1], 255);  // -1's low 8 bits
   EXPECT_EQ(out[2], 44);   // 300's
+}
+
+// 3D images (GL 1.5 §3.8.1): image k begins (skip_images + k) image strides in, a stride being
+// (image_height or h) rows of the 2D layout, rows aligned; extent_3d() ends at the last pixel.
+TEST(RasterPixelRect, ImageStrideAndVolumeExtent) {
+  using pixels::Format, pixels::Type;
+  pixels::Store st;  // alignment 4
+  // RGB bytes, 3 wide: rows of 9 bytes padded to 12.
+  EXPECT_EQ(pixels::image_stride(Format::Rgb, Type::UnsignedByte, 3, 2, st), std::optional<std::size_t>(24));
+  EXPECT_EQ(pixels::extent_3d(Format::Rgb, Type::UnsignedByte, 3, 2, 1, st), std::optional<std::size_t>(21));
+  EXPECT_EQ(pixels::extent_3d(Format::Rgb, Type::UnsignedByte, 3, 2, 4, st), std::optional<std::size_t>(3 * 24 + 21));
+  st.image_height = 5;  // five rows per image, of which two are read
+  EXPECT_EQ(pixels::image_stride(Format::Rgb, Type::UnsignedByte, 3, 2, st), std::optional<std::size_t>(60));
+  st.skip_images = 2, st.skip_rows = 1, st.skip_pixels = 1;
+  EXPECT_EQ(pixels::extent_3d(Format::Rgb, Type::UnsignedByte, 3, 2, 3, st), std::optional<std::size_t>(4 * 60 + 12 + 3 + 21));
+  st.row_length = 10;  // 30 bytes per row, padded to 32
+  EXPECT_EQ(pixels::image_stride(Format::Rgb, Type::UnsignedByte, 3, 2, st), std::optional<std::size_t>(160));
+  EXPECT_EQ(pixels::image_stride(Format::Rgba, Type::Float, 1, 1, pixels::Store{}), std::optional<std::size_t>(16));
+  EXPECT_EQ(pixels::extent_3d(Format::Rgba, Type::UnsignedByte, 4, 4, 0, st), std::optional<std::size_t>(0));
+  // Overflow is refused rather than wrapped.
+  pixels::Store huge;
+  huge.skip_images = 1 << 30, huge.image_height = 1 << 30, huge.row_length = 1 << 30;
+  EXPECT_EQ(pixels::extent_3d(Format::Rgba, Type::Float, 4, 4, 1 << 30, huge), std::nullopt);
 }
 
 // Pixel transfer: the table path == the per-pixel formula for every 8-bit value of every
