@@ -102,6 +102,7 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_TEXTURE_GEN_Q: b(u.texgen_enable[3]); return true;
     case GL_TEXTURE_CUBE_MAP: b(u.enable_cube); return true;
     case GL_TEXTURE_1D: b(u.enable_1d); return true;
+    case GL_TEXTURE_3D: b(u.enable_3d); return true;
     case GL_VERTEX_ARRAY: b(c.vertex.enabled); return true;
     case GL_COLOR_ARRAY: b(c.color.enabled); return true;
     case GL_SECONDARY_COLOR_ARRAY: b(c.secondary_color.enabled); return true;
@@ -221,6 +222,7 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_TEXTURE_BINDING_2D: out.add(u.binding_2d); return true;
     case GL_TEXTURE_BINDING_CUBE_MAP: out.add(u.binding_cube); return true;
     case GL_TEXTURE_BINDING_1D: out.add(u.binding_1d); return true;
+    case GL_TEXTURE_BINDING_3D: out.add(u.binding_3d); return true;
     case GL_NUM_COMPRESSED_TEXTURE_FORMATS: out.add(0); return true;
     case GL_COMPRESSED_TEXTURE_FORMATS: return true;  // none
     // pixel store
@@ -273,6 +275,7 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     // implementation limits and framebuffer
     case GL_MAX_TEXTURE_UNITS: out.add(kUnits); return true;
     case GL_MAX_TEXTURE_SIZE: case GL_MAX_CUBE_MAP_TEXTURE_SIZE: out.add(kMaxTextureSize); return true;
+    case GL_MAX_3D_TEXTURE_SIZE: out.add(kMax3DTextureSize); return true;
     case GL_MAX_TEXTURE_LOD_BIAS: out.add(kMaxTextureLodBias); return true;
     case GL_MAX_VIEWPORT_DIMS: out.add(kMaxFramebufferSize); out.add(kMaxFramebufferSize); return true;
     case GL_MAX_MODELVIEW_STACK_DEPTH: out.add(kModelviewStackDepth); return true;

@@ -53,6 +53,7 @@ bool* capability(Context& c, GLenum cap) {
     case GL_TEXTURE_2D: return &c.active().enable_2d;
     case GL_TEXTURE_CUBE_MAP: return &c.active().enable_cube;
     case GL_TEXTURE_1D: return &c.active().enable_1d;
+    case GL_TEXTURE_3D: return &c.active().enable_3d;
     case GL_COLOR_MATERIAL: return &s.light.color_material;
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
       return &s.clip_planes[cap - GL_CLIP_PLANE0].enabled;
@@ -673,7 +674,7 @@ void glPopAttrib() {
     s.sample_coverage_enable = o.sample_coverage_enable;
     for (int u = 0; u < kUnits; ++u) {
       s.units[u].enable_2d = o.units[u].enable_2d, s.units[u].enable_cube = o.units[u].enable_cube;
-      s.units[u].enable_1d = o.units[u].enable_1d;
+      s.units[u].enable_1d = o.units[u].enable_1d, s.units[u].enable_3d = o.units[u].enable_3d;
       s.units[u].texgen_enable = o.units[u].texgen_enable;
     }
     s.light.color_material = o.light.color_material;
@@ -742,6 +743,7 @@ void glPopAttrib() {
       d.enable_2d = src.enable_2d, d.enable_cube = src.enable_cube, d.enable_1d = src.enable_1d;
       d.binding_2d = live(src.binding_2d, GL_TEXTURE_2D), d.binding_cube = live(src.binding_cube, GL_TEXTURE_CUBE_MAP);
       d.binding_1d = live(src.binding_1d, GL_TEXTURE_1D);
+      d.enable_3d = src.enable_3d, d.binding_3d = live(src.binding_3d, GL_TEXTURE_3D);
       d.env = src.env, d.env_color = src.env_color, d.lod_bias = src.lod_bias;
       d.texgen_enable = src.texgen_enable, d.texgen_mode = src.texgen_mode, d.texgen_planes = src.texgen_planes;
     }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include "gl/api.h"
 #include "raster/convert.h"
@@ -62,7 +63,9 @@ bool pixel_type(GLenum t, pixels::Type& out) {
   }
 }
 
-pixels::Store store_of(const PixelStore& p) { return {p.swap_bytes, p.row_length, p.skip_rows, p.skip_pixels, p.alignment}; }
+pixels::Store store_of(const PixelStore& p) {
+  return {p.swap_bytes, p.row_length, p.skip_rows, p.skip_pixels, p.alignment, p.image_height, p.skip_images};
+}
 
 // Validates (format, type) for a colour transfer; records the error and returns false.
 bool color_image_ok(Context* ctx, GLenum format, GLenum type) {
@@ -154,24 +157,71 @@ ListCommand replay_with_unpack(const PixelStore& store, std::function<void()> ca
     c->c.unpack = saved;
   };
 }
-std::vector<std::uint8_t> image_bytes(const PixelStore& unpack, GLenum format, GLenum type, GLsizei w, GLsizei h, const void* data) {
-  if (!data || w <= 0 || h <= 0) return {};
-  std::optional<std::size_t> n;
+bool is_bitmap(GLenum format, GLenum type) { return (format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX) && type == GL_BITMAP; }
+pixels::BitmapStore bitmap_store(const PixelStore& u) { return {u.lsb_first, u.row_length, u.skip_rows, u.skip_pixels, u.alignment}; }
+// The pixels:: format and type whose layout an image of (format, type) has in client memory:
+// COLOR_INDEX, STENCIL_INDEX and DEPTH_COMPONENT are one component of an unpacked type. nullopt
+// for GL_BITMAP (a layout of its own) and for pairs no image has.
+std::optional<std::pair<pixels::Format, pixels::Type>> layout_of(GLenum format, GLenum type) {
   pixels::Format f;
   pixels::Type t;
-  const bool index = format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX;
-  if (index && type == GL_BITMAP) {
-    n = pixels::bitmap_extent(w, h, {unpack.lsb_first, unpack.row_length, unpack.skip_rows, unpack.skip_pixels, unpack.alignment});
-  } else if (index || format == GL_DEPTH_COMPONENT) {
-    // One component of an unpacked type.
-    if (pixel_type(type, t) && !pixels::is_packed(t))
-      n = pixels::extent(format == GL_DEPTH_COMPONENT ? pixels::Format::Depth : pixels::Format::Stencil, t, w, h, store_of(unpack));
-  } else if (pixel_format(format, f) && pixel_type(type, t) && pixels::compatible(f, t)) {
-    n = pixels::extent(f, t, w, h, store_of(unpack));
+  if (is_bitmap(format, type) || !pixel_type(type, t)) return std::nullopt;
+  if (format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX || format == GL_DEPTH_COMPONENT) {
+    if (pixels::is_packed(t)) return std::nullopt;
+    return std::pair{format == GL_DEPTH_COMPONENT ? pixels::Format::Depth : pixels::Format::Stencil, t};
   }
-  if (!n) return {};
+  if (pixel_format(format, f) && pixels::compatible(f, t)) return std::pair{f, t};
+  return std::nullopt;
+}
+std::vector<std::uint8_t> copy_bytes(const void* data, std::optional<std::size_t> n) {
+  if (!data || !n) return {};
   const auto* p = static_cast<const std::uint8_t*>(data);
   return std::vector<std::uint8_t>(p, p + *n);
+}
+std::vector<std::uint8_t> image_bytes(const PixelStore& unpack, GLenum format, GLenum type, GLsizei w, GLsizei h, const void* data) {
+  if (!data || w <= 0 || h <= 0) return {};
+  if (is_bitmap(format, type)) return copy_bytes(data, pixels::bitmap_extent(w, h, bitmap_store(unpack)));
+  const auto l = layout_of(format, type);
+  return copy_bytes(data, l ? pixels::extent(l->first, l->second, w, h, store_of(unpack)) : std::nullopt);
+}
+
+// Where the images of a 3D image of (format, type) lie in client memory under a pixel store
+// (GL 1.5 §3.8.1): image k from (skip_images + k)·stride, `end` the bytes up to the end of the
+// last one; nullopt for an invalid format/type pair or a layout that overflows.
+struct VolumeLayout {
+  std::size_t stride = 0, end = 0;
+};
+std::optional<VolumeLayout> volume_layout(const PixelStore& store, GLenum format, GLenum type, GLsizei w, GLsizei h, GLsizei d) {
+  if (w <= 0 || h <= 0 || d <= 0) return VolumeLayout{};
+  if (is_bitmap(format, type)) {
+    // Sizes and skips are below 2^31: these products stay far below 2^64.
+    const pixels::BitmapStore bs = bitmap_store(store);
+    const std::size_t rows = static_cast<std::size_t>(store.image_height > 0 ? store.image_height : h);
+    const std::size_t stride = pixels::bitmap_stride(w, bs) * rows;
+    return VolumeLayout{stride, (static_cast<std::size_t>(store.skip_images) + static_cast<std::size_t>(d) - 1) * stride + pixels::bitmap_extent(w, h, bs)};
+  }
+  const auto l = layout_of(format, type);
+  if (!l) return std::nullopt;
+  const pixels::Store st = store_of(store);
+  const auto stride = pixels::image_stride(l->first, l->second, w, h, st);
+  const auto end = pixels::extent_3d(l->first, l->second, w, h, d, st);
+  if (!stride || !end) return std::nullopt;
+  return VolumeLayout{*stride, *end};
+}
+
+// Whether a w × h × d level can be made at all (sizes in 1..MAX_3D_TEXTURE_SIZE, at most
+// kMax3DTexels texels): a compiled call that will fail keeps no bytes, so that a huge size never
+// makes a list read client memory it does not need.
+bool volume_fits(GLsizei w, GLsizei h, GLsizei d) {
+  if (w <= 0 || h <= 0 || d <= 0 || w > kMax3DTextureSize || h > kMax3DTextureSize || d > kMax3DTextureSize) return false;
+  return static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(d) <= kMax3DTexels;
+}
+
+// The bytes a 3D image call reads now, or none when it cannot succeed.
+std::vector<std::uint8_t> volume_bytes(const PixelStore& unpack, GLenum format, GLenum type, GLsizei w, GLsizei h, GLsizei d, const void* data) {
+  if (!volume_fits(w, h, d)) return {};
+  const auto l = volume_layout(unpack, format, type, w, h, d);
+  return l ? copy_bytes(data, l->end) : std::vector<std::uint8_t>{};
 }
 }  // namespace
 
@@ -209,6 +259,25 @@ std::optional<ListCommand> record_tex_sub_image_1d(Context* ctx, GLenum target, 
   return replay_with_unpack(ctx->c.unpack, [=] { glTexSubImage1D(target, level, xo, w, format, type, null ? nullptr : bytes->data()); });
 }
 
+std::optional<ListCommand> record_tex_image_3d(Context* ctx, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h,
+                                               GLsizei d, GLint border, GLenum format, GLenum type, const void* data) {
+  if (target == GL_PROXY_TEXTURE_3D) return std::nullopt;
+  auto bytes = std::make_shared<const std::vector<std::uint8_t>>(volume_bytes(ctx->c.unpack, format, type, w, h, d, data));
+  const bool null = bytes->empty();
+  return replay_with_unpack(ctx->c.unpack, [=] {
+    glTexImage3D(target, level, internal_format, w, h, d, border, format, type, null ? nullptr : bytes->data());
+  });
+}
+
+std::optional<ListCommand> record_tex_sub_image_3d(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w,
+                                                   GLsizei h, GLsizei d, GLenum format, GLenum type, const void* data) {
+  auto bytes = std::make_shared<const std::vector<std::uint8_t>>(volume_bytes(ctx->c.unpack, format, type, w, h, d, data));
+  const bool null = bytes->empty();
+  return replay_with_unpack(ctx->c.unpack, [=] {
+    glTexSubImage3D(target, level, xo, yo, zo, w, h, d, format, type, null ? nullptr : bytes->data());
+  });
+}
+
 std::optional<ListCommand> record_tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h,
                                                 GLenum format, GLenum type, const void* data) {
   auto bytes = std::make_shared<const std::vector<std::uint8_t>>(image_bytes(ctx->c.unpack, format, type, w, h, data));
@@ -222,10 +291,11 @@ std::optional<ListCommand> record_tex_sub_image(Context* ctx, GLenum target, GLi
 
 namespace {
 
-// The face index of a 2D or cube-face image target, or -1; `cube` tells which object it names.
+// The face index of a 1D, 2D, 3D or cube-face image target, or -1; `cube` tells which object it
+// names.
 int face_of(GLenum target, bool& cube) {
   cube = false;
-  if (target == GL_TEXTURE_2D || target == GL_TEXTURE_1D) return 0;
+  if (target == GL_TEXTURE_2D || target == GL_TEXTURE_1D || target == GL_TEXTURE_3D) return 0;
   if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) {
     cube = true;
     return static_cast<int>(target - GL_TEXTURE_CUBE_MAP_POSITIVE_X);
@@ -233,18 +303,34 @@ int face_of(GLenum target, bool& cube) {
   return -1;
 }
 
-// The texture object an image target belongs to: GL_TEXTURE_1D, GL_TEXTURE_2D (also a proxy's)
-// or GL_TEXTURE_CUBE_MAP (a face's).
+// The texture object an image target belongs to: GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D
+// (also a proxy's) or GL_TEXTURE_CUBE_MAP (a face's).
 GLenum object_target(GLenum target) {
   if (target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D) return GL_TEXTURE_1D;
+  if (target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D) return GL_TEXTURE_3D;
   if (target == GL_PROXY_TEXTURE_CUBE_MAP || (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z))
     return GL_TEXTURE_CUBE_MAP;
   return GL_TEXTURE_2D;
 }
-bool is_proxy(GLenum target) { return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP; }
-TextureObject& proxy_object(Context* ctx, GLenum target) {
-  return target == GL_PROXY_TEXTURE_CUBE_MAP ? ctx->proxy_cube : target == GL_PROXY_TEXTURE_1D ? ctx->proxy_1d : ctx->proxy_2d;
+bool is_proxy(GLenum target) {
+  return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_3D || target == GL_PROXY_TEXTURE_CUBE_MAP;
 }
+TextureObject& proxy_object(Context* ctx, GLenum target) {
+  switch (target) {
+    case GL_PROXY_TEXTURE_CUBE_MAP: return ctx->proxy_cube;
+    case GL_PROXY_TEXTURE_1D: return ctx->proxy_1d;
+    case GL_PROXY_TEXTURE_3D: return ctx->proxy_3d;
+    default: return ctx->proxy_2d;
+  }
+}
+// The targets glBindTexture, glTexParameter and glGetTexParameter take.
+bool is_texture_target(GLenum target) {
+  return target == GL_TEXTURE_1D || target == GL_TEXTURE_2D || target == GL_TEXTURE_3D || target == GL_TEXTURE_CUBE_MAP;
+}
+// The 2D entry points take 2D and cube-face targets only (face_of() also knows 1D and 3D).
+bool not_2d_image_target(GLenum target) { return object_target(target) == GL_TEXTURE_1D || object_target(target) == GL_TEXTURE_3D; }
+// How many levels a target's images may have (GL 1.5 §3.8.1: level <= log2 of the largest size).
+int level_limit(GLenum target) { return object_target(target) == GL_TEXTURE_3D ? kMax3DTextureLevels : kMaxTextureLevels; }
 
 // glTexImage2D's checks (GL 1.5 §3.8.1); the error to record, or GL_NO_ERROR.
 GLenum check_image(GLint level, GLsizei w, GLsizei h, GLint border, bool cube, std::string& why) {
@@ -264,9 +350,9 @@ void maybe_generate(TextureObject& t, int face, int level) {
   if (!t.generate_mipmap || level != t.sampler.base_level || !t.faces[face][level]) return;
   const Level& base = *t.faces[face][level];
   if (base.image.width == 0 || base.image.height == 0) return;
-  Texture tex = Texture::make_2d(base.format, {base.image});
+  Texture tex = t.target == GL_TEXTURE_3D ? Texture::make_3d(base.format, {base.image}) : Texture::make_2d(base.format, {base.image});
   tex.generate_mipmaps();
-  for (int l = 1; l < tex.level_count() && level + l < kMaxTextureLevels; ++l)
+  for (int l = 1; l < tex.level_count() && level + l < level_limit(t.target); ++l)
     t.faces[face][level + l] = Level{tex.level(l), base.format, base.internal_format};
 }
 
@@ -349,6 +435,112 @@ void tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo,
   invalidate(*obj);
 }
 
+// ---- 3D images (GL 1.5 §3.8.1, §3.8.2) ----------------------------------------------------------
+
+// A w × h × d image from client memory under the unpack store into out (w·h·d texels): image k
+// of the client's from (skip_images + k)·stride (volume_layout), each unpacked as a 2D image
+// (row length, skips, alignment, pixel transfer), then put at the base format's places.
+void unpack_volume(Context* ctx, GLenum format, GLenum type, GLsizei w, GLsizei h, GLsizei d, const void* data, BaseFormat bf,
+                   std::vector<Rgba8>& out) {
+  const auto l = volume_layout(ctx->c.unpack, format, type, w, h, d);
+  if (!l) throw std::length_error("the image does not fit in an address space under this pixel store");
+  const std::size_t slice = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  const auto* p = static_cast<const std::uint8_t*>(data);
+  for (int k = 0; k < d; ++k)
+    unpack_colors(ctx, format, type, w, h, p + (static_cast<std::size_t>(ctx->c.unpack.skip_images) + static_cast<std::size_t>(k)) * l->stride,
+                  out.data() + static_cast<std::size_t>(k) * slice);
+  to_base_format(bf, out);
+}
+
+void tex_image_3d(Context* ctx, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLsizei d, GLint border,
+                  GLenum format, GLenum type, const GLvoid* data) {
+  const bool proxy = target == GL_PROXY_TEXTURE_3D;
+  if (target != GL_TEXTURE_3D && !proxy) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 3D texture target");
+  BaseFormat bf;
+  if (!base_format_of(internal_format, bf))
+    return ctx->set_error(GL_INVALID_VALUE, "internal format " + token_name(static_cast<GLenum>(internal_format)) + " is not one GL 1.5 lists");
+  if (!color_image_ok(ctx, format, type)) return;
+  if (level < 0 || level >= kMax3DTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range (MAX_3D_TEXTURE_SIZE is 2048)");
+  if (border != 0) return ctx->set_error(GL_INVALID_VALUE, "texture borders are not supported (border must be 0)");
+  if (w < 0 || h < 0 || d < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
+  const bool sizes_ok = w <= kMax3DTextureSize && h <= kMax3DTextureSize && d <= kMax3DTextureSize;
+  if (proxy) {
+    // GL 1.5 §3.8.1: a proxy records the level when the image could be made, else zeroes it.
+    auto& px = ctx->proxy_3d.faces[0][static_cast<std::size_t>(level)];
+    if (!volume_fits(w, h, d)) px.reset();
+    else px = Level{TexImage{w, h, {}, d}, bf, internal_format};
+    return;
+  }
+  if (!sizes_ok) return ctx->set_error(GL_INVALID_VALUE, "size out of range (MAX_3D_TEXTURE_SIZE is 2048)");
+  TextureObject* obj = ctx->bound_texture(GL_TEXTURE_3D);
+  if (!obj) return;
+  Level lv;
+  if (w > 0 && h > 0 && d > 0) {
+    if (!volume_fits(w, h, d)) return ctx->set_error(GL_OUT_OF_MEMORY, "a 3D level of more than 2^28 texels");
+    lv.format = bf;
+    lv.internal_format = internal_format;
+    lv.image = TexImage{w, h, {}, d};
+    try {
+      lv.image.texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(d));
+      if (data) unpack_volume(ctx, format, type, w, h, d, data, bf, lv.image.texels);
+      else to_base_format(bf, lv.image.texels);  // NULL data: contents undefined; ffraster's are zero
+    } catch (const std::exception&) {
+      return ctx->set_error(GL_OUT_OF_MEMORY, "cannot allocate or unpack the texture image");
+    }
+    obj->faces[0][static_cast<std::size_t>(level)] = std::move(lv);
+  } else {
+    obj->faces[0][static_cast<std::size_t>(level)].reset();  // a zero-size image: the level is absent
+  }
+  maybe_generate(*obj, 0, level);
+  invalidate(*obj);
+}
+
+// The level of the bound 3D texture a sub-image of this region writes, or nullptr with the error
+// recorded (§3.8.2: no image INVALID_OPERATION, a region outside it INVALID_VALUE).
+Level* sub_volume_level(Context* ctx, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w, GLsizei h, GLsizei d) {
+  if (level < 0 || level >= kMax3DTextureLevels) {
+    ctx->set_error(GL_INVALID_VALUE, "level out of range");
+    return nullptr;
+  }
+  TextureObject* obj = ctx->bound_texture(GL_TEXTURE_3D);
+  if (!obj || !obj->faces[0][static_cast<std::size_t>(level)]) {
+    ctx->set_error(GL_INVALID_OPERATION, "the level has no image");
+    return nullptr;
+  }
+  Level& lv = *obj->faces[0][static_cast<std::size_t>(level)];
+  const auto inside = [](GLint o, GLsizei n, int size) { return o >= 0 && n >= 0 && static_cast<long long>(o) + n <= size; };
+  if (!inside(xo, w, lv.image.width) || !inside(yo, h, lv.image.height) || !inside(zo, d, lv.image.depth)) {
+    ctx->set_error(GL_INVALID_VALUE, "the region lies outside the level");
+    return nullptr;
+  }
+  return &lv;
+}
+
+void tex_sub_image_3d(Context* ctx, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
+                      const GLvoid* data) {
+  if (!color_image_ok(ctx, format, type)) return;
+  Level* lv = sub_volume_level(ctx, level, xo, yo, zo, w, h, d);
+  if (!lv || w == 0 || h == 0 || d == 0 || !data) return;
+  std::vector<Rgba8> sub;
+  try {
+    sub.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(d));
+    unpack_volume(ctx, format, type, w, h, d, data, lv->format, sub);
+  } catch (const std::exception&) {
+    return ctx->set_error(GL_OUT_OF_MEMORY, "cannot unpack the texture image");
+  }
+  TexImage& img = lv->image;
+  for (int z = 0; z < d; ++z)
+    for (int y = 0; y < h; ++y) {
+      const std::size_t from = (static_cast<std::size_t>(z) * static_cast<std::size_t>(h) + static_cast<std::size_t>(y)) * static_cast<std::size_t>(w);
+      const std::size_t to = ((static_cast<std::size_t>(zo + z) * static_cast<std::size_t>(img.height) + static_cast<std::size_t>(yo + y)) *
+                              static_cast<std::size_t>(img.width)) + static_cast<std::size_t>(xo);
+      std::copy_n(sub.begin() + static_cast<std::ptrdiff_t>(from), w, img.texels.begin() + static_cast<std::ptrdiff_t>(to));
+    }
+  TextureObject& obj = *ctx->bound_texture(GL_TEXTURE_3D);
+  maybe_generate(obj, 0, level);
+  invalidate(obj);
+}
+
 // The framebuffer's pixels of a rectangle (clipped to the buffer; outside pixels are zero, GL
 // leaves them undefined), after executing what is recorded.
 std::vector<Rgba8> read_rect(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h) {
@@ -367,7 +559,7 @@ std::vector<Rgba8> read_rect(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei 
 // ---- parameters --------------------------------------------------------------------------------
 
 void tex_parameter(Context* ctx, GLenum target, GLenum pname, const double* v, int n_given, bool int_form) {
-  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP)
+  if (!is_texture_target(target))
     return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture target");
   TextureObject* obj = ctx->bound_texture(target);
   if (!obj) return;
@@ -549,7 +741,7 @@ void get_tex_env(Context* ctx, GLenum target, GLenum pname, T* out) {
 
 template <class T>
 void get_tex_parameter(Context* ctx, GLenum target, GLenum pname, T* out) {
-  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP)
+  if (!is_texture_target(target))
     return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture target");
   const TextureObject* obj = ctx->bound_texture(target);
   if (!obj) return;  // a binding whose object is gone (bindings revert to 0 on deletion)
@@ -584,7 +776,7 @@ void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pn
   bool cube = target == GL_PROXY_TEXTURE_CUBE_MAP;
   const int face = proxy ? 0 : face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture image target");
-  if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
+  if (level < 0 || level >= level_limit(target)) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
   const TextureObject* obj = proxy ? &proxy_object(ctx, target) : ctx->bound_texture(object_target(target));
   const Level* lv = obj && obj->faces[face][level] ? &*obj->faces[face][level] : nullptr;
   auto bits = [&](int which) -> int {  // which: 0 R, 1 G, 2 B, 3 A, 4 L, 5 I
@@ -602,7 +794,7 @@ void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pn
   switch (pname) {
     case GL_TEXTURE_WIDTH: *out = out_value<T>(lv ? lv->image.width : 0); return;
     case GL_TEXTURE_HEIGHT: *out = out_value<T>(lv ? lv->image.height : 0); return;
-    case GL_TEXTURE_DEPTH: *out = out_value<T>(lv ? 1 : 0); return;
+    case GL_TEXTURE_DEPTH: *out = out_value<T>(lv ? lv->image.depth : 0); return;
     case GL_TEXTURE_BORDER: *out = 0; return;
     case GL_TEXTURE_INTERNAL_FORMAT: *out = out_value<T>(lv ? lv->internal_format : 1); return;
     case GL_TEXTURE_RED_SIZE: *out = out_value<T>(bits(0)); return;
@@ -677,6 +869,7 @@ void glDeleteTextures(GLsizei n, const GLuint* names) {
     // the raster texture it holds.
     for (auto& u : ctx->s.units) {
       if (u.binding_1d == t) u.binding_1d = 0;
+      if (u.binding_3d == t) u.binding_3d = 0;
       if (u.binding_2d == t) u.binding_2d = 0;
       if (u.binding_cube == t) u.binding_cube = 0;
     }
@@ -685,10 +878,7 @@ void glDeleteTextures(GLsizei n, const GLuint* names) {
 
 void glBindTexture(GLenum target, GLuint name) {
   FFR_ENTER_OUTSIDE(glBindTexture, target, name);
-  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D && target != GL_TEXTURE_CUBE_MAP) {
-    if (target == GL_TEXTURE_3D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + ": 3D textures are not implemented yet");
-    return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture target");
-  }
+  if (!is_texture_target(target)) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture target");
   if (name != 0) {
     TextureObject& t = ctx->textures[name];
     if (t.target == 0) {
@@ -699,7 +889,12 @@ void glBindTexture(GLenum target, GLuint name) {
     }
   }
   UnitState& u = ctx->active();
-  (target == GL_TEXTURE_2D ? u.binding_2d : target == GL_TEXTURE_1D ? u.binding_1d : u.binding_cube) = name;
+  switch (target) {
+    case GL_TEXTURE_1D: u.binding_1d = name; break;
+    case GL_TEXTURE_2D: u.binding_2d = name; break;
+    case GL_TEXTURE_3D: u.binding_3d = name; break;
+    default: u.binding_cube = name; break;
+  }
 }
 
 GLboolean glIsTexture(GLuint name) {
@@ -736,21 +931,21 @@ void glPrioritizeTextures(GLsizei n, const GLuint* names, const GLclampf* priori
 void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLint border, GLenum format, GLenum type,
                   const GLvoid* data) {
   FFR_ENTER_OUTSIDE(glTexImage2D, target, level, internal_format, w, h, border, format, type, data);
-  if (object_target(target) == GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
+  if (not_2d_image_target(target)) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   tex_image(ctx, target, level, internal_format, w, h, border, format, type, data);
 }
 
 void glTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLsizei w, GLsizei h, GLenum format, GLenum type,
                      const GLvoid* data) {
   FFR_ENTER_OUTSIDE(glTexSubImage2D, target, level, xo, yo, w, h, format, type, data);
-  if (object_target(target) == GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
+  if (not_2d_image_target(target)) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   tex_sub_image(ctx, target, level, xo, yo, w, h, format, type, data);
 }
 
 void glCopyTexImage2D(GLenum target, GLint level, GLenum internal_format, GLint x, GLint y, GLsizei w, GLsizei h, GLint border) {
   FFR_ENTER_OUTSIDE(glCopyTexImage2D, target, level, internal_format, x, y, w, h, border);
   bool cube = false;
-  if (face_of(target, cube) < 0 || target == GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
+  if (face_of(target, cube) < 0 || not_2d_image_target(target)) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   BaseFormat bf;
   if (!base_format_of(static_cast<GLint>(internal_format), bf) || internal_format == 1 || internal_format == 2 || internal_format == 3 ||
       internal_format == 4)
@@ -769,7 +964,7 @@ void glCopyTexImage2D(GLenum target, GLint level, GLenum internal_format, GLint 
 
 void glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x, GLint y, GLsizei w, GLsizei h) {
   FFR_ENTER_OUTSIDE(glCopyTexSubImage2D, target, level, xo, yo, x, y, w, h);
-  if (object_target(target) == GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
+  if (not_2d_image_target(target)) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, h);
   PixelStore saved = ctx->c.unpack;
@@ -822,12 +1017,42 @@ void glCopyTexSubImage1D(GLenum target, GLint level, GLint xo, GLint x, GLint y,
   ctx->c.unpack = saved;
 }
 
+// 3D textures (GL 1.5 §3.8.1, §3.8.2): levels of width × height × depth; raster samples them in
+// s, t and r.
+void glTexImage3D(GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLsizei d, GLint border, GLenum format,
+                  GLenum type, const GLvoid* data) {
+  FFR_ENTER_OUTSIDE(glTexImage3D, target, level, internal_format, w, h, d, border, format, type, data);
+  tex_image_3d(ctx, target, level, internal_format, w, h, d, border, format, type, data);
+}
+
+void glTexSubImage3D(GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
+                     const GLvoid* data) {
+  FFR_ENTER_OUTSIDE(glTexSubImage3D, target, level, xo, yo, zo, w, h, d, format, type, data);
+  if (target != GL_TEXTURE_3D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not GL_TEXTURE_3D");
+  tex_sub_image_3d(ctx, level, xo, yo, zo, w, h, d, format, type, data);
+}
+
+// The framebuffer rectangle becomes the w × h region at (xo, yo) of slice zo.
+void glCopyTexSubImage3D(GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLint x, GLint y, GLsizei w, GLsizei h) {
+  FFR_ENTER_OUTSIDE(glCopyTexSubImage3D, target, level, xo, yo, zo, x, y, w, h);
+  if (target != GL_TEXTURE_3D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not GL_TEXTURE_3D");
+  if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
+  // Checked before the read, so that an invalid call never reads (or allocates for) the buffer.
+  if (!sub_volume_level(ctx, level, xo, yo, zo, w, h, 1)) return;
+  const std::vector<Rgba8> px = read_rect(ctx, x, y, w, h);
+  PixelStore saved = ctx->c.unpack;
+  ctx->c.unpack = PixelStore{};
+  ctx->c.unpack.alignment = 1;
+  tex_sub_image_3d(ctx, level, xo, yo, zo, w, h, 1, GL_RGBA, GL_UNSIGNED_BYTE, px.empty() ? nullptr : px.data());
+  ctx->c.unpack = saved;
+}
+
 void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* out) {
   FFR_ENTER_OUTSIDE(glGetTexImage, target, level, format, type, out);
   bool cube = false;
   const int face = face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture image target");
-  if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
+  if (level < 0 || level >= level_limit(target)) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
   pixels::Format pf;
   pixels::Type pt;
   if (!color_transfer(ctx, format, type, pf, pt)) return;
@@ -847,7 +1072,16 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   }
   if (pf == pixels::Format::Luminance || pf == pixels::Format::LuminanceAlpha)
     for (Rgba8& p : px) p.g = p.b = 0;  // so that the pack's R + G + B is R
-  pixels::pack(pf, pt, lv.image.width, lv.image.height, px.data(), store_of(ctx->c.pack), out);
+  const TexImage& img = lv.image;
+  const pixels::Store st = store_of(ctx->c.pack);
+  if (target != GL_TEXTURE_3D) return pixels::pack(pf, pt, img.width, img.height, px.data(), st, out);
+  // A 3D image packs image after image under PACK_IMAGE_HEIGHT and PACK_SKIP_IMAGES.
+  const auto stride = pixels::image_stride(pf, pt, img.width, img.height, st);
+  if (!stride) return ctx->set_error(GL_INVALID_OPERATION, "the image does not fit in an address space under this pixel store");
+  const std::size_t slice = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+  for (int k = 0; k < img.depth; ++k)
+    pixels::pack(pf, pt, img.width, img.height, px.data() + static_cast<std::size_t>(k) * slice, st,
+                 static_cast<std::uint8_t*>(out) + (static_cast<std::size_t>(st.skip_images) + static_cast<std::size_t>(k)) * *stride);
 }
 
 void glTexParameterf(GLenum t, GLenum p, GLfloat v) {

@@ -135,7 +135,10 @@ struct Layout {
 };
 Layout layout_now(const Context& c) {
   Layout l;
-  for (int u = 0; u < kUnits; ++u) l.units[u] = c.s.units[u].enable_1d || c.s.units[u].enable_2d || c.s.units[u].enable_cube;
+  for (int u = 0; u < kUnits; ++u) {
+    const UnitState& us = c.s.units[u];
+    l.units[u] = us.enable_1d || us.enable_2d || us.enable_3d || us.enable_cube;
+  }
   l.secondary = c.s.color_sum;
   l.fog = c.s.fog && c.s.fog_coord_src == GL_FOG_COORD;
   // Lighting and texgen read normals: every vertex carries one.

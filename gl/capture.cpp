@@ -77,6 +77,9 @@ struct Writer {
     }
     if (t.target() == TextureTarget::Texture1D)
       note("a 1D texture is written as a 2D image of height 1, which the replay samples at the draw's t (GL ignores t)");
+    if (t.target() == TextureTarget::Texture3D)
+      note("scene files hold no 3D textures: a 3D texture is written as its first slice (r = 0) as a 2D image, which the replay "
+           "samples in s and t alone");
     textures[id] = def;
     return id;
   }

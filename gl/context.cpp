@@ -60,6 +60,7 @@ Context::Context(GLenum format_, int depth, int stencil_, int accum)
   default_2d.target = GL_TEXTURE_2D;
   default_cube.target = GL_TEXTURE_CUBE_MAP;
   default_1d.target = GL_TEXTURE_1D;
+  default_3d.target = GL_TEXTURE_3D;
   const char* dbg = std::getenv("FFRASTER_GL_DEBUG");
   debug = dbg && *dbg && std::strcmp(dbg, "0") != 0;
   if (const char* dir = std::getenv("FFRASTER_CAPTURE"); dir && *dir) capture = std::make_unique<Capture>(dir);
@@ -92,7 +93,14 @@ std::vector<glm::dmat4>& Context::matrix_stack() {
 }
 
 TextureObject* Context::texture_object(GLenum target, GLuint name) {
-  if (name == 0) return target == GL_TEXTURE_CUBE_MAP ? &default_cube : target == GL_TEXTURE_1D ? &default_1d : &default_2d;
+  if (name == 0) {
+    switch (target) {
+      case GL_TEXTURE_CUBE_MAP: return &default_cube;
+      case GL_TEXTURE_1D: return &default_1d;
+      case GL_TEXTURE_3D: return &default_3d;
+      default: return &default_2d;
+    }
+  }
   auto it = textures.find(name);
   return it == textures.end() ? nullptr : &it->second;
 }
@@ -103,6 +111,7 @@ TextureObject* Context::bound_texture(GLenum target) {
     case GL_TEXTURE_2D: return texture_object(GL_TEXTURE_2D, u.binding_2d);
     case GL_TEXTURE_CUBE_MAP: return texture_object(GL_TEXTURE_CUBE_MAP, u.binding_cube);
     case GL_TEXTURE_1D: return texture_object(GL_TEXTURE_1D, u.binding_1d);
+    case GL_TEXTURE_3D: return texture_object(GL_TEXTURE_3D, u.binding_3d);
     default: return nullptr;
   }
 }
@@ -127,6 +136,7 @@ const std::shared_ptr<const Texture>& Context::built(TextureObject& t) {
   }
   try {
     if (t.target == GL_TEXTURE_1D) t.built = std::make_shared<const Texture>(Texture::make_1d(format, std::move(chains[0])));
+    else if (t.target == GL_TEXTURE_3D) t.built = std::make_shared<const Texture>(Texture::make_3d(format, std::move(chains[0])));
     else if (faces == 1) t.built = std::make_shared<const Texture>(Texture::make_2d(format, std::move(chains[0])));
     else t.built = std::make_shared<const Texture>(Texture::make_cube(format, std::move(chains)));
   } catch (const std::invalid_argument&) {
@@ -210,8 +220,9 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
     d.current_texcoord[u] = us.current_texcoord;
     d.texture_matrix[u] = to_float(us.matrix.back());
     TextureObject* obj = nullptr;
-    // GL 1.5 §3.8.15: the cube map's enable wins over 2D's, 2D's over 1D's.
+    // GL 1.5 §3.8.15: the cube map's enable wins over 3D's, 3D's over 2D's, 2D's over 1D's.
     if (us.enable_cube) obj = texture_object(GL_TEXTURE_CUBE_MAP, us.binding_cube);
+    else if (us.enable_3d) obj = texture_object(GL_TEXTURE_3D, us.binding_3d);
     else if (us.enable_2d) obj = texture_object(GL_TEXTURE_2D, us.binding_2d);
     else if (us.enable_1d) obj = texture_object(GL_TEXTURE_1D, us.binding_1d);
     f.units[u].env = us.env;

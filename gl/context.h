@@ -38,6 +38,7 @@ inline constexpr int kProjectionStackDepth = 4;  // GL_MAX_PROJECTION_STACK_DEPT
 inline constexpr int kTextureStackDepth = 4;     // GL_MAX_TEXTURE_STACK_DEPTH (at least 2)
 inline constexpr int kAttribStackDepth = 16;     // GL_MAX_ATTRIB_STACK_DEPTH (at least 16)
 inline constexpr int kMaxTextureLevels = 15;     // levels 0..14: 16384 = 2^14 (kMaxTextureSize)
+inline constexpr int kMax3DTextureLevels = 12;   // levels 0..11: 2048 = 2^11 (kMax3DTextureSize)
 
 // One mipmap level of one face as the application specified it.
 struct Level {
@@ -47,7 +48,7 @@ struct Level {
 };
 
 struct TextureObject {
-  GLenum target = 0;  // GL_TEXTURE_1D, GL_TEXTURE_2D or GL_TEXTURE_CUBE_MAP once bound
+  GLenum target = 0;  // GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D or GL_TEXTURE_CUBE_MAP once bound
   std::array<std::array<std::optional<Level>, kMaxTextureLevels>, 6> faces{};
   SamplerState sampler{};  // the object's parameters; lod_bias is TEXTURE_LOD_BIAS of the object
   std::array<float, 4> border_color{0, 0, 0, 0};
@@ -77,8 +78,8 @@ struct BufferObject {
 
 // The texture-unit state of GL 1.5 table 6.19-6.21 beside raster's TexEnv.
 struct UnitState {
-  bool enable_1d = false, enable_2d = false, enable_cube = false;
-  GLuint binding_1d = 0, binding_2d = 0, binding_cube = 0;
+  bool enable_1d = false, enable_2d = false, enable_3d = false, enable_cube = false;
+  GLuint binding_1d = 0, binding_2d = 0, binding_3d = 0, binding_cube = 0;
   TexEnv env{};
   std::array<float, 4> env_color{0, 0, 0, 0};
   float lod_bias = 0.0f;  // TEXTURE_FILTER_CONTROL's TEXTURE_LOD_BIAS
@@ -309,8 +310,8 @@ class Context {
   std::vector<AttribFrame> attrib_stack;
   std::vector<ClientAttribFrame> client_attrib_stack;
   std::map<GLuint, TextureObject> textures;  // name 0 of each target: the default textures
-  TextureObject default_1d, default_2d, default_cube;
-  TextureObject proxy_1d, proxy_2d, proxy_cube;  // PROXY_TEXTURE_1D / _2D / _CUBE_MAP: level sizes and formats only
+  TextureObject default_1d, default_2d, default_3d, default_cube;
+  TextureObject proxy_1d, proxy_2d, proxy_3d, proxy_cube;  // PROXY_TEXTURE_*: level sizes and formats only
   std::map<GLuint, BufferObject> buffers;
   GLuint next_texture_name = 1, next_buffer_name = 1;
   // current vertex attributes

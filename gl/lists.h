@@ -399,6 +399,20 @@ struct ListEntry<&glTexSubImage1D> : Compiled {
     return record_tex_sub_image_1d(ctx, a...);
   }
 };
+std::optional<ListCommand> record_tex_image_3d(Context* ctx, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h,
+                                               GLsizei d, GLint border, GLenum format, GLenum type, const void* data);
+std::optional<ListCommand> record_tex_sub_image_3d(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w,
+                                                   GLsizei h, GLsizei d, GLenum format, GLenum type, const void* data);
+// An entry point whose calls `Record` compiles (given the context and the call's arguments).
+template <auto Record>
+struct RecordedBy : Compiled {
+  template <class... A>
+  static std::optional<ListCommand> record(Context* ctx, const A&... a) {
+    return Record(ctx, a...);
+  }
+};
+template <> struct ListEntry<&glTexImage3D> : RecordedBy<&record_tex_image_3d> {};
+template <> struct ListEntry<&glTexSubImage3D> : RecordedBy<&record_tex_sub_image_3d> {};
 template <>
 struct ListEntry<&glTexSubImage2D> : Compiled {
   template <class... A>

@@ -1937,7 +1937,7 @@ TEST(OSMesa, GetProcAddress) {
                            "glBlendEquationSeparate", "glLoadTransposeMatrixf", "glMultiTexCoord2f", "glActiveTexture",
                            "glClientActiveTexture", "glFogCoordf", "glSecondaryColor3f", "glGetError", "glGetString",
                            "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D", "glLightfv", "glMaterialfv",
-                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple", "glPolygonMode", "glPolygonStipple", "glGetPolygonStipple", "glStencilFunc", "glStencilOp", "glLogicOp", "glNewList", "glCallLists", "glGenQueries", "glGetQueryObjectuiv", "glAccum", "glBitmap", "glDrawPixels", "glMap1f", "glEvalMesh2", "glPixelMapfv", "glPixelTransferi", "glRenderMode", "glSelectBuffer", "glTexImage1D",
+                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple", "glPolygonMode", "glPolygonStipple", "glGetPolygonStipple", "glStencilFunc", "glStencilOp", "glLogicOp", "glNewList", "glCallLists", "glGenQueries", "glGetQueryObjectuiv", "glAccum", "glBitmap", "glDrawPixels", "glMap1f", "glEvalMesh2", "glPixelMapfv", "glPixelTransferi", "glRenderMode", "glSelectBuffer", "glTexImage1D", "glTexImage3D", "glTexSubImage3D", "glCopyTexSubImage3D",
                            // aliases
                            "glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord2fARB", "glBindBufferARB",
                            "glGenBuffersARB", "glMapBufferARB", "glUnmapBufferARB", "glSecondaryColor3fEXT", "glFogCoordfEXT",
@@ -1945,7 +1945,7 @@ TEST(OSMesa, GetProcAddress) {
                            // the OSMesa API itself
                            "OSMesaMakeCurrent", "OSMesaGetProcAddress", "OSMesaCreateContextAttribs"})
     EXPECT_NE(OSMesaGetProcAddress(name), nullptr) << name;
-  for (const char* name : {"glPassThrough", "glFeedbackBuffer", "glTexSubImage3D", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
+  for (const char* name : {"glPassThrough", "glFeedbackBuffer", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
     EXPECT_EQ(OSMesaGetProcAddress(name), nullptr) << name;
   EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);
   EXPECT_EQ(reinterpret_cast<void*>(OSMesaGetProcAddress("glClear")), reinterpret_cast<void*>(&glClear));

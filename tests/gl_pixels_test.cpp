@@ -4,7 +4,8 @@
 // mirrored; bitmaps in the raster colour, the raster position's move, an invalid raster position;
 // copies, overlapping ones too; the fragment operations (additive blending, the depth test
 // against the raster position's depth, texturing at its coordinates); display lists holding
-// them; GL_ZOOM_X/Y and GL_PIXEL_MODE_BIT; the errors.
+// them; GL_ZOOM_X/Y and GL_PIXEL_MODE_BIT; the errors. Also 1D and 3D textures, whose images
+// take the same pixel path.
 #ifndef GL_GLEXT_PROTOTYPES
 #define GL_GLEXT_PROTOTYPES 1
 #endif
@@ -16,6 +17,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <initializer_list>
 #include <vector>
 
 namespace {
@@ -480,6 +483,512 @@ TEST_F(Pixels, OneDimensionalTextures) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
   glBindTexture(GL_TEXTURE_2D, t1);  // first bound as 1D
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+}
+
+// 3D textures (GL 1.5 §3.8: glTexImage3D, glTexSubImage3D, glCopyTexSubImage3D, GL_TEXTURE_3D).
+// What is drawn is held to what follows from the spec without a second implementation: a quad
+// at a slice's r (also divided by a q that is not 1) equals the 2D texture of that slice drawn
+// with the same s, t and q, under every filter and wrap; a depth-1 texture at any constant r
+// equals its 2D texture under every filter (mipmaps generated); r's derivatives choose the
+// level. Then the pixel store's IMAGE_HEIGHT and SKIP_IMAGES on unpack and pack, sub-images,
+// copies into a slice, the proxy, the enable's priority, attribute groups, display lists, the
+// queries and the errors (the level unchanged).
+
+// Texels replace the fragment's colour; images pack without row padding.
+void volume_setup() {
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+}
+
+// A quad over the window with (s, t) from the corners given and r constant, each coordinate
+// of a vertex multiplied by its q (so that s/q, t/q, r/q are the values given at the vertices);
+// the colour buffer's bytes after it.
+std::vector<std::uint8_t> textured_quad(const std::vector<std::uint8_t>& buf, GLenum enable, float r, const std::array<float, 4>& q,
+                                        float s0 = -0.6f, float s1 = 1.7f) {
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(enable);
+  const float st[4][2] = {{s0, -0.3f}, {s1, 0.2f}, {s1 * 0.7f, 1.9f}, {s0 * 2.0f, 1.1f}};
+  const float xy[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  glBegin(GL_QUADS);
+  for (int i = 0; i < 4; ++i) {
+    glTexCoord4f(st[i][0] * q[i], st[i][1] * q[i], r * q[i], q[i]);
+    glVertex2f(xy[i][0], xy[i][1]);
+  }
+  glEnd();
+  glDisable(enable);
+  glFinish();
+  return buf;
+}
+
+// A W × H × D RGBA volume whose texels differ from slice to slice.
+std::vector<std::uint8_t> volume(int w, int h, int d, int seed) {
+  std::vector<std::uint8_t> v;
+  for (int k = 0; k < d; ++k)
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
+        v.insert(v.end(), {static_cast<std::uint8_t>(37 * i + 11 * j + 71 * k + seed), static_cast<std::uint8_t>(13 * i * j + 29 * k),
+                           static_cast<std::uint8_t>(200 - 9 * i + 5 * k * k), static_cast<std::uint8_t>(255 - 17 * k - j)});
+  return v;
+}
+
+std::array<int, 4> texel(const std::vector<std::uint8_t>& v, int w, int h, int i, int j, int k) {
+  const std::uint8_t* p = &v[(static_cast<std::size_t>(k * h + j) * w + i) * 4];
+  return {p[0], p[1], p[2], p[3]};
+}
+
+void set_filters(GLenum target, GLenum min, GLenum mag, GLenum wrap) {
+  glTexParameteri(target, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(min));
+  glTexParameteri(target, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(mag));
+  glTexParameteri(target, GL_TEXTURE_WRAP_S, static_cast<GLint>(wrap));
+  glTexParameteri(target, GL_TEXTURE_WRAP_T, static_cast<GLint>(wrap));
+}
+
+// A quad at slice k's centre r reads slice k alone (γ = 0 for LINEAR): the 2D texture of that
+// slice, byte for byte, for NEAREST and LINEAR under every wrap, with q = 1 and with q varying
+// per vertex (r/q must be formed as s/q and t/q are: without the division r·q picks another slice).
+TEST_F(Pixels, VolumeEachSliceIsItsTwoDimensionalTexture) {
+  volume_setup();
+  constexpr int w = 5, h = 4, d = 6;
+  const auto v = volume(w, h, d, 3);
+  GLuint t3 = 0, t2 = 0;
+  glGenTextures(1, &t3);
+  glGenTextures(1, &t2);
+  glBindTexture(GL_TEXTURE_3D, t3);
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, w, h, d, 0, GL_RGBA, GL_UNSIGNED_BYTE, v.data());
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_REPEAT);
+  glBindTexture(GL_TEXTURE_2D, t2);
+  ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  const GLenum wraps[] = {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT};
+  const std::array<float, 4> unit{1, 1, 1, 1}, varying{1.0f, 2.5f, 0.75f, 3.0f};
+  int compared = 0, differ_from_other_slice = 0;
+  for (int k = 0; k < d; ++k) {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, &v[static_cast<std::size_t>(k) * w * h * 4]);
+    const float r = (static_cast<float>(k) + 0.5f) / d;
+    for (const GLenum f : {GL_NEAREST, GL_LINEAR})
+      for (const GLenum wrap : wraps)
+        for (const auto& q : {unit, varying}) {
+          glBindTexture(GL_TEXTURE_3D, t3);
+          set_filters(GL_TEXTURE_3D, f, f, wrap);
+          set_filters(GL_TEXTURE_2D, f, f, wrap);
+          const auto a = textured_quad(buf, GL_TEXTURE_3D, r, q), b = textured_quad(buf, GL_TEXTURE_2D, 0.0f, q);
+          EXPECT_EQ(a, b) << "slice " << k << " filter " << f << " wrap " << wrap << " q " << q[1];
+          ++compared;
+          // The same quad at the next slice's r draws other bytes.
+          if (textured_quad(buf, GL_TEXTURE_3D, (static_cast<float>((k + 1) % d) + 0.5f) / d, q) != b) ++differ_from_other_slice;
+        }
+  }
+  EXPECT_EQ(differ_from_other_slice, compared);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  std::printf("%d slice draws == their 2D textures\n", compared);
+}
+
+// A depth-1 3D texture with WRAP_R CLAMP_TO_EDGE reads its one slice with weight 1 at every r, and
+// with r constant its λ is the 2D one: the 2D texture's bytes under every filter (the chains
+// generated by GENERATE_MIPMAP, the 3D one halving its 1-texel depth as a size-1 side).
+TEST_F(Pixels, VolumeDepthOneIsTheTwoDimensionalTexture) {
+  volume_setup();
+  constexpr int w = 16, h = 8;
+  const auto v = volume(w, h, 1, 7);
+  GLuint t3 = 0, t2 = 0;
+  glGenTextures(1, &t3);
+  glGenTextures(1, &t2);
+  glBindTexture(GL_TEXTURE_3D, t3);
+  glTexParameteri(GL_TEXTURE_3D, GL_GENERATE_MIPMAP, GL_TRUE);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, w, h, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, v.data());
+  glBindTexture(GL_TEXTURE_2D, t2);
+  glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, v.data());
+  GLint depth = 0;
+  glGetTexLevelParameteriv(GL_TEXTURE_3D, 3, GL_TEXTURE_DEPTH, &depth);
+  EXPECT_EQ(depth, 1);
+  const GLenum filters[][2] = {{GL_NEAREST, GL_NEAREST},
+                               {GL_LINEAR, GL_LINEAR},
+                               {GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR},
+                               {GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST},
+                               {GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR},
+                               {GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR}};
+  const GLenum wraps[] = {GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT, GL_CLAMP};
+  int compared = 0;
+  for (const auto& f : filters)
+    for (const GLenum wrap : wraps) {
+      set_filters(GL_TEXTURE_2D, f[0], f[1], wrap);
+      glBindTexture(GL_TEXTURE_3D, t3);
+      set_filters(GL_TEXTURE_3D, f[0], f[1], wrap);
+      for (const float r : {0.5f, -3.25f, 7.0f}) {
+        // s over several repeats: minified, so that the mipmap filters read levels past 0.
+        EXPECT_EQ(textured_quad(buf, GL_TEXTURE_3D, r, {1, 1, 1, 1}, -3.0f, 5.5f), textured_quad(buf, GL_TEXTURE_2D, 0.0f, {1, 1, 1, 1}, -3.0f, 5.5f))
+            << f[0] << " " << wrap << " r " << r;
+        ++compared;
+      }
+    }
+  std::printf("%d depth-1 draws == 2D\n", compared);
+}
+
+// λ takes ρ from ∂w/∂x too (w = depth·r): with levels of constant colours the level read shows
+// it. r runs 0..R across the window while s and t stay almost constant.
+TEST_F(Pixels, VolumeRDerivativesChooseTheLevel) {
+  volume_setup();
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_3D, t);
+  for (int l = 0, n = 16; n >= 1; ++l, n /= 2) {
+    std::vector<std::uint8_t> lv(static_cast<std::size_t>(n) * n * n * 4);
+    for (std::size_t i = 0; i < lv.size(); i += 4) lv[i] = static_cast<std::uint8_t>(40 * l), lv[i + 3] = 255;
+    glTexImage3D(GL_TEXTURE_3D, l, GL_RGBA, n, n, n, 0, GL_RGBA, GL_UNSIGNED_BYTE, lv.data());
+  }
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  for (int level = 0; level <= 3; ++level) {
+    // ∂r/∂x = R / kW, ρ = 16·R/kW = 2^level: λ = level exactly.
+    const float R = static_cast<float>(kW) * static_cast<float>(1 << level) / 16.0f;
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_TEXTURE_3D);
+    glBegin(GL_QUADS);
+    glTexCoord3f(0.25f, 0.25f, 0.0f), glVertex2f(-1, -1);
+    glTexCoord3f(0.25f, 0.25f, R), glVertex2f(1, -1);
+    glTexCoord3f(0.25f, 0.25f, R), glVertex2f(1, 1);
+    glTexCoord3f(0.25f, 0.25f, 0.0f), glVertex2f(-1, 1);
+    glEnd();
+    glDisable(GL_TEXTURE_3D);
+    glFinish();
+    for (int p = 0; p < kW * kH; ++p) ASSERT_EQ(buf[static_cast<std::size_t>(p) * 4], 40 * level) << "pixel " << p << " level " << level;
+  }
+}
+
+// The cube map's enable wins over 3D's, 3D's over 2D's and 2D's over 1D's (§3.8.15).
+TEST_F(Pixels, VolumeEnablePriority) {
+  volume_setup();
+  const std::uint8_t red[4] = {255, 0, 0, 255}, green[4] = {0, 255, 0, 255}, blue[4] = {0, 0, 255, 255}, white[4] = {255, 255, 255, 255};
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, red);
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 1, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, green);
+  for (GLenum face = GL_TEXTURE_CUBE_MAP_POSITIVE_X; face <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z; ++face)
+    glTexImage2D(face, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, blue);
+  for (const GLenum t : {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP}) {
+    glTexParameteri(t, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(t, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  }
+  auto centre = [&](std::initializer_list<GLenum> enables) {
+    for (const GLenum e : enables) glEnable(e);
+    glBegin(GL_QUADS);
+    glTexCoord3f(0.5f, 0.5f, 0.5f);
+    glVertex2f(-1, -1), glVertex2f(1, -1), glVertex2f(1, 1), glVertex2f(-1, 1);
+    glEnd();
+    for (const GLenum e : enables) glDisable(e);
+    glFinish();
+    const std::uint8_t* p = &buf[static_cast<std::size_t>((kH / 2) * kW + kW / 2) * 4];
+    return std::array<int, 4>{p[0], p[1], p[2], p[3]};
+  };
+  EXPECT_EQ(centre({GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D}), (std::array<int, 4>{0, 255, 0, 255}));
+  EXPECT_EQ(centre({GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP}), (std::array<int, 4>{0, 0, 255, 255}));
+  EXPECT_EQ(centre({GL_TEXTURE_1D, GL_TEXTURE_2D}), (std::array<int, 4>{255, 0, 0, 255}));
+  EXPECT_EQ(centre({GL_TEXTURE_1D, GL_TEXTURE_3D}), (std::array<int, 4>{0, 255, 0, 255}));
+  glEnable(GL_TEXTURE_3D);
+  EXPECT_TRUE(glIsEnabled(GL_TEXTURE_3D));
+  GLboolean on = GL_FALSE;
+  glGetBooleanv(GL_TEXTURE_3D, &on);
+  EXPECT_TRUE(on);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// UNPACK_IMAGE_HEIGHT, UNPACK_SKIP_IMAGES (with ROW_LENGTH, SKIP_ROWS, SKIP_PIXELS and ALIGNMENT):
+// image k of a 3D image starts (skip_images + k) · image_height · row stride bytes in (§3.8.1).
+// glGetTexImage packs under PACK_IMAGE_HEIGHT and PACK_SKIP_IMAGES the same way, and writes
+// nothing else.
+TEST_F(Pixels, VolumeImageHeightAndSkipImages) {
+  volume_setup();
+  constexpr int w = 3, h = 2, d = 3;
+  const auto v = volume(w, h, d, 5);
+  // RGB bytes: row_length 4 (12 bytes, aligned to 4), image_height 5 rows, skip 2 images, 1 row,
+  // 1 pixel.
+  const std::size_t row = 12, image = 5 * row;
+  std::vector<std::uint8_t> client(7 * image, 0xEE);
+  auto at = [&](int i, int j, int k) { return (2 + static_cast<std::size_t>(k)) * image + (1 + static_cast<std::size_t>(j)) * row + (1 + static_cast<std::size_t>(i)) * 3; };
+  for (int k = 0; k < d; ++k)
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        const auto c = texel(v, w, h, i, j, k);
+        for (int n = 0; n < 3; ++n) client[at(i, j, k) + static_cast<std::size_t>(n)] = static_cast<std::uint8_t>(c[static_cast<std::size_t>(n)]);
+      }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 4);
+  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 5);
+  glPixelStorei(GL_UNPACK_SKIP_IMAGES, 2);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 1);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
+  GLint got = 0;
+  glGetIntegerv(GL_UNPACK_IMAGE_HEIGHT, &got);
+  EXPECT_EQ(got, 5);
+  glGetIntegerv(GL_UNPACK_SKIP_IMAGES, &got);
+  EXPECT_EQ(got, 2);
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB, w, h, d, 0, GL_RGB, GL_UNSIGNED_BYTE, client.data());
+  ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  // Back with the default pack store (alignment 1 from SetUp): w·h·d RGBA texels, alpha 255.
+  std::vector<std::uint8_t> back(static_cast<std::size_t>(w) * h * d * 4);
+  glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back.data());
+  for (int k = 0; k < d; ++k)
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        auto c = texel(v, w, h, i, j, k);
+        c[3] = 255;
+        ASSERT_EQ(texel(back, w, h, i, j, k), c) << i << " " << j << " " << k;
+      }
+  // Packed: image_height 4 rows of 3 RGBA pixels, skip 1 image: image k at (1 + k)·48 bytes;
+  // the rows past the image's 2 and the skipped image keep their bytes.
+  glPixelStorei(GL_PACK_IMAGE_HEIGHT, 4);
+  glPixelStorei(GL_PACK_SKIP_IMAGES, 1);
+  std::vector<std::uint8_t> packed(5 * 48, 0xAB);
+  glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, packed.data());
+  for (std::size_t b = 0; b < packed.size(); ++b) {
+    const std::size_t img = b / 48, in = b % 48;
+    if (img >= 1 && img <= 3 && in < 24) {
+      const int k = static_cast<int>(img) - 1, j = static_cast<int>(in / 12), i = static_cast<int>(in % 12 / 4);
+      ASSERT_EQ(packed[b], back[(static_cast<std::size_t>(k * h + j) * w + i) * 4 + in % 4]) << b;
+    } else {
+      ASSERT_EQ(packed[b], 0xAB) << b;
+    }
+  }
+  // 2D images ignore both (§3.6.4): a 2D upload under the same store reads the first image.
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, w, h, 0, GL_RGB, GL_UNSIGNED_BYTE, client.data() + 2 * image);
+  std::vector<std::uint8_t> flat(static_cast<std::size_t>(w) * h * 4);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, flat.data());
+  EXPECT_EQ(std::vector<std::uint8_t>(back.begin(), back.begin() + w * h * 4), flat);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// glTexSubImage3D writes its box alone; glCopyTexSubImage3D copies a framebuffer rectangle into
+// one slice; the errors leave the level as it was.
+TEST_F(Pixels, VolumeSubImagesAndCopies) {
+  volume_setup();
+  constexpr int w = 4, h = 3, d = 5;
+  auto v = volume(w, h, d, 1);
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, w, h, d, 0, GL_RGBA, GL_UNSIGNED_BYTE, v.data());
+  const auto sub = volume(2, 2, 3, 99);
+  glTexSubImage3D(GL_TEXTURE_3D, 0, 1, 1, 2, 2, 2, 3, GL_RGBA, GL_UNSIGNED_BYTE, sub.data());
+  ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i)
+        std::copy_n(&sub[(static_cast<std::size_t>(k * 2 + j) * 2 + i) * 4], 4, &v[(static_cast<std::size_t>((k + 2) * h + j + 1) * w + i + 1) * 4]);
+  std::vector<std::uint8_t> back(v.size());
+  glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back.data());
+  EXPECT_EQ(back, v);
+  // Errors: outside the level, negative sizes, no level, another target; nothing changes.
+  glTexSubImage3D(GL_TEXTURE_3D, 0, 3, 0, 0, 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, sub.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 4, 1, 1, 2, GL_RGBA, GL_UNSIGNED_BYTE, sub.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, -1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, sub.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 1, 1, -1, GL_RGBA, GL_UNSIGNED_BYTE, sub.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glTexSubImage3D(GL_TEXTURE_3D, 1, 0, 0, 0, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, sub.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  glTexSubImage3D(GL_TEXTURE_3D, 12, 0, 0, 0, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, sub.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glTexSubImage3D(GL_TEXTURE_2D, 0, 0, 0, 0, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, sub.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 1, 1, 1, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, sub.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 1, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_BYTE, sub.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back.data());
+  EXPECT_EQ(back, v);
+
+  // The copy: the window's lower-left 3 × 2 pixels, cleared to a colour, into slice 4 at (1, 1).
+  glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 1, 1, 4, 0, 0, 3, 2);
+  ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  for (int j = 1; j < 3; ++j)
+    for (int i = 1; i < 4; ++i) {
+      std::uint8_t* p = &v[(static_cast<std::size_t>(4 * h + j) * w + i) * 4];
+      p[0] = 51, p[1] = 102, p[2] = 153, p[3] = 255;
+    }
+  glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back.data());
+  EXPECT_EQ(back, v);
+  glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 5, 0, 0, 1, 1);  // slice 5 of 5
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 2, 0, 0, 0, 0, 3, 1);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 0, 0, -1, 1);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glCopyTexSubImage3D(GL_TEXTURE_3D, 2, 0, 0, 0, 0, 0, 1, 1);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  glCopyTexSubImage3D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, 0, 1, 1);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 0, 0, 1 << 30, 1 << 30);  // refused before any read
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back.data());
+  EXPECT_EQ(back, v);
+}
+
+// glTexImage3D's errors (§3.8.1) leave the texture as it was; the proxy records what could be
+// made; the queries.
+TEST_F(Pixels, VolumeImageErrorsProxyAndQueries) {
+  volume_setup();
+  const auto v = volume(2, 2, 2, 0);
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, v.data());
+  ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  struct Case {
+    GLenum target;
+    GLint level, internal;
+    GLsizei w, h, d;
+    GLint border;
+    GLenum format, type, error;
+  };
+  const Case cases[] = {
+      {GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_ENUM},
+      {GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_ENUM},
+      {GL_TEXTURE_3D, -1, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},
+      {GL_TEXTURE_3D, 12, GL_RGBA, 1, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},
+      {GL_TEXTURE_3D, 0, 0x1234, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},
+      {GL_TEXTURE_3D, 0, GL_RGBA, -1, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},
+      {GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, -2, 0, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},
+      {GL_TEXTURE_3D, 0, GL_RGBA, 4096, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},
+      {GL_TEXTURE_3D, 0, GL_RGBA, 1, 1, 2049, 0, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},
+      {GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},
+      {GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, 0x1234, GL_UNSIGNED_BYTE, GL_INVALID_ENUM},
+      {GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, 0x1234, GL_INVALID_ENUM},
+      {GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, GL_INVALID_OPERATION},
+      // Sizes within MAX_3D_TEXTURE_SIZE whose texels would take 32 GiB: out of memory, never a crash.
+      {GL_TEXTURE_3D, 0, GL_RGBA, 2048, 2048, 2048, 0, GL_RGBA, GL_UNSIGNED_BYTE, GL_OUT_OF_MEMORY},
+  };
+  std::vector<std::uint8_t> back(v.size());
+  for (const Case& c : cases) {
+    glTexImage3D(c.target, c.level, c.internal, c.w, c.h, c.d, c.border, c.format, c.type, nullptr);
+    EXPECT_EQ(glGetError(), c.error) << c.target << " level " << c.level << " " << c.w << "x" << c.h << "x" << c.d;
+    glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back.data());
+    ASSERT_EQ(back, v);
+  }
+  // The 2D entry points refuse 3D targets.
+  glTexImage2D(GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, v.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glTexImage2D(GL_PROXY_TEXTURE_3D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glTexSubImage2D(GL_TEXTURE_3D, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, v.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glCopyTexImage2D(GL_TEXTURE_3D, 0, GL_RGBA, 0, 0, 1, 1, 0);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glCopyTexSubImage2D(GL_TEXTURE_3D, 0, 0, 0, 0, 0, 1, 1);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back.data());
+  EXPECT_EQ(back, v);
+
+  // Queries.
+  GLint n = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &n);
+  EXPECT_EQ(n, 2048);
+  glGetTexLevelParameteriv(GL_TEXTURE_3D, 0, GL_TEXTURE_DEPTH, &n);
+  EXPECT_EQ(n, 2);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_DEPTH, &n);
+  EXPECT_EQ(n, 0);  // no 2D image
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, v.data());
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_DEPTH, &n);
+  EXPECT_EQ(n, 1);
+  glGetTexLevelParameteriv(GL_TEXTURE_3D, 12, GL_TEXTURE_WIDTH, &n);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_MIRRORED_REPEAT);
+  glGetTexParameteriv(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, &n);
+  EXPECT_EQ(n, GL_MIRRORED_REPEAT);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_NEAREST);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+
+  // The proxy: a size that can be made is recorded, one that cannot reads back 0, no error.
+  auto proxy = [&](GLsizei w, GLsizei h, GLsizei d, GLint level = 0) {
+    glTexImage3D(GL_PROXY_TEXTURE_3D, level, GL_RGB, w, h, d, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    std::array<GLint, 3> s{-1, -1, -1};
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_3D, level, GL_TEXTURE_WIDTH, &s[0]);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_3D, level, GL_TEXTURE_HEIGHT, &s[1]);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_3D, level, GL_TEXTURE_DEPTH, &s[2]);
+    return s;
+  };
+  EXPECT_EQ(proxy(64, 32, 16), (std::array<GLint, 3>{64, 32, 16}));
+  GLint internal = 0;
+  glGetTexLevelParameteriv(GL_PROXY_TEXTURE_3D, 0, GL_TEXTURE_INTERNAL_FORMAT, &internal);
+  EXPECT_EQ(internal, GL_RGB);
+  EXPECT_EQ(proxy(4096, 1, 1), (std::array<GLint, 3>{0, 0, 0}));
+  EXPECT_EQ(proxy(2048, 2048, 2048), (std::array<GLint, 3>{0, 0, 0}));
+  EXPECT_EQ(proxy(2048, 2048, 64, 3), (std::array<GLint, 3>{2048, 2048, 64}));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  glTexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_RGB, 2, 2, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));  // a border is an error, proxy or not
+  // The real texture is untouched by its proxy.
+  glGetTexLevelParameteriv(GL_TEXTURE_3D, 0, GL_TEXTURE_WIDTH, &n);
+  EXPECT_EQ(n, 2);
+}
+
+// Bindings, GL_TEXTURE_BIT and GL_ENABLE_BIT, deletion, a name first bound to another target.
+TEST_F(Pixels, VolumeBindingsAndAttributeGroups) {
+  volume_setup();
+  GLuint t[2] = {0, 0};
+  glGenTextures(2, t);
+  glBindTexture(GL_TEXTURE_3D, t[0]);
+  GLint bound = 0;
+  glGetIntegerv(GL_TEXTURE_BINDING_3D, &bound);
+  EXPECT_EQ(bound, static_cast<GLint>(t[0]));
+  EXPECT_TRUE(glIsTexture(t[0]));
+  glPushAttrib(GL_TEXTURE_BIT | GL_ENABLE_BIT);
+  glBindTexture(GL_TEXTURE_3D, t[1]);
+  glEnable(GL_TEXTURE_3D);
+  glPopAttrib();
+  glGetIntegerv(GL_TEXTURE_BINDING_3D, &bound);
+  EXPECT_EQ(bound, static_cast<GLint>(t[0]));
+  EXPECT_FALSE(glIsEnabled(GL_TEXTURE_3D));
+  glEnable(GL_TEXTURE_3D);
+  glPushAttrib(GL_ENABLE_BIT);
+  glDisable(GL_TEXTURE_3D);
+  glPopAttrib();
+  EXPECT_TRUE(glIsEnabled(GL_TEXTURE_3D));
+  glBindTexture(GL_TEXTURE_2D, t[0]);  // first bound as 3D
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  glDeleteTextures(1, &t[0]);
+  glGetIntegerv(GL_TEXTURE_BINDING_3D, &bound);
+  EXPECT_EQ(bound, 0);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// Display lists (§5.4): glTexImage3D and glTexSubImage3D keep the bytes of the compile under its
+// pixel store; glCopyTexSubImage3D is compiled; the proxy executes at once.
+TEST_F(Pixels, VolumeDisplayLists) {
+  volume_setup();
+  constexpr int w = 2, h = 2, d = 3;
+  auto v = volume(w, h, d, 4);
+  std::vector<std::uint8_t> client(static_cast<std::size_t>(w) * h * (d + 1) * 4, 0);
+  std::copy(v.begin(), v.end(), client.begin() + w * h * 4);  // one image skipped
+  std::uint8_t one[8] = {0, 0, 0, 0, 9, 8, 7, 6};  // a 1 × 1 × 1 image after one skipped image
+  glPixelStorei(GL_UNPACK_SKIP_IMAGES, 1);
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, w, h, d, 0, GL_RGBA, GL_UNSIGNED_BYTE, client.data());
+  glTexSubImage3D(GL_TEXTURE_3D, 0, 1, 1, 2, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, one);
+  glCopyTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 0, 0, 1, 1);
+  glTexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_RGBA, 8, 4, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glEndList();
+  GLint pw = 0, width = -1;
+  glGetTexLevelParameteriv(GL_PROXY_TEXTURE_3D, 0, GL_TEXTURE_DEPTH, &pw);
+  EXPECT_EQ(pw, 2);  // executed while compiling
+  glGetTexLevelParameteriv(GL_TEXTURE_3D, 0, GL_TEXTURE_WIDTH, &width);
+  EXPECT_EQ(width, 0);  // compiled, not executed
+  std::fill(client.begin(), client.end(), 7);
+  std::fill(std::begin(one), std::end(one), 7);
+  glPixelStorei(GL_UNPACK_SKIP_IMAGES, 0);
+  glClearColor(1, 0, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glCallList(list);
+  ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  // The sub-image at (1, 1, 2) is the compile's bytes past the skipped image.
+  const std::uint8_t kept[4] = {9, 8, 7, 6};
+  std::copy_n(kept, 4, &v[(static_cast<std::size_t>(2 * h + 1) * w + 1) * 4]);
+  v[0] = 255, v[1] = 0, v[2] = 255, v[3] = 255;  // the copied window pixel
+  std::vector<std::uint8_t> back(v.size());
+  glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back.data());
+  EXPECT_EQ(back, v);
+  GLint skip = -1;
+  glGetIntegerv(GL_UNPACK_SKIP_IMAGES, &skip);
+  EXPECT_EQ(skip, 0);  // the list restores the store of now
 }
 
 TEST_F(Pixels, TheErrorsGlNames) {

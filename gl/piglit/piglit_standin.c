@@ -144,10 +144,10 @@ struct promotion {
 };
 
 static const struct promotion kPromotions[] = {
-    {12, "glDrawRangeElements",
+    {12, "glDrawRangeElements glTexImage3D glTexSubImage3D glCopyTexSubImage3D",
      "GL_EXT_bgra GL_EXT_packed_pixels GL_EXT_rescale_normal GL_EXT_separate_specular_color "
      "GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod",
-     "3D textures (glTexImage3D, glTexSubImage3D, glCopyTexSubImage3D)"},
+     NULL},
     {13,
      "glActiveTexture glClientActiveTexture glMultiTexCoord* glLoadTransposeMatrixf "
      "glLoadTransposeMatrixd glMultTransposeMatrixf glMultTransposeMatrixd glSampleCoverage "
