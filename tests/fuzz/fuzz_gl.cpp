@@ -4,7 +4,7 @@
 // tables of valid tokens with invalid ones mixed in, sizes from small sets that include
 // negative and oversized values, floats are raw input bits (NaN, ∞, 1e38). glBegin/glEnd
 // sequences, immediate-mode attributes, textures (every external format and type, cube faces,
-// mipmaps, copies), client arrays and buffer objects (draws, glArrayElement, mapping),
+// 3D textures, mipmaps, copies), client arrays and buffer objects (draws, glArrayElement, mapping),
 // glReadPixels/glGetTexImage under any pack state, matrix and attribute stacks, glGet*.
 // The contract: no crash, no sanitizer report, no hang, and glGetError only ever returns GL's
 // error codes. The harness only hands the library memory it owns: every pointer is into `arena`
@@ -32,6 +32,23 @@ constexpr std::size_t kMaxArrayIndex = 63;   // the largest array element a draw
 alignas(16) std::uint8_t arena[kArena];
 alignas(16) std::uint8_t out[1 << 15];
 alignas(16) std::uint8_t color_buffer[kMaxRowLength * kMaxSide * 4];
+
+// Whether GL's addressing of a w × h × d image of at most 16-byte pixels under the pixel store
+// (UNPACK_* or PACK_*, as queried now) stays within `limit` bytes: a bound from above, with
+// GL 1.5 §3.8.1's image stride (IMAGE_HEIGHT or h rows) and skipped images. An unread image
+// (a size <= 0) always fits.
+bool volume_fits(bool pack, GLsizei w, GLsizei h, GLsizei d, std::size_t limit) {
+  if (w <= 0 || h <= 0 || d <= 0) return true;
+  GLint v[5] = {32, 32, 32, 32, 32};  // if a query fails (inside glBegin), the largest values
+  const GLenum names[2][5] = {{GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_IMAGES},
+                              {GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_PACK_SKIP_PIXELS, GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_IMAGES}};
+  for (int i = 0; i < 5; ++i) glGetIntegerv(names[pack ? 1 : 0][i], &v[i]);
+  auto at_least = [](GLint a, GLsizei b) { return static_cast<std::size_t>(a > b ? a : b); };
+  const std::size_t row = at_least(v[0], w) * 16 + 8, image = at_least(v[3], h) * row;
+  const std::size_t bytes = (static_cast<std::size_t>(v[4]) + static_cast<std::size_t>(d)) * image +
+                            (static_cast<std::size_t>(v[1]) + static_cast<std::size_t>(h)) * row + (static_cast<std::size_t>(v[2]) + static_cast<std::size_t>(w)) * 16;
+  return bytes <= limit;
+}
 
 [[noreturn]] void fail(const char* what) {
   std::fprintf(stderr, "fuzz_gl: %s\n", what);
@@ -122,6 +139,9 @@ const GLenum kStorePnames[] = {GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNP
 // Pixel-store values: every one keeps GL's addressing of a 17 × 17 image of 16-byte pixels
 // well inside 16 KiB (rows <= 32 pixels, <= 8 skipped rows and pixels).
 const GLint kStoreValues[] = {0, 1, 2, 3, 4, 5, 7, 8, 16, 32, -1, -8};
+// 3D textures: image targets with a 2D and an invalid one mixed in, depths with 0 and -1.
+const GLenum kImageTargets3D[] = {GL_TEXTURE_3D, GL_TEXTURE_3D, GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_2D, kBad};
+const GLsizei kDepths[] = {1, 2, 3, 4, 5, 1, 2, 0, -1};
 const GLenum kArrayTypes[] = {GL_FLOAT, GL_SHORT, GL_INT, GL_DOUBLE, GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT, kBad};
 const GLenum kIndexTypes[] = {GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT, GL_FLOAT};
 const GLenum kBufferTargets[] = {GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER, GL_ARRAY_BUFFER, kBad};
@@ -293,7 +313,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       glEndList();
       update_compiling();
     }
-    switch (op % 47) {
+    switch (op % 50) {
       case 0: {
         const bool was_inside = inside_begin();
         if (!was_inside) begin_arrays_safe = arrays_safe(kMaxArrayIndex, false);
@@ -952,6 +972,54 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             if (!compiling) glListBase(in.byte() % 3);
             (void)glIsList(in.byte() % 7);
             glGetIntegerv(in.byte() & 1 ? GL_LIST_MODE : GL_LIST_BASE, reinterpret_cast<GLint*>(out));
+        }
+        break;
+      }
+      case 47: case 48: {  // glTexImage3D / glTexSubImage3D
+        const GLenum target = in.pick(kImageTargets3D);
+        const GLint level = static_cast<GLint>(in.byte() % 14) - 1;
+        const GLint internal = in.pick(kInternalFormats);
+        GLsizei w = in.pick(kSizes), h = in.pick(kSizes), d = in.pick(kDepths);
+        const std::uint8_t k = in.byte();
+        const GLint border = k & 0x40 ? 1 : 0;
+        const GLenum fmt = in.pick(kFormats), type = in.pick(kTypes);
+        const std::size_t offset = (k & 0x3fu) * 16u;
+        const void* pixels = (k & 0x80) || !volume_fits(false, w, h, d, kArena - offset) ? nullptr : arena + offset;
+        if (op % 50 == 47) {
+          // Past GL_MAX_3D_TEXTURE_SIZE, or within it but past the texel limit (GL_OUT_OF_MEMORY):
+          // never with data.
+          if ((k & 0x30) == 0x30) w = 1 << 12, pixels = nullptr;
+          else if ((k & 0x31) == 0x21) w = h = d = 2048, pixels = nullptr;
+          glTexImage3D(target, level, internal, w, h, d, border, fmt, type, pixels);
+        } else {
+          const GLint xo = static_cast<GLint>(in.byte() % 20) - 2, yo = static_cast<GLint>(in.byte() % 20) - 2;
+          const GLint zo = static_cast<GLint>(in.byte() % 8) - 2;
+          glTexSubImage3D(target, level, xo, yo, zo, w, h, d, fmt, type, pixels);
+        }
+        break;
+      }
+      case 49: {  // glCopyTexSubImage3D, glGetTexImage of a 3D level, the 3D binding, enable, WRAP_R
+        const GLint level = static_cast<GLint>(in.byte() % 6) - 1;
+        switch (in.byte() % 4) {
+          case 0: {
+            const GLint x = static_cast<GLint>(in.byte() % 24) - 4, y = static_cast<GLint>(in.byte() % 24) - 4;
+            const GLsizei w = in.pick(kSizes), h = in.pick(kSizes);
+            const GLint xo = static_cast<GLint>(in.byte() % 6) - 1, yo = static_cast<GLint>(in.byte() % 6) - 1;
+            glCopyTexSubImage3D(in.pick(kImageTargets3D), level, xo, yo, static_cast<GLint>(in.byte() % 6) - 1, x, y, w, h);
+            break;
+          }
+          case 1: {
+            GLint size[3] = {0, 0, 0};
+            glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_WIDTH, &size[0]);
+            glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_HEIGHT, &size[1]);
+            glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_DEPTH, &size[2]);
+            if (volume_fits(true, size[0], size[1], size[2], sizeof out)) glGetTexImage(GL_TEXTURE_3D, level, in.pick(kFormats), in.pick(kTypes), out);
+            break;
+          }
+          case 2: glBindTexture(GL_TEXTURE_3D, in.byte() % 9); break;
+          default:
+            (in.byte() & 1 ? glEnable : glDisable)(GL_TEXTURE_3D);
+            glTexParameteri(GL_TEXTURE_3D, in.byte() & 1 ? GL_TEXTURE_WRAP_R : GL_TEXTURE_MIN_FILTER, in.pick(kTexValues));
         }
         break;
       }
