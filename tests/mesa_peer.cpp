@@ -161,7 +161,8 @@ std::uint64_t fingerprint(const Texture& t) {
   for (int face = 0; face < t.face_count(); ++face) {
     for (int lvl = 0; lvl < t.level_count(); ++lvl) {
       const TexImage& im = t.level(lvl, face);
-      h = (h ^ static_cast<std::uint64_t>(im.width) << 32 ^ static_cast<std::uint64_t>(im.height)) * 1099511628211ull;
+      h = (h ^ static_cast<std::uint64_t>(im.width) << 32 ^ static_cast<std::uint64_t>(im.height) ^ static_cast<std::uint64_t>(im.depth) << 16) *
+          1099511628211ull;
       for (const Rgba8 c : im.texels)
         h = (h ^ (static_cast<std::uint64_t>(c.r) | c.g << 8 | c.b << 16 | static_cast<std::uint64_t>(c.a) << 24)) * 1099511628211ull;
     }
@@ -361,6 +362,7 @@ void Context::draw_calls(const VertexArrays& v, std::span<const std::uint32_t> i
     glActiveTexture(GL_TEXTURE0 + u);
     glClientActiveTexture(GL_TEXTURE0 + u);
     glDisable(GL_TEXTURE_2D);
+    glDisable(GL_TEXTURE_3D);
     glDisable(GL_TEXTURE_CUBE_MAP);
     glMatrixMode(GL_TEXTURE);
     glLoadMatrixf(glm::value_ptr(s.texture_matrix[u]));
@@ -370,7 +372,9 @@ void Context::draw_calls(const VertexArrays& v, std::span<const std::uint32_t> i
       glDisableClientState(GL_TEXTURE_COORD_ARRAY);
       continue;
     }
-    const GLenum target = tex->target() == TextureTarget::CubeMap ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
+    const GLenum target = tex->target() == TextureTarget::CubeMap     ? GL_TEXTURE_CUBE_MAP
+                          : tex->target() == TextureTarget::Texture3D ? GL_TEXTURE_3D
+                                                                      : GL_TEXTURE_2D;
     auto [it, fresh] = impl_->textures.try_emplace({tex, impl_->by_address ? 0 : fingerprint(*tex)}, 0);
     if (fresh) {
       glGenTextures(1, &it->second);
@@ -380,7 +384,10 @@ void Context::draw_calls(const VertexArrays& v, std::span<const std::uint32_t> i
         for (int lvl = 0; lvl < tex->level_count(); ++lvl) {
           const TexImage& im = tex->level(lvl, face);
           // Texels keep L and I in r and A in a; GL's RGBA -> L/I/A conversion takes exactly those.
-          glTexImage2D(img_target, lvl, static_cast<GLint>(gl(tex->format())), im.width, im.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, im.texels.data());
+          const auto internal = static_cast<GLint>(gl(tex->format()));
+          if (target == GL_TEXTURE_3D)
+            glTexImage3D(GL_TEXTURE_3D, lvl, internal, im.width, im.height, im.depth, 0, GL_RGBA, GL_UNSIGNED_BYTE, im.texels.data());
+          else glTexImage2D(img_target, lvl, internal, im.width, im.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, im.texels.data());
         }
       }
     }

@@ -828,4 +828,59 @@ TEST(MesaRaster, NearestSamplingRandomTriangles) {
   EXPECT_LT(differ * 1000, total) << "more than 0.1% of texels differ";
 }
 
+// 3D textures: random perspective triangles with random (s, t, r) over a 12×8×16 noise volume
+// with its generated chain, REPEAT and CLAMP_TO_EDGE. LINEAR: llvmpipe's 8-bit path lerps in s,
+// t and r one after another, rounding each time, where ffraster rounds the sum of eight texels
+// once (raster/README.md "Texture sampling"): within ±1 but for rare pixels, where the float
+// coordinates put a weight on the other side of a 1/256 step. LINEAR_MIPMAP_LINEAR is reported
+// only: llvmpipe takes one λ per 2×2 quad, and the same comparison on a 2D noise texture differs
+// as much.
+TEST(MesaRaster, VolumeTexturesWithinOne) {
+  std::mt19937_64 rng(29);
+  TexImage img{12, 8, {}, 16};
+  for (int i = 0; i < 12 * 8 * 16; ++i) {
+    const auto r = rng();
+    img.texels.push_back({static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(r >> 8), static_cast<std::uint8_t>(r >> 16), 255});
+  }
+  Texture tex = Texture::make_3d(BaseFormat::Rgba, {img});
+  tex.generate_mipmaps();
+  std::uniform_real_distribution<float> uv(-1.5f, 2.5f), w(0.5f, 3.0f);
+  for (const Filter min : {Filter::Linear, Filter::LinearMipmapLinear}) {
+    long total = 0, differ = 0, beyond1 = 0, worst = 0;
+    for (const Wrap wrap : {Wrap::Repeat, Wrap::ClampToEdge}) {
+      for (int batch = 0; batch < 6; ++batch) {
+        std::vector<std::uint32_t> idx;
+        VertexArrays v = random_grid_triangles(rng, 20, idx, true);
+        for (auto& p : v.positions) {
+          p *= w(rng);
+          v.texcoords[0].push_back({uv(rng), uv(rng), uv(rng), 1});
+        }
+        DrawState s;
+        s.textures[0] = &tex;
+        s.samplers[0].min_filter = min;
+        s.samplers[0].mag_filter = Filter::Linear;
+        s.samplers[0].wrap_s = s.samplers[0].wrap_t = s.samplers[0].wrap_r = wrap;
+        s.fragment.units[0].enabled = true;
+        s.fragment.units[0].env.mode = TexEnvMode::Replace;
+        for (std::size_t t = 0; t < idx.size(); t += 3) {
+          const Both both = draw_both(v, std::span<const std::uint32_t>(idx.data() + t, 3), s);
+          for (int i = 0; i < kSize * kSize; ++i) {
+            const Rgba8 a = both.ours.color()[i], b = both.theirs[i];
+            if (a.a == 0 || b.a == 0) continue;  // a coverage question, tested above
+            const long d = std::max({std::labs(a.r - b.r), std::labs(a.g - b.g), std::labs(a.b - b.b)});
+            ++total;
+            differ += d != 0;
+            beyond1 += d > 1;
+            worst = std::max(worst, d);
+          }
+        }
+      }
+    }
+    std::printf("3D textures, %s: %ld pixels, %.3f%% differ from llvmpipe, %.4f%% by more than 1, worst %ld\n",
+                min == Filter::Linear ? "LINEAR" : "LINEAR_MIPMAP_LINEAR", total, percent(differ, total), percent(beyond1, total), worst);
+    EXPECT_GT(total, 10000);
+    if (min == Filter::Linear) EXPECT_LE(percent(beyond1, total), 0.1) << mesa::environment();
+  }
+}
+
 }  // namespace
