@@ -1612,6 +1612,7 @@ TEST_F(Gl, PopAttribRestoresBoundTextureObjectParameters) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 3);
   glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
   glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);  // the default 1D texture's
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);  // the default 3D texture's
   glBindTexture(GL_TEXTURE_2D, b);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);  // b's: not saved
   glPopAttrib();
@@ -1634,6 +1635,8 @@ TEST_F(Gl, PopAttribRestoresBoundTextureObjectParameters) {
   EXPECT_EQ(v, GL_FALSE);
   glGetTexParameteriv(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, &v);
   EXPECT_EQ(v, GL_LINEAR);
+  glGetTexParameteriv(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, &v);
+  EXPECT_EQ(v, GL_REPEAT);
   glBindTexture(GL_TEXTURE_2D, b);
   glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &v);
   EXPECT_EQ(v, GL_LINEAR_MIPMAP_NEAREST);
@@ -1983,7 +1986,7 @@ TEST(OSMesa, GetProcAddress) {
                            "glBlendEquationSeparate", "glLoadTransposeMatrixf", "glMultiTexCoord2f", "glActiveTexture",
                            "glClientActiveTexture", "glFogCoordf", "glSecondaryColor3f", "glGetError", "glGetString",
                            "glPushAttrib", "glInterleavedArrays", "glCopyTexSubImage2D", "glLightfv", "glMaterialfv",
-                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple", "glPolygonMode", "glPolygonStipple", "glGetPolygonStipple", "glStencilFunc", "glStencilOp", "glLogicOp", "glNewList", "glCallLists", "glGenQueries", "glGetQueryObjectuiv", "glAccum", "glBitmap", "glDrawPixels", "glMap1f", "glEvalMesh2", "glPixelMapfv", "glPixelTransferi", "glRenderMode", "glSelectBuffer", "glTexImage1D", "glFeedbackBuffer", "glPassThrough", "glVertexPointerEXT",
+                           "glColorMaterial", "glGetLightiv", "glTexGenfv", "glGetTexGeniv", "glClipPlane", "glGetClipPlane", "glProvokingVertexEXT", "glPolygonOffset", "glPointSize", "glPointParameterfv", "glLineWidth", "glLineStipple", "glPolygonMode", "glPolygonStipple", "glGetPolygonStipple", "glStencilFunc", "glStencilOp", "glLogicOp", "glNewList", "glCallLists", "glGenQueries", "glGetQueryObjectuiv", "glAccum", "glBitmap", "glDrawPixels", "glMap1f", "glEvalMesh2", "glPixelMapfv", "glPixelTransferi", "glRenderMode", "glSelectBuffer", "glTexImage1D", "glFeedbackBuffer", "glPassThrough", "glVertexPointerEXT", "glTexImage3D", "glTexSubImage3D", "glCopyTexSubImage3D",
                            // aliases
                            "glActiveTextureARB", "glClientActiveTextureARB", "glMultiTexCoord2fARB", "glBindBufferARB",
                            "glGenBuffersARB", "glMapBufferARB", "glUnmapBufferARB", "glSecondaryColor3fEXT", "glFogCoordfEXT",
@@ -1991,7 +1994,7 @@ TEST(OSMesa, GetProcAddress) {
                            // the OSMesa API itself
                            "OSMesaMakeCurrent", "OSMesaGetProcAddress", "OSMesaCreateContextAttribs"})
     EXPECT_NE(OSMesaGetProcAddress(name), nullptr) << name;
-  for (const char* name : {"glResetHistogram", "glTexSubImage3D", "glTexImage3D", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
+  for (const char* name : {"glResetHistogram", "glUseProgram", "glNoSuchFunction", "", "OSMesa"})
     EXPECT_EQ(OSMesaGetProcAddress(name), nullptr) << name;
   EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);
   EXPECT_EQ(reinterpret_cast<void*>(OSMesaGetProcAddress("glClear")), reinterpret_cast<void*>(&glClear));
