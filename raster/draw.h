@@ -111,6 +111,8 @@ struct DrawState {
   // when bit x mod 32 of stipple[y mod 32] is set (not the lines and points of polygon modes).
   bool polygon_stipple = false;
   std::array<std::uint32_t, 32> stipple{};
+  // GL_POLYGON_SMOOTH (GL 1.5 §3.5.3): filled polygons are antialiased (raster/smooth.h).
+  bool polygon_smooth = false;
   // glPolygonMode per face (front, back; geometry.h PolygonMode).
   std::array<PolygonMode, 2> polygon_mode{PolygonMode::Fill, PolygonMode::Fill};
   // glPolygonOffset with GL_POLYGON_OFFSET_FILL, _LINE, _POINT (GL 1.5 §3.5.5; interpolate.h

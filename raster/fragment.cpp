@@ -7,6 +7,8 @@
 
 #include <algorithm>
 
+#include "raster/smooth.h"
+
 namespace ffr {
 namespace {
 
@@ -39,10 +41,48 @@ void shade_stippled(const ShadeState& s, const TriangleSetup& t, const SetupChun
   if (n > 0) s.shade_chunk(s, t, chunk, pieces, np, n, fb, scratch);
 }
 
+// A smooth primitive's spans: the runs of pixels with a sample inside (and, for a filled polygon,
+// kept by the polygon stipple) become the pieces of chunks, their coverage in scratch.cov in
+// fragment order, where the chunk shader hands it to the pipeline.
+[[gnu::noinline]] void shade_smooth(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span* spans, int count,
+                                    Framebuffer& fb, SpanScratch& scratch) {
+  const SmoothRegion r = smooth_region(t);
+  RowPiece* pieces = scratch.pieces;
+  std::uint16_t cnt[kSpanChunk];
+  int np = 0, n = 0;
+  for (int i = 0; i < count; ++i) {
+    const Span& sp = spans[i];
+    for (int xb = sp.x0; xb < sp.x1; xb += kSpanChunk) {
+      const int len = std::min(kSpanChunk, sp.x1 - xb);
+      smooth_counts(r, sp.y, xb, len, cnt);
+      const auto kept = [&](int x) { return cnt[x - xb] != 0 && !s.stippled_out(t, x, sp.y); };
+      for (int x = xb; x < xb + len;) {
+        if (!kept(x)) {
+          ++x;
+          continue;
+        }
+        int end = x + 1;
+        const int limit = std::min({xb + len, x + (kSpanChunk - n), anchor_col(x) + kAnchorCols});
+        while (end < limit && kept(end)) ++end;
+        for (int k = x; k < end; ++k) scratch.cov[n + (k - x)] = coverage8(cnt[k - xb]);
+        pieces[np++] = {sp.y, x, end - x};
+        n += end - x;
+        x = end;
+        if (n == kSpanChunk || np == kMaxPieces) {
+          s.shade_chunk(s, t, chunk, pieces, np, n, fb, scratch);
+          np = n = 0;
+        }
+      }
+    }
+  }
+  if (n > 0) s.shade_chunk(s, t, chunk, pieces, np, n, fb, scratch);
+}
+
 }  // namespace
 
 void shade_span(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span& span, Framebuffer& fb,
                 SpanScratch& scratch) {
+  if (s.fragment.coverage && smooth_kind(t.line.kind)) return shade_smooth(s, t, chunk, &span, 1, fb, scratch);
   if (s.stipple && t.filled) return shade_stippled(s, t, chunk, &span, 1, fb, scratch);
   for (int x = span.x0; x < span.x1;) {
     const RowPiece p{span.y, x, std::min(anchor_col(x) + kAnchorCols, span.x1) - x};
@@ -53,6 +93,7 @@ void shade_span(const ShadeState& s, const TriangleSetup& t, const SetupChunk& c
 
 void shade_spans(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span* spans, int count, Framebuffer& fb,
                  SpanScratch& scratch) {
+  if (s.fragment.coverage && smooth_kind(t.line.kind)) return shade_smooth(s, t, chunk, spans, count, fb, scratch);
   if (s.stipple && t.filled) return shade_stippled(s, t, chunk, spans, count, fb, scratch);
   int total = 0;
   for (int i = 0; i < count; ++i) total += spans[i].x1 - spans[i].x0;

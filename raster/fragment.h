@@ -113,6 +113,7 @@ struct SpanScratch {
   double l1[kSpanChunk], l2[kSpanChunk], ip[kSpanChunk];
   std::uint32_t z[kSpanChunk];
   std::uint8_t live[kSpanChunk], passed[kSpanChunk], fog[kSpanChunk];
+  std::uint8_t cov[kSpanChunk];  // a smooth primitive's coverage per fragment (fragment.cpp)
   Rgba8 primary[kSpanChunk], secondary[kSpanChunk];
   Rgba8 texel[kMaxTextureUnits][kSpanChunk];
   TexCoord tc[kSpanChunk];

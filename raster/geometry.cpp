@@ -16,6 +16,7 @@
 
 #include "raster/draw.h"
 #include "raster/setup.h"
+#include "raster/smooth.h"
 
 namespace ffr {
 namespace {
@@ -532,6 +533,19 @@ void emit_point(const GeometryState& g, const Projected& pr, const glm::dvec4& e
   // range, where a NaN size becomes 1.
   if (size < ps.min_size) size = ps.min_size;
   if (size > ps.max_size) size = ps.max_size;
+  if (ps.smooth) {
+    // A disc of the size in 1/16 pixel (raster/smooth.h) on the triangle c, c + (1, 0), c + (0, 1)
+    // pixel, whose edges carry the centre to the coverage and whose planes are the point's values.
+    const std::array<double, 3> zs{pr.z, pr.z, pr.z}, iws{1.0, 1.0, 1.0};
+    const auto at = static_cast<std::uint32_t>(out.attrs.size());
+    for (int k = 0; k < 3; ++k) out.attrs.insert(out.attrs.end(), attr, attr + n_attr);
+    out.tris.emplace_back(std::array<Fx24_8, 3>{pr.x, static_cast<Fx24_8>(pr.x + kSubpixel), pr.x},
+                          std::array<Fx24_8, 3>{pr.y, pr.y, static_cast<Fx24_8>(pr.y + kSubpixel)}, zs, iws,
+                          source, at);
+    out.tris.back().filled = false;
+    out.tris.back().line = {LineKind::SmoothPoint, smooth_width16(size), 0, 0};
+    return;
+  }
   size = size >= 1.0 ? (size <= kMaxPointSize ? size : kMaxPointSize) : 1.0;
   const int w = static_cast<int>(std::floor(size + 0.5));
   std::int64_t x0, x1, y0, y1;
@@ -612,8 +626,55 @@ void process_lines(const GeometryState& g, const VertexArrays& v, std::span<cons
   }
 }
 
+// An antialiased segment (raster/smooth.h): the line triangle a, b, a + (b − a) turned a quarter,
+// whose planes give each fragment GL's t of its centre (GL 1.5 (3.6)) and whose edges 1 and 2
+// are the rectangle's along and across functions; one per dash of unit pieces of the stipple,
+// counted from a, ⌈length⌉ pieces per segment. A segment without length has no area.
+void emit_smooth_segment(const GeometryState& g, const Projected& pa, const Projected& pb, const double* attr_a, const double* attr_b,
+                         std::uint32_t source, std::int64_t& counter, GeometryChunk& out) {
+  const AttributeLayout& L = g.layout;
+  const std::int64_t dx = std::int64_t{pb.x} - pa.x, dy = std::int64_t{pb.y} - pa.y;
+  if (dx == 0 && dy == 0) return;
+  const std::int16_t w16 = smooth_width16(g.line.width);
+  const std::int64_t n = smooth_pieces(dx * dx + dy * dy);
+  // 1/w as for an aliased line (emit_segment()), over the rectangle's reach past the ends.
+  const double max_iw = std::max(pa.inv_w, pb.inv_w);
+  std::array<double, 3> iw{std::max(pa.inv_w / max_iw, 0x1p-960), std::max(pb.inv_w / max_iw, 0x1p-960), 0};
+  const double fdx = static_cast<double>(dx), fdy = static_cast<double>(dy);
+  const double length = std::sqrt(fdx * fdx + fdy * fdy) / kSubpixel;
+  const double reach = (w16 / 32.0 + 2.0) / length, slope = iw[1] - iw[0];
+  if (!(std::min(iw[0] - reach * slope, iw[1] + reach * slope) >= 0.0625 * std::min(iw[0], iw[1]))) iw = {1.0, 1.0, 1.0};
+  iw[2] = iw[0];
+  const auto at = static_cast<std::uint32_t>(out.attrs.size());
+  for (const double* c : {attr_a, attr_b, attr_a}) out.attrs.insert(out.attrs.end(), c, c + L.count);
+  const std::array<Fx24_8, 3> xs{pa.x, pb.x, static_cast<Fx24_8>(pa.x - dy)}, ys{pa.y, pb.y, static_cast<Fx24_8>(pa.y + dx)};
+  const std::array<double, 3> zs{pa.z, pb.z, pa.z};
+  const auto dash = [&](std::int64_t k0, std::int64_t k1) {
+    out.tris.emplace_back(xs, ys, zs, iw, source, at);
+    out.tris.back().filled = false;
+    out.tris.back().line = {LineKind::SmoothLine, w16, static_cast<std::int32_t>(k0), static_cast<std::int32_t>(k1)};
+  };
+  const LineStipple& stipple = g.line.stipple;
+  if (!stipple.enabled) {
+    dash(0, n - 1);
+  } else {
+    for (std::int64_t j = 0; j < n;) {
+      if (!stipple.keeps(counter + j)) {
+        ++j;
+        continue;
+      }
+      std::int64_t k = j;
+      while (k + 1 < n && stipple.keeps(counter + k + 1)) ++k;
+      dash(j, k);
+      j = k + 1;
+    }
+  }
+  counter += n;
+}
+
 void emit_segment(const GeometryState& g, const Projected& pa, const Projected& pb, const double* attr_a, const double* attr_b,
                   std::uint32_t source, std::int64_t& counter, GeometryChunk& out) {
+  if (g.line.smooth) return emit_smooth_segment(g, pa, pb, attr_a, attr_b, source, counter, out);
   const AttributeLayout& L = g.layout;
   const int width = line_width(g.line.width);
   const LineStipple& stipple = g.line.stipple;
@@ -670,10 +731,16 @@ void emit_segment(const GeometryState& g, const Projected& pa, const Projected& 
   counter += n;
 }
 
-}  // namespace
+// GL_POLYGON_SMOOTH: the filled triangles appended from `from` on are antialiased (the lines and
+// points of polygon modes are smooth by their own state).
+void mark_smooth_polygons(const GeometryState& g, GeometryChunk& out, std::size_t from) {
+  if (!g.polygon_smooth) return;
+  for (std::size_t i = from; i < out.tris.size(); ++i)
+    if (out.tris[i].filled && out.tris[i].line.kind == LineKind::None) out.tris[i].line.kind = LineKind::SmoothPolygon;
+}
 
-void process_triangles_reference(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices,
-                                 std::size_t first, std::size_t last, GeometryChunk& out) {
+void process_triangles_plain(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices, std::size_t first,
+                             std::size_t last, GeometryChunk& out) {
   if (g.primitive == Primitive::Points) return process_points(g, v, indices, first, last, out);
   if (g.primitive == Primitive::Lines || g.primitive == Primitive::LineStrip) return process_lines(g, v, indices, first, last, out);
   ClipVertex buf_a[kMaxPolygon], buf_b[kMaxPolygon];
@@ -696,6 +763,15 @@ void process_triangles_reference(const GeometryState& g, const VertexArrays& v, 
     if (rejected) continue;
     finish_triangle(g, poly, buf_b, cut, static_cast<std::uint32_t>(tri), out);
   }
+}
+
+}  // namespace
+
+void process_triangles_reference(const GeometryState& g, const VertexArrays& v, std::span<const std::uint32_t> indices,
+                                 std::size_t first, std::size_t last, GeometryChunk& out) {
+  const std::size_t from = out.tris.size();
+  process_triangles_plain(g, v, indices, first, last, out);
+  mark_smooth_polygons(g, out, from);
 }
 
 namespace {
@@ -817,10 +893,12 @@ void process_triangles(const GeometryState& g, const VertexArrays& v, std::span<
   if (g.back_primary >= 0 || g.eye_slot >= 0 || g.primitive != Primitive::Triangles || g.polygon_mode[0] != PolygonMode::Fill ||
       g.polygon_mode[1] != PolygonMode::Fill)
     return process_triangles_reference(g, v, indices, first, last, out);
+  const std::size_t from = out.tris.size();
   bool lit = g.needs_normal;
   for (bool t : g.texgen_on) lit = lit || t;
-  if (lit) return process_triangles_fast<true>(g, v, indices, first, last, out);
-  process_triangles_fast<false>(g, v, indices, first, last, out);
+  if (lit) process_triangles_fast<true>(g, v, indices, first, last, out);
+  else process_triangles_fast<false>(g, v, indices, first, last, out);
+  mark_smooth_polygons(g, out, from);
 }
 
 

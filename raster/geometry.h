@@ -48,7 +48,7 @@ inline constexpr std::uint32_t kPrimitiveRestart = 0xFFFFFFFFu;
 struct LineState {
   float width = 1.0f;
   LineStipple stipple{};
-  bool smooth = false;  // GL_LINE_SMOOTH: recorded; lines are rasterized aliased
+  bool smooth = false;  // GL_LINE_SMOOTH: antialiased (raster/smooth.h), of the unrounded width
   bool first_vertex_provokes = false;
   friend bool operator==(const LineState&, const LineState&) = default;
 };
@@ -66,7 +66,7 @@ struct PointState {
   float min_size = 0.0f, max_size = 256.0f;
   std::array<float, 3> attenuation{1.0f, 0.0f, 0.0f};
   float fade_threshold = 1.0f;
-  bool smooth = false;  // GL_POINT_SMOOTH: recorded; points are rasterized aliased
+  bool smooth = false;  // GL_POINT_SMOOTH: antialiased discs of the unrounded size (raster/smooth.h)
   friend bool operator==(const PointState&, const PointState&) = default;
 };
 
@@ -118,6 +118,7 @@ struct GeometryState {
   int clip_count = 4;  // attributes carried through clipping: layout.count, the back colours, the eye position
   DepthOffset depth_offset{};  // polygon offset, applied by the set-up
   Primitive primitive = Primitive::Triangles;
+  bool polygon_smooth = false;  // filled triangles become LineKind::SmoothPolygon (raster/smooth.h)
   PointState point{};
   LineState line{};
   // Polygon modes (front, back) and GL_POLYGON_OFFSET_LINE / _POINT's offsets of their lines and

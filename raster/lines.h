@@ -23,7 +23,10 @@ namespace ffr {
 // The widest aliased line (GL's ALIASED_LINE_WIDTH_RANGE upper end).
 inline constexpr int kMaxLineWidth = 256;
 
-enum class LineKind : std::uint8_t { None, XMajor, YMajor };
+// The Smooth kinds are antialiased primitives (raster/smooth.h), whose coverage replaces the
+// triangle's as a line's does: `width` is then the size in 1/16 pixel and, for a line,
+// `first`..`last` the unit pieces of its dash.
+enum class LineKind : std::uint8_t { None, XMajor, YMajor, SmoothPoint, SmoothLine, SmoothPolygon };
 
 // A line's pixels as its set-up carries them: the segment itself is the edge from the set-up's
 // vertex 0 to vertex 1; `first`..`last` (inclusive, first <= last) the major-axis pixel

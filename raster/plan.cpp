@@ -84,7 +84,17 @@ DrawPlan prepare(int fb_width, int fb_height, const VertexArrays& v, std::span<c
   // Effective texture units: flagged, bound and complete (§3.8.10); the format is the texture's.
   ShadeState& sh = plan.shade;
   sh.fragment = state.fragment;
-  sh.fragment.coverage = false;  // antialiasing's: raster sets it where it computes coverage itself
+  // Antialiasing's coverage stage only in draws that can make a smooth primitive (raster/smooth.h):
+  // every other draw keeps the pipeline it had.
+  {
+    const auto faces = [&](PolygonMode m) { return state.polygon_mode[0] == m || state.polygon_mode[1] == m; };
+    const Primitive p = state.primitive;
+    sh.fragment.coverage = p == Primitive::Points ? state.point.smooth
+                           : p != Primitive::Triangles ? state.line.smooth
+                                                       : (state.polygon_smooth && faces(PolygonMode::Fill)) ||
+                                                             (state.line.smooth && faces(PolygonMode::Line)) ||
+                                                             (state.point.smooth && faces(PolygonMode::Point));
+  }
   // Lit, colour sum adds the specular colour (GL 1.5 §3.9); SINGLE_COLOR's secondary colour is 0,
   // and adding 0 changes nothing.
   const LightingState& lights = state.lighting;
@@ -185,6 +195,7 @@ DrawPlan prepare(int fb_width, int fb_height, const VertexArrays& v, std::span<c
   g.point = state.point;
   if (!(state.point.size > 0.0f)) reject("point size must be positive");
   g.line = state.line;
+  g.polygon_smooth = state.polygon_smooth && state.primitive == Primitive::Triangles;
   if (!(state.line.width > 0.0f)) reject("line width must be positive");
   if (state.line.stipple.factor < 1 || state.line.stipple.factor > 256) reject("line stipple factor must be in [1, 256]");
   if (state.primitive == Primitive::Triangles) {

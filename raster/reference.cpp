@@ -14,6 +14,7 @@
 #include "raster/lines.h"
 #include "raster/plan.h"
 #include "raster/reference.h"
+#include "raster/smooth.h"
 
 namespace ffr {
 
@@ -35,6 +36,7 @@ void reference_fragment(const ShadeState& sh, Framebuffer& fb, int px, int py, s
   span.primary = &f.primary;
   span.secondary = &f.secondary;
   span.fog = &f.fog;
+  span.coverage = &f.coverage;
   for (int u = 0; u < kMaxTextureUnits; ++u) span.texel[u] = &f.texel[u];
   // The alpha test's verdict whether or not the fragment is live: the same fragment over a
   // copy of the pixel.
@@ -57,6 +59,60 @@ void reference_fragment(const ShadeState& sh, Framebuffer& fb, int px, int py, s
   if (passed && sh.depth_write) stored = z;
   if (sh.stencil && alpha) sv = stencil_apply(!spass ? st.fail : !zpass ? st.depth_fail : st.depth_pass, sv, st.clamped_ref(), st.write_mask);
 }
+
+namespace {
+
+__extension__ typedef __int128 I128;
+
+// The samples of pixel (px, py) inside a smooth primitive's region, each by its definition
+// (raster/smooth.h) on the triangle's own vertices: 256 direct tests in integers.
+unsigned smooth_samples(const ScreenTriangle& t, int px, int py) {
+  const std::int64_t S = kSubpixel;
+  const LineCoverage& l = t.line;
+  const std::int64_t w = std::int64_t{l.width} * (S / kSmoothSamples);  // D or W in 1/256 px
+  const std::int64_t xa = t.x[0], ya = t.y[0], dx = std::int64_t{t.x[1]} - xa, dy = std::int64_t{t.y[1]} - ya;
+  const std::int64_t l2 = dx * dx + dy * dy;
+  // Piece k of the segment holds the points at k·256·|d| <= (P − a)·d < (k + 1)·256·|d|.
+  const long double unit = 256.0L * std::sqrt(static_cast<long double>(l2));
+  const auto piece = [&](std::int64_t dot) {
+    std::int64_t k = static_cast<std::int64_t>(static_cast<long double>(dot) / unit);
+    const auto below = [&](std::int64_t j) { return I128{256 * j} * (256 * j) * l2 <= I128{dot} * dot; };
+    while (k > 0 && !below(k)) --k;
+    while (below(k + 1)) ++k;
+    return k;
+  };
+  unsigned count = 0;
+  for (int j = 0; j < kSmoothSamples; ++j) {
+    for (int i = 0; i < kSmoothSamples; ++i) {
+      const std::int64_t X = px * S + i * (S / kSmoothSamples) + S / (2 * kSmoothSamples);
+      const std::int64_t Y = py * S + j * (S / kSmoothSamples) + S / (2 * kSmoothSamples);
+      bool in = false;
+      if (l.kind == LineKind::SmoothPoint) {
+        in = 4 * ((X - xa) * (X - xa) + (Y - ya) * (Y - ya)) <= w * w;
+      } else if (l.kind == LineKind::SmoothLine) {
+        const std::int64_t dot = (X - xa) * dx + (Y - ya) * dy, cr = (X - xa) * dy - (Y - ya) * dx;
+        in = dot >= 0 && dot <= l2 && 4 * I128{cr} * cr <= I128{w * w} * l2;
+        if (in) {
+          const std::int64_t k = piece(dot);
+          in = k >= l.first && k <= l.last;
+        }
+      } else {
+        in = true;
+        for (int e = 0; e < 3; ++e) {
+          const int a = (e + 1) % 3, b = (e + 2) % 3;
+          const std::int64_t ex = std::int64_t{t.x[b]} - t.x[a], ey = std::int64_t{t.y[b]} - t.y[a];
+          const std::int64_t E = ex * (Y - t.y[a]) - ey * (X - t.x[a]);
+          const bool owns = -ey > 0 || (ey == 0 && ex > 0);
+          in = in && (E > 0 || (E == 0 && owns));
+        }
+      }
+      count += in ? 1u : 0u;
+    }
+  }
+  return count;
+}
+
+}  // namespace
 
 void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state,
                     std::uint64_t* samples_passed) {
@@ -122,10 +178,14 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
     // reach w − 1 pixels above (right of) them.
     const LineCoverage& line = t.line;
     const LineSegment seg = offset_segment({t.x[0], t.y[0], t.x[1], t.y[1]}, line.width);
-    const bool is_line = line.kind != LineKind::None, x_major = line.kind == LineKind::XMajor;
+    const bool is_line = line.kind == LineKind::XMajor || line.kind == LineKind::YMajor, x_major = line.kind == LineKind::XMajor;
     std::int64_t bx0 = std::min({t.x[0], t.x[1], t.x[2]}) / S - 1, bx1 = std::max({t.x[0], t.x[1], t.x[2]}) / S + 1;
     std::int64_t by0 = std::min({t.y[0], t.y[1], t.y[2]}) / S - 1, by1 = std::max({t.y[0], t.y[1], t.y[2]}) / S + 1;
-    if (is_line) {
+    const bool smooth = smooth_kind(line.kind);
+    if (smooth) {
+      smooth_box(t, bx0, bx1, by0, by1);
+      bx0 -= 1, bx1 += 1, by0 -= 1, by1 += 1;
+    } else if (is_line) {
       bx0 = std::min(seg.xa, seg.xb) / S - 2, bx1 = std::max(seg.xa, seg.xb) / S + 2 + (x_major ? 0 : line.width - 1);
       by0 = std::min(seg.ya, seg.yb) / S - 2, by1 = std::max(seg.ya, seg.yb) / S + 2 + (x_major ? line.width - 1 : 0);
     }
@@ -150,12 +210,19 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
           inside = inside && (E[i] > 0 || (E[i] == 0 && owns[i]));
         }
         if (is_line) inside = line_covers(px, py);
+        std::uint8_t coverage = 255;
+        if (smooth) {
+          const unsigned c = smooth_samples(t, px, py);
+          inside = c > 0;
+          coverage = coverage8(c);
+        }
         // The polygon stipple: a filled polygon's fragment where its bit is clear is not produced.
         if (sh.stipple && t.filled && ((sh.stipple_rows[static_cast<std::size_t>(py % 32)] >> (px % 32)) & 1u) == 0) inside = false;
         if (!inside) continue;
         const double e0 = static_cast<double>(E[0]), e1 = static_cast<double>(E[1]), e2 = static_cast<double>(E[2]);
         const Weights w = perspective_weights(e0, e1, e2, t.inv_w);
         ref::Fragment f;
+        f.coverage = coverage;
         // An affine triangle's colours (and coordinates, for a constant q) within the slope limits
         // are float planes from the anchor of the pixel's block (interpolate.h colour_anchor(),
         // coord_anchor(), colours_anchored(), coords_anchored()).

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "raster/smooth.h"
+
 namespace ffr {
 
 EdgeSetup make_edge(const ScreenTriangle& t, int i) {
@@ -19,8 +21,24 @@ namespace {
 
 // A line's box: its major range, and the minor range from its two ends' lowest fragments to the
 // top (right) of their columns (rows); the candidate is monotonic along the segment.
+// A smooth primitive's box: the pixels its region can reach (raster/smooth.h).
+bool setup_smooth_coverage(const ScreenTriangle& t, const Scissor& scissor, TriangleSetup& s) {
+  std::int64_t x0, x1, y0, y1;
+  smooth_box(t, x0, x1, y0, y1);
+  s.x_min = static_cast<int>(std::max<std::int64_t>(scissor.x0, x0));
+  s.x_max = static_cast<int>(std::min<std::int64_t>(scissor.x1 - 1, x1));
+  s.y_min = static_cast<int>(std::max<std::int64_t>(scissor.y0, y0));
+  s.y_max = static_cast<int>(std::min<std::int64_t>(scissor.y1 - 1, y1));
+  s.line = t.line;
+  s.filled = t.filled;
+  if (s.x_min > s.x_max || s.y_min > s.y_max) return false;
+  s.edge = {make_edge_from<0>(t), make_edge_from<1>(t), make_edge_from<2>(t)};
+  return true;
+}
+
 [[gnu::noinline]] bool setup_line_coverage(const ScreenTriangle& t, const Scissor& scissor, TriangleSetup& s) {
   const LineCoverage& l = t.line;
+  if (smooth_kind(l.kind)) return setup_smooth_coverage(t, scissor, s);
   const LineSegment seg = offset_segment({t.x[0], t.y[0], t.x[1], t.y[1]}, l.width);
   const std::int64_t n0 = line_candidate(seg, l.first), n1 = line_candidate(seg, l.last);
   const std::int64_t lo = std::min(n0, n1), hi = std::max(n0, n1) + l.width - 1;

@@ -9,6 +9,7 @@
 #include "combiners/reference.h"
 #include "combiners/texenv.h"
 #include "raster/fragment.h"
+#include "raster/smooth.h"
 
 namespace ffr {
 namespace {
@@ -50,6 +51,13 @@ std::string rgba(Rgba8 c) {
 void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, int x, int y, Framebuffer& fb,
                   std::vector<FragmentTrace>& out) {
   if (s.stippled_out(t, x, y)) return;  // the polygon stipple produces no fragment there
+  std::uint8_t coverage = 255;
+  if (smooth_kind(t.line.kind)) {
+    std::uint16_t c;
+    smooth_counts(smooth_region(t), y, x, 1, &c);
+    if (c == 0) return;  // no sample of the smooth primitive's region in the pixel: no fragment
+    coverage = coverage8(c);
+  }
   const AttributeLayout& L = s.layout;
   const Plane* planes = chunk.planes.data() + t.planes;
   FragmentTrace tr;
@@ -67,6 +75,7 @@ void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk&
   const Weights w = perspective_weights(e0, e1, e2, t.inv_w);
   tr.weight = {1.0 - w.l1 - w.l2, w.l1, w.l2};
   ref::Fragment f;
+  f.coverage = tr.coverage = coverage;
   // An affine triangle's colours (and coordinates, for a constant q) are anchored float planes
   // (interpolate.h colour_anchor(), coord_anchor()).
   const int xb = anchor_col(x), yb = anchor_row(y);
@@ -117,6 +126,7 @@ void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk&
   span.secondary = &f.secondary;
   span.fog = &f.fog;
   for (int u = 0; u < kMaxTextureUnits; ++u) span.texel[u] = &f.texel[u];
+  span.coverage = &f.coverage;
   span.live = &live;
   span.color = px;
   span.passed = &passed;

@@ -38,6 +38,7 @@ struct FragmentTrace {
   Rgba8 primary{}, secondary{};  // interpolated colours, rounded to 8 bits
   double fog_coord = 0.0;        // interpolated fog coordinate c (when fog is on)
   std::uint8_t fog_factor = 255; // f in 8 bits (255: no fog)
+  std::uint8_t coverage = 255;   // a smooth primitive's 8-bit coverage (255: whole); after_fog includes it
   std::array<UnitTrace, kMaxTextureUnits> units{};
   Rgba8 after_texturing{}, after_color_sum{}, after_fog{};
   bool alpha_passed = true;

@@ -10,6 +10,8 @@
 
 #include <algorithm>
 
+#include "raster/smooth.h"
+
 namespace ffr {
 namespace {
 
@@ -76,6 +78,18 @@ int traverse_direct(const TriangleSetup& t, int y0, int y1, Span* out) {
 [[gnu::noinline]] int traverse_line(const TriangleSetup& t, int y0, int y1, Span* out) {
   const EdgeSetup& e = t.edge[2];
   int count = 0;
+  if (smooth_kind(t.line.kind)) {
+    // A smooth primitive's row: from its first to its last pixel with a sample inside; the
+    // shader leaves out the pixels between without one (fragment.cpp).
+    const SmoothRegion r = smooth_region(t);
+    for (int y = y0; y <= y1; ++y) {
+      std::int64_t a, b;
+      if (!smooth_row_extent(r, y, a, b)) continue;
+      a = std::max<std::int64_t>(a, t.x_min), b = std::min<std::int64_t>(b, t.x_max);
+      if (a <= b) out[count++] = {y, static_cast<int>(a), static_cast<int>(b) + 1};
+    }
+    return count;
+  }
   for (int y = y0; y <= y1; ++y) {
     const LineRow r = line_row(e.a, e.b, e.c, t.line, y, t.x_min, t.x_max);
     if (r.x0 < r.x1) out[count++] = {y, static_cast<int>(r.x0), static_cast<int>(r.x1)};
