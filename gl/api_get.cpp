@@ -9,6 +9,7 @@
 #include "gl/api.h"
 #include "combiners/isa.h"
 #include "raster/fixed.h"
+#include "raster/smooth.h"
 
 using namespace ffr;
 using namespace ffr::gl;
@@ -77,18 +78,21 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_LINE_SMOOTH: b(s.line.smooth); return true;
     case GL_LINE_STIPPLE: b(s.line.stipple.enabled); return true;
     case GL_POLYGON_STIPPLE: b(s.polygon_stipple); return true;
+    case GL_POLYGON_SMOOTH: b(s.polygon_smooth); return true;
     case GL_LINE_WIDTH: out.add(s.line.width); return true;
     case GL_LINE_STIPPLE_PATTERN: out.add(s.line.stipple.pattern); return true;
     case GL_LINE_STIPPLE_REPEAT: out.add(s.line.stipple.factor); return true;
-    case GL_ALIASED_LINE_WIDTH_RANGE: case GL_SMOOTH_LINE_WIDTH_RANGE: out.add(1.0); out.add(kMaxLineWidth); return true;
-    case GL_SMOOTH_LINE_WIDTH_GRANULARITY: out.add(1.0); return true;
+    case GL_ALIASED_LINE_WIDTH_RANGE: out.add(1.0); out.add(kMaxLineWidth); return true;
+    case GL_SMOOTH_LINE_WIDTH_RANGE: out.add(kMinSmoothWidth); out.add(kMaxSmoothWidth); return true;
+    case GL_SMOOTH_LINE_WIDTH_GRANULARITY: out.add(kSmoothGranularity); return true;
     case GL_POINT_SIZE: out.add(s.point.size); return true;
     case GL_POINT_SIZE_MIN: out.add(s.point.min_size); return true;
     case GL_POINT_SIZE_MAX: out.add(s.point.max_size); return true;
     case GL_POINT_FADE_THRESHOLD_SIZE: out.add(s.point.fade_threshold); return true;
     case GL_POINT_DISTANCE_ATTENUATION: for (float a : s.point.attenuation) out.add(a); return true;
-    case GL_ALIASED_POINT_SIZE_RANGE: case GL_SMOOTH_POINT_SIZE_RANGE: out.add(1.0); out.add(kMaxPointSize); return true;
-    case GL_SMOOTH_POINT_SIZE_GRANULARITY: out.add(1.0); return true;
+    case GL_ALIASED_POINT_SIZE_RANGE: out.add(1.0); out.add(kMaxPointSize); return true;
+    case GL_SMOOTH_POINT_SIZE_RANGE: out.add(kMinSmoothWidth); out.add(kMaxSmoothWidth); return true;
+    case GL_SMOOTH_POINT_SIZE_GRANULARITY: out.add(kSmoothGranularity); return true;
     case GL_POLYGON_OFFSET_FACTOR: out.add(s.polygon_offset_factor); return true;
     case GL_POLYGON_MODE: out.add(s.polygon_mode[0]); out.add(s.polygon_mode[1]); return true;
     case GL_POLYGON_OFFSET_UNITS: out.add(s.polygon_offset_units); return true;

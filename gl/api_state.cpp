@@ -50,6 +50,7 @@ bool* capability(Context& c, GLenum cap) {
     case GL_LINE_SMOOTH: return &s.line.smooth;
     case GL_LINE_STIPPLE: return &s.line.stipple.enabled;
     case GL_POLYGON_STIPPLE: return &s.polygon_stipple;
+    case GL_POLYGON_SMOOTH: return &s.polygon_smooth;
     case GL_TEXTURE_2D: return &c.active().enable_2d;
     case GL_TEXTURE_CUBE_MAP: return &c.active().enable_cube;
     case GL_TEXTURE_1D: return &c.active().enable_1d;
@@ -74,8 +75,7 @@ bool* capability(Context& c, GLenum cap) {
 // (glIsEnabled reports it) and, enabled, they have no effect; FFRASTER_GL_DEBUG says so.
 bool unimplemented_effect(GLenum cap) {
   switch (cap) {
-    case GL_POINT_SMOOTH:
-    case GL_LINE_SMOOTH: case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
+    case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
       return true;
     default:
       return false;
@@ -682,7 +682,7 @@ void glPopAttrib() {
     s.polygon_offset_line = o.polygon_offset_line, s.polygon_offset_point = o.polygon_offset_point;
     s.point.smooth = o.point.smooth;
     s.line.smooth = o.line.smooth, s.line.stipple.enabled = o.line.stipple.enabled;
-    s.polygon_stipple = o.polygon_stipple;
+    s.polygon_stipple = o.polygon_stipple, s.polygon_smooth = o.polygon_smooth;
     s.sample_alpha_to_coverage = o.sample_alpha_to_coverage, s.sample_alpha_to_one = o.sample_alpha_to_one;
     s.sample_coverage_enable = o.sample_coverage_enable;
     for (int u = 0; u < kUnits; ++u) {
@@ -730,7 +730,7 @@ void glPopAttrib() {
     s.polygon_mode[0] = o.polygon_mode[0], s.polygon_mode[1] = o.polygon_mode[1];
   }
   if (m & GL_POLYGON_STIPPLE_BIT) s.stipple = o.stipple;
-  if (m & GL_POLYGON_BIT) s.polygon_stipple = o.polygon_stipple;
+  if (m & GL_POLYGON_BIT) s.polygon_stipple = o.polygon_stipple, s.polygon_smooth = o.polygon_smooth;
   if (m & GL_SCISSOR_BIT) {
     s.scissor_test = o.scissor_test;
     std::memcpy(s.scissor, o.scissor, sizeof s.scissor);

@@ -156,6 +156,7 @@ void polygons_only(DrawState& s) {
   s.polygon_offset_factor = 0, s.polygon_offset_units = 0;
   s.polygon_mode = {PolygonMode::Fill, PolygonMode::Fill};
   s.polygon_stipple = false, s.stipple = {};
+  s.polygon_smooth = false;
 }
 
 void draw_vertices_unguarded(Context* ctx, GLenum mode, VertexArrays v, const char* entry, std::uint64_t call) {
@@ -168,7 +169,6 @@ void draw_vertices_unguarded(Context* ctx, GLenum mode, VertexArrays v, const ch
     DrawState state = ctx->draw_state(used);
     state.primitive = Primitive::Points;
     state.point = ctx->s.point;
-    state.point.smooth = false;  // points are rasterized aliased
     state.line = {};
     polygons_only(state);
     ctx->submit(std::move(state), std::move(used), std::move(v), std::move(indices), call, entry);
@@ -187,7 +187,6 @@ void draw_vertices_unguarded(Context* ctx, GLenum mode, VertexArrays v, const ch
     DrawState state = ctx->draw_state(used);
     state.primitive = mode == GL_LINES ? Primitive::Lines : Primitive::LineStrip;
     state.line = ctx->s.line;
-    state.line.smooth = false;  // lines are rasterized aliased
     state.line.first_vertex_provokes = ctx->s.provoking_first;
     state.point = {};
     polygons_only(state);

@@ -282,6 +282,7 @@ struct Writer {
       if (l.width <= 1e30f) line["width"] = num(l.width);
       if (l.stipple.enabled) line["stipple"] = {{"pattern", l.stipple.pattern}, {"factor", l.stipple.factor}};
       if (l.first_vertex_provokes) line["provoking_vertex"] = "first";
+      if (l.smooth) line["smooth"] = true;
       p["line"] = line;
     }
     if (s.primitive == Primitive::Points) {
@@ -295,6 +296,7 @@ struct Writer {
                       {"max_size", num(pt.max_size)},
                       {"distance_attenuation", {num(pt.attenuation[0]), num(pt.attenuation[1]), num(pt.attenuation[2])}},
                       {"fade_threshold", num(pt.fade_threshold)}};
+      if (pt.smooth) p["point"]["smooth"] = true;
     }
     if (s.polygon_offset_fill || s.polygon_offset_line || s.polygon_offset_point) {
       const bool ok = std::fabs(s.polygon_offset_factor) <= 1e30f && std::fabs(s.polygon_offset_units) <= 1e30f;
@@ -316,6 +318,7 @@ struct Writer {
       ordered_json line = ordered_json::object();
       if (l.width <= 1e30f) line["width"] = num(l.width);
       if (l.stipple.enabled) line["stipple"] = {{"pattern", l.stipple.pattern}, {"factor", l.stipple.factor}};
+      if (l.smooth) line["smooth"] = true;
       p["line"] = line;
       const PointState& pt = s.point;
       if (pt.size <= 1e30f && pt.min_size <= 1e30f && pt.max_size <= 1e30f && std::fabs(pt.attenuation[0]) <= 1e30f &&
@@ -326,7 +329,9 @@ struct Writer {
                       {"distance_attenuation", {num(pt.attenuation[0]), num(pt.attenuation[1]), num(pt.attenuation[2])}},
                       {"fade_threshold", num(pt.fade_threshold)}};
       else note("a point parameter beyond 1e30 cannot be written; the outline's points are written with GL's defaults");
+      if (pt.smooth) p["point"]["smooth"] = true;
     }
+    if (s.primitive == Primitive::Triangles && s.polygon_smooth) p["polygon_smooth"] = true;
     if (s.polygon_stipple) p["polygon_stipple"] = s.stipple;
     if (s.fragment.logic_op_enabled) p["logic_op"] = std::string(names::of(s.fragment.logic_op));
     if (s.stencil.test) {

@@ -289,6 +289,7 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
     from_gl(kStencilOps, s.stencil_zfail, st.depth_fail);
     from_gl(kStencilOps, s.stencil_zpass, st.depth_pass);
   }
+  d.polygon_smooth = s.polygon_smooth;
   if (s.polygon_stipple) {
     d.polygon_stipple = true;
     d.stipple = s.stipple;
@@ -299,9 +300,7 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
     const auto mode = [](GLenum m) { return m == GL_LINE ? PolygonMode::Line : m == GL_POINT ? PolygonMode::Point : PolygonMode::Fill; };
     d.polygon_mode = {mode(s.polygon_mode[0]), mode(s.polygon_mode[1])};
     d.line = s.line;
-    d.line.smooth = false;
     d.point = s.point;
-    d.point.smooth = false;
     if (d.depth.test && (s.polygon_offset_line || s.polygon_offset_point)) {
       d.polygon_offset_line = s.polygon_offset_line, d.polygon_offset_point = s.polygon_offset_point;
       d.polygon_offset_factor = s.polygon_offset_factor;

@@ -115,6 +115,7 @@ struct ServerState {
   bool polygon_offset_line = false, polygon_offset_point = false;
   GLenum polygon_mode[2] = {GL_FILL, GL_FILL};  // front, back (GL_POLYGON_BIT)
   bool polygon_stipple = false;                  // GL_POLYGON_STIPPLE
+  bool polygon_smooth = false;                   // GL_POLYGON_SMOOTH
   std::array<std::uint32_t, 32> stipple = [] {   // GL_POLYGON_STIPPLE_BIT: bit x of row y; all ones at first
     std::array<std::uint32_t, 32> r{};
     r.fill(0xFFFFFFFFu);

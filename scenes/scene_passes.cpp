@@ -223,7 +223,7 @@ LightingState Loader::lighting(const Node& n) {
 Pass Loader::pass(const Node& n) {
   n.expect_object({"name", "description", "mesh", "color", "secondary_color", "normal", "color_sum", "shade_model", "modelview", "projection",
                    "viewport", "scissor", "cull_face", "front_face", "alpha_test", "fog", "color_mask", "depth", "blend", "lighting", "normalize",
-                   "rescale_normal", "clip_planes", "polygon_offset", "polygon_mode", "polygon_stipple", "primitive", "point", "line", "stencil",
+                   "rescale_normal", "clip_planes", "polygon_offset", "polygon_mode", "polygon_stipple", "polygon_smooth", "primitive", "point", "line", "stencil",
                    "logic_op", "units"},
                   "a pass");
   Pass p;
@@ -309,8 +309,9 @@ Pass Loader::pass(const Node& n) {
       v->fail("a lines pass takes two indices per segment; mesh \"" + mesh_name + "\" has " + std::to_string(ni));
   }
   if (auto v = n.find("line")) {
-    v->expect_object({"width", "stipple", "provoking_vertex"}, "line state (GL 1.5 §3.4)");
+    v->expect_object({"width", "stipple", "provoking_vertex", "smooth"}, "line state (GL 1.5 §3.4)");
     if (auto f = v->find("width")) s.line.width = f->number_f(1e-30, 1e30);
+    if (auto f = v->find("smooth")) s.line.smooth = f->boolean();
     if (auto f = v->find("stipple")) {
       f->expect_object({"pattern", "factor"}, "a line stipple (its presence enables GL_LINE_STIPPLE)");
       s.line.stipple.enabled = true;
@@ -324,8 +325,10 @@ Pass Loader::pass(const Node& n) {
     }
   }
   if (auto v = n.find("point")) {
-    v->expect_object({"size", "min_size", "max_size", "distance_attenuation", "fade_threshold"}, "point state (GL 1.5 §3.3 and point parameters)");
+    v->expect_object({"size", "min_size", "max_size", "distance_attenuation", "fade_threshold", "smooth"},
+                     "point state (GL 1.5 §3.3 and point parameters)");
     if (auto f = v->find("size")) s.point.size = f->number_f(1e-30, 1e30);
+    if (auto f = v->find("smooth")) s.point.smooth = f->boolean();
     if (auto f = v->find("min_size")) s.point.min_size = f->number_f(0.0, 1e30);
     if (auto f = v->find("max_size")) s.point.max_size = f->number_f(0.0, 1e30);
     if (auto f = v->find("distance_attenuation")) {
@@ -360,6 +363,7 @@ Pass Loader::pass(const Node& n) {
       s.polygon_mode[i] = name == "fill" ? PolygonMode::Fill : name == "line" ? PolygonMode::Line : PolygonMode::Point;
     }
   }
+  if (auto v = n.find("polygon_smooth")) s.polygon_smooth = v->boolean();
   if (auto v = n.find("polygon_stipple")) {
     v->expect_array(32, 32, "32 rows bottom first, each an integer whose bit x is column x (GL_POLYGON_STIPPLE on)");
     s.polygon_stipple = true;

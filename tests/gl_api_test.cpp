@@ -1183,6 +1183,82 @@ TEST_F(Gl, PointsAreDrawnAndThePointBitRestoresThem) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+// GL_POINT_SMOOTH, GL_LINE_SMOOTH and GL_POLYGON_SMOOTH take effect: with blending, the edge
+// pixels of a smooth point, line and polygon get partial alpha (raster/smooth.h), the disabled
+// ones stay aliased; the smooth ranges and granularities are raster's; the enable and polygon
+// bits restore GL_POLYGON_SMOOTH.
+TEST_F(Gl, SmoothPrimitivesAreAntialiased) {
+  glDisable(GL_DITHER);
+  glClearColor(0, 0, 0, 0);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  std::uint8_t px[kW * kH * 4];
+  const auto levels = [&](auto draw_it) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor4ub(255, 255, 255, 255);
+    draw_it();
+    glReadPixels(0, 0, kW, kH, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    int full = 0, partial = 0;
+    for (int i = 0; i < kW * kH; ++i) full += px[4 * i] == 255, partial += px[4 * i] > 0 && px[4 * i] < 255;
+    return std::pair{full, partial};
+  };
+  const auto point = [] {
+    glPointSize(5.0f);
+    glBegin(GL_POINTS);
+    glVertex2f(0.01f, 0.02f);
+    glEnd();
+  };
+  const auto line = [] {
+    glLineWidth(2.0f);
+    glBegin(GL_LINES);
+    glVertex2f(-0.9f, -0.7f);
+    glVertex2f(0.8f, 0.6f);
+    glEnd();
+  };
+  const auto polygon = [] {
+    glBegin(GL_TRIANGLES);
+    glVertex2f(-0.9f, -0.85f);
+    glVertex2f(0.85f, -0.6f);
+    glVertex2f(-0.3f, 0.9f);
+    glEnd();
+  };
+  EXPECT_EQ(levels(point).second, 0);
+  EXPECT_EQ(levels(line).second, 0);
+  EXPECT_EQ(levels(polygon).second, 0);
+  glEnable(GL_POINT_SMOOTH);
+  glEnable(GL_LINE_SMOOTH);
+  glEnable(GL_POLYGON_SMOOTH);
+  EXPECT_TRUE(glIsEnabled(GL_POLYGON_SMOOTH));
+  for (const auto& [full, partial] : {levels(point), levels(line), levels(polygon)}) {
+    EXPECT_GT(full, 0);
+    EXPECT_GT(partial, 4);
+  }
+  GLfloat r[2] = {}, g = 0;
+  glGetFloatv(GL_SMOOTH_POINT_SIZE_RANGE, r);
+  EXPECT_EQ(r[0], 0.0625f);
+  EXPECT_EQ(r[1], 256.0f);
+  glGetFloatv(GL_SMOOTH_POINT_SIZE_GRANULARITY, &g);
+  EXPECT_EQ(g, 0.0625f);
+  glGetFloatv(GL_SMOOTH_LINE_WIDTH_RANGE, r);
+  EXPECT_EQ(r[0], 0.0625f);
+  EXPECT_EQ(r[1], 256.0f);
+  glGetFloatv(GL_SMOOTH_LINE_WIDTH_GRANULARITY, &g);
+  EXPECT_EQ(g, 0.0625f);
+  for (const GLbitfield bit : {GL_ENABLE_BIT, GL_POLYGON_BIT}) {
+    glPushAttrib(bit);
+    glDisable(GL_POLYGON_SMOOTH);
+    glPopAttrib();
+    EXPECT_TRUE(glIsEnabled(GL_POLYGON_SMOOTH));
+  }
+  glDisable(GL_POINT_SMOOTH);
+  glDisable(GL_LINE_SMOOTH);
+  glDisable(GL_POLYGON_SMOOTH);
+  glDisable(GL_BLEND);
+  glPointSize(1.0f);
+  glLineWidth(1.0f);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 // GL_LINES, GL_LINE_STRIP and GL_LINE_LOOP are drawn by the diamond-exit rule with width and
 // stipple; glLineWidth rejects a width <= 0 and leaves the state; GL_LINE_BIT saves it all.
 TEST_F(Gl, LinesAreDrawnAndTheLineBitRestoresThem) {

@@ -540,6 +540,9 @@ void Context::draw_calls(const VertexArrays& v, std::span<const std::uint32_t> i
   (s.polygon_offset_line ? glEnable : glDisable)(GL_POLYGON_OFFSET_LINE);
   (s.polygon_offset_point ? glEnable : glDisable)(GL_POLYGON_OFFSET_POINT);
   const auto mode = [](PolygonMode m) { return m == PolygonMode::Fill ? GL_FILL : m == PolygonMode::Line ? GL_LINE : GL_POINT; };
+  (s.polygon_smooth ? glEnable : glDisable)(GL_POLYGON_SMOOTH);
+  (s.point.smooth ? glEnable : glDisable)(GL_POINT_SMOOTH);
+  (s.line.smooth ? glEnable : glDisable)(GL_LINE_SMOOTH);
   glPolygonMode(GL_FRONT, static_cast<GLenum>(mode(s.polygon_mode[0])));
   glPolygonMode(GL_BACK, static_cast<GLenum>(mode(s.polygon_mode[1])));
   if (s.primitive == Primitive::Triangles && (s.polygon_mode[0] != PolygonMode::Fill || s.polygon_mode[1] != PolygonMode::Fill)) {
@@ -594,13 +597,11 @@ void Context::draw_calls(const VertexArrays& v, std::span<const std::uint32_t> i
     glPointParameterf(GL_POINT_SIZE_MIN, s.point.min_size);
     glPointParameterf(GL_POINT_SIZE_MAX, s.point.max_size);
     glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, s.point.attenuation.data());
-    glDisable(GL_POINT_SMOOTH);
   }
   if (s.primitive == Primitive::Lines || s.primitive == Primitive::LineStrip) {
     glLineWidth(s.line.width);
     glLineStipple(s.line.stipple.factor, s.line.stipple.pattern);
     if (s.line.stipple.enabled) glEnable(GL_LINE_STIPPLE);
-    glDisable(GL_LINE_SMOOTH);
     glProvokingVertexEXT(s.line.first_vertex_provokes ? GL_FIRST_VERTEX_CONVENTION : GL_LAST_VERTEX_CONVENTION);
     if (s.primitive == Primitive::Lines) {
       glDrawElements(GL_LINES, static_cast<GLsizei>(indices.size() / 2 * 2), GL_UNSIGNED_INT, indices.data());

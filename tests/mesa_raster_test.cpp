@@ -884,3 +884,116 @@ TEST(MesaRaster, VolumeTexturesWithinOne) {
 }
 
 }  // namespace
+
+namespace {
+
+// Smooth points, lines and polygons against llvmpipe's antialiasing (its draw module's aapoint
+// and aaline stages, which rasterize a textured quad whose alpha is the coverage), measured, not
+// required to agree: one primitive per 32×32 cell, so no two overlap, white at alpha 1 blended
+// SRC_ALPHA, ONE_MINUS_SRC_ALPHA over black, so each pixel's red is its 8-bit coverage.
+struct SmoothStats {
+  long prims = 0, either = 0, both = 0, only_ours = 0, only_theirs = 0, equal = 0, within8 = 0, sum_abs = 0, worst = 0;
+  double ours_total = 0, theirs_total = 0;
+  void add(const Both& b) {
+    for (int i = 0; i < kSize * kSize; ++i) {
+      const int a = b.ours.color()[static_cast<std::size_t>(i)].r, t = b.theirs[static_cast<std::size_t>(i)].r;
+      if (a == 0 && t == 0) continue;
+      ++either;
+      both += a != 0 && t != 0;
+      only_ours += a != 0 && t == 0;
+      only_theirs += a == 0 && t != 0;
+      equal += a == t;
+      within8 += std::abs(a - t) <= 8;
+      sum_abs += std::abs(a - t);
+      worst = std::max<long>(worst, std::abs(a - t));
+      ours_total += a, theirs_total += t;
+    }
+  }
+  void print(const char* what) const {
+    std::printf("%s: %ld primitives, %ld pixels covered by either: both %ld, only ffraster %ld, only llvmpipe %ld; equal %ld (%.1f%%), "
+                "within 8 %ld (%.1f%%), mean |diff| %.2f, worst %ld; total coverage ffraster %.0f llvmpipe %.0f (in 1/255)\n",
+                what, prims, either, both, only_ours, only_theirs, equal, percent(equal, either), within8, percent(within8, either),
+                static_cast<double>(sum_abs) / static_cast<double>(std::max(1L, either)), worst, ours_total, theirs_total);
+  }
+};
+
+DrawState smooth_state() {
+  DrawState s;
+  BlendState& b = s.fragment.blend;
+  b.enabled = true;
+  b.src_rgb = b.src_alpha = BlendFactor::SrcAlpha;
+  b.dst_rgb = b.dst_alpha = BlendFactor::OneMinusSrcAlpha;
+  s.current_color = {1, 1, 1, 1};
+  return s;
+}
+
+TEST(MesaRaster, SmoothPointsMeasured) {
+  std::mt19937_64 rng(31);
+  std::uniform_int_distribution<int> sub(0, 255), size16(16, 16 * 14);
+  SmoothStats st;
+  for (int batch = 0; batch < 12; ++batch) {
+    DrawState s = smooth_state();
+    s.primitive = Primitive::Points;
+    s.point.smooth = true;
+    s.point.size = static_cast<float>(size16(rng) / 16.0);
+    VertexArrays v;
+    std::vector<std::uint32_t> idx;
+    for (int cy = 0; cy < kSize / 32; ++cy)
+      for (int cx = 0; cx < kSize / 32; ++cx) {
+        v.positions.push_back(clip_of_window(32 * cx + 16 + sub(rng) / 256.0, 32 * cy + 16 + sub(rng) / 256.0));
+        idx.push_back(static_cast<std::uint32_t>(idx.size()));
+      }
+    st.prims += static_cast<long>(idx.size());
+    st.add(draw_both(v, idx, s));
+  }
+  st.print("smooth points (sizes 1 to 14)");
+  EXPECT_GT(st.either, 5000);
+}
+
+TEST(MesaRaster, SmoothLinesMeasured) {
+  std::mt19937_64 rng(32);
+  std::uniform_int_distribution<int> end(4 * 256, 28 * 256 - 1), width16(16, 16 * 5);
+  SmoothStats st;
+  for (int batch = 0; batch < 12; ++batch) {
+    DrawState s = smooth_state();
+    s.primitive = Primitive::Lines;
+    s.line.smooth = true;
+    s.line.width = static_cast<float>(width16(rng) / 16.0);
+    VertexArrays v;
+    std::vector<std::uint32_t> idx;
+    for (int cy = 0; cy < kSize / 32; ++cy)
+      for (int cx = 0; cx < kSize / 32; ++cx)
+        for (int k = 0; k < 2; ++k) {
+          v.positions.push_back(clip_of_window(32 * cx + end(rng) / 256.0, 32 * cy + end(rng) / 256.0));
+          idx.push_back(static_cast<std::uint32_t>(idx.size()));
+        }
+    st.prims += static_cast<long>(idx.size() / 2);
+    st.add(draw_both(v, idx, s));
+  }
+  st.print("smooth lines (widths 1 to 5)");
+  EXPECT_GT(st.either, 5000);
+}
+
+TEST(MesaRaster, SmoothPolygonsMeasured) {
+  std::mt19937_64 rng(33);
+  std::uniform_int_distribution<int> corner(2 * 256, 30 * 256 - 1);
+  SmoothStats st;
+  for (int batch = 0; batch < 6; ++batch) {
+    DrawState s = smooth_state();
+    s.polygon_smooth = true;
+    VertexArrays v;
+    std::vector<std::uint32_t> idx;
+    for (int cy = 0; cy < kSize / 32; ++cy)
+      for (int cx = 0; cx < kSize / 32; ++cx)
+        for (int k = 0; k < 3; ++k) {
+          v.positions.push_back(clip_of_window(32 * cx + corner(rng) / 256.0, 32 * cy + corner(rng) / 256.0));
+          idx.push_back(static_cast<std::uint32_t>(idx.size()));
+        }
+    st.prims += static_cast<long>(idx.size() / 3);
+    st.add(draw_both(v, idx, s));
+  }
+  st.print("smooth polygons");
+  EXPECT_GT(st.either, 5000);
+}
+
+}  // namespace

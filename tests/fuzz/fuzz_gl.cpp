@@ -93,7 +93,8 @@ const GLenum kModes[] = {GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_TR
                          GL_QUADS, GL_QUAD_STRIP, GL_POLYGON, GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_QUADS, kBad, 0x000A};
 const GLenum kCaps[] = {GL_ALPHA_TEST, GL_BLEND, GL_CULL_FACE, GL_DEPTH_TEST, GL_FOG, GL_SCISSOR_TEST, GL_COLOR_SUM, GL_DITHER,
                         GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_2D, GL_STENCIL_TEST, GL_LIGHTING, GL_NORMALIZE,
-                        GL_POLYGON_OFFSET_FILL, GL_MULTISAMPLE, GL_TEXTURE_1D, GL_TEXTURE_3D, kBad};
+                        GL_POLYGON_OFFSET_FILL, GL_MULTISAMPLE, GL_TEXTURE_1D, GL_TEXTURE_3D, GL_POINT_SMOOTH, GL_LINE_SMOOTH,
+                        GL_POLYGON_SMOOTH, kBad};
 const GLenum kClientCaps[] = {GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_SECONDARY_COLOR_ARRAY, GL_FOG_COORD_ARRAY,
                               GL_NORMAL_ARRAY, GL_INDEX_ARRAY, GL_EDGE_FLAG_ARRAY, GL_VERTEX_ARRAY, kBad};
 const GLenum kFactors[] = {GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR,
@@ -794,7 +795,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           case 2: (in.byte() & 1 ? glEnable : glDisable)(in.byte() & 1 ? GL_LINE_STIPPLE : GL_LINE_SMOOTH); break;
           case 3: {
             static const GLenum kLinePnames[] = {GL_LINE_WIDTH, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT, GL_ALIASED_LINE_WIDTH_RANGE,
-                                                 GL_LINE_WIDTH_RANGE, GL_LINE_WIDTH_GRANULARITY, GL_LINE_STIPPLE, GL_LINE_SMOOTH};
+                                                 GL_LINE_WIDTH_RANGE, GL_LINE_WIDTH_GRANULARITY, GL_LINE_STIPPLE, GL_LINE_SMOOTH,
+                                                 GL_POLYGON_SMOOTH, GL_SMOOTH_POINT_SIZE_GRANULARITY};
             glGetFloatv(in.pick(kLinePnames), reinterpret_cast<GLfloat*>(out));
             break;
           }
