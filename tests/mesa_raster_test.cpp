@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -893,6 +894,7 @@ namespace {
 // SRC_ALPHA, ONE_MINUS_SRC_ALPHA over black, so each pixel's red is its 8-bit coverage.
 struct SmoothStats {
   long prims = 0, either = 0, both = 0, only_ours = 0, only_theirs = 0, equal = 0, within8 = 0, sum_abs = 0, worst = 0;
+  long ours_partial = 0, theirs_partial = 0;  // pixels of coverage strictly between 0 and 255
   double ours_total = 0, theirs_total = 0;
   void add(const Both& b) {
     for (int i = 0; i < kSize * kSize; ++i) {
@@ -907,13 +909,26 @@ struct SmoothStats {
       sum_abs += std::abs(a - t);
       worst = std::max<long>(worst, std::abs(a - t));
       ours_total += a, theirs_total += t;
+      ours_partial += a > 0 && a < 255, theirs_partial += t > 0 && t < 255;
+    }
+  }
+  // With FFR_SMOOTH_DUMP set: the red values of both around window (x0, y0), for a look at the models.
+  static void dump(const Both& b, int x0, int y0, int n) {
+    if (!std::getenv("FFR_SMOOTH_DUMP")) return;
+    for (int y = y0 + n - 1; y >= y0; --y) {
+      for (int x = x0; x < x0 + n; ++x) std::printf("%4d", b.ours.color()[static_cast<std::size_t>(y) * kSize + x].r);
+      std::printf("   |");
+      for (int x = x0; x < x0 + n; ++x) std::printf("%4d", b.theirs[static_cast<std::size_t>(y) * kSize + x].r);
+      std::printf("\n");
     }
   }
   void print(const char* what) const {
     std::printf("%s: %ld primitives, %ld pixels covered by either: both %ld, only ffraster %ld, only llvmpipe %ld; equal %ld (%.1f%%), "
-                "within 8 %ld (%.1f%%), mean |diff| %.2f, worst %ld; total coverage ffraster %.0f llvmpipe %.0f (in 1/255)\n",
+                "within 8 %ld (%.1f%%), mean |diff| %.2f, worst %ld; partial coverage ffraster %ld llvmpipe %ld; total coverage "
+                "ffraster %.0f llvmpipe %.0f (in 1/255)\n",
                 what, prims, either, both, only_ours, only_theirs, equal, percent(equal, either), within8, percent(within8, either),
-                static_cast<double>(sum_abs) / static_cast<double>(std::max(1L, either)), worst, ours_total, theirs_total);
+                static_cast<double>(sum_abs) / static_cast<double>(std::max(1L, either)), worst, ours_partial, theirs_partial, ours_total,
+                theirs_total);
   }
 };
 
@@ -944,10 +959,15 @@ TEST(MesaRaster, SmoothPointsMeasured) {
         idx.push_back(static_cast<std::uint32_t>(idx.size()));
       }
     st.prims += static_cast<long>(idx.size());
-    st.add(draw_both(v, idx, s));
+    const Both both = draw_both(v, idx, s);
+    if (batch < 2) SmoothStats::dump(both, 8, 8, 16);
+    st.add(both);
   }
   st.print("smooth points (sizes 1 to 14)");
   EXPECT_GT(st.either, 5000);
+  // llvmpipe (without multisampling) draws a smooth point as the aliased disc of the pixels whose
+  // centres it holds; both approximate the disc's area.
+  EXPECT_NEAR(st.ours_total, st.theirs_total, 0.01 * st.theirs_total) << mesa::environment();
 }
 
 TEST(MesaRaster, SmoothLinesMeasured) {
@@ -968,10 +988,15 @@ TEST(MesaRaster, SmoothLinesMeasured) {
           idx.push_back(static_cast<std::uint32_t>(idx.size()));
         }
     st.prims += static_cast<long>(idx.size() / 2);
-    st.add(draw_both(v, idx, s));
+    const Both both = draw_both(v, idx, s);
+    if (batch < 1) SmoothStats::dump(both, 0, 0, 32);
+    st.add(both);
   }
   st.print("smooth lines (widths 1 to 5)");
   EXPECT_GT(st.either, 5000);
+  // llvmpipe's aaline stage antialiases too: nearly the same coverage per pixel.
+  EXPECT_NEAR(st.ours_total, st.theirs_total, 0.01 * st.theirs_total) << mesa::environment();
+  EXPECT_GE(percent(st.within8, st.either), 90.0) << mesa::environment();
 }
 
 TEST(MesaRaster, SmoothPolygonsMeasured) {
@@ -990,10 +1015,14 @@ TEST(MesaRaster, SmoothPolygonsMeasured) {
           idx.push_back(static_cast<std::uint32_t>(idx.size()));
         }
     st.prims += static_cast<long>(idx.size() / 3);
-    st.add(draw_both(v, idx, s));
+    const Both both = draw_both(v, idx, s);
+    if (batch < 1) SmoothStats::dump(both, 0, 0, 32);
+    st.add(both);
   }
   st.print("smooth polygons");
   EXPECT_GT(st.either, 5000);
+  // llvmpipe fills them aliased (GL_POLYGON_SMOOTH has no effect there); both cover the area.
+  EXPECT_NEAR(st.ours_total, st.theirs_total, 0.01 * st.theirs_total) << mesa::environment();
 }
 
 }  // namespace

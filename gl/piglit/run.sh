@@ -50,6 +50,7 @@ TESTS=(
   "lineloop|general/lineloop.c|"
   "line-flat-clip-color|general/line-flat-clip-color.c|"
   "line-aa-width|general/line-aa-width.c|"
+  "gl-1.0-polygon-line-aa|spec/gl-1.0/polygon-line-aa.c|"
   "polygon-mode|general/polygon-mode.c|"
   "polygon-mode-offset|general/polygon-mode-offset.c|"
   "polygon-offset|general/polygon-offset.c|"
