@@ -6,6 +6,7 @@
 #include "raster/fragment.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include "raster/smooth.h"
 
@@ -82,7 +83,10 @@ void shade_stippled(const ShadeState& s, const TriangleSetup& t, const SetupChun
 
 void shade_span(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span& span, Framebuffer& fb,
                 SpanScratch& scratch) {
-  if (s.fragment.coverage && smooth_kind(t.line.kind)) return shade_smooth(s, t, chunk, &span, 1, fb, scratch);
+  if (s.fragment.coverage) [[unlikely]] {
+    if (smooth_kind(t.line.kind)) return shade_smooth(s, t, chunk, &span, 1, fb, scratch);
+    std::memset(scratch.cov, 255, sizeof scratch.cov);  // the draw's other triangles cover whole pixels
+  }
   if (s.stipple && t.filled) return shade_stippled(s, t, chunk, &span, 1, fb, scratch);
   for (int x = span.x0; x < span.x1;) {
     const RowPiece p{span.y, x, std::min(anchor_col(x) + kAnchorCols, span.x1) - x};
@@ -93,7 +97,10 @@ void shade_span(const ShadeState& s, const TriangleSetup& t, const SetupChunk& c
 
 void shade_spans(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span* spans, int count, Framebuffer& fb,
                  SpanScratch& scratch) {
-  if (s.fragment.coverage && smooth_kind(t.line.kind)) return shade_smooth(s, t, chunk, spans, count, fb, scratch);
+  if (s.fragment.coverage) [[unlikely]] {
+    if (smooth_kind(t.line.kind)) return shade_smooth(s, t, chunk, spans, count, fb, scratch);
+    std::memset(scratch.cov, 255, sizeof scratch.cov);
+  }
   if (s.stipple && t.filled) return shade_stippled(s, t, chunk, spans, count, fb, scratch);
   int total = 0;
   for (int i = 0; i < count; ++i) total += spans[i].x1 - spans[i].x0;

@@ -41,9 +41,9 @@ enum class Cull : std::uint8_t { None, Front, Back, Both };
 enum class Primitive : std::uint8_t { Triangles, Points, Lines, LineStrip };
 inline constexpr std::uint32_t kPrimitiveRestart = 0xFFFFFFFFu;
 
-// Lines (GL 1.5 §3.4, raster/lines.h), aliased: the width rounded to the nearest integer
-// (halves up) and clamped to [1, kMaxLineWidth]; the stipple's counter restarts with each
-// independent segment and each strip. With flat shading a segment takes the colours of its
+// Lines (GL 1.5 §3.4, raster/lines.h; smooth ones raster/smooth.h), aliased: the width rounded
+// to the nearest integer (halves up) and clamped to [1, kMaxLineWidth]; the stipple's counter
+// restarts with each independent segment and each strip. With flat shading a segment takes the colours of its
 // second vertex, or of its first with first_vertex_provokes (GL_EXT_provoking_vertex).
 struct LineState {
   float width = 1.0f;
@@ -53,9 +53,9 @@ struct LineState {
   friend bool operator==(const LineState&, const LineState&) = default;
 };
 
-// Points (GL 1.5 §3.3 with GL 1.4's point parameters), aliased: the derived size is size ·
-// sqrt(1 / (a + b·d + c·d²)) (d the vertex's distance from the eye, (a, b, c) the distance
-// attenuation; skipped when it is (1, 0, 0)), clamped to [min_size, max_size] and to
+// Points (GL 1.5 §3.3 with GL 1.4's point parameters; smooth ones raster/smooth.h), aliased:
+// the derived size is size · sqrt(1 / (a + b·d + c·d²)) (d the vertex's distance from the eye,
+// (a, b, c) the distance attenuation; skipped when it is (1, 0, 0)), clamped to [min_size, max_size] and to
 // [1, kMaxPointSize]; the width w is that rounded to the nearest integer (halves up). With the
 // window position snapped to the sub-pixel grid like a triangle's vertices, odd w covers the
 // pixels x_f in ⌊x_w⌋ ± (w − 1)/2, even w the w pixels centred on ⌊x_w + 1/2⌋; y alike.

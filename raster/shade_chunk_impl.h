@@ -6,7 +6,6 @@
 // FragmentPipeline, the depth write. Per-fragment arithmetic is interpolate.h's, shared with the
 // reference; the kernels compute the same bits (span_kernels_impl.h says why).
 #include "raster/fragment.h"
-#include "raster/smooth.h"
 
 #ifndef FFR_ISA_NS
 #error "shade_chunk_impl.h is included by span_kernels_<isa>.cpp, which define FFR_ISA_NS"
@@ -317,12 +316,8 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
     }
   }
 
-  if (s.fragment.coverage) {
-    // A smooth primitive's coverage is in m.cov already (fragment.cpp); anything else in the
-    // draw covers its pixels whole.
-    if (!smooth_kind(t.line.kind)) std::memset(m.cov, 255, static_cast<std::size_t>(n));
-    span.coverage = m.cov;
-  }
+  // Read only in a draw with smooth primitives, whose shade_span(s) filled m.cov (fragment.cpp).
+  span.coverage = m.cov;
   span.count = static_cast<std::size_t>(n);
   span.primary = m.primary;
   span.secondary = L.secondary >= 0 ? m.secondary : nullptr;

@@ -296,7 +296,7 @@ void frame_texgen() {
 // restarted per glBegin), flat shading under both provoking-vertex conventions, depth-tested
 // and blended segments, a strip from client arrays; polygon modes per face with an edge flag
 // and the line offset; a stippled polygon; two points (their mesh is not a multiple of three
-// indices).
+// indices); smooth points, a smooth stippled strip, a smooth polygon and a smooth outline.
 void frame_lines() {
   glClearColor(0.05f, 0.1f, 0.15f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -397,6 +397,41 @@ void frame_lines() {
   glColor3f(1, 0.5f, 0), glVertex3f(0.2f, -0.5f, 1.0f);
   glColor3f(0.5f, 0, 1), glVertex3f(-0.4f, 0.5f, 1.0f);
   glEnd();
+  // Antialiased: smooth points, a stippled smooth strip, a smooth polygon with a smooth outline.
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_POINT_SMOOTH);
+  glPointSize(6.5f);
+  glBegin(GL_POINTS);
+  glColor3f(1, 1, 1), glVertex3f(-0.7f, -0.45f, 1.0f);
+  glColor3f(0, 1, 0.5f), glVertex3f(0.75f, 0.35f, 1.0f);
+  glEnd();
+  glEnable(GL_LINE_SMOOTH);
+  glEnable(GL_LINE_STIPPLE);
+  glLineStipple(3, 0xE4E4);
+  glLineWidth(2.75f);
+  glBegin(GL_LINE_STRIP);
+  glColor3f(1, 0.8f, 0.2f), glVertex3f(-1.2f, 0.1f, 0.8f);
+  glColor3f(0.2f, 0.8f, 1), glVertex3f(0.1f, 0.45f, 0.8f);
+  glVertex3f(1.1f, -0.05f, 0.8f);
+  glEnd();
+  glDisable(GL_LINE_STIPPLE);
+  glEnable(GL_POLYGON_SMOOTH);
+  glPolygonMode(GL_BACK, GL_LINE);
+  glBegin(GL_TRIANGLES);
+  glColor4f(0.9f, 0.3f, 0.6f, 0.8f), glVertex3f(-0.3f, -0.85f, 0.95f);
+  glVertex3f(0.35f, -0.6f, 0.95f);
+  glVertex3f(-0.05f, -0.05f, 0.95f);
+  glColor3f(0.4f, 1, 0.4f), glVertex3f(0.5f, 0.1f, 0.95f);  // clockwise: its smooth outline
+  glVertex3f(0.9f, 0.8f, 0.95f);
+  glVertex3f(1.0f, 0.05f, 0.95f);
+  glEnd();
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glDisable(GL_POLYGON_SMOOTH);
+  glDisable(GL_LINE_SMOOTH);
+  glDisable(GL_POINT_SMOOTH);
+  glDisable(GL_BLEND);
+  glLineWidth(1.0f);
   glPointSize(1.0f);
 }
 

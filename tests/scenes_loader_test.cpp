@@ -157,6 +157,19 @@ TEST(SceneLoader, DefaultsAreGl) {
 }
 
 // Every name of every enum the pipeline supports, in every place it is accepted.
+// GL_LINE_SMOOTH, GL_POINT_SMOOTH and GL_POLYGON_SMOOTH: "smooth" in the line and point states
+// and the pass's "polygon_smooth" (gl/capture.cpp writes them); off by default.
+TEST(SceneLoader, SmoothEnables) {
+  const Scene off = load_text(unit_scene(R"({"texture": "t0"})"));
+  EXPECT_FALSE(off.passes[0].state.line.smooth || off.passes[0].state.point.smooth || off.passes[0].state.polygon_smooth);
+  const Scene on = load_text(unit_scene(R"({"texture": "t0"})",
+                                        R"(, "polygon_smooth": true, "line": {"width": 2.5, "smooth": true}, "point": {"smooth": true})"));
+  const DrawState& d = on.passes[0].state;
+  EXPECT_TRUE(d.line.smooth && d.point.smooth && d.polygon_smooth);
+  EXPECT_EQ(d.line.width, 2.5f);
+  expect_error(unit_scene(R"({"texture": "t0"})", R"(, "polygon_smooth": 1)"), "/passes/0/polygon_smooth", {});
+}
+
 TEST(SceneLoader, EveryGlEnumByItsLowerCaseName) {
   for (const auto& n : names::table<CombineFunc>()) {
     const Scene s = load_text(env_scene(R"({"mode": "combine", "combine_rgb": ")" + std::string(n.name) + "\"}"));

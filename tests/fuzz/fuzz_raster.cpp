@@ -46,7 +46,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   s.cull.mode = static_cast<CullFace>((flags >> 2) % 3);
   s.cull.front = (flags & 16) ? FrontFace::Cw : FrontFace::Ccw;
   s.depth.test = (flags & 32) != 0;
-  s.depth.func = static_cast<CompareFunc>(in.byte() % 8);
+  const std::uint8_t depth_byte = in.byte();
+  s.depth.func = static_cast<CompareFunc>(depth_byte % 8);
+  s.polygon_smooth = (depth_byte & 8) != 0;  // antialiased triangles (raster/smooth.h)
   s.fragment.blend.enabled = (flags & 64) != 0;
   s.fragment.blend.src_rgb = s.fragment.blend.src_alpha = static_cast<BlendFactor>(in.byte() % 15);
   s.fragment.blend.dst_rgb = s.fragment.blend.dst_alpha = static_cast<BlendFactor>(in.byte() % 14);
