@@ -77,6 +77,8 @@ bool fill(Context* ctx, GLenum pname, Values& out) {
     case GL_LINE_SMOOTH: b(s.line.smooth); return true;
     case GL_LINE_STIPPLE: b(s.line.stipple.enabled); return true;
     case GL_POLYGON_STIPPLE: b(s.polygon_stipple); return true;
+    case GL_POLYGON_SMOOTH: b(s.polygon_smooth); return true;
+    case GL_INDEX_LOGIC_OP: b(s.index_logic_op); return true;
     case GL_LINE_WIDTH: out.add(s.line.width); return true;
     case GL_LINE_STIPPLE_PATTERN: out.add(s.line.stipple.pattern); return true;
     case GL_LINE_STIPPLE_REPEAT: out.add(s.line.stipple.factor); return true;

@@ -50,6 +50,8 @@ bool* capability(Context& c, GLenum cap) {
     case GL_LINE_SMOOTH: return &s.line.smooth;
     case GL_LINE_STIPPLE: return &s.line.stipple.enabled;
     case GL_POLYGON_STIPPLE: return &s.polygon_stipple;
+    case GL_POLYGON_SMOOTH: return &s.polygon_smooth;
+    case GL_INDEX_LOGIC_OP: return &s.index_logic_op;
     case GL_TEXTURE_2D: return &c.active().enable_2d;
     case GL_TEXTURE_CUBE_MAP: return &c.active().enable_cube;
     case GL_TEXTURE_1D: return &c.active().enable_1d;
@@ -74,7 +76,7 @@ bool* capability(Context& c, GLenum cap) {
 // (glIsEnabled reports it) and, enabled, they have no effect; FFRASTER_GL_DEBUG says so.
 bool unimplemented_effect(GLenum cap) {
   switch (cap) {
-    case GL_POINT_SMOOTH:
+    case GL_POINT_SMOOTH: case GL_POLYGON_SMOOTH:
     case GL_LINE_SMOOTH: case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
       return true;
     default:
@@ -669,7 +671,7 @@ void glPopAttrib() {
     s.blend = o.blend, s.blend_src_rgb = o.blend_src_rgb, s.blend_dst_rgb = o.blend_dst_rgb;
     s.blend_src_alpha = o.blend_src_alpha, s.blend_dst_alpha = o.blend_dst_alpha;
     s.blend_eq_rgb = o.blend_eq_rgb, s.blend_eq_alpha = o.blend_eq_alpha, s.blend_color = o.blend_color;
-    s.dither = o.dither, s.color_logic_op = o.color_logic_op, s.draw_buffer = o.draw_buffer, s.logic_op = o.logic_op;
+    s.dither = o.dither, s.color_logic_op = o.color_logic_op, s.index_logic_op = o.index_logic_op, s.draw_buffer = o.draw_buffer, s.logic_op = o.logic_op;
     s.color_mask = o.color_mask, s.clear_color = o.clear_color, s.index_mask = o.index_mask, s.clear_index = o.clear_index;
   }
   if (m & GL_DEPTH_BUFFER_BIT)
@@ -682,7 +684,7 @@ void glPopAttrib() {
     s.polygon_offset_line = o.polygon_offset_line, s.polygon_offset_point = o.polygon_offset_point;
     s.point.smooth = o.point.smooth;
     s.line.smooth = o.line.smooth, s.line.stipple.enabled = o.line.stipple.enabled;
-    s.polygon_stipple = o.polygon_stipple;
+    s.polygon_stipple = o.polygon_stipple, s.polygon_smooth = o.polygon_smooth, s.index_logic_op = o.index_logic_op;
     s.sample_alpha_to_coverage = o.sample_alpha_to_coverage, s.sample_alpha_to_one = o.sample_alpha_to_one;
     s.sample_coverage_enable = o.sample_coverage_enable;
     for (int u = 0; u < kUnits; ++u) {
@@ -730,7 +732,7 @@ void glPopAttrib() {
     s.polygon_mode[0] = o.polygon_mode[0], s.polygon_mode[1] = o.polygon_mode[1];
   }
   if (m & GL_POLYGON_STIPPLE_BIT) s.stipple = o.stipple;
-  if (m & GL_POLYGON_BIT) s.polygon_stipple = o.polygon_stipple;
+  if (m & GL_POLYGON_BIT) s.polygon_stipple = o.polygon_stipple, s.polygon_smooth = o.polygon_smooth;
   if (m & GL_SCISSOR_BIT) {
     s.scissor_test = o.scissor_test;
     std::memcpy(s.scissor, o.scissor, sizeof s.scissor);

@@ -115,6 +115,8 @@ struct ServerState {
   bool polygon_offset_line = false, polygon_offset_point = false;
   GLenum polygon_mode[2] = {GL_FILL, GL_FILL};  // front, back (GL_POLYGON_BIT)
   bool polygon_stipple = false;                  // GL_POLYGON_STIPPLE
+  bool polygon_smooth = false;                   // GL_POLYGON_SMOOTH (GL_POLYGON_BIT, GL_ENABLE_BIT)
+  bool index_logic_op = false;  // GL_INDEX_LOGIC_OP: state of every context, no effect in RGBA mode
   std::array<std::uint32_t, 32> stipple = [] {   // GL_POLYGON_STIPPLE_BIT: bit x of row y; all ones at first
     std::array<std::uint32_t, 32> r{};
     r.fill(0xFFFFFFFFu);
@@ -195,7 +197,7 @@ struct PixelStore {
 
 struct ClientState {
   PixelStore pack{}, unpack{};
-  ClientArray vertex{}, color{}, secondary_color{}, normal{}, fog_coord{}, index{}, edge_flag{};
+  ClientArray vertex{}, color{}, secondary_color{false, 3}, normal{}, fog_coord{}, index{}, edge_flag{};
   std::array<ClientArray, kUnits> texcoord{};
   GLint client_active_unit = 0;
   GLuint array_buffer = 0, element_array_buffer = 0;

@@ -91,6 +91,18 @@ foreach(src ${FFRASTER_TEST_SOURCES})
   endif()
 endforeach()
 
+# Tests whose expectations come from the GL specification alone also run, built unchanged, against
+# Mesa's libOSMesa (a separate executable: both libraries export the same symbols), which checks
+# the expectations against an independent implementation.
+if(TARGET ffraster_mesa_peer)
+  foreach(test_name gl_state_test gl_select_test)
+    add_executable(${test_name}_mesa ${CMAKE_CURRENT_SOURCE_DIR}/${test_name}.cpp)
+    target_link_libraries(${test_name}_mesa PRIVATE PkgConfig::OSMESA GTest::gtest GTest::gtest_main ffraster_warnings)
+    target_compile_definitions(${test_name}_mesa PRIVATE GL_GLEXT_PROTOTYPES=1 FFRASTER_TEST_ON_MESA=1)
+    gtest_discover_tests(${test_name}_mesa TEST_PREFIX mesa. DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()
+
 # install_test: cmake --install into a temporary prefix (BUILD/install_test/prefix), then a C++
 # and a C GL consumer built against it with find_package and with pkg-config. Not in sanitizer
 # or fuzzing builds: their libraries need the sanitizer runtimes in every consumer's link.

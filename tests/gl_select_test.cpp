@@ -141,6 +141,9 @@ TEST_F(Select, DiscardedPrimitivesAreNoHitsAndClearRendersNothing) {
   glSelectBuffer(64, sel);
   glRenderMode(GL_SELECT);
   glPushName(1);
+#ifndef FFRASTER_TEST_ON_MESA
+  // A point at w = 0 (window coordinates 0/0) and non-finite coordinates have no defined window
+  // position; ffraster discards such primitives (Mesa records a hit for the point).
   glBegin(GL_POINTS);
   glVertex4f(0, 0, 0, 0);
   glEnd();
@@ -152,6 +155,7 @@ TEST_F(Select, DiscardedPrimitivesAreNoHitsAndClearRendersNothing) {
   glBegin(GL_TRIANGLES);
   glVertex3f(-0.5f, -0.5f, 0), glVertex3f(0.5f, -0.5f, 0), glVertex3f(0, nan, 0);
   glEnd();
+#endif
   glClearColor(1, 0, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT);
   glLoadName(2);
