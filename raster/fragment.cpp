@@ -79,15 +79,30 @@ void shade_stippled(const ShadeState& s, const TriangleSetup& t, const SetupChun
   if (n > 0) s.shade_chunk(s, t, chunk, pieces, np, n, fb, scratch);
 }
 
+// A draw with smooth primitives or the polygon stipple (ShadeState::cut_spans): true when the
+// spans were shaded here. The coverage the pipeline reads is scratch.cov: a smooth primitive's,
+// or whole pixels for the draw's other triangles.
+[[gnu::noinline, gnu::cold]] bool cut_spans(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span* spans,
+                                            int count, Framebuffer& fb, SpanScratch& scratch) {
+  if (s.fragment.coverage) {
+    scratch.span.coverage = scratch.cov;
+    if (smooth_kind(t.line.kind)) {
+      shade_smooth(s, t, chunk, spans, count, fb, scratch);
+      return true;
+    }
+    std::memset(scratch.cov, 255, sizeof scratch.cov);
+  }
+  if (!(s.stipple && t.filled)) return false;
+  shade_stippled(s, t, chunk, spans, count, fb, scratch);
+  return true;
+}
+
 }  // namespace
 
 void shade_span(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span& span, Framebuffer& fb,
                 SpanScratch& scratch) {
-  if (s.fragment.coverage) [[unlikely]] {
-    if (smooth_kind(t.line.kind)) return shade_smooth(s, t, chunk, &span, 1, fb, scratch);
-    std::memset(scratch.cov, 255, sizeof scratch.cov);  // the draw's other triangles cover whole pixels
-  }
-  if (s.stipple && t.filled) return shade_stippled(s, t, chunk, &span, 1, fb, scratch);
+  if (s.cut_spans) [[unlikely]]
+    if (cut_spans(s, t, chunk, &span, 1, fb, scratch)) return;
   for (int x = span.x0; x < span.x1;) {
     const RowPiece p{span.y, x, std::min(anchor_col(x) + kAnchorCols, span.x1) - x};
     s.shade_chunk(s, t, chunk, &p, 1, p.n, fb, scratch);
@@ -97,11 +112,8 @@ void shade_span(const ShadeState& s, const TriangleSetup& t, const SetupChunk& c
 
 void shade_spans(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk, const Span* spans, int count, Framebuffer& fb,
                  SpanScratch& scratch) {
-  if (s.fragment.coverage) [[unlikely]] {
-    if (smooth_kind(t.line.kind)) return shade_smooth(s, t, chunk, spans, count, fb, scratch);
-    std::memset(scratch.cov, 255, sizeof scratch.cov);
-  }
-  if (s.stipple && t.filled) return shade_stippled(s, t, chunk, spans, count, fb, scratch);
+  if (s.cut_spans) [[unlikely]]
+    if (cut_spans(s, t, chunk, spans, count, fb, scratch)) return;
   int total = 0;
   for (int i = 0; i < count; ++i) total += spans[i].x1 - spans[i].x0;
   if (count < 2 || total >= kGatherBelow * count) {

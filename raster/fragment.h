@@ -81,6 +81,9 @@ struct ShadeState {
   // The polygon stipple (DrawState::polygon_stipple) of filled polygons' fragments.
   bool stipple = false;
   std::array<std::uint32_t, 32> stipple_rows{};
+  // The polygon stipple or smooth primitives (raster/smooth.h): spans are cut into the runs of
+  // pixels that make fragments (fragment.cpp), one test per span call for every other draw.
+  bool cut_spans = false;
   // Occlusion queries (GL 1.5 §4.1.6A): the fragments that pass the alpha, stencil and depth
   // tests are counted (SpanScratch::samples), one sample each (no multisample buffers).
   bool count_samples = false;
@@ -113,7 +116,6 @@ struct SpanScratch {
   double l1[kSpanChunk], l2[kSpanChunk], ip[kSpanChunk];
   std::uint32_t z[kSpanChunk];
   std::uint8_t live[kSpanChunk], passed[kSpanChunk], fog[kSpanChunk];
-  std::uint8_t cov[kSpanChunk];  // a smooth primitive's coverage per fragment (fragment.cpp)
   Rgba8 primary[kSpanChunk], secondary[kSpanChunk];
   Rgba8 texel[kMaxTextureUnits][kSpanChunk];
   TexCoord tc[kSpanChunk];
@@ -140,6 +142,8 @@ struct SpanScratch {
   // The samples the chunks shaded with this scratch passed (ShadeState::count_samples); the
   // caller collects and resets it.
   std::uint64_t samples = 0;
+  // The coverage of a chunk's fragments in a draw with smooth primitives (fragment.cpp).
+  std::uint8_t cov[kSpanChunk];
 };
 
 // Spans shorter than this on average are shaded in chunks gathered across rows (shade_spans()):

@@ -166,6 +166,7 @@ DrawPlan prepare(int fb_width, int fb_height, const VertexArrays& v, std::span<c
   }
   sh.stipple = state.polygon_stipple && state.primitive == Primitive::Triangles;
   if (sh.stipple) sh.stipple_rows = state.stipple;
+  sh.cut_spans = sh.stipple || sh.fragment.coverage;
 
   GeometryState& g = plan.geometry;
   g.modelview = glm::dmat4(state.modelview);

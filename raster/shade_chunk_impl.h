@@ -316,8 +316,6 @@ bool shade(const ShadeState& s, const TriangleSetup& t, const SetupChunk& chunk,
     }
   }
 
-  // Read only in a draw with smooth primitives, whose shade_span(s) filled m.cov (fragment.cpp).
-  span.coverage = m.cov;
   span.count = static_cast<std::size_t>(n);
   span.primary = m.primary;
   span.secondary = L.secondary >= 0 ? m.secondary : nullptr;
