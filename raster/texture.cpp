@@ -25,13 +25,43 @@ bool is_mipmap(Filter f) { return f >= Filter::NearestMipmapNearest; }
 
 int floor_log2(int x) { return std::bit_width(static_cast<unsigned>(x)) - 1; }
 
-void check_image(const TexImage& img, bool square, const char* what) {
+// The sizes of a level's image with its border (TexImage::bordered).
+struct BorderedSize {
+  int w, h, d;
+};
+BorderedSize bordered_size(const TexImage& img) {
+  return {img.width + 2, img.border_axes >= 2 ? img.height + 2 : 1, img.border_axes == 3 ? img.depth + 2 : 1};
+}
+std::size_t bordered_count(const TexImage& img) {
+  const BorderedSize b = bordered_size(img);
+  return static_cast<std::size_t>(b.w) * static_cast<std::size_t>(b.h) * static_cast<std::size_t>(b.d);
+}
+// Where (i, j, k) is in `bordered`; an axis without a border has one index there.
+std::size_t bordered_index(const TexImage& img, int i, int j, int k) {
+  const BorderedSize b = bordered_size(img);
+  const int y = img.border_axes >= 2 ? j + 1 : 0, z = img.border_axes == 3 ? k + 1 : 0;
+  return (static_cast<std::size_t>(z) * static_cast<std::size_t>(b.h) + static_cast<std::size_t>(y)) * static_cast<std::size_t>(b.w) +
+         static_cast<std::size_t>(i + 1);
+}
+
+// A level's border: none, or on exactly the axes its target has, with an image of that size.
+void check_border(const TexImage& img, int axes, const char* what) {
+  if (img.border_axes == 0) {
+    if (!img.bordered.empty()) throw std::invalid_argument(std::string(what) + ": border texels on a level without a border");
+    return;
+  }
+  if (img.border_axes != axes) throw std::invalid_argument(std::string(what) + ": a border on the wrong number of axes");
+  if (img.bordered.size() != bordered_count(img)) throw std::invalid_argument(std::string(what) + ": border image size does not match");
+}
+
+void check_image(const TexImage& img, bool square, int border_axes, const char* what) {
   if (img.width <= 0 || img.height <= 0 || img.width > kMaxTextureSize || img.height > kMaxTextureSize)
     throw std::invalid_argument(std::string(what) + ": level size must be in 1.." + std::to_string(kMaxTextureSize));
   if (img.depth != 1) throw std::invalid_argument(std::string(what) + ": a level of depth other than 1");
   if (img.texels.size() != static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height))
     throw std::invalid_argument(std::string(what) + ": texel count does not match width * height");
   if (square && img.width != img.height) throw std::invalid_argument(std::string(what) + ": cube map levels must be square");
+  check_border(img, border_axes, what);
 }
 
 // Sides of at most 2048 make w·h·d at most 2^33: no size_t overflow, but more memory than any
@@ -43,6 +73,7 @@ void check_image_3d(const TexImage& img) {
   const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * static_cast<std::size_t>(img.depth);
   if (n > kMax3DTexels) throw std::invalid_argument("make_3d: a level of more than 2^28 texels");
   if (img.texels.size() != n) throw std::invalid_argument("make_3d: texel count does not match width * height * depth");
+  check_border(img, 3, "make_3d");
 }
 
 // round(sum / 4), ties to even: the mean of four 8-bit values.
@@ -75,6 +106,49 @@ TexImage halve_3d(const TexImage& src) {
   return dst;
 }
 
+// The next level of a level with a border: every texel of the result, border included, is
+// rne(sum / 8) of the 2×2×2 block whose source indices are, per axis, (2x, 2x + 1) inside (x, x
+// twice where the source size is 1), and the border index itself twice on the border (−1 from −1,
+// size from size); an axis without a border contributes its single index twice. Inside, that is
+// halve()'s and halve_3d()'s mean exactly; along the border it is the border's own 1D or 2D mean,
+// and a corner is kept.
+TexImage halve_bordered(const TexImage& src) {
+  TexImage dst;
+  dst.width = std::max(1, src.width / 2);
+  dst.height = src.border_axes >= 2 ? std::max(1, src.height / 2) : src.height;
+  dst.depth = src.border_axes == 3 ? std::max(1, src.depth / 2) : src.depth;
+  dst.border_axes = src.border_axes;
+  dst.bordered.resize(bordered_count(dst));
+  const auto pair = [](int x, int dst_n, int src_n, bool border, int (&out)[2]) {
+    if (border && (x < 0 || x >= dst_n)) out[0] = out[1] = x < 0 ? -1 : src_n;
+    else if (src_n > 1) out[0] = 2 * x, out[1] = 2 * x + 1;
+    else out[0] = out[1] = 0;
+  };
+  const int b2 = src.border_axes >= 2 ? 1 : 0, b3 = src.border_axes == 3 ? 1 : 0;
+  for (int z = -b3; z < dst.depth + b3; ++z)
+    for (int y = -b2; y < dst.height + b2; ++y)
+      for (int x = -1; x <= dst.width; ++x) {
+        int ix[2], iy[2], iz[2];
+        pair(x, dst.width, src.width, true, ix);
+        pair(y, dst.height, src.height, b2 != 0, iy);
+        pair(z, dst.depth, src.depth, b3 != 0, iz);
+        std::uint32_t sum[4] = {0, 0, 0, 0};
+        for (int k = 0; k < 8; ++k) {
+          const Rgba8 p = src.bordered[bordered_index(src, ix[k & 1], iy[(k >> 1) & 1], iz[k >> 2])];
+          sum[0] += p.r, sum[1] += p.g, sum[2] += p.b, sum[3] += p.a;
+        }
+        dst.bordered[bordered_index(dst, x, y, z)] = {
+            static_cast<std::uint8_t>(tex::rne_shift(sum[0], 3)), static_cast<std::uint8_t>(tex::rne_shift(sum[1], 3)),
+            static_cast<std::uint8_t>(tex::rne_shift(sum[2], 3)), static_cast<std::uint8_t>(tex::rne_shift(sum[3], 3))};
+      }
+  dst.texels.resize(static_cast<std::size_t>(dst.width) * static_cast<std::size_t>(dst.height) * static_cast<std::size_t>(dst.depth));
+  std::size_t o = 0;
+  for (int z = 0; z < dst.depth; ++z)
+    for (int y = 0; y < dst.height; ++y)
+      for (int x = 0; x < dst.width; ++x) dst.texels[o++] = dst.bordered[bordered_index(dst, x, y, z)];
+  return dst;
+}
+
 TexImage halve(const TexImage& src) {
   TexImage dst;
   dst.width = std::max(1, src.width / 2);
@@ -96,9 +170,40 @@ TexImage halve(const TexImage& src) {
 
 }  // namespace
 
+Rgba8 TexImage::outside(int i, int j, int k, Rgba8 border_color) const {
+  if (border_axes == 0 || i < -1 || i > width) return border_color;
+  if (border_axes >= 2 && (j < -1 || j > height)) return border_color;
+  if (border_axes == 3 && (k < -1 || k > depth)) return border_color;
+  return bordered[bordered_index(*this, i, j, k)];
+}
+
+std::vector<Rgba8> TexImage::with_border() const { return border_axes == 0 ? texels : bordered; }
+
+void TexImage::set(int i, int j, int k, Rgba8 v) {
+  if (i >= 0 && j >= 0 && k >= 0 && i < width && j < height && k < depth)
+    texels[(static_cast<std::size_t>(k) * static_cast<std::size_t>(height) + static_cast<std::size_t>(j)) * static_cast<std::size_t>(width) +
+           static_cast<std::size_t>(i)] = v;
+  if (border_axes != 0) bordered[bordered_index(*this, i, j, k)] = v;
+}
+
+TexImage TexImage::from_bordered(int w, int h, int d, int axes, std::vector<Rgba8> image) {
+  if (axes < 1 || axes > 3 || w < 1 || h < 1 || d < 1 || (axes < 2 && h != 1) || (axes < 3 && d != 1))
+    throw std::invalid_argument("TexImage::from_bordered: sizes or axes out of range");
+  TexImage img;
+  img.width = w, img.height = h, img.depth = d, img.border_axes = axes;
+  if (image.size() != bordered_count(img)) throw std::invalid_argument("TexImage::from_bordered: image size does not match");
+  img.bordered = std::move(image);
+  img.texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(d));
+  std::size_t o = 0;
+  for (int z = 0; z < d; ++z)
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) img.texels[o++] = img.bordered[bordered_index(img, x, y, z)];
+  return img;
+}
+
 Texture Texture::make_2d(BaseFormat format, std::vector<TexImage> levels) {
   if (levels.empty()) throw std::invalid_argument("make_2d: no levels");
-  for (const TexImage& img : levels) check_image(img, false, "make_2d");
+  for (const TexImage& img : levels) check_image(img, false, 2, "make_2d");
   Texture t;
   t.target_ = TextureTarget::Texture2D;
   t.format_ = format;
@@ -108,10 +213,15 @@ Texture Texture::make_2d(BaseFormat format, std::vector<TexImage> levels) {
 }
 
 Texture Texture::make_1d(BaseFormat format, std::vector<TexImage> levels) {
-  for (const TexImage& img : levels)
+  if (levels.empty()) throw std::invalid_argument("make_1d: no levels");
+  for (const TexImage& img : levels) {
+    check_image(img, false, 1, "make_1d");
     if (img.height != 1) throw std::invalid_argument("make_1d: a level of height other than 1");
-  Texture t = make_2d(format, std::move(levels));
+  }
+  Texture t;
   t.target_ = TextureTarget::Texture1D;
+  t.format_ = format;
+  t.faces_[0] = std::move(levels);
   return t;
 }
 
@@ -149,7 +259,7 @@ void Texture::pack() {
 Texture Texture::make_cube(BaseFormat format, std::array<std::vector<TexImage>, 6> faces) {
   for (const auto& levels : faces) {
     if (levels.empty()) throw std::invalid_argument("make_cube: a face has no levels");
-    for (const TexImage& img : levels) check_image(img, true, "make_cube");
+    for (const TexImage& img : levels) check_image(img, true, 2, "make_cube");
   }
   Texture t;
   t.target_ = TextureTarget::CubeMap;
@@ -163,10 +273,12 @@ void Texture::generate_mipmaps() {
     auto& levels = faces_[f];
     levels.resize(1);
     if (target_ == TextureTarget::Texture3D) {
-      while (levels.back().width > 1 || levels.back().height > 1 || levels.back().depth > 1) levels.push_back(halve_3d(levels.back()));
+      while (levels.back().width > 1 || levels.back().height > 1 || levels.back().depth > 1)
+        levels.push_back(levels.back().border_axes ? halve_bordered(levels.back()) : halve_3d(levels.back()));
       continue;
     }
-    while (levels.back().width > 1 || levels.back().height > 1) levels.push_back(halve(levels.back()));
+    while (levels.back().width > 1 || levels.back().height > 1)
+      levels.push_back(levels.back().border_axes ? halve_bordered(levels.back()) : halve(levels.back()));
   }
   pack();
 }
@@ -180,7 +292,7 @@ bool Texture::complete(const SamplerState& s) const {
   if (target_ == TextureTarget::CubeMap) {
     for (int f = 0; f < 6; ++f) {
       const TexImage& img = level(base, f);
-      if (img.width != img.height || img.width != b.width) return false;
+      if (img.width != img.height || img.width != b.width || img.border_axes != b.border_axes) return false;
     }
   }
   if (!is_mipmap(s.min_filter)) return true;
@@ -191,7 +303,7 @@ bool Texture::complete(const SamplerState& s) const {
       if (i >= level_count(f)) return false;
       const TexImage& img = level(i, f);
       if (img.width != std::max(1, b.width >> (i - base)) || img.height != std::max(1, b.height >> (i - base)) ||
-          img.depth != std::max(1, b.depth >> (i - base)))
+          img.depth != std::max(1, b.depth >> (i - base)) || img.border_axes != b.border_axes)
         return false;
     }
   }
@@ -442,7 +554,7 @@ Rgba8 fetch(const TexImage& img, int i, int j) {
 Rgba8 nearest_texel(const Setup& st, const TexImage& img, double s, double t) {
   const NearestAxis a = nearest_axis(st.wrap_s, s, img.width);
   const NearestAxis b = nearest_axis(st.wrap_t, t, img.height);
-  if (a.outside || b.outside) return st.border;
+  if (a.outside || b.outside) return img.outside(a.i, b.i, 0, st.border);
   return fetch(img, a.i, b.i);
 }
 
@@ -455,7 +567,7 @@ Rgba8 nearest_texel_3d(const Setup& st, const TexImage& img, const Point& p) {
   const NearestAxis a = nearest_axis(st.wrap_s, p.s, img.width);
   const NearestAxis b = nearest_axis(st.wrap_t, p.t, img.height);
   const NearestAxis c = nearest_axis(st.wrap_r, p.r, img.depth);
-  if (a.outside || b.outside || c.outside) return st.border;
+  if (a.outside || b.outside || c.outside) return img.outside(a.i, b.i, c.i, st.border);
   return img.at(a.i, b.i, c.i);
 }
 
@@ -464,10 +576,10 @@ Rgba8 nearest_texel_3d(const Setup& st, const TexImage& img, const Point& p) {
 Accum linear_sum(const Setup& st, const TexImage& img, double s, double t) {
   const LinearAxis a = linear_axis(st.wrap_s, s, img.width);
   const LinearAxis b = linear_axis(st.wrap_t, t, img.height);
-  const Rgba8 t00 = (a.out0 || b.out0) ? st.border : fetch(img, a.i0, b.i0);
-  const Rgba8 t10 = (a.out1 || b.out0) ? st.border : fetch(img, a.i1, b.i0);
-  const Rgba8 t01 = (a.out0 || b.out1) ? st.border : fetch(img, a.i0, b.i1);
-  const Rgba8 t11 = (a.out1 || b.out1) ? st.border : fetch(img, a.i1, b.i1);
+  const Rgba8 t00 = (a.out0 || b.out0) ? img.outside(a.i0, b.i0, 0, st.border) : fetch(img, a.i0, b.i0);
+  const Rgba8 t10 = (a.out1 || b.out0) ? img.outside(a.i1, b.i0, 0, st.border) : fetch(img, a.i1, b.i0);
+  const Rgba8 t01 = (a.out0 || b.out1) ? img.outside(a.i0, b.i1, 0, st.border) : fetch(img, a.i0, b.i1);
+  const Rgba8 t11 = (a.out1 || b.out1) ? img.outside(a.i1, b.i1, 0, st.border) : fetch(img, a.i1, b.i1);
   const std::uint32_t a1 = a.w1, a0 = kOne - a1, b1 = b.w1, b0 = kOne - b1;
   const std::uint32_t w00 = a0 * b0, w10 = a1 * b0, w01 = a0 * b1, w11 = a1 * b1;
   Accum r;
@@ -496,7 +608,7 @@ Accum linear_sum_3d(const Setup& st, const TexImage& img, const Point& p) {
       out = out || (hi ? ax[a].out1 : ax[a].out0);
     }
     if (w == 0) continue;  // adds nothing
-    const Rgba8 t = out ? st.border : img.at(idx[0], idx[1], idx[2]);
+    const Rgba8 t = out ? img.outside(idx[0], idx[1], idx[2], st.border) : img.at(idx[0], idx[1], idx[2]);
     r.c[0] += w * t.r, r.c[1] += w * t.g, r.c[2] += w * t.b, r.c[3] += w * t.a;
   }
   return r;

@@ -56,11 +56,31 @@ struct TexImage {
   int height = 0;
   std::vector<Rgba8> texels;  // width * height * depth, row-major from row 0, slice after slice
   int depth = 1;
+  // Border width 1 (GL 1.5 §3.8.1): 0 for a level without a border, else the number of axes that
+  // have one (1 for a 1D level, 2 for a 2D or cube face level, 3 for a 3D level). `bordered`
+  // then holds the level with its border, (width + 2) texels per row, height + 2 rows when
+  // border_axes >= 2 (else one), depth + 2 slices when border_axes == 3 (else one), index −1
+  // first. Its interior equals `texels`; lookups read it only for an index just outside the level.
+  int border_axes = 0;
+  std::vector<Rgba8> bordered{};
   Rgba8 at(int x, int y) const { return texels[static_cast<std::size_t>(y) * width + x]; }
   Rgba8 at(int x, int y, int z) const {
     return texels[(static_cast<std::size_t>(z) * static_cast<std::size_t>(height) + static_cast<std::size_t>(y)) * static_cast<std::size_t>(width) +
                   static_cast<std::size_t>(x)];
   }
+  // The texel at an index outside the level (§3.8.8): the border texel when the level has a
+  // border and every index is within [−1, size] on the axes that have one, else
+  // TEXTURE_BORDER_COLOR. Axes without a border ignore their index (a 1D level's t, a 2D level's r).
+  Rgba8 outside(int i, int j, int k, Rgba8 border_color) const;
+  // The level with its border as GL stores it, (w + 2b) × (h + 2b) × (d + 2b) texels for the
+  // axes that have one (b = 1), row-major from index −b; `texels` for a level without a border.
+  std::vector<Rgba8> with_border() const;
+  // Writes texel (i, j, k), −1 <= i <= width etc. on the border axes, 0 <= i < width elsewhere, into
+  // `texels` and `bordered`. The index must be valid.
+  void set(int i, int j, int k, Rgba8 v);
+  // A level of interior size w × h × d with a border on `axes` axes, from the image GL stores
+  // (with_border()'s layout). std::invalid_argument if the sizes do not match.
+  static TexImage from_bordered(int w, int h, int d, int axes, std::vector<Rgba8> image);
   friend bool operator==(const TexImage&, const TexImage&) = default;
 };
 

@@ -107,11 +107,27 @@ int wrap_index(Wrap w, Wide i, int n) {
   return static_cast<int>(i);  // outside [0, n) reads the border
 }
 
-// The texel (i, j, k) of an image, or TEXTURE_BORDER_COLOR for an index outside it (§3.8.8).
+// The texel (i, j, k) of an image (§3.8.8). Without a border: the image's texel, or
+// TEXTURE_BORDER_COLOR for an index outside it. With one (border width b = 1 on the level's
+// border_axes axes): every texel, inside too, is read from the bordered image GL specified, in
+// which index −b..size−1+b of a bordered axis is at index + b; an index beyond that reads the
+// border colour; an axis without a border has one index, whatever the lookup asks.
 Rgba8 texel(const TexImage& img, const SamplerState& s, const int (&ijk)[3]) {
   const auto [i, j, k] = ijk;
-  if (i < 0 || j < 0 || k < 0 || i >= img.width || j >= img.height || k >= img.depth) return s.border_color;
-  return img.at(i, j, k);
+  if (img.border_axes == 0) {
+    if (i < 0 || j < 0 || k < 0 || i >= img.width || j >= img.height || k >= img.depth) return s.border_color;
+    return img.at(i, j, k);
+  }
+  const int sizes[3] = {img.width, img.height, img.depth};
+  const int index[3] = {i, j, k};
+  long long offset = 0, stride = 1;
+  for (int a = 0; a < 3; ++a) {
+    if (a >= img.border_axes) break;  // this axis and the later ones have a single index
+    if (index[a] < -1 || index[a] > sizes[a]) return s.border_color;
+    offset += (index[a] + 1) * stride;
+    stride *= sizes[a] + 2;
+  }
+  return img.bordered[static_cast<std::size_t>(offset)];
 }
 
 // The coordinates of one lookup: s, t and (3D textures, dims = 3) r, as exact fixed point.
