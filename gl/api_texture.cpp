@@ -332,15 +332,37 @@ bool not_2d_image_target(GLenum target) { return object_target(target) == GL_TEX
 // How many levels a target's images may have (GL 1.5 §3.8.1: level <= log2 of the largest size).
 int level_limit(GLenum target) { return object_target(target) == GL_TEXTURE_3D ? kMax3DTextureLevels : kMaxTextureLevels; }
 
-// glTexImage2D's checks (GL 1.5 §3.8.1); the error to record, or GL_NO_ERROR.
-GLenum check_image(GLint level, GLsizei w, GLsizei h, GLint border, bool cube, std::string& why) {
+// A level's border width (GL 1.5 §3.8.1: 0 or 1) and the axes that have it: a 1D image has a
+// border in s only, a 3D one in s, t and r.
+int border_axes_of(GLenum target) {
+  const GLenum t = object_target(target);
+  return t == GL_TEXTURE_1D ? 1 : t == GL_TEXTURE_3D ? 3 : 2;
+}
+bool border_ok(GLint border) { return border == 0 || border == 1; }
+
+// glTexImage1D/2D's checks (GL 1.5 §3.8.1) on the sizes GL is given, which include the border
+// (w = w_t + 2·border; a 1D image's h is 1); the error to record, or GL_NO_ERROR.
+GLenum check_image(GLint level, GLsizei w, GLsizei h, GLint border, bool cube, bool one_d, std::string& why) {
   if (level < 0 || level >= kMaxTextureLevels) return why = "level out of range", GL_INVALID_VALUE;
-  if (w < 0 || h < 0 || w > kMaxTextureSize || h > kMaxTextureSize) return why = "size out of range", GL_INVALID_VALUE;
-  if ((w >> level) > kMaxTextureSize || (h >> level) > kMaxTextureSize) return why = "size out of range", GL_INVALID_VALUE;
-  if (border != 0) return why = "texture borders are not supported (border must be 0)", GL_INVALID_VALUE;
+  if (!border_ok(border)) return why = "border must be 0 or 1", GL_INVALID_VALUE;
+  const long long iw = static_cast<long long>(w) - 2 * border, ih = one_d ? h : static_cast<long long>(h) - 2 * border;
+  if (iw < 0 || ih < 0 || iw > kMaxTextureSize || ih > kMaxTextureSize) return why = "size out of range", GL_INVALID_VALUE;
+  if ((iw >> level) > kMaxTextureSize || (ih >> level) > kMaxTextureSize) return why = "size out of range", GL_INVALID_VALUE;
   if (cube && w != h) return why = "cube-map faces must be square", GL_INVALID_VALUE;
   return GL_NO_ERROR;
 }
+
+// The level GL specified as a w × h × d image with its border (`border` 0 or 1 on `axes` axes;
+// sizes valid): the interior, and the border texels raster reads beyond it.
+TexImage level_image(GLsizei w, GLsizei h, GLsizei d, GLint border, int axes, std::vector<Rgba8> full) {
+  if (border == 0) return TexImage{w, h, std::move(full), d};
+  return TexImage::from_bordered(w - 2, axes >= 2 ? h - 2 : h, axes == 3 ? d - 2 : d, axes, std::move(full));
+}
+// A level's border width, and the sizes GL reports for it (border included).
+int border_of(const TexImage& img) { return img.border_axes == 0 ? 0 : 1; }
+int full_width(const TexImage& img) { return img.width + 2 * border_of(img); }
+int full_height(const TexImage& img) { return img.height + (img.border_axes >= 2 ? 2 : 0); }
+int full_depth(const TexImage& img) { return img.depth + (img.border_axes == 3 ? 2 : 0); }
 
 void invalidate(TextureObject& t) { t.built_valid = false; }
 
@@ -350,7 +372,9 @@ void maybe_generate(TextureObject& t, int face, int level) {
   if (!t.generate_mipmap || level != t.sampler.base_level || !t.faces[face][level]) return;
   const Level& base = *t.faces[face][level];
   if (base.image.width == 0 || base.image.height == 0) return;
-  Texture tex = t.target == GL_TEXTURE_3D ? Texture::make_3d(base.format, {base.image}) : Texture::make_2d(base.format, {base.image});
+  Texture tex = t.target == GL_TEXTURE_3D   ? Texture::make_3d(base.format, {base.image})
+                : t.target == GL_TEXTURE_1D ? Texture::make_1d(base.format, {base.image})
+                                            : Texture::make_2d(base.format, {base.image});
   tex.generate_mipmaps();
   for (int l = 1; l < tex.level_count() && level + l < level_limit(t.target); ++l)
     t.faces[face][level + l] = Level{tex.level(l), base.format, base.internal_format};
@@ -366,43 +390,46 @@ void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, 
   if (!base_format_of(internal_format, bf))
     return ctx->set_error(GL_INVALID_VALUE, "internal format " + token_name(static_cast<GLenum>(internal_format)) + " is not one GL 1.5 lists");
   if (!color_image_ok(ctx, format, type)) return;
+  const int axes = border_axes_of(target);
   std::string why;
-  const GLenum e = check_image(level, w, h, border, cube, why);
+  const GLenum e = check_image(level, w, h, border, cube, axes == 1, why);
+  // A level of no texels inside its border is absent, as a zero-size image is.
+  const bool empty = w - 2 * border <= 0 || (axes >= 2 ? h - 2 * border : h) <= 0;
   if (proxy) {
     // GL 1.5 §3.8.1: a proxy records the level's size and format when the image could be made
     // and zeroes its level state when it could not (level and border errors stay errors).
     TextureObject& px = proxy_object(ctx, target);
     if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
-    if (border != 0) return ctx->set_error(GL_INVALID_VALUE, "texture borders are not supported (border must be 0)");
-    if (e != GL_NO_ERROR || w == 0 || h == 0) px.faces[0][level].reset();
-    else px.faces[0][level] = Level{TexImage{w, h, {}}, bf, internal_format};
+    if (!border_ok(border)) return ctx->set_error(GL_INVALID_VALUE, "border must be 0 or 1");
+    if (e != GL_NO_ERROR || empty) {
+      px.faces[0][level].reset();
+    } else {
+      TexImage img{w - 2 * border, axes >= 2 ? h - 2 * border : h, {}};
+      img.border_axes = border ? axes : 0;
+      px.faces[0][level] = Level{std::move(img), bf, internal_format};
+    }
     return;
   }
   if (e != GL_NO_ERROR) return ctx->set_error(e, why);
   TextureObject* obj = ctx->bound_texture(object_target(target));
   if (!obj) return;
+  if (empty) {
+    obj->faces[face][level].reset();
+    maybe_generate(*obj, face, level);
+    return invalidate(*obj);
+  }
   Level lv;
   lv.format = bf;
   lv.internal_format = internal_format;
-  lv.image.width = w;
-  lv.image.height = h;
   try {
-    lv.image.texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    std::vector<Rgba8> full(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    if (data) unpack_colors(ctx, format, type, w, h, data, full.data());  // NULL data: contents undefined; ffraster's are zero
+    to_base_format(bf, full);
+    lv.image = level_image(w, h, 1, border, axes, std::move(full));
   } catch (const std::exception&) {
-    return ctx->set_error(GL_OUT_OF_MEMORY, "cannot allocate the texture image");
+    return ctx->set_error(GL_OUT_OF_MEMORY, "cannot allocate or unpack the texture image");
   }
-  if (data && w > 0 && h > 0) {
-    try {
-      unpack_colors(ctx, format, type, w, h, data, lv.image.texels.data());
-    } catch (const std::exception&) {
-      return ctx->set_error(GL_OUT_OF_MEMORY, "cannot unpack the texture image");
-    }
-    to_base_format(bf, lv.image.texels);
-  } else {
-    to_base_format(bf, lv.image.texels);  // NULL data: contents undefined; ffraster's are zero
-  }
-  if (w == 0 || h == 0) obj->faces[face][level].reset();  // a zero-size image: the level is absent
-  else obj->faces[face][level] = std::move(lv);
+  obj->faces[face][level] = std::move(lv);
   maybe_generate(*obj, face, level);
   invalidate(*obj);
 }
@@ -417,7 +444,10 @@ void tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo,
   TextureObject* obj = ctx->bound_texture(object_target(target));
   if (!obj || !obj->faces[face][level]) return ctx->set_error(GL_INVALID_OPERATION, "the level has no image");
   Level& lv = *obj->faces[face][level];
-  if (w < 0 || h < 0 || xo < 0 || yo < 0 || static_cast<long long>(xo) + w > lv.image.width || static_cast<long long>(yo) + h > lv.image.height)
+  // GL 1.5 §3.8.2: the region may cover the border, offsets from −border.
+  const int bx = border_of(lv.image), by = lv.image.border_axes >= 2 ? 1 : 0;
+  if (w < 0 || h < 0 || xo < -bx || yo < -by || static_cast<long long>(xo) + w > lv.image.width + bx ||
+      static_cast<long long>(yo) + h > lv.image.height + by)
     return ctx->set_error(GL_INVALID_VALUE, "the region lies outside the level");
   if (w == 0 || h == 0 || !data) return;
   std::vector<Rgba8> sub;
@@ -428,9 +458,14 @@ void tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo,
     return ctx->set_error(GL_OUT_OF_MEMORY, "cannot unpack the texture image");
   }
   to_base_format(lv.format, sub);
-  for (int y = 0; y < h; ++y)
-    std::copy_n(sub.begin() + static_cast<std::ptrdiff_t>(y) * w, w,
-                lv.image.texels.begin() + static_cast<std::ptrdiff_t>(yo + y) * lv.image.width + xo);
+  if (lv.image.border_axes != 0) {
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) lv.image.set(xo + x, yo + y, 0, sub[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)]);
+  } else {
+    for (int y = 0; y < h; ++y)
+      std::copy_n(sub.begin() + static_cast<std::ptrdiff_t>(y) * w, w,
+                  lv.image.texels.begin() + static_cast<std::ptrdiff_t>(yo + y) * lv.image.width + xo);
+  }
   maybe_generate(*obj, face, level);
   invalidate(*obj);
 }
@@ -461,29 +496,37 @@ void tex_image_3d(Context* ctx, GLenum target, GLint level, GLint internal_forma
     return ctx->set_error(GL_INVALID_VALUE, "internal format " + token_name(static_cast<GLenum>(internal_format)) + " is not one GL 1.5 lists");
   if (!color_image_ok(ctx, format, type)) return;
   if (level < 0 || level >= kMax3DTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range (MAX_3D_TEXTURE_SIZE is 2048)");
-  if (border != 0) return ctx->set_error(GL_INVALID_VALUE, "texture borders are not supported (border must be 0)");
-  if (w < 0 || h < 0 || d < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
-  const bool sizes_ok = w <= kMax3DTextureSize && h <= kMax3DTextureSize && d <= kMax3DTextureSize;
+  if (!border_ok(border)) return ctx->set_error(GL_INVALID_VALUE, "border must be 0 or 1");
+  // The sizes GL is given include the border: the interior is w − 2·border etc.
+  const long long iw = static_cast<long long>(w) - 2 * border, ih = static_cast<long long>(h) - 2 * border,
+                  id = static_cast<long long>(d) - 2 * border;
+  if (iw < 0 || ih < 0 || id < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
+  const bool sizes_ok = iw <= kMax3DTextureSize && ih <= kMax3DTextureSize && id <= kMax3DTextureSize;
   if (proxy) {
     // GL 1.5 §3.8.1: a proxy records the level when the image could be made, else zeroes it.
     auto& px = ctx->proxy_3d.faces[0][static_cast<std::size_t>(level)];
-    if (!volume_fits(w, h, d)) px.reset();
-    else px = Level{TexImage{w, h, {}, d}, bf, internal_format};
+    if (!sizes_ok || !volume_fits(w, h, d) || iw == 0 || ih == 0 || id == 0) {
+      px.reset();
+    } else {
+      TexImage img{static_cast<int>(iw), static_cast<int>(ih), {}, static_cast<int>(id)};
+      img.border_axes = border ? 3 : 0;
+      px = Level{std::move(img), bf, internal_format};
+    }
     return;
   }
   if (!sizes_ok) return ctx->set_error(GL_INVALID_VALUE, "size out of range (MAX_3D_TEXTURE_SIZE is 2048)");
   TextureObject* obj = ctx->bound_texture(GL_TEXTURE_3D);
   if (!obj) return;
   Level lv;
-  if (w > 0 && h > 0 && d > 0) {
+  if (iw > 0 && ih > 0 && id > 0) {
     if (!volume_fits(w, h, d)) return ctx->set_error(GL_OUT_OF_MEMORY, "a 3D level of more than 2^28 texels");
     lv.format = bf;
     lv.internal_format = internal_format;
-    lv.image = TexImage{w, h, {}, d};
     try {
-      lv.image.texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(d));
-      if (data) unpack_volume(ctx, format, type, w, h, d, data, bf, lv.image.texels);
-      else to_base_format(bf, lv.image.texels);  // NULL data: contents undefined; ffraster's are zero
+      std::vector<Rgba8> full(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(d));
+      if (data) unpack_volume(ctx, format, type, w, h, d, data, bf, full);
+      else to_base_format(bf, full);  // NULL data: contents undefined; ffraster's are zero
+      lv.image = level_image(w, h, d, border, 3, std::move(full));
     } catch (const std::exception&) {
       return ctx->set_error(GL_OUT_OF_MEMORY, "cannot allocate or unpack the texture image");
     }
@@ -508,7 +551,9 @@ Level* sub_volume_level(Context* ctx, GLint level, GLint xo, GLint yo, GLint zo,
     return nullptr;
   }
   Level& lv = *obj->faces[0][static_cast<std::size_t>(level)];
-  const auto inside = [](GLint o, GLsizei n, int size) { return o >= 0 && n >= 0 && static_cast<long long>(o) + n <= size; };
+  // GL 1.5 §3.8.2: offsets from −border, the region within the image with its border.
+  const int b = border_of(lv.image);
+  const auto inside = [b](GLint o, GLsizei n, int size) { return o >= -b && n >= 0 && static_cast<long long>(o) + n <= size + b; };
   if (!inside(xo, w, lv.image.width) || !inside(yo, h, lv.image.height) || !inside(zo, d, lv.image.depth)) {
     ctx->set_error(GL_INVALID_VALUE, "the region lies outside the level");
     return nullptr;
@@ -529,6 +574,12 @@ void tex_sub_image_3d(Context* ctx, GLint level, GLint xo, GLint yo, GLint zo, G
     return ctx->set_error(GL_OUT_OF_MEMORY, "cannot unpack the texture image");
   }
   TexImage& img = lv->image;
+  if (img.border_axes != 0) {
+    std::size_t o = 0;
+    for (int z = 0; z < d; ++z)
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) img.set(xo + x, yo + y, zo + z, sub[o++]);
+  } else {
   for (int z = 0; z < d; ++z)
     for (int y = 0; y < h; ++y) {
       const std::size_t from = (static_cast<std::size_t>(z) * static_cast<std::size_t>(h) + static_cast<std::size_t>(y)) * static_cast<std::size_t>(w);
@@ -536,6 +587,7 @@ void tex_sub_image_3d(Context* ctx, GLint level, GLint xo, GLint yo, GLint zo, G
                               static_cast<std::size_t>(img.width)) + static_cast<std::size_t>(xo);
       std::copy_n(sub.begin() + static_cast<std::ptrdiff_t>(from), w, img.texels.begin() + static_cast<std::ptrdiff_t>(to));
     }
+  }
   TextureObject& obj = *ctx->bound_texture(GL_TEXTURE_3D);
   maybe_generate(obj, 0, level);
   invalidate(obj);
@@ -792,10 +844,10 @@ void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pn
     return 0;
   };
   switch (pname) {
-    case GL_TEXTURE_WIDTH: *out = out_value<T>(lv ? lv->image.width : 0); return;
-    case GL_TEXTURE_HEIGHT: *out = out_value<T>(lv ? lv->image.height : 0); return;
-    case GL_TEXTURE_DEPTH: *out = out_value<T>(lv ? lv->image.depth : 0); return;
-    case GL_TEXTURE_BORDER: *out = 0; return;
+    case GL_TEXTURE_WIDTH: *out = out_value<T>(lv ? full_width(lv->image) : 0); return;
+    case GL_TEXTURE_HEIGHT: *out = out_value<T>(lv ? full_height(lv->image) : 0); return;
+    case GL_TEXTURE_DEPTH: *out = out_value<T>(lv ? full_depth(lv->image) : 0); return;
+    case GL_TEXTURE_BORDER: *out = out_value<T>(lv ? border_of(lv->image) : 0); return;
     case GL_TEXTURE_INTERNAL_FORMAT: *out = out_value<T>(lv ? lv->internal_format : 1); return;
     case GL_TEXTURE_RED_SIZE: *out = out_value<T>(bits(0)); return;
     case GL_TEXTURE_GREEN_SIZE: *out = out_value<T>(bits(1)); return;
@@ -951,7 +1003,7 @@ void glCopyTexImage2D(GLenum target, GLint level, GLenum internal_format, GLint 
       internal_format == 4)
     return ctx->set_error(GL_INVALID_ENUM, "internal format " + token_name(internal_format) + " is not a copy format");
   std::string why;
-  if (const GLenum e = check_image(level, w, h, border, cube, why); e != GL_NO_ERROR) return ctx->set_error(e, why);
+  if (const GLenum e = check_image(level, w, h, border, cube, false, why); e != GL_NO_ERROR) return ctx->set_error(e, why);
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, h);
   // The copy is a glTexImage2D of the framebuffer's RGBA bytes.
   PixelStore saved = ctx->c.unpack;
@@ -996,7 +1048,7 @@ void glCopyTexImage1D(GLenum target, GLint level, GLenum internal_format, GLint 
       internal_format == 4)
     return ctx->set_error(GL_INVALID_ENUM, "internal format " + token_name(internal_format) + " is not a copy format");
   std::string why;
-  if (const GLenum e = check_image(level, w, 1, border, false, why); e != GL_NO_ERROR) return ctx->set_error(e, why);
+  if (const GLenum e = check_image(level, w, 1, border, false, true, why); e != GL_NO_ERROR) return ctx->set_error(e, why);
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, 1);
   PixelStore saved = ctx->c.unpack;
   ctx->c.unpack = PixelStore{};
@@ -1059,8 +1111,9 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   const TextureObject* obj = ctx->bound_texture(object_target(target));
   if (!obj || !obj->faces[face][level] || !out) return;
   const Level& lv = *obj->faces[face][level];
-  // GL 1.5 §6.1.4: the image's components as R, G, B, A with L in R (not R + G + B).
-  std::vector<Rgba8> px = lv.image.texels;
+  // GL 1.5 §6.1.4: the image's components as R, G, B, A with L in R (not R + G + B), the border
+  // included.
+  std::vector<Rgba8> px = lv.image.with_border();
   for (Rgba8& p : px) {
     switch (lv.format) {
       case BaseFormat::Alpha: p = {0, 0, 0, p.a}; break;
@@ -1072,15 +1125,15 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   }
   if (pf == pixels::Format::Luminance || pf == pixels::Format::LuminanceAlpha)
     for (Rgba8& p : px) p.g = p.b = 0;  // so that the pack's R + G + B is R
-  const TexImage& img = lv.image;
+  const int fw = full_width(lv.image), fh = full_height(lv.image), fd = full_depth(lv.image);
   const pixels::Store st = store_of(ctx->c.pack);
-  if (target != GL_TEXTURE_3D) return pixels::pack(pf, pt, img.width, img.height, px.data(), st, out);
+  if (target != GL_TEXTURE_3D) return pixels::pack(pf, pt, fw, fh, px.data(), st, out);
   // A 3D image packs image after image under PACK_IMAGE_HEIGHT and PACK_SKIP_IMAGES.
-  const auto stride = pixels::image_stride(pf, pt, img.width, img.height, st);
+  const auto stride = pixels::image_stride(pf, pt, fw, fh, st);
   if (!stride) return ctx->set_error(GL_INVALID_OPERATION, "the image does not fit in an address space under this pixel store");
-  const std::size_t slice = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
-  for (int k = 0; k < img.depth; ++k)
-    pixels::pack(pf, pt, img.width, img.height, px.data() + static_cast<std::size_t>(k) * slice, st,
+  const std::size_t slice = static_cast<std::size_t>(fw) * static_cast<std::size_t>(fh);
+  for (int k = 0; k < fd; ++k)
+    pixels::pack(pf, pt, fw, fh, px.data() + static_cast<std::size_t>(k) * slice, st,
                  static_cast<std::uint8_t*>(out) + (static_cast<std::size_t>(st.skip_images) + static_cast<std::size_t>(k)) * *stride);
 }
 

@@ -75,6 +75,11 @@ struct Writer {
     } else {
       def["levels"] = level_files(0);
     }
+    for (int f = 0; f < t.face_count(); ++f)
+      for (int l = 0; l < t.level_count(f); ++l)
+        if (t.level(l, f).border_axes != 0)
+          note("scene files hold no texture borders: a level's border texels are left out, and the replay reads "
+               "TEXTURE_BORDER_COLOR where GL reads them");
     if (t.target() == TextureTarget::Texture1D)
       note("a 1D texture is written as a 2D image of height 1, which the replay samples at the draw's t (GL ignores t)");
     if (t.target() == TextureTarget::Texture3D)

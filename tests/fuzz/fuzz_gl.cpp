@@ -412,7 +412,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const GLint level = static_cast<GLint>(in.byte() % 6) - 1;
         const GLint x = static_cast<GLint>(in.byte() % 24) - 4, y = static_cast<GLint>(in.byte() % 24) - 4;
         const GLsizei w = in.pick(kSizes), h = in.pick(kSizes);
-        if (in.byte() & 1) glCopyTexImage2D(target, level, static_cast<GLenum>(in.pick(kInternalFormats)), x, y, w, h, 0);
+        const std::uint8_t k = in.byte();
+        if (k & 1) glCopyTexImage2D(target, level, static_cast<GLenum>(in.pick(kInternalFormats)), x, y, w, h, (k >> 1) & 1);
         else glCopyTexSubImage2D(target, level, static_cast<GLint>(in.byte() % 6) - 1, static_cast<GLint>(in.byte() % 6) - 1, x, y, w, h);
         break;
       }
