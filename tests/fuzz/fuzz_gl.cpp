@@ -1008,9 +1008,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         break;
       }
-      case 49: {  // glCopyTexSubImage3D, glGetTexImage of a 3D level, the 3D binding, enable, WRAP_R
+      case 49: {  // glCopyTexSubImage3D, glGetTexImage of a 3D level, the 3D binding, enable, WRAP_R; 1D images
         const GLint level = static_cast<GLint>(in.byte() % 6) - 1;
-        switch (in.byte() % 4) {
+        switch (in.byte() % 6) {
+          case 4: {  // glTexImage1D (border 0 or 1, the proxy too) or glTexSubImage1D
+            const std::uint8_t k = in.byte();
+            const GLenum target = k & 0x40 ? GL_PROXY_TEXTURE_1D : (k & 0x20 ? GL_TEXTURE_2D : GL_TEXTURE_1D);
+            const GLsizei w = in.pick(kSizes);
+            const GLenum fmt = in.pick(kFormats), type = in.pick(kTypes);
+            const void* pixels = (k & 0x80) ? nullptr : arena + (k & 0x1f) * 16;
+            if (k & 1) glTexImage1D(target, level, in.pick(kInternalFormats), w, (k >> 1) & 1, fmt, type, pixels);
+            else glTexSubImage1D(target, level, static_cast<GLint>(in.byte() % 20) - 2, w, fmt, type, pixels);
+            break;
+          }
+          case 5: {  // glCopyTexImage1D (border 0 or 1) or glCopyTexSubImage1D
+            const std::uint8_t k = in.byte();
+            const GLint x = static_cast<GLint>(in.byte() % 24) - 4, y = static_cast<GLint>(in.byte() % 24) - 4;
+            const GLsizei w = in.pick(kSizes);
+            if (k & 1) glCopyTexImage1D(GL_TEXTURE_1D, level, static_cast<GLenum>(in.pick(kInternalFormats)), x, y, w, (k >> 1) & 1);
+            else glCopyTexSubImage1D(GL_TEXTURE_1D, level, static_cast<GLint>(in.byte() % 6) - 1, x, y, w);
+            break;
+          }
           case 0: {
             const GLint x = static_cast<GLint>(in.byte() % 24) - 4, y = static_cast<GLint>(in.byte() % 24) - 4;
             const GLsizei w = in.pick(kSizes), h = in.pick(kSizes);
