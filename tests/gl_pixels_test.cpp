@@ -849,7 +849,8 @@ TEST_F(Pixels, VolumeImageErrorsProxyAndQueries) {
       {GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, -2, 0, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},
       {GL_TEXTURE_3D, 0, GL_RGBA, 4096, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},
       {GL_TEXTURE_3D, 0, GL_RGBA, 1, 1, 2049, 0, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},
-      {GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},
+      {GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},
+      {GL_TEXTURE_3D, 0, GL_RGBA, 3, 3, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, GL_INVALID_VALUE},  // d < 2·border
       {GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, 0x1234, GL_UNSIGNED_BYTE, GL_INVALID_ENUM},
       {GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, 0x1234, GL_INVALID_ENUM},
       {GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, GL_INVALID_OPERATION},
@@ -913,8 +914,8 @@ TEST_F(Pixels, VolumeImageErrorsProxyAndQueries) {
   EXPECT_EQ(proxy(2048, 2048, 2048), (std::array<GLint, 3>{0, 0, 0}));
   EXPECT_EQ(proxy(2048, 2048, 64, 3), (std::array<GLint, 3>{2048, 2048, 64}));
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
-  glTexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_RGB, 2, 2, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));  // a border is an error, proxy or not
+  glTexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_RGB, 4, 4, 4, 2, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));  // a border other than 0 or 1 is an error, proxy or not
   // The real texture is untouched by its proxy.
   glGetTexLevelParameteriv(GL_TEXTURE_3D, 0, GL_TEXTURE_WIDTH, &n);
   EXPECT_EQ(n, 2);
