@@ -37,7 +37,7 @@ const char* kExtensions =
     "GL_SGIS_texture_lod GL_SGIS_generate_mipmap GL_EXT_rescale_normal GL_EXT_separate_specular_color "
     "GL_EXT_copy_texture GL_EXT_subtexture GL_EXT_abgr GL_IBM_texture_mirrored_repeat GL_NV_blend_square "
     "GL_EXT_provoking_vertex GL_ARB_occlusion_query GL_EXT_stencil_wrap GL_ARB_point_parameters GL_EXT_point_parameters "
-    "GL_ARB_window_pos GL_EXT_vertex_array";
+    "GL_ARB_window_pos GL_EXT_vertex_array GL_EXT_texture3D";
 
 bool fill(Context* ctx, GLenum pname, Values& out) {
   const ServerState& s = ctx->s;

@@ -1077,6 +1077,13 @@ void glTexImage3D(GLenum target, GLint level, GLint internal_format, GLsizei w, 
   tex_image_3d(ctx, target, level, internal_format, w, h, d, border, format, type, data);
 }
 
+// EXT_texture3D's name for it takes the internal format as a GLenum, so the generated aliases
+// (which forward only names with their core function's parameters) do not cover it.
+void glTexImage3DEXT(GLenum target, GLint level, GLenum internal_format, GLsizei w, GLsizei h, GLsizei d, GLint border, GLenum format,
+                     GLenum type, const GLvoid* data) {
+  glTexImage3D(target, level, static_cast<GLint>(internal_format), w, h, d, border, format, type, data);
+}
+
 void glTexSubImage3D(GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
                      const GLvoid* data) {
   FFR_ENTER_OUTSIDE(glTexSubImage3D, target, level, xo, yo, zo, w, h, d, format, type, data);

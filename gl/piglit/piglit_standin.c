@@ -5,7 +5,9 @@
 #include "piglit_standin.h"
 
 #include <GL/osmesa.h>
+#include <math.h>
 #include <stdarg.h>
+#include <string.h>
 
 int piglit_automatic = 0; /* 1 with -auto, as in piglit */
 bool piglit_khr_no_error = false;
@@ -315,8 +317,47 @@ static const struct {
     NAME(GL_RGB_SCALE), NAME(GL_ALPHA_SCALE), NAME(GL_TEXTURE), NAME(GL_CONSTANT), NAME(GL_PRIMARY_COLOR),
     NAME(GL_PREVIOUS), NAME(GL_TEXTURE0), NAME(GL_TEXTURE1), NAME(GL_TEXTURE2), NAME(GL_TEXTURE3),
     NAME(GL_TEXTURE4), NAME(GL_TEXTURE5), NAME(GL_TEXTURE6), NAME(GL_TEXTURE7),
+    /* sized formats, wrap modes and filters (texwrap) */
+    NAME(GL_RGBA8), NAME(GL_REPEAT), NAME(GL_CLAMP), NAME(GL_CLAMP_TO_EDGE), NAME(GL_CLAMP_TO_BORDER),
+    NAME(GL_MIRRORED_REPEAT), NAME(GL_NEAREST), NAME(GL_LINEAR),
 };
 #undef NAME
+
+GLenum piglit_get_gl_enum_from_name(const char* name) {
+  for (size_t i = 0; i < ARRAY_SIZE(kNames); ++i)
+    if (strcmp(kNames[i].name, name) == 0) return kNames[i].value;
+  printf("piglit stand-in: unknown enum name %s\n", name);
+  piglit_report_result(PIGLIT_FAIL);
+}
+
+/* ---- what the selected tests reach only past a check that skips them --------------------- */
+
+void piglit_require_GLSL_version(int version_times_100) {
+  printf("piglit stand-in: GLSL %d.%02d is required; a GL 1.x context has no GLSL\n", version_times_100 / 100,
+         version_times_100 % 100);
+  piglit_report_result(PIGLIT_SKIP);
+}
+GLuint piglit_compile_shader_text(GLenum target, const char* text) {
+  (void)target, (void)text;
+  printf("piglit stand-in: no shaders in a GL 1.x context\n");
+  piglit_report_result(PIGLIT_FAIL);
+}
+GLint piglit_link_simple_program(GLint vs, GLint fs) {
+  (void)vs, (void)fs;
+  printf("piglit stand-in: no shaders in a GL 1.x context\n");
+  piglit_report_result(PIGLIT_FAIL);
+}
+
+/* ---- interaction: the tests run with -auto, so keys never come ------------------------------ */
+
+void piglit_set_keyboard_func(void (*func)(unsigned char key, int x, int y)) { (void)func; }
+void piglit_escape_exit_key(unsigned char key, int x, int y) { (void)key, (void)x, (void)y; }
+
+/* The sRGB decoding of a normalized value (the sRGB specification's piecewise curve). */
+float piglit_srgb_to_linear(float x) {
+  if (x <= 0.0404482362771076f) return x / 12.92f;
+  return powf((x + 0.055f) / 1.055f, 2.4f);
+}
 
 const char* piglit_get_gl_enum_name(GLenum value) {
   for (size_t i = 0; i < ARRAY_SIZE(kNames); ++i)

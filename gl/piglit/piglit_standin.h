@@ -135,6 +135,20 @@ GLboolean piglit_check_gl_error_(GLenum expected_error, const char* file, unsign
 const char* piglit_get_gl_error_name(GLenum error);
 /* The GL_ name of a token the selected tests print, else "0x...." (in a static buffer). */
 const char* piglit_get_gl_enum_name(GLenum value);
+/* The token of one of those names; an unknown name fails the test. */
+GLenum piglit_get_gl_enum_from_name(const char* name);
+
+/* ---- shaders: a GL 1.x context has none ---------------------------------------------------- */
+
+void piglit_require_GLSL_version(int version_times_100); /* skips */
+GLuint piglit_compile_shader_text(GLenum target, const char* text); /* fails: reached only after a skip */
+GLint piglit_link_simple_program(GLint vs, GLint fs);
+
+/* ---- interaction and colour ---------------------------------------------------------------- */
+
+void piglit_set_keyboard_func(void (*func)(unsigned char key, int x, int y)); /* no keys under -auto */
+void piglit_escape_exit_key(unsigned char key, int x, int y);
+float piglit_srgb_to_linear(float x);
 
 /* ---- dispatch ------------------------------------------------------------------------------ */
 

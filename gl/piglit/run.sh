@@ -85,6 +85,16 @@ TESTS=(
   "select-stencil|general/select.c|stencil"
   "select-alpha|general/select.c|alpha"
   "select-scissor|general/select.c|scissor"
+  "texwrap-1D|texturing/texwrap.c|1D GL_RGBA8"
+  "texwrap-1D-bordercolor|texturing/texwrap.c|1D GL_RGBA8 bordercolor"
+  "texwrap-1D-proj|texturing/texwrap.c|1D GL_RGBA8 proj"
+  "texwrap-2D|texturing/texwrap.c|2D GL_RGBA8"
+  "texwrap-2D-bordercolor|texturing/texwrap.c|2D GL_RGBA8 bordercolor"
+  "texwrap-2D-proj|texturing/texwrap.c|2D GL_RGBA8 proj"
+  "texwrap-2D-proj-bordercolor|texturing/texwrap.c|2D GL_RGBA8 proj bordercolor"
+  "texwrap-3D|texturing/texwrap.c|3D GL_RGBA8"
+  "texwrap-3D-bordercolor|texturing/texwrap.c|3D GL_RGBA8 bordercolor"
+  "texwrap-3D-proj|texturing/texwrap.c|3D GL_RGBA8 proj"
 )
 
 for lib in "${LIBS[@]}"; do
