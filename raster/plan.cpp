@@ -101,7 +101,7 @@ DrawPlan prepare(int fb_width, int fb_height, const VertexArrays& v, std::span<c
       if (u == 0 && purpose == PrepareFor::Feedback) L.texcoord[0] = L.count, L.count += 4;
       continue;
     }
-    unit.format = tex->format();
+    unit.format = sampled_format(*tex, state.samplers[u]);
     sh.textures[u] = tex;
     sh.samplers[u] = state.samplers[u];
     const SamplerState& smp = state.samplers[u];

@@ -25,11 +25,12 @@ bool is_mipmap(Filter f) { return f >= Filter::NearestMipmapNearest; }
 
 int floor_log2(int x) { return std::bit_width(static_cast<unsigned>(x)) - 1; }
 
-void check_image(const TexImage& img, bool square, const char* what) {
+void check_image(const TexImage& img, bool square, const char* what, bool depth_texture = false) {
   if (img.width <= 0 || img.height <= 0 || img.width > kMaxTextureSize || img.height > kMaxTextureSize)
     throw std::invalid_argument(std::string(what) + ": level size must be in 1.." + std::to_string(kMaxTextureSize));
   if (img.depth != 1) throw std::invalid_argument(std::string(what) + ": a level of depth other than 1");
-  if (img.texels.size() != static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height))
+  const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+  if ((depth_texture ? img.depth_texels.size() : img.texels.size()) != n || (depth_texture ? !img.texels.empty() : !img.depth_texels.empty()))
     throw std::invalid_argument(std::string(what) + ": texel count does not match width * height");
   if (square && img.width != img.height) throw std::invalid_argument(std::string(what) + ": cube map levels must be square");
 }
@@ -42,7 +43,7 @@ void check_image_3d(const TexImage& img) {
     throw std::invalid_argument("make_3d: level size must be in 1.." + std::to_string(kMax3DTextureSize));
   const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * static_cast<std::size_t>(img.depth);
   if (n > kMax3DTexels) throw std::invalid_argument("make_3d: a level of more than 2^28 texels");
-  if (img.texels.size() != n) throw std::invalid_argument("make_3d: texel count does not match width * height * depth");
+  if (img.texels.size() != n || !img.depth_texels.empty()) throw std::invalid_argument("make_3d: texel count does not match width * height * depth");
 }
 
 // round(sum / 4), ties to even: the mean of four 8-bit values.
@@ -72,6 +73,26 @@ TexImage halve_3d(const TexImage& src) {
         dst.texels[o++] = {static_cast<std::uint8_t>(tex::rne_shift(sum[0], 3)), static_cast<std::uint8_t>(tex::rne_shift(sum[1], 3)),
                            static_cast<std::uint8_t>(tex::rne_shift(sum[2], 3)), static_cast<std::uint8_t>(tex::rne_shift(sum[3], 3))};
       }
+  return dst;
+}
+
+// The 2×2 mean of a depth level: rne((a + b + c + d) / 4) of 32-bit values, exact in 64 bits.
+TexImage halve_depth(const TexImage& src) {
+  TexImage dst;
+  dst.width = std::max(1, src.width / 2);
+  dst.height = std::max(1, src.height / 2);
+  dst.depth_texels.resize(static_cast<std::size_t>(dst.width) * static_cast<std::size_t>(dst.height));
+  const int dx = src.width > 1 ? 1 : 0;
+  const int dy = src.height > 1 ? 1 : 0;
+  for (int y = 0; y < dst.height; ++y) {
+    const int y0 = dy ? 2 * y : 0;
+    for (int x = 0; x < dst.width; ++x) {
+      const int x0 = dx ? 2 * x : 0;
+      const std::uint64_t sum = std::uint64_t{src.depth_at(x0, y0)} + src.depth_at(x0 + dx, y0) + src.depth_at(x0, y0 + dy) + src.depth_at(x0 + dx, y0 + dy);
+      dst.depth_texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(dst.width) + static_cast<std::size_t>(x)] =
+          static_cast<std::uint32_t>(tex::rne_shift64(sum, 2));
+    }
+  }
   return dst;
 }
 
@@ -115,6 +136,35 @@ Texture Texture::make_1d(BaseFormat format, std::vector<TexImage> levels) {
   return t;
 }
 
+Texture Texture::make_depth_2d(std::vector<TexImage> levels) {
+  if (levels.empty()) throw std::invalid_argument("make_depth_2d: no levels");
+  for (const TexImage& img : levels) check_image(img, false, "make_depth_2d", true);
+  Texture t;
+  t.target_ = TextureTarget::Texture2D;
+  t.format_ = BaseFormat::Luminance;
+  t.depth_ = true;
+  t.faces_[0] = std::move(levels);
+  return t;
+}
+
+Texture Texture::make_depth_1d(std::vector<TexImage> levels) {
+  for (const TexImage& img : levels)
+    if (img.height != 1) throw std::invalid_argument("make_depth_1d: a level of height other than 1");
+  Texture t = make_depth_2d(std::move(levels));
+  t.target_ = TextureTarget::Texture1D;
+  return t;
+}
+
+BaseFormat sampled_format(const Texture& tex, const SamplerState& s) {
+  if (!tex.is_depth()) return tex.format();
+  switch (s.depth_mode) {
+    case DepthMode::Intensity: return BaseFormat::Intensity;
+    case DepthMode::Alpha: return BaseFormat::Alpha;
+    case DepthMode::Luminance: break;
+  }
+  return BaseFormat::Luminance;
+}
+
 Texture Texture::make_3d(BaseFormat format, std::vector<TexImage> levels) {
   if (levels.empty()) throw std::invalid_argument("make_3d: no levels");
   for (const TexImage& img : levels) check_image_3d(img);
@@ -128,7 +178,7 @@ Texture Texture::make_3d(BaseFormat format, std::vector<TexImage> levels) {
 void Texture::pack() {
   packed_.clear();
   const auto& levels = faces_[0];
-  if (target_ != TextureTarget::Texture2D || levels.size() > static_cast<std::size_t>(kMaxPackedLevels)) return;
+  if (depth_ || target_ != TextureTarget::Texture2D || levels.size() > static_cast<std::size_t>(kMaxPackedLevels)) return;
   std::size_t total = 0;
   for (const TexImage& img : levels) {
     if (!std::has_single_bit(static_cast<unsigned>(img.width)) || !std::has_single_bit(static_cast<unsigned>(img.height))) return;
@@ -166,7 +216,7 @@ void Texture::generate_mipmaps() {
       while (levels.back().width > 1 || levels.back().height > 1 || levels.back().depth > 1) levels.push_back(halve_3d(levels.back()));
       continue;
     }
-    while (levels.back().width > 1 || levels.back().height > 1) levels.push_back(halve(levels.back()));
+    while (levels.back().width > 1 || levels.back().height > 1) levels.push_back(depth_ ? halve_depth(levels.back()) : halve(levels.back()));
   }
   pack();
 }
@@ -317,6 +367,12 @@ struct Setup {
   Rgba8 border{};
   int base = 0, q = 0;  // levels base..q (q clamped to the levels that exist)
   std::int32_t bias_fx = 0, min_fx = 0, max_fx = 0, c_fx = 0;
+  // Depth textures: which sampler variant (sample_span() picks it once), the mode, the border's
+  // depth and the compare function.
+  bool depth = false, compare = false;
+  DepthMode depth_mode = DepthMode::Luminance;
+  std::uint32_t border_depth = 0;
+  CompareFunc compare_func = CompareFunc::Lequal;
 };
 
 Setup prepare(const Texture& t, const SamplerState& s) {
@@ -330,6 +386,11 @@ Setup prepare(const Texture& t, const SamplerState& s) {
   st.wrap_t = s.wrap_t;
   st.wrap_r = s.wrap_r;
   st.border = s.border_color;
+  st.depth = t.is_depth();
+  st.compare = st.depth && s.compare;
+  st.depth_mode = s.depth_mode;
+  st.border_depth = s.border_depth;
+  st.compare_func = s.compare_func;
   st.base = s.base_level;
   st.usable = st.base >= 0;
   int last = 1 << 30;
@@ -540,6 +601,137 @@ Rgba8 two_levels(const Setup& st, const TexImage& l1, const TexImage& l2, bool l
   return round_accum(n, 3 * tex::kFracBits);
 }
 
+// ---- depth textures ------------------------------------------------------------------------
+//
+// A level's filtered value is a numerator N over 2^bits (bits = 0 NEAREST, 16 LINEAR, 8 or 24 after
+// blending two levels with the 8-bit fraction of λ): of depth units (k / (2^32 − 1)) without
+// compare, of 0/1 comparison results with it. N < 2^56 in every case.
+
+// The comparison r FUNC D_t of one texel (§3.8.14) in depth units: r is clamped to [0, 1] (NaN
+// counts as 0) and converted to D_r = round(r·(2^32 − 1)), exactly, ties to even, so that
+// r FUNC D_t is the integer comparison D_r FUNC d. Per texel it is an interval test,
+// pass(d) = (d ∈ [a, a + span]) XOR invert (unsigned wrap-around makes membership one compare),
+// so the function is decided once per fragment.
+struct ShadowRef {
+  std::uint32_t a = 0, span = 0xFFFFFFFFu;
+  bool invert = false;
+};
+
+inline std::uint32_t shadow_pass(const ShadowRef& z, std::uint32_t d) { return ((d - z.a) <= z.span) != z.invert ? 1u : 0u; }
+
+// r = m·2^(e−24) with m a 24-bit integer, so r·(2^32 − 1) = n / 2^(24−e) with n = m·(2^32 − 1)
+// below 2^56: D_r is n shifted right with the remainder rounded half to even. Below 2^-40 the
+// product is below 2^-8 and D_r = 0.
+std::uint32_t depth_of_r(float rf) {
+  if (!(rf > 0.0f)) return 0;
+  if (rf >= 1.0f) return 0xFFFFFFFFu;
+  int e = 0;
+  const double m = std::frexp(static_cast<double>(rf), &e);  // m in [1/2, 1), e <= 0
+  const auto mi = static_cast<std::uint64_t>(std::ldexp(m, 24));
+  const std::uint64_t n = mi * 0xFFFFFFFFull;
+  const int sh = 24 - e;
+  if (sh >= 64) return 0;
+  std::uint64_t q = n >> sh;
+  const std::uint64_t rem = n & ((std::uint64_t{1} << sh) - 1), half = std::uint64_t{1} << (sh - 1);
+  if (rem > half || (rem == half && (q & 1) != 0)) ++q;
+  return static_cast<std::uint32_t>(q);
+}
+
+ShadowRef shadow_ref(CompareFunc f, float r) {
+  const std::uint32_t dr = depth_of_r(r);
+  ShadowRef z;
+  switch (f) {
+    case CompareFunc::Lequal: z.a = dr, z.span = 0xFFFFFFFFu - dr; break;                  // dr <= d
+    case CompareFunc::Gequal: z.a = 0, z.span = dr; break;                                  // dr >= d
+    case CompareFunc::Less: z.a = 0, z.span = dr, z.invert = true; break;                   // !(dr >= d)
+    case CompareFunc::Greater: z.a = dr, z.span = 0xFFFFFFFFu - dr, z.invert = true; break;  // !(dr <= d)
+    case CompareFunc::Equal: z.a = dr, z.span = 0; break;
+    case CompareFunc::Notequal: z.a = dr, z.span = 0, z.invert = true; break;
+    case CompareFunc::Always: break;
+    case CompareFunc::Never: z.invert = true; break;
+  }
+  return z;
+}
+
+template <bool kCompare>
+std::uint64_t depth_texel_value(const ShadowRef& z, std::uint32_t d) {
+  if constexpr (kCompare) return shadow_pass(z, d);
+  else return d;
+}
+
+template <bool kCompare>
+std::uint64_t depth_nearest(const Setup& st, const ShadowRef& z, const TexImage& img, double s, double t) {
+  const NearestAxis a = nearest_axis(st.wrap_s, s, img.width);
+  const NearestAxis b = nearest_axis(st.wrap_t, t, img.height);
+  const std::uint32_t d = (a.outside || b.outside) ? st.border_depth : img.depth_at(a.i, b.i);
+  return depth_texel_value<kCompare>(z, d);
+}
+
+// Σ w_ij·v_ij with the colour path's weights in 1/65536: each texel compared first when
+// kCompare (llvmpipe's order: compare the 2×2 texels, then filter the 0/1 results).
+template <bool kCompare>
+std::uint64_t depth_linear(const Setup& st, const ShadowRef& z, const TexImage& img, double s, double t) {
+  const LinearAxis a = linear_axis(st.wrap_s, s, img.width);
+  const LinearAxis b = linear_axis(st.wrap_t, t, img.height);
+  auto v = [&](bool outside, int i, int j) {
+    return depth_texel_value<kCompare>(z, outside ? st.border_depth : img.depth_at(i, j));
+  };
+  const std::uint64_t a1 = a.w1, a0 = kOne - a1, b1 = b.w1, b0 = kOne - b1;
+  return a0 * b0 * v(a.out0 || b.out0, a.i0, b.i0) + a1 * b0 * v(a.out1 || b.out0, a.i1, b.i0) + a0 * b1 * v(a.out0 || b.out1, a.i0, b.i1) +
+         a1 * b1 * v(a.out1 || b.out1, a.i1, b.i1);
+}
+
+// 255·N / ((2^32 − 1)·2^bits), or with compare 255·N / 2^bits, rounded once, ties to even.
+// 2^32 − 1 = 255 · 16843009, so the first is N / (16843009·2^bits).
+template <bool kCompare>
+std::uint8_t depth_round(std::uint64_t n, int bits) {
+  if constexpr (kCompare) {
+    return static_cast<std::uint8_t>(bits == 0 ? 255 * n : tex::rne_shift64(255 * n, bits));
+  } else {
+    const std::uint64_t den = std::uint64_t{16843009} << bits;
+    std::uint64_t q = n / den;
+    const std::uint64_t rem = n - q * den;
+    if (2 * rem > den || (2 * rem == den && (q & 1) != 0)) ++q;
+    return static_cast<std::uint8_t>(q);
+  }
+}
+
+Rgba8 depth_place(DepthMode m, std::uint8_t v) {
+  switch (m) {
+    case DepthMode::Intensity: return {v, v, v, v};
+    case DepthMode::Alpha: return {0, 0, 0, v};
+    case DepthMode::Luminance: break;
+  }
+  return {v, v, v, 255};
+}
+
+enum class Kind : std::uint8_t { Color, Depth, Shadow };
+
+template <Kind K>
+Rgba8 one_level(const Setup& st, const ShadowRef& z, const TexImage& img, bool linear, const Point& p) {
+  if constexpr (K == Kind::Color) {
+    return single_level(st, img, linear, p);
+  } else {
+    constexpr bool c = K == Kind::Shadow;
+    const std::uint64_t n = linear ? depth_linear<c>(st, z, img, p.s, p.t) : depth_nearest<c>(st, z, img, p.s, p.t);
+    return depth_place(st.depth_mode, depth_round<c>(n, linear ? 2 * tex::kFracBits : 0));
+  }
+}
+
+template <Kind K>
+Rgba8 blend_levels(const Setup& st, const ShadowRef& z, const TexImage& l1, const TexImage& l2, bool linear, std::uint32_t f, const Point& p) {
+  if constexpr (K == Kind::Color) {
+    return two_levels(st, l1, l2, linear, f, p);
+  } else {
+    constexpr bool c = K == Kind::Shadow;
+    const std::uint64_t f1 = kOne - f;
+    const std::uint64_t n = linear ? f1 * depth_linear<c>(st, z, l1, p.s, p.t) + f * depth_linear<c>(st, z, l2, p.s, p.t)
+                                   : f1 * depth_nearest<c>(st, z, l1, p.s, p.t) + f * depth_nearest<c>(st, z, l2, p.s, p.t);
+    return depth_place(st.depth_mode, depth_round<c>(n, linear ? 3 * tex::kFracBits : tex::kFracBits));
+  }
+}
+
+template <Kind K>
 Rgba8 sample_one(const Setup& st, const TexCoord& tc) {
   if (!st.usable) return {};
   int face = 0;
@@ -560,6 +752,8 @@ Rgba8 sample_one(const Setup& st, const TexCoord& tc) {
   p.t = reduce(st.wrap_t, t);
   if (st.three_d) p.r = reduce(st.wrap_r, tc.r);
   const Texture& tex = *st.tex;
+  ShadowRef z;
+  if constexpr (K == Kind::Shadow) z = shadow_ref(st.compare_func, tc.r);
 
   bool minify = false;
   std::int32_t lambda = 0;
@@ -570,27 +764,27 @@ Rgba8 sample_one(const Setup& st, const TexCoord& tc) {
     lambda = std::min(std::max(lambda, st.min_fx), st.max_fx);
     minify = lambda > st.c_fx;
   }
-  if (!minify) return single_level(st, tex.level(st.base, face), st.mag_filter == Filter::Linear, p);
+  if (!minify) return one_level<K>(st, z, tex.level(st.base, face), st.mag_filter == Filter::Linear, p);
   switch (st.min_filter) {
-    case Filter::Nearest: return single_level(st, tex.level(st.base, face), false, p);
-    case Filter::Linear: return single_level(st, tex.level(st.base, face), true, p);
+    case Filter::Nearest: return one_level<K>(st, z, tex.level(st.base, face), false, p);
+    case Filter::Linear: return one_level<K>(st, z, tex.level(st.base, face), true, p);
     case Filter::NearestMipmapNearest:
     case Filter::LinearMipmapNearest: {
       // eq. 3.23: d = base for λ <= 1/2, else ⌈base + λ + 1/2⌉ - 1 = base + ⌊(λ_fx + 127)/256⌋, at most q.
       int d = st.base;
       if (lambda > kHalf) d = static_cast<int>(std::min<std::int64_t>(st.base + ((static_cast<std::int64_t>(lambda) + kHalf - 1) >> tex::kFracBits), st.q));
-      return single_level(st, tex.level(d, face), st.min_filter == Filter::LinearMipmapNearest, p);
+      return one_level<K>(st, z, tex.level(d, face), st.min_filter == Filter::LinearMipmapNearest, p);
     }
     case Filter::NearestMipmapLinear:
     case Filter::LinearMipmapLinear: {
       // eq. 3.24: d1 = ⌊base + λ⌋, d2 = d1 + 1, or q for both once base + λ >= q.
       const bool linear = st.min_filter == Filter::LinearMipmapLinear;
       const std::int64_t whole = lambda >> tex::kFracBits;
-      if (whole >= st.q - st.base) return single_level(st, tex.level(st.q, face), linear, p);
+      if (whole >= st.q - st.base) return one_level<K>(st, z, tex.level(st.q, face), linear, p);
       const int d1 = st.base + static_cast<int>(whole);
       const auto f = static_cast<std::uint32_t>(lambda & (kOne - 1));
-      if (f == 0) return single_level(st, tex.level(d1, face), linear, p);
-      return two_levels(st, tex.level(d1, face), tex.level(d1 + 1, face), linear, f, p);
+      if (f == 0) return one_level<K>(st, z, tex.level(d1, face), linear, p);
+      return blend_levels<K>(st, z, tex.level(d1, face), tex.level(d1 + 1, face), linear, f, p);
     }
   }
   return {};
@@ -598,13 +792,27 @@ Rgba8 sample_one(const Setup& st, const TexCoord& tc) {
 
 }  // namespace
 
-Rgba8 sample(const Texture& tex, const SamplerState& s, const TexCoord& tc) {
-  if (tex.target() == TextureTarget::Texture1D) {
-    TexCoord one = tc;
-    one.t = 0.5f, one.dtdx = one.dtdy = 0.0f;
-    return sample_one(prepare(tex, s), one);
+namespace {
+
+template <Kind K>
+void sample_loop(const Setup& st, bool one_d, const TexCoord* tc, std::size_t n, Rgba8* out) {
+  if (one_d) {
+    for (std::size_t i = 0; i < n; ++i) {
+      TexCoord one = tc[i];
+      one.t = 0.5f, one.dtdx = one.dtdy = 0.0f;
+      out[i] = sample_one<K>(st, one);
+    }
+    return;
   }
-  return sample_one(prepare(tex, s), tc);
+  for (std::size_t i = 0; i < n; ++i) out[i] = sample_one<K>(st, tc[i]);
+}
+
+}  // namespace
+
+Rgba8 sample(const Texture& tex, const SamplerState& s, const TexCoord& tc) {
+  Rgba8 out;
+  sample_span(tex, s, &tc, 1, &out);
+  return out;
 }
 
 bool repeat_pot_chain(const Texture& tex, const SamplerState& s, RepeatPotChain& out) {
@@ -638,15 +846,10 @@ bool same_layout(const RepeatPotChain& a, const RepeatPotChain& b) {
 
 void sample_span(const Texture& tex, const SamplerState& s, const TexCoord* tc, std::size_t n, Rgba8* out) {
   const Setup st = prepare(tex, s);
-  if (tex.target() == TextureTarget::Texture1D) {
-    for (std::size_t i = 0; i < n; ++i) {
-      TexCoord one = tc[i];
-      one.t = 0.5f, one.dtdx = one.dtdy = 0.0f;
-      out[i] = sample_one(st, one);
-    }
-    return;
-  }
-  for (std::size_t i = 0; i < n; ++i) out[i] = sample_one(st, tc[i]);
+  const bool one_d = tex.target() == TextureTarget::Texture1D;
+  if (st.compare) sample_loop<Kind::Shadow>(st, one_d, tc, n, out);
+  else if (st.depth) sample_loop<Kind::Depth>(st, one_d, tc, n, out);
+  else sample_loop<Kind::Color>(st, one_d, tc, n, out);
 }
 
 }  // namespace ffr

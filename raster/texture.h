@@ -32,6 +32,9 @@ enum class Filter : std::uint8_t {
   NearestMipmapLinear,
   LinearMipmapLinear,
 };
+// DEPTH_TEXTURE_MODE (§3.8.13 table 3.23): the base format a depth texel D_t (or the result of
+// its comparison) is returned as: (D_t, D_t, D_t, 1), (D_t, D_t, D_t, D_t) or (0, 0, 0, D_t).
+enum class DepthMode : std::uint8_t { Luminance, Intensity, Alpha };
 // Cube faces in GL's order TEXTURE_CUBE_MAP_POSITIVE_X .. NEGATIVE_Z.
 enum class CubeFace : std::uint8_t { PositiveX, NegativeX, PositiveY, NegativeY, PositiveZ, NegativeZ };
 
@@ -51,12 +54,16 @@ inline constexpr float kMaxTextureLodBias = 16.0f;
 // One mipmap level (or cube face level): width × height × depth texels, row 0 at t = 0 (the
 // bottom of the texture, GL order), slice 0 at r = 0, each texel RGBA with components at their GL
 // places. depth is 1 except in a 3D texture; it comes last so that {w, h, texels} is a 2D image.
+// A depth texture's level holds depth_texels instead of texels: 32-bit unsigned normalized values
+// k / (2^32 − 1), the depth buffer's format, so that a copy of the depth buffer keeps every bit.
 struct TexImage {
   int width = 0;
   int height = 0;
   std::vector<Rgba8> texels;  // width * height * depth, row-major from row 0, slice after slice
   int depth = 1;
+  std::vector<std::uint32_t> depth_texels;  // width * height in a depth texture, else empty
   Rgba8 at(int x, int y) const { return texels[static_cast<std::size_t>(y) * width + x]; }
+  std::uint32_t depth_at(int x, int y) const { return depth_texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)]; }
   Rgba8 at(int x, int y, int z) const {
     return texels[(static_cast<std::size_t>(z) * static_cast<std::size_t>(height) + static_cast<std::size_t>(y)) * static_cast<std::size_t>(width) +
                   static_cast<std::size_t>(x)];
@@ -77,6 +84,13 @@ struct SamplerState {
   int base_level = 0;
   int max_level = 1000;
   float lod_bias = 0.0f;  // texture object bias plus texture unit bias (TEXTURE_FILTER_CONTROL)
+  // Depth textures only (§3.8.4, §3.8.13-§3.8.14): DEPTH_TEXTURE_MODE, TEXTURE_COMPARE_MODE
+  // (compare = COMPARE_R_TO_TEXTURE), TEXTURE_COMPARE_FUNC, and the border's depth (the first
+  // component of TEXTURE_BORDER_COLOR in depth units).
+  DepthMode depth_mode = DepthMode::Luminance;
+  bool compare = false;
+  CompareFunc compare_func = CompareFunc::Lequal;
+  std::uint32_t border_depth = 0;
   friend bool operator==(const SamplerState&, const SamplerState&) = default;
 };
 
@@ -97,16 +111,24 @@ class Texture {
   // Levels of any depth; std::invalid_argument on a side outside 1..kMax3DTextureSize, more
   // than kMax3DTexels texels in a level, or a texel count other than width·height·depth.
   static Texture make_3d(BaseFormat format, std::vector<TexImage> levels);
+  // Depth textures (GL 1.5: 1D and 2D only): levels whose depth_texels hold width·height values
+  // and whose texels are empty (std::invalid_argument otherwise, and as make_2d / make_1d).
+  static Texture make_depth_2d(std::vector<TexImage> levels);
+  static Texture make_depth_1d(std::vector<TexImage> levels);
   // Replaces levels 1..p of every face by the chain built from level 0 (p = ⌊log2 max(w, h)⌋,
   // sizes max(1, ⌊size/2⌋) per step), as GENERATE_MIPMAP / gluBuild2DMipmaps would: each texel
   // of level i+1 is the mean of a 2×2 block of level i (a 2×1 or 1×2 block where a size is 1;
   // the last row or column of an odd size is not read), rounded once per level, ties to even.
   // A 3D texture halves its depth too (p = ⌊log2 max(w, h, d)⌋) and takes the mean of a 2×2×2
   // block, a size-1 dimension reading its single texel twice, again rounded once per level.
+  // A depth texture's level i+1 is the mean of the same 2×2 block of 32-bit depth values,
+  // round((a + b + c + d) / 4) ties to even, computed exactly in 64 bits.
   void generate_mipmaps();
 
   TextureTarget target() const { return target_; }
+  // A depth texture's format() is Luminance; sampled_format() says what a sampler returns.
   BaseFormat format() const { return format_; }
+  bool is_depth() const { return depth_; }
   int face_count() const { return target_ == TextureTarget::CubeMap ? 6 : 1; }
   int level_count(int face = 0) const { return static_cast<int>(faces_[face].size()); }
   const TexImage& level(int lvl, int face = 0) const { return faces_[face][lvl]; }
@@ -129,11 +151,16 @@ class Texture {
  private:
   TextureTarget target_ = TextureTarget::Texture2D;
   BaseFormat format_ = BaseFormat::Rgba;
+  bool depth_ = false;
   std::array<std::vector<TexImage>, 6> faces_{};
   std::vector<Rgba8> packed_;
   std::array<std::uint32_t, kMaxPackedLevels> packed_offset_{};
   void pack();
 };
+
+// The base format of what sample() returns for tex under s: the texture's, or for a depth
+// texture the one DEPTH_TEXTURE_MODE names (texenv treats the texel as that format).
+BaseFormat sampled_format(const Texture& tex, const SamplerState& s);
 
 // What the trilinear span kernel needs to know of a (texture, sampler) pair it can take: a 2D
 // texture with packed levels, REPEAT on s and t, MIN = LINEAR_MIPMAP_LINEAR, MAG = LINEAR,
@@ -166,7 +193,9 @@ struct TexCoord {
 // One filtered texel for a fragment (§3.8.6-§3.8.9): cube face selection, λ with bias and
 // clamps, the c = 0.5 magnification switch-over, wrap modes, border colour, NEAREST/LINEAR and
 // the mipmap filters. The texture must be complete for the sampler; when a needed level is
-// missing anyway the result is (0,0,0,0).
+// missing anyway the result is (0,0,0,0). A depth texture filters its depth values, or with
+// compare the 0/1 results of comparing r with each texel (§3.8.14, percentage closer), rounds
+// once to 8 bits and places the value as DEPTH_TEXTURE_MODE says (raster/README.md).
 Rgba8 sample(const Texture& tex, const SamplerState& s, const TexCoord& tc);
 
 // sample() for n fragments: out[i] = sample(tex, s, tc[i]), with the per-texture and

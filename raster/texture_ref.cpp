@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ffr::ref {
 
@@ -196,6 +197,118 @@ std::int32_t param_fx(float v, double limit) {
   return static_cast<std::int32_t>(std::nearbyint(x * 256.0));
 }
 
+
+// ---- depth textures (§3.8.13-§3.8.14) -------------------------------------------------------
+
+// The texels and exact weights of one 2D lookup: NEAREST one texel of weight 1, LINEAR the four
+// of §3.8.8 with weights (1 − α or α)(1 − β or β) (multiples of 2^-16, exact in double).
+struct Tap {
+  int idx[3] = {0, 0, 0};
+  double weight = 0;
+};
+
+std::vector<Tap> footprint(const TexImage& img, const SamplerState& s, const Coords& c, bool lin) {
+  const Wrap wraps[2] = {s.wrap_s, s.wrap_t};
+  const int sizes[2] = {img.width, img.height};
+  std::vector<Tap> taps;
+  if (!lin) {
+    Tap t;
+    for (int k = 0; k < 2; ++k) {
+      const Wide u = wrapped_u(wraps[k], c.c[k], sizes[k]);
+      Wide i = floor_div_pow2(u, kFix);
+      if (u == Wide{sizes[k]} * kFixOne) i = sizes[k] - 1;
+      t.idx[k] = wrap_index(wraps[k], i, sizes[k]);
+    }
+    t.weight = 1.0;
+    taps.push_back(t);
+    return taps;
+  }
+  int i[2][2];
+  double alpha[2];
+  for (int k = 0; k < 2; ++k) {
+    const Wide u_fx = round_even_pow2(wrapped_u(wraps[k], c.c[k], sizes[k]), kFix - 8);
+    const Wide x = u_fx - 128;
+    const Wide i0 = floor_div_pow2(x, 8);
+    alpha[k] = static_cast<double>(x - i0 * 256) / 256.0;
+    i[k][0] = wrap_index(wraps[k], i0, sizes[k]);
+    i[k][1] = wrap_index(wraps[k], i0 + 1, sizes[k]);
+  }
+  for (int corner = 0; corner < 4; ++corner) {
+    Tap t;
+    t.weight = 1.0;
+    for (int k = 0; k < 2; ++k) {
+      const int hi = (corner >> k) & 1;
+      t.weight *= hi ? alpha[k] : 1.0 - alpha[k];
+      t.idx[k] = i[k][hi];
+    }
+    taps.push_back(t);
+  }
+  return taps;
+}
+
+// D_t of a texel, the border's depth outside the level.
+std::uint32_t depth_texel(const TexImage& img, const SamplerState& s, const int (&ijk)[3]) {
+  if (ijk[0] < 0 || ijk[1] < 0 || ijk[0] >= img.width || ijk[1] >= img.height) return s.border_depth;
+  return img.depth_texels[static_cast<std::size_t>(ijk[1]) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(ijk[0])];
+}
+
+// D_r = round(r·(2^32 − 1)) for r in [0, 1], ties to even, exactly: r·2^64 is an integer for
+// r >= 2^-40 (a float's 24 significant bits), so D_r = round(r·2^64·(2^32 − 1) / 2^64) in 128
+// bits. A positive r below 2^-40 gives r·(2^32 − 1) < 2^-8, so D_r = 0.
+Wide depth_reference(float r) {
+  if (r < 0x1p-40f) return 0;
+  const Wide rfix = static_cast<Wide>(std::ldexp(static_cast<double>(r), 64));  // an integer: r's last bit is >= 2^-63
+  return round_even_pow2(rfix * Wide{0xFFFFFFFFu}, 64);
+}
+
+// Table 3.24 (§3.8.14): the result is 1 when r FUNC D_t holds, r and D_t compared in depth units.
+bool compare_holds(CompareFunc f, float r, std::uint32_t d) {
+  const Wide dr = depth_reference(r), dt = d;
+  switch (f) {
+    case CompareFunc::Lequal: return dr <= dt;
+    case CompareFunc::Gequal: return dr >= dt;
+    case CompareFunc::Less: return dr < dt;
+    case CompareFunc::Greater: return dr > dt;
+    case CompareFunc::Equal: return dr == dt;
+    case CompareFunc::Notequal: return dr != dt;
+    case CompareFunc::Always: return true;
+    case CompareFunc::Never: return false;
+  }
+  return false;
+}
+
+// One level's filtered value as an exact integer over 2^16: Σ (2^16·w)·v, v = D_t (depth units)
+// or, comparing, 1 or 0.
+Wide depth_level_sum(const TexImage& img, const SamplerState& s, const Coords& c, bool lin, float r) {
+  Wide sum = 0;
+  for (const Tap& t : footprint(img, s, c, lin)) {
+    const std::uint32_t d = depth_texel(img, s, t.idx);
+    const Wide v = s.compare ? Wide{compare_holds(s.compare_func, r, d) ? 1 : 0} : Wide{d};
+    sum += static_cast<Wide>(t.weight * 65536.0) * v;
+  }
+  return sum;
+}
+
+// round(num / den) for num, den > 0, ties to even.
+Wide round_div(Wide num, Wide den) {
+  Wide q = num / den;
+  const Wide r = num - q * den;
+  if (2 * r > den || (2 * r == den && (q & 1) != 0)) q += 1;
+  return q;
+}
+
+Rgba8 depth_result(const SamplerState& s, Wide sum24) {
+  // sum24 is the filtered value times 2^24: of 0/1 results, or of depth units k / (2^32 − 1).
+  const Wide den = s.compare ? (Wide{1} << 24) : (Wide{1} << 24) * Wide{0xFFFFFFFFu};
+  const auto v = static_cast<std::uint8_t>(round_div(sum24 * 255, den));
+  switch (s.depth_mode) {
+    case DepthMode::Luminance: return {v, v, v, 255};
+    case DepthMode::Intensity: return {v, v, v, v};
+    case DepthMode::Alpha: return {0, 0, 0, v};
+  }
+  return {};
+}
+
 }  // namespace
 
 std::int32_t texture_lambda_fx(double dsdx, double dtdx, double dsdy, double dtdy, int width, int height) {
@@ -281,6 +394,11 @@ Rgba8 sample_texture(const Texture& tex, const SamplerState& s, const TexCoord& 
   const bool c_half = s.mag_filter == Filter::Linear &&
                       (s.min_filter == Filter::NearestMipmapNearest || s.min_filter == Filter::NearestMipmapLinear);
   const double c = c_half ? 0.5 : 0.0;
+  // A depth texture (§3.8.13): the same levels and weights, its values D_t or the 0/1 results
+  // of comparing r with each D_t (§3.8.14), rounded to 8 bits at the end only.
+  const float r01 = std::isnan(tc.r) ? 0.0f : std::min(std::max(tc.r, 0.0f), 1.0f);
+  const auto depth_one = [&](const TexImage& img, bool l) { return depth_result(s, depth_level_sum(img, s, cs, l, r01) * 256); };
+  if (tex.is_depth() && lambda <= c) return depth_one(b, s.mag_filter == Filter::Linear);
   if (lambda <= c) return round_value(filter_level(b, s, s.mag_filter == Filter::Linear, cs));
 
   // p = ⌊log2 max(w, h, d)⌋ + base, q = min(p, MAX_LEVEL) (§3.8.8; d = 1 but in 3D).
@@ -291,7 +409,7 @@ Rgba8 sample_texture(const Texture& tex, const SamplerState& s, const TexCoord& 
                    s.min_filter == Filter::LinearMipmapLinear;
   switch (s.min_filter) {
     case Filter::Nearest:
-    case Filter::Linear: return round_value(filter_level(b, s, lin, cs));
+    case Filter::Linear: return tex.is_depth() ? depth_one(b, lin) : round_value(filter_level(b, s, lin, cs));
     case Filter::NearestMipmapNearest:
     case Filter::LinearMipmapNearest: {
       // eq. 3.23
@@ -299,6 +417,7 @@ Rgba8 sample_texture(const Texture& tex, const SamplerState& s, const TexCoord& 
       if (lambda <= 0.5) d = base;
       else if (base + lambda <= q + 0.5) d = static_cast<int>(std::ceil(base + lambda + 0.5)) - 1;
       else d = q;
+      if (tex.is_depth()) return depth_one(tex.level(d, face), lin);
       return round_value(filter_level(tex.level(d, face), s, lin, cs));
     }
     case Filter::NearestMipmapLinear:
@@ -312,6 +431,11 @@ Rgba8 sample_texture(const Texture& tex, const SamplerState& s, const TexCoord& 
         d2 = d1 + 1;
       }
       const double f = lambda - std::floor(lambda);
+      if (tex.is_depth()) {
+        const auto f256 = static_cast<Wide>(f * 256.0);  // λ is a multiple of 1/256
+        return depth_result(s, (256 - f256) * depth_level_sum(tex.level(d1, face), s, cs, lin, r01) +
+                                   f256 * depth_level_sum(tex.level(d2, face), s, cs, lin, r01));
+      }
       const Value t1 = filter_level(tex.level(d1, face), s, lin, cs);
       const Value t2 = filter_level(tex.level(d2, face), s, lin, cs);
       Value v;

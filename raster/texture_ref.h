@@ -5,7 +5,9 @@
 // coordinates and weights in 1/256, λ in 1/256, one rounding of the filtered value, ties to
 // even) but shares no code with the fast path: coordinates are exact 2^-64 fixed point in
 // 128-bit integers, wraps are GL's formulas on s, λ comes from std::log2, and the filter is a
-// loop over texels with double weights (exact: every weight is a multiple of 2^-24).
+// loop over texels with double weights (exact: every weight is a multiple of 2^-24). Depth
+// textures: sums of integer weights times D_t in 128 bits, and r in depth units from the exact
+// product r·2^64·(2^32 − 1) (the fast path shifts a 56-bit product by r's exponent).
 #pragma once
 
 #include <array>
