@@ -27,7 +27,7 @@ struct Values {
 };
 
 const char* kExtensions =
-    "GL_ARB_multitexture GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar "
+    "GL_ARB_multitexture GL_ARB_depth_texture GL_ARB_shadow GL_EXT_shadow_funcs GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar "
     "GL_ARB_texture_env_dot3 GL_ARB_texture_cube_map GL_ARB_texture_border_clamp GL_ARB_texture_mirrored_repeat "
     "GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_texture_compression "
     "GL_EXT_texture_env_add GL_EXT_texture_env_combine GL_EXT_texture_env_dot3 GL_EXT_blend_color GL_EXT_blend_minmax "

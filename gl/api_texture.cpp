@@ -344,16 +344,52 @@ GLenum check_image(GLint level, GLsizei w, GLsizei h, GLint border, bool cube, s
 
 void invalidate(TextureObject& t) { t.built_valid = false; }
 
+// The enums of a texture image's (format, type): a colour pair (color_image_ok) or
+// DEPTH_COMPONENT with an unpacked type (GL 1.5 §3.6.4: BITMAP is for indices only, the packed
+// types for colour formats of their component count).
+bool tex_transfer_ok(Context* ctx, GLenum format, GLenum type) {
+  if (format != GL_DEPTH_COMPONENT) return color_image_ok(ctx, format, type);
+  pixels::Type t;
+  if (type == GL_BITMAP || !pixel_type(type, t)) {
+    ctx->set_error(GL_INVALID_ENUM, token_name(type) + " is not a pixel type for DEPTH_COMPONENT");
+    return false;
+  }
+  if (pixels::is_packed(t)) {
+    ctx->set_error(GL_INVALID_OPERATION, "a packed pixel type with DEPTH_COMPONENT");
+    return false;
+  }
+  return true;
+}
+
+// GL 1.5 §3.8.1: DEPTH_COMPONENT data for a depth internal format only, and the other way round.
+bool depth_match(Context* ctx, bool depth_level, GLenum format) {
+  if (depth_level == (format == GL_DEPTH_COMPONENT)) return true;
+  ctx->set_error(GL_INVALID_OPERATION, depth_level ? "a depth texture takes DEPTH_COMPONENT data only"
+                                                   : "DEPTH_COMPONENT data for a texture of a colour internal format");
+  return false;
+}
+
+// Depth values from client memory under the unpack store, with DEPTH_SCALE and DEPTH_BIAS
+// (§3.6.5), clamped to [0, 1] in 32-bit depth units.
+void unpack_depths(Context* ctx, GLenum type, GLsizei w, GLsizei h, const void* data, std::uint32_t* out) {
+  pixels::Type t{};
+  pixel_type(type, t);
+  pixels::unpack_depth(t, w, h, data, store_of(ctx->c.unpack), out);
+  pixels::transfer_depths(ctx->s.transfer, std::span<std::uint32_t>(out, static_cast<std::size_t>(w) * static_cast<std::size_t>(h)));
+}
+
 // GENERATE_MIPMAP (GL 1.4): after level base changes, levels base+1..q are rebuilt from it by
 // raster's generate_mipmaps (a 2×2 box filter, one rounding per level).
 void maybe_generate(TextureObject& t, int face, int level) {
   if (!t.generate_mipmap || level != t.sampler.base_level || !t.faces[face][level]) return;
   const Level& base = *t.faces[face][level];
   if (base.image.width == 0 || base.image.height == 0) return;
-  Texture tex = t.target == GL_TEXTURE_3D ? Texture::make_3d(base.format, {base.image}) : Texture::make_2d(base.format, {base.image});
+  Texture tex = base.depth                     ? Texture::make_depth_2d({base.image})
+                : t.target == GL_TEXTURE_3D ? Texture::make_3d(base.format, {base.image})
+                                            : Texture::make_2d(base.format, {base.image});
   tex.generate_mipmaps();
   for (int l = 1; l < tex.level_count() && level + l < level_limit(t.target); ++l)
-    t.faces[face][level + l] = Level{tex.level(l), base.format, base.internal_format};
+    t.faces[face][level + l] = Level{tex.level(l), base.format, base.internal_format, base.depth};
 }
 
 void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLint border,
@@ -362,10 +398,13 @@ void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, 
   bool cube = target == GL_PROXY_TEXTURE_CUBE_MAP;
   const int face = proxy ? 0 : face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
-  BaseFormat bf;
-  if (!base_format_of(internal_format, bf))
+  BaseFormat bf = BaseFormat::Luminance;
+  const bool depth = is_depth_format(internal_format);
+  if (!depth && !base_format_of(internal_format, bf))
     return ctx->set_error(GL_INVALID_VALUE, "internal format " + token_name(static_cast<GLenum>(internal_format)) + " is not one GL 1.5 lists");
-  if (!color_image_ok(ctx, format, type)) return;
+  if (!tex_transfer_ok(ctx, format, type) || !depth_match(ctx, depth, format)) return;
+  // GL 1.5 §3.8.1 (ARB_depth_texture): depth images for 1D and 2D targets (and their proxies) only.
+  if (depth && cube) return ctx->set_error(GL_INVALID_OPERATION, "a depth internal format for a cube map (GL 1.5: 1D and 2D textures only)");
   std::string why;
   const GLenum e = check_image(level, w, h, border, cube, why);
   if (proxy) {
@@ -375,7 +414,7 @@ void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, 
     if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
     if (border != 0) return ctx->set_error(GL_INVALID_VALUE, "texture borders are not supported (border must be 0)");
     if (e != GL_NO_ERROR || w == 0 || h == 0) px.faces[0][level].reset();
-    else px.faces[0][level] = Level{TexImage{w, h, {}}, bf, internal_format};
+    else px.faces[0][level] = Level{TexImage{w, h, {}}, bf, internal_format, depth};
     return;
   }
   if (e != GL_NO_ERROR) return ctx->set_error(e, why);
@@ -384,14 +423,25 @@ void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, 
   Level lv;
   lv.format = bf;
   lv.internal_format = internal_format;
+  lv.depth = depth;
   lv.image.width = w;
   lv.image.height = h;
   try {
-    lv.image.texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    (depth ? lv.image.depth_texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h))
+           : lv.image.texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h)));
   } catch (const std::exception&) {
     return ctx->set_error(GL_OUT_OF_MEMORY, "cannot allocate the texture image");
   }
-  if (data && w > 0 && h > 0) {
+  if (depth) {
+    // NULL data: contents undefined; ffraster's are zero.
+    if (data && w > 0 && h > 0) {
+      try {
+        unpack_depths(ctx, type, w, h, data, lv.image.depth_texels.data());
+      } catch (const std::exception&) {
+        return ctx->set_error(GL_OUT_OF_MEMORY, "cannot unpack the texture image");
+      }
+    }
+  } else if (data && w > 0 && h > 0) {
     try {
       unpack_colors(ctx, format, type, w, h, data, lv.image.texels.data());
     } catch (const std::exception&) {
@@ -412,14 +462,29 @@ void tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo,
   bool cube = false;
   const int face = face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
-  if (!color_image_ok(ctx, format, type)) return;
+  if (!tex_transfer_ok(ctx, format, type)) return;
   if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
   TextureObject* obj = ctx->bound_texture(object_target(target));
   if (!obj || !obj->faces[face][level]) return ctx->set_error(GL_INVALID_OPERATION, "the level has no image");
   Level& lv = *obj->faces[face][level];
+  if (!depth_match(ctx, lv.depth, format)) return;
   if (w < 0 || h < 0 || xo < 0 || yo < 0 || static_cast<long long>(xo) + w > lv.image.width || static_cast<long long>(yo) + h > lv.image.height)
     return ctx->set_error(GL_INVALID_VALUE, "the region lies outside the level");
   if (w == 0 || h == 0 || !data) return;
+  if (lv.depth) {
+    std::vector<std::uint32_t> sub;
+    try {
+      sub.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+      unpack_depths(ctx, type, w, h, data, sub.data());
+    } catch (const std::exception&) {
+      return ctx->set_error(GL_OUT_OF_MEMORY, "cannot unpack the texture image");
+    }
+    for (int y = 0; y < h; ++y)
+      std::copy_n(sub.begin() + static_cast<std::ptrdiff_t>(y) * w, w,
+                  lv.image.depth_texels.begin() + static_cast<std::ptrdiff_t>(yo + y) * lv.image.width + xo);
+    maybe_generate(*obj, face, level);
+    return invalidate(*obj);
+  }
   std::vector<Rgba8> sub;
   try {
     sub.resize(static_cast<std::size_t>(w) * h);
@@ -457,9 +522,13 @@ void tex_image_3d(Context* ctx, GLenum target, GLint level, GLint internal_forma
   const bool proxy = target == GL_PROXY_TEXTURE_3D;
   if (target != GL_TEXTURE_3D && !proxy) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 3D texture target");
   BaseFormat bf;
-  if (!base_format_of(internal_format, bf))
+  const bool depth = is_depth_format(internal_format);
+  if (!depth && !base_format_of(internal_format, bf))
     return ctx->set_error(GL_INVALID_VALUE, "internal format " + token_name(static_cast<GLenum>(internal_format)) + " is not one GL 1.5 lists");
-  if (!color_image_ok(ctx, format, type)) return;
+  if (!tex_transfer_ok(ctx, format, type)) return;
+  // GL 1.5 §3.8.1 (ARB_depth_texture): no depth 3D textures; Mesa refuses them the same way.
+  if (depth) return ctx->set_error(GL_INVALID_OPERATION, "a depth internal format for a 3D texture (GL 1.5: 1D and 2D textures only)");
+  if (!depth_match(ctx, false, format)) return;
   if (level < 0 || level >= kMax3DTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range (MAX_3D_TEXTURE_SIZE is 2048)");
   if (border != 0) return ctx->set_error(GL_INVALID_VALUE, "texture borders are not supported (border must be 0)");
   if (w < 0 || h < 0 || d < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
@@ -518,9 +587,9 @@ Level* sub_volume_level(Context* ctx, GLint level, GLint xo, GLint yo, GLint zo,
 
 void tex_sub_image_3d(Context* ctx, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
                       const GLvoid* data) {
-  if (!color_image_ok(ctx, format, type)) return;
+  if (!tex_transfer_ok(ctx, format, type)) return;
   Level* lv = sub_volume_level(ctx, level, xo, yo, zo, w, h, d);
-  if (!lv || w == 0 || h == 0 || d == 0 || !data) return;
+  if (!lv || !depth_match(ctx, lv->depth, format) || w == 0 || h == 0 || d == 0 || !data) return;
   std::vector<Rgba8> sub;
   try {
     sub.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(d));
@@ -554,6 +623,62 @@ std::vector<Rgba8> read_rect(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei 
         out[static_cast<std::size_t>(j) * w + i] = ctx->fb.pixel(static_cast<int>(px), static_cast<int>(py));
     }
   return out;
+}
+
+// The depth buffer's values of a rectangle, as read_rect() reads colours (outside pixels 0).
+std::vector<std::uint32_t> read_depth_rect(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h) {
+  ctx->flush_pending();
+  ctx->ensure_fb();
+  std::vector<std::uint32_t> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0u);
+  for (int j = 0; j < h; ++j) {
+    const long long py = static_cast<long long>(y) + j;
+    if (py < 0 || py >= ctx->height) continue;
+    const std::uint32_t* row = ctx->fb.depth_row(static_cast<int>(py));
+    for (int i = 0; i < w; ++i) {
+      const long long px = static_cast<long long>(x) + i;
+      if (px >= 0 && px < ctx->width) out[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)] = row[px];
+    }
+  }
+  return out;
+}
+
+// A copy into a depth texture needs a depth buffer (GL 1.5 §3.8.2: INVALID_OPERATION otherwise).
+bool depth_source_ok(Context* ctx) {
+  if (ctx->depth_bits > 0) return true;
+  ctx->set_error(GL_INVALID_OPERATION, "a copy into a depth texture without a depth buffer");
+  return false;
+}
+
+// The existing depth level a glCopyTexSubImage writes, or nullptr (no such level, or a colour one).
+const Level* depth_level(Context* ctx, GLenum target, GLint level) {
+  bool cube = false;
+  const int face = face_of(target, cube);
+  if (face < 0 || level < 0 || level >= level_limit(target)) return nullptr;
+  const TextureObject* obj = ctx->bound_texture(object_target(target));
+  if (!obj || !obj->faces[face][level] || !obj->faces[face][level]->depth) return nullptr;
+  return &*obj->faces[face][level];
+}
+
+// A glCopyTexSubImage into a depth level: checked before the depth buffer is read, so that an
+// invalid call never allocates for the rectangle.
+bool depth_copy_ok(Context* ctx, const Level& lv, GLint xo, GLint yo, GLsizei w, GLsizei h) {
+  if (xo < 0 || yo < 0 || static_cast<long long>(xo) + w > lv.image.width || static_cast<long long>(yo) + h > lv.image.height) {
+    ctx->set_error(GL_INVALID_VALUE, "the region lies outside the level");
+    return false;
+  }
+  return depth_source_ok(ctx);
+}
+
+// The framebuffer's depth values become a depth image: a glTexImage / glTexSubImage of
+// DEPTH_COMPONENT, UNSIGNED_INT from a tight buffer (32-bit values in, the same values stored,
+// then DEPTH_SCALE and DEPTH_BIAS as GL applies them to every copy).
+template <class F>
+void with_tight_unpack(Context* ctx, F&& f) {
+  const PixelStore saved = ctx->c.unpack;
+  ctx->c.unpack = PixelStore{};
+  ctx->c.unpack.alignment = 1;
+  f();
+  ctx->c.unpack = saved;
 }
 
 // ---- parameters --------------------------------------------------------------------------------
@@ -601,8 +726,23 @@ void tex_parameter(Context* ctx, GLenum target, GLenum pname, const double* v, i
     case GL_TEXTURE_LOD_BIAS: s.lod_bias = static_cast<float>(v[0]); break;
     case GL_GENERATE_MIPMAP: obj->generate_mipmap = v[0] != 0; break;
     case GL_TEXTURE_PRIORITY: obj->priority = clamp01f(static_cast<float>(v[0])); break;
-    case GL_DEPTH_TEXTURE_MODE: case GL_TEXTURE_COMPARE_MODE: case GL_TEXTURE_COMPARE_FUNC:
-      return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + ": depth textures are not implemented yet");
+    case GL_DEPTH_TEXTURE_MODE:
+      if (e == GL_LUMINANCE) s.depth_mode = DepthMode::Luminance;
+      else if (e == GL_INTENSITY) s.depth_mode = DepthMode::Intensity;
+      else if (e == GL_ALPHA) s.depth_mode = DepthMode::Alpha;
+      else return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a depth texture mode (LUMINANCE, INTENSITY or ALPHA)");
+      break;
+    case GL_TEXTURE_COMPARE_MODE:
+      if (e != GL_NONE && e != GL_COMPARE_R_TO_TEXTURE)
+        return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a texture compare mode (NONE or COMPARE_R_TO_TEXTURE)");
+      s.compare = e == GL_COMPARE_R_TO_TEXTURE;
+      break;
+    case GL_TEXTURE_COMPARE_FUNC: {
+      CompareFunc f;
+      if (!from_gl(kCompareFuncs, e, f)) return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a texture compare function");
+      s.compare_func = f;
+      break;
+    }
     default: return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture parameter");
   }
 }
@@ -766,6 +906,11 @@ void get_tex_parameter(Context* ctx, GLenum target, GLenum pname, T* out) {
     case GL_GENERATE_MIPMAP: *out = out_value<T>(obj->generate_mipmap); return;
     case GL_TEXTURE_PRIORITY: *out = out_value<T>(obj->priority); return;
     case GL_TEXTURE_RESIDENT: *out = out_value<T>(GL_TRUE); return;
+    case GL_DEPTH_TEXTURE_MODE:
+      *out = out_value<T>(s.depth_mode == DepthMode::Intensity ? GL_INTENSITY : s.depth_mode == DepthMode::Alpha ? GL_ALPHA : GL_LUMINANCE);
+      return;
+    case GL_TEXTURE_COMPARE_MODE: *out = out_value<T>(s.compare ? GL_COMPARE_R_TO_TEXTURE : GL_NONE); return;
+    case GL_TEXTURE_COMPARE_FUNC: *out = out_value<T>(to_gl(kCompareFuncs, s.compare_func)); return;
     default: ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture parameter");
   }
 }
@@ -780,7 +925,7 @@ void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pn
   const TextureObject* obj = proxy ? &proxy_object(ctx, target) : ctx->bound_texture(object_target(target));
   const Level* lv = obj && obj->faces[face][level] ? &*obj->faces[face][level] : nullptr;
   auto bits = [&](int which) -> int {  // which: 0 R, 1 G, 2 B, 3 A, 4 L, 5 I
-    if (!lv) return 0;
+    if (!lv || lv->depth) return 0;
     switch (lv->format) {
       case BaseFormat::Alpha: return which == 3 ? 8 : 0;
       case BaseFormat::Luminance: return which == 4 ? 8 : 0;
@@ -803,7 +948,7 @@ void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pn
     case GL_TEXTURE_ALPHA_SIZE: *out = out_value<T>(bits(3)); return;
     case GL_TEXTURE_LUMINANCE_SIZE: *out = out_value<T>(bits(4)); return;
     case GL_TEXTURE_INTENSITY_SIZE: *out = out_value<T>(bits(5)); return;
-    case GL_TEXTURE_DEPTH_SIZE: *out = 0; return;
+    case GL_TEXTURE_DEPTH_SIZE: *out = out_value<T>(lv && lv->depth ? 32 : 0); return;  // every depth format stores 32 bits
     case GL_TEXTURE_COMPRESSED: *out = 0; return;
     case GL_TEXTURE_COMPRESSED_IMAGE_SIZE: return ctx->set_error(GL_INVALID_OPERATION, "the image is not compressed");
     default: ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture level parameter");
@@ -947,11 +1092,20 @@ void glCopyTexImage2D(GLenum target, GLint level, GLenum internal_format, GLint 
   bool cube = false;
   if (face_of(target, cube) < 0 || not_2d_image_target(target)) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   BaseFormat bf;
-  if (!base_format_of(static_cast<GLint>(internal_format), bf) || internal_format == 1 || internal_format == 2 || internal_format == 3 ||
+  const bool depth = is_depth_format(static_cast<GLint>(internal_format));
+  if ((!depth && !base_format_of(static_cast<GLint>(internal_format), bf)) || internal_format == 1 || internal_format == 2 || internal_format == 3 ||
       internal_format == 4)
     return ctx->set_error(GL_INVALID_ENUM, "internal format " + token_name(internal_format) + " is not a copy format");
   std::string why;
   if (const GLenum e = check_image(level, w, h, border, cube, why); e != GL_NO_ERROR) return ctx->set_error(e, why);
+  if (depth && cube) return ctx->set_error(GL_INVALID_OPERATION, "a depth internal format for a cube map (GL 1.5: 1D and 2D textures only)");
+  if (depth) {
+    if (!depth_source_ok(ctx)) return;
+    const std::vector<std::uint32_t> z = read_depth_rect(ctx, x, y, w, h);
+    return with_tight_unpack(ctx, [&] {
+      tex_image(ctx, target, level, static_cast<GLint>(internal_format), w, h, border, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z.empty() ? nullptr : z.data());
+    });
+  }
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, h);
   // The copy is a glTexImage2D of the framebuffer's RGBA bytes.
   PixelStore saved = ctx->c.unpack;
@@ -966,6 +1120,11 @@ void glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x
   FFR_ENTER_OUTSIDE(glCopyTexSubImage2D, target, level, xo, yo, x, y, w, h);
   if (not_2d_image_target(target)) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
+  if (const Level* lv = depth_level(ctx, target, level)) {
+    if (!depth_copy_ok(ctx, *lv, xo, yo, w, h)) return;
+    const std::vector<std::uint32_t> z = read_depth_rect(ctx, x, y, w, h);
+    return with_tight_unpack(ctx, [&] { tex_sub_image(ctx, target, level, xo, yo, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z.empty() ? nullptr : z.data()); });
+  }
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, h);
   PixelStore saved = ctx->c.unpack;
   ctx->c.unpack = PixelStore{};
@@ -992,11 +1151,19 @@ void glCopyTexImage1D(GLenum target, GLint level, GLenum internal_format, GLint 
   FFR_ENTER_OUTSIDE(glCopyTexImage1D, target, level, internal_format, x, y, w, border);
   if (target != GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not GL_TEXTURE_1D");
   BaseFormat bf;
-  if (!base_format_of(static_cast<GLint>(internal_format), bf) || internal_format == 1 || internal_format == 2 || internal_format == 3 ||
+  const bool depth = is_depth_format(static_cast<GLint>(internal_format));
+  if ((!depth && !base_format_of(static_cast<GLint>(internal_format), bf)) || internal_format == 1 || internal_format == 2 || internal_format == 3 ||
       internal_format == 4)
     return ctx->set_error(GL_INVALID_ENUM, "internal format " + token_name(internal_format) + " is not a copy format");
   std::string why;
   if (const GLenum e = check_image(level, w, 1, border, false, why); e != GL_NO_ERROR) return ctx->set_error(e, why);
+  if (depth) {
+    if (!depth_source_ok(ctx)) return;
+    const std::vector<std::uint32_t> z = read_depth_rect(ctx, x, y, w, 1);
+    return with_tight_unpack(ctx, [&] {
+      tex_image(ctx, target, level, static_cast<GLint>(internal_format), w, 1, border, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z.empty() ? nullptr : z.data());
+    });
+  }
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, 1);
   PixelStore saved = ctx->c.unpack;
   ctx->c.unpack = PixelStore{};
@@ -1009,6 +1176,11 @@ void glCopyTexSubImage1D(GLenum target, GLint level, GLint xo, GLint x, GLint y,
   FFR_ENTER_OUTSIDE(glCopyTexSubImage1D, target, level, xo, x, y, w);
   if (target != GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not GL_TEXTURE_1D");
   if (w < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
+  if (const Level* lv = depth_level(ctx, target, level)) {
+    if (!depth_copy_ok(ctx, *lv, xo, 0, w, 1)) return;
+    const std::vector<std::uint32_t> z = read_depth_rect(ctx, x, y, w, 1);
+    return with_tight_unpack(ctx, [&] { tex_sub_image(ctx, target, level, xo, 0, w, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z.empty() ? nullptr : z.data()); });
+  }
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, 1);
   PixelStore saved = ctx->c.unpack;
   ctx->c.unpack = PixelStore{};
@@ -1053,12 +1225,21 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   const int face = face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture image target");
   if (level < 0 || level >= level_limit(target)) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
-  pixels::Format pf;
-  pixels::Type pt;
-  if (!color_transfer(ctx, format, type, pf, pt)) return;
+  pixels::Format pf{};
+  pixels::Type pt{};
+  if (format == GL_DEPTH_COMPONENT) {
+    if (!tex_transfer_ok(ctx, format, type)) return;
+    pixel_type(type, pt);
+  } else if (!color_transfer(ctx, format, type, pf, pt)) {
+    return;
+  }
   const TextureObject* obj = ctx->bound_texture(object_target(target));
-  if (!obj || !obj->faces[face][level] || !out) return;
+  if (!obj || !obj->faces[face][level]) return;
   const Level& lv = *obj->faces[face][level];
+  // GL 1.5 §6.1.4 (ARB_depth_texture): a depth image is read as DEPTH_COMPONENT only, and only a
+  // depth image is.
+  if (!depth_match(ctx, lv.depth, format) || !out) return;
+  if (lv.depth) return pixels::pack_depth(pt, lv.image.width, lv.image.height, lv.image.depth_texels.data(), store_of(ctx->c.pack), out);
   // GL 1.5 §6.1.4: the image's components as R, G, B, A with L in R (not R + G + B).
   std::vector<Rgba8> px = lv.image.texels;
   for (Rgba8& p : px) {

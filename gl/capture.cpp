@@ -41,6 +41,18 @@ std::string nm(E v) {
 // to 0) at the vertex, so writing the clamped value changes no byte.
 double colour01(float v) { return v > 0.0f ? (v < 1.0f ? num(v) : 1.0) : 0.0; }
 
+// Scene files hold colour images only: a depth level becomes the 8-bit luminance sample() returns
+// for it without comparison (round(255·d / (2^32 − 1)), ties to even).
+TexImage depth_as_luminance(const TexImage& img) {
+  TexImage out{img.width, img.height, {}};
+  out.texels.reserve(img.depth_texels.size());
+  for (const std::uint32_t d : img.depth_texels) {
+    const auto v = static_cast<std::uint8_t>(std::nearbyint(static_cast<double>(d) / 16843009.0));
+    out.texels.push_back({v, v, v, 255});
+  }
+  return out;
+}
+
 struct Writer {
   std::string dir, stem;
   std::vector<std::string> notes;
@@ -63,7 +75,7 @@ struct Writer {
       ordered_json files = ordered_json::array();
       for (int l = 0; l < t.level_count(face); ++l) {
         std::string file = stem + "_" + id + (t.face_count() > 1 ? "_face" + std::to_string(face) : "") + "_level" + std::to_string(l) + ".png";
-        write_png((std::filesystem::path(dir) / file).string(), image_from_teximage(t.level(l, face)));
+        write_png((std::filesystem::path(dir) / file).string(), image_from_teximage(t.is_depth() ? depth_as_luminance(t.level(l, face)) : t.level(l, face)));
         files.push_back(file);
       }
       return files;
@@ -75,6 +87,9 @@ struct Writer {
     } else {
       def["levels"] = level_files(0);
     }
+    if (t.is_depth())
+      note("scene files hold no depth textures: a depth texture is written as its values rounded to 8-bit luminance, which the replay "
+           "samples as a luminance texture (no DEPTH_TEXTURE_MODE, no comparison)");
     if (t.target() == TextureTarget::Texture1D)
       note("a 1D texture is written as a 2D image of height 1, which the replay samples at the draw's t (GL ignores t)");
     if (t.target() == TextureTarget::Texture3D)

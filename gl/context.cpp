@@ -124,19 +124,22 @@ const std::shared_ptr<const Texture>& Context::built(TextureObject& t) {
   const int faces = t.target == GL_TEXTURE_CUBE_MAP ? 6 : 1;
   if (!t.faces[0][0]) return t.built;
   const BaseFormat format = t.faces[0][0]->format;
+  const bool depth = t.faces[0][0]->depth;
   // Each face's chain: levels 0.. up to the first missing level or one of another format
   // (such a chain is incomplete for mipmapping, §3.8.10, as raster decides from its sizes).
   std::array<std::vector<TexImage>, 6> chains;
   for (int f = 0; f < faces; ++f) {
     for (int l = 0; l < kMaxTextureLevels; ++l) {
       const auto& lv = t.faces[f][l];
-      if (!lv || lv->format != format) break;
+      if (!lv || lv->format != format || lv->depth != depth) break;
       chains[f].push_back(lv->image);
     }
     if (chains[f].empty()) return t.built;
   }
   try {
-    if (t.target == GL_TEXTURE_1D) t.built = std::make_shared<const Texture>(Texture::make_1d(format, std::move(chains[0])));
+    if (depth && t.target == GL_TEXTURE_1D) t.built = std::make_shared<const Texture>(Texture::make_depth_1d(std::move(chains[0])));
+    else if (depth) t.built = std::make_shared<const Texture>(Texture::make_depth_2d(std::move(chains[0])));
+    else if (t.target == GL_TEXTURE_1D) t.built = std::make_shared<const Texture>(Texture::make_1d(format, std::move(chains[0])));
     else if (t.target == GL_TEXTURE_3D) t.built = std::make_shared<const Texture>(Texture::make_3d(format, std::move(chains[0])));
     else if (faces == 1) t.built = std::make_shared<const Texture>(Texture::make_2d(format, std::move(chains[0])));
     else t.built = std::make_shared<const Texture>(Texture::make_cube(format, std::move(chains)));
@@ -235,6 +238,7 @@ DrawState Context::draw_state(std::vector<std::shared_ptr<const Texture>>& used)
     d.textures[u] = tex.get();
     d.samplers[u] = obj->sampler;
     d.samplers[u].border_color = rgba8(obj->border_color);
+    d.samplers[u].border_depth = depth_from_unit(obj->border_color[0]);  // a depth texture's border (ARB_depth_texture)
     d.samplers[u].lod_bias = obj->sampler.lod_bias + us.lod_bias;
     f.units[u].enabled = true;
   }

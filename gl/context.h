@@ -41,10 +41,13 @@ inline constexpr int kMaxTextureLevels = 15;     // levels 0..14: 16384 = 2^14 (
 inline constexpr int kMax3DTextureLevels = 12;   // levels 0..11: 2048 = 2^11 (kMax3DTextureSize)
 
 // One mipmap level of one face as the application specified it.
+// A depth level (a DEPTH_COMPONENT internal format) holds image.depth_texels, 32 bits per texel
+// whatever size was asked for, and format Luminance as a placeholder.
 struct Level {
   TexImage image;
   BaseFormat format = BaseFormat::Rgba;
   GLint internal_format = GL_RGBA;  // as given (GL_TEXTURE_INTERNAL_FORMAT)
+  bool depth = false;
 };
 
 struct TextureObject {

@@ -29,6 +29,10 @@ bool base_format_of(GLint f, BaseFormat& out) {
   }
 }
 
+bool is_depth_format(GLint f) {
+  return f == GL_DEPTH_COMPONENT || f == GL_DEPTH_COMPONENT16 || f == GL_DEPTH_COMPONENT24 || f == GL_DEPTH_COMPONENT32;
+}
+
 std::string token_name(GLenum e) {
   // The generated table (gen_entry_points.py: every GLenum value of gl.h and glext.h, sorted).
   int lo = 0, hi = ffr_gl_enum_name_count;

@@ -136,6 +136,8 @@ bool is_token(const Token<E> (&table)[N], GLenum token) {
 // The base internal format an internal format names (GL 1.5 tables 3.15-3.17: 1-4, the base
 // names, the sized names, the generic compressed names); false for anything else.
 bool base_format_of(GLint internal_format, BaseFormat& out);
+// DEPTH_COMPONENT and its sized forms 16, 24, 32 (ARB_depth_texture, GL 1.4).
+bool is_depth_format(GLint internal_format);
 
 // The name of a token for messages ("GL_TEXTURE_2D"; a value with several names by its core one,
 // 0 and 1 as GL_NONE and GL_ONE; "0x1234" for a value the headers do not name).

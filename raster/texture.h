@@ -61,7 +61,7 @@ struct TexImage {
   int height = 0;
   std::vector<Rgba8> texels;  // width * height * depth, row-major from row 0, slice after slice
   int depth = 1;
-  std::vector<std::uint32_t> depth_texels;  // width * height in a depth texture, else empty
+  std::vector<std::uint32_t> depth_texels{};  // width * height in a depth texture, else empty
   Rgba8 at(int x, int y) const { return texels[static_cast<std::size_t>(y) * width + x]; }
   std::uint32_t depth_at(int x, int y) const { return depth_texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)]; }
   Rgba8 at(int x, int y, int z) const {
