@@ -165,6 +165,7 @@ std::uint64_t fingerprint(const Texture& t) {
           1099511628211ull;
       for (const Rgba8 c : im.texels)
         h = (h ^ (static_cast<std::uint64_t>(c.r) | c.g << 8 | c.b << 16 | static_cast<std::uint64_t>(c.a) << 24)) * 1099511628211ull;
+      for (const std::uint32_t d : im.depth_texels) h = (h ^ (static_cast<std::uint64_t>(d) | std::uint64_t{1} << 40)) * 1099511628211ull;
     }
   }
   return h;
@@ -385,7 +386,9 @@ void Context::draw_calls(const VertexArrays& v, std::span<const std::uint32_t> i
           const TexImage& im = tex->level(lvl, face);
           // Texels keep L and I in r and A in a; GL's RGBA -> L/I/A conversion takes exactly those.
           const auto internal = static_cast<GLint>(gl(tex->format()));
-          if (target == GL_TEXTURE_3D)
+          if (tex->is_depth())  // 32-bit values as they are; Mesa picks its own depth format for DEPTH_COMPONENT32
+            glTexImage2D(img_target, lvl, GL_DEPTH_COMPONENT32, im.width, im.height, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, im.depth_texels.data());
+          else if (target == GL_TEXTURE_3D)
             glTexImage3D(GL_TEXTURE_3D, lvl, internal, im.width, im.height, im.depth, 0, GL_RGBA, GL_UNSIGNED_BYTE, im.texels.data());
           else glTexImage2D(img_target, lvl, internal, im.width, im.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, im.texels.data());
         }
@@ -398,7 +401,13 @@ void Context::draw_calls(const VertexArrays& v, std::span<const std::uint32_t> i
     glTexParameteri(target, GL_TEXTURE_WRAP_S, static_cast<GLint>(gl(sm.wrap_s)));
     glTexParameteri(target, GL_TEXTURE_WRAP_T, static_cast<GLint>(gl(sm.wrap_t)));
     glTexParameteri(target, GL_TEXTURE_WRAP_R, static_cast<GLint>(gl(sm.wrap_r)));
-    const GLfloat border[4] = {sm.border_color.r / 255.0f, sm.border_color.g / 255.0f, sm.border_color.b / 255.0f, sm.border_color.a / 255.0f};
+    GLfloat border[4] = {sm.border_color.r / 255.0f, sm.border_color.g / 255.0f, sm.border_color.b / 255.0f, sm.border_color.a / 255.0f};
+    if (tex->is_depth()) {
+      border[0] = static_cast<GLfloat>(sm.border_depth / 4294967295.0);
+      glTexParameteri(target, GL_DEPTH_TEXTURE_MODE, sm.depth_mode == DepthMode::Intensity ? GL_INTENSITY : sm.depth_mode == DepthMode::Alpha ? GL_ALPHA : GL_LUMINANCE);
+      glTexParameteri(target, GL_TEXTURE_COMPARE_MODE, sm.compare ? GL_COMPARE_R_TO_TEXTURE : GL_NONE);
+      glTexParameteri(target, GL_TEXTURE_COMPARE_FUNC, static_cast<GLint>(GL_NEVER + static_cast<int>(sm.compare_func)));
+    }
     glTexParameterfv(target, GL_TEXTURE_BORDER_COLOR, border);
     glTexParameterf(target, GL_TEXTURE_MIN_LOD, sm.min_lod);
     glTexParameterf(target, GL_TEXTURE_MAX_LOD, sm.max_lod);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -881,6 +882,84 @@ TEST(MesaRaster, VolumeTexturesWithinOne) {
     EXPECT_GT(total, 10000);
     if (min == Filter::Linear) EXPECT_LE(percent(beyond1, total), 0.1) << mesa::environment();
   }
+}
+
+// Shadow maps (GL 1.5 §3.8.13-§3.8.14): a 64×64 depth texture (a ramp from 0.25 to 0.75 with a
+// square occluder at 0.1 and a strip at exactly 1/2) on a full-window quad with projective
+// (s, t, r, q), r a plane crossing the ramp, CLAMP_TO_EDGE, under NEAREST and LINEAR, without
+// comparison and with each compare function, in each DEPTH_TEXTURE_MODE; REPLACE with a grey
+// primary colour, every channel compared. Differences come where the two disagree on a texel
+// (llvmpipe's float coordinates against ffraster's exact ones), on r against D_t within float
+// precision (llvmpipe compares floats, ffraster r rounded to 32-bit depth units with the texels
+// exact), and for LINEAR in the weights (float in llvmpipe's depth path, 8-bit in ffraster).
+// One is systematic: without comparison the occluder's D_t = round(0.1·(2^32 − 1)) is 25.5000...03
+// in 8-bit units, 26 here; llvmpipe keeps the top 24 bits of a 32-bit unorm texel when it makes
+// it a float (gallivm lp_build_unsigned_norm_to_float truncates what a float cannot hold), which
+// lands just below 25.5: 25 on every occluder pixel (about 5.6% of the window, by 1).
+TEST(MesaRaster, ShadowMapsWithinTwo) {
+  constexpr int kN = 64;
+  TexImage img;
+  img.width = img.height = kN;
+  for (int y = 0; y < kN; ++y)
+    for (int x = 0; x < kN; ++x) {
+      double z = 0.25 + 0.5 * (x + y) / (2.0 * (kN - 1));
+      if (x >= 20 && x < 36 && y >= 24 && y < 40) z = 0.1;
+      if (y >= 50 && y < 54) z = 0.5;
+      img.depth_texels.push_back(static_cast<std::uint32_t>(std::nearbyint(z * 4294967295.0)));
+    }
+  const Texture tex = Texture::make_depth_2d({img});
+  VertexArrays v;
+  const float q[4] = {1.0f, 1.5f, 2.0f, 0.75f};
+  const float st[4][3] = {{-0.05f, -0.05f, 0.15f}, {1.05f, -0.05f, 0.55f}, {1.05f, 1.05f, 0.85f}, {-0.05f, 1.05f, 0.45f}};
+  const double corners[4][2] = {{0, 0}, {kSize, 0}, {kSize, kSize}, {0, kSize}};
+  for (int i = 0; i < 4; ++i) {
+    v.positions.push_back(clip_of_window(corners[i][0], corners[i][1]));
+    v.texcoords[0].push_back({st[i][0] * q[i], st[i][1] * q[i], st[i][2] * q[i], q[i]});
+  }
+  const std::vector<std::uint32_t> idx = {0, 1, 2, 0, 2, 3};
+  struct Totals {
+    long total = 0, differ = 0, beyond1 = 0, beyond2 = 0, worst = 0;
+  };
+  Totals all[2];
+  for (const Filter filter : {Filter::Nearest, Filter::Linear}) {
+    Totals& tf = all[filter == Filter::Linear ? 1 : 0];
+    for (int cmp = -1; cmp < 8; ++cmp) {
+      for (const DepthMode mode : {DepthMode::Luminance, DepthMode::Intensity, DepthMode::Alpha}) {
+        DrawState s;
+        s.textures[0] = &tex;
+        SamplerState& sm = s.samplers[0];
+        sm.min_filter = sm.mag_filter = filter;
+        sm.wrap_s = sm.wrap_t = Wrap::ClampToEdge;
+        sm.depth_mode = mode;
+        sm.compare = cmp >= 0;
+        if (cmp >= 0) sm.compare_func = static_cast<CompareFunc>(cmp);
+        s.fragment.units[0].enabled = true;
+        s.fragment.units[0].env.mode = TexEnvMode::Replace;
+        s.current_color = {0.5f, 0.5f, 0.5f, 0.5f};
+        const Both both = draw_both(v, idx, s);
+        Totals t;
+        for (int i = 0; i < kSize * kSize; ++i) {
+          const Rgba8 a = both.ours.color()[i], b = both.theirs[i];
+          const long d = std::max({std::labs(a.r - b.r), std::labs(a.g - b.g), std::labs(a.b - b.b), std::labs(a.a - b.a)});
+          ++t.total;
+          t.differ += d != 0;
+          t.beyond1 += d > 1;
+          t.beyond2 += d > 2;
+          t.worst = std::max(t.worst, d);
+        }
+        std::printf("shadow %s %s mode %d: %ld pixels, %ld differ, %ld by more than 1, %ld by more than 2, worst %ld\n",
+                    filter == Filter::Linear ? "LINEAR" : "NEAREST", cmp < 0 ? "no compare" : ("func " + std::to_string(cmp)).c_str(),
+                    static_cast<int>(mode), t.total, t.differ, t.beyond1, t.beyond2, t.worst);
+        tf.total += t.total, tf.differ += t.differ, tf.beyond1 += t.beyond1, tf.beyond2 += t.beyond2, tf.worst = std::max(tf.worst, t.worst);
+        EXPECT_LE(percent(t.beyond2, t.total), 0.1) << "filter " << static_cast<int>(filter) << " func " << cmp << " mode "
+                                                    << static_cast<int>(mode) << "; " << mesa::environment();
+      }
+    }
+  }
+  for (int f = 0; f < 2; ++f)
+    std::printf("shadow maps, %s: %ld pixels, %.4f%% differ from llvmpipe, %.4f%% by more than 1, %.4f%% by more than 2, worst %ld\n",
+                f ? "LINEAR" : "NEAREST", all[f].total, percent(all[f].differ, all[f].total), percent(all[f].beyond1, all[f].total),
+                percent(all[f].beyond2, all[f].total), all[f].worst);
 }
 
 }  // namespace
