@@ -167,8 +167,9 @@ static const struct promotion kPromotions[] = {
      "glWindowPos3dv glWindowPos3f glWindowPos3fv glWindowPos3i glWindowPos3iv glWindowPos3s glWindowPos3sv",
      "GL_ARB_texture_env_crossbar GL_ARB_texture_mirrored_repeat GL_EXT_blend_color GL_EXT_blend_minmax "
      "GL_EXT_blend_subtract GL_EXT_blend_func_separate GL_EXT_fog_coord GL_EXT_secondary_color "
-     "GL_EXT_multi_draw_arrays GL_EXT_texture_lod_bias GL_NV_blend_square GL_SGIS_generate_mipmap GL_EXT_stencil_wrap",
-     "depth textures and shadow comparison (ARB_depth_texture, ARB_shadow)"},
+     "GL_EXT_multi_draw_arrays GL_EXT_texture_lod_bias GL_NV_blend_square GL_SGIS_generate_mipmap GL_EXT_stencil_wrap "
+     "GL_ARB_depth_texture GL_ARB_shadow",
+     NULL},
 };
 
 /* Calls f for each name of the space-separated `list`, where "glMultiTexCoord*" stands for the 32

@@ -117,12 +117,15 @@ const GLenum kImageTargets[] = {GL_TEXTURE_2D, GL_TEXTURE_2D, GL_TEXTURE_2D, GL_
 const GLenum kTexPnames[] = {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R,
                              GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_MIN_LOD, GL_TEXTURE_MAX_LOD, GL_TEXTURE_BASE_LEVEL,
                              GL_TEXTURE_MAX_LEVEL, GL_TEXTURE_LOD_BIAS, GL_GENERATE_MIPMAP, GL_TEXTURE_PRIORITY,
-                             GL_TEXTURE_COMPARE_MODE, kBad};
+                             GL_TEXTURE_COMPARE_MODE, GL_TEXTURE_COMPARE_FUNC, GL_DEPTH_TEXTURE_MODE, kBad};
 const GLint kTexValues[] = {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST_MIPMAP_LINEAR,
                             GL_LINEAR_MIPMAP_LINEAR, GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER,
-                            GL_MIRRORED_REPEAT, 0, 1, 2, 3, 15, 1000, static_cast<GLint>(kBad)};  // no negative: see the loop
+                            GL_MIRRORED_REPEAT, 0, 1, 2, 3, 15, 1000, GL_COMPARE_R_TO_TEXTURE, GL_LEQUAL, GL_GEQUAL, GL_LESS,
+                            GL_GREATER, GL_EQUAL, GL_NOTEQUAL, GL_ALWAYS, GL_NEVER, GL_LUMINANCE, GL_INTENSITY, GL_ALPHA,
+                            static_cast<GLint>(kBad)};  // no negative: see the loop
 const GLint kInternalFormats[] = {GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGBA8, GL_RGB5,
-                                  GL_LUMINANCE8_ALPHA8, GL_COMPRESSED_RGBA, 1, 2, 3, 4, 5, 0, static_cast<GLint>(kBad)};
+                                  GL_LUMINANCE8_ALPHA8, GL_COMPRESSED_RGBA, 1, 2, 3, 4, 5, 0, GL_DEPTH_COMPONENT,
+                                  GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32, static_cast<GLint>(kBad)};
 const GLenum kFormats[] = {GL_RGBA, GL_BGRA, GL_RGB, GL_BGR, GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_LUMINANCE,
                            GL_LUMINANCE_ALPHA, GL_RGBA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_COLOR_INDEX, GL_ABGR_EXT, kBad};
 const GLenum kTypes[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT, GL_UNSIGNED_BYTE,
