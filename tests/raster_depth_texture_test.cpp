@@ -5,6 +5,8 @@
 // against the reference's exact one on every float of [1/4, 1] and a stride of the rest. Spot
 // tests pin GL's behaviour: the direction of each compare function, the 8-bit rounding of
 // depth values, percentage-closer filtering, the border's depth, r clamping, mipmap generation.
+// Draws with depth textures are the same bytes under every instruction set and thread count as
+// draw_reference().
 #include <gtest/gtest.h>
 
 #include <array>
@@ -15,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "combiners/isa.h"
+#include "raster/draw.h"
 #include "raster/texture.h"
 #include "raster/texture_ref.h"
 
@@ -420,6 +424,66 @@ TEST(DepthTextureObject, ValidationRejectsBadImages) {
   img.depth_texels = {1, 2, 3, 4};
   EXPECT_THROW(Texture::make_depth_1d({img}), std::invalid_argument);
   EXPECT_THROW(Texture::make_depth_2d({}), std::invalid_argument);
+}
+
+// Random perspective triangles with projective (s, t, r, q) on two units: a depth texture (each
+// filter, compare on or off, each function and depth mode) and a colour texture, MODULATE and
+// ADD. draw() under every instruction set the CPU runs and 1 or 3 threads == draw_reference().
+TEST(DepthTextureDraw, EveryIsaAndThreadCountEqualsTheReference) {
+  Rng rng(0xd397'0003);
+  std::vector<std::uint32_t> palette = {0, kMax, 0x40000000u, 0x80000000u, 0xC0000000u};
+  const Texture depth = Texture::make_depth_2d(depth_chain(rng, 32, 16, palette));
+  TexImage colour;
+  colour.width = colour.height = 8;
+  for (int i = 0; i < 64; ++i) colour.texels.push_back({static_cast<std::uint8_t>(rng.next()), static_cast<std::uint8_t>(rng.next()), 200, 255});
+  const Texture rgba = Texture::make_2d(BaseFormat::Rgba, {colour});
+  constexpr int kSide = 48;
+  long draws = 0, mismatched = 0, covered = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    VertexArrays v;
+    std::vector<std::uint32_t> idx;
+    for (int t = 0; t < 6; ++t) {
+      for (int k = 0; k < 3; ++k) {
+        const float w = rng.range(0.5, 2.5);
+        v.positions.push_back({rng.range(-1.2, 1.2) * w, rng.range(-1.2, 1.2) * w, rng.range(-0.9, 0.9) * w, w});
+        const float q = rng.range(0.5, 2.0);
+        v.texcoords[0].push_back({rng.range(-0.5, 1.5) * q, rng.range(-0.5, 1.5) * q, rng.range(-0.2, 1.2) * q, q});
+        v.texcoords[1].push_back({rng.range(-1, 2), rng.range(-1, 2), 0, 1});
+        v.colors.push_back({rng.range(0, 1), rng.range(0, 1), rng.range(0, 1), 1});
+        idx.push_back(static_cast<std::uint32_t>(idx.size()));
+      }
+    }
+    DrawState s;
+    s.textures[0] = &depth;
+    s.samplers[0] = random_sampler(rng, depth.level_count());
+    s.samplers[0].base_level = 0;
+    s.samplers[0].max_level = 1000;
+    s.fragment.units[0].enabled = true;
+    s.fragment.units[0].env.mode = rng.chance(50) ? TexEnvMode::Modulate : TexEnvMode::Replace;
+    s.textures[1] = &rgba;
+    s.fragment.units[1].enabled = rng.chance(50);
+    s.fragment.units[1].env.mode = TexEnvMode::Add;
+    Framebuffer want(kSide, kSide);
+    want.clear_color({0, 0, 0, 0});
+    draw_reference(want, v, idx, s);
+    for (const Rgba8 c : want.color()) covered += c != Rgba8{0, 0, 0, 0};
+    for (Isa isa : kIsas) {
+      if (!isa_supported(isa)) continue;
+      for (int threads : {1, 3}) {
+        Framebuffer got(kSide, kSide);
+        got.clear_color({0, 0, 0, 0});
+        DrawOptions o;
+        o.isa = isa;
+        o.threads = threads;
+        draw(got, v, idx, s, o);
+        ++draws;
+        if (!(got == want)) ++mismatched;
+      }
+    }
+  }
+  EXPECT_EQ(mismatched, 0) << "of " << draws;
+  EXPECT_GT(covered, 24 * kSide * kSide / 8);
+  std::printf("depth texture draws: %ld, %ld differ from draw_reference(); %ld coloured reference pixels\n", draws, mismatched, covered);
 }
 
 }  // namespace
