@@ -625,11 +625,18 @@ std::vector<Rgba8> read_rect(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei 
   return out;
 }
 
-// The depth buffer's values of a rectangle, as read_rect() reads colours (outside pixels 0).
-std::vector<std::uint32_t> read_depth_rect(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h) {
+// The depth buffer's values of a rectangle, as read_rect() reads colours (outside pixels 0);
+// nullopt with GL_OUT_OF_MEMORY recorded when the rectangle (up to 16384², 1 GiB) cannot be held.
+std::optional<std::vector<std::uint32_t>> read_depth_rect(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h) {
   ctx->flush_pending();
   ctx->ensure_fb();
-  std::vector<std::uint32_t> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0u);
+  std::vector<std::uint32_t> out;
+  try {
+    out.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0u);
+  } catch (const std::bad_alloc&) {
+    ctx->set_error(GL_OUT_OF_MEMORY, "cannot hold the depth rectangle");
+    return std::nullopt;
+  }
   for (int j = 0; j < h; ++j) {
     const long long py = static_cast<long long>(y) + j;
     if (py < 0 || py >= ctx->height) continue;
@@ -1101,7 +1108,9 @@ void glCopyTexImage2D(GLenum target, GLint level, GLenum internal_format, GLint 
   if (depth && cube) return ctx->set_error(GL_INVALID_OPERATION, "a depth internal format for a cube map (GL 1.5: 1D and 2D textures only)");
   if (depth) {
     if (!depth_source_ok(ctx)) return;
-    const std::vector<std::uint32_t> z = read_depth_rect(ctx, x, y, w, h);
+    const auto depths = read_depth_rect(ctx, x, y, w, h);
+    if (!depths) return;
+    const std::vector<std::uint32_t>& z = *depths;
     return with_tight_unpack(ctx, [&] {
       tex_image(ctx, target, level, static_cast<GLint>(internal_format), w, h, border, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z.empty() ? nullptr : z.data());
     });
@@ -1122,7 +1131,9 @@ void glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x
   if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
   if (const Level* lv = depth_level(ctx, target, level)) {
     if (!depth_copy_ok(ctx, *lv, xo, yo, w, h)) return;
-    const std::vector<std::uint32_t> z = read_depth_rect(ctx, x, y, w, h);
+    const auto depths = read_depth_rect(ctx, x, y, w, h);
+    if (!depths) return;
+    const std::vector<std::uint32_t>& z = *depths;
     return with_tight_unpack(ctx, [&] { tex_sub_image(ctx, target, level, xo, yo, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z.empty() ? nullptr : z.data()); });
   }
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, h);
@@ -1159,7 +1170,9 @@ void glCopyTexImage1D(GLenum target, GLint level, GLenum internal_format, GLint 
   if (const GLenum e = check_image(level, w, 1, border, false, why); e != GL_NO_ERROR) return ctx->set_error(e, why);
   if (depth) {
     if (!depth_source_ok(ctx)) return;
-    const std::vector<std::uint32_t> z = read_depth_rect(ctx, x, y, w, 1);
+    const auto depths = read_depth_rect(ctx, x, y, w, 1);
+    if (!depths) return;
+    const std::vector<std::uint32_t>& z = *depths;
     return with_tight_unpack(ctx, [&] {
       tex_image(ctx, target, level, static_cast<GLint>(internal_format), w, 1, border, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z.empty() ? nullptr : z.data());
     });
@@ -1178,7 +1191,9 @@ void glCopyTexSubImage1D(GLenum target, GLint level, GLint xo, GLint x, GLint y,
   if (w < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
   if (const Level* lv = depth_level(ctx, target, level)) {
     if (!depth_copy_ok(ctx, *lv, xo, 0, w, 1)) return;
-    const std::vector<std::uint32_t> z = read_depth_rect(ctx, x, y, w, 1);
+    const auto depths = read_depth_rect(ctx, x, y, w, 1);
+    if (!depths) return;
+    const std::vector<std::uint32_t>& z = *depths;
     return with_tight_unpack(ctx, [&] { tex_sub_image(ctx, target, level, xo, 0, w, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z.empty() ? nullptr : z.data()); });
   }
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, 1);
