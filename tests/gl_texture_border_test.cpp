@@ -195,6 +195,10 @@ TEST_F(Border, Errors) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
   glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 3);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  // Depth levels have no border texels yet: a depth image with a border is refused.
+  const float depths[16] = {};
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 4, 4, 1, GL_DEPTH_COMPONENT, GL_FLOAT, depths);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
   // The level is what the first call made.
   EXPECT_EQ(level_param(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 4);
   EXPECT_EQ(level_param(GL_TEXTURE_2D, 0, GL_TEXTURE_BORDER), 0);
