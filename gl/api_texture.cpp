@@ -332,17 +332,73 @@ bool not_2d_image_target(GLenum target) { return object_target(target) == GL_TEX
 // How many levels a target's images may have (GL 1.5 §3.8.1: level <= log2 of the largest size).
 int level_limit(GLenum target) { return object_target(target) == GL_TEXTURE_3D ? kMax3DTextureLevels : kMaxTextureLevels; }
 
-// glTexImage2D's checks (GL 1.5 §3.8.1); the error to record, or GL_NO_ERROR.
-GLenum check_image(GLint level, GLsizei w, GLsizei h, GLint border, bool cube, std::string& why) {
+// A level's border width (GL 1.5 §3.8.1: 0 or 1) and the axes that have it: a 1D image has a
+// border in s only, a 3D one in s, t and r.
+int border_axes_of(GLenum target) {
+  const GLenum t = object_target(target);
+  return t == GL_TEXTURE_1D ? 1 : t == GL_TEXTURE_3D ? 3 : 2;
+}
+bool border_ok(GLint border) { return border == 0 || border == 1; }
+
+// glTexImage1D/2D's checks (GL 1.5 §3.8.1) on the sizes GL is given, which include the border
+// (w = w_t + 2·border; a 1D image's h is 1); the error to record, or GL_NO_ERROR.
+GLenum check_image(GLint level, GLsizei w, GLsizei h, GLint border, bool cube, bool one_d, std::string& why) {
   if (level < 0 || level >= kMaxTextureLevels) return why = "level out of range", GL_INVALID_VALUE;
-  if (w < 0 || h < 0 || w > kMaxTextureSize || h > kMaxTextureSize) return why = "size out of range", GL_INVALID_VALUE;
-  if ((w >> level) > kMaxTextureSize || (h >> level) > kMaxTextureSize) return why = "size out of range", GL_INVALID_VALUE;
-  if (border != 0) return why = "texture borders are not supported (border must be 0)", GL_INVALID_VALUE;
+  if (!border_ok(border)) return why = "border must be 0 or 1", GL_INVALID_VALUE;
+  const long long iw = static_cast<long long>(w) - 2 * border, ih = one_d ? h : static_cast<long long>(h) - 2 * border;
+  if (iw < 0 || ih < 0 || iw > kMaxTextureSize || ih > kMaxTextureSize) return why = "size out of range", GL_INVALID_VALUE;
+  if ((iw >> level) > kMaxTextureSize || (ih >> level) > kMaxTextureSize) return why = "size out of range", GL_INVALID_VALUE;
   if (cube && w != h) return why = "cube-map faces must be square", GL_INVALID_VALUE;
   return GL_NO_ERROR;
 }
 
+// The level GL specified as a w × h × d image with its border (`border` 0 or 1 on `axes` axes;
+// sizes valid): the interior, and the border texels raster reads beyond it.
+TexImage level_image(GLsizei w, GLsizei h, GLsizei d, GLint border, int axes, std::vector<Rgba8> full) {
+  if (border == 0) return TexImage{w, h, std::move(full), d};
+  return TexImage::from_bordered(w - 2, axes >= 2 ? h - 2 : h, axes == 3 ? d - 2 : d, axes, std::move(full));
+}
+// A level's border width, and the sizes GL reports for it (border included).
+int border_of(const TexImage& img) { return img.border_axes == 0 ? 0 : 1; }
+int full_width(const TexImage& img) { return img.width + 2 * border_of(img); }
+int full_height(const TexImage& img) { return img.height + (img.border_axes >= 2 ? 2 : 0); }
+int full_depth(const TexImage& img) { return img.depth + (img.border_axes == 3 ? 2 : 0); }
+
 void invalidate(TextureObject& t) { t.built_valid = false; }
+
+// The enums of a texture image's (format, type): a colour pair (color_image_ok) or
+// DEPTH_COMPONENT with an unpacked type (GL 1.5 §3.6.4: BITMAP is for indices only, the packed
+// types for colour formats of their component count).
+bool tex_transfer_ok(Context* ctx, GLenum format, GLenum type) {
+  if (format != GL_DEPTH_COMPONENT) return color_image_ok(ctx, format, type);
+  pixels::Type t;
+  if (type == GL_BITMAP || !pixel_type(type, t)) {
+    ctx->set_error(GL_INVALID_ENUM, token_name(type) + " is not a pixel type for DEPTH_COMPONENT");
+    return false;
+  }
+  if (pixels::is_packed(t)) {
+    ctx->set_error(GL_INVALID_OPERATION, "a packed pixel type with DEPTH_COMPONENT");
+    return false;
+  }
+  return true;
+}
+
+// GL 1.5 §3.8.1: DEPTH_COMPONENT data for a depth internal format only, and the other way round.
+bool depth_match(Context* ctx, bool depth_level, GLenum format) {
+  if (depth_level == (format == GL_DEPTH_COMPONENT)) return true;
+  ctx->set_error(GL_INVALID_OPERATION, depth_level ? "a depth texture takes DEPTH_COMPONENT data only"
+                                                   : "DEPTH_COMPONENT data for a texture of a colour internal format");
+  return false;
+}
+
+// Depth values from client memory under the unpack store, with DEPTH_SCALE and DEPTH_BIAS
+// (§3.6.5), clamped to [0, 1] in 32-bit depth units.
+void unpack_depths(Context* ctx, GLenum type, GLsizei w, GLsizei h, const void* data, std::uint32_t* out) {
+  pixels::Type t{};
+  pixel_type(type, t);
+  pixels::unpack_depth(t, w, h, data, store_of(ctx->c.unpack), out);
+  pixels::transfer_depths(ctx->s.transfer, std::span<std::uint32_t>(out, static_cast<std::size_t>(w) * static_cast<std::size_t>(h)));
+}
 
 // GENERATE_MIPMAP (GL 1.4): after level base changes, levels base+1..q are rebuilt from it by
 // raster's generate_mipmaps (a 2×2 box filter, one rounding per level).
@@ -350,10 +406,13 @@ void maybe_generate(TextureObject& t, int face, int level) {
   if (!t.generate_mipmap || level != t.sampler.base_level || !t.faces[face][level]) return;
   const Level& base = *t.faces[face][level];
   if (base.image.width == 0 || base.image.height == 0) return;
-  Texture tex = t.target == GL_TEXTURE_3D ? Texture::make_3d(base.format, {base.image}) : Texture::make_2d(base.format, {base.image});
+  Texture tex = base.depth                     ? Texture::make_depth_2d({base.image})
+                : t.target == GL_TEXTURE_3D ? Texture::make_3d(base.format, {base.image})
+                : t.target == GL_TEXTURE_1D ? Texture::make_1d(base.format, {base.image})
+                                            : Texture::make_2d(base.format, {base.image});
   tex.generate_mipmaps();
   for (int l = 1; l < tex.level_count() && level + l < level_limit(t.target); ++l)
-    t.faces[face][level + l] = Level{tex.level(l), base.format, base.internal_format};
+    t.faces[face][level + l] = Level{tex.level(l), base.format, base.internal_format, base.depth};
 }
 
 void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLint border,
@@ -362,47 +421,64 @@ void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, 
   bool cube = target == GL_PROXY_TEXTURE_CUBE_MAP;
   const int face = proxy ? 0 : face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
-  BaseFormat bf;
-  if (!base_format_of(internal_format, bf))
+  BaseFormat bf = BaseFormat::Luminance;
+  const bool depth = is_depth_format(internal_format);
+  if (!depth && !base_format_of(internal_format, bf))
     return ctx->set_error(GL_INVALID_VALUE, "internal format " + token_name(static_cast<GLenum>(internal_format)) + " is not one GL 1.5 lists");
-  if (!color_image_ok(ctx, format, type)) return;
+  if (!tex_transfer_ok(ctx, format, type) || !depth_match(ctx, depth, format)) return;
+  // GL 1.5 §3.8.1 (ARB_depth_texture): depth images for 1D and 2D targets (and their proxies) only.
+  if (depth && cube) return ctx->set_error(GL_INVALID_OPERATION, "a depth internal format for a cube map (GL 1.5: 1D and 2D textures only)");
+  if (depth && border != 0)
+    return ctx->set_error(GL_INVALID_VALUE, "a depth texture with a border: ffraster has no depth border texels yet (gl/README.md)");
+  const int axes = border_axes_of(target);
   std::string why;
-  const GLenum e = check_image(level, w, h, border, cube, why);
+  const GLenum e = check_image(level, w, h, border, cube, axes == 1, why);
+  // A level of no texels inside its border is absent, as a zero-size image is.
+  const bool empty = w - 2 * border <= 0 || (axes >= 2 ? h - 2 * border : h) <= 0;
   if (proxy) {
     // GL 1.5 §3.8.1: a proxy records the level's size and format when the image could be made
     // and zeroes its level state when it could not (level and border errors stay errors).
     TextureObject& px = proxy_object(ctx, target);
     if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
-    if (border != 0) return ctx->set_error(GL_INVALID_VALUE, "texture borders are not supported (border must be 0)");
-    if (e != GL_NO_ERROR || w == 0 || h == 0) px.faces[0][level].reset();
-    else px.faces[0][level] = Level{TexImage{w, h, {}}, bf, internal_format};
+    if (!border_ok(border)) return ctx->set_error(GL_INVALID_VALUE, "border must be 0 or 1");
+    if (e != GL_NO_ERROR || empty) {
+      px.faces[0][level].reset();
+    } else {
+      TexImage img{w - 2 * border, axes >= 2 ? h - 2 * border : h, {}};
+      img.border_axes = border ? axes : 0;
+      px.faces[0][level] = Level{std::move(img), bf, internal_format, depth};
+    }
     return;
   }
   if (e != GL_NO_ERROR) return ctx->set_error(e, why);
   TextureObject* obj = ctx->bound_texture(object_target(target));
   if (!obj) return;
+  if (empty) {
+    obj->faces[face][level].reset();
+    maybe_generate(*obj, face, level);
+    return invalidate(*obj);
+  }
   Level lv;
   lv.format = bf;
   lv.internal_format = internal_format;
-  lv.image.width = w;
-  lv.image.height = h;
+  lv.depth = depth;
   try {
-    lv.image.texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-  } catch (const std::exception&) {
-    return ctx->set_error(GL_OUT_OF_MEMORY, "cannot allocate the texture image");
-  }
-  if (data && w > 0 && h > 0) {
-    try {
-      unpack_colors(ctx, format, type, w, h, data, lv.image.texels.data());
-    } catch (const std::exception&) {
-      return ctx->set_error(GL_OUT_OF_MEMORY, "cannot unpack the texture image");
+    if (depth) {
+      // NULL data: contents undefined; ffraster's are zero.
+      lv.image.width = w;
+      lv.image.height = h;
+      lv.image.depth_texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+      if (data) unpack_depths(ctx, type, w, h, data, lv.image.depth_texels.data());
+    } else {
+      std::vector<Rgba8> full(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+      if (data) unpack_colors(ctx, format, type, w, h, data, full.data());  // NULL data: contents undefined; ffraster's are zero
+      to_base_format(bf, full);
+      lv.image = level_image(w, h, 1, border, axes, std::move(full));
     }
-    to_base_format(bf, lv.image.texels);
-  } else {
-    to_base_format(bf, lv.image.texels);  // NULL data: contents undefined; ffraster's are zero
+  } catch (const std::exception&) {
+    return ctx->set_error(GL_OUT_OF_MEMORY, "cannot allocate or unpack the texture image");
   }
-  if (w == 0 || h == 0) obj->faces[face][level].reset();  // a zero-size image: the level is absent
-  else obj->faces[face][level] = std::move(lv);
+  obj->faces[face][level] = std::move(lv);
   maybe_generate(*obj, face, level);
   invalidate(*obj);
 }
@@ -412,14 +488,32 @@ void tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo,
   bool cube = false;
   const int face = face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
-  if (!color_image_ok(ctx, format, type)) return;
+  if (!tex_transfer_ok(ctx, format, type)) return;
   if (level < 0 || level >= kMaxTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
   TextureObject* obj = ctx->bound_texture(object_target(target));
   if (!obj || !obj->faces[face][level]) return ctx->set_error(GL_INVALID_OPERATION, "the level has no image");
   Level& lv = *obj->faces[face][level];
-  if (w < 0 || h < 0 || xo < 0 || yo < 0 || static_cast<long long>(xo) + w > lv.image.width || static_cast<long long>(yo) + h > lv.image.height)
+  if (!depth_match(ctx, lv.depth, format)) return;
+  // GL 1.5 §3.8.2: the region may cover the border, offsets from −border.
+  const int bx = border_of(lv.image), by = lv.image.border_axes >= 2 ? 1 : 0;
+  if (w < 0 || h < 0 || xo < -bx || yo < -by || static_cast<long long>(xo) + w > lv.image.width + bx ||
+      static_cast<long long>(yo) + h > lv.image.height + by)
     return ctx->set_error(GL_INVALID_VALUE, "the region lies outside the level");
   if (w == 0 || h == 0 || !data) return;
+  if (lv.depth) {
+    std::vector<std::uint32_t> sub;
+    try {
+      sub.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+      unpack_depths(ctx, type, w, h, data, sub.data());
+    } catch (const std::exception&) {
+      return ctx->set_error(GL_OUT_OF_MEMORY, "cannot unpack the texture image");
+    }
+    for (int y = 0; y < h; ++y)
+      std::copy_n(sub.begin() + static_cast<std::ptrdiff_t>(y) * w, w,
+                  lv.image.depth_texels.begin() + static_cast<std::ptrdiff_t>(yo + y) * lv.image.width + xo);
+    maybe_generate(*obj, face, level);
+    return invalidate(*obj);
+  }
   std::vector<Rgba8> sub;
   try {
     sub.resize(static_cast<std::size_t>(w) * h);
@@ -428,9 +522,14 @@ void tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo,
     return ctx->set_error(GL_OUT_OF_MEMORY, "cannot unpack the texture image");
   }
   to_base_format(lv.format, sub);
-  for (int y = 0; y < h; ++y)
-    std::copy_n(sub.begin() + static_cast<std::ptrdiff_t>(y) * w, w,
-                lv.image.texels.begin() + static_cast<std::ptrdiff_t>(yo + y) * lv.image.width + xo);
+  if (lv.image.border_axes != 0) {
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) lv.image.set(xo + x, yo + y, 0, sub[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)]);
+  } else {
+    for (int y = 0; y < h; ++y)
+      std::copy_n(sub.begin() + static_cast<std::ptrdiff_t>(y) * w, w,
+                  lv.image.texels.begin() + static_cast<std::ptrdiff_t>(yo + y) * lv.image.width + xo);
+  }
   maybe_generate(*obj, face, level);
   invalidate(*obj);
 }
@@ -457,33 +556,45 @@ void tex_image_3d(Context* ctx, GLenum target, GLint level, GLint internal_forma
   const bool proxy = target == GL_PROXY_TEXTURE_3D;
   if (target != GL_TEXTURE_3D && !proxy) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 3D texture target");
   BaseFormat bf;
-  if (!base_format_of(internal_format, bf))
+  const bool depth = is_depth_format(internal_format);
+  if (!depth && !base_format_of(internal_format, bf))
     return ctx->set_error(GL_INVALID_VALUE, "internal format " + token_name(static_cast<GLenum>(internal_format)) + " is not one GL 1.5 lists");
-  if (!color_image_ok(ctx, format, type)) return;
+  if (!tex_transfer_ok(ctx, format, type)) return;
+  // GL 1.5 §3.8.1 (ARB_depth_texture): no depth 3D textures; Mesa refuses them the same way.
+  if (depth) return ctx->set_error(GL_INVALID_OPERATION, "a depth internal format for a 3D texture (GL 1.5: 1D and 2D textures only)");
+  if (!depth_match(ctx, false, format)) return;
   if (level < 0 || level >= kMax3DTextureLevels) return ctx->set_error(GL_INVALID_VALUE, "level out of range (MAX_3D_TEXTURE_SIZE is 2048)");
-  if (border != 0) return ctx->set_error(GL_INVALID_VALUE, "texture borders are not supported (border must be 0)");
-  if (w < 0 || h < 0 || d < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
-  const bool sizes_ok = w <= kMax3DTextureSize && h <= kMax3DTextureSize && d <= kMax3DTextureSize;
+  if (!border_ok(border)) return ctx->set_error(GL_INVALID_VALUE, "border must be 0 or 1");
+  // The sizes GL is given include the border: the interior is w − 2·border etc.
+  const long long iw = static_cast<long long>(w) - 2 * border, ih = static_cast<long long>(h) - 2 * border,
+                  id = static_cast<long long>(d) - 2 * border;
+  if (iw < 0 || ih < 0 || id < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
+  const bool sizes_ok = iw <= kMax3DTextureSize && ih <= kMax3DTextureSize && id <= kMax3DTextureSize;
   if (proxy) {
     // GL 1.5 §3.8.1: a proxy records the level when the image could be made, else zeroes it.
     auto& px = ctx->proxy_3d.faces[0][static_cast<std::size_t>(level)];
-    if (!volume_fits(w, h, d)) px.reset();
-    else px = Level{TexImage{w, h, {}, d}, bf, internal_format};
+    if (!sizes_ok || !volume_fits(w, h, d) || iw == 0 || ih == 0 || id == 0) {
+      px.reset();
+    } else {
+      TexImage img{static_cast<int>(iw), static_cast<int>(ih), {}, static_cast<int>(id)};
+      img.border_axes = border ? 3 : 0;
+      px = Level{std::move(img), bf, internal_format};
+    }
     return;
   }
   if (!sizes_ok) return ctx->set_error(GL_INVALID_VALUE, "size out of range (MAX_3D_TEXTURE_SIZE is 2048)");
   TextureObject* obj = ctx->bound_texture(GL_TEXTURE_3D);
   if (!obj) return;
   Level lv;
-  if (w > 0 && h > 0 && d > 0) {
+  if (iw > 0 && ih > 0 && id > 0) {
     if (!volume_fits(w, h, d)) return ctx->set_error(GL_OUT_OF_MEMORY, "a 3D level of more than 2^28 texels");
     lv.format = bf;
     lv.internal_format = internal_format;
-    lv.image = TexImage{w, h, {}, d};
     try {
-      lv.image.texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(d));
-      if (data) unpack_volume(ctx, format, type, w, h, d, data, bf, lv.image.texels);
-      else to_base_format(bf, lv.image.texels);  // NULL data: contents undefined; ffraster's are zero
+      std::vector<Rgba8> full(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(d));
+      if (data) unpack_volume(ctx, format, type, w, h, d, data, bf, full);
+      else to_base_format(bf, full);  // NULL data: contents undefined; ffraster's are zero
+      lv.image = level_image(w, h, d, border, 3, std::move(full));
     } catch (const std::exception&) {
       return ctx->set_error(GL_OUT_OF_MEMORY, "cannot allocate or unpack the texture image");
     }
@@ -508,7 +619,9 @@ Level* sub_volume_level(Context* ctx, GLint level, GLint xo, GLint yo, GLint zo,
     return nullptr;
   }
   Level& lv = *obj->faces[0][static_cast<std::size_t>(level)];
-  const auto inside = [](GLint o, GLsizei n, int size) { return o >= 0 && n >= 0 && static_cast<long long>(o) + n <= size; };
+  // GL 1.5 §3.8.2: offsets from −border, the region within the image with its border.
+  const int b = border_of(lv.image);
+  const auto inside = [b](GLint o, GLsizei n, int size) { return o >= -b && n >= 0 && static_cast<long long>(o) + n <= size + b; };
   if (!inside(xo, w, lv.image.width) || !inside(yo, h, lv.image.height) || !inside(zo, d, lv.image.depth)) {
     ctx->set_error(GL_INVALID_VALUE, "the region lies outside the level");
     return nullptr;
@@ -518,9 +631,9 @@ Level* sub_volume_level(Context* ctx, GLint level, GLint xo, GLint yo, GLint zo,
 
 void tex_sub_image_3d(Context* ctx, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
                       const GLvoid* data) {
-  if (!color_image_ok(ctx, format, type)) return;
+  if (!tex_transfer_ok(ctx, format, type)) return;
   Level* lv = sub_volume_level(ctx, level, xo, yo, zo, w, h, d);
-  if (!lv || w == 0 || h == 0 || d == 0 || !data) return;
+  if (!lv || !depth_match(ctx, lv->depth, format) || w == 0 || h == 0 || d == 0 || !data) return;
   std::vector<Rgba8> sub;
   try {
     sub.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(d));
@@ -529,6 +642,12 @@ void tex_sub_image_3d(Context* ctx, GLint level, GLint xo, GLint yo, GLint zo, G
     return ctx->set_error(GL_OUT_OF_MEMORY, "cannot unpack the texture image");
   }
   TexImage& img = lv->image;
+  if (img.border_axes != 0) {
+    std::size_t o = 0;
+    for (int z = 0; z < d; ++z)
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) img.set(xo + x, yo + y, zo + z, sub[o++]);
+  } else {
   for (int z = 0; z < d; ++z)
     for (int y = 0; y < h; ++y) {
       const std::size_t from = (static_cast<std::size_t>(z) * static_cast<std::size_t>(h) + static_cast<std::size_t>(y)) * static_cast<std::size_t>(w);
@@ -536,6 +655,7 @@ void tex_sub_image_3d(Context* ctx, GLint level, GLint xo, GLint yo, GLint zo, G
                               static_cast<std::size_t>(img.width)) + static_cast<std::size_t>(xo);
       std::copy_n(sub.begin() + static_cast<std::ptrdiff_t>(from), w, img.texels.begin() + static_cast<std::ptrdiff_t>(to));
     }
+  }
   TextureObject& obj = *ctx->bound_texture(GL_TEXTURE_3D);
   maybe_generate(obj, 0, level);
   invalidate(obj);
@@ -554,6 +674,69 @@ std::vector<Rgba8> read_rect(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei 
         out[static_cast<std::size_t>(j) * w + i] = ctx->fb.pixel(static_cast<int>(px), static_cast<int>(py));
     }
   return out;
+}
+
+// The depth buffer's values of a rectangle, as read_rect() reads colours (outside pixels 0);
+// nullopt with GL_OUT_OF_MEMORY recorded when the rectangle (up to 16384², 1 GiB) cannot be held.
+std::optional<std::vector<std::uint32_t>> read_depth_rect(Context* ctx, GLint x, GLint y, GLsizei w, GLsizei h) {
+  ctx->flush_pending();
+  ctx->ensure_fb();
+  std::vector<std::uint32_t> out;
+  try {
+    out.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0u);
+  } catch (const std::bad_alloc&) {
+    ctx->set_error(GL_OUT_OF_MEMORY, "cannot hold the depth rectangle");
+    return std::nullopt;
+  }
+  for (int j = 0; j < h; ++j) {
+    const long long py = static_cast<long long>(y) + j;
+    if (py < 0 || py >= ctx->height) continue;
+    const std::uint32_t* row = ctx->fb.depth_row(static_cast<int>(py));
+    for (int i = 0; i < w; ++i) {
+      const long long px = static_cast<long long>(x) + i;
+      if (px >= 0 && px < ctx->width) out[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)] = row[px];
+    }
+  }
+  return out;
+}
+
+// A copy into a depth texture needs a depth buffer (GL 1.5 §3.8.2: INVALID_OPERATION otherwise).
+bool depth_source_ok(Context* ctx) {
+  if (ctx->depth_bits > 0) return true;
+  ctx->set_error(GL_INVALID_OPERATION, "a copy into a depth texture without a depth buffer");
+  return false;
+}
+
+// The existing depth level a glCopyTexSubImage writes, or nullptr (no such level, or a colour one).
+const Level* depth_level(Context* ctx, GLenum target, GLint level) {
+  bool cube = false;
+  const int face = face_of(target, cube);
+  if (face < 0 || level < 0 || level >= level_limit(target)) return nullptr;
+  const TextureObject* obj = ctx->bound_texture(object_target(target));
+  if (!obj || !obj->faces[face][level] || !obj->faces[face][level]->depth) return nullptr;
+  return &*obj->faces[face][level];
+}
+
+// A glCopyTexSubImage into a depth level: checked before the depth buffer is read, so that an
+// invalid call never allocates for the rectangle.
+bool depth_copy_ok(Context* ctx, const Level& lv, GLint xo, GLint yo, GLsizei w, GLsizei h) {
+  if (xo < 0 || yo < 0 || static_cast<long long>(xo) + w > lv.image.width || static_cast<long long>(yo) + h > lv.image.height) {
+    ctx->set_error(GL_INVALID_VALUE, "the region lies outside the level");
+    return false;
+  }
+  return depth_source_ok(ctx);
+}
+
+// The framebuffer's depth values become a depth image: a glTexImage / glTexSubImage of
+// DEPTH_COMPONENT, UNSIGNED_INT from a tight buffer (32-bit values in, the same values stored,
+// then DEPTH_SCALE and DEPTH_BIAS as GL applies them to every copy).
+template <class F>
+void with_tight_unpack(Context* ctx, F&& f) {
+  const PixelStore saved = ctx->c.unpack;
+  ctx->c.unpack = PixelStore{};
+  ctx->c.unpack.alignment = 1;
+  f();
+  ctx->c.unpack = saved;
 }
 
 // ---- parameters --------------------------------------------------------------------------------
@@ -601,8 +784,23 @@ void tex_parameter(Context* ctx, GLenum target, GLenum pname, const double* v, i
     case GL_TEXTURE_LOD_BIAS: s.lod_bias = static_cast<float>(v[0]); break;
     case GL_GENERATE_MIPMAP: obj->generate_mipmap = v[0] != 0; break;
     case GL_TEXTURE_PRIORITY: obj->priority = clamp01f(static_cast<float>(v[0])); break;
-    case GL_DEPTH_TEXTURE_MODE: case GL_TEXTURE_COMPARE_MODE: case GL_TEXTURE_COMPARE_FUNC:
-      return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + ": depth textures are not implemented yet");
+    case GL_DEPTH_TEXTURE_MODE:
+      if (e == GL_LUMINANCE) s.depth_mode = DepthMode::Luminance;
+      else if (e == GL_INTENSITY) s.depth_mode = DepthMode::Intensity;
+      else if (e == GL_ALPHA) s.depth_mode = DepthMode::Alpha;
+      else return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a depth texture mode (LUMINANCE, INTENSITY or ALPHA)");
+      break;
+    case GL_TEXTURE_COMPARE_MODE:
+      if (e != GL_NONE && e != GL_COMPARE_R_TO_TEXTURE)
+        return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a texture compare mode (NONE or COMPARE_R_TO_TEXTURE)");
+      s.compare = e == GL_COMPARE_R_TO_TEXTURE;
+      break;
+    case GL_TEXTURE_COMPARE_FUNC: {
+      CompareFunc f;
+      if (!from_gl(kCompareFuncs, e, f)) return ctx->set_error(GL_INVALID_ENUM, token_name(e) + " is not a texture compare function");
+      s.compare_func = f;
+      break;
+    }
     default: return ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture parameter");
   }
 }
@@ -766,6 +964,11 @@ void get_tex_parameter(Context* ctx, GLenum target, GLenum pname, T* out) {
     case GL_GENERATE_MIPMAP: *out = out_value<T>(obj->generate_mipmap); return;
     case GL_TEXTURE_PRIORITY: *out = out_value<T>(obj->priority); return;
     case GL_TEXTURE_RESIDENT: *out = out_value<T>(GL_TRUE); return;
+    case GL_DEPTH_TEXTURE_MODE:
+      *out = out_value<T>(s.depth_mode == DepthMode::Intensity ? GL_INTENSITY : s.depth_mode == DepthMode::Alpha ? GL_ALPHA : GL_LUMINANCE);
+      return;
+    case GL_TEXTURE_COMPARE_MODE: *out = out_value<T>(s.compare ? GL_COMPARE_R_TO_TEXTURE : GL_NONE); return;
+    case GL_TEXTURE_COMPARE_FUNC: *out = out_value<T>(to_gl(kCompareFuncs, s.compare_func)); return;
     default: ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture parameter");
   }
 }
@@ -780,7 +983,7 @@ void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pn
   const TextureObject* obj = proxy ? &proxy_object(ctx, target) : ctx->bound_texture(object_target(target));
   const Level* lv = obj && obj->faces[face][level] ? &*obj->faces[face][level] : nullptr;
   auto bits = [&](int which) -> int {  // which: 0 R, 1 G, 2 B, 3 A, 4 L, 5 I
-    if (!lv) return 0;
+    if (!lv || lv->depth) return 0;
     switch (lv->format) {
       case BaseFormat::Alpha: return which == 3 ? 8 : 0;
       case BaseFormat::Luminance: return which == 4 ? 8 : 0;
@@ -792,10 +995,10 @@ void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pn
     return 0;
   };
   switch (pname) {
-    case GL_TEXTURE_WIDTH: *out = out_value<T>(lv ? lv->image.width : 0); return;
-    case GL_TEXTURE_HEIGHT: *out = out_value<T>(lv ? lv->image.height : 0); return;
-    case GL_TEXTURE_DEPTH: *out = out_value<T>(lv ? lv->image.depth : 0); return;
-    case GL_TEXTURE_BORDER: *out = 0; return;
+    case GL_TEXTURE_WIDTH: *out = out_value<T>(lv ? full_width(lv->image) : 0); return;
+    case GL_TEXTURE_HEIGHT: *out = out_value<T>(lv ? full_height(lv->image) : 0); return;
+    case GL_TEXTURE_DEPTH: *out = out_value<T>(lv ? full_depth(lv->image) : 0); return;
+    case GL_TEXTURE_BORDER: *out = out_value<T>(lv ? border_of(lv->image) : 0); return;
     case GL_TEXTURE_INTERNAL_FORMAT: *out = out_value<T>(lv ? lv->internal_format : 1); return;
     case GL_TEXTURE_RED_SIZE: *out = out_value<T>(bits(0)); return;
     case GL_TEXTURE_GREEN_SIZE: *out = out_value<T>(bits(1)); return;
@@ -803,7 +1006,7 @@ void get_tex_level_parameter(Context* ctx, GLenum target, GLint level, GLenum pn
     case GL_TEXTURE_ALPHA_SIZE: *out = out_value<T>(bits(3)); return;
     case GL_TEXTURE_LUMINANCE_SIZE: *out = out_value<T>(bits(4)); return;
     case GL_TEXTURE_INTENSITY_SIZE: *out = out_value<T>(bits(5)); return;
-    case GL_TEXTURE_DEPTH_SIZE: *out = 0; return;
+    case GL_TEXTURE_DEPTH_SIZE: *out = out_value<T>(lv && lv->depth ? 32 : 0); return;  // every depth format stores 32 bits
     case GL_TEXTURE_COMPRESSED: *out = 0; return;
     case GL_TEXTURE_COMPRESSED_IMAGE_SIZE: return ctx->set_error(GL_INVALID_OPERATION, "the image is not compressed");
     default: ctx->set_error(GL_INVALID_ENUM, token_name(pname) + " is not a texture level parameter");
@@ -947,11 +1150,22 @@ void glCopyTexImage2D(GLenum target, GLint level, GLenum internal_format, GLint 
   bool cube = false;
   if (face_of(target, cube) < 0 || not_2d_image_target(target)) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   BaseFormat bf;
-  if (!base_format_of(static_cast<GLint>(internal_format), bf) || internal_format == 1 || internal_format == 2 || internal_format == 3 ||
+  const bool depth = is_depth_format(static_cast<GLint>(internal_format));
+  if ((!depth && !base_format_of(static_cast<GLint>(internal_format), bf)) || internal_format == 1 || internal_format == 2 || internal_format == 3 ||
       internal_format == 4)
     return ctx->set_error(GL_INVALID_ENUM, "internal format " + token_name(internal_format) + " is not a copy format");
   std::string why;
-  if (const GLenum e = check_image(level, w, h, border, cube, why); e != GL_NO_ERROR) return ctx->set_error(e, why);
+  if (const GLenum e = check_image(level, w, h, border, cube, false, why); e != GL_NO_ERROR) return ctx->set_error(e, why);
+  if (depth && cube) return ctx->set_error(GL_INVALID_OPERATION, "a depth internal format for a cube map (GL 1.5: 1D and 2D textures only)");
+  if (depth) {
+    if (!depth_source_ok(ctx)) return;
+    const auto depths = read_depth_rect(ctx, x, y, w, h);
+    if (!depths) return;
+    const std::vector<std::uint32_t>& z = *depths;
+    return with_tight_unpack(ctx, [&] {
+      tex_image(ctx, target, level, static_cast<GLint>(internal_format), w, h, border, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z.empty() ? nullptr : z.data());
+    });
+  }
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, h);
   // The copy is a glTexImage2D of the framebuffer's RGBA bytes.
   PixelStore saved = ctx->c.unpack;
@@ -966,6 +1180,13 @@ void glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x
   FFR_ENTER_OUTSIDE(glCopyTexSubImage2D, target, level, xo, yo, x, y, w, h);
   if (not_2d_image_target(target)) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a 2D or cube-face texture target");
   if (w < 0 || h < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
+  if (const Level* lv = depth_level(ctx, target, level)) {
+    if (!depth_copy_ok(ctx, *lv, xo, yo, w, h)) return;
+    const auto depths = read_depth_rect(ctx, x, y, w, h);
+    if (!depths) return;
+    const std::vector<std::uint32_t>& z = *depths;
+    return with_tight_unpack(ctx, [&] { tex_sub_image(ctx, target, level, xo, yo, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z.empty() ? nullptr : z.data()); });
+  }
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, h);
   PixelStore saved = ctx->c.unpack;
   ctx->c.unpack = PixelStore{};
@@ -992,11 +1213,21 @@ void glCopyTexImage1D(GLenum target, GLint level, GLenum internal_format, GLint 
   FFR_ENTER_OUTSIDE(glCopyTexImage1D, target, level, internal_format, x, y, w, border);
   if (target != GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not GL_TEXTURE_1D");
   BaseFormat bf;
-  if (!base_format_of(static_cast<GLint>(internal_format), bf) || internal_format == 1 || internal_format == 2 || internal_format == 3 ||
+  const bool depth = is_depth_format(static_cast<GLint>(internal_format));
+  if ((!depth && !base_format_of(static_cast<GLint>(internal_format), bf)) || internal_format == 1 || internal_format == 2 || internal_format == 3 ||
       internal_format == 4)
     return ctx->set_error(GL_INVALID_ENUM, "internal format " + token_name(internal_format) + " is not a copy format");
   std::string why;
-  if (const GLenum e = check_image(level, w, 1, border, false, why); e != GL_NO_ERROR) return ctx->set_error(e, why);
+  if (const GLenum e = check_image(level, w, 1, border, false, true, why); e != GL_NO_ERROR) return ctx->set_error(e, why);
+  if (depth) {
+    if (!depth_source_ok(ctx)) return;
+    const auto depths = read_depth_rect(ctx, x, y, w, 1);
+    if (!depths) return;
+    const std::vector<std::uint32_t>& z = *depths;
+    return with_tight_unpack(ctx, [&] {
+      tex_image(ctx, target, level, static_cast<GLint>(internal_format), w, 1, border, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z.empty() ? nullptr : z.data());
+    });
+  }
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, 1);
   PixelStore saved = ctx->c.unpack;
   ctx->c.unpack = PixelStore{};
@@ -1009,6 +1240,13 @@ void glCopyTexSubImage1D(GLenum target, GLint level, GLint xo, GLint x, GLint y,
   FFR_ENTER_OUTSIDE(glCopyTexSubImage1D, target, level, xo, x, y, w);
   if (target != GL_TEXTURE_1D) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not GL_TEXTURE_1D");
   if (w < 0) return ctx->set_error(GL_INVALID_VALUE, "negative size");
+  if (const Level* lv = depth_level(ctx, target, level)) {
+    if (!depth_copy_ok(ctx, *lv, xo, 0, w, 1)) return;
+    const auto depths = read_depth_rect(ctx, x, y, w, 1);
+    if (!depths) return;
+    const std::vector<std::uint32_t>& z = *depths;
+    return with_tight_unpack(ctx, [&] { tex_sub_image(ctx, target, level, xo, 0, w, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z.empty() ? nullptr : z.data()); });
+  }
   const std::vector<Rgba8> px = read_rect(ctx, x, y, w, 1);
   PixelStore saved = ctx->c.unpack;
   ctx->c.unpack = PixelStore{};
@@ -1023,6 +1261,13 @@ void glTexImage3D(GLenum target, GLint level, GLint internal_format, GLsizei w, 
                   GLenum type, const GLvoid* data) {
   FFR_ENTER_OUTSIDE(glTexImage3D, target, level, internal_format, w, h, d, border, format, type, data);
   tex_image_3d(ctx, target, level, internal_format, w, h, d, border, format, type, data);
+}
+
+// EXT_texture3D's name for it takes the internal format as a GLenum, so the generated aliases
+// (which forward only names with their core function's parameters) do not cover it.
+void glTexImage3DEXT(GLenum target, GLint level, GLenum internal_format, GLsizei w, GLsizei h, GLsizei d, GLint border, GLenum format,
+                     GLenum type, const GLvoid* data) {
+  glTexImage3D(target, level, static_cast<GLint>(internal_format), w, h, d, border, format, type, data);
 }
 
 void glTexSubImage3D(GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
@@ -1053,14 +1298,24 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   const int face = face_of(target, cube);
   if (face < 0) return ctx->set_error(GL_INVALID_ENUM, token_name(target) + " is not a texture image target");
   if (level < 0 || level >= level_limit(target)) return ctx->set_error(GL_INVALID_VALUE, "level out of range");
-  pixels::Format pf;
-  pixels::Type pt;
-  if (!color_transfer(ctx, format, type, pf, pt)) return;
+  pixels::Format pf{};
+  pixels::Type pt{};
+  if (format == GL_DEPTH_COMPONENT) {
+    if (!tex_transfer_ok(ctx, format, type)) return;
+    pixel_type(type, pt);
+  } else if (!color_transfer(ctx, format, type, pf, pt)) {
+    return;
+  }
   const TextureObject* obj = ctx->bound_texture(object_target(target));
-  if (!obj || !obj->faces[face][level] || !out) return;
+  if (!obj || !obj->faces[face][level]) return;
   const Level& lv = *obj->faces[face][level];
-  // GL 1.5 §6.1.4: the image's components as R, G, B, A with L in R (not R + G + B).
-  std::vector<Rgba8> px = lv.image.texels;
+  // GL 1.5 §6.1.4 (ARB_depth_texture): a depth image is read as DEPTH_COMPONENT only, and only a
+  // depth image is.
+  if (!depth_match(ctx, lv.depth, format) || !out) return;
+  if (lv.depth) return pixels::pack_depth(pt, lv.image.width, lv.image.height, lv.image.depth_texels.data(), store_of(ctx->c.pack), out);
+  // GL 1.5 §6.1.4: the image's components as R, G, B, A with L in R (not R + G + B), the border
+  // included.
+  std::vector<Rgba8> px = lv.image.with_border();
   for (Rgba8& p : px) {
     switch (lv.format) {
       case BaseFormat::Alpha: p = {0, 0, 0, p.a}; break;
@@ -1072,15 +1327,15 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   }
   if (pf == pixels::Format::Luminance || pf == pixels::Format::LuminanceAlpha)
     for (Rgba8& p : px) p.g = p.b = 0;  // so that the pack's R + G + B is R
-  const TexImage& img = lv.image;
+  const int fw = full_width(lv.image), fh = full_height(lv.image), fd = full_depth(lv.image);
   const pixels::Store st = store_of(ctx->c.pack);
-  if (target != GL_TEXTURE_3D) return pixels::pack(pf, pt, img.width, img.height, px.data(), st, out);
+  if (target != GL_TEXTURE_3D) return pixels::pack(pf, pt, fw, fh, px.data(), st, out);
   // A 3D image packs image after image under PACK_IMAGE_HEIGHT and PACK_SKIP_IMAGES.
-  const auto stride = pixels::image_stride(pf, pt, img.width, img.height, st);
+  const auto stride = pixels::image_stride(pf, pt, fw, fh, st);
   if (!stride) return ctx->set_error(GL_INVALID_OPERATION, "the image does not fit in an address space under this pixel store");
-  const std::size_t slice = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
-  for (int k = 0; k < img.depth; ++k)
-    pixels::pack(pf, pt, img.width, img.height, px.data() + static_cast<std::size_t>(k) * slice, st,
+  const std::size_t slice = static_cast<std::size_t>(fw) * static_cast<std::size_t>(fh);
+  for (int k = 0; k < fd; ++k)
+    pixels::pack(pf, pt, fw, fh, px.data() + static_cast<std::size_t>(k) * slice, st,
                  static_cast<std::uint8_t*>(out) + (static_cast<std::size_t>(st.skip_images) + static_cast<std::size_t>(k)) * *stride);
 }
 

@@ -25,13 +25,44 @@ bool is_mipmap(Filter f) { return f >= Filter::NearestMipmapNearest; }
 
 int floor_log2(int x) { return std::bit_width(static_cast<unsigned>(x)) - 1; }
 
-void check_image(const TexImage& img, bool square, const char* what) {
+// The sizes of a level's image with its border (TexImage::bordered).
+struct BorderedSize {
+  int w, h, d;
+};
+BorderedSize bordered_size(const TexImage& img) {
+  return {img.width + 2, img.border_axes >= 2 ? img.height + 2 : 1, img.border_axes == 3 ? img.depth + 2 : 1};
+}
+std::size_t bordered_count(const TexImage& img) {
+  const BorderedSize b = bordered_size(img);
+  return static_cast<std::size_t>(b.w) * static_cast<std::size_t>(b.h) * static_cast<std::size_t>(b.d);
+}
+// Where (i, j, k) is in `bordered`; an axis without a border has one index there.
+std::size_t bordered_index(const TexImage& img, int i, int j, int k) {
+  const BorderedSize b = bordered_size(img);
+  const int y = img.border_axes >= 2 ? j + 1 : 0, z = img.border_axes == 3 ? k + 1 : 0;
+  return (static_cast<std::size_t>(z) * static_cast<std::size_t>(b.h) + static_cast<std::size_t>(y)) * static_cast<std::size_t>(b.w) +
+         static_cast<std::size_t>(i + 1);
+}
+
+// A level's border: none, or on exactly the axes its target has, with an image of that size.
+void check_border(const TexImage& img, int axes, const char* what) {
+  if (img.border_axes == 0) {
+    if (!img.bordered.empty()) throw std::invalid_argument(std::string(what) + ": border texels on a level without a border");
+    return;
+  }
+  if (img.border_axes != axes) throw std::invalid_argument(std::string(what) + ": a border on the wrong number of axes");
+  if (img.bordered.size() != bordered_count(img)) throw std::invalid_argument(std::string(what) + ": border image size does not match");
+}
+
+void check_image(const TexImage& img, bool square, int border_axes, const char* what, bool depth_texture = false) {
   if (img.width <= 0 || img.height <= 0 || img.width > kMaxTextureSize || img.height > kMaxTextureSize)
     throw std::invalid_argument(std::string(what) + ": level size must be in 1.." + std::to_string(kMaxTextureSize));
   if (img.depth != 1) throw std::invalid_argument(std::string(what) + ": a level of depth other than 1");
-  if (img.texels.size() != static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height))
+  const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+  if ((depth_texture ? img.depth_texels.size() : img.texels.size()) != n || (depth_texture ? !img.texels.empty() : !img.depth_texels.empty()))
     throw std::invalid_argument(std::string(what) + ": texel count does not match width * height");
   if (square && img.width != img.height) throw std::invalid_argument(std::string(what) + ": cube map levels must be square");
+  check_border(img, border_axes, what);
 }
 
 // Sides of at most 2048 make w·h·d at most 2^33: no size_t overflow, but more memory than any
@@ -42,7 +73,8 @@ void check_image_3d(const TexImage& img) {
     throw std::invalid_argument("make_3d: level size must be in 1.." + std::to_string(kMax3DTextureSize));
   const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * static_cast<std::size_t>(img.depth);
   if (n > kMax3DTexels) throw std::invalid_argument("make_3d: a level of more than 2^28 texels");
-  if (img.texels.size() != n) throw std::invalid_argument("make_3d: texel count does not match width * height * depth");
+  if (img.texels.size() != n || !img.depth_texels.empty()) throw std::invalid_argument("make_3d: texel count does not match width * height * depth");
+  check_border(img, 3, "make_3d");
 }
 
 // round(sum / 4), ties to even: the mean of four 8-bit values.
@@ -75,6 +107,69 @@ TexImage halve_3d(const TexImage& src) {
   return dst;
 }
 
+// The next level of a level with a border: every texel of the result, border included, is
+// rne(sum / 8) of the 2×2×2 block whose source indices are, per axis, (2x, 2x + 1) inside (x, x
+// twice where the source size is 1), and the border index itself twice on the border (−1 from −1,
+// size from size); an axis without a border contributes its single index twice. Inside, that is
+// halve()'s and halve_3d()'s mean exactly; along the border it is the border's own 1D or 2D mean,
+// and a corner is kept.
+TexImage halve_bordered(const TexImage& src) {
+  TexImage dst;
+  dst.width = std::max(1, src.width / 2);
+  dst.height = src.border_axes >= 2 ? std::max(1, src.height / 2) : src.height;
+  dst.depth = src.border_axes == 3 ? std::max(1, src.depth / 2) : src.depth;
+  dst.border_axes = src.border_axes;
+  dst.bordered.resize(bordered_count(dst));
+  const auto pair = [](int x, int dst_n, int src_n, bool border, int (&out)[2]) {
+    if (border && (x < 0 || x >= dst_n)) out[0] = out[1] = x < 0 ? -1 : src_n;
+    else if (src_n > 1) out[0] = 2 * x, out[1] = 2 * x + 1;
+    else out[0] = out[1] = 0;
+  };
+  const int b2 = src.border_axes >= 2 ? 1 : 0, b3 = src.border_axes == 3 ? 1 : 0;
+  for (int z = -b3; z < dst.depth + b3; ++z)
+    for (int y = -b2; y < dst.height + b2; ++y)
+      for (int x = -1; x <= dst.width; ++x) {
+        int ix[2], iy[2], iz[2];
+        pair(x, dst.width, src.width, true, ix);
+        pair(y, dst.height, src.height, b2 != 0, iy);
+        pair(z, dst.depth, src.depth, b3 != 0, iz);
+        std::uint32_t sum[4] = {0, 0, 0, 0};
+        for (int k = 0; k < 8; ++k) {
+          const Rgba8 p = src.bordered[bordered_index(src, ix[k & 1], iy[(k >> 1) & 1], iz[k >> 2])];
+          sum[0] += p.r, sum[1] += p.g, sum[2] += p.b, sum[3] += p.a;
+        }
+        dst.bordered[bordered_index(dst, x, y, z)] = {
+            static_cast<std::uint8_t>(tex::rne_shift(sum[0], 3)), static_cast<std::uint8_t>(tex::rne_shift(sum[1], 3)),
+            static_cast<std::uint8_t>(tex::rne_shift(sum[2], 3)), static_cast<std::uint8_t>(tex::rne_shift(sum[3], 3))};
+      }
+  dst.texels.resize(static_cast<std::size_t>(dst.width) * static_cast<std::size_t>(dst.height) * static_cast<std::size_t>(dst.depth));
+  std::size_t o = 0;
+  for (int z = 0; z < dst.depth; ++z)
+    for (int y = 0; y < dst.height; ++y)
+      for (int x = 0; x < dst.width; ++x) dst.texels[o++] = dst.bordered[bordered_index(dst, x, y, z)];
+  return dst;
+}
+
+// The 2×2 mean of a depth level: rne((a + b + c + d) / 4) of 32-bit values, exact in 64 bits.
+TexImage halve_depth(const TexImage& src) {
+  TexImage dst;
+  dst.width = std::max(1, src.width / 2);
+  dst.height = std::max(1, src.height / 2);
+  dst.depth_texels.resize(static_cast<std::size_t>(dst.width) * static_cast<std::size_t>(dst.height));
+  const int dx = src.width > 1 ? 1 : 0;
+  const int dy = src.height > 1 ? 1 : 0;
+  for (int y = 0; y < dst.height; ++y) {
+    const int y0 = dy ? 2 * y : 0;
+    for (int x = 0; x < dst.width; ++x) {
+      const int x0 = dx ? 2 * x : 0;
+      const std::uint64_t sum = std::uint64_t{src.depth_at(x0, y0)} + src.depth_at(x0 + dx, y0) + src.depth_at(x0, y0 + dy) + src.depth_at(x0 + dx, y0 + dy);
+      dst.depth_texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(dst.width) + static_cast<std::size_t>(x)] =
+          static_cast<std::uint32_t>(tex::rne_shift64(sum, 2));
+    }
+  }
+  return dst;
+}
+
 TexImage halve(const TexImage& src) {
   TexImage dst;
   dst.width = std::max(1, src.width / 2);
@@ -96,9 +191,40 @@ TexImage halve(const TexImage& src) {
 
 }  // namespace
 
+Rgba8 TexImage::outside(int i, int j, int k, Rgba8 border_color) const {
+  if (border_axes == 0 || i < -1 || i > width) return border_color;
+  if (border_axes >= 2 && (j < -1 || j > height)) return border_color;
+  if (border_axes == 3 && (k < -1 || k > depth)) return border_color;
+  return bordered[bordered_index(*this, i, j, k)];
+}
+
+std::vector<Rgba8> TexImage::with_border() const { return border_axes == 0 ? texels : bordered; }
+
+void TexImage::set(int i, int j, int k, Rgba8 v) {
+  if (i >= 0 && j >= 0 && k >= 0 && i < width && j < height && k < depth)
+    texels[(static_cast<std::size_t>(k) * static_cast<std::size_t>(height) + static_cast<std::size_t>(j)) * static_cast<std::size_t>(width) +
+           static_cast<std::size_t>(i)] = v;
+  if (border_axes != 0) bordered[bordered_index(*this, i, j, k)] = v;
+}
+
+TexImage TexImage::from_bordered(int w, int h, int d, int axes, std::vector<Rgba8> image) {
+  if (axes < 1 || axes > 3 || w < 1 || h < 1 || d < 1 || (axes < 2 && h != 1) || (axes < 3 && d != 1))
+    throw std::invalid_argument("TexImage::from_bordered: sizes or axes out of range");
+  TexImage img;
+  img.width = w, img.height = h, img.depth = d, img.border_axes = axes;
+  if (image.size() != bordered_count(img)) throw std::invalid_argument("TexImage::from_bordered: image size does not match");
+  img.bordered = std::move(image);
+  img.texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(d));
+  std::size_t o = 0;
+  for (int z = 0; z < d; ++z)
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) img.texels[o++] = img.bordered[bordered_index(img, x, y, z)];
+  return img;
+}
+
 Texture Texture::make_2d(BaseFormat format, std::vector<TexImage> levels) {
   if (levels.empty()) throw std::invalid_argument("make_2d: no levels");
-  for (const TexImage& img : levels) check_image(img, false, "make_2d");
+  for (const TexImage& img : levels) check_image(img, false, 2, "make_2d");
   Texture t;
   t.target_ = TextureTarget::Texture2D;
   t.format_ = format;
@@ -108,11 +234,45 @@ Texture Texture::make_2d(BaseFormat format, std::vector<TexImage> levels) {
 }
 
 Texture Texture::make_1d(BaseFormat format, std::vector<TexImage> levels) {
-  for (const TexImage& img : levels)
+  if (levels.empty()) throw std::invalid_argument("make_1d: no levels");
+  for (const TexImage& img : levels) {
+    check_image(img, false, 1, "make_1d");
     if (img.height != 1) throw std::invalid_argument("make_1d: a level of height other than 1");
-  Texture t = make_2d(format, std::move(levels));
+  }
+  Texture t;
+  t.target_ = TextureTarget::Texture1D;
+  t.format_ = format;
+  t.faces_[0] = std::move(levels);
+  return t;
+}
+
+Texture Texture::make_depth_2d(std::vector<TexImage> levels) {
+  if (levels.empty()) throw std::invalid_argument("make_depth_2d: no levels");
+  for (const TexImage& img : levels) check_image(img, false, 0, "make_depth_2d", true);
+  Texture t;
+  t.target_ = TextureTarget::Texture2D;
+  t.format_ = BaseFormat::Luminance;
+  t.depth_ = true;
+  t.faces_[0] = std::move(levels);
+  return t;
+}
+
+Texture Texture::make_depth_1d(std::vector<TexImage> levels) {
+  for (const TexImage& img : levels)
+    if (img.height != 1) throw std::invalid_argument("make_depth_1d: a level of height other than 1");
+  Texture t = make_depth_2d(std::move(levels));
   t.target_ = TextureTarget::Texture1D;
   return t;
+}
+
+BaseFormat sampled_format(const Texture& tex, const SamplerState& s) {
+  if (!tex.is_depth()) return tex.format();
+  switch (s.depth_mode) {
+    case DepthMode::Intensity: return BaseFormat::Intensity;
+    case DepthMode::Alpha: return BaseFormat::Alpha;
+    case DepthMode::Luminance: break;
+  }
+  return BaseFormat::Luminance;
 }
 
 Texture Texture::make_3d(BaseFormat format, std::vector<TexImage> levels) {
@@ -128,7 +288,7 @@ Texture Texture::make_3d(BaseFormat format, std::vector<TexImage> levels) {
 void Texture::pack() {
   packed_.clear();
   const auto& levels = faces_[0];
-  if (target_ != TextureTarget::Texture2D || levels.size() > static_cast<std::size_t>(kMaxPackedLevels)) return;
+  if (depth_ || target_ != TextureTarget::Texture2D || levels.size() > static_cast<std::size_t>(kMaxPackedLevels)) return;
   std::size_t total = 0;
   for (const TexImage& img : levels) {
     if (!std::has_single_bit(static_cast<unsigned>(img.width)) || !std::has_single_bit(static_cast<unsigned>(img.height))) return;
@@ -149,7 +309,7 @@ void Texture::pack() {
 Texture Texture::make_cube(BaseFormat format, std::array<std::vector<TexImage>, 6> faces) {
   for (const auto& levels : faces) {
     if (levels.empty()) throw std::invalid_argument("make_cube: a face has no levels");
-    for (const TexImage& img : levels) check_image(img, true, "make_cube");
+    for (const TexImage& img : levels) check_image(img, true, 2, "make_cube");
   }
   Texture t;
   t.target_ = TextureTarget::CubeMap;
@@ -163,10 +323,12 @@ void Texture::generate_mipmaps() {
     auto& levels = faces_[f];
     levels.resize(1);
     if (target_ == TextureTarget::Texture3D) {
-      while (levels.back().width > 1 || levels.back().height > 1 || levels.back().depth > 1) levels.push_back(halve_3d(levels.back()));
+      while (levels.back().width > 1 || levels.back().height > 1 || levels.back().depth > 1)
+        levels.push_back(levels.back().border_axes ? halve_bordered(levels.back()) : halve_3d(levels.back()));
       continue;
     }
-    while (levels.back().width > 1 || levels.back().height > 1) levels.push_back(halve(levels.back()));
+    while (levels.back().width > 1 || levels.back().height > 1)
+      levels.push_back(depth_ ? halve_depth(levels.back()) : levels.back().border_axes ? halve_bordered(levels.back()) : halve(levels.back()));
   }
   pack();
 }
@@ -180,7 +342,7 @@ bool Texture::complete(const SamplerState& s) const {
   if (target_ == TextureTarget::CubeMap) {
     for (int f = 0; f < 6; ++f) {
       const TexImage& img = level(base, f);
-      if (img.width != img.height || img.width != b.width) return false;
+      if (img.width != img.height || img.width != b.width || img.border_axes != b.border_axes) return false;
     }
   }
   if (!is_mipmap(s.min_filter)) return true;
@@ -191,7 +353,7 @@ bool Texture::complete(const SamplerState& s) const {
       if (i >= level_count(f)) return false;
       const TexImage& img = level(i, f);
       if (img.width != std::max(1, b.width >> (i - base)) || img.height != std::max(1, b.height >> (i - base)) ||
-          img.depth != std::max(1, b.depth >> (i - base)))
+          img.depth != std::max(1, b.depth >> (i - base)) || img.border_axes != b.border_axes)
         return false;
     }
   }
@@ -317,6 +479,12 @@ struct Setup {
   Rgba8 border{};
   int base = 0, q = 0;  // levels base..q (q clamped to the levels that exist)
   std::int32_t bias_fx = 0, min_fx = 0, max_fx = 0, c_fx = 0;
+  // Depth textures: which sampler variant (sample_span() picks it once), the mode, the border's
+  // depth and the compare function.
+  bool depth = false, compare = false;
+  DepthMode depth_mode = DepthMode::Luminance;
+  std::uint32_t border_depth = 0;
+  CompareFunc compare_func = CompareFunc::Lequal;
 };
 
 Setup prepare(const Texture& t, const SamplerState& s) {
@@ -330,6 +498,11 @@ Setup prepare(const Texture& t, const SamplerState& s) {
   st.wrap_t = s.wrap_t;
   st.wrap_r = s.wrap_r;
   st.border = s.border_color;
+  st.depth = t.is_depth();
+  st.compare = st.depth && s.compare;
+  st.depth_mode = s.depth_mode;
+  st.border_depth = s.border_depth;
+  st.compare_func = s.compare_func;
   st.base = s.base_level;
   st.usable = st.base >= 0;
   int last = 1 << 30;
@@ -442,7 +615,7 @@ Rgba8 fetch(const TexImage& img, int i, int j) {
 Rgba8 nearest_texel(const Setup& st, const TexImage& img, double s, double t) {
   const NearestAxis a = nearest_axis(st.wrap_s, s, img.width);
   const NearestAxis b = nearest_axis(st.wrap_t, t, img.height);
-  if (a.outside || b.outside) return st.border;
+  if (a.outside || b.outside) return img.outside(a.i, b.i, 0, st.border);
   return fetch(img, a.i, b.i);
 }
 
@@ -455,7 +628,7 @@ Rgba8 nearest_texel_3d(const Setup& st, const TexImage& img, const Point& p) {
   const NearestAxis a = nearest_axis(st.wrap_s, p.s, img.width);
   const NearestAxis b = nearest_axis(st.wrap_t, p.t, img.height);
   const NearestAxis c = nearest_axis(st.wrap_r, p.r, img.depth);
-  if (a.outside || b.outside || c.outside) return st.border;
+  if (a.outside || b.outside || c.outside) return img.outside(a.i, b.i, c.i, st.border);
   return img.at(a.i, b.i, c.i);
 }
 
@@ -464,10 +637,10 @@ Rgba8 nearest_texel_3d(const Setup& st, const TexImage& img, const Point& p) {
 Accum linear_sum(const Setup& st, const TexImage& img, double s, double t) {
   const LinearAxis a = linear_axis(st.wrap_s, s, img.width);
   const LinearAxis b = linear_axis(st.wrap_t, t, img.height);
-  const Rgba8 t00 = (a.out0 || b.out0) ? st.border : fetch(img, a.i0, b.i0);
-  const Rgba8 t10 = (a.out1 || b.out0) ? st.border : fetch(img, a.i1, b.i0);
-  const Rgba8 t01 = (a.out0 || b.out1) ? st.border : fetch(img, a.i0, b.i1);
-  const Rgba8 t11 = (a.out1 || b.out1) ? st.border : fetch(img, a.i1, b.i1);
+  const Rgba8 t00 = (a.out0 || b.out0) ? img.outside(a.i0, b.i0, 0, st.border) : fetch(img, a.i0, b.i0);
+  const Rgba8 t10 = (a.out1 || b.out0) ? img.outside(a.i1, b.i0, 0, st.border) : fetch(img, a.i1, b.i0);
+  const Rgba8 t01 = (a.out0 || b.out1) ? img.outside(a.i0, b.i1, 0, st.border) : fetch(img, a.i0, b.i1);
+  const Rgba8 t11 = (a.out1 || b.out1) ? img.outside(a.i1, b.i1, 0, st.border) : fetch(img, a.i1, b.i1);
   const std::uint32_t a1 = a.w1, a0 = kOne - a1, b1 = b.w1, b0 = kOne - b1;
   const std::uint32_t w00 = a0 * b0, w10 = a1 * b0, w01 = a0 * b1, w11 = a1 * b1;
   Accum r;
@@ -496,7 +669,7 @@ Accum linear_sum_3d(const Setup& st, const TexImage& img, const Point& p) {
       out = out || (hi ? ax[a].out1 : ax[a].out0);
     }
     if (w == 0) continue;  // adds nothing
-    const Rgba8 t = out ? st.border : img.at(idx[0], idx[1], idx[2]);
+    const Rgba8 t = out ? img.outside(idx[0], idx[1], idx[2], st.border) : img.at(idx[0], idx[1], idx[2]);
     r.c[0] += w * t.r, r.c[1] += w * t.g, r.c[2] += w * t.b, r.c[3] += w * t.a;
   }
   return r;
@@ -540,6 +713,137 @@ Rgba8 two_levels(const Setup& st, const TexImage& l1, const TexImage& l2, bool l
   return round_accum(n, 3 * tex::kFracBits);
 }
 
+// ---- depth textures ------------------------------------------------------------------------
+//
+// A level's filtered value is a numerator N over 2^bits (bits = 0 NEAREST, 16 LINEAR, 8 or 24 after
+// blending two levels with the 8-bit fraction of λ): of depth units (k / (2^32 − 1)) without
+// compare, of 0/1 comparison results with it. N < 2^56 in every case.
+
+// The comparison r FUNC D_t of one texel (§3.8.14) in depth units: r is clamped to [0, 1] (NaN
+// counts as 0) and converted to D_r = round(r·(2^32 − 1)), exactly, ties to even, so that
+// r FUNC D_t is the integer comparison D_r FUNC d. Per texel it is an interval test,
+// pass(d) = (d ∈ [a, a + span]) XOR invert (unsigned wrap-around makes membership one compare),
+// so the function is decided once per fragment.
+struct ShadowRef {
+  std::uint32_t a = 0, span = 0xFFFFFFFFu;
+  bool invert = false;
+};
+
+inline std::uint32_t shadow_pass(const ShadowRef& z, std::uint32_t d) { return ((d - z.a) <= z.span) != z.invert ? 1u : 0u; }
+
+// r = m·2^(e−24) with m a 24-bit integer, so r·(2^32 − 1) = n / 2^(24−e) with n = m·(2^32 − 1)
+// below 2^56: D_r is n shifted right with the remainder rounded half to even. Below 2^-40 the
+// product is below 2^-8 and D_r = 0.
+std::uint32_t depth_of_r(float rf) {
+  if (!(rf > 0.0f)) return 0;
+  if (rf >= 1.0f) return 0xFFFFFFFFu;
+  int e = 0;
+  const double m = std::frexp(static_cast<double>(rf), &e);  // m in [1/2, 1), e <= 0
+  const auto mi = static_cast<std::uint64_t>(std::ldexp(m, 24));
+  const std::uint64_t n = mi * 0xFFFFFFFFull;
+  const int sh = 24 - e;
+  if (sh >= 64) return 0;
+  std::uint64_t q = n >> sh;
+  const std::uint64_t rem = n & ((std::uint64_t{1} << sh) - 1), half = std::uint64_t{1} << (sh - 1);
+  if (rem > half || (rem == half && (q & 1) != 0)) ++q;
+  return static_cast<std::uint32_t>(q);
+}
+
+ShadowRef shadow_ref(CompareFunc f, float r) {
+  const std::uint32_t dr = depth_of_r(r);
+  ShadowRef z;
+  switch (f) {
+    case CompareFunc::Lequal: z.a = dr, z.span = 0xFFFFFFFFu - dr; break;                  // dr <= d
+    case CompareFunc::Gequal: z.a = 0, z.span = dr; break;                                  // dr >= d
+    case CompareFunc::Less: z.a = 0, z.span = dr, z.invert = true; break;                   // !(dr >= d)
+    case CompareFunc::Greater: z.a = dr, z.span = 0xFFFFFFFFu - dr, z.invert = true; break;  // !(dr <= d)
+    case CompareFunc::Equal: z.a = dr, z.span = 0; break;
+    case CompareFunc::Notequal: z.a = dr, z.span = 0, z.invert = true; break;
+    case CompareFunc::Always: break;
+    case CompareFunc::Never: z.invert = true; break;
+  }
+  return z;
+}
+
+template <bool kCompare>
+std::uint64_t depth_texel_value(const ShadowRef& z, std::uint32_t d) {
+  if constexpr (kCompare) return shadow_pass(z, d);
+  else return d;
+}
+
+template <bool kCompare>
+std::uint64_t depth_nearest(const Setup& st, const ShadowRef& z, const TexImage& img, double s, double t) {
+  const NearestAxis a = nearest_axis(st.wrap_s, s, img.width);
+  const NearestAxis b = nearest_axis(st.wrap_t, t, img.height);
+  const std::uint32_t d = (a.outside || b.outside) ? st.border_depth : img.depth_at(a.i, b.i);
+  return depth_texel_value<kCompare>(z, d);
+}
+
+// Σ w_ij·v_ij with the colour path's weights in 1/65536: each texel compared first when
+// kCompare (llvmpipe's order: compare the 2×2 texels, then filter the 0/1 results).
+template <bool kCompare>
+std::uint64_t depth_linear(const Setup& st, const ShadowRef& z, const TexImage& img, double s, double t) {
+  const LinearAxis a = linear_axis(st.wrap_s, s, img.width);
+  const LinearAxis b = linear_axis(st.wrap_t, t, img.height);
+  auto v = [&](bool outside, int i, int j) {
+    return depth_texel_value<kCompare>(z, outside ? st.border_depth : img.depth_at(i, j));
+  };
+  const std::uint64_t a1 = a.w1, a0 = kOne - a1, b1 = b.w1, b0 = kOne - b1;
+  return a0 * b0 * v(a.out0 || b.out0, a.i0, b.i0) + a1 * b0 * v(a.out1 || b.out0, a.i1, b.i0) + a0 * b1 * v(a.out0 || b.out1, a.i0, b.i1) +
+         a1 * b1 * v(a.out1 || b.out1, a.i1, b.i1);
+}
+
+// 255·N / ((2^32 − 1)·2^bits), or with compare 255·N / 2^bits, rounded once, ties to even.
+// 2^32 − 1 = 255 · 16843009, so the first is N / (16843009·2^bits).
+template <bool kCompare>
+std::uint8_t depth_round(std::uint64_t n, int bits) {
+  if constexpr (kCompare) {
+    return static_cast<std::uint8_t>(bits == 0 ? 255 * n : tex::rne_shift64(255 * n, bits));
+  } else {
+    const std::uint64_t den = std::uint64_t{16843009} << bits;
+    std::uint64_t q = n / den;
+    const std::uint64_t rem = n - q * den;
+    if (2 * rem > den || (2 * rem == den && (q & 1) != 0)) ++q;
+    return static_cast<std::uint8_t>(q);
+  }
+}
+
+Rgba8 depth_place(DepthMode m, std::uint8_t v) {
+  switch (m) {
+    case DepthMode::Intensity: return {v, v, v, v};
+    case DepthMode::Alpha: return {0, 0, 0, v};
+    case DepthMode::Luminance: break;
+  }
+  return {v, v, v, 255};
+}
+
+enum class Kind : std::uint8_t { Color, Depth, Shadow };
+
+template <Kind K>
+Rgba8 one_level(const Setup& st, const ShadowRef& z, const TexImage& img, bool linear, const Point& p) {
+  if constexpr (K == Kind::Color) {
+    return single_level(st, img, linear, p);
+  } else {
+    constexpr bool c = K == Kind::Shadow;
+    const std::uint64_t n = linear ? depth_linear<c>(st, z, img, p.s, p.t) : depth_nearest<c>(st, z, img, p.s, p.t);
+    return depth_place(st.depth_mode, depth_round<c>(n, linear ? 2 * tex::kFracBits : 0));
+  }
+}
+
+template <Kind K>
+Rgba8 blend_levels(const Setup& st, const ShadowRef& z, const TexImage& l1, const TexImage& l2, bool linear, std::uint32_t f, const Point& p) {
+  if constexpr (K == Kind::Color) {
+    return two_levels(st, l1, l2, linear, f, p);
+  } else {
+    constexpr bool c = K == Kind::Shadow;
+    const std::uint64_t f1 = kOne - f;
+    const std::uint64_t n = linear ? f1 * depth_linear<c>(st, z, l1, p.s, p.t) + f * depth_linear<c>(st, z, l2, p.s, p.t)
+                                   : f1 * depth_nearest<c>(st, z, l1, p.s, p.t) + f * depth_nearest<c>(st, z, l2, p.s, p.t);
+    return depth_place(st.depth_mode, depth_round<c>(n, linear ? 3 * tex::kFracBits : tex::kFracBits));
+  }
+}
+
+template <Kind K>
 Rgba8 sample_one(const Setup& st, const TexCoord& tc) {
   if (!st.usable) return {};
   int face = 0;
@@ -560,6 +864,8 @@ Rgba8 sample_one(const Setup& st, const TexCoord& tc) {
   p.t = reduce(st.wrap_t, t);
   if (st.three_d) p.r = reduce(st.wrap_r, tc.r);
   const Texture& tex = *st.tex;
+  ShadowRef z;
+  if constexpr (K == Kind::Shadow) z = shadow_ref(st.compare_func, tc.r);
 
   bool minify = false;
   std::int32_t lambda = 0;
@@ -570,27 +876,27 @@ Rgba8 sample_one(const Setup& st, const TexCoord& tc) {
     lambda = std::min(std::max(lambda, st.min_fx), st.max_fx);
     minify = lambda > st.c_fx;
   }
-  if (!minify) return single_level(st, tex.level(st.base, face), st.mag_filter == Filter::Linear, p);
+  if (!minify) return one_level<K>(st, z, tex.level(st.base, face), st.mag_filter == Filter::Linear, p);
   switch (st.min_filter) {
-    case Filter::Nearest: return single_level(st, tex.level(st.base, face), false, p);
-    case Filter::Linear: return single_level(st, tex.level(st.base, face), true, p);
+    case Filter::Nearest: return one_level<K>(st, z, tex.level(st.base, face), false, p);
+    case Filter::Linear: return one_level<K>(st, z, tex.level(st.base, face), true, p);
     case Filter::NearestMipmapNearest:
     case Filter::LinearMipmapNearest: {
       // eq. 3.23: d = base for λ <= 1/2, else ⌈base + λ + 1/2⌉ - 1 = base + ⌊(λ_fx + 127)/256⌋, at most q.
       int d = st.base;
       if (lambda > kHalf) d = static_cast<int>(std::min<std::int64_t>(st.base + ((static_cast<std::int64_t>(lambda) + kHalf - 1) >> tex::kFracBits), st.q));
-      return single_level(st, tex.level(d, face), st.min_filter == Filter::LinearMipmapNearest, p);
+      return one_level<K>(st, z, tex.level(d, face), st.min_filter == Filter::LinearMipmapNearest, p);
     }
     case Filter::NearestMipmapLinear:
     case Filter::LinearMipmapLinear: {
       // eq. 3.24: d1 = ⌊base + λ⌋, d2 = d1 + 1, or q for both once base + λ >= q.
       const bool linear = st.min_filter == Filter::LinearMipmapLinear;
       const std::int64_t whole = lambda >> tex::kFracBits;
-      if (whole >= st.q - st.base) return single_level(st, tex.level(st.q, face), linear, p);
+      if (whole >= st.q - st.base) return one_level<K>(st, z, tex.level(st.q, face), linear, p);
       const int d1 = st.base + static_cast<int>(whole);
       const auto f = static_cast<std::uint32_t>(lambda & (kOne - 1));
-      if (f == 0) return single_level(st, tex.level(d1, face), linear, p);
-      return two_levels(st, tex.level(d1, face), tex.level(d1 + 1, face), linear, f, p);
+      if (f == 0) return one_level<K>(st, z, tex.level(d1, face), linear, p);
+      return blend_levels<K>(st, z, tex.level(d1, face), tex.level(d1 + 1, face), linear, f, p);
     }
   }
   return {};
@@ -598,13 +904,27 @@ Rgba8 sample_one(const Setup& st, const TexCoord& tc) {
 
 }  // namespace
 
-Rgba8 sample(const Texture& tex, const SamplerState& s, const TexCoord& tc) {
-  if (tex.target() == TextureTarget::Texture1D) {
-    TexCoord one = tc;
-    one.t = 0.5f, one.dtdx = one.dtdy = 0.0f;
-    return sample_one(prepare(tex, s), one);
+namespace {
+
+template <Kind K>
+void sample_loop(const Setup& st, bool one_d, const TexCoord* tc, std::size_t n, Rgba8* out) {
+  if (one_d) {
+    for (std::size_t i = 0; i < n; ++i) {
+      TexCoord one = tc[i];
+      one.t = 0.5f, one.dtdx = one.dtdy = 0.0f;
+      out[i] = sample_one<K>(st, one);
+    }
+    return;
   }
-  return sample_one(prepare(tex, s), tc);
+  for (std::size_t i = 0; i < n; ++i) out[i] = sample_one<K>(st, tc[i]);
+}
+
+}  // namespace
+
+Rgba8 sample(const Texture& tex, const SamplerState& s, const TexCoord& tc) {
+  Rgba8 out;
+  sample_span(tex, s, &tc, 1, &out);
+  return out;
 }
 
 bool repeat_pot_chain(const Texture& tex, const SamplerState& s, RepeatPotChain& out) {
@@ -638,15 +958,10 @@ bool same_layout(const RepeatPotChain& a, const RepeatPotChain& b) {
 
 void sample_span(const Texture& tex, const SamplerState& s, const TexCoord* tc, std::size_t n, Rgba8* out) {
   const Setup st = prepare(tex, s);
-  if (tex.target() == TextureTarget::Texture1D) {
-    for (std::size_t i = 0; i < n; ++i) {
-      TexCoord one = tc[i];
-      one.t = 0.5f, one.dtdx = one.dtdy = 0.0f;
-      out[i] = sample_one(st, one);
-    }
-    return;
-  }
-  for (std::size_t i = 0; i < n; ++i) out[i] = sample_one(st, tc[i]);
+  const bool one_d = tex.target() == TextureTarget::Texture1D;
+  if (st.compare) sample_loop<Kind::Shadow>(st, one_d, tc, n, out);
+  else if (st.depth) sample_loop<Kind::Depth>(st, one_d, tc, n, out);
+  else sample_loop<Kind::Color>(st, one_d, tc, n, out);
 }
 
 }  // namespace ffr

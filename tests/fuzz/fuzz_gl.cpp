@@ -118,12 +118,15 @@ const GLenum kImageTargets[] = {GL_TEXTURE_2D, GL_TEXTURE_2D, GL_TEXTURE_2D, GL_
 const GLenum kTexPnames[] = {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R,
                              GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_MIN_LOD, GL_TEXTURE_MAX_LOD, GL_TEXTURE_BASE_LEVEL,
                              GL_TEXTURE_MAX_LEVEL, GL_TEXTURE_LOD_BIAS, GL_GENERATE_MIPMAP, GL_TEXTURE_PRIORITY,
-                             GL_TEXTURE_COMPARE_MODE, kBad};
+                             GL_TEXTURE_COMPARE_MODE, GL_TEXTURE_COMPARE_FUNC, GL_DEPTH_TEXTURE_MODE, kBad};
 const GLint kTexValues[] = {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST_MIPMAP_LINEAR,
                             GL_LINEAR_MIPMAP_LINEAR, GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER,
-                            GL_MIRRORED_REPEAT, 0, 1, 2, 3, 15, 1000, static_cast<GLint>(kBad)};  // no negative: see the loop
+                            GL_MIRRORED_REPEAT, 0, 1, 2, 3, 15, 1000, GL_COMPARE_R_TO_TEXTURE, GL_LEQUAL, GL_GEQUAL, GL_LESS,
+                            GL_GREATER, GL_EQUAL, GL_NOTEQUAL, GL_ALWAYS, GL_NEVER, GL_LUMINANCE, GL_INTENSITY, GL_ALPHA,
+                            static_cast<GLint>(kBad)};  // no negative: see the loop
 const GLint kInternalFormats[] = {GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGBA8, GL_RGB5,
-                                  GL_LUMINANCE8_ALPHA8, GL_COMPRESSED_RGBA, 1, 2, 3, 4, 5, 0, static_cast<GLint>(kBad)};
+                                  GL_LUMINANCE8_ALPHA8, GL_COMPRESSED_RGBA, 1, 2, 3, 4, 5, 0, GL_DEPTH_COMPONENT,
+                                  GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32, static_cast<GLint>(kBad)};
 const GLenum kFormats[] = {GL_RGBA, GL_BGRA, GL_RGB, GL_BGR, GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_LUMINANCE,
                            GL_LUMINANCE_ALPHA, GL_RGBA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_COLOR_INDEX, GL_ABGR_EXT, kBad};
 const GLenum kTypes[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT, GL_UNSIGNED_BYTE,
@@ -413,7 +416,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const GLint level = static_cast<GLint>(in.byte() % 6) - 1;
         const GLint x = static_cast<GLint>(in.byte() % 24) - 4, y = static_cast<GLint>(in.byte() % 24) - 4;
         const GLsizei w = in.pick(kSizes), h = in.pick(kSizes);
-        if (in.byte() & 1) glCopyTexImage2D(target, level, static_cast<GLenum>(in.pick(kInternalFormats)), x, y, w, h, 0);
+        const std::uint8_t k = in.byte();
+        if (k & 1) glCopyTexImage2D(target, level, static_cast<GLenum>(in.pick(kInternalFormats)), x, y, w, h, (k >> 1) & 1);
         else glCopyTexSubImage2D(target, level, static_cast<GLint>(in.byte() % 6) - 1, static_cast<GLint>(in.byte() % 6) - 1, x, y, w, h);
         break;
       }
@@ -1009,9 +1013,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
         break;
       }
-      case 49: {  // glCopyTexSubImage3D, glGetTexImage of a 3D level, the 3D binding, enable, WRAP_R
+      case 49: {  // glCopyTexSubImage3D, glGetTexImage of a 3D level, the 3D binding, enable, WRAP_R; 1D images
         const GLint level = static_cast<GLint>(in.byte() % 6) - 1;
-        switch (in.byte() % 4) {
+        switch (in.byte() % 6) {
+          case 4: {  // glTexImage1D (border 0 or 1, the proxy too) or glTexSubImage1D
+            const std::uint8_t k = in.byte();
+            const GLenum target = k & 0x40 ? GL_PROXY_TEXTURE_1D : (k & 0x20 ? GL_TEXTURE_2D : GL_TEXTURE_1D);
+            const GLsizei w = in.pick(kSizes);
+            const GLenum fmt = in.pick(kFormats), type = in.pick(kTypes);
+            const void* pixels = (k & 0x80) ? nullptr : arena + (k & 0x1f) * 16;
+            if (k & 1) glTexImage1D(target, level, in.pick(kInternalFormats), w, (k >> 1) & 1, fmt, type, pixels);
+            else glTexSubImage1D(target, level, static_cast<GLint>(in.byte() % 20) - 2, w, fmt, type, pixels);
+            break;
+          }
+          case 5: {  // glCopyTexImage1D (border 0 or 1) or glCopyTexSubImage1D
+            const std::uint8_t k = in.byte();
+            const GLint x = static_cast<GLint>(in.byte() % 24) - 4, y = static_cast<GLint>(in.byte() % 24) - 4;
+            const GLsizei w = in.pick(kSizes);
+            if (k & 1) glCopyTexImage1D(GL_TEXTURE_1D, level, static_cast<GLenum>(in.pick(kInternalFormats)), x, y, w, (k >> 1) & 1);
+            else glCopyTexSubImage1D(GL_TEXTURE_1D, level, static_cast<GLint>(in.byte() % 6) - 1, x, y, w);
+            break;
+          }
           case 0: {
             const GLint x = static_cast<GLint>(in.byte() % 24) - 4, y = static_cast<GLint>(in.byte() % 24) - 4;
             const GLsizei w = in.pick(kSizes), h = in.pick(kSizes);
