@@ -406,7 +406,8 @@ void maybe_generate(TextureObject& t, int face, int level) {
   if (!t.generate_mipmap || level != t.sampler.base_level || !t.faces[face][level]) return;
   const Level& base = *t.faces[face][level];
   if (base.image.width == 0 || base.image.height == 0) return;
-  Texture tex = base.depth                     ? Texture::make_depth_2d({base.image})
+  Texture tex = base.depth                     ? (t.target == GL_TEXTURE_1D ? Texture::make_depth_1d({base.image})
+                                                                             : Texture::make_depth_2d({base.image}))
                 : t.target == GL_TEXTURE_3D ? Texture::make_3d(base.format, {base.image})
                 : t.target == GL_TEXTURE_1D ? Texture::make_1d(base.format, {base.image})
                                             : Texture::make_2d(base.format, {base.image});
@@ -428,8 +429,6 @@ void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, 
   if (!tex_transfer_ok(ctx, format, type) || !depth_match(ctx, depth, format)) return;
   // GL 1.5 §3.8.1 (ARB_depth_texture): depth images for 1D and 2D targets (and their proxies) only.
   if (depth && cube) return ctx->set_error(GL_INVALID_OPERATION, "a depth internal format for a cube map (GL 1.5: 1D and 2D textures only)");
-  if (depth && border != 0)
-    return ctx->set_error(GL_INVALID_VALUE, "a depth texture with a border: ffraster has no depth border texels yet (gl/README.md)");
   const int axes = border_axes_of(target);
   std::string why;
   const GLenum e = check_image(level, w, h, border, cube, axes == 1, why);
@@ -464,11 +463,15 @@ void tex_image(Context* ctx, GLenum target, GLint level, GLint internal_format, 
   lv.depth = depth;
   try {
     if (depth) {
-      // NULL data: contents undefined; ffraster's are zero.
-      lv.image.width = w;
-      lv.image.height = h;
-      lv.image.depth_texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-      if (data) unpack_depths(ctx, type, w, h, data, lv.image.depth_texels.data());
+      std::vector<std::uint32_t> full(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+      if (data) unpack_depths(ctx, type, w, h, data, full.data());  // NULL data: contents undefined; ffraster's are zero
+      if (border) {
+        lv.image = TexImage::from_bordered_depth(w - 2, axes >= 2 ? h - 2 : h, axes, std::move(full));
+      } else {
+        lv.image.width = w;
+        lv.image.height = h;
+        lv.image.depth_texels = std::move(full);
+      }
     } else {
       std::vector<Rgba8> full(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
       if (data) unpack_colors(ctx, format, type, w, h, data, full.data());  // NULL data: contents undefined; ffraster's are zero
@@ -509,8 +512,7 @@ void tex_sub_image(Context* ctx, GLenum target, GLint level, GLint xo, GLint yo,
       return ctx->set_error(GL_OUT_OF_MEMORY, "cannot unpack the texture image");
     }
     for (int y = 0; y < h; ++y)
-      std::copy_n(sub.begin() + static_cast<std::ptrdiff_t>(y) * w, w,
-                  lv.image.depth_texels.begin() + static_cast<std::ptrdiff_t>(yo + y) * lv.image.width + xo);
+      for (int x = 0; x < w; ++x) lv.image.set_depth(xo + x, yo + y, sub[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)]);
     maybe_generate(*obj, face, level);
     return invalidate(*obj);
   }
@@ -1312,7 +1314,10 @@ void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoi
   // GL 1.5 §6.1.4 (ARB_depth_texture): a depth image is read as DEPTH_COMPONENT only, and only a
   // depth image is.
   if (!depth_match(ctx, lv.depth, format) || !out) return;
-  if (lv.depth) return pixels::pack_depth(pt, lv.image.width, lv.image.height, lv.image.depth_texels.data(), store_of(ctx->c.pack), out);
+  if (lv.depth) {
+    const std::vector<std::uint32_t> d = lv.image.depth_with_border();
+    return pixels::pack_depth(pt, full_width(lv.image), full_height(lv.image), d.data(), store_of(ctx->c.pack), out);
+  }
   // GL 1.5 §6.1.4: the image's components as R, G, B, A with L in R (not R + G + B), the border
   // included.
   std::vector<Rgba8> px = lv.image.with_border();

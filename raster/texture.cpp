@@ -45,13 +45,16 @@ std::size_t bordered_index(const TexImage& img, int i, int j, int k) {
 }
 
 // A level's border: none, or on exactly the axes its target has, with an image of that size.
-void check_border(const TexImage& img, int axes, const char* what) {
+void check_border(const TexImage& img, int axes, const char* what, bool depth_texture = false) {
   if (img.border_axes == 0) {
-    if (!img.bordered.empty()) throw std::invalid_argument(std::string(what) + ": border texels on a level without a border");
+    if (!img.bordered.empty() || !img.bordered_depth.empty())
+      throw std::invalid_argument(std::string(what) + ": border texels on a level without a border");
     return;
   }
   if (img.border_axes != axes) throw std::invalid_argument(std::string(what) + ": a border on the wrong number of axes");
-  if (img.bordered.size() != bordered_count(img)) throw std::invalid_argument(std::string(what) + ": border image size does not match");
+  if ((depth_texture ? img.bordered_depth.size() : img.bordered.size()) != bordered_count(img) ||
+      (depth_texture ? !img.bordered.empty() : !img.bordered_depth.empty()))
+    throw std::invalid_argument(std::string(what) + ": border image size does not match");
 }
 
 void check_image(const TexImage& img, bool square, int border_axes, const char* what, bool depth_texture = false) {
@@ -62,7 +65,7 @@ void check_image(const TexImage& img, bool square, int border_axes, const char* 
   if ((depth_texture ? img.depth_texels.size() : img.texels.size()) != n || (depth_texture ? !img.texels.empty() : !img.depth_texels.empty()))
     throw std::invalid_argument(std::string(what) + ": texel count does not match width * height");
   if (square && img.width != img.height) throw std::invalid_argument(std::string(what) + ": cube map levels must be square");
-  check_border(img, border_axes, what);
+  check_border(img, border_axes, what, depth_texture);
 }
 
 // Sides of at most 2048 make w·h·d at most 2^33: no size_t overflow, but more memory than any
@@ -150,6 +153,36 @@ TexImage halve_bordered(const TexImage& src) {
   return dst;
 }
 
+// halve_bordered() for a depth level with a border: the same blocks, rne(sum / 8) of 32-bit
+// values in 64 bits (inside, halve_depth()'s mean exactly).
+TexImage halve_depth_bordered(const TexImage& src) {
+  TexImage dst;
+  dst.width = std::max(1, src.width / 2);
+  dst.height = src.border_axes >= 2 ? std::max(1, src.height / 2) : src.height;
+  dst.border_axes = src.border_axes;
+  dst.bordered_depth.resize(bordered_count(dst));
+  const auto pair = [](int x, int dst_n, int src_n, bool border, int (&out)[2]) {
+    if (border && (x < 0 || x >= dst_n)) out[0] = out[1] = x < 0 ? -1 : src_n;
+    else if (src_n > 1) out[0] = 2 * x, out[1] = 2 * x + 1;
+    else out[0] = out[1] = 0;
+  };
+  const int b2 = src.border_axes >= 2 ? 1 : 0;
+  for (int y = -b2; y < dst.height + b2; ++y)
+    for (int x = -1; x <= dst.width; ++x) {
+      int ix[2], iy[2];
+      pair(x, dst.width, src.width, true, ix);
+      pair(y, dst.height, src.height, b2 != 0, iy);
+      std::uint64_t sum = 0;
+      for (int k = 0; k < 8; ++k) sum += src.bordered_depth[bordered_index(src, ix[k & 1], iy[(k >> 1) & 1], 0)];
+      dst.bordered_depth[bordered_index(dst, x, y, 0)] = static_cast<std::uint32_t>(tex::rne_shift64(sum, 3));
+    }
+  dst.depth_texels.resize(static_cast<std::size_t>(dst.width) * static_cast<std::size_t>(dst.height));
+  std::size_t o = 0;
+  for (int y = 0; y < dst.height; ++y)
+    for (int x = 0; x < dst.width; ++x) dst.depth_texels[o++] = dst.bordered_depth[bordered_index(dst, x, y, 0)];
+  return dst;
+}
+
 // The 2×2 mean of a depth level: rne((a + b + c + d) / 4) of 32-bit values, exact in 64 bits.
 TexImage halve_depth(const TexImage& src) {
   TexImage dst;
@@ -200,6 +233,34 @@ Rgba8 TexImage::outside(int i, int j, int k, Rgba8 border_color) const {
 
 std::vector<Rgba8> TexImage::with_border() const { return border_axes == 0 ? texels : bordered; }
 
+std::uint32_t TexImage::outside_depth(int i, int j, std::uint32_t border_depth) const {
+  if (border_axes == 0 || i < -1 || i > width) return border_depth;
+  if (border_axes >= 2 && (j < -1 || j > height)) return border_depth;
+  return bordered_depth[bordered_index(*this, i, j, 0)];
+}
+
+std::vector<std::uint32_t> TexImage::depth_with_border() const { return border_axes == 0 ? depth_texels : bordered_depth; }
+
+void TexImage::set_depth(int i, int j, std::uint32_t v) {
+  if (i >= 0 && j >= 0 && i < width && j < height)
+    depth_texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)] = v;
+  if (border_axes != 0) bordered_depth[bordered_index(*this, i, j, 0)] = v;
+}
+
+TexImage TexImage::from_bordered_depth(int w, int h, int axes, std::vector<std::uint32_t> image) {
+  if (axes < 1 || axes > 2 || w < 1 || h < 1 || (axes < 2 && h != 1))
+    throw std::invalid_argument("TexImage::from_bordered_depth: sizes or axes out of range");
+  TexImage img;
+  img.width = w, img.height = h, img.border_axes = axes;
+  if (image.size() != bordered_count(img)) throw std::invalid_argument("TexImage::from_bordered_depth: image size does not match");
+  img.bordered_depth = std::move(image);
+  img.depth_texels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  std::size_t o = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) img.depth_texels[o++] = img.bordered_depth[bordered_index(img, x, y, 0)];
+  return img;
+}
+
 void TexImage::set(int i, int j, int k, Rgba8 v) {
   if (i >= 0 && j >= 0 && k >= 0 && i < width && j < height && k < depth)
     texels[(static_cast<std::size_t>(k) * static_cast<std::size_t>(height) + static_cast<std::size_t>(j)) * static_cast<std::size_t>(width) +
@@ -248,7 +309,7 @@ Texture Texture::make_1d(BaseFormat format, std::vector<TexImage> levels) {
 
 Texture Texture::make_depth_2d(std::vector<TexImage> levels) {
   if (levels.empty()) throw std::invalid_argument("make_depth_2d: no levels");
-  for (const TexImage& img : levels) check_image(img, false, 0, "make_depth_2d", true);
+  for (const TexImage& img : levels) check_image(img, false, 2, "make_depth_2d", true);
   Texture t;
   t.target_ = TextureTarget::Texture2D;
   t.format_ = BaseFormat::Luminance;
@@ -258,10 +319,16 @@ Texture Texture::make_depth_2d(std::vector<TexImage> levels) {
 }
 
 Texture Texture::make_depth_1d(std::vector<TexImage> levels) {
-  for (const TexImage& img : levels)
+  if (levels.empty()) throw std::invalid_argument("make_depth_1d: no levels");
+  for (const TexImage& img : levels) {
+    check_image(img, false, 1, "make_depth_1d", true);
     if (img.height != 1) throw std::invalid_argument("make_depth_1d: a level of height other than 1");
-  Texture t = make_depth_2d(std::move(levels));
+  }
+  Texture t;
   t.target_ = TextureTarget::Texture1D;
+  t.format_ = BaseFormat::Luminance;
+  t.depth_ = true;
+  t.faces_[0] = std::move(levels);
   return t;
 }
 
@@ -328,7 +395,9 @@ void Texture::generate_mipmaps() {
       continue;
     }
     while (levels.back().width > 1 || levels.back().height > 1)
-      levels.push_back(depth_ ? halve_depth(levels.back()) : levels.back().border_axes ? halve_bordered(levels.back()) : halve(levels.back()));
+      levels.push_back(depth_ ? (levels.back().border_axes ? halve_depth_bordered(levels.back()) : halve_depth(levels.back()))
+                       : levels.back().border_axes ? halve_bordered(levels.back())
+                                                   : halve(levels.back()));
   }
   pack();
 }
@@ -775,7 +844,7 @@ template <bool kCompare>
 std::uint64_t depth_nearest(const Setup& st, const ShadowRef& z, const TexImage& img, double s, double t) {
   const NearestAxis a = nearest_axis(st.wrap_s, s, img.width);
   const NearestAxis b = nearest_axis(st.wrap_t, t, img.height);
-  const std::uint32_t d = (a.outside || b.outside) ? st.border_depth : img.depth_at(a.i, b.i);
+  const std::uint32_t d = (a.outside || b.outside) ? img.outside_depth(a.i, b.i, st.border_depth) : img.depth_at(a.i, b.i);
   return depth_texel_value<kCompare>(z, d);
 }
 
@@ -786,7 +855,7 @@ std::uint64_t depth_linear(const Setup& st, const ShadowRef& z, const TexImage& 
   const LinearAxis a = linear_axis(st.wrap_s, s, img.width);
   const LinearAxis b = linear_axis(st.wrap_t, t, img.height);
   auto v = [&](bool outside, int i, int j) {
-    return depth_texel_value<kCompare>(z, outside ? st.border_depth : img.depth_at(i, j));
+    return depth_texel_value<kCompare>(z, outside ? img.outside_depth(i, j, st.border_depth) : img.depth_at(i, j));
   };
   const std::uint64_t a1 = a.w1, a0 = kOne - a1, b1 = b.w1, b0 = kOne - b1;
   return a0 * b0 * v(a.out0 || b.out0, a.i0, b.i0) + a1 * b0 * v(a.out1 || b.out0, a.i1, b.i0) + a0 * b1 * v(a.out0 || b.out1, a.i0, b.i1) +

@@ -69,6 +69,7 @@ struct TexImage {
   int border_axes = 0;
   std::vector<Rgba8> bordered{};
   std::vector<std::uint32_t> depth_texels{};  // width * height in a depth texture, else empty
+  std::vector<std::uint32_t> bordered_depth{};  // a depth level with a border: as `bordered`
   Rgba8 at(int x, int y) const { return texels[static_cast<std::size_t>(y) * width + x]; }
   std::uint32_t depth_at(int x, int y) const { return depth_texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)]; }
   Rgba8 at(int x, int y, int z) const {
@@ -88,6 +89,11 @@ struct TexImage {
   // A level of interior size w × h × d with a border on `axes` axes, from the image GL stores
   // (with_border()'s layout). std::invalid_argument if the sizes do not match.
   static TexImage from_bordered(int w, int h, int d, int axes, std::vector<Rgba8> image);
+  // The same for a depth level (1D or 2D: axes 1 or 2) and its 32-bit depth values.
+  static TexImage from_bordered_depth(int w, int h, int axes, std::vector<std::uint32_t> image);
+  std::uint32_t outside_depth(int i, int j, std::uint32_t border_depth) const;
+  std::vector<std::uint32_t> depth_with_border() const;
+  void set_depth(int i, int j, std::uint32_t v);
   friend bool operator==(const TexImage&, const TexImage&) = default;
 };
 

@@ -262,10 +262,21 @@ std::vector<Tap> footprint(const TexImage& img, const SamplerState& s, const Coo
   return taps;
 }
 
-// D_t of a texel, the border's depth outside the level.
+// D_t of a texel, the border's depth outside the level. With a border (texel(), as for colours):
+// every value from the bordered image, index −1..size on the bordered axes, the border's depth
+// beyond.
 std::uint32_t depth_texel(const TexImage& img, const SamplerState& s, const int (&ijk)[3]) {
-  if (ijk[0] < 0 || ijk[1] < 0 || ijk[0] >= img.width || ijk[1] >= img.height) return s.border_depth;
-  return img.depth_texels[static_cast<std::size_t>(ijk[1]) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(ijk[0])];
+  if (img.border_axes == 0) {
+    if (ijk[0] < 0 || ijk[1] < 0 || ijk[0] >= img.width || ijk[1] >= img.height) return s.border_depth;
+    return img.depth_texels[static_cast<std::size_t>(ijk[1]) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(ijk[0])];
+  }
+  if (ijk[0] < -1 || ijk[0] > img.width) return s.border_depth;
+  long long offset = ijk[0] + 1;
+  if (img.border_axes >= 2) {
+    if (ijk[1] < -1 || ijk[1] > img.height) return s.border_depth;
+    offset += static_cast<long long>(ijk[1] + 1) * (img.width + 2);
+  }
+  return img.bordered_depth[static_cast<std::size_t>(offset)];
 }
 
 // D_r = round(r·(2^32 − 1)) for r in [0, 1], ties to even, exactly: r·2^64 is an integer for

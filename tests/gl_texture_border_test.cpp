@@ -195,10 +195,7 @@ TEST_F(Border, Errors) {
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
   glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 3);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
-  // Depth levels have no border texels yet: a depth image with a border is refused.
-  const float depths[16] = {};
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 4, 4, 1, GL_DEPTH_COMPONENT, GL_FLOAT, depths);
-  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+
   // The level is what the first call made.
   EXPECT_EQ(level_param(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 4);
   EXPECT_EQ(level_param(GL_TEXTURE_2D, 0, GL_TEXTURE_BORDER), 0);
@@ -305,6 +302,38 @@ TEST_F(Border, MipmapsAndCompleteness) {
   glTexImage2D(GL_TEXTURE_2D, 1, GL_RGBA, 6, 6, 1, GL_RGBA, GL_UNSIGNED_BYTE, l1.data());
   draw_s(GL_TEXTURE_2D, 0.0f, 1.0f);
   EXPECT_NE(pixel(5, 1), (Px{1, 2, 3, 4}));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// Depth textures with a border (ARB_depth_texture images are ordinary 1D/2D images): the
+// border's depths are kept, read back and reached by CLAMP_TO_BORDER; compared too.
+TEST_F(Border, DepthTexturesKeepTheirBorder) {
+  glBindTexture(GL_TEXTURE_2D, tex);
+  // 6 × 3 with border: 4 × 1 inside. Depths k·2^24 + k so that every value is distinct.
+  std::vector<GLuint> img(18);
+  for (std::size_t k = 0; k < img.size(); ++k) img[k] = static_cast<GLuint>((k + 1) * 0x0E000000u / 18u * 16u + k);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 6, 3, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, img.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(level_param(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH), 6);
+  EXPECT_EQ(level_param(GL_TEXTURE_2D, 0, GL_TEXTURE_BORDER), 1);
+  std::vector<GLuint> back(18, 0);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, back.data());
+  EXPECT_EQ(back, img);
+  // A sub-image into the border corner (−1, −1), read back.
+  const GLuint one = 0x12345678u;
+  glTexSubImage2D(GL_TEXTURE_2D, 0, -1, -1, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &one);
+  img[0] = one;
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, back.data());
+  EXPECT_EQ(back, img);
+  // CLAMP_TO_BORDER NEAREST, no comparison, DEPTH_TEXTURE_MODE LUMINANCE: beyond s = 1 the
+  // border texel of row 0 (image index 11), rounded to 8 bits: round(D·255 / (2^32 − 1)).
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+  draw_s(GL_TEXTURE_2D, -0.5f, 1.5f);
+  const auto lum = [](GLuint d) { return static_cast<int>((static_cast<unsigned long long>(d) * 255 * 2 + 0xFFFFFFFFull) / (2ull * 0xFFFFFFFFull)); };
+  EXPECT_EQ(pixel(kW - 1, 1)[0], lum(img[11]));
+  EXPECT_EQ(pixel(0, 1)[0], lum(img[6]));
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 

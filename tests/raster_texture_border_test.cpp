@@ -307,6 +307,37 @@ TEST(TextureBorder, GeneratedMipmapsKeepTheInteriorAndAverageTheBorder) {
   }
 }
 
+// Depth levels with a border: the border's depths are read where a colour level's border
+// texels are (raw depth, and compared with r under every function), fast == reference.
+TEST(TextureBorder, DepthLevelsFastPathEqualsReference) {
+  Rng rng(0xde9b);
+  Counts n;
+  constexpr CompareFunc kFuncs[] = {CompareFunc::Never, CompareFunc::Less, CompareFunc::Equal, CompareFunc::Lequal,
+                                    CompareFunc::Greater, CompareFunc::Notequal, CompareFunc::Gequal, CompareFunc::Always};
+  for (int c = 0; c < 600; ++c) {
+    const bool one_d = c % 2 == 0;
+    const int w = 1 + rng.below(9), h = one_d ? 1 : 1 + rng.below(9), axes = one_d ? 1 : 2;
+    std::vector<std::uint32_t> image(bordered_count(w, h, 1, axes));
+    for (std::uint32_t& d : image) d = rng.chance(20) ? 0x80000000u : static_cast<std::uint32_t>(rng.bits());
+    std::vector<TexImage> levels{TexImage::from_bordered_depth(w, h, axes, image)};
+    Texture tex = one_d ? Texture::make_depth_1d(levels) : Texture::make_depth_2d(levels);
+    if (rng.chance(50)) tex.generate_mipmaps();
+    SamplerState s = sampler(rng);
+    s.compare = rng.chance(60);
+    s.compare_func = kFuncs[rng.below(8)];
+    s.border_depth = static_cast<std::uint32_t>(rng.bits());
+    if (!tex.complete(s)) continue;
+    std::vector<TexCoord> tcs(64);
+    for (TexCoord& tc : tcs) {
+      tc.s = coord(rng, w), tc.t = coord(rng, h), tc.r = rng.chance(20) ? 0.5f : rng.f(-0.2, 1.2);
+      tc.dsdx = derivative(rng, w), tc.dtdx = derivative(rng, h), tc.dsdy = derivative(rng, w), tc.dtdy = derivative(rng, h);
+    }
+    compare(tex, s, tcs, n, one_d ? "depth 1d" : "depth 2d");
+  }
+  EXPECT_EQ(n.mismatches, 0) << "of " << n.samples;
+  EXPECT_GT(n.samples, 20000);
+}
+
 TEST(TextureBorder, ValidationAndCompleteness) {
   std::vector<Rgba8> nine(9);
   EXPECT_THROW(TexImage::from_bordered(2, 2, 1, 2, nine), std::invalid_argument);  // needs 16
