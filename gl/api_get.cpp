@@ -511,7 +511,7 @@ const GLubyte* glGetString(GLenum name) {
     case GL_RENDERER:
       renderer = std::string("ffraster (") + ffr::name(resolve(Isa::Auto)) + ", 8-bit exact datapath)";
       return reinterpret_cast<const GLubyte*>(renderer.c_str());
-    case GL_VERSION: return reinterpret_cast<const GLubyte*>("1.1 ffraster 0.1 (incomplete, see gl/README.md)");
+    case GL_VERSION: return reinterpret_cast<const GLubyte*>("1.5 ffraster 0.1");
     case GL_EXTENSIONS: return reinterpret_cast<const GLubyte*>(kExtensions);
     default: ctx->set_error(GL_INVALID_ENUM, token_name(name) + " is not a string name"); return nullptr;
   }

@@ -2110,9 +2110,8 @@ TEST_F(Gl, GetStringValues) {
   // "<major>.<minor>[.<release>][ <vendor info>]" with major 1 (GL 1.5 §6.1.11).
   const std::string version = str(GL_VERSION);
   ASSERT_GE(version.size(), 3u);
-  EXPECT_EQ(version.substr(0, 2), "1.") << version;
-  EXPECT_TRUE(version[2] >= '0' && version[2] <= '5') << version;
-  EXPECT_TRUE(version.size() == 3 || version[3] == ' ' || version[3] == '.') << version;
+  EXPECT_EQ(version.substr(0, 4), "1.5 ") << version;
+  EXPECT_EQ(version.find("incomplete"), std::string::npos) << version;
   std::istringstream ext(str(GL_EXTENSIONS));
   std::set<std::string> names;
   for (std::string e; ext >> e;) {
