@@ -78,8 +78,12 @@ PixelRect bounds(const Framebuffer& fb, const DrawState& state) {
   return b;
 }
 
+// Pixel rectangles are neither points, lines nor polygons: the smooth enables give them no
+// coverage (§3.12 applies to antialiased primitives).
 ShadeState shade_state(const Framebuffer& fb, const DrawState& state) {
-  return prepare(fb, VertexArrays{}, {}, state).shade;
+  DrawState s = state;
+  s.point.smooth = s.line.smooth = s.polygon_smooth = false;
+  return prepare(fb, VertexArrays{}, {}, s).shade;
 }
 
 bool empty_image(const PixelRectangle& r) {

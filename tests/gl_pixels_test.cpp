@@ -60,6 +60,25 @@ std::vector<std::uint8_t> image() {
 }
 Px pixel(int i, int j) { return {10 + i, 20 + j, 30 + 10 * i + j, 255}; }
 
+// The smooth enables do not touch pixel rectangles (§3.12 antialiases points, lines and
+// polygons): with all three on and blending by alpha, the image lands unchanged.
+TEST_F(Pixels, SmoothEnablesLeavePixelRectanglesAlone) {
+  glEnable(GL_POINT_SMOOTH);
+  glEnable(GL_LINE_SMOOTH);
+  glEnable(GL_POLYGON_SMOOTH);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  const auto img = image();
+  glWindowPos2i(2, 3);
+  glDrawPixels(3, 2, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(at(2 + i, 3 + j), pixel(i, j)) << i << "," << j;
+  glBitmap(0, 0, 0, 0, 0, 0, nullptr);
+  glRasterPos2i(0, 0);
+  glCopyPixels(2, 3, 3, 2, GL_COLOR);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 TEST_F(Pixels, DrawPixelsAtTheRasterPositionZoomedAndMirrored) {
   const auto img = image();
   glWindowPos2i(4, 3);
