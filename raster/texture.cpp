@@ -110,6 +110,15 @@ TexImage halve_3d(const TexImage& src) {
   return dst;
 }
 
+// The two source indices of destination index x along one axis of a bordered level's halving
+// (dst size dst_n, src size src_n): the border index itself twice on a bordered axis, (2x, 2x + 1)
+// inside, x's single source twice where the source size is 1.
+void block_sources(int x, int dst_n, int src_n, bool border, int (&out)[2]) {
+  if (border && (x < 0 || x >= dst_n)) out[0] = out[1] = x < 0 ? -1 : src_n;
+  else if (src_n > 1) out[0] = 2 * x, out[1] = 2 * x + 1;
+  else out[0] = out[1] = 0;
+}
+
 // The next level of a level with a border: every texel of the result, border included, is
 // rne(sum / 8) of the 2×2×2 block whose source indices are, per axis, (2x, 2x + 1) inside (x, x
 // twice where the source size is 1), and the border index itself twice on the border (−1 from −1,
@@ -123,19 +132,14 @@ TexImage halve_bordered(const TexImage& src) {
   dst.depth = src.border_axes == 3 ? std::max(1, src.depth / 2) : src.depth;
   dst.border_axes = src.border_axes;
   dst.bordered.resize(bordered_count(dst));
-  const auto pair = [](int x, int dst_n, int src_n, bool border, int (&out)[2]) {
-    if (border && (x < 0 || x >= dst_n)) out[0] = out[1] = x < 0 ? -1 : src_n;
-    else if (src_n > 1) out[0] = 2 * x, out[1] = 2 * x + 1;
-    else out[0] = out[1] = 0;
-  };
   const int b2 = src.border_axes >= 2 ? 1 : 0, b3 = src.border_axes == 3 ? 1 : 0;
   for (int z = -b3; z < dst.depth + b3; ++z)
     for (int y = -b2; y < dst.height + b2; ++y)
       for (int x = -1; x <= dst.width; ++x) {
         int ix[2], iy[2], iz[2];
-        pair(x, dst.width, src.width, true, ix);
-        pair(y, dst.height, src.height, b2 != 0, iy);
-        pair(z, dst.depth, src.depth, b3 != 0, iz);
+        block_sources(x, dst.width, src.width, true, ix);
+        block_sources(y, dst.height, src.height, b2 != 0, iy);
+        block_sources(z, dst.depth, src.depth, b3 != 0, iz);
         std::uint32_t sum[4] = {0, 0, 0, 0};
         for (int k = 0; k < 8; ++k) {
           const Rgba8 p = src.bordered[bordered_index(src, ix[k & 1], iy[(k >> 1) & 1], iz[k >> 2])];
@@ -161,17 +165,12 @@ TexImage halve_depth_bordered(const TexImage& src) {
   dst.height = src.border_axes >= 2 ? std::max(1, src.height / 2) : src.height;
   dst.border_axes = src.border_axes;
   dst.bordered_depth.resize(bordered_count(dst));
-  const auto pair = [](int x, int dst_n, int src_n, bool border, int (&out)[2]) {
-    if (border && (x < 0 || x >= dst_n)) out[0] = out[1] = x < 0 ? -1 : src_n;
-    else if (src_n > 1) out[0] = 2 * x, out[1] = 2 * x + 1;
-    else out[0] = out[1] = 0;
-  };
   const int b2 = src.border_axes >= 2 ? 1 : 0;
   for (int y = -b2; y < dst.height + b2; ++y)
     for (int x = -1; x <= dst.width; ++x) {
       int ix[2], iy[2];
-      pair(x, dst.width, src.width, true, ix);
-      pair(y, dst.height, src.height, b2 != 0, iy);
+      block_sources(x, dst.width, src.width, true, ix);
+      block_sources(y, dst.height, src.height, b2 != 0, iy);
       std::uint64_t sum = 0;
       for (int k = 0; k < 8; ++k) sum += src.bordered_depth[bordered_index(src, ix[k & 1], iy[(k >> 1) & 1], 0)];
       dst.bordered_depth[bordered_index(dst, x, y, 0)] = static_cast<std::uint32_t>(tex::rne_shift64(sum, 3));
