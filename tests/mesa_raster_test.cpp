@@ -548,6 +548,90 @@ TEST(MesaRaster, PolygonModesCoverNearlyTheSamePixels) {
   EXPECT_EQ(differ[1], 0) << mesa::environment();
 }
 
+// Polygon offset (GL 1.5 §3.5.5) as programs use it: a sphere drawn again over itself in a flat
+// colour, pulled forward (LESS: without the offset it would lose everywhere) or pushed back
+// (LEQUAL: without it, it would win everywhere), and a tilted plane through the sphere offset by
+// a random amount, which moves where the two intersect. llvmpipe's depth buffer has 24 bits and
+// ours 32, so a unit is a different depth (each the resolvable difference of its buffer), and the
+// depth planes are evaluated in different arithmetic: pixels may differ only where the offset
+// depths are within such a difference of the sphere's.
+TEST(MesaRaster, PolygonOffsetWithinTwo) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f), u11(-1.0f, 1.0f);
+  std::vector<std::uint32_t> sphere_idx;
+  const VertexArrays sphere = unit_sphere(sphere_idx);
+  VertexArrays flat_sphere = sphere;
+  flat_sphere.colors.clear();
+  const std::uint32_t plane_idx[] = {0, 1, 2, 0, 2, 3};
+  long differ = 0, any = 0, total = 0, worst = 0, moved = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    DrawState base;
+    base.projection = glm::frustum(-0.5f, 0.5f, -0.5f, 0.5f, 1.0f, 10.0f);
+    base.modelview = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3)), 0.37f * static_cast<float>(trial), glm::vec3(0.3f, 1, 0.1f));
+    base.depth.test = true;
+    DrawState second = base;
+    second.current_color = {u01(rng), u01(rng), u01(rng), 1.0f};
+    second.polygon_offset_fill = true;
+    const VertexArrays* v = &flat_sphere;
+    std::span<const std::uint32_t> idx = sphere_idx;
+    VertexArrays plane;
+    switch (trial % 3) {
+      case 0:  // a decal: pulled towards the eye
+        second.polygon_offset_factor = -0.5f - 1.5f * u01(rng);
+        second.polygon_offset_units = -static_cast<float>(1 + trial % 4);
+        break;
+      case 1:  // pushed away, under a depth test that equal depths pass
+        second.depth.func = CompareFunc::Lequal;
+        second.polygon_offset_factor = 0.5f + 1.5f * u01(rng);
+        second.polygon_offset_units = static_cast<float>(1 + trial % 4);
+        break;
+      default: {  // a plane through the sphere at a random tilt, offset either way
+        const glm::vec3 a = glm::normalize(glm::vec3(u11(rng), u11(rng), u11(rng)));
+        const glm::vec3 b = glm::normalize(glm::cross(a, glm::vec3(u11(rng), u11(rng), u11(rng))));
+        const glm::vec3 c = glm::cross(a, b);
+        for (const glm::vec2 k : {glm::vec2(-2, -2), glm::vec2(2, -2), glm::vec2(2, 2), glm::vec2(-2, 2)})
+          plane.positions.push_back(glm::vec4(0.3f * u11(rng) * a + k.x * b + k.y * c, 1.0f));
+        second.polygon_offset_factor = 4.0f * u11(rng);
+        second.polygon_offset_units = 8.0f * u11(rng);
+        v = &plane, idx = plane_idx;
+        break;
+      }
+    }
+    auto ours = [&](const DrawState& s) {
+      Framebuffer fb(kSize, kSize);
+      fb.clear_color({0, 0, 0, 0});
+      fb.clear_depth(1.0);
+      draw(fb, sphere, sphere_idx, base);
+      draw(fb, *v, idx, s);
+      return fb;
+    };
+    const Framebuffer fb = ours(second);
+    DrawState no_offset = second;
+    no_offset.polygon_offset_fill = false;
+    const Framebuffer without = ours(no_offset);
+    mesa::Context& ctx = context();
+    ctx.clear({0, 0, 0, 0});
+    ctx.draw(sphere, sphere_idx, base);
+    ctx.draw(*v, idx, second);
+    const auto px = ctx.pixels();
+    for (std::size_t i = 0; i < static_cast<std::size_t>(kSize) * kSize; ++i) {
+      const Rgba8 a = fb.color()[i], b = px[i];
+      if (a == Rgba8{} && b == Rgba8{}) continue;
+      const long e = std::max({std::labs(a.r - b.r), std::labs(a.g - b.g), std::labs(a.b - b.b), std::labs(a.a - b.a)});
+      ++total;
+      if (e > 2) ++differ;
+      if (e > 0) ++any;
+      worst = std::max(worst, e);
+      moved += !(a == without.color()[i]);
+    }
+  }
+  std::printf("polygon offset: %ld pixels, %ld changed by the offset, %.4f%% differ from llvmpipe, %.4f%% by more than 2, worst %ld\n",
+              total, moved, percent(any, total), percent(differ, total), worst);
+  EXPECT_GT(total, 24L * 20000);
+  EXPECT_GT(moved, total / 3);  // the offset decides much of what is seen
+  EXPECT_LE(percent(differ, total), 0.1) << mesa::environment();
+}
+
 // The stencil buffer as shadow volumes use it (GL 1.5 has no two-sided stencil: two passes):
 // random grid triangles, front faces incrementing and back faces decrementing with wrap where
 // the depth test passes behind a floor, then a pass colouring where the count is not 0 — and
