@@ -82,6 +82,10 @@ foreach(src ${FFRASTER_TEST_SOURCES})
       add_dependencies(${test_name} ffraster_gl)
     endif()
   endif()
+  if(test_name STREQUAL "gl_checklist_test")
+    # It holds gl/README.md's entry-point checklist to the headers the library is built from.
+    target_compile_definitions(${test_name} PRIVATE FFRASTER_GL_HEADER_DIR="${FFRASTER_GL_INCLUDE}/GL")
+  endif()
   if(test_name STREQUAL "gl_api_test")
     # 438 cases of well under a millisecond each: one CTest entry, not one process per case.
     add_test(NAME gl_api_test COMMAND ${test_name})

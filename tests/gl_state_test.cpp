@@ -1,8 +1,9 @@
-// tests/gl_state_test.cpp — GL 1.5's state tables (§6.2, tables 6.5–6.32) as a fresh context
+// tests/gl_state_test.cpp — GL 1.5's state tables (§6.2, tables 6.5–6.33) as a fresh context
 // reports them: every state variable's initial value, written here from the specification, read
 // with the Get command the table names; for implementation-dependent values (tables 6.28–6.32) the
 // minimum GL 1.5 requires. Each query must write exactly as many values as the table's type says
-// (a sentinel after them stays) and record no error.
+// (a sentinel after them stays) and record no error. gl/README.md's state checklist names every
+// variable read here (gl_checklist_test keeps the two together).
 //
 // The same source is built twice: against libffraster-gl (gl_state_test) and, unchanged, against
 // Mesa's libOSMesa (gl_state_test_mesa, when Mesa is installed), so that the table itself is
@@ -17,6 +18,7 @@
 #include <GL/osmesa.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -631,16 +633,21 @@ TEST_F(State, EvaluatorsAndHints) {
   };
   // Each map: disabled, order 1, domain [0, 1] (and [0, 1]²), the default coefficients.
   struct Map {
-    GLenum target;
+    GLenum target[2];  // the MAP1 and the MAP2 map of one kind
     D point;
   };
-  const Map map1[] = {{GL_MAP1_VERTEX_3, {0, 0, 0}}, {GL_MAP1_VERTEX_4, {0, 0, 0, 1}}, {GL_MAP1_INDEX, {1}},
-                      {GL_MAP1_COLOR_4, {1, 1, 1, 1}}, {GL_MAP1_NORMAL, {0, 0, 1}}, {GL_MAP1_TEXTURE_COORD_1, {0}},
-                      {GL_MAP1_TEXTURE_COORD_2, {0, 0}}, {GL_MAP1_TEXTURE_COORD_3, {0, 0, 0}},
-                      {GL_MAP1_TEXTURE_COORD_4, {0, 0, 0, 1}}};
+  const Map maps[] = {{{GL_MAP1_VERTEX_3, GL_MAP2_VERTEX_3}, {0, 0, 0}},
+                      {{GL_MAP1_VERTEX_4, GL_MAP2_VERTEX_4}, {0, 0, 0, 1}},
+                      {{GL_MAP1_INDEX, GL_MAP2_INDEX}, {1}},
+                      {{GL_MAP1_COLOR_4, GL_MAP2_COLOR_4}, {1, 1, 1, 1}},
+                      {{GL_MAP1_NORMAL, GL_MAP2_NORMAL}, {0, 0, 1}},
+                      {{GL_MAP1_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_1}, {0}},
+                      {{GL_MAP1_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_2}, {0, 0}},
+                      {{GL_MAP1_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_3}, {0, 0, 0}},
+                      {{GL_MAP1_TEXTURE_COORD_4, GL_MAP2_TEXTURE_COORD_4}, {0, 0, 0, 1}}};
   for (int dim = 1; dim <= 2; ++dim)
-    for (const Map& m1 : map1) {
-      const GLenum t = dim == 1 ? m1.target : static_cast<GLenum>(m1.target - GL_MAP1_COLOR_4 + GL_MAP2_COLOR_4);
+    for (const Map& m1 : maps) {
+      const GLenum t = m1.target[dim - 1];
       const std::string n = "MAP" + std::to_string(dim) + " " + std::to_string(t);
       v.push_back(enabled(n.c_str(), t, false));
       v.push_back({n + " ORDER", [t](double* out) { glGetMapdv(t, GL_ORDER, out); }, dim == 1 ? D{1} : D{1, 1}});
@@ -690,6 +697,9 @@ TEST_F(State, ImplementationDependentMinimums) {
       {"STENCIL_BITS", GL_STENCIL_BITS, 8},
       {"INDEX_BITS", GL_INDEX_BITS, 0},
       {"ACCUM_RED_BITS", GL_ACCUM_RED_BITS, 0},
+      {"ACCUM_GREEN_BITS", GL_ACCUM_GREEN_BITS, 0},
+      {"ACCUM_BLUE_BITS", GL_ACCUM_BLUE_BITS, 0},
+      {"ACCUM_ALPHA_BITS", GL_ACCUM_ALPHA_BITS, 0},
   };
   for (const Min& m : mins) {
     double v[4] = {kSentinel, kSentinel, kSentinel, kSentinel};
@@ -698,6 +708,14 @@ TEST_F(State, ImplementationDependentMinimums) {
     EXPECT_EQ(v[1], kSentinel) << m.name;
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR)) << m.name;
   }
+  // The list of compressed formats has NUM_COMPRESSED_TEXTURE_FORMATS entries (ffraster: none).
+  GLint num_formats = 0;
+  glGetIntegerv(GL_NUM_COMPRESSED_TEXTURE_FORMATS, &num_formats);
+  std::vector<double> formats(static_cast<std::size_t>(std::max(num_formats, 0)) + 1, kSentinel);
+  glGetDoublev(GL_COMPRESSED_TEXTURE_FORMATS, formats.data());
+  EXPECT_EQ(formats.back(), kSentinel);
+  for (std::size_t i = 0; i + 1 < formats.size(); ++i) EXPECT_NE(formats[i], kSentinel) << i;
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   double dims[3] = {0, 0, kSentinel};
   glGetDoublev(GL_MAX_VIEWPORT_DIMS, dims);
   EXPECT_GE(dims[0], kW);
@@ -750,6 +768,18 @@ TEST_F(State, Miscellaneous) {
       get("FEEDBACK_BUFFER_SIZE", GL_FEEDBACK_BUFFER_SIZE, {0}),
       get("FEEDBACK_BUFFER_TYPE", GL_FEEDBACK_BUFFER_TYPE, {GL_2D}),
   });
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));  // the error flags start NO_ERROR
+  // A query object's state: the result of a query around no drawing is 0 and, once read, available.
+  GLuint query = 0;
+  glGenQueries(1, &query);
+  glBeginQuery(GL_SAMPLES_PASSED, query);
+  glEndQuery(GL_SAMPLES_PASSED);
+  GLuint result = 12345, available = 12345;
+  glGetQueryObjectuiv(query, GL_QUERY_RESULT, &result);
+  glGetQueryObjectuiv(query, GL_QUERY_RESULT_AVAILABLE, &available);
+  EXPECT_EQ(result, 0u);
+  EXPECT_EQ(available, static_cast<GLuint>(GL_TRUE));
+  glDeleteQueries(1, &query);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
