@@ -80,22 +80,20 @@ void piglit_standin_run(int argc, char* argv[], const struct piglit_gl_test_conf
     printf("piglit stand-in: the test needs a core or GLES context; only compatibility contexts are made\n");
     piglit_report_result(PIGLIT_SKIP);
   }
-  if (config->window_visual & PIGLIT_GL_VISUAL_ACCUM) {
-    printf("piglit stand-in: accumulation buffers are not made\n");
-    piglit_report_result(PIGLIT_SKIP);
-  }
   piglit_width = config->window_width;
   piglit_height = config->window_height;
 
   /* Always OSMESA_RGBA, 8 bits a channel: an RGB visual gets alpha bits too, which GL allows
    * (a visual has at least the bits asked for). DOUBLE is ignored: OSMesa draws into one buffer,
-   * which piglit's -auto runs read back anyway. Depth and stencil only when asked for, as piglit
-   * asks waffle for 0 bits otherwise. */
+   * which piglit's -auto runs read back anyway. Depth, stencil and accumulation buffers only
+   * when asked for, as piglit asks waffle for 0 bits otherwise (16 accumulation bits a channel,
+   * what both libraries offer). */
   const int depth = (config->window_visual & PIGLIT_GL_VISUAL_DEPTH) ? 24 : 0;
   const int stencil = (config->window_visual & PIGLIT_GL_VISUAL_STENCIL) ? 8 : 0;
-  g_context = OSMesaCreateContextExt(OSMESA_RGBA, depth, stencil, 0, NULL);
+  const int accum = (config->window_visual & PIGLIT_GL_VISUAL_ACCUM) ? 16 : 0;
+  g_context = OSMesaCreateContextExt(OSMESA_RGBA, depth, stencil, accum, NULL);
   if (!g_context) {
-    printf("piglit stand-in: OSMesaCreateContextExt(OSMESA_RGBA, %d, %d, 0) failed\n", depth, stencil);
+    printf("piglit stand-in: OSMesaCreateContextExt(OSMESA_RGBA, %d, %d, %d) failed\n", depth, stencil, accum);
     piglit_report_result(PIGLIT_FAIL);
   }
   g_buffer = calloc((size_t)piglit_width * (size_t)piglit_height, 4);
@@ -349,9 +347,18 @@ GLint piglit_link_simple_program(GLint vs, GLint fs) {
   piglit_report_result(PIGLIT_FAIL);
 }
 
+bool piglit_use_fragment_program(void) { return false; }
+bool piglit_use_vertex_program(void) { return false; }
+GLuint piglit_compile_program(GLenum target, const char* text) {
+  (void)target, (void)text;
+  printf("piglit stand-in: no ARB assembly programs\n");
+  piglit_report_result(PIGLIT_FAIL);
+}
+
 /* ---- interaction: the tests run with -auto, so keys never come ------------------------------ */
 
 void piglit_set_keyboard_func(void (*func)(unsigned char key, int x, int y)) { (void)func; }
+void piglit_post_redisplay(void) {}
 void piglit_escape_exit_key(unsigned char key, int x, int y) { (void)key, (void)x, (void)y; }
 
 /* The sRGB decoding of a normalized value (the sRGB specification's piecewise curve). */
@@ -366,6 +373,22 @@ const char* piglit_get_gl_enum_name(GLenum value) {
   static char buffer[16];
   snprintf(buffer, sizeof buffer, "0x%x", value);
   return buffer;
+}
+
+const char* piglit_get_prim_name(GLenum prim) {
+  switch (prim) {
+    case GL_POINTS: return "GL_POINTS";
+    case GL_LINES: return "GL_LINES";
+    case GL_LINE_LOOP: return "GL_LINE_LOOP";
+    case GL_LINE_STRIP: return "GL_LINE_STRIP";
+    case GL_TRIANGLES: return "GL_TRIANGLES";
+    case GL_TRIANGLE_STRIP: return "GL_TRIANGLE_STRIP";
+    case GL_TRIANGLE_FAN: return "GL_TRIANGLE_FAN";
+    case GL_QUADS: return "GL_QUADS";
+    case GL_QUAD_STRIP: return "GL_QUAD_STRIP";
+    case GL_POLYGON: return "GL_POLYGON";
+    default: return "(unrecognized enum)";
+  }
 }
 
 /* ---- dispatch ------------------------------------------------------------------------------ */
@@ -401,6 +424,16 @@ void piglit_gen_ortho_projection(double left, double right, double bottom, doubl
 }
 
 void piglit_ortho_projection(int w, int h, GLboolean push) { piglit_gen_ortho_projection(0, w, 0, h, -1, 1, push); }
+
+void piglit_frustum_projection(GLboolean push, double l, double r, double b, double t, double n, double f) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  if (push) glPushMatrix();
+  glFrustum(l, r, b, t, n, f);
+  glMatrixMode(GL_MODELVIEW);
+  if (push) glPushMatrix();
+  glLoadIdentity();
+}
 
 static void draw_strip(const float verts[4][4], const float tex[4][2]) {
   glVertexPointer(4, GL_FLOAT, 0, verts);
@@ -513,7 +546,7 @@ void piglit_set_tolerance_for_bits(int rbits, int gbits, int bbits, int abits) {
     piglit_tolerance[i] = bits[i] == 0 ? 3.0f / 256.0f : bits[i] == 1 ? 1.0f : 3.0f / (float)(1 << bits[i]);
 }
 
-static int components(GLenum format) {
+int piglit_num_components(GLenum format) {
   switch (format) {
     case GL_RGBA: return 4;
     case GL_RGB: return 3;
@@ -526,7 +559,7 @@ static int components(GLenum format) {
 }
 
 GLfloat* piglit_read_pixels_float(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLfloat* pixels) {
-  if (!pixels) pixels = malloc((size_t)width * (size_t)height * (size_t)components(format) * sizeof(GLfloat));
+  if (!pixels) pixels = malloc((size_t)width * (size_t)height * (size_t)piglit_num_components(format) * sizeof(GLfloat));
   glReadPixels(x, y, width, height, format, GL_FLOAT, pixels);
   return pixels;
 }
@@ -593,6 +626,49 @@ int piglit_probe_image_rgb(int x, int y, int w, int h, const float* image) {
 }
 int piglit_probe_image_rgba(int x, int y, int w, int h, const float* image) {
   return probe_block(x, y, w, h, image, true, GL_RGBA, 4);
+}
+
+int piglit_probe_rect_two_rgb(int x, int y, int w, int h, const float* expected1, const float* expected2) {
+  float* pixels = piglit_read_pixels_float(x, y, w, h, GL_RGB, NULL);
+  int ok = 1;
+  for (int j = 0; j < h && ok; ++j)
+    for (int i = 0; i < w; ++i) {
+      const float* p = pixels + ((size_t)j * w + i) * 3;
+      if (piglit_compare_pixels_float(p, expected1, piglit_tolerance, 3) ||
+          piglit_compare_pixels_float(p, expected2, piglit_tolerance, 3))
+        continue;
+      printf("Probe color at (%i,%i)\n  Expected: %f %f %f or %f %f %f\n  Observed: %f %f %f\n", x + i, y + j,
+             expected1[0], expected1[1], expected1[2], expected2[0], expected2[1], expected2[2], p[0], p[1], p[2]);
+      ok = 0;
+      break;
+    }
+  free(pixels);
+  return ok;
+}
+
+int piglit_probe_rect_halves_equal_rgba(int x, int y, int w, int h) {
+  GLubyte* pixels = malloc((size_t)w * (size_t)h * 4);
+  glReadPixels(x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  int ok = 1;
+  for (int j = 0; j < h && ok; ++j)
+    for (int i = 0; i < w / 2; ++i) {
+      const GLubyte* a = pixels + ((size_t)j * w + i) * 4;
+      const GLubyte* b = pixels + ((size_t)j * w + w / 2 + i) * 4;
+      if (memcmp(a, b, 4) == 0) continue;
+      printf("Probe at (%i,%i) differs from (%i,%i)\n  Left: %u %u %u %u\n  Right: %u %u %u %u\n", x + i, y + j,
+             x + w / 2 + i, y + j, a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]);
+      ok = 0;
+      break;
+    }
+  free(pixels);
+  return ok;
+}
+
+void piglit_register_subtests(const char* names[]) {
+  printf("PIGLIT: {\"enumerate subtests\": [");
+  for (int i = 0; names[i]; ++i) printf("%s\"%s\"", i ? ", " : "", names[i]);
+  printf("]}\n");
+  fflush(stdout);
 }
 
 void piglit_report_subtest_result(enum piglit_result result, const char* format, ...) {

@@ -58,6 +58,10 @@ enum piglit_result piglit_run_selected_subtests(const struct piglit_subtest* all
 /* Prints one subtest's result line (its name formatted). */
 void piglit_report_subtest_result(enum piglit_result result, const char* format, ...) __attribute__((format(printf, 2, 3)));
 
+/* Announces the subtests a test will report (NULL-terminated), as piglit's "enumerate
+ * subtests" line. */
+void piglit_register_subtests(const char* names[]);
+
 /* Prints the PIGLIT result line and exits (0 for pass, skip and warn; 1 for fail). */
 void piglit_report_result(enum piglit_result result) __attribute__((noreturn));
 
@@ -85,6 +89,7 @@ struct piglit_gl_test_config {
   enum piglit_khr_no_error_support khr_no_error_support;
   void (*init)(int argc, char* argv[]);
   enum piglit_result (*display)(void);
+  bool requires_displayed_window; /* ignored: an OSMesa buffer is what such a test reads */
   /* The test's subtests, and those chosen on the command line: none, so all of them run. */
   const struct piglit_subtest* subtests;
   const char** selected_subtests;
@@ -135,6 +140,8 @@ GLboolean piglit_check_gl_error_(GLenum expected_error, const char* file, unsign
 const char* piglit_get_gl_error_name(GLenum error);
 /* The GL_ name of a token the selected tests print, else "0x...." (in a static buffer). */
 const char* piglit_get_gl_enum_name(GLenum value);
+/* "GL_POINTS" ... "GL_POLYGON" for a primitive type, else "(unrecognized enum)". */
+const char* piglit_get_prim_name(GLenum prim);
 /* The token of one of those names; an unknown name fails the test. */
 GLenum piglit_get_gl_enum_from_name(const char* name);
 
@@ -143,10 +150,16 @@ GLenum piglit_get_gl_enum_from_name(const char* name);
 void piglit_require_GLSL_version(int version_times_100); /* skips */
 GLuint piglit_compile_shader_text(GLenum target, const char* text); /* fails: reached only after a skip */
 GLint piglit_link_simple_program(GLint vs, GLint fs);
+/* ARB assembly programs: the stand-in offers none (false), whatever the library has, so a test
+ * takes its fixed-function path; compiling one is then never reached and fails the test. */
+bool piglit_use_fragment_program(void);
+bool piglit_use_vertex_program(void);
+GLuint piglit_compile_program(GLenum target, const char* text);
 
 /* ---- interaction and colour ---------------------------------------------------------------- */
 
 void piglit_set_keyboard_func(void (*func)(unsigned char key, int x, int y)); /* no keys under -auto */
+void piglit_post_redisplay(void); /* nothing: piglit_display() runs once */
 void piglit_escape_exit_key(unsigned char key, int x, int y);
 float piglit_srgb_to_linear(float x);
 
@@ -165,6 +178,9 @@ void piglit_standin_glBlendEquationSeparate(GLenum mode_rgb, GLenum mode_alpha);
 void piglit_gen_ortho_projection(double left, double right, double bottom, double top, double near_val,
                                  double far_val, GLboolean push);
 void piglit_ortho_projection(int w, int h, GLboolean push); /* window coordinates */
+/* PROJECTION: identity (pushed first when push), then glFrustum; MODELVIEW: identity (also
+ * pushed first when push). */
+void piglit_frustum_projection(GLboolean push, double l, double r, double b, double t, double n, double f);
 /* An axis-aligned rectangle as a 4-vertex GL_TRIANGLE_STRIP from client vertex arrays (x, y, z,
  * 1): (x,y), (x+w,y), (x,y+h), (x+w,y+h); _tex adds texture coordinates for the client-active
  * unit in the same order. */
@@ -194,6 +210,8 @@ GLuint piglit_rgbw_texture(GLenum internal_format, int w, int h, GLboolean mip, 
 extern float piglit_tolerance[4];
 void piglit_set_tolerance_for_bits(int rbits, int gbits, int bbits, int abits);
 
+/* Components per pixel of a pixel format (GL_RGBA 4 ... GL_LUMINANCE 1); another fails the test. */
+int piglit_num_components(GLenum format);
 /* glReadPixels(..., format, GL_FLOAT); mallocs when pixels is NULL. */
 GLfloat* piglit_read_pixels_float(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLfloat* pixels);
 bool piglit_compare_pixels_float(const float* color1, const float* color2, const float* tolerance, int components);
@@ -205,6 +223,11 @@ int piglit_probe_rect_rgb(int x, int y, int w, int h, const float* expected);
 int piglit_probe_rect_rgba(int x, int y, int w, int h, const float* expected);
 int piglit_probe_image_rgb(int x, int y, int w, int h, const float* image);
 int piglit_probe_image_rgba(int x, int y, int w, int h, const float* image);
+/* Every pixel's RGB within tolerance of expected1 or of expected2; the first that is neither is
+ * printed. */
+int piglit_probe_rect_two_rgb(int x, int y, int w, int h, const float* expected1, const float* expected2);
+/* The left w/2 columns equal the right ones exactly, pixel for pixel, as 8-bit RGBA. */
+int piglit_probe_rect_halves_equal_rgba(int x, int y, int w, int h);
 
 #ifdef __cplusplus
 }

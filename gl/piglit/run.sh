@@ -96,6 +96,48 @@ TESTS=(
   "texwrap-3D|texturing/texwrap.c|3D GL_RGBA8"
   "texwrap-3D-bordercolor|texturing/texwrap.c|3D GL_RGBA8 bordercolor"
   "texwrap-3D-proj|texturing/texwrap.c|3D GL_RGBA8 proj"
+  "gl-1.0-spot-light|spec/gl-1.0/spot-light.c|"
+  "infinite-spot-light|general/infinite-spot-light.c|"
+  "two-sided-lighting|general/two-sided-lighting.c|"
+  "two-sided-lighting-separate-specular|general/two-sided-lighting-separate-specular.c|"
+  "gl-1.0-texgen|spec/gl-1.0/texgen.c|"
+  "texgen|general/texgen.c|"
+  "gl-1.1-color-material-array|spec/gl-1.1/color-material-array.c|"
+  "gl-1.1-color-material-unused-normal-array|spec/gl-1.1/color-material-unused-normal-array.c|"
+  "draw-arrays-colormaterial|general/draw-arrays-colormaterial.c|"
+  "gl-1.0-scissor-clear|spec/gl-1.0/scissor-clear.c|"
+  "gl-1.0-scissor-depth-clear|spec/gl-1.0/scissor-depth-clear.c|"
+  "gl-1.0-scissor-depth-clear-negative-xy|spec/gl-1.0/scissor-depth-clear-negative-xy.c|"
+  "gl-1.0-scissor-many|spec/gl-1.0/scissor-many.c|"
+  "gl-1.0-scissor-offscreen|spec/gl-1.0/scissor-offscreen.c|"
+  "gl-1.0-scissor-polygon|spec/gl-1.0/scissor-polygon.c|"
+  "gl-1.0-scissor-stencil-clear|spec/gl-1.0/scissor-stencil-clear.c|"
+  "gl-1.0-push-no-attribs|spec/gl-1.0/push-no-attribs.c|"
+  "push-pop-texture-state|general/push-pop-texture-state.c|"
+  "gl-1.0-user-clip-all-planes|spec/gl-1.0/user-clip-all-planes.c|"
+  "gl-1.0-edgeflag|spec/gl-1.0/edgeflag.c|"
+  "gl-1.0-edgeflag-const|spec/gl-1.0/edgeflag-const.c|"
+  "gl-1.0-edgeflag-quads|spec/gl-1.0/edgeflag-quads.c|"
+  "gl-1.0-long-line-loop|spec/gl-1.0/long-line-loop.c|"
+  "clipflat|general/clipflat.c|"
+  "degenerate-prims|general/degenerate-prims.c|"
+  "longprim|general/longprim.c|"
+  "gl-1.0-rastercolor|spec/gl-1.0/rastercolor.c|"
+  "gl-1.0-ortho-pos|spec/gl-1.0/orthpos.c|"
+  "gl-1.0-readpixsanity|spec/gl-1.0/readpix.c|"
+  "gl-1.0-empty-begin-end-clause|spec/gl-1.0/empty-begin-end-clause.c|"
+  "gl-1.0-textured-triangle|spec/gl-1.0/textured-triangle.c|"
+  "gl-1.1-draw-arrays-start|spec/gl-1.1/draw-arrays-start.c|"
+  "gl-1.1-set-vertex-color-after-draw|spec/gl-1.1/set-vertex-color-after-draw.c|"
+  "array-stride|general/array-stride.c|"
+  "clear-accum|general/clear-accum.c|"
+  "depthrange-clear|general/depthrange-clear.c|"
+  "fragment-center|general/fragment-center.c|"
+  "geterror-invalid-enum|general/geterror-invalid-enum.c|"
+  "geterror-inside-begin|general/geterror-inside-begin.c|"
+  "quad-invariance|general/quad-invariance.c|"
+  "stencil-drawpixels|general/stencil-drawpixels.c|"
+  "varray-disabled|general/varray-disabled.c|"
 )
 
 for lib in "${LIBS[@]}"; do
@@ -117,7 +159,9 @@ selected() {
 }
 SELECT=("$@")
 for s in "${SELECT[@]}"; do
-  printf '%s\n' "${TESTS[@]}" | grep -q "^$s|" || { echo "run.sh: no test named '$s'" >&2; exit 2; }
+  # grep without -q reads all of its input: -q stops at the first match, and printf's SIGPIPE
+  # would then fail the pipeline under pipefail.
+  printf '%s\n' "${TESTS[@]}" | grep "^$s|" > /dev/null || { echo "run.sh: no test named '$s'" >&2; exit 2; }
 done
 
 for entry in "${TESTS[@]}"; do
@@ -132,7 +176,8 @@ for entry in "${TESTS[@]}"; do
     log=$out/$name.log
     # piglit's own sources, unchanged; a piglit call the stand-in lacks is an implicit
     # declaration, which is an error here (piglit's other warnings only go to the log).
-    if ! "$CC" -std=gnu11 -O1 -g -Werror=implicit-function-declaration -Werror=implicit-int \
+    # _GNU_SOURCE as piglit builds its tests (some call asprintf).
+    if ! "$CC" -std=gnu11 -D_GNU_SOURCE -O1 -g -Werror=implicit-function-declaration -Werror=implicit-int \
          -I"$HERE/include" \
          "$PIGLIT_DIR/tests/$src" "$out/piglit_standin.o" "${LINK[@]}" -lm -o "$out/$name" >"$log" 2>&1; then
       RESULT[$name,$lib]=build-error
