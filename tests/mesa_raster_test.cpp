@@ -65,6 +65,24 @@ Both draw_both(const VertexArrays& v, std::span<const std::uint32_t> idx, const 
   return b;
 }
 
+// The largest per-channel difference of two pixels.
+long channel_error(Rgba8 a, Rgba8 b) {
+  return std::max({std::labs(a.r - b.r), std::labs(a.g - b.g), std::labs(a.b - b.b), std::labs(a.a - b.a)});
+}
+
+// Pixel errors of frames compared for "within ±2": pixels clear in both frames are not counted.
+struct WithinTwo {
+  long total = 0, any = 0, beyond = 0, worst = 0;
+  void add(Rgba8 a, Rgba8 b) {
+    if (a == Rgba8{} && b == Rgba8{}) return;
+    const long e = channel_error(a, b);
+    ++total;
+    any += e > 0;
+    beyond += e > 2;
+    worst = std::max(worst, e);
+  }
+};
+
 struct Diff {
   long differ = 0, total = 0, worst = 0;
   int first_x = -1, first_y = -1;
@@ -77,7 +95,7 @@ Diff compare(const Framebuffer& fb, std::span<const Rgba8> mesa) {
     for (int x = 0; x < kSize; ++x) {
       const Rgba8 a = fb.pixel(x, y), b = mesa[static_cast<std::size_t>(y) * kSize + x];
       ++d.total;
-      const long w = std::max({std::labs(a.r - b.r), std::labs(a.g - b.g), std::labs(a.b - b.b), std::labs(a.a - b.a)});
+      const long w = channel_error(a, b);
       if (w != 0) {
         if (d.differ++ == 0) d.first_x = x, d.first_y = y, d.ours = a, d.theirs = b;
         d.worst = std::max(d.worst, w);
@@ -258,7 +276,7 @@ TEST(MesaRaster, GouraudWithinOne) {
         // Only pixels both drew: a vertex divided by w may snap differently in float (Mesa
         // multiplies by 1/w), which is a coverage question, tested above.
         if (a == Rgba8{} || b == Rgba8{}) continue;
-        const long e = std::max({std::labs(a.r - b.r), std::labs(a.g - b.g), std::labs(a.b - b.b), std::labs(a.a - b.a)});
+        const long e = channel_error(a, b);
         ++total;
         if (e) ++differ;
         worst = std::max(worst, e);
@@ -300,7 +318,7 @@ TEST(MesaRaster, LightingWithinTwo) {
   auto colour = [&](float k) { return glm::vec4(k * u01(rng), k * u01(rng), k * u01(rng), 1.0f); };
   std::vector<std::uint32_t> idx;
   const VertexArrays v = unit_sphere(idx);
-  long differ = 0, any = 0, total = 0, worst = 0;
+  WithinTwo errors;
   for (int trial = 0; trial < 24; ++trial) {
     DrawState s;
     s.projection = glm::frustum(-0.5f, 0.5f, -0.5f, 0.5f, 1.0f, 10.0f);
@@ -333,20 +351,12 @@ TEST(MesaRaster, LightingWithinTwo) {
     ctx.clear({0, 0, 0, 0});
     ctx.draw(v, idx, s);
     const auto px = ctx.pixels();
-    for (int i = 0; i < kSize * kSize; ++i) {
-      const Rgba8 a = fb.color()[static_cast<std::size_t>(i)], b = px[static_cast<std::size_t>(i)];
-      if (a == Rgba8{} && b == Rgba8{}) continue;
-      const long e = std::max({std::labs(a.r - b.r), std::labs(a.g - b.g), std::labs(a.b - b.b), std::labs(a.a - b.a)});
-      ++total;
-      if (e > 2) ++differ;
-      if (e > 0) ++any;
-      worst = std::max(worst, e);
-    }
+    for (std::size_t i = 0; i < static_cast<std::size_t>(kSize) * kSize; ++i) errors.add(fb.color()[i], px[i]);
   }
-  std::printf("lighting: %ld pixels, %.3f%% differ from llvmpipe, %.4f%% by more than 2, worst %ld\n", total, percent(any, total),
-              percent(differ, total), worst);
-  EXPECT_GT(total, 24L * 20000);
-  EXPECT_LE(percent(differ, total), 0.1) << mesa::environment();
+  std::printf("lighting: %ld pixels, %.3f%% differ from llvmpipe, %.4f%% by more than 2, worst %ld\n", errors.total,
+              percent(errors.any, errors.total), percent(errors.beyond, errors.total), errors.worst);
+  EXPECT_GT(errors.total, 24L * 20000);
+  EXPECT_LE(percent(errors.beyond, errors.total), 0.1) << mesa::environment();
 }
 
 // Texture coordinate generation on a sphere: sphere, reflection and normal maps and the linear
@@ -366,7 +376,7 @@ TEST(MesaRaster, TexGenWithinTwo) {
                                   {TexGenMode::ReflectionMap, TexGenMode::ReflectionMap},
                                   {TexGenMode::NormalMap, TexGenMode::NormalMap},
                                   {TexGenMode::ObjectLinear, TexGenMode::EyeLinear}};
-  long differ = 0, any = 0, total = 0, worst = 0;
+  WithinTwo errors;
   for (int trial = 0; trial < 16; ++trial) {
     DrawState s;
     s.projection = glm::frustum(-0.5f, 0.5f, -0.5f, 0.5f, 1.0f, 10.0f);
@@ -388,20 +398,12 @@ TEST(MesaRaster, TexGenWithinTwo) {
     ctx.clear({0, 0, 0, 0});
     ctx.draw(v, idx, s);
     const auto px = ctx.pixels();
-    for (int i = 0; i < kSize * kSize; ++i) {
-      const Rgba8 a = fb.color()[static_cast<std::size_t>(i)], b = px[static_cast<std::size_t>(i)];
-      if (a == Rgba8{} && b == Rgba8{}) continue;
-      const long e = std::max({std::labs(a.r - b.r), std::labs(a.g - b.g), std::labs(a.b - b.b), std::labs(a.a - b.a)});
-      ++total;
-      if (e > 2) ++differ;
-      if (e > 0) ++any;
-      worst = std::max(worst, e);
-    }
+    for (std::size_t i = 0; i < static_cast<std::size_t>(kSize) * kSize; ++i) errors.add(fb.color()[i], px[i]);
   }
-  std::printf("texgen: %ld pixels, %.3f%% differ from llvmpipe, %.4f%% by more than 2, worst %ld\n", total, percent(any, total),
-              percent(differ, total), worst);
-  EXPECT_GT(total, 16L * 20000);
-  EXPECT_LE(percent(differ, total), 0.1) << mesa::environment();
+  std::printf("texgen: %ld pixels, %.3f%% differ from llvmpipe, %.4f%% by more than 2, worst %ld\n", errors.total,
+              percent(errors.any, errors.total), percent(errors.beyond, errors.total), errors.worst);
+  EXPECT_GT(errors.total, 16L * 20000);
+  EXPECT_LE(percent(errors.beyond, errors.total), 0.1) << mesa::environment();
 }
 
 // User clip planes on a sphere: llvmpipe clips in clip space in float against the planes times
@@ -563,7 +565,8 @@ TEST(MesaRaster, PolygonOffsetWithinTwo) {
   VertexArrays flat_sphere = sphere;
   flat_sphere.colors.clear();
   const std::uint32_t plane_idx[] = {0, 1, 2, 0, 2, 3};
-  long differ = 0, any = 0, total = 0, worst = 0, moved = 0;
+  WithinTwo errors;
+  long moved = 0;
   for (int trial = 0; trial < 24; ++trial) {
     DrawState base;
     base.projection = glm::frustum(-0.5f, 0.5f, -0.5f, 0.5f, 1.0f, 10.0f);
@@ -617,19 +620,15 @@ TEST(MesaRaster, PolygonOffsetWithinTwo) {
     for (std::size_t i = 0; i < static_cast<std::size_t>(kSize) * kSize; ++i) {
       const Rgba8 a = fb.color()[i], b = px[i];
       if (a == Rgba8{} && b == Rgba8{}) continue;
-      const long e = std::max({std::labs(a.r - b.r), std::labs(a.g - b.g), std::labs(a.b - b.b), std::labs(a.a - b.a)});
-      ++total;
-      if (e > 2) ++differ;
-      if (e > 0) ++any;
-      worst = std::max(worst, e);
+      errors.add(a, b);
       moved += !(a == without.color()[i]);
     }
   }
   std::printf("polygon offset: %ld pixels, %ld changed by the offset, %.4f%% differ from llvmpipe, %.4f%% by more than 2, worst %ld\n",
-              total, moved, percent(any, total), percent(differ, total), worst);
-  EXPECT_GT(total, 24L * 20000);
-  EXPECT_GT(moved, total / 3);  // the offset decides much of what is seen
-  EXPECT_LE(percent(differ, total), 0.1) << mesa::environment();
+              errors.total, moved, percent(errors.any, errors.total), percent(errors.beyond, errors.total), errors.worst);
+  EXPECT_GT(errors.total, 24L * 20000);
+  EXPECT_GT(moved, errors.total / 3);  // the offset decides much of what is seen
+  EXPECT_LE(percent(errors.beyond, errors.total), 0.1) << mesa::environment();
 }
 
 // The stencil buffer as shadow volumes use it (GL 1.5 has no two-sided stencil: two passes):
@@ -1025,7 +1024,7 @@ TEST(MesaRaster, ShadowMapsWithinTwo) {
         Totals t;
         for (int i = 0; i < kSize * kSize; ++i) {
           const Rgba8 a = both.ours.color()[i], b = both.theirs[i];
-          const long d = std::max({std::labs(a.r - b.r), std::labs(a.g - b.g), std::labs(a.b - b.b), std::labs(a.a - b.a)});
+          const long d = channel_error(a, b);
           ++t.total;
           t.differ += d != 0;
           t.beyond1 += d > 1;
