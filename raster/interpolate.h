@@ -68,6 +68,16 @@ struct Plane {
 inline Plane make_plane(double v0, double v1, double v2) { return {v0, v1 - v0, v2 - v0}; }
 inline double eval(const Plane& p, const Weights& w) { return (p.a0 + w.l1 * p.d1) + w.l2 * p.d2; }
 
+// A colour's four planes at the weights, each rounded to 8 bits (a non-finite value gives 0). A
+// colour equal at the three vertices (flat shading's provoking colour, or one colour given to
+// all) is that colour at every fragment, whatever the weights: the fast path fills it, and a
+// smooth polygon's pixel centre outside a perspective triangle can make the weights non-finite.
+inline Rgba8 eval_colour(const Plane* p, const Weights& w) {
+  if (p[0].constant() && p[1].constant() && p[2].constant() && p[3].constant())
+    return Rgba8{to_unorm8_unit(p[0].a0), to_unorm8_unit(p[1].a0), to_unorm8_unit(p[2].a0), to_unorm8_unit(p[3].a0)};
+  return Rgba8{to_unorm8_unit(eval(p[0], w)), to_unorm8_unit(eval(p[1], w)), to_unorm8_unit(eval(p[2], w)), to_unorm8_unit(eval(p[3], w))};
+}
+
 // ---------------------------------------------------------------------------------------------
 // Colours of an affine triangle (its three 1/w equal, as in every 2D or orthographic draw) are
 // linear in window space, and are evaluated as float planes anchored on a grid of blocks of

@@ -230,8 +230,7 @@ void draw_reference(Framebuffer& fb, const VertexArrays& v, std::span<const std:
         const double a1 = affine ? edge_at(1, xb, yb) : 0.0, a2 = affine ? edge_at(2, xb, yb) : 0.0;
         auto colour = [&](int first) {
           if (!affine || !colours_anchored(planes + first, step_x[1], step_x[2], step_y[1], step_y[2], inv_area2))
-            return Rgba8{to_unorm8_unit(eval(planes[first], w)), to_unorm8_unit(eval(planes[first + 1], w)),
-                         to_unorm8_unit(eval(planes[first + 2], w)), to_unorm8_unit(eval(planes[first + 3], w))};
+            return eval_colour(planes + first, w);
           std::uint8_t k[4];
           for (int c = 0; c < 4; ++c) {
             const Plane& p = planes[first + c];

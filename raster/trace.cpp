@@ -84,8 +84,7 @@ void shade_traced(const ShadeState& s, const TriangleSetup& t, const SetupChunk&
   const double sy1 = static_cast<double>(t.edge[1].b), sy2 = static_cast<double>(t.edge[2].b);
   auto colour = [&](int first) {
     if (!t.affine || !colours_anchored(planes + first, sx1, sx2, sy1, sy2, t.inv_area2))
-      return Rgba8{to_unorm8_unit(eval(planes[first], w)), to_unorm8_unit(eval(planes[first + 1], w)),
-                   to_unorm8_unit(eval(planes[first + 2], w)), to_unorm8_unit(eval(planes[first + 3], w))};
+      return eval_colour(planes + first, w);
     std::uint8_t k[4];
     for (int c = 0; c < 4; ++c) {
       const Plane& p = planes[first + c];

@@ -337,6 +337,47 @@ TEST(RasterSmooth, TracingChangesNothing) {
   EXPECT_TRUE(a == b);
 }
 
+// A flat-shaded smooth polygon colours every fragment with the provoking vertex's colour, also
+// a pixel whose samples are inside but whose centre is outside, where a perspective triangle's
+// weights are not finite (its w are denormal). Found by
+// fuzz_raster (the reference gave that pixel 0, 0, 0, 0); the input is in tests/fuzz/corpus/raster.
+TEST(RasterSmooth, FlatColourWhereTheWeightsAreNotFinite) {
+  DrawState s;
+  s.shade_model = ShadeModel::Flat;
+  s.polygon_smooth = true;
+  VertexArrays v;
+  v.positions = {{0x1.7a7a7ap-5f, 0x1.7a7a7ap-5f, 0x1.7a7a7ap-5f, 0x1.e8p-144f},
+                 {0x1.7a7a7ap-5f, 0x1.7a7a7ap-5f, 0x1.7a7a7ap-5f, 0x1.7a7a7ap-5f},
+                 {0.0f, 0x1.8p-139f, -0.0f, 0x1.fe7ep-134f}};
+  v.colors = {{0, 0, 0, 0}, {0.25f, 0.25f, 0.25f, 0.25f}, {1, 247 / 255.0f, 1, 1}};
+  const std::vector<std::uint32_t> idx = {0, 1, 2};
+  Framebuffer a(14, 22), b(14, 22);
+  a.clear_color({1, 2, 3, 4});
+  b.clear_color({1, 2, 3, 4});
+  draw(a, v, idx, s);
+  draw_reference(b, v, idx, s);
+  int written = 0;
+  for (std::size_t i = 0; i < b.color().size(); ++i) {
+    const Rgba8 c = b.color()[i];
+    if (c.r == 1 && c.g == 2 && c.b == 3 && c.a == 4) continue;
+    ++written;
+    EXPECT_TRUE(c.r == 255 && c.g == 247 && c.b == 255) << i << ": " << int{c.r} << " " << int{c.g} << " " << int{c.b};
+  }
+  EXPECT_GT(written, 0);
+  EXPECT_TRUE(a == b);
+  // The pixel the reference had wrong, traced: the same colour, and the same bytes.
+  Framebuffer c(14, 22);
+  c.clear_color({1, 2, 3, 4});
+  std::vector<FragmentTrace> tr;
+  DrawOptions o;
+  o.trace_pixel = std::array<int, 2>{10, 16};
+  o.trace = &tr;
+  draw(c, v, idx, s, o);
+  ASSERT_EQ(tr.size(), 1u);
+  EXPECT_TRUE(tr[0].primary.r == 255 && tr[0].primary.g == 247 && tr[0].primary.b == 255);
+  EXPECT_TRUE(c == a);
+}
+
 // Non-finite and huge sizes, widths and positions draw nothing wrong and end.
 TEST(RasterSmooth, BadInput) {
   const float bad[] = {std::nanf(""), INFINITY, -INFINITY, 1e30f, -1e30f, 3.4e38f, 0.0f, 1e-30f};
