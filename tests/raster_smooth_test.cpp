@@ -378,6 +378,58 @@ TEST(RasterSmooth, FlatColourWhereTheWeightsAreNotFinite) {
   EXPECT_TRUE(c == a);
 }
 
+// Smooth polygons whose w reach down to denormals (weights far outside the triangle are then
+// huge or not finite), flat and smooth, textured with constant and varying s, t, q under
+// NEAREST and LINEAR_MIPMAP_LINEAR, with and without fog: draw() == draw_reference().
+TEST(RasterSmooth, FastEqualsReferenceNearZeroW) {
+  TexImage img{16, 16, {}};
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x)
+      img.texels.push_back({static_cast<std::uint8_t>(x * 9), static_cast<std::uint8_t>(y * 7), static_cast<std::uint8_t>(x ^ (y * 3)),
+                            static_cast<std::uint8_t>(255 - x)});
+  Texture tex = Texture::make_2d(BaseFormat::Rgba, {img});
+  tex.generate_mipmaps();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1, 1);
+  std::uniform_int_distribution<int> exponent(-149, 2);
+  long drawn = 0;
+  for (int it = 0; it < 4000; ++it) {
+    DrawState s;
+    s.shade_model = (it & 1) ? ShadeModel::Flat : ShadeModel::Smooth;
+    s.polygon_smooth = true;
+    s.fragment.units[0].enabled = true;
+    s.fragment.units[0].env.mode = (it & 2) ? TexEnvMode::Replace : TexEnvMode::Modulate;
+    s.textures[0] = &tex;
+    s.samplers[0].min_filter = (it & 4) ? Filter::LinearMipmapLinear : Filter::Nearest;
+    s.samplers[0].mag_filter = (it & 8) ? Filter::Linear : Filter::Nearest;
+    if (it & 16) {
+      s.fragment.fog = true;
+      s.fog.mode = FogMode::Linear;
+    }
+    const int coords = it / 32 % 4;  // constant (s, t, 0, 1), varying, constant with q = 2, varying q
+    VertexArrays v;
+    for (int i = 0; i < 3; ++i) {
+      const float w = std::ldexp(1.0f + std::abs(u(rng)), exponent(rng));
+      v.positions.push_back({u(rng) * w, u(rng) * w, u(rng) * w, w});
+      v.colors.push_back({std::abs(u(rng)), std::abs(u(rng)), 0.5f, 1});
+      v.texcoords[0].push_back(coords == 0   ? glm::vec4{0.3f, 0.6f, 0, 1}
+                               : coords == 1 ? glm::vec4{u(rng), u(rng), 0, 1}
+                               : coords == 2 ? glm::vec4{0.3f, 0.6f, 0, 2}
+                                             : glm::vec4{u(rng), u(rng), 0, 1 + std::abs(u(rng))});
+    }
+    const std::vector<std::uint32_t> idx = {0, 1, 2};
+    Framebuffer a(24, 24), b(24, 24);
+    a.clear_color({1, 2, 3, 4});
+    b.clear_color({1, 2, 3, 4});
+    draw(a, v, idx, s);
+    draw_reference(b, v, idx, s);
+    ASSERT_TRUE(a == b) << "case " << it;
+    for (const Rgba8 c : b.color()) drawn += !(c.r == 1 && c.g == 2 && c.b == 3 && c.a == 4);
+  }
+  std::printf("4000 draws, %ld pixels drawn\n", drawn);
+  EXPECT_GT(drawn, 100000);
+}
+
 // Non-finite and huge sizes, widths and positions draw nothing wrong and end.
 TEST(RasterSmooth, BadInput) {
   const float bad[] = {std::nanf(""), INFINITY, -INFINITY, 1e30f, -1e30f, 3.4e38f, 0.0f, 1e-30f};
