@@ -337,6 +337,21 @@ TEST(RasterSmooth, TracingChangesNothing) {
   EXPECT_TRUE(a == b);
 }
 
+// One draw by draw() and by draw_reference(), each on a w x h framebuffer cleared to kClear.
+constexpr Rgba8 kClear{1, 2, 3, 4};
+bool untouched(Rgba8 c) { return c.r == kClear.r && c.g == kClear.g && c.b == kClear.b && c.a == kClear.a; }
+struct FastAndReference {
+  Framebuffer fast, ref;
+};
+FastAndReference draw_both(int w, int h, const VertexArrays& v, const std::vector<std::uint32_t>& idx, const DrawState& s) {
+  FastAndReference out{Framebuffer(w, h), Framebuffer(w, h)};
+  out.fast.clear_color(kClear);
+  out.ref.clear_color(kClear);
+  draw(out.fast, v, idx, s);
+  draw_reference(out.ref, v, idx, s);
+  return out;
+}
+
 // A flat-shaded smooth polygon colours every fragment with the provoking vertex's colour, also
 // a pixel whose samples are inside but whose centre is outside, where a perspective triangle's
 // weights are not finite (its w are denormal). Found by
@@ -351,15 +366,11 @@ TEST(RasterSmooth, FlatColourWhereTheWeightsAreNotFinite) {
                  {0.0f, 0x1.8p-139f, -0.0f, 0x1.fe7ep-134f}};
   v.colors = {{0, 0, 0, 0}, {0.25f, 0.25f, 0.25f, 0.25f}, {1, 247 / 255.0f, 1, 1}};
   const std::vector<std::uint32_t> idx = {0, 1, 2};
-  Framebuffer a(14, 22), b(14, 22);
-  a.clear_color({1, 2, 3, 4});
-  b.clear_color({1, 2, 3, 4});
-  draw(a, v, idx, s);
-  draw_reference(b, v, idx, s);
+  const auto [a, b] = draw_both(14, 22, v, idx, s);
   int written = 0;
   for (std::size_t i = 0; i < b.color().size(); ++i) {
     const Rgba8 c = b.color()[i];
-    if (c.r == 1 && c.g == 2 && c.b == 3 && c.a == 4) continue;
+    if (untouched(c)) continue;
     ++written;
     EXPECT_TRUE(c.r == 255 && c.g == 247 && c.b == 255) << i << ": " << int{c.r} << " " << int{c.g} << " " << int{c.b};
   }
@@ -367,7 +378,7 @@ TEST(RasterSmooth, FlatColourWhereTheWeightsAreNotFinite) {
   EXPECT_TRUE(a == b);
   // The pixel the reference had wrong, traced: the same colour, and the same bytes.
   Framebuffer c(14, 22);
-  c.clear_color({1, 2, 3, 4});
+  c.clear_color(kClear);
   std::vector<FragmentTrace> tr;
   DrawOptions o;
   o.trace_pixel = std::array<int, 2>{10, 16};
@@ -417,14 +428,9 @@ TEST(RasterSmooth, FastEqualsReferenceNearZeroW) {
                                : coords == 2 ? glm::vec4{0.3f, 0.6f, 0, 2}
                                              : glm::vec4{u(rng), u(rng), 0, 1 + std::abs(u(rng))});
     }
-    const std::vector<std::uint32_t> idx = {0, 1, 2};
-    Framebuffer a(24, 24), b(24, 24);
-    a.clear_color({1, 2, 3, 4});
-    b.clear_color({1, 2, 3, 4});
-    draw(a, v, idx, s);
-    draw_reference(b, v, idx, s);
+    const auto [a, b] = draw_both(24, 24, v, {0, 1, 2}, s);
     ASSERT_TRUE(a == b) << "case " << it;
-    for (const Rgba8 c : b.color()) drawn += !(c.r == 1 && c.g == 2 && c.b == 3 && c.a == 4);
+    for (const Rgba8 c : b.color()) drawn += !untouched(c);
   }
   std::printf("4000 draws, %ld pixels drawn\n", drawn);
   EXPECT_GT(drawn, 100000);
