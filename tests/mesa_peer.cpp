@@ -184,6 +184,13 @@ struct Context::Impl {
 
 void Context::cache_textures_by_address(bool on) { impl_->by_address = on; }
 
+// Each call that reaches GL first makes this context current: a test may create and destroy
+// another (an accumulation-buffer context), which leaves none current.
+void Context::make_current() const {
+  if (OSMesaGetCurrentContext() != impl_->ctx && !OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_))
+    throw std::runtime_error("OSMesaMakeCurrent failed");
+}
+
 Context::Context(int width, int height, int accum_bits) : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
   impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, accum_bits, nullptr);
   if (!impl_->ctx) throw std::runtime_error("OSMesaCreateContextExt failed");
@@ -199,9 +206,13 @@ Context::~Context() {
   if (impl_->ctx) OSMesaDestroyContext(impl_->ctx);
 }
 
-std::string Context::renderer() const { return reinterpret_cast<const char*>(glGetString(GL_RENDERER)); }
+std::string Context::renderer() const {
+  make_current();
+  return reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+}
 
 void Context::clear(Rgba8 c, double depth) {
+  make_current();
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
   glDisable(GL_SCISSOR_TEST);  // a clear of the whole buffer
@@ -238,6 +249,7 @@ VertexArrays corners(const VertexArrays& v, std::span<const std::uint32_t> indic
 void Context::use_display_lists(unsigned mode) { impl_->list_mode = mode; }
 
 void Context::accum(AccumOp op, float value) {
+  make_current();
   const GLenum ops[] = {GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT, GL_ADD};
   glDisable(GL_SCISSOR_TEST);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -245,17 +257,20 @@ void Context::accum(AccumOp op, float value) {
 }
 
 void Context::clear_accum(std::array<float, 4> c) {
+  make_current();
   glDisable(GL_SCISSOR_TEST);
   glClearAccum(c[0], c[1], c[2], c[3]);
   glClear(GL_ACCUM_BUFFER_BIT);
 }
 
 void Context::begin_samples() {
+  make_current();
   if (!impl_->query) glGenQueries(1, &impl_->query);
   glBeginQuery(GL_SAMPLES_PASSED, impl_->query);
 }
 
 std::uint64_t Context::end_samples() {
+  make_current();
   glEndQuery(GL_SAMPLES_PASSED);
   GLuint n = 0;
   glGetQueryObjectuiv(impl_->query, GL_QUERY_RESULT, &n);
@@ -263,6 +278,7 @@ std::uint64_t Context::end_samples() {
 }
 
 void Context::draw(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& s) {
+  make_current();
   if (!impl_->list_mode) return draw_calls(v, indices, s);
   const GLuint list = glGenLists(1);
   glNewList(list, impl_->list_mode);
@@ -610,7 +626,7 @@ void Context::draw_calls(const VertexArrays& v, std::span<const std::uint32_t> i
   if (s.primitive == Primitive::Lines || s.primitive == Primitive::LineStrip) {
     glLineWidth(s.line.width);
     glLineStipple(s.line.stipple.factor, s.line.stipple.pattern);
-    if (s.line.stipple.enabled) glEnable(GL_LINE_STIPPLE);
+    (s.line.stipple.enabled ? glEnable : glDisable)(GL_LINE_STIPPLE);  // a polygon mode's draw may have left it on
     glProvokingVertexEXT(s.line.first_vertex_provokes ? GL_FIRST_VERTEX_CONVENTION : GL_LAST_VERTEX_CONVENTION);
     if (s.primitive == Primitive::Lines) {
       glDrawElements(GL_LINES, static_cast<GLsizei>(indices.size() / 2 * 2), GL_UNSIGNED_INT, indices.data());
@@ -635,11 +651,13 @@ void Context::draw_calls(const VertexArrays& v, std::span<const std::uint32_t> i
 }
 
 std::span<const Rgba8> Context::pixels() {
+  make_current();
   glFinish();
   return impl_->buffer;
 }
 
 std::vector<std::uint8_t> Context::stencil() {
+  make_current();
   std::vector<std::uint8_t> s(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_));
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, s.data());

@@ -64,6 +64,7 @@ class Context {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   void draw_calls(const VertexArrays& v, std::span<const std::uint32_t> indices, const DrawState& state);
+  void make_current() const;
   int width_, height_;
 };
 
