@@ -195,8 +195,7 @@ Context::Context(int width, int height, int accum_bits) : impl_(std::make_unique
   impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, accum_bits, nullptr);
   if (!impl_->ctx) throw std::runtime_error("OSMesaCreateContextExt failed");
   impl_->buffer.resize(static_cast<std::size_t>(width) * height);
-  if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, width, height))
-    throw std::runtime_error("OSMesaMakeCurrent failed");
+  make_current();
   glDisable(GL_DITHER);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glViewport(0, 0, width, height);
